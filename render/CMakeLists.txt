@@ -1,0 +1,1 @@
+# render: offscreen drawing (OSMesa, PNG, charts) arrives with issue 5.

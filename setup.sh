@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# One command that makes a fresh Debian 12 machine ready: installs every Debian
+# package crater uses, then configures and builds a Release tree in build/.
+#   ./setup.sh            install + configure + build
+#   SKIP_APT=1 ./setup.sh configure + build only (packages already there)
+set -euo pipefail
+cd "$(dirname "$0")"
+
+PACKAGES=(
+  build-essential cmake ninja-build pkg-config
+  libeigen3-dev            # fits (least squares), small linear algebra
+  libbox2d-dev             # rigid-body cross-check of projectile settling
+  libosmesa6-dev           # offscreen OpenGL
+  libpng-dev               # PNG frames and charts
+  libimgui-dev libglfw3-dev  # interactive workbench
+  libgtest-dev libgmock-dev  # tests
+  libbenchmark-dev         # tests/bench
+  libtomlplusplus-dev      # recipes
+  libcli11-dev             # command line
+  libfmt-dev               # formatting
+  ffmpeg                   # movies
+)
+
+if [ "${SKIP_APT:-0}" != 1 ]; then
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update
+  $SUDO apt-get install -y --no-install-recommends "${PACKAGES[@]}"
+fi
+
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
+      -DCRATER_WERROR="${CRATER_WERROR:-OFF}"
+cmake --build build -j"$(nproc)"

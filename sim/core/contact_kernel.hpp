@@ -1,0 +1,135 @@
+#pragma once
+// The pair force kernel, one instantiation per combination of effects.
+//
+// Conventions (2D): for a pair (i, j), n = (r_i − r_j)/|r_i − r_j| points from
+// j to i, t = ẑ × n = (−n_y, n_x). The relative velocity of i's contact point
+// with respect to j's is
+//   v_rel = (v_i − v_j) − (ω_i r_i + ω_j r_j) t,
+// with v_n = v_rel·n (< 0 when approaching) and v_t = v_rel·t. The force on i is
+// F_n n + F_t t, on j its opposite; both torques are −r F_t.
+//
+// Ledger bookkeeping per contact and step (dt, half-step velocities, as the
+// forces see them):
+//   normal:     D^n += γ_n m_eff v_n² dt           (work of the dashpot)
+//   tangential: D^t += F̄_t-work − Δ(½ k_t ξ²),   F̄_t = k_t (ξ_old+ξ_new)/2 + γ_t m_eff v_t
+// so a stuck, undamped spring dissipates exactly nothing, a sliding one
+// dissipates ½ k_t (ξ_old+ξ_new)·(slip), and a spring that opens gives up its
+// stored ½ k_t ξ² to D^t.
+#include <cmath>
+#include <cstdint>
+
+#include "box.hpp"
+#include "contact_law.hpp"
+#include "energy_ledger.hpp"
+#include "pair_list.hpp"
+#include "particles.hpp"
+
+namespace crater::sim {
+
+template <class Policy>
+void accumulate_contact_forces(PairList& list, Particles& p, const Box& box,
+                               const ContactLaw& law, double dt, LedgerSums* sums) {
+  const double* __restrict px = p.x.data();
+  const double* __restrict py = p.y.data();
+  const double* __restrict pvx = p.vx.data();
+  const double* __restrict pvy = p.vy.data();
+  const double* __restrict pw = p.omega.data();
+  const double* __restrict pr = p.radius.data();
+  const double* __restrict pim = p.inv_mass.data();
+  const Kind* __restrict kind = p.kind.data();
+  double* __restrict fx = p.fx.data();
+  double* __restrict fy = p.fy.data();
+  double* __restrict tq = p.torque.data();
+  const std::uint32_t* __restrict partner = list.partner.data();
+  const std::uint32_t* __restrict row_start = list.row_start.data();
+  double* __restrict hist = list.history.data();
+
+  const double kn = law.kn, kt = law.kt, gn = law.gamma_n, gt = law.gamma_t, mu = law.mu;
+  const double inv_kt = kt > 0.0 ? 1.0 / kt : 0.0;
+
+  const std::size_t rows = list.rows();
+  for (std::size_t r = 0; r < rows; ++r) {
+    const std::uint32_t i = list.row_particle[r];
+    const std::uint32_t k_end = row_start[r + 1];
+    std::uint32_t k = row_start[r];
+    if (k == k_end) continue;
+    const double xi = px[i], yi = py[i], vxi = pvx[i], vyi = pvy[i], wi = pw[i], ri = pr[i];
+    const double imi = pim[i];
+    double fxi = 0.0, fyi = 0.0, ti = 0.0;
+    for (; k < k_end; ++k) {
+      const std::uint32_t j = partner[k];
+      const double dx = box.wrap_dx(xi - px[j]);
+      const double dy = yi - py[j];
+      const double rsum = ri + pr[j];
+      const double d2 = dx * dx + dy * dy;
+      if (d2 >= rsum * rsum) {
+        if constexpr (Policy::friction) {
+          if constexpr (Policy::ledger) {
+            const double h = hist[k];
+            sums->tangential_dissipation[static_cast<int>(contact_class(kind[i], kind[j]))] +=
+                0.5 * kt * h * h;
+          }
+          hist[k] = 0.0;  // the contact opened: its spring is forgotten
+        }
+        continue;
+      }
+      const double dist = std::sqrt(d2);
+      const double inv_d = 1.0 / dist;
+      const double nx = dx * inv_d, ny = dy * inv_d;
+      const double delta = rsum - dist;
+      const double m_eff = 1.0 / (imi + pim[j]);
+      const double rvx = vxi - pvx[j], rvy = vyi - pvy[j];
+      const double vn = rvx * nx + rvy * ny;
+
+      double fn = kn * delta;
+      if constexpr (Policy::normal_damping) fn -= gn * m_eff * vn;
+      double fxk = fn * nx, fyk = fn * ny;
+
+      [[maybe_unused]] double xi_old = 0.0, xi_new = 0.0, vt = 0.0;
+      if constexpr (Policy::friction) {
+        const double tx = -ny, ty = nx;
+        const double rj = pr[j];
+        vt = rvx * tx + rvy * ty - (wi * ri + pw[j] * rj);
+        xi_old = hist[k];
+        xi_new = xi_old + vt * dt;
+        double damp = 0.0;
+        if constexpr (Policy::tangential_damping) damp = gt * m_eff * vt;
+        double ft = -kt * xi_new - damp;
+        const double cap = mu * std::fabs(fn);
+        if (std::fabs(ft) > cap) {
+          // Sliding: the force sits on the Coulomb cap and the spring is
+          // truncated to what the cap can hold.
+          ft = std::copysign(cap, ft);
+          xi_new = -(ft + damp) * inv_kt;
+        }
+        hist[k] = xi_new;
+        fxk += ft * tx;
+        fyk += ft * ty;
+        ti -= ri * ft;
+        tq[j] -= rj * ft;
+      }
+      fxi += fxk;
+      fyi += fyk;
+      fx[j] -= fxk;
+      fy[j] -= fyk;
+
+      if constexpr (Policy::ledger) {
+        const int c = static_cast<int>(contact_class(kind[i], kind[j]));
+        if constexpr (Policy::normal_damping) sums->normal_dissipation[c] += gn * m_eff * vn * vn * dt;
+        sums->elastic[c] += 0.5 * kn * delta * delta;
+        if constexpr (Policy::friction) {
+          double work_force = 0.5 * kt * (xi_old + xi_new);
+          if constexpr (Policy::tangential_damping) work_force += gt * m_eff * vt;
+          sums->tangential_dissipation[c] +=
+              work_force * vt * dt - 0.5 * kt * (xi_new * xi_new - xi_old * xi_old);
+          sums->elastic[c] += 0.5 * kt * xi_new * xi_new;
+        }
+      }
+    }
+    fx[i] += fxi;
+    fy[i] += fyi;
+    tq[i] += ti;
+  }
+}
+
+}  // namespace crater::sim

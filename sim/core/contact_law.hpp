@@ -1,0 +1,55 @@
+#pragma once
+// Linear spring-dashpot normal force with a Cundall-Strack tangential spring
+// (Schäfer et al. 1996; Cundall & Strack 1979), as used by Silbert et al.
+// (2001) and Volfson et al. (2003), with the paper's notation:
+//   F_n = k_n δ − γ_n m_eff v_n
+//   F_t = −k_t ξ − γ_t m_eff v_t,   |F_t| ≤ μ |F_n|  (ξ truncated when sliding)
+// m_eff = m_i m_j / (m_i + m_j); an immobile partner counts as infinitely heavy.
+#include <stdexcept>
+#include <string>
+
+namespace crater::sim {
+
+struct ContactLaw {
+  double kn = 2.0e5;                // normal stiffness [m_g g / d_g]
+  double kt = 2.0 / 7.0 * 2.0e5;    // tangential stiffness
+  double gamma_n = 50.0;            // normal damping rate [sqrt(g/d_g)]
+  double gamma_t = 0.0;             // tangential damping rate
+  double mu = 0.5;                  // Coulomb friction coefficient
+};
+
+// Every default material parameter, so recipes and docs can name them.
+struct Material {
+  ContactLaw grain;       // grain–grain, grain–floor, grain–wall contacts
+  ContactLaw projectile;  // projectile–anything contacts
+};
+
+// Collision time of one linear spring-dashpot contact of effective mass m_eff:
+//   t_c = π / sqrt(k_n/m_eff − (γ_n/2)²).
+// For an overdamped contact (no oscillation) it returns the undamped π sqrt(m_eff/k_n),
+// which still bounds the integrator's stability.
+double collision_time(const ContactLaw& law, double m_eff);
+
+// Restitution coefficient of the same contact: e = exp(−γ_n t_c / 2).
+double restitution_coefficient(const ContactLaw& law, double m_eff);
+
+// The largest time step accepted, as a fraction of the shortest collision time.
+// Velocity Verlet on a linear spring is stable up to ω dt < 2 (dt < 0.64 t_c);
+// we ask for at least 10 steps per collision. The dashpot switches on mid-step,
+// an O(dt/t_c) error: restitution and contact duration are resolved to 1% at
+// dt ≤ t_c/50 (the usual choice) and to 3% at this limit
+// (tests/test_collision.cpp measures both).
+inline constexpr double kMaxTimeStepFraction = 0.1;
+
+struct TimeStepError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Throws TimeStepError, naming dt, t_c and the limit, if dt is not positive or
+// exceeds kMaxTimeStepFraction · t_c for the lightest contact (m_eff = m_min/2).
+void check_time_step(const Material& material, double lightest_mass, double dt);
+
+// The law's validity (k_n > 0, k_t ≥ 0, γ ≥ 0, μ ≥ 0); throws std::invalid_argument.
+void validate(const ContactLaw& law, const std::string& name);
+
+}  // namespace crater::sim

@@ -1,0 +1,294 @@
+#include "neighbour_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace crater::sim {
+
+namespace {
+bool both_immobile(const Particles& p, std::uint32_t i, std::uint32_t j) {
+  return p.inv_mass[i] == 0.0 && p.inv_mass[j] == 0.0;
+}
+
+double squared_gap_limit(const Particles& p, std::uint32_t i, std::uint32_t j, double skin) {
+  const double reach = p.radius[i] + p.radius[j] + skin;
+  return reach * reach;
+}
+
+// Partners within a row are kept sorted; rows are short, so insertion sort.
+void sort_row(std::vector<std::uint32_t>& v, std::size_t begin) {
+  for (std::size_t a = begin + 1; a < v.size(); ++a) {
+    const std::uint32_t key = v[a];
+    std::size_t b = a;
+    while (b > begin && v[b - 1] > key) {
+      v[b] = v[b - 1];
+      --b;
+    }
+    v[b] = key;
+  }
+}
+}  // namespace
+
+void NeighbourList::set_skin(double skin) {
+  if (!(skin > 0.0)) throw std::invalid_argument("neighbour skin must be > 0");
+  skin_ = skin;
+}
+
+int NeighbourList::Grid::column(double x) const {
+  return std::clamp(static_cast<int>(std::floor((x - x0) / cw)), 0, nx - 1);
+}
+int NeighbourList::Grid::row(double y) const {
+  return std::clamp(static_cast<int>(std::floor((y - y0) / ch)), 0, ny - 1);
+}
+
+void NeighbourList::classify(const Particles& p) {
+  const std::size_t n = p.size();
+  std::vector<double> radii(p.radius);
+  double median = 0.0;
+  if (n > 0) {
+    // Lower median, so that one huge disk among two particles still counts as large.
+    const std::size_t mid = (n - 1) / 2;
+    std::nth_element(radii.begin(), radii.begin() + static_cast<std::ptrdiff_t>(mid), radii.end());
+    median = radii[mid];
+  }
+  is_large_.assign(n, 0);
+  large_index_.clear();
+  r_max_small_ = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool large =
+        p.kind[i] == Kind::Projectile || p.radius[i] > kLargeRadiusRatio * median;
+    is_large_[i] = large;
+    if (large)
+      large_index_.push_back(static_cast<std::uint32_t>(i));
+    else
+      r_max_small_ = std::max(r_max_small_, p.radius[i]);
+  }
+  if (r_max_small_ == 0.0) r_max_small_ = median > 0.0 ? median : 0.5;
+}
+
+void NeighbourList::bin(const Particles& p, const Box& box) {
+  const std::size_t n = p.size();
+  const double cell = 2.0 * r_max_small_ + skin_;
+  double ylo = 0.0, yhi = 0.0, xlo = 0.0, xhi = 0.0;
+  bool any = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (is_large_[i]) continue;
+    if (!any) {
+      ylo = yhi = p.y[i];
+      xlo = xhi = p.x[i];
+      any = true;
+    }
+    ylo = std::min(ylo, p.y[i]);
+    yhi = std::max(yhi, p.y[i]);
+    xlo = std::min(xlo, p.x[i]);
+    xhi = std::max(xhi, p.x[i]);
+  }
+  Grid& g = grid_;
+  if (box.periodic_x) {
+    g.x0 = box.x_min;
+    g.nx = std::max(1, static_cast<int>(std::floor(box.width / cell)));
+    g.cw = box.width / g.nx;
+  } else {
+    g.x0 = xlo;
+    g.nx = std::max(1, static_cast<int>(std::floor((xhi - xlo) / cell)) + 1);
+    g.cw = cell;
+  }
+  g.y0 = ylo;
+  g.ny = std::max(1, static_cast<int>(std::floor((yhi - ylo) / cell)) + 1);
+  g.ch = cell;
+  const std::size_t ncell = static_cast<std::size_t>(g.nx) * static_cast<std::size_t>(g.ny);
+  if (ncell > 50'000'000)
+    throw std::runtime_error("neighbour grid would need " + std::to_string(ncell) +
+                             " cells: particles are spread over an unreasonably large region");
+  g.start.assign(ncell + 1, 0);
+  std::vector<std::uint32_t> cell_of(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (is_large_[i]) continue;
+    const auto c = static_cast<std::uint32_t>(g.row(p.y[i]) * g.nx + g.column(p.x[i]));
+    cell_of[i] = c;
+    ++g.start[c + 1];
+  }
+  for (std::size_t c = 0; c < ncell; ++c) g.start[c + 1] += g.start[c];
+  g.items.assign(g.start[ncell], 0);
+  std::vector<std::uint32_t> fill(g.start.begin(), g.start.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (is_large_[i]) continue;
+    g.items[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+  }
+  stats_.cells = ncell;
+  stats_.cell_size = cell;
+}
+
+std::vector<int> NeighbourList::neighbour_columns(int cx, const Box& box) const {
+  std::vector<int> cols;
+  for (int d = -1; d <= 1; ++d) {
+    int c = cx + d;
+    if (box.periodic_x) {
+      c = (c + grid_.nx) % grid_.nx;
+    } else if (c < 0 || c >= grid_.nx) {
+      continue;
+    }
+    if (std::find(cols.begin(), cols.end(), c) == cols.end()) cols.push_back(c);
+  }
+  return cols;
+}
+
+void NeighbourList::build_grain_rows(const Particles& p, const Box& box) {
+  const std::size_t n = p.size();
+  PairList& list = grains_;
+  list.clear();
+  list.row_particle.reserve(n);
+  list.row_start.reserve(n + 1);
+  // Column stencils are the same for every particle of a column: compute once.
+  std::vector<std::vector<int>> stencil(static_cast<std::size_t>(grid_.nx));
+  for (int c = 0; c < grid_.nx; ++c) stencil[static_cast<std::size_t>(c)] = neighbour_columns(c, box);
+
+  for (std::size_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::uint32_t>(ii);
+    list.row_particle.push_back(i);
+    if (!is_large_[i]) {
+      const std::size_t begin = list.partner.size();
+      const int cx = grid_.column(p.x[i]);
+      const int cy = grid_.row(p.y[i]);
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int r = cy + dy;
+        if (r < 0 || r >= grid_.ny) continue;
+        for (int c : stencil[static_cast<std::size_t>(cx)]) {
+          const std::size_t cell = static_cast<std::size_t>(r) * static_cast<std::size_t>(grid_.nx) +
+                                   static_cast<std::size_t>(c);
+          for (std::uint32_t k = grid_.start[cell]; k < grid_.start[cell + 1]; ++k) {
+            const std::uint32_t j = grid_.items[k];
+            if (j <= i || both_immobile(p, i, j)) continue;
+            const double dx = box.wrap_dx(p.x[i] - p.x[j]);
+            const double dyy = p.y[i] - p.y[j];
+            if (dx * dx + dyy * dyy < squared_gap_limit(p, i, j, skin_)) list.partner.push_back(j);
+          }
+        }
+      }
+      sort_row(list.partner, begin);
+    }
+    list.row_start.push_back(static_cast<std::uint32_t>(list.partner.size()));
+  }
+  list.history.assign(list.partner.size(), 0.0);
+}
+
+void NeighbourList::build_large_rows(const Particles& p, const Box& box) {
+  PairList& list = large_;
+  list.clear();
+  for (std::size_t a = 0; a < large_index_.size(); ++a) {
+    const std::uint32_t L = large_index_[a];
+    const std::size_t begin = list.partner.size();
+    list.row_particle.push_back(L);
+    if (box.periodic_x && box.width < 2.0 * (p.radius[L] + r_max_small_ + skin_))
+      throw std::runtime_error("the periodic box (width " + std::to_string(box.width) +
+                               ") is too narrow for a particle of radius " +
+                               std::to_string(p.radius[L]) + ": it would touch its own image");
+    const double reach = p.radius[L] + r_max_small_ + skin_;
+    // Cells under the footprint only: the grid stays sized for grains.
+    const int r0 = grid_.row(p.y[L] - reach), r1 = grid_.row(p.y[L] + reach);
+    const bool below = p.y[L] + reach < grid_.y0;
+    const bool above = p.y[L] - reach > grid_.y0 + grid_.ny * grid_.ch;
+    std::vector<int> cols;
+    const int c0 = static_cast<int>(std::floor((p.x[L] - reach - grid_.x0) / grid_.cw));
+    const int c1 = static_cast<int>(std::floor((p.x[L] + reach - grid_.x0) / grid_.cw));
+    if (box.periodic_x) {
+      if (c1 - c0 + 1 >= grid_.nx) {
+        for (int c = 0; c < grid_.nx; ++c) cols.push_back(c);
+      } else {
+        for (int c = c0; c <= c1; ++c) cols.push_back(((c % grid_.nx) + grid_.nx) % grid_.nx);
+      }
+    } else {
+      for (int c = std::max(c0, 0); c <= std::min(c1, grid_.nx - 1); ++c) cols.push_back(c);
+    }
+    if (!below && !above) {
+      for (int r = r0; r <= r1; ++r) {
+        for (int c : cols) {
+          const std::size_t cell = static_cast<std::size_t>(r) * static_cast<std::size_t>(grid_.nx) +
+                                   static_cast<std::size_t>(c);
+          for (std::uint32_t k = grid_.start[cell]; k < grid_.start[cell + 1]; ++k) {
+            const std::uint32_t j = grid_.items[k];
+            if (both_immobile(p, L, j)) continue;
+            const double dx = box.wrap_dx(p.x[L] - p.x[j]);
+            const double dy = p.y[L] - p.y[j];
+            if (dx * dx + dy * dy < squared_gap_limit(p, L, j, skin_)) list.partner.push_back(j);
+          }
+        }
+      }
+    }
+    // Large–large pairs, each once (in the row of the earlier large particle).
+    for (std::size_t b = a + 1; b < large_index_.size(); ++b) {
+      const std::uint32_t M = large_index_[b];
+      if (both_immobile(p, L, M)) continue;
+      const double dx = box.wrap_dx(p.x[L] - p.x[M]);
+      const double dy = p.y[L] - p.y[M];
+      if (dx * dx + dy * dy < squared_gap_limit(p, L, M, skin_)) list.partner.push_back(M);
+    }
+    std::sort(list.partner.begin() + static_cast<std::ptrdiff_t>(begin), list.partner.end());
+    list.row_start.push_back(static_cast<std::uint32_t>(list.partner.size()));
+  }
+  list.history.assign(list.partner.size(), 0.0);
+}
+
+std::vector<SpringMemory> NeighbourList::remember_springs(const Particles& p) const {
+  std::vector<SpringMemory> memory;
+  for (const PairList* list : {&grains_, &large_}) {
+    for (std::size_t r = 0; r < list->rows(); ++r) {
+      const std::uint32_t i = list->row_particle[r];
+      for (std::uint32_t k = list->row_start[r]; k < list->row_start[r + 1]; ++k) {
+        if (list->history[k] == 0.0) continue;
+        const std::uint32_t a = p.id[i], b = p.id[list->partner[k]];
+        memory.push_back({std::min(a, b), std::max(a, b), list->history[k]});
+      }
+    }
+  }
+  std::sort(memory.begin(), memory.end(), [](const SpringMemory& u, const SpringMemory& v) {
+    return u.id_a != v.id_a ? u.id_a < v.id_a : u.id_b < v.id_b;
+  });
+  return memory;
+}
+
+void NeighbourList::restore_springs(const Particles& p, PairList& list,
+                                    const std::vector<SpringMemory>& memory) const {
+  if (memory.empty()) return;
+  for (std::size_t r = 0; r < list.rows(); ++r) {
+    const std::uint32_t i = list.row_particle[r];
+    for (std::uint32_t k = list.row_start[r]; k < list.row_start[r + 1]; ++k) {
+      const std::uint32_t a0 = p.id[i], b0 = p.id[list.partner[k]];
+      const SpringMemory key{std::min(a0, b0), std::max(a0, b0), 0.0};
+      auto it = std::lower_bound(memory.begin(), memory.end(), key,
+                                 [](const SpringMemory& u, const SpringMemory& v) {
+                                   return u.id_a != v.id_a ? u.id_a < v.id_a : u.id_b < v.id_b;
+                                 });
+      if (it != memory.end() && it->id_a == key.id_a && it->id_b == key.id_b) list.history[k] = it->xi;
+    }
+  }
+}
+
+void NeighbourList::build(const Particles& p, const Box& box,
+                          const std::vector<SpringMemory>& memory) {
+  // Springs are keyed by stable id, so a rebuild after spatial reordering
+  // finds them too.
+  classify(p);
+  bin(p, box);
+  build_grain_rows(p, box);
+  build_large_rows(p, box);
+  restore_springs(p, grains_, memory);
+  restore_springs(p, large_, memory);
+  x_ref_ = p.x;
+  y_ref_ = p.y;
+  ++stats_.builds;
+  stats_.grain_pairs = grains_.pairs();
+  stats_.large_pairs = large_.pairs();
+}
+
+std::vector<std::uint32_t> NeighbourList::grid_order(const Particles& p, const Box& box) {
+  classify(p);
+  bin(p, box);
+  std::vector<std::uint32_t> order(grid_.items);
+  for (std::uint32_t L : large_index_) order.push_back(L);
+  return order;
+}
+
+}  // namespace crater::sim

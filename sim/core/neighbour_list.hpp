@@ -1,0 +1,93 @@
+#pragma once
+// Cell list + Verlet skin, periodic in x.
+//
+// Two pair lists keep a large projectile from coarsening everybody's grid:
+//  - `grains`: pairs of ordinary particles, found through a grid whose cells are
+//    sized for the largest ordinary particle (2 r_max + skin);
+//  - `large`: one row per large particle (the projectile, or any disk much
+//    larger than the median), filled by scanning only the grid cells under its
+//    own footprint; large–large pairs are checked directly (there are few).
+// Pairs of two immobile particles are never listed. A pair enters a list when
+// its gap is below the skin, so the lists stay valid until some particle has
+// moved by more than skin/2.
+#include <cstdint>
+#include <vector>
+
+#include "box.hpp"
+#include "pair_list.hpp"
+#include "particles.hpp"
+
+namespace crater::sim {
+
+struct NeighbourStats {
+  std::uint64_t builds = 0;
+  std::size_t grain_pairs = 0;
+  std::size_t large_pairs = 0;
+  std::size_t cells = 0;
+  double cell_size = 0.0;
+};
+
+class NeighbourList {
+ public:
+  // A particle is "large" if it is a projectile or its radius exceeds this
+  // multiple of the median radius.
+  static constexpr double kLargeRadiusRatio = 4.0;
+
+  explicit NeighbourList(double skin = 0.25) : skin_(skin) {}
+
+  double skin() const { return skin_; }
+  void set_skin(double skin);
+
+  // Rebuilds both lists around the current positions, carrying every
+  // tangential spring of a pair that is still listed over to its new slot.
+  void build(const Particles& p, const Box& box) { build(p, box, remember_springs(p)); }
+  // The same with springs remembered earlier (before the particles were permuted).
+  void build(const Particles& p, const Box& box, const std::vector<SpringMemory>& springs);
+
+  // Springs of the current lists keyed by stable ids (for rebuilds and checkpoints).
+  std::vector<SpringMemory> remember_springs(const Particles& p) const;
+
+  PairList& grains() { return grains_; }
+  const PairList& grains() const { return grains_; }
+  PairList& large() { return large_; }
+  const PairList& large() const { return large_; }
+
+  // Positions at the last build; the integrator measures displacement against them.
+  const std::vector<double>& x_at_build() const { return x_ref_; }
+  const std::vector<double>& y_at_build() const { return y_ref_; }
+  // Squared displacement that triggers a rebuild: (skin/2)².
+  double rebuild_threshold_sq() const { return 0.25 * skin_ * skin_; }
+
+  const NeighbourStats& stats() const { return stats_; }
+  const std::vector<std::uint32_t>& large_particles() const { return large_index_; }
+
+  // Order of particles along the grid (row-major cells), for spatial sorting.
+  std::vector<std::uint32_t> grid_order(const Particles& p, const Box& box);
+
+ private:
+  struct Grid {
+    double x0 = 0, y0 = 0, cw = 1, ch = 1;
+    int nx = 1, ny = 1;
+    std::vector<std::uint32_t> start, items;  // counting-sorted cell contents
+    int column(double x) const;
+    int row(double y) const;
+  };
+  void classify(const Particles& p);
+  void bin(const Particles& p, const Box& box);
+  void build_grain_rows(const Particles& p, const Box& box);
+  void build_large_rows(const Particles& p, const Box& box);
+  void restore_springs(const Particles& p, PairList& list,
+                       const std::vector<SpringMemory>& memory) const;
+  std::vector<int> neighbour_columns(int cx, const Box& box) const;
+
+  double skin_;
+  Grid grid_;
+  std::vector<std::uint8_t> is_large_;
+  std::vector<std::uint32_t> large_index_;
+  double r_max_small_ = 0.5;
+  PairList grains_, large_;
+  std::vector<double> x_ref_, y_ref_;
+  NeighbourStats stats_;
+};
+
+}  // namespace crater::sim

@@ -1,0 +1,226 @@
+#include "world.hpp"
+
+#include <algorithm>
+#include <array>
+#include <utility>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "contact_kernel.hpp"
+
+namespace crater::sim {
+
+namespace {
+template <bool F, bool TD, bool ND, bool L>
+void kernel_instance(PairList& list, Particles& p, const Box& box, const ContactLaw& law,
+                     double dt, LedgerSums* sums) {
+  accumulate_contact_forces<KernelPolicy<F, TD, ND, L>>(list, p, box, law, dt, sums);
+}
+
+using KernelFn = void (*)(PairList&, Particles&, const Box&, const ContactLaw&, double, LedgerSums*);
+
+// All instantiations, indexed by [friction][tangential damping][normal damping][ledger].
+template <int Bits>
+constexpr KernelFn instance_for() {
+  return &kernel_instance<(Bits & 8) != 0, (Bits & 4) != 0, (Bits & 2) != 0, (Bits & 1) != 0>;
+}
+template <int... B>
+constexpr std::array<KernelFn, sizeof...(B)> make_table(std::integer_sequence<int, B...>) {
+  return {instance_for<B>()...};
+}
+constexpr auto kKernels = make_table(std::make_integer_sequence<int, 16>{});
+}  // namespace
+
+World::World(WorldConfig config) : config_(config), neighbours_(config.skin) {
+  sim::validate(config_.material.grain, "material.grain");
+  sim::validate(config_.material.projectile, "material.projectile");
+  if (config_.box.periodic_x && !(config_.box.width > 0.0))
+    throw std::invalid_argument("periodic box width must be > 0");
+  select_kernel();
+}
+
+std::size_t World::add(Kind kind, double x, double y, double r, double density) {
+  dirty_ = true;
+  return p_.add(kind, config_.box.wrap_x(x), y, r, density);
+}
+
+void World::set_time_step(double dt) {
+  config_.dt = dt;
+  dirty_ = true;
+}
+void World::set_material(const Material& m) {
+  sim::validate(m.grain, "material.grain");
+  sim::validate(m.projectile, "material.projectile");
+  config_.material = m;
+  dirty_ = true;
+}
+void World::set_effects(const Effects& e) {
+  config_.effects = e;
+  select_kernel();
+}
+void World::set_gravity(double g) { config_.gravity = g; }
+
+void World::select_kernel() {
+  const Effects& e = config_.effects;
+  const int bits = (e.friction ? 8 : 0) | (e.friction && e.tangential_damping ? 4 : 0) |
+                   (e.normal_damping ? 2 : 0) | (e.energy_ledger ? 1 : 0);
+  kernel_ = kKernels[static_cast<std::size_t>(bits)];
+}
+
+double World::collision_time() const {
+  double m_min = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    if (p_.inv_mass[i] > 0.0) m_min = std::min(m_min, p_.mass[i]);
+  if (!std::isfinite(m_min)) m_min = 1.0;
+  return sim::collision_time(config_.material.grain, 0.5 * m_min);
+}
+
+void World::validate() const {
+  double m_min = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    if (p_.inv_mass[i] > 0.0) m_min = std::min(m_min, p_.mass[i]);
+  if (!std::isfinite(m_min)) m_min = 1.0;
+  check_time_step(config_.material, m_min, config_.dt);
+}
+
+void World::refresh_id_index() {
+  index_of_id_.assign(p_.size(), 0);
+  for (std::size_t n = 0; n < p_.size(); ++n) index_of_id_[p_.id[n]] = static_cast<std::uint32_t>(n);
+  driven_.clear();
+  for (std::size_t n = 0; n < p_.size(); ++n)
+    if (p_.kind[n] == Kind::Wall) driven_.push_back(static_cast<std::uint32_t>(n));
+}
+
+void World::prepare() {
+  if (!dirty_) return;
+  validate();
+  neighbours_.set_skin(config_.skin);
+  neighbours_.build(p_, config_.box);
+  refresh_id_index();
+  compute_forces();
+  dirty_ = false;
+}
+
+void World::rebuild_neighbours() {
+  neighbours_.build(p_, config_.box);
+  refresh_id_index();
+}
+
+void World::sort_spatially() {
+  const std::vector<SpringMemory> springs = neighbours_.remember_springs(p_);
+  const std::vector<std::uint32_t> order = neighbours_.grid_order(p_, config_.box);
+  p_.permute(order);
+  neighbours_.build(p_, config_.box, springs);
+  refresh_id_index();
+  builds_since_sort_ = 0;
+}
+
+void World::compute_forces() {
+  const double g = config_.effects.gravity ? config_.gravity : 0.0;
+  const std::size_t n = p_.size();
+  double* __restrict fx = p_.fx.data();
+  double* __restrict fy = p_.fy.data();
+  double* __restrict tq = p_.torque.data();
+  const double* __restrict m = p_.mass.data();
+  const double* __restrict im = p_.inv_mass.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    fx[i] = 0.0;
+    fy[i] = im[i] > 0.0 ? -m[i] * g : 0.0;  // immobile particles feel only contacts
+    tq[i] = 0.0;
+  }
+  LedgerSums* sums = config_.effects.energy_ledger ? &ledger_.sums() : nullptr;
+  if (sums) sums->elastic.fill(0.0);
+  kernel_(neighbours_.grains(), p_, config_.box, config_.material.grain, config_.dt, sums);
+  kernel_(neighbours_.large(), p_, config_.box, config_.material.projectile, config_.dt, sums);
+  if (sums) {
+    // Work done on the system by driven walls: minus the contact force on the
+    // wall grain times its prescribed displacement.
+    for (std::uint32_t w : driven_)
+      sums->boundary_work -= (p_.fx[w] * p_.vx[w] + p_.fy[w] * p_.vy[w]) * config_.dt;
+  }
+}
+
+void World::half_kick() {
+  const double h = 0.5 * config_.dt;
+  const std::size_t n = p_.size();
+  double* __restrict vx = p_.vx.data();
+  double* __restrict vy = p_.vy.data();
+  double* __restrict w = p_.omega.data();
+  const double* __restrict fx = p_.fx.data();
+  const double* __restrict fy = p_.fy.data();
+  const double* __restrict tq = p_.torque.data();
+  const double* __restrict im = p_.inv_mass.data();
+  const double* __restrict ii = p_.inv_inertia.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    vx[i] += h * fx[i] * im[i];
+    vy[i] += h * fy[i] * im[i];
+    w[i] += h * tq[i] * ii[i];
+  }
+}
+
+double World::drift() {
+  const double dt = config_.dt;
+  const Box& box = config_.box;
+  const std::size_t n = p_.size();
+  double* __restrict x = p_.x.data();
+  double* __restrict y = p_.y.data();
+  double* __restrict th = p_.theta.data();
+  const double* __restrict vx = p_.vx.data();
+  const double* __restrict vy = p_.vy.data();
+  const double* __restrict w = p_.omega.data();
+  const double* __restrict xr = neighbours_.x_at_build().data();
+  const double* __restrict yr = neighbours_.y_at_build().data();
+  const double lo = box.x_min, hi = box.x_min + box.width, width = box.width;
+  const bool periodic = box.periodic_x;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    double xn = x[i] + dt * vx[i];
+    if (periodic) {
+      xn = xn >= hi ? xn - width : xn;
+      xn = xn < lo ? xn + width : xn;
+    }
+    x[i] = xn;
+    y[i] += dt * vy[i];
+    th[i] += dt * w[i];
+    const double ddx = box.wrap_dx(xn - xr[i]);
+    const double ddy = y[i] - yr[i];
+    worst = std::max(worst, ddx * ddx + ddy * ddy);
+  }
+  return worst;
+}
+
+void World::step() {
+  prepare();
+  half_kick();
+  const double moved_sq = drift();
+  if (moved_sq > neighbours_.rebuild_threshold_sq()) {
+    ++builds_since_sort_;
+    if (config_.sort_every_builds > 0 &&
+        builds_since_sort_ >= static_cast<std::uint64_t>(config_.sort_every_builds))
+      sort_spatially();
+    else
+      rebuild_neighbours();
+  }
+  compute_forces();
+  half_kick();
+  time_ += config_.dt;
+  ++steps_;
+}
+
+void World::run(std::uint64_t n) {
+  for (std::uint64_t s = 0; s < n; ++s) step();
+}
+
+void World::reset_ledger() {
+  prepare();
+  const double g = config_.effects.gravity ? config_.gravity : 0.0;
+  ledger_.reset(p_, 0.0, -g);
+}
+
+EnergyReport World::energy() const {
+  const double g = config_.effects.gravity ? config_.gravity : 0.0;
+  return ledger_.report(p_, 0.0, -g);
+}
+
+}  // namespace crater::sim

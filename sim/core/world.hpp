@@ -1,0 +1,95 @@
+#pragma once
+// The DEM world: particles, box, material, effects and the velocity-Verlet
+// step. It can be stepped a few steps at a time and inspected between steps
+// (the workbench and the probes rely on that).
+#include <cstdint>
+#include <vector>
+
+#include "box.hpp"
+#include "contact_law.hpp"
+#include "effects.hpp"
+#include "energy_ledger.hpp"
+#include "neighbour_list.hpp"
+#include "particles.hpp"
+
+namespace crater::sim {
+
+struct WorldConfig {
+  Box box;
+  Material material;
+  Effects effects;
+  double dt = 1.0e-4;        // [sqrt(d_g/g)]
+  double gravity = 1.0;      // magnitude, pointing to −y [g]
+  double skin = 0.25;        // Verlet skin [d_g]
+  // Reorder particles along the neighbour grid every this many list builds
+  // (0: never). Keeps neighbours close in memory as the bed deforms.
+  int sort_every_builds = 25;
+};
+
+class World {
+ public:
+  explicit World(WorldConfig config);
+
+  Particles& particles() { return p_; }
+  const Particles& particles() const { return p_; }
+  const WorldConfig& config() const { return config_; }
+
+  // Adds a bed grain (or fixed/wall grain) of radius r; a projectile of radius
+  // r and areal density `density` (a bed grain has kGrainDensity).
+  std::size_t add(Kind kind, double x, double y, double r, double density = kGrainDensity);
+
+  // Advances by one step (or n). The first step after a change of particles
+  // or parameters validates the time step and builds the neighbour lists.
+  void step();
+  void run(std::uint64_t n);
+
+  double time() const { return time_; }
+  std::uint64_t steps() const { return steps_; }
+  double dt() const { return config_.dt; }
+
+  // Changing dt, the material or the effects re-validates on the next step.
+  void set_time_step(double dt);
+  void set_material(const Material& m);
+  void set_effects(const Effects& e);
+  void set_gravity(double g);
+
+  // Collision time of the lightest grain–grain contact of the current particles.
+  double collision_time() const;
+  // Throws TimeStepError if dt is above the stable limit (see contact_law.hpp).
+  void validate() const;
+
+  // The ledger is live only if effects.energy_ledger is on; reset() it to
+  // start the accounting from the current state.
+  void reset_ledger();
+  EnergyReport energy() const;
+
+  const NeighbourList& neighbours() const { return neighbours_; }
+  // Rebuilds now (tests), and reorders particles along the grid.
+  void rebuild_neighbours();
+  void sort_spatially();
+  // Current index of the particle with stable id `id` (ids never change).
+  std::uint32_t index_of(std::uint32_t id) const { return index_of_id_[id]; }
+
+ private:
+  using Kernel = void (*)(PairList&, Particles&, const Box&, const ContactLaw&, double, LedgerSums*);
+  void prepare();
+  void select_kernel();
+  void compute_forces();
+  void half_kick();
+  double drift();  // returns the largest squared displacement since the last build
+  void refresh_id_index();
+
+  WorldConfig config_;
+  Particles p_;
+  NeighbourList neighbours_;
+  EnergyLedger ledger_;
+  Kernel kernel_ = nullptr;
+  std::vector<std::uint32_t> index_of_id_;
+  std::vector<std::uint32_t> driven_;  // wall grains: their work enters the ledger
+  bool dirty_ = true;
+  double time_ = 0.0;
+  std::uint64_t steps_ = 0;
+  std::uint64_t builds_since_sort_ = 0;
+};
+
+}  // namespace crater::sim

@@ -1,0 +1,19 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per suite keeps failures easy to read and lets ctest run
+# suites in parallel.
+function(crater_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE crater_sim crater_warnings GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+crater_test(test_collision)
+crater_test(test_rolling)
+crater_test(test_energy_conservation)
+crater_test(test_ledger_closure)
+crater_test(test_neighbours)
+crater_test(test_determinism)
+crater_test(test_time_step)

@@ -1,0 +1,40 @@
+#pragma once
+// Small scenes shared by the test suites and the benchmark.
+#include <cmath>
+#include <random>
+
+#include "core/world.hpp"
+
+namespace crater::test {
+
+// A row of fixed grains of diameter `d` along y = y0 spanning the periodic box.
+inline void add_floor(sim::World& world, double y0, double d = 1.0) {
+  const sim::Box& box = world.config().box;
+  const int n = static_cast<int>(std::floor(box.width / d));
+  const double pitch = box.width / n;
+  for (int k = 0; k < n; ++k)
+    world.add(sim::Kind::Fixed, box.x_min + (k + 0.5) * pitch, y0, 0.5 * d);
+}
+
+// `n` grains with diameters uniform in [dmin, dmax] on a square lattice of
+// pitch dmax + gap above a floor at y = 0, with a small random jitter and
+// random velocities of scale `v`. Deterministic for a given seed.
+inline void add_lattice_grains(sim::World& world, int n, double dmin, double dmax, double gap,
+                               double v, unsigned seed, double y_start = 1.0) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> diameter(dmin, dmax), unit(-1.0, 1.0);
+  const sim::Box& box = world.config().box;
+  const double pitch = dmax + gap;
+  const int per_row = static_cast<int>(std::floor(box.width / pitch));
+  const double dxp = box.width / per_row;
+  for (int k = 0; k < n; ++k) {
+    const int row = k / per_row, col = k % per_row;
+    const double x = box.x_min + (col + 0.5) * dxp + 0.5 * (dxp - dmax) * unit(rng);
+    const double y = y_start + 0.5 * dmax + row * pitch + 0.5 * gap * unit(rng);
+    const auto i = world.add(sim::Kind::Grain, x, y, 0.5 * diameter(rng));
+    world.particles().vx[i] = v * unit(rng);
+    world.particles().vy[i] = v * unit(rng);
+  }
+}
+
+}  // namespace crater::test
