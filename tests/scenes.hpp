@@ -37,4 +37,25 @@ inline void add_lattice_grains(sim::World& world, int n, double dmin, double dma
   }
 }
 
+// `n` grains on a triangular lattice of pitch dmax (the densest start that
+// cannot overlap): rows alternate by half a pitch, small random velocities of
+// scale `v` break the symmetry once the pile compacts.
+inline void add_hex_grains(sim::World& world, int n, double dmin, double dmax, double v,
+                           unsigned seed, double y_start = 1.0) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> diameter(dmin, dmax), unit(-1.0, 1.0);
+  const sim::Box& box = world.config().box;
+  const int per_row = static_cast<int>(std::floor(box.width / dmax));
+  const double pitch = box.width / per_row;
+  const double row_height = 0.8660254037844386 * pitch;
+  for (int k = 0; k < n; ++k) {
+    const int row = k / per_row, col = k % per_row;
+    const double x = box.x_min + (col + 0.5 + 0.5 * (row % 2)) * pitch;
+    const double y = y_start + 0.5 * pitch + row * row_height;
+    const auto i = world.add(sim::Kind::Grain, x, y, 0.5 * diameter(rng));
+    world.particles().vx[i] = v * unit(rng);
+    world.particles().vy[i] = v * unit(rng);
+  }
+}
+
 }  // namespace crater::test

@@ -98,7 +98,7 @@ void World::prepare() {
   neighbours_.set_skin(config_.skin);
   neighbours_.build(p_, config_.box);
   refresh_id_index();
-  compute_forces();
+  compute_forces(false);  // forces of the current state; no step has been taken
   dirty_ = false;
 }
 
@@ -116,7 +116,7 @@ void World::sort_spatially() {
   builds_since_sort_ = 0;
 }
 
-void World::compute_forces() {
+void World::compute_forces(bool count_work) {
   const double g = config_.effects.gravity ? config_.gravity : 0.0;
   const std::size_t n = p_.size();
   double* __restrict fx = p_.fx.data();
@@ -135,9 +135,18 @@ void World::compute_forces() {
   kernel_(neighbours_.large(), p_, config_.box, config_.material.projectile, config_.dt, sums);
   if (sums) {
     // Work done on the system by driven walls: minus the contact force on the
-    // wall grain times its prescribed displacement.
-    for (std::uint32_t w : driven_)
-      sums->boundary_work -= (p_.fx[w] * p_.vx[w] + p_.fy[w] * p_.vy[w]) * config_.dt;
+    // wall grain times its prescribed displacement, with the force averaged
+    // over the step (trapezoid), as the grains feel it through the two kicks.
+    // The previous force is kept by stable id, so reordering cannot mix it up.
+    driven_force_.resize(2 * p_.size(), 0.0);
+    for (const std::uint32_t w : driven_) {
+      double* previous = &driven_force_[2 * p_.id[w]];
+      const double fxm = 0.5 * (p_.fx[w] + previous[0]);
+      const double fym = 0.5 * (p_.fy[w] + previous[1]);
+      if (count_work) sums->boundary_work -= (fxm * p_.vx[w] + fym * p_.vy[w]) * config_.dt;
+      previous[0] = p_.fx[w];
+      previous[1] = p_.fy[w];
+    }
   }
 }
 
@@ -202,7 +211,7 @@ void World::step() {
     else
       rebuild_neighbours();
   }
-  compute_forces();
+  compute_forces(true);
   half_kick();
   time_ += config_.dt;
   ++steps_;

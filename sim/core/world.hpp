@@ -64,6 +64,8 @@ class World {
   EnergyReport energy() const;
 
   const NeighbourList& neighbours() const { return neighbours_; }
+  // Mutable access to the lists (and their spring history) for inspection tools.
+  NeighbourList& neighbours() { return neighbours_; }
   // Rebuilds now (tests), and reorders particles along the grid.
   void rebuild_neighbours();
   void sort_spatially();
@@ -74,7 +76,7 @@ class World {
   using Kernel = void (*)(PairList&, Particles&, const Box&, const ContactLaw&, double, LedgerSums*);
   void prepare();
   void select_kernel();
-  void compute_forces();
+  void compute_forces(bool count_work);
   void half_kick();
   double drift();  // returns the largest squared displacement since the last build
   void refresh_id_index();
@@ -86,6 +88,7 @@ class World {
   Kernel kernel_ = nullptr;
   std::vector<std::uint32_t> index_of_id_;
   std::vector<std::uint32_t> driven_;  // wall grains: their work enters the ledger
+  std::vector<double> driven_force_;   // contact force of the previous step, by id (x, y)
   bool dirty_ = true;
   double time_ = 0.0;
   std::uint64_t steps_ = 0;

@@ -1,1 +1,97 @@
-int main(){}
+// crater_bench: throughput of the DEM core on the issue-2 scenes, reported as
+// items_per_second = particle-steps per second (single thread).
+//
+//   ./build/tests/bench/crater_bench                       # all benchmarks
+//   ./build/tests/bench/crater_bench --benchmark_filter=DenseBed/
+//   ./build/tests/bench/crater_bench --lammps-out=out/lammps   # also write the
+//        prepared bed as a LAMMPS data file (see tests/bench/lammps/README.md)
+#include <benchmark/benchmark.h>
+
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "dense_bed.hpp"
+#include "lammps_export.hpp"
+
+namespace {
+
+using crater::bench::PreparedBed;
+
+// Each prepared scene is built once per process and copied per benchmark.
+const PreparedBed& bed(int n, double ball) {
+  static std::map<std::pair<int, double>, std::unique_ptr<PreparedBed>> cache;
+  auto& slot = cache[{n, ball}];
+  if (!slot) slot = std::make_unique<PreparedBed>(crater::bench::prepare_dense_bed(n, ball));
+  return *slot;
+}
+
+void run_steps(benchmark::State& state, crater::sim::World world) {
+  world.step();  // validation and first build outside the timed loop
+  const auto builds0 = world.neighbours().stats().builds;
+  for (auto _ : state) world.step();
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(world.particles().size()));
+  state.counters["particles"] = static_cast<double>(world.particles().size());
+  state.counters["pairs"] = static_cast<double>(world.neighbours().stats().grain_pairs +
+                                                world.neighbours().stats().large_pairs);
+  state.counters["rebuilds"] = static_cast<double>(world.neighbours().stats().builds - builds0);
+}
+
+void DenseBed(benchmark::State& state) {
+  const PreparedBed& b = bed(static_cast<int>(state.range(0)), 0.0);
+  state.counters["packing"] = b.packing_fraction;
+  run_steps(state, b.world);
+}
+
+void DenseBedWithBall(benchmark::State& state) {
+  const PreparedBed& b = bed(static_cast<int>(state.range(0)), 50.0);
+  state.counters["packing"] = b.packing_fraction;
+  run_steps(state, b.world);
+}
+
+// What switching effects on and off costs on the same bed.
+void DenseBedEffects(benchmark::State& state, crater::sim::Effects effects) {
+  crater::sim::World world = bed(static_cast<int>(state.range(0)), 0.0).world;
+  world.set_effects(effects);
+  if (effects.energy_ledger) world.reset_ledger();
+  run_steps(state, world);
+}
+
+}  // namespace
+
+BENCHMARK(DenseBed)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(DenseBedWithBall)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK_CAPTURE(DenseBedEffects, ledger_on,
+                  crater::sim::Effects{.energy_ledger = true})
+    ->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(DenseBedEffects, frictionless,
+                  crater::sim::Effects{.friction = false})
+    ->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(DenseBedEffects, tangential_damping_on,
+                  crater::sim::Effects{.tangential_damping = true})
+    ->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+int main(int argc, char** argv) {
+  std::string lammps_dir;
+  for (int a = 1; a < argc; ++a) {
+    if (std::strncmp(argv[a], "--lammps-out=", 13) == 0) {
+      lammps_dir = argv[a] + 13;
+      for (int b = a; b + 1 < argc; ++b) argv[b] = argv[b + 1];
+      --argc;
+      break;
+    }
+  }
+  if (!lammps_dir.empty()) {
+    std::filesystem::create_directories(lammps_dir);
+    crater::bench::write_lammps_data(bed(20000, 0.0).world, lammps_dir + "/dense_bed.data");
+    crater::bench::write_lammps_data(bed(20000, 50.0).world, lammps_dir + "/dense_bed_ball.data");
+    std::fprintf(stderr, "wrote %s/dense_bed.data and dense_bed_ball.data\n", lammps_dir.c_str());
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
