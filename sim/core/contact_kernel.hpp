@@ -26,24 +26,28 @@
 
 namespace crater::sim {
 
+// What the kernel reads of one particle, packed into one cache line: a pair
+// then touches one line of its partner instead of seven arrays.
+struct alignas(64) KernelBody {
+  double x, y, vx, vy, omega, radius, inv_mass, pad;
+};
+// What it writes: contact force and torque.
+struct alignas(32) KernelForce {
+  double fx, fy, torque, pad;
+};
+
 template <class Policy>
-void accumulate_contact_forces(PairList& list, Particles& p, const Box& box,
-                               const ContactLaw& law, double dt, LedgerSums* sums) {
-  const double* __restrict px = p.x.data();
-  const double* __restrict py = p.y.data();
-  const double* __restrict pvx = p.vx.data();
-  const double* __restrict pvy = p.vy.data();
-  const double* __restrict pw = p.omega.data();
-  const double* __restrict pr = p.radius.data();
-  const double* __restrict pim = p.inv_mass.data();
-  const Kind* __restrict kind = p.kind.data();
-  double* __restrict fx = p.fx.data();
-  double* __restrict fy = p.fy.data();
-  double* __restrict tq = p.torque.data();
+void accumulate_contact_forces(PairList& list, const KernelBody* __restrict body,
+                               KernelForce* __restrict force, const Kind* __restrict kind,
+                               const Box& box, const ContactLaw& law, double dt,
+                               LedgerSums* sums) {
   const std::uint32_t* __restrict partner = list.partner.data();
   const std::uint32_t* __restrict row_start = list.row_start.data();
   double* __restrict hist = list.history.data();
 
+  // Minimum image without a branch on the box kind: an open box never wraps.
+  const double period = box.periodic_x ? box.width : 0.0;
+  const double half_period = box.periodic_x ? 0.5 * box.width : HUGE_VAL;
   const double kn = law.kn, kt = law.kt, gn = law.gamma_n, gt = law.gamma_t, mu = law.mu;
   const double inv_kt = kt > 0.0 ? 1.0 / kt : 0.0;
 
@@ -53,14 +57,18 @@ void accumulate_contact_forces(PairList& list, Particles& p, const Box& box,
     const std::uint32_t k_end = row_start[r + 1];
     std::uint32_t k = row_start[r];
     if (k == k_end) continue;
-    const double xi = px[i], yi = py[i], vxi = pvx[i], vyi = pvy[i], wi = pw[i], ri = pr[i];
-    const double imi = pim[i];
+    const KernelBody& bi = body[i];
+    const double xi = bi.x, yi = bi.y, vxi = bi.vx, vyi = bi.vy, wi = bi.omega, ri = bi.radius;
+    const double imi = bi.inv_mass;
     double fxi = 0.0, fyi = 0.0, ti = 0.0;
     for (; k < k_end; ++k) {
       const std::uint32_t j = partner[k];
-      const double dx = box.wrap_dx(xi - px[j]);
-      const double dy = yi - py[j];
-      const double rsum = ri + pr[j];
+      const KernelBody& bj = body[j];
+      double dx = xi - bj.x;
+      dx = dx > half_period ? dx - period : dx;
+      dx = dx < -half_period ? dx + period : dx;
+      const double dy = yi - bj.y;
+      const double rsum = ri + bj.radius;
       const double d2 = dx * dx + dy * dy;
       if (d2 >= rsum * rsum) {
         if constexpr (Policy::friction) {
@@ -77,8 +85,8 @@ void accumulate_contact_forces(PairList& list, Particles& p, const Box& box,
       const double inv_d = 1.0 / dist;
       const double nx = dx * inv_d, ny = dy * inv_d;
       const double delta = rsum - dist;
-      const double m_eff = 1.0 / (imi + pim[j]);
-      const double rvx = vxi - pvx[j], rvy = vyi - pvy[j];
+      const double m_eff = 1.0 / (imi + bj.inv_mass);
+      const double rvx = vxi - bj.vx, rvy = vyi - bj.vy;
       const double vn = rvx * nx + rvy * ny;
 
       double fn = kn * delta;
@@ -88,8 +96,8 @@ void accumulate_contact_forces(PairList& list, Particles& p, const Box& box,
       [[maybe_unused]] double xi_old = 0.0, xi_new = 0.0, vt = 0.0;
       if constexpr (Policy::friction) {
         const double tx = -ny, ty = nx;
-        const double rj = pr[j];
-        vt = rvx * tx + rvy * ty - (wi * ri + pw[j] * rj);
+        const double rj = bj.radius;
+        vt = rvx * tx + rvy * ty - (wi * ri + bj.omega * rj);
         xi_old = hist[k];
         xi_new = xi_old + vt * dt;
         double damp = 0.0;
@@ -106,12 +114,12 @@ void accumulate_contact_forces(PairList& list, Particles& p, const Box& box,
         fxk += ft * tx;
         fyk += ft * ty;
         ti -= ri * ft;
-        tq[j] -= rj * ft;
+        force[j].torque -= rj * ft;
       }
       fxi += fxk;
       fyi += fyk;
-      fx[j] -= fxk;
-      fy[j] -= fyk;
+      force[j].fx -= fxk;
+      force[j].fy -= fyk;
 
       if constexpr (Policy::ledger) {
         const int c = static_cast<int>(contact_class(kind[i], kind[j]));
@@ -126,9 +134,9 @@ void accumulate_contact_forces(PairList& list, Particles& p, const Box& box,
         }
       }
     }
-    fx[i] += fxi;
-    fy[i] += fyi;
-    tq[i] += ti;
+    force[i].fx += fxi;
+    force[i].fy += fyi;
+    force[i].torque += ti;
   }
 }
 

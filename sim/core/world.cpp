@@ -13,12 +13,13 @@ namespace crater::sim {
 
 namespace {
 template <bool F, bool TD, bool ND, bool L>
-void kernel_instance(PairList& list, Particles& p, const Box& box, const ContactLaw& law,
-                     double dt, LedgerSums* sums) {
-  accumulate_contact_forces<KernelPolicy<F, TD, ND, L>>(list, p, box, law, dt, sums);
+void kernel_instance(PairList& list, const KernelBody* body, KernelForce* force, const Kind* kind,
+                     const Box& box, const ContactLaw& law, double dt, LedgerSums* sums) {
+  accumulate_contact_forces<KernelPolicy<F, TD, ND, L>>(list, body, force, kind, box, law, dt,
+                                                        sums);
 }
 
-using KernelFn = void (*)(PairList&, Particles&, const Box&, const ContactLaw&, double, LedgerSums*);
+using KernelFn = World::Kernel;
 
 // All instantiations, indexed by [friction][tangential damping][normal damping][ledger].
 template <int Bits>
@@ -119,20 +120,36 @@ void World::sort_spatially() {
 void World::compute_forces(bool count_work) {
   const double g = config_.effects.gravity ? config_.gravity : 0.0;
   const std::size_t n = p_.size();
-  double* __restrict fx = p_.fx.data();
-  double* __restrict fy = p_.fy.data();
-  double* __restrict tq = p_.torque.data();
-  const double* __restrict m = p_.mass.data();
-  const double* __restrict im = p_.inv_mass.data();
-  for (std::size_t i = 0; i < n; ++i) {
-    fx[i] = 0.0;
-    fy[i] = im[i] > 0.0 ? -m[i] * g : 0.0;  // immobile particles feel only contacts
-    tq[i] = 0.0;
+  body_.resize(n);
+  force_.resize(n);
+  {
+    KernelBody* __restrict b = body_.data();
+    KernelForce* __restrict f = force_.data();
+    for (std::size_t i = 0; i < n; ++i) {
+      b[i] = KernelBody{p_.x[i],      p_.y[i],      p_.vx[i],       p_.vy[i],
+                        p_.omega[i],  p_.radius[i], p_.inv_mass[i], 0.0};
+      f[i] = KernelForce{0.0, 0.0, 0.0, 0.0};
+    }
   }
   LedgerSums* sums = config_.effects.energy_ledger ? &ledger_.sums() : nullptr;
   if (sums) sums->elastic.fill(0.0);
-  kernel_(neighbours_.grains(), p_, config_.box, config_.material.grain, config_.dt, sums);
-  kernel_(neighbours_.large(), p_, config_.box, config_.material.projectile, config_.dt, sums);
+  kernel_(neighbours_.grains(), body_.data(), force_.data(), p_.kind.data(), config_.box,
+          config_.material.grain, config_.dt, sums);
+  kernel_(neighbours_.large(), body_.data(), force_.data(), p_.kind.data(), config_.box,
+          config_.material.projectile, config_.dt, sums);
+  {
+    double* __restrict fx = p_.fx.data();
+    double* __restrict fy = p_.fy.data();
+    double* __restrict tq = p_.torque.data();
+    const double* __restrict m = p_.mass.data();
+    const double* __restrict im = p_.inv_mass.data();
+    const KernelForce* __restrict f = force_.data();
+    for (std::size_t i = 0; i < n; ++i) {
+      fx[i] = f[i].fx;
+      fy[i] = f[i].fy + (im[i] > 0.0 ? -m[i] * g : 0.0);  // immobile particles feel only contacts
+      tq[i] = f[i].torque;
+    }
+  }
   if (sums) {
     // Work done on the system by driven walls: minus the contact force on the
     // wall grain times its prescribed displacement, with the force averaged

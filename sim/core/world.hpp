@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "box.hpp"
+#include "contact_kernel.hpp"
 #include "contact_law.hpp"
 #include "effects.hpp"
 #include "energy_ledger.hpp"
@@ -28,6 +29,8 @@ struct WorldConfig {
 
 class World {
  public:
+  using Kernel = void (*)(PairList&, const KernelBody*, KernelForce*, const Kind*, const Box&,
+                          const ContactLaw&, double, LedgerSums*);
   explicit World(WorldConfig config);
 
   Particles& particles() { return p_; }
@@ -73,7 +76,6 @@ class World {
   std::uint32_t index_of(std::uint32_t id) const { return index_of_id_[id]; }
 
  private:
-  using Kernel = void (*)(PairList&, Particles&, const Box&, const ContactLaw&, double, LedgerSums*);
   void prepare();
   void select_kernel();
   void compute_forces(bool count_work);
@@ -88,6 +90,8 @@ class World {
   Kernel kernel_ = nullptr;
   std::vector<std::uint32_t> index_of_id_;
   std::vector<std::uint32_t> driven_;  // wall grains: their work enters the ledger
+  std::vector<KernelBody> body_;    // packed copy of what the kernel reads
+  std::vector<KernelForce> force_;  // what it accumulates
   std::vector<double> driven_force_;   // contact force of the previous step, by id (x, y)
   bool dirty_ = true;
   double time_ = 0.0;

@@ -58,7 +58,7 @@ inline double surface_height(const sim::Particles& p, double x0, double x1) {
 inline PreparedBed prepare_dense_bed(int n_grains, double ball_diameter = 0.0) {
   const auto start = std::chrono::steady_clock::now();
   sim::WorldConfig pour = benchmark_config();
-  pour.material.grain.mu = 0.1;  // little friction: the pile compacts to ~0.82
+  pour.material.grain.mu = 0.3;  // moderate friction: the pile compacts to ~0.82
   pour.material.grain.gamma_n = 200.0;
   pour.material.projectile = pour.material.grain;
   pour.dt = 4.0e-4;
