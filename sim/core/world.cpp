@@ -99,7 +99,19 @@ void World::prepare() {
   neighbours_.set_skin(config_.skin);
   neighbours_.build(p_, config_.box);
   refresh_id_index();
-  compute_forces(false);  // forces of the current state; no step has been taken
+  // Forces of the current state. No step has been taken, so the evaluation
+  // must not advance the springs or book dissipation: both are restored.
+  const std::vector<double> grain_springs = neighbours_.grains().history;
+  const std::vector<double> large_springs = neighbours_.large().history;
+  const LedgerSums before = ledger_.sums();
+  pack_bodies();
+  compute_contact_forces(false);
+  store_forces(0.0);
+  neighbours_.grains().history = grain_springs;
+  neighbours_.large().history = large_springs;
+  const PerClass elastic = ledger_.sums().elastic;
+  ledger_.sums() = before;
+  ledger_.sums().elastic = elastic;
   dirty_ = false;
 }
 
@@ -117,59 +129,75 @@ void World::sort_spatially() {
   builds_since_sort_ = 0;
 }
 
-void World::compute_forces(bool count_work) {
-  const double g = config_.effects.gravity ? config_.gravity : 0.0;
+void World::pack_bodies() {
   const std::size_t n = p_.size();
   body_.resize(n);
-  force_.resize(n);
-  {
-    KernelBody* __restrict b = body_.data();
-    KernelForce* __restrict f = force_.data();
-    for (std::size_t i = 0; i < n; ++i) {
-      b[i] = KernelBody{p_.x[i],      p_.y[i],      p_.vx[i],       p_.vy[i],
-                        p_.omega[i],  p_.radius[i], p_.inv_mass[i], 0.0};
-      f[i] = KernelForce{0.0, 0.0, 0.0, 0.0};
-    }
-  }
+  KernelBody* __restrict b = body_.data();
+  for (std::size_t i = 0; i < n; ++i)
+    b[i] = KernelBody{p_.x[i],     p_.y[i],      p_.vx[i],       p_.vy[i],
+                      p_.omega[i], p_.radius[i], p_.inv_mass[i], 0.0};
+}
+
+void World::compute_contact_forces(bool count_work) {
+  const std::size_t n = p_.size();
+  force_.assign(n, KernelForce{0.0, 0.0, 0.0, 0.0});
   LedgerSums* sums = config_.effects.energy_ledger ? &ledger_.sums() : nullptr;
   if (sums) sums->elastic.fill(0.0);
   kernel_(neighbours_.grains(), body_.data(), force_.data(), p_.kind.data(), config_.box,
           config_.material.grain, config_.dt, sums);
   kernel_(neighbours_.large(), body_.data(), force_.data(), p_.kind.data(), config_.box,
           config_.material.projectile, config_.dt, sums);
-  {
-    double* __restrict fx = p_.fx.data();
-    double* __restrict fy = p_.fy.data();
-    double* __restrict tq = p_.torque.data();
-    const double* __restrict m = p_.mass.data();
-    const double* __restrict im = p_.inv_mass.data();
-    const KernelForce* __restrict f = force_.data();
-    for (std::size_t i = 0; i < n; ++i) {
-      fx[i] = f[i].fx;
-      fy[i] = f[i].fy + (im[i] > 0.0 ? -m[i] * g : 0.0);  // immobile particles feel only contacts
-      tq[i] = f[i].torque;
-    }
-  }
   if (sums) {
     // Work done on the system by driven walls: minus the contact force on the
     // wall grain times its prescribed displacement, with the force averaged
     // over the step (trapezoid), as the grains feel it through the two kicks.
     // The previous force is kept by stable id, so reordering cannot mix it up.
-    driven_force_.resize(2 * p_.size(), 0.0);
+    driven_force_.resize(2 * n, 0.0);
     for (const std::uint32_t w : driven_) {
       double* previous = &driven_force_[2 * p_.id[w]];
-      const double fxm = 0.5 * (p_.fx[w] + previous[0]);
-      const double fym = 0.5 * (p_.fy[w] + previous[1]);
+      const KernelForce& f = force_[w];
+      const double fxm = 0.5 * (f.fx + previous[0]);
+      const double fym = 0.5 * (f.fy + previous[1]);
       if (count_work) sums->boundary_work -= (fxm * p_.vx[w] + fym * p_.vy[w]) * config_.dt;
-      previous[0] = p_.fx[w];
-      previous[1] = p_.fy[w];
+      previous[0] = f.fx;
+      previous[1] = f.fy;
     }
   }
 }
 
-void World::half_kick() {
-  const double h = 0.5 * config_.dt;
+void World::store_forces(double kick) {
+  // Total force = contacts + gravity (immobile particles feel only contacts),
+  // then the closing half kick of velocity Verlet (kick = dt/2, or 0).
+  const double g = config_.effects.gravity ? config_.gravity : 0.0;
   const std::size_t n = p_.size();
+  double* __restrict fx = p_.fx.data();
+  double* __restrict fy = p_.fy.data();
+  double* __restrict tq = p_.torque.data();
+  double* __restrict vx = p_.vx.data();
+  double* __restrict vy = p_.vy.data();
+  double* __restrict w = p_.omega.data();
+  const double* __restrict m = p_.mass.data();
+  const double* __restrict im = p_.inv_mass.data();
+  const double* __restrict ii = p_.inv_inertia.data();
+  const KernelForce* __restrict f = force_.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    fx[i] = f[i].fx;
+    fy[i] = f[i].fy + (im[i] > 0.0 ? -m[i] * g : 0.0);
+    tq[i] = f[i].torque;
+    vx[i] += kick * fx[i] * im[i];
+    vy[i] += kick * fy[i] * im[i];
+    w[i] += kick * tq[i] * ii[i];
+  }
+}
+
+double World::kick_drift() {
+  // Opening half kick, drift, and the packed copy the force kernel reads.
+  const double dt = config_.dt, h = 0.5 * dt;
+  const Box& box = config_.box;
+  const std::size_t n = p_.size();
+  double* __restrict x = p_.x.data();
+  double* __restrict y = p_.y.data();
+  double* __restrict th = p_.theta.data();
   double* __restrict vx = p_.vx.data();
   double* __restrict vy = p_.vy.data();
   double* __restrict w = p_.omega.data();
@@ -178,39 +206,33 @@ void World::half_kick() {
   const double* __restrict tq = p_.torque.data();
   const double* __restrict im = p_.inv_mass.data();
   const double* __restrict ii = p_.inv_inertia.data();
-  for (std::size_t i = 0; i < n; ++i) {
-    vx[i] += h * fx[i] * im[i];
-    vy[i] += h * fy[i] * im[i];
-    w[i] += h * tq[i] * ii[i];
-  }
-}
-
-double World::drift() {
-  const double dt = config_.dt;
-  const Box& box = config_.box;
-  const std::size_t n = p_.size();
-  double* __restrict x = p_.x.data();
-  double* __restrict y = p_.y.data();
-  double* __restrict th = p_.theta.data();
-  const double* __restrict vx = p_.vx.data();
-  const double* __restrict vy = p_.vy.data();
-  const double* __restrict w = p_.omega.data();
+  const double* __restrict r = p_.radius.data();
   const double* __restrict xr = neighbours_.x_at_build().data();
   const double* __restrict yr = neighbours_.y_at_build().data();
+  body_.resize(n);
+  KernelBody* __restrict b = body_.data();
   const double lo = box.x_min, hi = box.x_min + box.width, width = box.width;
   const bool periodic = box.periodic_x;
   double worst = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    double xn = x[i] + dt * vx[i];
+    const double vxn = vx[i] + h * fx[i] * im[i];
+    const double vyn = vy[i] + h * fy[i] * im[i];
+    const double wn = w[i] + h * tq[i] * ii[i];
+    double xn = x[i] + dt * vxn;
     if (periodic) {
       xn = xn >= hi ? xn - width : xn;
       xn = xn < lo ? xn + width : xn;
     }
+    const double yn = y[i] + dt * vyn;
+    vx[i] = vxn;
+    vy[i] = vyn;
+    w[i] = wn;
     x[i] = xn;
-    y[i] += dt * vy[i];
-    th[i] += dt * w[i];
+    y[i] = yn;
+    th[i] += dt * wn;
+    b[i] = KernelBody{xn, yn, vxn, vyn, wn, r[i], im[i], 0.0};
     const double ddx = box.wrap_dx(xn - xr[i]);
-    const double ddy = y[i] - yr[i];
+    const double ddy = yn - yr[i];
     worst = std::max(worst, ddx * ddx + ddy * ddy);
   }
   return worst;
@@ -218,18 +240,19 @@ double World::drift() {
 
 void World::step() {
   prepare();
-  half_kick();
-  const double moved_sq = drift();
+  const double moved_sq = kick_drift();
   if (moved_sq > neighbours_.rebuild_threshold_sq()) {
     ++builds_since_sort_;
     if (config_.sort_every_builds > 0 &&
-        builds_since_sort_ >= static_cast<std::uint64_t>(config_.sort_every_builds))
+        builds_since_sort_ >= static_cast<std::uint64_t>(config_.sort_every_builds)) {
       sort_spatially();
-    else
+      pack_bodies();  // the particles were permuted
+    } else {
       rebuild_neighbours();
+    }
   }
-  compute_forces(true);
-  half_kick();
+  compute_contact_forces(true);
+  store_forces(0.5 * config_.dt);
   time_ += config_.dt;
   ++steps_;
 }

@@ -78,9 +78,10 @@ class World {
  private:
   void prepare();
   void select_kernel();
-  void compute_forces(bool count_work);
-  void half_kick();
-  double drift();  // returns the largest squared displacement since the last build
+  void pack_bodies();
+  void compute_contact_forces(bool count_work);
+  void store_forces(double kick);
+  double kick_drift();  // returns the largest squared displacement since the last build
   void refresh_id_index();
 
   WorldConfig config_;
