@@ -3,6 +3,7 @@
 # package crater uses, then configures and builds a Release tree in build/.
 #   ./setup.sh            install + configure + build
 #   SKIP_APT=1 ./setup.sh configure + build only (packages already there)
+# Warnings are errors when CI=true (as in CI) or CRATER_WERROR=ON.
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -28,6 +29,7 @@ if [ "${SKIP_APT:-0}" != 1 ]; then
   $SUDO apt-get install -y --no-install-recommends "${PACKAGES[@]}"
 fi
 
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
-      -DCRATER_WERROR="${CRATER_WERROR:-OFF}"
+WERROR="${CRATER_WERROR:-OFF}"
+[ "${CI:-}" = true ] && WERROR=ON
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DCRATER_WERROR="$WERROR"
 cmake --build build -j"$(nproc)"
