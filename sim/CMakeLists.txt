@@ -1,10 +1,12 @@
-# sim: the DEM core. No graphics, no GUI.
+# sim: the DEM core and its protocols. No graphics, no GUI.
 add_library(crater_sim
   core/particles.cpp
   core/contact_law.cpp
   core/neighbour_list.cpp
   core/energy_ledger.cpp
   core/world.cpp
+  io/bed_file.cpp
+  protocols/bed_preparation.cpp
 )
 target_include_directories(crater_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crater_sim PRIVATE crater_warnings)

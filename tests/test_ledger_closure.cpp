@@ -56,6 +56,15 @@ TEST(LedgerClosure, FrictionlessRunHasNoTangentialDissipation) {
   EXPECT_LT(std::fabs(e.residual), 0.005 * e.dissipated());
 }
 
+TEST(LedgerClosure, ViscousDragIsBookedAndTheLedgerStillCloses) {
+  World w = settling_bed(true);
+  w.set_viscous_damping(2.0);
+  w.run(40000);
+  const EnergyReport e = w.energy();
+  EXPECT_GT(e.drag_dissipation, 0.05 * e.dissipated());
+  EXPECT_LT(std::fabs(e.residual), 0.005 * (e.dissipated() + e.drag_dissipation));
+}
+
 TEST(LedgerClosure, DrivenWallWorkEntersTheBalance) {
   // A grain layer sheared by a wall of glued grains moving at constant speed:
   // the wall's work is what the grains dissipate and store.

@@ -2,7 +2,7 @@
 // The energy ledger (DESIGN.md, the paper's Fig. 2): cumulative dissipation
 // per channel and contact class, stored elastic energy, kinetic and
 // gravitational energies, and the closure residual
-//   residual = [K + U + E_elastic + D_total − W_boundary] − [same at reset],
+//   residual = [K + U + E_elastic + D_contacts + D_drag − W_boundary] − [same at reset],
 // which is zero up to integration error.
 #include <array>
 #include <cstdint>
@@ -41,6 +41,7 @@ struct LedgerSums {
   PerClass tangential_dissipation{};  // tangential work minus Δ(½ k_t ξ²): Coulomb sliding + γ_t
   PerClass elastic{};                 // ½ k_n δ² + ½ k_t ξ² of the last force evaluation
   double boundary_work = 0.0;         // work done on the grains by driven walls
+  double drag_dissipation = 0.0;      // removed by background viscous drag (bed preparation)
 };
 
 // One reading of every channel.
@@ -50,6 +51,7 @@ struct EnergyReport {
   double delta_potential_grain = 0, delta_potential_projectile = 0;  // since reset
   PerClass elastic{}, normal_dissipation{}, tangential_dissipation{};
   double boundary_work = 0;
+  double drag_dissipation = 0;
   double residual = 0;
 
   double kinetic() const;

@@ -115,6 +115,19 @@ void World::prepare() {
   dirty_ = false;
 }
 
+WorldState World::state() const {
+  return WorldState{p_, neighbours_.remember_springs(p_), time_, steps_};
+}
+
+void World::restore(const WorldState& s) {
+  p_ = s.particles;
+  time_ = s.time;
+  steps_ = s.steps;
+  neighbours_.build(p_, config_.box, s.springs);
+  refresh_id_index();
+  dirty_ = true;  // the next step validates dt and evaluates forces (springs kept)
+}
+
 void World::rebuild_neighbours() {
   neighbours_.build(p_, config_.box);
   refresh_id_index();
@@ -188,6 +201,26 @@ void World::store_forces(double kick) {
     vy[i] += kick * fy[i] * im[i];
     w[i] += kick * tq[i] * ii[i];
   }
+  if (config_.viscous_damping > 0.0 && kick > 0.0) apply_viscous_damping();
+}
+
+void World::apply_viscous_damping() {
+  // Background drag for bed preparation (like LAMMPS's fix viscous): every
+  // mobile velocity decays as exp(−c dt) per step. What it removes is booked
+  // as drag dissipation, so the ledger still closes.
+  const double factor = std::exp(-config_.viscous_damping * config_.dt);
+  const double lost = 1.0 - factor * factor;
+  double removed = 0.0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (p_.inv_mass[i] == 0.0) continue;
+    removed += 0.5 * lost *
+               (p_.mass[i] * (p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i]) +
+                p_.inertia[i] * p_.omega[i] * p_.omega[i]);
+    p_.vx[i] *= factor;
+    p_.vy[i] *= factor;
+    p_.omega[i] *= factor;
+  }
+  if (config_.effects.energy_ledger) ledger_.sums().drag_dissipation += removed;
 }
 
 double World::kick_drift() {

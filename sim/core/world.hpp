@@ -15,6 +15,14 @@
 
 namespace crater::sim {
 
+// Everything that evolves: what a bed file or checkpoint stores.
+struct WorldState {
+  Particles particles;
+  std::vector<SpringMemory> springs;  // tangential springs by particle id, sorted
+  double time = 0.0;
+  std::uint64_t steps = 0;
+};
+
 struct WorldConfig {
   Box box;
   Material material;
@@ -25,6 +33,9 @@ struct WorldConfig {
   // Reorder particles along the neighbour grid every this many list builds
   // (0: never). Keeps neighbours close in memory as the bed deforms.
   int sort_every_builds = 25;
+  // Background viscous drag rate c [sqrt(g/d_g)]: v ← v·exp(−c dt) each step.
+  // For bed preparation only; 0 (off) in every physical run.
+  double viscous_damping = 0.0;
 };
 
 class World {
@@ -55,6 +66,11 @@ class World {
   void set_material(const Material& m);
   void set_effects(const Effects& e);
   void set_gravity(double g);
+  void set_viscous_damping(double rate) { config_.viscous_damping = rate; }
+
+  // The evolving state, and its replacement (particles, springs, clock).
+  WorldState state() const;
+  void restore(const WorldState& s);
 
   // Collision time of the lightest grain–grain contact of the current particles.
   double collision_time() const;
@@ -81,7 +97,8 @@ class World {
   void pack_bodies();
   void compute_contact_forces(bool count_work);
   void store_forces(double kick);
-  double kick_drift();  // returns the largest squared displacement since the last build
+  double kick_drift();
+  void apply_viscous_damping();  // returns the largest squared displacement since the last build
   void refresh_id_index();
 
   WorldConfig config_;

@@ -2,10 +2,7 @@
 // The benchmark scene of issue 2: a settled, dense bed of ~20,000 grains
 // (diameters uniform in [0.9, 1.1]), periodic in x (width 100), a floor of
 // fixed grains, the classic material (k_n = 2e5, k_t = 2/7 k_n, γ_n = 50,
-// μ = 0.5) and dt = 1e-4. Prepared once per process, outside any timed loop:
-// a strongly damped, slightly frictional pour from a triangular lattice with a
-// coarse step first (fast), then the benchmark material for two time units so
-// contacts carry friction history.
+// μ = 0.5) and dt = 1e-4. Prepared once per process, outside any timed loop.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -55,42 +52,55 @@ inline double surface_height(const sim::Particles& p, double x0, double x1) {
   return s / n;
 }
 
+// Height at which a disk of radius R centred at x just touches the grains
+// below it (its lowest point then rests on the local surface).
+inline double touching_height(const sim::Particles& p, double width, double x, double R) {
+  double y = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    double dx = p.x[i] - x;
+    dx -= width * std::round(dx / width);
+    const double reach = R + p.radius[i];
+    if (std::fabs(dx) < reach) y = std::max(y, p.y[i] + std::sqrt(reach * reach - dx * dx));
+  }
+  return y;
+}
+
 inline PreparedBed prepare_dense_bed(int n_grains, double ball_diameter = 0.0) {
   const auto start = std::chrono::steady_clock::now();
+  // Pour with the benchmark material itself on a coarser step (t_c/20), then
+  // a background drag takes the kinetic energy out of the column, then it
+  // relaxes without drag on the benchmark step.
   sim::WorldConfig pour = benchmark_config();
-  pour.material.grain.mu = 0.3;  // moderate friction: the pile compacts to ~0.82
-  pour.material.grain.gamma_n = 200.0;
-  pour.material.projectile = pour.material.grain;
-  pour.dt = 4.0e-4;
+  pour.dt = 2.5e-4;
   sim::World world(pour);
   test::add_floor(world, 0.0);
   test::add_hex_grains(world, n_grains, 0.9, 1.1, 0.5, 2005u);
   world.sort_spatially();
-  world.run(40000);  // 16 time units: the pour has come to rest
+  world.run(48000);  // 12 time units of free fall and collapse
+  world.set_viscous_damping(2.0);
+  world.run(12000);  // 3 time units of drag
 
-  const sim::WorldConfig target = benchmark_config();
-  world.set_material(target.material);
-  world.set_effects(target.effects);
-  world.set_time_step(target.dt);
   if (ball_diameter > 0.0) {
-    const double top = surface_height(world.particles(), 50.0 - 0.5 * ball_diameter,
-                                      50.0 + 0.5 * ball_diameter);
-    world.add(sim::Kind::Projectile, 50.0, top + 0.5 * ball_diameter, 0.5 * ball_diameter);
-    world.run(30000);  // 3 time units: the ball settles into the surface
-  } else {
-    world.run(20000);
+    const double R = 0.5 * ball_diameter;
+    world.add(sim::Kind::Projectile, 50.0, touching_height(world.particles(), 100.0, 50.0, R), R);
+    world.run(20000);  // 5 time units with drag: the ball settles into the surface
   }
-  double kinetic = 0.0;
+  world.set_viscous_damping(0.0);
+  world.set_time_step(1.0e-4);
+  world.run(20000);  // 2 time units of free relaxation
+  double kinetic = 0.0, vmax = 0.0;
   const sim::Particles& p = world.particles();
-  for (std::size_t i = 0; i < p.size(); ++i)
+  for (std::size_t i = 0; i < p.size(); ++i) {
     kinetic += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
+    vmax = std::max(vmax, std::hypot(p.vx[i], p.vy[i]));
+  }
   const double h = surface_height(world.particles(), 0.0, 100.0);
   const double phi = slab_packing_fraction(world.particles(), 100.0, 20.0, h - 20.0);
   const double secs =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr, "prepared bed: %d grains, ball %.0f, packing %.3f, surface %.1f, "
-               "kinetic energy per grain %.2e, %.1f s\n",
-               n_grains, ball_diameter, phi, h, kinetic / static_cast<double>(p.size()), secs);
+               "kinetic energy per grain %.2e, fastest %.2e, %.1f s\n",
+               n_grains, ball_diameter, phi, h, kinetic / static_cast<double>(p.size()), vmax, secs);
   return {world, phi, h, secs};
 }
 

@@ -1,0 +1,78 @@
+#pragma once
+// The paper's bed (Tsimring & Volfson 2005, §2): N slightly polydisperse
+// grains dropped into a container periodic in x with fixed grains at the
+// bottom, compacted by shearing and tapping with a rough upper wall (a rigid
+// row of glued grains) that is then removed, and left to relax.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/world.hpp"
+
+namespace crater::sim {
+
+struct BedSpec {
+  int n_grains = 2000;
+  double width = 40.0;          // container width, periodic in x [d_g]
+  double diameter_min = 0.9;    // grain diameters uniform in [min, max] [d_g]
+  double diameter_max = 1.1;
+  double floor_diameter = 1.0;  // fixed floor grains [d_g]
+  std::string insertion = "lattice";  // "lattice" (triangular, jittered) or "random" (non-overlapping)
+  double insertion_packing = 0.35;    // target packing of the random insertion region
+  std::uint64_t seed = 1;
+};
+
+struct PreparationProtocol {
+  double dt = 2.5e-4;           // step of the preparation (t_c/20 for the default material) [sqrt(d_g/g)]
+  double pour_time = 12.0;      // free pour under gravity [sqrt(d_g/g)]
+  // Compaction by the rough wall.
+  bool compaction = true;
+  double wall_pressure = 20.0;  // load on the wall per unit width [m_g g / d_g]
+  double wall_mass = 200.0;     // inertia of the wall's vertical motion [m_g]
+  double press_time = 3.0;      // pressing before shearing [sqrt(d_g/g)]
+  double shear_velocity = 2.0;  // horizontal wall speed while shearing [sqrt(g d_g)]
+  double shear_time = 5.0;      // [sqrt(d_g/g)]
+  int taps = 5;
+  double tap_amplitude = 2.0;   // lift of each tap [d_g]
+  double tap_period = 3.0;      // lift + drop + settle of one tap [sqrt(d_g/g)]
+  // Relaxation after the wall is removed.
+  double relax_drag = 2.0;       // background drag rate while the bed settles [sqrt(g/d_g)]
+  double relax_drag_time = 3.0;  // [sqrt(d_g/g)]
+  double ke_threshold = 1.0e-6;  // stop when kinetic energy per grain falls below [m_g g d_g]
+  double max_relax_time = 20.0;  // give up (and say so) after [sqrt(d_g/g)]
+};
+
+// What the preparation measured at the end.
+struct BedDiagnostics {
+  int n_grains = 0;
+  double packing_bulk = 0.0;           // in the slab [floor + 10, surface − 10]
+  std::vector<double> packing_height;  // bin centres [d_g]
+  std::vector<double> packing_profile; // packing fraction per bin
+  double coordination = 0.0;           // mean contacts per free grain
+  double coordination_nonrattlers = 0.0;  // excluding grains with fewer than 2 contacts
+  double surface_height = 0.0;         // mean top of the grains per 1-wide column [d_g]
+  double surface_roughness = 0.0;      // standard deviation of those tops [d_g]
+  double kinetic_per_grain = 0.0;      // [m_g g d_g]
+  double max_overlap = 0.0;            // largest overlap of two disks [d_g]
+  bool reached_rest = false;           // kinetic energy fell below the threshold
+};
+
+BedDiagnostics measure_bed(const World& world);
+
+// Called every few hundred steps with the phase name and simulated time, so a
+// command line can draw a progress line or stop the run (return false).
+using PreparationObserver = std::function<bool(const std::string& phase, const World& world)>;
+
+struct PreparedBed {
+  World world;
+  BedDiagnostics diagnostics;
+  bool interrupted = false;
+};
+
+// Runs the whole protocol. `material` and `effects` are the bed's physics;
+// gravity is always on.
+PreparedBed prepare_bed(const BedSpec& bed, const PreparationProtocol& protocol,
+                        const Material& material, const PreparationObserver& observer = {});
+
+}  // namespace crater::sim
