@@ -34,7 +34,7 @@ std::size_t Particles::add(Kind k, double px, double py, double r, double densit
 namespace {
 template <class T>
 void apply(std::vector<T>& v, const std::vector<std::uint32_t>& order) {
-  std::vector<T> out(v.size());
+  std::vector<T> out(order.size());
   for (std::size_t n = 0; n < order.size(); ++n) out[n] = v[order[n]];
   v.swap(out);
 }
@@ -42,6 +42,10 @@ void apply(std::vector<T>& v, const std::vector<std::uint32_t>& order) {
 
 void Particles::permute(const std::vector<std::uint32_t>& order) {
   if (order.size() != size()) throw std::invalid_argument("permutation size mismatch");
+  select(order);
+}
+
+void Particles::select(const std::vector<std::uint32_t>& order) {
   for (auto* v : {&x, &y, &vx, &vy, &theta, &omega, &fx, &fy, &torque, &radius, &mass, &inv_mass,
                   &inertia, &inv_inertia, &x_initial})
     apply(*v, order);

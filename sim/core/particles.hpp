@@ -45,6 +45,8 @@ struct Particles {
 
   // Reorders every array so that new index n holds old index order[n].
   void permute(const std::vector<std::uint32_t>& order);
+  // Keeps only the listed indices, in that order (ids are left as they were).
+  void select(const std::vector<std::uint32_t>& order);
 
   void reserve(std::size_t n);
 };

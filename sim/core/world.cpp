@@ -43,7 +43,11 @@ World::World(WorldConfig config) : config_(config), neighbours_(config.skin) {
 
 std::size_t World::add(Kind kind, double x, double y, double r, double density) {
   dirty_ = true;
-  return p_.add(kind, config_.box.wrap_x(x), y, r, density);
+  const std::size_t index = p_.add(kind, config_.box.wrap_x(x), y, r, density);
+  // A new particle is findable by id at once (ids equal indices until a sort).
+  if (index_of_id_.size() <= p_.id[index]) index_of_id_.resize(p_.id[index] + 1);
+  index_of_id_[p_.id[index]] = static_cast<std::uint32_t>(index);
+  return index;
 }
 
 void World::set_time_step(double dt) {
@@ -113,6 +117,36 @@ void World::prepare() {
   ledger_.sums() = before;
   ledger_.sums().elastic = elastic;
   dirty_ = false;
+}
+
+std::size_t World::remove_kind(Kind kind) {
+  std::vector<SpringMemory> springs = neighbours_.remember_springs(p_);
+  std::vector<std::uint32_t> keep;
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    if (p_.kind[i] != kind) keep.push_back(static_cast<std::uint32_t>(i));
+  const std::size_t removed = p_.size() - keep.size();
+  if (removed == 0) return 0;
+  // New id = rank of the old id among the survivors.
+  constexpr std::uint32_t kGone = 0xffffffffu;
+  std::vector<std::uint32_t> new_id(p_.size(), kGone);
+  for (std::uint32_t i : keep) new_id[p_.id[i]] = 0;
+  std::uint32_t next = 0;
+  for (auto& n : new_id)
+    if (n != kGone) n = next++;
+  p_.select(keep);
+  for (auto& id : p_.id) id = new_id[id];
+  std::vector<SpringMemory> kept;
+  for (const SpringMemory& s : springs) {
+    const std::uint32_t a = new_id[s.id_a], b = new_id[s.id_b];
+    if (a != kGone && b != kGone) kept.push_back({std::min(a, b), std::max(a, b), s.xi});
+  }
+  std::sort(kept.begin(), kept.end(), [](const SpringMemory& u, const SpringMemory& v) {
+    return u.id_a != v.id_a ? u.id_a < v.id_a : u.id_b < v.id_b;
+  });
+  neighbours_.build(p_, config_.box, kept);
+  refresh_id_index();
+  dirty_ = true;
+  return removed;
 }
 
 WorldState World::state() const {

@@ -52,6 +52,11 @@ class World {
   // r and areal density `density` (a bed grain has kGrainDensity).
   std::size_t add(Kind kind, double x, double y, double r, double density = kGrainDensity);
 
+  // Removes every particle of a kind (the compaction wall once it has done
+  // its work). Ids are renumbered densely in their old order; springs between
+  // survivors are kept. Returns how many were removed.
+  std::size_t remove_kind(Kind kind);
+
   // Advances by one step (or n). The first step after a change of particles
   // or parameters validates the time step and builds the neighbour lists.
   void step();

@@ -52,6 +52,13 @@ inline double surface_height(const sim::Particles& p, double x0, double x1) {
   return s / n;
 }
 
+inline double fastest(const sim::Particles& p) {
+  double v2 = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.inv_mass[i] > 0.0) v2 = std::max(v2, p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
+  return std::sqrt(v2);
+}
+
 // Height at which a disk of radius R centred at x just touches the grains
 // below it (its lowest point then rests on the local surface).
 inline double touching_height(const sim::Particles& p, double width, double x, double R) {
@@ -87,7 +94,9 @@ inline PreparedBed prepare_dense_bed(int n_grains, double ball_diameter = 0.0) {
   }
   world.set_viscous_damping(0.0);
   world.set_time_step(1.0e-4);
-  world.run(20000);  // 2 time units of free relaxation
+  // Free relaxation until the last grains thrown up by the pour have landed
+  // and nothing moves faster than 0.05 (at most 10 time units).
+  for (int chunk = 0; chunk < 20 && fastest(world.particles()) > 0.05; ++chunk) world.run(5000);
   double kinetic = 0.0, vmax = 0.0;
   const sim::Particles& p = world.particles();
   for (std::size_t i = 0; i < p.size(); ++i) {
