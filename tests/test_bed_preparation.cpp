@@ -19,7 +19,7 @@ BedSpec small_bed() {
 TEST(BedPreparation, SmallBedReachesDenseRestingPacking) {
   const PreparationProtocol protocol;
   std::vector<std::string> phases;
-  const PreparedBed bed = prepare_bed(small_bed(), protocol, Material{},
+  const PreparedBed bed = prepare_bed(small_bed(), protocol, Material{}, Effects{},
                                       [&](const std::string& phase, const World&) {
                                         if (phases.empty() || phases.back() != phase)
                                           phases.push_back(phase);
@@ -47,7 +47,7 @@ TEST(BedPreparation, SmallBedReachesDenseRestingPacking) {
 }
 
 TEST(BedPreparation, ObserverCanInterrupt) {
-  const PreparedBed bed = prepare_bed(small_bed(), PreparationProtocol{}, Material{},
+  const PreparedBed bed = prepare_bed(small_bed(), PreparationProtocol{}, Material{}, Effects{},
                                       [](const std::string&, const World& w) { return w.time() < 1.0; });
   EXPECT_TRUE(bed.interrupted);
   EXPECT_LT(bed.world.time(), 1.2);
@@ -61,7 +61,7 @@ TEST(BedPreparation, RandomInsertionDoesNotOverlapAndSettles) {
   PreparationProtocol protocol;
   protocol.compaction = false;
   protocol.pour_time = 10.0;
-  const PreparedBed out = prepare_bed(bed, protocol, Material{},
+  const PreparedBed out = prepare_bed(bed, protocol, Material{}, Effects{},
                                       [](const std::string& phase, const World& w) {
                                         // The first observation comes 500 steps in:
                                         // nothing can have overlapped badly yet.

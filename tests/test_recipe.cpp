@@ -1,1 +1,378 @@
+// Recipes: every kind of bad recipe is refused with a message naming the
+// file, line, key, bad value and what would be valid; good recipes load with
+// their defaults filled in; the resolved recipe reads back to the same
+// recipe; and recipes/README.md documents exactly the keys the parser knows.
 #include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <tuple>
+#include <type_traits>
+#include <vector>
+
+#include "recipe/recipe.hpp"
+
+using namespace crater;
+using recipe::load_recipe;
+using recipe::Recipe;
+using recipe::RecipeError;
+
+namespace {
+
+const std::string kSourceDir = CRATER_SOURCE_DIR;
+
+std::string fixture(const std::string& name) { return kSourceDir + "/tests/recipes/" + name; }
+std::string shipped(const std::string& name) { return kSourceDir + "/recipes/" + name; }
+
+// The message load_recipe throws, or "" (and a failure) if it loads.
+std::string error_of(const std::string& path, const std::vector<std::string>& overrides = {}) {
+  try {
+    load_recipe(path, overrides);
+  } catch (const RecipeError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << path << " loaded without error";
+  return {};
+}
+
+::testing::AssertionResult Contains(const std::string& text, std::string_view part) {
+  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "'" << part << "' not in:\n" << text;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::path(::testing::TempDir()) / name).string();
+}
+
+// Every field of each settings struct, by structured binding: adding a field
+// to a struct stops this compiling, which is the reminder to add it to the
+// schema (and the round-trip test then checks it is read and written).
+template <class Bed>
+auto bed_fields(Bed& b) {
+  auto& [f0, f1, f2, f3, f4, f5, f6, f7] = b;
+  return std::tie(f0, f1, f2, f3, f4, f5, f6, f7);
+}
+template <class Protocol>
+auto protocol_fields(Protocol& p) {
+  auto& [f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, f13, f14] = p;
+  return std::tie(f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, f13, f14);
+}
+template <class Law>
+auto law_fields(Law& l) {
+  auto& [f0, f1, f2, f3, f4] = l;
+  return std::tie(f0, f1, f2, f3, f4);
+}
+template <class Fx>
+auto effects_fields(Fx& e) {
+  auto& [f0, f1, f2, f3, f4] = e;
+  return std::tie(f0, f1, f2, f3, f4);
+}
+
+// Everything but the path, which says where a recipe was read from.
+void expect_same_settings(const Recipe& a, const Recipe& b) {
+  EXPECT_EQ(a.kind, b.kind);
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.description, b.description);
+  EXPECT_TRUE(bed_fields(a.bed) == bed_fields(b.bed));
+  EXPECT_TRUE(protocol_fields(a.preparation) == protocol_fields(b.preparation));
+  EXPECT_TRUE(law_fields(a.material.grain) == law_fields(b.material.grain));
+  EXPECT_TRUE(law_fields(a.material.projectile) == law_fields(b.material.projectile));
+  EXPECT_TRUE(effects_fields(a.effects) == effects_fields(b.effects));
+  EXPECT_EQ(a.progress_interval, b.progress_interval);
+}
+
+// Moves a setting off its default, to digits that do not print short.
+template <class T>
+void bump(T& x) {
+  if constexpr (std::is_same_v<T, bool>)
+    x = !x;
+  else if constexpr (std::is_integral_v<T>)
+    x += 1;
+  else if constexpr (std::is_floating_point_v<T>)
+    x = x == 0.0 ? 0.1 : x * 1.1;
+}
+
+template <class Tuple>
+void bump_all(Tuple fields) {
+  std::apply([](auto&... f) { (bump(f), ...); }, fields);
+}
+
+}  // namespace
+
+// ---- Good recipes -----------------------------------------------------------
+
+TEST(Recipe, ShippedRecipesLoad) {
+  const Recipe small = load_recipe(shipped("small_bed.toml"));
+  EXPECT_EQ(small.kind, "bed");
+  EXPECT_EQ(small.name, "small_bed");
+  EXPECT_FALSE(small.description.empty());
+  EXPECT_EQ(small.bed.n_grains, 2000);
+  EXPECT_EQ(small.bed.width, 40.0);
+
+  const Recipe full = load_recipe(shipped("bed_preparation.toml"));
+  EXPECT_EQ(full.name, "bed_preparation");
+  EXPECT_FALSE(full.description.empty());
+  EXPECT_EQ(full.bed.n_grains, 20000);
+  EXPECT_EQ(full.bed.width, 100.0);
+  EXPECT_EQ(full.bed.diameter_min, 0.9);
+  EXPECT_EQ(full.bed.diameter_max, 1.1);
+}
+
+TEST(Recipe, DefaultsAreFilled) {
+  const std::string path = temp_path("recipe_minimal.toml");
+  write_text(path, "name = \"minimal\"\n[bed]\n");
+  const Recipe r = load_recipe(path);
+  EXPECT_EQ(r.path, path);
+  EXPECT_EQ(r.kind, "bed");
+  EXPECT_EQ(r.description, "");
+  const sim::BedSpec bed;
+  const sim::PreparationProtocol protocol;
+  const sim::ContactLaw law;
+  const sim::Effects effects;
+  EXPECT_TRUE(bed_fields(r.bed) == bed_fields(bed));
+  EXPECT_TRUE(protocol_fields(r.preparation) == protocol_fields(protocol));
+  EXPECT_TRUE(law_fields(r.material.grain) == law_fields(law));
+  EXPECT_TRUE(law_fields(r.material.projectile) == law_fields(law));
+  EXPECT_TRUE(effects_fields(r.effects) == effects_fields(effects));
+  EXPECT_EQ(r.progress_interval, 5.0);
+}
+
+TEST(Recipe, ResolvedTomlRoundTrips) {
+  Recipe original;
+  original.name = "round \"trip\"";
+  original.description = "tabs\tbackslash\\ and unicode: \xC3\xA9";
+  bump_all(bed_fields(original.bed));
+  original.bed.insertion = "random";
+  bump_all(protocol_fields(original.preparation));
+  bump_all(law_fields(original.material.grain));
+  original.material.projectile = original.material.grain;
+  bump_all(effects_fields(original.effects));
+  bump(original.progress_interval);
+
+  const std::string text = recipe::resolved_toml(original);
+  const std::string path = temp_path("recipe_round_trip.toml");
+  write_text(path, text);
+  const Recipe loaded = load_recipe(path);
+  SCOPED_TRACE(text);
+  expect_same_settings(original, loaded);
+  EXPECT_EQ(recipe::resolved_toml(loaded), recipe::resolved_toml(Recipe(loaded)));  // deterministic
+  Recipe unpathed = loaded;
+  unpathed.path.clear();
+  EXPECT_EQ(recipe::resolved_toml(unpathed), text);
+}
+
+TEST(Recipe, ResolvedTomlCommentsUnits) {
+  const std::string text = recipe::resolved_toml(load_recipe(shipped("small_bed.toml")));
+  EXPECT_TRUE(Contains(text, "\n[bed]\n"));
+  EXPECT_TRUE(Contains(text, "width = 40.0"));
+  EXPECT_TRUE(Contains(text, "  # d_g\n"));
+  EXPECT_TRUE(Contains(text, "dt = 0.00025"));
+  EXPECT_TRUE(Contains(text, "  # sqrt(d_g/g)\n"));
+  EXPECT_TRUE(Contains(text, "\n[output]\nprogress_interval = 5.0  # s\n"));
+}
+
+// ---- Overrides --------------------------------------------------------------
+
+TEST(Recipe, OverridesApply) {
+  const Recipe r = load_recipe(shipped("small_bed.toml"),
+                               {"bed.n_grains=500", "bed.insertion=random", "preparation.compaction=false",
+                                " material.mu = 0.25 ", "bed.width=30", "description=\"from the shell\""});
+  EXPECT_EQ(r.bed.n_grains, 500);
+  EXPECT_EQ(r.bed.insertion, "random");
+  EXPECT_FALSE(r.preparation.compaction);
+  EXPECT_EQ(r.material.grain.mu, 0.25);
+  EXPECT_EQ(r.material.projectile.mu, 0.25);
+  EXPECT_EQ(r.bed.width, 30.0);
+  EXPECT_EQ(r.description, "from the shell");
+
+  // Overrides can supply what the file lacks.
+  const Recipe fixed = load_recipe(fixture("missing_name_and_bed.toml"), {"name=fixed", "bed.n_grains=100"});
+  EXPECT_EQ(fixed.name, "fixed");
+  EXPECT_EQ(fixed.bed.n_grains, 100);
+}
+
+TEST(Recipe, BadOverridesAreRefused) {
+  const std::string path = shipped("small_bed.toml");
+  const std::string msg = error_of(path, {"bed.n_grains=-3", "bed.n_grainz=5", "beds.width=3", "bed.width",
+                                          "bed.width=abc", "preparation.taps=5.0", "bed", ""});
+  EXPECT_TRUE(Contains(msg, "small_bed.toml (--set bed.n_grains=-3): bed.n_grains = -3: must be in [1, "));
+  EXPECT_TRUE(
+      Contains(msg, "(--set bed.n_grainz=5): bed.n_grainz: unknown key; did you mean 'bed.n_grains'?"));
+  EXPECT_TRUE(Contains(msg, "(--set beds.width=3): [beds]: unknown section; did you mean [bed]?"));
+  EXPECT_TRUE(Contains(msg, "(--set bed.width): expected section.key=value"));
+  EXPECT_TRUE(Contains(msg, "(--set bed.width=abc): bed.width = \"abc\": expected float, got string"));
+  EXPECT_TRUE(Contains(msg, "(--set preparation.taps=5.0): preparation.taps = 5.0: expected int, got float"));
+  EXPECT_TRUE(Contains(msg, "(--set bed): expected section.key=value"));
+  EXPECT_TRUE(Contains(msg, "(--set ): expected section.key=value"));
+  // Reported in command-line order.
+  EXPECT_LT(msg.find("--set bed.n_grains=-3"), msg.find("--set bed.n_grainz=5"));
+  EXPECT_LT(msg.find("--set bed.width=abc"), msg.find("--set bed):"));
+  const std::string section = error_of(path, {"bed=1"});
+  EXPECT_TRUE(Contains(section, "(--set bed=1): bed: is a section, not a key"));
+  // An override that makes the time step unstable is blamed on the override.
+  const std::string stiff = error_of(path, {"material.kn=2e7"});
+  EXPECT_TRUE(Contains(stiff, "(--set material.kn=2e7): preparation.dt = 0.00025:"));
+  EXPECT_TRUE(Contains(stiff, "t_c"));
+}
+
+// ---- Bad recipes: one kind each ---------------------------------------------
+
+TEST(Recipe, UnknownKeySuggestsNearest) {
+  const std::string msg = error_of(fixture("unknown_key.toml"));
+  EXPECT_TRUE(Contains(msg, "unknown_key.toml:5: bed.n_grain: unknown key; did you mean 'bed.n_grains'?"));
+}
+
+TEST(Recipe, KeyInTheWrongSectionSuggestsItsSection) {
+  const std::string path = temp_path("recipe_wrong_section.toml");
+  write_text(path, "name = \"x\"\nn_grains = 5\n[bed]\nmu = 0.3\nzzzzzzzz = 1\n");
+  const std::string msg = error_of(path);
+  EXPECT_TRUE(Contains(msg, ":2: n_grains: unknown key; did you mean 'bed.n_grains'?"));
+  EXPECT_TRUE(Contains(msg, ":4: bed.mu: unknown key; did you mean 'material.mu'?"));
+  EXPECT_TRUE(Contains(msg, ":5: bed.zzzzzzzz: unknown key; the keys in [bed] are: n_grains, width,"));
+}
+
+TEST(Recipe, UnknownSectionSuggestsNearest) {
+  const std::string msg = error_of(fixture("unknown_section.toml"));
+  EXPECT_TRUE(
+      Contains(msg, "unknown_section.toml:6: [materials]: unknown section; did you mean [material]?"));
+}
+
+TEST(Recipe, WrongTypeNamesExpectedAndGot) {
+  const std::string msg = error_of(fixture("wrong_type.toml"));
+  EXPECT_TRUE(Contains(msg, "wrong_type.toml:5: bed.n_grains = 2.5: expected int, got float"));
+  EXPECT_TRUE(Contains(msg, "wrong_type.toml:6: bed.width = \"wide\": expected float, got string"));
+  EXPECT_FALSE(Contains(msg, "diameter_max"));  // an integer is a fine float
+}
+
+TEST(Recipe, NonScalarValueIsAWrongType) {
+  const std::string path = temp_path("recipe_array.toml");
+  write_text(path, "name = \"x\"\n[bed]\nwidth = [1, 2]\n[bed.extra]\n");
+  const std::string msg = error_of(path);
+  EXPECT_TRUE(Contains(msg, ":3: bed.width = [ 1, 2 ]: expected float, got array"));
+  EXPECT_TRUE(Contains(msg, ":4: bed.extra: unknown key"));
+}
+
+TEST(Recipe, NegativeDiameterIsRefused) {
+  const std::string msg = error_of(fixture("negative_diameter.toml"));
+  EXPECT_EQ(msg, fixture("negative_diameter.toml") + ":5: bed.diameter_min = -0.5: must be > 0 [d_g]");
+}
+
+TEST(Recipe, NegativeFrictionIsRefused) {
+  const std::string msg = error_of(fixture("negative_mu.toml"));
+  EXPECT_TRUE(Contains(msg, "negative_mu.toml:7: material.mu = -0.1: must be >= 0"));
+}
+
+TEST(Recipe, PackingAboveOneIsRefused) {
+  const std::string msg = error_of(fixture("packing_above_one.toml"));
+  EXPECT_TRUE(Contains(msg, "packing_above_one.toml:6: bed.insertion_packing = 1.2: must be in (0, 1]"));
+}
+
+TEST(Recipe, BadEnumListsTheChoices) {
+  const std::string msg = error_of(shipped("small_bed.toml"), {"bed.insertion=grid", "kind=impact"});
+  EXPECT_TRUE(Contains(msg, "bed.insertion = \"grid\": must be one of \"lattice\", \"random\""));
+  EXPECT_TRUE(Contains(msg, "kind = \"impact\": must be one of \"bed\""));
+}
+
+TEST(Recipe, DiameterMinAboveMaxIsRefused) {
+  const std::string msg = error_of(fixture("diameters_swapped.toml"));
+  EXPECT_TRUE(
+      Contains(msg, "diameters_swapped.toml:5: bed.diameter_min = 1.2: must be <= bed.diameter_max = 1.0"));
+}
+
+TEST(Recipe, MissingNameAndBedAreRefused) {
+  const std::string msg = error_of(fixture("missing_name_and_bed.toml"));
+  EXPECT_TRUE(Contains(msg, "missing_name_and_bed.toml:1: [bed]: missing section; a 'bed' recipe needs one"));
+  EXPECT_TRUE(Contains(msg, "missing_name_and_bed.toml:1: name: missing required key (string:"));
+}
+
+TEST(Recipe, TimeStepAboveStableLimitNamesTc) {
+  const std::string msg = error_of(fixture("dt_too_large.toml"));
+  EXPECT_TRUE(Contains(msg, "dt_too_large.toml:7: preparation.dt = 0.001: "));
+  EXPECT_TRUE(Contains(msg, "above the stable limit"));
+  EXPECT_TRUE(Contains(msg, "t_c ="));
+}
+
+TEST(Recipe, InvalidTomlGivesParseErrorWithLine) {
+  const std::string msg = error_of(fixture("invalid_syntax.toml"));
+  EXPECT_TRUE(Contains(msg, "invalid_syntax.toml:5: invalid TOML"));
+}
+
+TEST(Recipe, MissingFileIsReported) {
+  const std::string msg = error_of(fixture("no_such_recipe.toml"));
+  EXPECT_TRUE(Contains(msg, "no_such_recipe.toml: cannot open"));
+}
+
+TEST(Recipe, AllErrorsAreReportedTogetherInLineOrder) {
+  const std::string path = fixture("many_errors.toml");
+  try {
+    load_recipe(path, {"bed.n_grains=0"});
+    FAIL() << "many_errors.toml loaded";
+  } catch (const RecipeError& e) {
+    const std::vector<std::string> expected = {
+        path + ":6: bed.width = -40.0: must be > 0 [d_g]",
+        path + ":7: bed.seeed: unknown key; did you mean 'bed.seed'?",
+        path + ":10: material.mu = -1.0: must be >= 0",
+        path + ":12: [efects]: unknown section; did you mean [effects]?",
+        path + " (--set bed.n_grains=0): bed.n_grains = 0: must be in [1, 2147483647]",
+    };
+    EXPECT_EQ(e.messages(), expected);  // the override replaced the file's bad n_grains
+    std::string joined;
+    for (const auto& m : expected) joined += (joined.empty() ? "" : "\n") + m;
+    EXPECT_EQ(std::string(e.what()), joined);
+  }
+}
+
+// ---- The key reference in recipes/README.md ---------------------------------
+
+TEST(Recipe, ReadmeKeyTableIsCurrent) {
+  const std::string readme_path = shipped("README.md");
+  const std::string readme = read_text(readme_path);
+  const std::string begin = "<!-- keys:begin -->\n";
+  const std::string end = "<!-- keys:end -->";
+  const auto b = readme.find(begin);
+  const auto e = readme.find(end);
+  ASSERT_NE(b, std::string::npos) << readme_path << " lacks the line " << begin;
+  ASSERT_NE(e, std::string::npos) << readme_path << " lacks the line " << end;
+  ASSERT_LT(b, e);
+  const std::string block = readme.substr(b + begin.size(), e - b - begin.size());
+  const std::string expected = recipe::key_reference_markdown();
+  if (block == expected) return;
+
+  const char* write = std::getenv("CRATER_WRITE_REFERENCE");
+  if (write && std::string(write) == "1") {
+    write_text(readme_path, readme.substr(0, b + begin.size()) + expected + readme.substr(e));
+    std::cout << "rewrote the key table in " << readme_path << "\n";
+    return;
+  }
+  const std::string out = std::filesystem::absolute("recipe_keys_expected.md").string();
+  write_text(out, expected);
+  FAIL() << "The key table in " << readme_path << " differs from the schema.\n"
+         << "Expected table written to " << out << ".\n"
+         << "To update the README, run:\n"
+         << "  CRATER_WRITE_REFERENCE=1 ctest --test-dir build -R Recipe.ReadmeKeyTableIsCurrent";
+}
+
+TEST(Recipe, KeyReferenceHasARowPerKey) {
+  const std::string table = recipe::key_reference_markdown();
+  std::size_t rows = 0;
+  for (char c : table) rows += c == '\n';
+  EXPECT_EQ(rows, recipe::schema().size() + 2);  // header and rule
+  EXPECT_TRUE(Contains(table, "| `bed.diameter_min` | float | d_g | `0.9` | > 0 |"));
+  EXPECT_TRUE(Contains(table, "| `bed.insertion_packing` | float | - | `0.35` | (0, 1] |"));
+  EXPECT_TRUE(Contains(table, "| `name` | string | - | required | any |"));
+}

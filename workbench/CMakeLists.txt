@@ -10,3 +10,18 @@ add_library(crater_recipe
 )
 target_include_directories(crater_recipe PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crater_recipe PUBLIC crater_sim PkgConfig::TOMLPP fmt::fmt PRIVATE crater_warnings)
+
+add_library(crater_cli
+  cli/atomic_file.cpp
+  cli/progress.cpp
+  cli/bed_runner.cpp
+  cli/recipe_list.cpp
+)
+target_include_directories(crater_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(crater_cli PUBLIC crater_recipe fmt::fmt PRIVATE crater_warnings)
+
+add_executable(crater main.cpp)
+target_link_libraries(crater PRIVATE crater_cli CLI11::CLI11 crater_warnings)
+target_compile_definitions(crater PRIVATE CRATER_VERSION="${PROJECT_VERSION}")
+# The executable sits at build/crater, next to nothing else.
+set_target_properties(crater PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

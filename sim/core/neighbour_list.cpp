@@ -243,9 +243,7 @@ std::vector<SpringMemory> NeighbourList::remember_springs(const Particles& p) co
       }
     }
   }
-  std::sort(memory.begin(), memory.end(), [](const SpringMemory& u, const SpringMemory& v) {
-    return u.id_a != v.id_a ? u.id_a < v.id_a : u.id_b < v.id_b;
-  });
+  std::sort(memory.begin(), memory.end(), spring_order);
   return memory;
 }
 
@@ -257,10 +255,7 @@ void NeighbourList::restore_springs(const Particles& p, PairList& list,
     for (std::uint32_t k = list.row_start[r]; k < list.row_start[r + 1]; ++k) {
       const std::uint32_t a0 = p.id[i], b0 = p.id[list.partner[k]];
       const SpringMemory key{std::min(a0, b0), std::max(a0, b0), 0.0};
-      auto it = std::lower_bound(memory.begin(), memory.end(), key,
-                                 [](const SpringMemory& u, const SpringMemory& v) {
-                                   return u.id_a != v.id_a ? u.id_a < v.id_a : u.id_b < v.id_b;
-                                 });
+      auto it = std::lower_bound(memory.begin(), memory.end(), key, spring_order);
       if (it != memory.end() && it->id_a == key.id_a && it->id_b == key.id_b) list.history[k] = it->xi;
     }
   }

@@ -32,4 +32,9 @@ struct SpringMemory {
   double xi;
 };
 
+// Springs are kept sorted by (id_a, id_b) so they can be found by binary search.
+inline bool spring_order(const SpringMemory& u, const SpringMemory& v) {
+  return u.id_a != v.id_a ? u.id_a < v.id_a : u.id_b < v.id_b;
+}
+
 }  // namespace crater::sim

@@ -140,9 +140,7 @@ std::size_t World::remove_kind(Kind kind) {
     const std::uint32_t a = new_id[s.id_a], b = new_id[s.id_b];
     if (a != kGone && b != kGone) kept.push_back({std::min(a, b), std::max(a, b), s.xi});
   }
-  std::sort(kept.begin(), kept.end(), [](const SpringMemory& u, const SpringMemory& v) {
-    return u.id_a != v.id_a ? u.id_a < v.id_a : u.id_b < v.id_b;
-  });
+  std::sort(kept.begin(), kept.end(), spring_order);
   neighbours_.build(p_, config_.box, kept);
   refresh_id_index();
   dirty_ = true;

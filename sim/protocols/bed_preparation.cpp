@@ -260,13 +260,21 @@ BedDiagnostics measure_bed(const World& world) {
   return d;
 }
 
+double planned_duration(const PreparationProtocol& prot) {
+  double t = prot.pour_time + prot.relax_drag_time;
+  if (prot.compaction) t += prot.press_time + prot.shear_time + prot.taps * prot.tap_period;
+  return t;
+}
+
 PreparedBed prepare_bed(const BedSpec& bed, const PreparationProtocol& prot,
-                        const Material& material, const PreparationObserver& observer) {
+                        const Material& material, const Effects& effects,
+                        const PreparationObserver& observer) {
   WorldConfig cfg;
   cfg.box = Box{.periodic_x = true, .x_min = 0.0, .width = bed.width};
   cfg.material = material;
-  cfg.effects = Effects{.gravity = true, .normal_damping = true, .friction = material.grain.mu > 0.0,
-                        .tangential_damping = material.grain.gamma_t > 0.0, .energy_ledger = false};
+  cfg.effects = effects;
+  cfg.effects.gravity = true;
+  cfg.effects.energy_ledger = false;
   cfg.dt = prot.dt;
   PreparedBed out{World(cfg), {}, false};
   World& w = out.world;

@@ -71,8 +71,13 @@ struct PreparedBed {
 };
 
 // Runs the whole protocol. `material` and `effects` are the bed's physics;
-// gravity is always on.
+// gravity is always on and the ledger off (nobody reads it here).
 PreparedBed prepare_bed(const BedSpec& bed, const PreparationProtocol& protocol,
-                        const Material& material, const PreparationObserver& observer = {});
+                        const Material& material, const Effects& effects,
+                        const PreparationObserver& observer = {});
+
+// Simulated time the protocol will take before its final free relaxation
+// (which lasts until rest, at most max_relax_time): for progress and ETA.
+double planned_duration(const PreparationProtocol& protocol);
 
 }  // namespace crater::sim

@@ -90,7 +90,7 @@ inline PreparedBed prepare_dense_bed(int n_grains, double ball_diameter = 0.0) {
   if (ball_diameter > 0.0) {
     const double R = 0.5 * ball_diameter;
     world.add(sim::Kind::Projectile, 50.0, touching_height(world.particles(), 100.0, 50.0, R), R);
-    world.run(20000);  // 5 time units with drag: the ball settles into the surface
+    world.run(40000);  // 10 time units with drag: the ball settles, the heap beside it relaxes
   }
   world.set_viscous_damping(0.0);
   world.set_time_step(1.0e-4);

@@ -1,1 +1,425 @@
-// placeholder
+#include "recipe/recipe.hpp"
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string_view>
+#include <tuple>
+#include <utility>
+
+namespace crater::recipe {
+
+namespace {
+
+std::string join_lines(const std::vector<std::string>& lines) {
+  std::string out;
+  for (const auto& line : lines) out += (out.empty() ? "" : "\n") + line;
+  return out;
+}
+
+std::string trim(std::string_view s) {
+  const auto first = s.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return {};
+  const auto last = s.find_last_not_of(" \t");
+  return std::string(s.substr(first, last - first + 1));
+}
+
+// ---- Where things came from, and the collected errors -------------------------
+
+struct Origin {
+  int line = 0;  // line in the file, from 1; for an override, its place on the command line
+  std::optional<std::string> override_text;  // the --set argument, if from the command line
+
+  bool is_override() const { return override_text.has_value(); }
+};
+
+template <class Node>
+Origin origin_of(const Node& node) {
+  return Origin{static_cast<int>(node.source().begin.line), {}};
+}
+
+// A problem at line 1 is one of the whole file (a missing key or section).
+const Origin kWholeFile{1, {}};
+
+// Gathers every problem of a recipe, so the user can fix them all at once.
+class Diagnostics {
+ public:
+  explicit Diagnostics(std::string path) : path_(std::move(path)) {}
+
+  void error(const Origin& origin, const std::string& text) {
+    entries_.push_back({origin.is_override(), origin.line, where(origin) + ": " + text});
+  }
+
+  // File errors in line order (toml++ iterates a table by key name, not by
+  // line), then override errors in command-line order.
+  void throw_if_any() {
+    if (entries_.empty()) return;
+    std::stable_sort(entries_.begin(), entries_.end(), [](const Entry& a, const Entry& b) {
+      return std::tie(a.is_override, a.line) < std::tie(b.is_override, b.line);
+    });
+    std::vector<std::string> messages;
+    for (auto& e : entries_) messages.push_back(std::move(e.text));
+    throw RecipeError(std::move(messages));
+  }
+
+ private:
+  struct Entry {
+    bool is_override;
+    int line;
+    std::string text;
+  };
+
+  std::string where(const Origin& origin) const {
+    if (origin.is_override()) return fmt::format("{} (--set {})", path_, *origin.override_text);
+    return fmt::format("{}:{}", path_, origin.line);
+  }
+
+  std::string path_;
+  std::vector<Entry> entries_;
+};
+
+// ---- Values as read, before the schema has seen them ------------------------
+
+struct RawValue {
+  std::optional<Value> value;  // absent for tables, arrays and dates: no key takes them
+  std::string type;            // as named in messages: "int", "float", ..., "table"
+  std::string text;            // as TOML, for messages; "" for a table
+};
+
+RawValue raw_scalar(Value v) {
+  static constexpr const char* names[] = {"int", "float", "bool", "string"};
+  std::string type = names[v.index()];
+  std::string text = format_value(v);
+  return {std::move(v), std::move(type), std::move(text)};
+}
+
+std::string node_type_name(toml::node_type type) {
+  switch (type) {
+    case toml::node_type::table:
+      return "table";
+    case toml::node_type::array:
+      return "array";
+    case toml::node_type::date:
+      return "date";
+    case toml::node_type::time:
+      return "time";
+    case toml::node_type::date_time:
+      return "date-time";
+    default:
+      return "value";
+  }
+}
+
+RawValue raw_value(const toml::node& node) {
+  if (const auto* i = node.as_integer()) return raw_scalar(i->get());
+  if (const auto* f = node.as_floating_point()) return raw_scalar(f->get());
+  if (const auto* b = node.as_boolean()) return raw_scalar(b->get());
+  if (const auto* s = node.as_string()) return raw_scalar(s->get());
+  std::string text;
+  if (!node.is_table()) {  // a table prints on several lines: too much for a message
+    std::ostringstream out;
+    node.visit([&](const auto& n) { out << n; });
+    text = out.str();
+  }
+  return {std::nullopt, node_type_name(node.type()), std::move(text)};
+}
+
+// "bed.width = "wide"", or just the key when the value is a table.
+std::string describe(const std::string& path, const RawValue& raw) {
+  return raw.text.empty() ? path : path + " = " + raw.text;
+}
+
+// ---- Suggestions for unknown names ------------------------------------------
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0u : 1u)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// Close enough to be a typo rather than a different word.
+bool is_close(std::size_t distance, std::string_view name) { return distance <= 2 + name.size() / 3; }
+
+std::pair<std::string, std::string> split_path(std::string_view path) {
+  const auto dot = path.find('.');
+  if (dot == std::string_view::npos) return {"", std::string(path)};
+  return {std::string(path.substr(0, dot)), std::string(path.substr(dot + 1))};
+}
+
+std::string unknown_key(const std::string& path) {
+  const auto [section, name] = split_path(path);
+  // Compare the names, with a penalty for another section: a misspelt key is
+  // likelier than a key in the wrong section, but both happen.
+  const KeySpec* best = nullptr;
+  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+  for (const KeySpec& k : schema()) {
+    const std::size_t d = edit_distance(name, k.name()) + (k.section() == section ? 0 : 2);
+    if (d < best_distance) {
+      best = &k;
+      best_distance = d;
+    }
+  }
+  if (best && is_close(best_distance, name))
+    return fmt::format("{}: unknown key; did you mean '{}'?", path, best->path);
+  std::string valid;
+  for (const KeySpec& k : schema())
+    if (k.section() == section) valid += (valid.empty() ? "" : ", ") + k.name();
+  const std::string where = section.empty() ? "at the top level" : "in [" + section + "]";
+  return fmt::format("{}: unknown key; the keys {} are: {}", path, where, valid);
+}
+
+std::string unknown_section(const std::string& name) {
+  const SectionSpec* best = nullptr;
+  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+  std::string valid;
+  for (const SectionSpec& s : sections()) {
+    const std::size_t d = edit_distance(name, s.name);
+    if (d < best_distance) {
+      best = &s;
+      best_distance = d;
+    }
+    valid += (valid.empty() ? "[" : ", [") + s.name + "]";
+  }
+  if (best && is_close(best_distance, name))
+    return fmt::format("[{}]: unknown section; did you mean [{}]?", name, best->name);
+  return fmt::format("[{}]: unknown section; the sections are: {}", name, valid);
+}
+
+// ---- Gathering the assignments of the file and the command line ------------
+
+struct Assignment {
+  RawValue raw;
+  Origin origin;
+};
+
+struct Collected {
+  std::map<std::string, Assignment> values;  // by key path; a later one replaces an earlier
+  std::map<std::string, Origin> sections;    // sections the recipe mentions, where first
+};
+
+void collect_section(const std::string& name, const toml::node& node, const Origin& header, Collected& c,
+                     Diagnostics& diag) {
+  const toml::table* table = node.as_table();
+  if (!table) {
+    const RawValue raw = raw_value(node);
+    diag.error(origin_of(node),
+               fmt::format("{}: expected a section [{}], got {}", describe(name, raw), name, raw.type));
+    return;
+  }
+  c.sections.emplace(name, header);
+  for (auto&& [k, value] : *table) {
+    const std::string path = name + "." + std::string(k.str());
+    if (find_key(path))
+      c.values[path] = {raw_value(value), origin_of(value)};
+    else
+      diag.error(origin_of(k), unknown_key(path));
+  }
+}
+
+void collect_file(const toml::table& doc, Collected& c, Diagnostics& diag) {
+  for (auto&& [k, node] : doc) {
+    const std::string name(k.str());
+    if (find_section(name))
+      collect_section(name, node, origin_of(k), c, diag);
+    else if (find_key(name))
+      c.values[name] = {raw_value(node), origin_of(node)};
+    else if (node.is_table())
+      diag.error(origin_of(k), unknown_section(name));
+    else
+      diag.error(origin_of(k), unknown_key(name));
+  }
+}
+
+// The value is read as TOML, so numbers and booleans keep their type; a bare
+// word that is not TOML (--set bed.insertion=random) is taken as a string.
+RawValue parse_override_value(const std::string& text) {
+  const std::string doc = "value = " + text;
+  try {
+    const toml::table table = toml::parse(std::string_view(doc), std::string_view("--set"));
+    const toml::node* node = table.get("value");
+    if (node && table.size() == 1) return raw_value(*node);
+  } catch (const toml::parse_error&) {
+    // not TOML: a plain string
+  }
+  return raw_scalar(text);
+}
+
+std::string unknown_override_target(const std::string& path) {
+  if (find_section(path)) {
+    const auto& keys = schema();
+    const auto first =
+        std::find_if(keys.begin(), keys.end(), [&](const KeySpec& k) { return k.section() == path; });
+    return fmt::format("{}: is a section, not a key; set one of its keys, e.g. --set {}=...", path,
+                       first->path);
+  }
+  const auto [section, name] = split_path(path);
+  if (!section.empty() && !find_section(section)) return unknown_section(section);
+  return unknown_key(path);
+}
+
+void collect_override(int index, const std::string& text, Collected& c, Diagnostics& diag) {
+  const Origin origin{index, text};
+  const auto eq = text.find('=');
+  if (eq == std::string::npos) {
+    diag.error(origin, "expected section.key=value, e.g. --set bed.n_grains=500");
+    return;
+  }
+  const std::string path = trim(std::string_view(text).substr(0, eq));
+  if (!find_key(path)) {
+    diag.error(origin, unknown_override_target(path));
+    return;
+  }
+  c.values[path] = {parse_override_value(trim(std::string_view(text).substr(eq + 1))), origin};
+  if (const auto section = split_path(path).first; !section.empty()) c.sections.try_emplace(section, origin);
+}
+
+// ---- Checking ---------------------------------------------------------------
+
+// Writes every valid value into the recipe and reports the others. Returns
+// the keys that failed, so that rules reading them are skipped.
+std::set<std::string> apply_values(const Collected& c, Recipe& recipe, Diagnostics& diag) {
+  std::set<std::string> failed;
+  for (const auto& [path, assignment] : c.values) {
+    const KeySpec& key = *find_key(path);
+    const RawValue& raw = assignment.raw;
+    std::string problem;
+    std::optional<Value> value;
+    if (raw.value)
+      value = check_value(key, *raw.value, problem);
+    else
+      problem = fmt::format("expected {}, got {}", type_name(key.type), raw.type);
+    if (value) {
+      key.set(recipe, *value);
+    } else {
+      diag.error(assignment.origin, describe(path, raw) + ": " + problem);
+      failed.insert(path);
+    }
+  }
+  return failed;
+}
+
+bool key_used_by(const std::string& path, const std::string& kind) {
+  const std::string section = split_path(path).first;
+  return section.empty() || find_section(section)->used_by(kind);
+}
+
+// Sections the recipe's kind needs or does not know, and required keys.
+void check_structure(const Collected& c, const Recipe& recipe, Diagnostics& diag) {
+  for (const SectionSpec& s : sections()) {
+    const auto it = c.sections.find(s.name);
+    const bool used = s.used_by(recipe.kind);
+    if (it != c.sections.end() && !used)
+      diag.error(it->second, fmt::format("[{}]: not part of a '{}' recipe", s.name, recipe.kind));
+    if (it == c.sections.end() && used && s.required)
+      diag.error(kWholeFile,
+                 fmt::format("[{}]: missing section; a '{}' recipe needs one", s.name, recipe.kind));
+  }
+  for (const KeySpec& k : schema()) {
+    if (!k.required || c.values.contains(k.path) || !key_used_by(k.path, recipe.kind)) continue;
+    const auto section = c.sections.find(k.section());
+    const Origin& origin = section == c.sections.end() ? kWholeFile : section->second;
+    diag.error(origin,
+               fmt::format("{}: missing required key ({}: {})", k.path, type_name(k.type), k.description));
+  }
+}
+
+void check_rules(const Collected& c, const Recipe& recipe, const std::set<std::string>& failed,
+                 Diagnostics& diag) {
+  for (const CrossCheck& rule : cross_checks()) {
+    const bool applicable = std::all_of(rule.keys.begin(), rule.keys.end(), [&](const std::string& k) {
+      return !failed.contains(k) && key_used_by(k, recipe.kind);
+    });
+    if (!applicable) continue;
+    const std::string problem = rule.check(recipe);
+    if (problem.empty()) continue;
+    // Blame the first key the user wrote; if all are defaults, the file as a whole.
+    const auto set = std::find_if(rule.keys.begin(), rule.keys.end(),
+                                  [&](const std::string& k) { return c.values.contains(k); });
+    diag.error(set == rule.keys.end() ? kWholeFile : c.values.at(*set).origin, problem);
+  }
+}
+
+toml::table read_document(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw RecipeError({path + ": cannot open the recipe file"});
+  std::ostringstream content;
+  content << in.rdbuf();
+  try {
+    return toml::parse(content.str(), path);
+  } catch (const toml::parse_error& e) {
+    const auto& begin = e.source().begin;
+    throw RecipeError({fmt::format("{}:{}: invalid TOML (column {}): {}", path, begin.line, begin.column,
+                                   e.description())});
+  }
+}
+
+// ---- Printing ---------------------------------------------------------------
+
+// The keys of one section, with their unit comments lined up; a long line
+// (a description, say) is left out of the alignment rather than pushing
+// every comment far to the right.
+void print_section_keys(std::string& out, const Recipe& recipe, const std::string& section) {
+  constexpr std::size_t kLongLine = 40;
+  std::vector<std::pair<std::string, std::string>> lines;  // assignment, unit
+  std::size_t width = 0;
+  for (const KeySpec& k : schema()) {
+    if (k.section() != section) continue;
+    lines.emplace_back(k.name() + " = " + format_value(k.get(recipe)), k.unit);
+    if (lines.back().first.size() <= kLongLine) width = std::max(width, lines.back().first.size());
+  }
+  for (const auto& [assignment, unit] : lines) out += fmt::format("{:<{}}  # {}\n", assignment, width, unit);
+}
+
+}  // namespace
+
+RecipeError::RecipeError(std::vector<std::string> messages)
+    : std::runtime_error(join_lines(messages)), messages_(std::move(messages)) {}
+
+Recipe load_recipe(const std::string& path, const std::vector<std::string>& overrides) {
+  const toml::table doc = read_document(path);
+  Diagnostics diag(path);
+  Collected collected;
+  collect_file(doc, collected, diag);
+  for (std::size_t i = 0; i < overrides.size(); ++i)
+    collect_override(static_cast<int>(i), overrides[i], collected, diag);
+
+  Recipe recipe;
+  recipe.path = path;
+  const std::set<std::string> failed = apply_values(collected, recipe, diag);
+  recipe.material.projectile = recipe.material.grain;
+  check_structure(collected, recipe, diag);
+  check_rules(collected, recipe, failed, diag);
+  diag.throw_if_any();
+  return recipe;
+}
+
+std::string resolved_toml(const Recipe& recipe) {
+  std::string out = "# Resolved recipe";
+  if (!recipe.path.empty()) out += " " + recipe.path;
+  out += ": every key, defaults filled in; units in the comments.\n";
+  print_section_keys(out, recipe, "");
+  for (const SectionSpec& s : sections()) {
+    if (!s.used_by(recipe.kind)) continue;
+    out += "\n[" + s.name + "]\n";
+    print_section_keys(out, recipe, s.name);
+  }
+  return out;
+}
+
+}  // namespace crater::recipe

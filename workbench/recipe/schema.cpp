@@ -1,1 +1,555 @@
-// placeholder
+#include "recipe/schema.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <type_traits>
+#include <utility>
+
+#include "core/particles.hpp"
+#include "recipe/recipe.hpp"
+
+namespace crater::recipe {
+
+namespace {
+
+// ---- Binding keys to Recipe fields -----------------------------------------
+// A key names its field by a chain of member pointers, e.g.
+// field<&Recipe::bed, &sim::BedSpec::width>(r) is r.bed.width. The getter and
+// setter are then plain functions, and the default is read from a
+// default-constructed Recipe, so no default is typed twice.
+
+template <auto... Members, class R>
+auto& field(R& recipe) {
+  return (recipe.*....*Members);
+}
+
+template <auto... Members>
+using FieldType = std::remove_cvref_t<decltype(field<Members...>(std::declval<Recipe&>()))>;
+
+template <class F>
+Value to_value(const F& x) {
+  if constexpr (std::is_same_v<F, bool> || std::is_same_v<F, double> || std::is_same_v<F, std::string>)
+    return x;
+  else
+    return static_cast<std::int64_t>(x);  // int, std::uint64_t: checked ranges keep them in int64
+}
+
+template <class F>
+void assign(F& target, const Value& v) {
+  if constexpr (std::is_same_v<F, bool> || std::is_same_v<F, double> || std::is_same_v<F, std::string>)
+    target = std::get<F>(v);
+  else
+    target = static_cast<F>(std::get<std::int64_t>(v));
+}
+
+template <auto... Members>
+Value get_field(const Recipe& r) {
+  return to_value(field<Members...>(r));
+}
+
+template <auto... Members>
+void set_field(Recipe& r, const Value& v) {
+  assign(field<Members...>(r), v);
+}
+
+template <class F>
+constexpr ValueType value_type_of() {
+  if constexpr (std::is_same_v<F, bool>)
+    return ValueType::Boolean;
+  else if constexpr (std::is_integral_v<F>)
+    return ValueType::Integer;
+  else if constexpr (std::is_floating_point_v<F>)
+    return ValueType::Float;
+  else
+    return ValueType::String;
+}
+
+// Units of the grain system (constexpr, so usable before static initialisation).
+constexpr std::string_view kDimensionless = "-";
+constexpr std::string_view kLength = "d_g";
+constexpr std::string_view kTime = "sqrt(d_g/g)";
+constexpr std::string_view kRate = "sqrt(g/d_g)";
+constexpr std::string_view kSpeed = "sqrt(g d_g)";
+constexpr std::string_view kStiffness = "m_g g/d_g";  // also force per unit width
+constexpr std::string_view kMass = "m_g";
+constexpr std::string_view kEnergy = "m_g g d_g";
+
+// Builds one schema entry: key<members...>(path, description), then the
+// optional .unit(...), .range(...), .choices(...) (an enum), .required().
+class KeyBuilder {
+ public:
+  KeyBuilder(KeySpec spec, bool int_field) : spec_(std::move(spec)), int_field_(int_field) {}
+
+  KeyBuilder& unit(std::string_view unit) {
+    spec_.unit = std::string(unit);
+    return *this;
+  }
+  KeyBuilder& range(Range range) {
+    spec_.range = range;
+    return *this;
+  }
+  KeyBuilder& choices(std::vector<std::string> choices) {
+    spec_.type = ValueType::Enum;
+    spec_.choices = std::move(choices);
+    return *this;
+  }
+  KeyBuilder& required() {
+    spec_.required = true;
+    return *this;
+  }
+
+  operator KeySpec() const {  // NOLINT(google-explicit-constructor): reads as a table
+    KeySpec spec = spec_;
+    // TOML integers are int64; an int field needs its narrower bound spelled out.
+    if (int_field_ && !spec.range.max)
+      spec.range.max = Bound{static_cast<double>(std::numeric_limits<int>::max()), true};
+    return spec;
+  }
+
+ private:
+  KeySpec spec_;
+  bool int_field_;
+};
+
+template <auto... Members>
+KeyBuilder key(std::string path, std::string description) {
+  using F = FieldType<Members...>;
+  KeySpec k;
+  k.path = std::move(path);
+  k.type = value_type_of<F>();
+  k.unit = std::string(kDimensionless);
+  k.default_value = get_field<Members...>(Recipe{});
+  k.description = std::move(description);
+  k.get = &get_field<Members...>;
+  k.set = &set_field<Members...>;
+  return KeyBuilder(std::move(k), std::is_same_v<F, int>);
+}
+
+Range greater_than(double x) { return {Bound{x, false}, {}}; }
+Range at_least(double x) { return {Bound{x, true}, {}}; }
+Range positive() { return greater_than(0.0); }
+Range non_negative() { return at_least(0.0); }
+
+using sim::BedSpec;
+using sim::ContactLaw;
+using sim::Effects;
+using sim::Material;
+using sim::PreparationProtocol;
+
+std::vector<KeySpec> top_level_keys() {
+  return {
+      // Add "impact" to the choices here, with its sections.
+      key<&Recipe::kind>("kind", "what the recipe makes: \"bed\" prepares a granular bed").choices({"bed"}),
+      key<&Recipe::name>("name", "short name of the recipe, used to name its outputs").required(),
+      key<&Recipe::description>("description", "one line saying what the recipe is for"),
+  };
+}
+
+std::vector<KeySpec> bed_keys() {
+  return {
+      key<&Recipe::bed, &BedSpec::n_grains>("bed.n_grains", "number of free grains poured into the container")
+          .range(at_least(1)),
+      key<&Recipe::bed, &BedSpec::width>("bed.width", "container width, periodic in x")
+          .unit(kLength)
+          .range(positive()),
+      key<&Recipe::bed, &BedSpec::diameter_min>(
+          "bed.diameter_min", "smallest grain diameter (diameters are uniform in [min, max])")
+          .unit(kLength)
+          .range(positive()),
+      key<&Recipe::bed, &BedSpec::diameter_max>("bed.diameter_max", "largest grain diameter")
+          .unit(kLength)
+          .range(positive()),
+      key<&Recipe::bed, &BedSpec::floor_diameter>("bed.floor_diameter",
+                                                  "diameter of the fixed grains forming the floor")
+          .unit(kLength)
+          .range(positive()),
+      key<&Recipe::bed, &BedSpec::insertion>(
+          "bed.insertion", "initial placement: jittered triangular lattice or random non-overlapping")
+          .choices({"lattice", "random"}),
+      key<&Recipe::bed, &BedSpec::insertion_packing>("bed.insertion_packing",
+                                                     "target packing fraction of the random insertion region")
+          .range({Bound{0.0, false}, Bound{1.0, true}}),
+      key<&Recipe::bed, &BedSpec::seed>("bed.seed", "seed of the random number generator")
+          .range(non_negative()),
+  };
+}
+
+std::vector<KeySpec> material_keys() {
+  return {
+      key<&Recipe::material, &Material::grain, &ContactLaw::kn>("material.kn", "normal contact stiffness k_n")
+          .unit(kStiffness)
+          .range(positive()),
+      key<&Recipe::material, &Material::grain, &ContactLaw::kt>("material.kt",
+                                                                "tangential contact stiffness k_t")
+          .unit(kStiffness)
+          .range(non_negative()),
+      key<&Recipe::material, &Material::grain, &ContactLaw::gamma_n>("material.gamma_n",
+                                                                     "normal damping rate gamma_n")
+          .unit(kRate)
+          .range(non_negative()),
+      key<&Recipe::material, &Material::grain, &ContactLaw::gamma_t>("material.gamma_t",
+                                                                     "tangential damping rate gamma_t")
+          .unit(kRate)
+          .range(non_negative()),
+      key<&Recipe::material, &Material::grain, &ContactLaw::mu>("material.mu", "Coulomb friction coefficient")
+          .range(non_negative()),
+  };
+}
+
+std::vector<KeySpec> preparation_keys() {
+  using P = PreparationProtocol;
+  const std::string dt_text = fmt::format(
+      "integration time step; at most {} t_c of the lightest grain contact", sim::kMaxTimeStepFraction);
+  return {
+      key<&Recipe::preparation, &P::dt>("preparation.dt", dt_text).unit(kTime).range(positive()),
+      key<&Recipe::preparation, &P::pour_time>("preparation.pour_time",
+                                               "duration of the free pour under gravity")
+          .unit(kTime)
+          .range(non_negative()),
+      key<&Recipe::preparation, &P::compaction>(
+          "preparation.compaction", "compact the poured bed with a rough wall: press, shear, tap"),
+      key<&Recipe::preparation, &P::wall_pressure>("preparation.wall_pressure",
+                                                   "load on the rough wall per unit width")
+          .unit(kStiffness)
+          .range(non_negative()),
+      key<&Recipe::preparation, &P::wall_mass>("preparation.wall_mass",
+                                               "inertia of the wall's vertical motion")
+          .unit(kMass)
+          .range(positive()),
+      key<&Recipe::preparation, &P::press_time>("preparation.press_time", "pressing before shearing")
+          .unit(kTime)
+          .range(non_negative()),
+      key<&Recipe::preparation, &P::shear_velocity>(
+          "preparation.shear_velocity", "horizontal wall speed while shearing (sign gives direction)")
+          .unit(kSpeed),
+      key<&Recipe::preparation, &P::shear_time>("preparation.shear_time", "duration of the shearing")
+          .unit(kTime)
+          .range(non_negative()),
+      key<&Recipe::preparation, &P::taps>("preparation.taps", "number of taps of the wall")
+          .range(non_negative()),
+      key<&Recipe::preparation, &P::tap_amplitude>("preparation.tap_amplitude", "lift of each tap")
+          .unit(kLength)
+          .range(non_negative()),
+      key<&Recipe::preparation, &P::tap_period>("preparation.tap_period",
+                                                "duration of one tap: lift, drop and settle")
+          .unit(kTime)
+          .range(positive()),
+      key<&Recipe::preparation, &P::relax_drag>(
+          "preparation.relax_drag", "background drag rate while the bed settles after the wall is removed")
+          .unit(kRate)
+          .range(non_negative()),
+      key<&Recipe::preparation, &P::relax_drag_time>("preparation.relax_drag_time", "how long the drag acts")
+          .unit(kTime)
+          .range(non_negative()),
+      key<&Recipe::preparation, &P::ke_threshold>(
+          "preparation.ke_threshold", "the bed is at rest once the kinetic energy per grain is below this")
+          .unit(kEnergy)
+          .range(positive()),
+      key<&Recipe::preparation, &P::max_relax_time>("preparation.max_relax_time",
+                                                    "give up waiting for rest (and say so) after this long")
+          .unit(kTime)
+          .range(non_negative()),
+  };
+}
+
+std::vector<KeySpec> effects_keys() {
+  return {
+      key<&Recipe::effects, &Effects::gravity>(
+          "effects.gravity", "gravity on the free grains (bed preparation always turns it on)"),
+      key<&Recipe::effects, &Effects::normal_damping>("effects.normal_damping",
+                                                      "normal dashpot -gamma_n m_eff v_n"),
+      key<&Recipe::effects, &Effects::friction>("effects.friction",
+                                                "Cundall-Strack tangential spring with Coulomb cap mu |F_n|"),
+      key<&Recipe::effects, &Effects::tangential_damping>(
+          "effects.tangential_damping", "tangential dashpot -gamma_t m_eff v_t (only with friction)"),
+      key<&Recipe::effects, &Effects::energy_ledger>(
+          "effects.energy_ledger",
+          "track dissipation and stored energy per channel (bed preparation turns it off)"),
+  };
+}
+
+std::vector<KeySpec> output_keys() {
+  return {
+      key<&Recipe::progress_interval>("output.progress_interval",
+                                      "wall-clock seconds between progress lines in a non-interactive log")
+          .unit("s")
+          .range(positive()),
+  };
+}
+
+std::vector<KeySpec> build_schema() {
+  std::vector<KeySpec> all;
+  for (auto part :
+       {top_level_keys(), bed_keys(), material_keys(), preparation_keys(), effects_keys(), output_keys()})
+    all.insert(all.end(), std::make_move_iterator(part.begin()), std::make_move_iterator(part.end()));
+  return all;
+}
+
+// ---- Cross-key rules ---------------------------------------------------------
+
+std::string check_diameter_order(const Recipe& r) {
+  if (r.bed.diameter_min <= r.bed.diameter_max) return {};
+  return fmt::format("bed.diameter_min = {}: must be <= bed.diameter_max = {} [d_g]",
+                     format_double(r.bed.diameter_min), format_double(r.bed.diameter_max));
+}
+
+// The lightest grain sets the shortest collision time; a bed recipe's only
+// law is the grain law, so it stands in for the projectile too.
+std::string check_stable_time_step(const Recipe& r) {
+  const double radius = 0.5 * r.bed.diameter_min;
+  const double lightest_mass = sim::kGrainDensity * std::numbers::pi * radius * radius;
+  try {
+    sim::check_time_step(Material{r.material.grain, r.material.grain}, lightest_mass, r.preparation.dt);
+  } catch (const sim::TimeStepError& e) {
+    return fmt::format("preparation.dt = {}: {}", format_double(r.preparation.dt), e.what());
+  }
+  return {};
+}
+
+// ---- Text --------------------------------------------------------------------
+
+std::string format_bound(double x, ValueType type) {
+  if (type == ValueType::Integer) return fmt::format("{}", static_cast<std::int64_t>(x));
+  return fmt::format("{}", x);
+}
+
+std::string quoted_list(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& item : items) out += (out.empty() ? "" : ", ") + quote_toml(item);
+  return out;
+}
+
+const char* raw_type_name(const Value& v) {
+  static constexpr const char* names[] = {"int", "float", "bool", "string"};
+  return names[v.index()];
+}
+
+std::string range_problem(const KeySpec& key) {
+  const bool interval = key.range.min && key.range.max;
+  return fmt::format("must be {}{}{}", interval ? "in " : "", valid_text(key), unit_suffix(key));
+}
+
+std::string markdown_cell(std::string text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
+bool Range::contains(double x) const {
+  if (min && !(min->inclusive ? x >= min->value : x > min->value)) return false;
+  if (max && !(max->inclusive ? x <= max->value : x < max->value)) return false;
+  return !std::isnan(x);
+}
+
+std::string KeySpec::section() const {
+  const auto dot = path.find('.');
+  return dot == std::string::npos ? std::string() : path.substr(0, dot);
+}
+
+std::string KeySpec::name() const {
+  const auto dot = path.find('.');
+  return dot == std::string::npos ? path : path.substr(dot + 1);
+}
+
+bool SectionSpec::used_by(std::string_view kind) const {
+  return std::find(kinds.begin(), kinds.end(), kind) != kinds.end();
+}
+
+const std::vector<KeySpec>& schema() {
+  static const std::vector<KeySpec> keys = build_schema();
+  return keys;
+}
+
+const std::vector<SectionSpec>& sections() {
+  static const std::vector<SectionSpec> all = {
+      // name, kinds that use it, required
+      {"bed", {"bed"}, true},      {"material", {"bed"}, false}, {"preparation", {"bed"}, false},
+      {"effects", {"bed"}, false}, {"output", {"bed"}, false},
+  };
+  return all;
+}
+
+const std::vector<CrossCheck>& cross_checks() {
+  static const std::vector<CrossCheck> all = {
+      {{"bed.diameter_min", "bed.diameter_max"}, &check_diameter_order},
+      {{"preparation.dt", "bed.diameter_min", "material.kn", "material.gamma_n"}, &check_stable_time_step},
+  };
+  return all;
+}
+
+const KeySpec* find_key(std::string_view path) {
+  const auto& keys = schema();
+  const auto it = std::find_if(keys.begin(), keys.end(), [&](const KeySpec& k) { return k.path == path; });
+  return it == keys.end() ? nullptr : &*it;
+}
+
+const SectionSpec* find_section(std::string_view name) {
+  const auto& all = sections();
+  const auto it = std::find_if(all.begin(), all.end(), [&](const SectionSpec& s) { return s.name == name; });
+  return it == all.end() ? nullptr : &*it;
+}
+
+std::string type_name(ValueType type) {
+  switch (type) {
+    case ValueType::Integer:
+      return "int";
+    case ValueType::Float:
+      return "float";
+    case ValueType::Boolean:
+      return "bool";
+    case ValueType::String:
+      return "string";
+    case ValueType::Enum:
+      return "enum";
+  }
+  return "?";
+}
+
+std::string valid_text(const KeySpec& key) {
+  switch (key.type) {
+    case ValueType::Boolean:
+      return "true, false";
+    case ValueType::String:
+      return "any";
+    case ValueType::Enum:
+      return quoted_list(key.choices);
+    case ValueType::Integer:
+    case ValueType::Float:
+      break;
+  }
+  const auto& [min, max] = key.range;
+  if (min && max)
+    return fmt::format("{}{}, {}{}", min->inclusive ? "[" : "(", format_bound(min->value, key.type),
+                       format_bound(max->value, key.type), max->inclusive ? "]" : ")");
+  if (min) return fmt::format("{} {}", min->inclusive ? ">=" : ">", format_bound(min->value, key.type));
+  if (max) return fmt::format("{} {}", max->inclusive ? "<=" : "<", format_bound(max->value, key.type));
+  return "any";
+}
+
+std::string unit_suffix(const KeySpec& key) {
+  return key.unit.empty() || key.unit == "-" ? std::string() : " [" + key.unit + "]";
+}
+
+std::string format_double(double x) {
+  // fmt's "{}" is the shortest text that reads back to the same double; TOML
+  // needs a '.' or an exponent to read it as a float rather than an integer.
+  std::string s = fmt::format("{}", x);
+  if (std::isfinite(x) && s.find_first_of(".eE") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string quote_toml(std::string_view text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+          out += fmt::format("\\u{:04X}", static_cast<unsigned>(static_cast<unsigned char>(c)));
+        else
+          out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string format_value(const Value& value) {
+  struct Formatter {
+    std::string operator()(std::int64_t x) const { return fmt::format("{}", x); }
+    std::string operator()(double x) const { return format_double(x); }
+    std::string operator()(bool x) const { return x ? "true" : "false"; }
+    std::string operator()(const std::string& x) const { return quote_toml(x); }
+  };
+  return std::visit(Formatter{}, value);
+}
+
+std::optional<Value> check_value(const KeySpec& key, const Value& raw, std::string& problem) {
+  const auto mismatch = [&]() -> std::optional<Value> {
+    const std::string choices = key.type == ValueType::Enum ? " (one of " + valid_text(key) + ")" : "";
+    problem = fmt::format("expected {}{}, got {}", type_name(key.type), choices, raw_type_name(raw));
+    return std::nullopt;
+  };
+  Value value = raw;
+  switch (key.type) {
+    case ValueType::Integer:
+      if (!std::holds_alternative<std::int64_t>(raw)) return mismatch();
+      break;
+    case ValueType::Float:
+      // An integer literal is a fine float (width = 40); not the other way round.
+      if (const auto* i = std::get_if<std::int64_t>(&raw))
+        value = static_cast<double>(*i);
+      else if (!std::holds_alternative<double>(raw))
+        return mismatch();
+      if (!std::isfinite(std::get<double>(value))) {
+        problem = "must be a finite number" + unit_suffix(key);
+        return std::nullopt;
+      }
+      break;
+    case ValueType::Boolean:
+      if (!std::holds_alternative<bool>(raw)) return mismatch();
+      return value;
+    case ValueType::String:
+      if (!std::holds_alternative<std::string>(raw)) return mismatch();
+      return value;
+    case ValueType::Enum: {
+      const auto* s = std::get_if<std::string>(&raw);
+      if (!s) return mismatch();
+      if (std::find(key.choices.begin(), key.choices.end(), *s) == key.choices.end()) {
+        problem = "must be one of " + valid_text(key);
+        return std::nullopt;
+      }
+      return value;
+    }
+  }
+  const double x = std::holds_alternative<double>(value) ? std::get<double>(value)
+                                                         : static_cast<double>(std::get<std::int64_t>(value));
+  if (!key.range.contains(x)) {
+    problem = range_problem(key);
+    return std::nullopt;
+  }
+  return value;
+}
+
+std::string key_reference_markdown() {
+  std::string out =
+      "| key | type | unit | default | valid | description |\n"
+      "|-----|------|------|---------|-------|-------------|\n";
+  for (const KeySpec& k : schema()) {
+    const std::string def = k.required ? "required" : fmt::format("`{}`", format_value(k.default_value));
+    out +=
+        fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", k.path, type_name(k.type), markdown_cell(k.unit),
+                    markdown_cell(def), markdown_cell(valid_text(k)), markdown_cell(k.description));
+  }
+  return out;
+}
+
+}  // namespace crater::recipe

@@ -1,0 +1,140 @@
+#include "bed_runner.hpp"
+
+#include <fmt/core.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include "cli/atomic_file.hpp"
+#include "cli/json_writer.hpp"
+#include "cli/progress.hpp"
+
+namespace crater::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+JsonObject diagnostics_json(const sim::BedDiagnostics& d) {
+  JsonObject o;
+  o.add("n_grains", d.n_grains)
+      .add("packing_fraction_bulk", d.packing_bulk)
+      .add("coordination_mean", d.coordination)
+      .add("coordination_nonrattlers", d.coordination_nonrattlers)
+      .add("surface_height", d.surface_height)
+      .add("surface_roughness", d.surface_roughness)
+      .add("kinetic_energy_per_grain", d.kinetic_per_grain)
+      .add("max_overlap", d.max_overlap)
+      .add("reached_rest", d.reached_rest)
+      .add("packing_profile_height", d.packing_height)
+      .add("packing_profile", d.packing_profile);
+  return o;
+}
+
+std::string profile_csv(const sim::BedDiagnostics& d) {
+  std::string s = "height,packing_fraction\n";
+  for (std::size_t b = 0; b < d.packing_profile.size(); ++b)
+    s += fmt::format("{},{}\n", d.packing_height[b], d.packing_profile[b]);
+  return s;
+}
+
+}  // namespace
+
+std::string bed_cache_key(const recipe::Recipe& r) {
+  recipe::Recipe shape = r;
+  shape.name = "bed";
+  shape.description.clear();
+  shape.progress_interval = 5.0;
+  shape.path.clear();
+  return sim::content_hash(recipe::resolved_toml(shape));
+}
+
+fs::path bed_cache_path(const fs::path& cache_dir, const recipe::Recipe& r) {
+  return cache_dir / "beds" / (bed_cache_key(r) + ".bed");
+}
+
+sim::BedFile obtain_bed(const recipe::Recipe& r, const fs::path& cache_dir, bool* from_cache,
+                        bool* interrupted) {
+  *from_cache = false;
+  *interrupted = false;
+  const fs::path cached = bed_cache_path(cache_dir, r);
+  if (fs::exists(cached)) {
+    try {
+      sim::BedFile bed = sim::read_bed_file(cached.string());
+      *from_cache = true;
+      std::fprintf(stderr, "bed: reusing %s\n", cached.c_str());
+      return bed;
+    } catch (const sim::BedFileError& e) {
+      // A damaged cache entry is not fatal: say so and prepare afresh.
+      std::fprintf(stderr, "bed: ignoring damaged cache entry (%s)\n", e.what());
+    }
+  }
+  std::fprintf(stderr, "bed: preparing %d grains in a container %g wide\n", r.bed.n_grains,
+               r.bed.width);
+  Progress progress(sim::planned_duration(r.preparation), r.progress_interval);
+  const auto start = std::chrono::steady_clock::now();
+  sim::PreparedBed prepared = sim::prepare_bed(
+      r.bed, r.preparation, r.material, r.effects,
+      [&](const std::string& phase, const sim::World& w) {
+        return progress.update(phase, w.time(), w.steps());
+      });
+  progress.finish();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  sim::BedFile bed{prepared.world.state(), prepared.world.config().box, recipe::resolved_toml(r), ""};
+  if (prepared.interrupted) {
+    *interrupted = true;
+    return bed;
+  }
+  JsonObject summary = diagnostics_json(prepared.diagnostics);
+  summary.add("simulated_time", prepared.world.time())
+      .add("steps", static_cast<unsigned long long>(prepared.world.steps()))
+      .add("wall_seconds", wall);
+  bed.summary = summary.str();
+  ensure_writable_dir(cached.parent_path());
+  sim::write_bed_file(cached.string(), bed);
+  return bed;
+}
+
+BedRunResult run_bed_recipe(const recipe::Recipe& r, const fs::path& run_dir,
+                            const fs::path& cache_dir) {
+  BedRunResult result;
+  ensure_writable_dir(run_dir);
+  write_text_atomic(run_dir / "recipe.resolved.toml", recipe::resolved_toml(r));
+  const auto start = std::chrono::steady_clock::now();
+  sim::BedFile bed = obtain_bed(r, cache_dir, &result.from_cache, &result.interrupted);
+  if (result.interrupted) return result;  // nothing half-made is left behind
+  result.bed_file = run_dir / "bed.bed";
+  sim::write_bed_file(result.bed_file.string(), bed);
+
+  // Re-measure from the stored state, so a cached bed reports the same numbers.
+  sim::WorldConfig cfg;
+  cfg.box = bed.box;
+  cfg.material = r.material;
+  cfg.dt = r.preparation.dt;
+  sim::World world(cfg);
+  world.restore(bed.state);
+  world.rebuild_neighbours();
+  sim::BedDiagnostics d = sim::measure_bed(world);
+  d.reached_rest = d.kinetic_per_grain < r.preparation.ke_threshold;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  JsonObject summary;
+  summary.add("recipe", r.name).add("kind", r.kind).add("status", "completed");
+  summary.add("bed", diagnostics_json(d));
+  summary.add("from_cache", result.from_cache)
+      .add("bed_cache_key", bed_cache_key(r))
+      .add("simulated_time", bed.state.time)
+      .add("steps", static_cast<unsigned long long>(bed.state.steps))
+      .add("wall_seconds", wall)
+      .add_json("preparation", bed.summary);
+  write_text_atomic(run_dir / "packing_profile.csv", profile_csv(d));
+  write_text_atomic(run_dir / "summary.json", summary.str() + "\n");
+  std::fprintf(stderr,
+               "bed: %d grains, packing %.4f (bulk), coordination %.2f, surface %.2f ± %.2f, "
+               "kinetic energy %.2e per grain%s\n",
+               d.n_grains, d.packing_bulk, d.coordination, d.surface_height, d.surface_roughness,
+               d.kinetic_per_grain, d.reached_rest ? "" : " (NOT at rest: max_relax_time reached)");
+  return result;
+}
+
+}  // namespace crater::cli

@@ -1,0 +1,33 @@
+#pragma once
+// Runs a bed recipe: prepares the bed (or takes it from the cache, keyed by a
+// hash of everything that shapes it) and writes the run folder.
+#include <filesystem>
+#include <string>
+
+#include "io/bed_file.hpp"
+#include "recipe/recipe.hpp"
+
+namespace crater::cli {
+
+struct BedRunResult {
+  bool interrupted = false;
+  bool from_cache = false;
+  std::filesystem::path bed_file;  // in the run folder
+};
+
+// Cache key of a bed: the hash of its resolved recipe without the keys that
+// do not change the bed (name, description, progress interval).
+std::string bed_cache_key(const recipe::Recipe& r);
+std::filesystem::path bed_cache_path(const std::filesystem::path& cache_dir, const recipe::Recipe& r);
+
+// Returns the cached bed for `r` if a valid one exists; otherwise prepares it
+// (showing progress), stores it in the cache, and returns it. `interrupted`
+// is set if the user stopped the preparation.
+sim::BedFile obtain_bed(const recipe::Recipe& r, const std::filesystem::path& cache_dir,
+                        bool* from_cache, bool* interrupted);
+
+// The whole `crater run` of a bed recipe into `run_dir`.
+BedRunResult run_bed_recipe(const recipe::Recipe& r, const std::filesystem::path& run_dir,
+                            const std::filesystem::path& cache_dir);
+
+}  // namespace crater::cli

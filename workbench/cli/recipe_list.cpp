@@ -1,0 +1,35 @@
+#include "recipe_list.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <vector>
+
+#include "recipe/recipe.hpp"
+
+namespace crater::cli {
+
+bool print_recipe_list(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(dir, ec))
+    if (entry.path().extension() == ".toml") files.push_back(entry.path());
+  if (ec) {
+    std::fprintf(stderr, "cannot read recipe folder %s: %s\n", dir.c_str(), ec.message().c_str());
+    return false;
+  }
+  std::sort(files.begin(), files.end());
+  for (const fs::path& f : files) {
+    try {
+      const recipe::Recipe r = recipe::load_recipe(f.string());
+      std::printf("%-28s %-6s %s\n", f.filename().c_str(), r.kind.c_str(), r.description.c_str());
+    } catch (const recipe::RecipeError& e) {
+      std::printf("%-28s ?      (does not load: %s)\n", f.filename().c_str(),
+                  e.messages().empty() ? "?" : e.messages().front().c_str());
+    }
+  }
+  return true;
+}
+
+}  // namespace crater::cli

@@ -1,0 +1,118 @@
+// crater: the command line. Exit codes: 0 success, 2 bad input, 1 run failure.
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cli/atomic_file.hpp"
+#include "cli/bed_runner.hpp"
+#include "cli/progress.hpp"
+#include "cli/recipe_list.hpp"
+#include "io/bed_file.hpp"
+#include "recipe/recipe.hpp"
+
+namespace fs = std::filesystem;
+using namespace crater;
+
+namespace {
+
+constexpr int kOk = 0, kRunFailure = 1, kBadInput = 2;
+
+std::string timestamp() {
+  const std::time_t now = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::localtime(&now));
+  return buf;
+}
+
+fs::path cache_dir() {
+  if (const char* env = std::getenv("CRATER_CACHE")) return env;
+  return "out/cache";
+}
+
+int run(const std::string& path, const std::string& out, const std::vector<std::string>& sets,
+        int jobs) {
+  const recipe::Recipe r = recipe::load_recipe(path, sets);
+  (void)jobs;  // one recipe is one run; -j spreads sweeps (issue 6)
+  const fs::path run_dir = out.empty() ? fs::path("out") / fmt::format("{}-{}", r.name, timestamp())
+                                       : fs::path(out);
+  cli::install_interrupt_handler();
+  std::fprintf(stderr, "run: %s -> %s\n", path.c_str(), run_dir.c_str());
+  const cli::BedRunResult result = cli::run_bed_recipe(r, run_dir, cache_dir());
+  if (result.interrupted) {
+    std::fprintf(stderr,
+                 "run: interrupted; %s holds only the resolved recipe, no partial outputs\n",
+                 run_dir.c_str());
+    return kRunFailure;
+  }
+  std::fprintf(stderr, "run: done, outputs in %s\n", run_dir.c_str());
+  return kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"crater: 2D DEM of low-speed impact cratering in granular media"};
+  app.set_version_flag("--version", std::string("crater ") + CRATER_VERSION);
+  app.require_subcommand(1);
+
+  auto* run_cmd = app.add_subcommand("run", "run a recipe (default: recipes/default.toml)");
+  std::string recipe_path = "recipes/default.toml", out_dir;
+  std::vector<std::string> sets;
+  int jobs = 1;
+  run_cmd->add_option("recipe", recipe_path, "recipe file")->capture_default_str();
+  run_cmd->add_option("--out", out_dir, "run folder (default out/NAME-TIMESTAMP)");
+  run_cmd->add_option("--set", sets, "override a key: --set bed.n_grains=500 (repeatable)");
+  run_cmd->add_option("-j,--jobs", jobs, "runs at a time (sweeps)")->check(CLI::PositiveNumber);
+
+  auto* check_cmd = app.add_subcommand("check", "validate a recipe without running it");
+  std::string check_path;
+  std::vector<std::string> check_sets;
+  check_cmd->add_option("recipe", check_path, "recipe file")->required();
+  check_cmd->add_option("--set", check_sets, "override a key (repeatable)");
+
+  auto* list_cmd = app.add_subcommand("list", "the named experiments in recipes/");
+  std::string list_dir = "recipes";
+  list_cmd->add_option("--dir", list_dir, "folder of recipes")->capture_default_str();
+
+  auto* keys_cmd = app.add_subcommand("keys", "print the reference of every recipe key (Markdown)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kOk : kBadInput;
+  }
+
+  try {
+    if (*run_cmd) return run(recipe_path, out_dir, sets, jobs);
+    if (*check_cmd) {
+      const recipe::Recipe r = recipe::load_recipe(check_path, check_sets);
+      std::printf("%s: ok (%s recipe '%s')\n", check_path.c_str(), r.kind.c_str(), r.name.c_str());
+      return kOk;
+    }
+    if (*list_cmd) return cli::print_recipe_list(list_dir) ? kOk : kBadInput;
+    if (*keys_cmd) {
+      std::printf("%s", recipe::key_reference_markdown().c_str());
+      return kOk;
+    }
+  } catch (const recipe::RecipeError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kBadInput;
+  } catch (const cli::OutputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kBadInput;
+  } catch (const sim::BedFileError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kRunFailure;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kRunFailure;
+  }
+  return kOk;
+}

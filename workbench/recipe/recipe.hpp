@@ -1,0 +1,53 @@
+#pragma once
+// Recipes: TOML files that say what to simulate. A recipe is checked against
+// the schema (schema.hpp) as a whole, and every problem is reported with its
+// file, line, key, bad value and what would be valid, so a run never starts
+// from a half-understood file.
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/contact_law.hpp"
+#include "core/effects.hpp"
+#include "protocols/bed_preparation.hpp"
+#include "recipe/schema.hpp"
+
+namespace crater::recipe {
+
+struct Recipe {
+  std::string path;  // the file it was read from
+  std::string kind = "bed";
+  std::string name;
+  std::string description;
+  sim::BedSpec bed;
+  sim::PreparationProtocol preparation;
+  // [material] sets the grain law; a bed recipe has no projectile, so the
+  // projectile law is a copy of it (the time-step check reads both).
+  sim::Material material;
+  sim::Effects effects;
+  double progress_interval = 5.0;  // wall-clock seconds between progress lines in a log
+};
+
+// Every problem of one recipe, one per line of what():
+//   recipes/x.toml:12: bed.diameter_min = -0.5: must be > 0 [d_g]
+//   recipes/x.toml (--set bed.n_grains=-3): bed.n_grains = -3: must be in [1, 2147483647]
+class RecipeError : public std::runtime_error {
+ public:
+  explicit RecipeError(std::vector<std::string> messages);
+  const std::vector<std::string>& messages() const { return messages_; }
+
+ private:
+  std::vector<std::string> messages_;
+};
+
+// Reads and checks a recipe. `overrides` are "section.key=value" strings from
+// the command line (--set bed.n_grains=500); the value is read as TOML, and
+// as a plain string if it is not valid TOML (--set bed.insertion=random).
+// Throws RecipeError listing every problem found.
+Recipe load_recipe(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// Every key with its value, defaults filled in, grouped by section, each line
+// commented with its unit. load_recipe reads it back to an identical Recipe.
+std::string resolved_toml(const Recipe& recipe);
+
+}  // namespace crater::recipe
