@@ -22,3 +22,7 @@ crater_test(test_recipe)
 target_link_libraries(test_recipe PRIVATE crater_recipe)
 target_compile_definitions(test_recipe PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 crater_test(test_bed_preparation)
+crater_test(test_cli)
+add_dependencies(test_cli crater)
+target_compile_definitions(test_cli PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                            CRATER_EXE="$<TARGET_FILE:crater>")

@@ -28,7 +28,13 @@ class JsonObject {
 
   // Embeds an already-formatted JSON value (for example a stored summary).
   JsonObject& add_json(const std::string& key, const std::string& json) {
-    return raw(key, json.empty() ? "null" : json);
+    if (json.empty()) return raw(key, "null");
+    std::string nested;  // indent its lines to sit one level in
+    for (char c : json) {
+      nested += c;
+      if (c == '\n') nested += "  ";
+    }
+    return raw(key, nested);
   }
 
   std::string str(int indent = 0) const {

@@ -1,0 +1,148 @@
+// The `crater` command as a user meets it: exit codes (0 ok, 2 bad input,
+// 1 run failure), messages that name file, line and key, nothing written on
+// bad input, a resolved recipe and summary in the run folder, and the bed
+// cache reused on the second run.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string output;  // stdout and stderr
+};
+
+Result crater(const std::string& args, const std::string& env = "") {
+  const std::string cmd = "cd " CRATER_SOURCE_DIR " && " + env + " " CRATER_EXE " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (pipe && fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  const int status = pipe ? pclose(pipe) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("crater_cli_test_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST(Cli, VersionAndHelp) {
+  EXPECT_EQ(crater("--version").code, 0);
+  EXPECT_TRUE(contains(crater("--version").output, "crater "));
+  const Result help = crater("--help");
+  EXPECT_EQ(help.code, 0);
+  for (const char* sub : {"run", "check", "list"}) EXPECT_TRUE(contains(help.output, sub));
+  EXPECT_EQ(crater("frobnicate").code, 2);
+}
+
+TEST(Cli, CheckAcceptsShippedRecipes) {
+  for (const char* r : {"recipes/default.toml", "recipes/small_bed.toml", "recipes/bed_preparation.toml"}) {
+    const Result res = crater(std::string("check ") + r);
+    EXPECT_EQ(res.code, 0) << res.output;
+  }
+}
+
+TEST(Cli, BadRecipesExitWithTwoAndNameFileLineKey) {
+  struct Case {
+    const char* file;
+    const char* key;
+    const char* says;
+  };
+  const Case cases[] = {
+      {"unknown_key.toml", "bed.n_grain", "did you mean 'bed.n_grains'"},
+      {"wrong_type.toml", "", "expected"},
+      {"negative_diameter.toml", "bed.diameter_min", "must be > 0"},
+      {"negative_mu.toml", "material.mu", "must be >= 0"},
+      {"packing_above_one.toml", "bed.insertion_packing", "must be"},
+      {"dt_too_large.toml", "preparation.dt", "t_c ="},
+      {"missing_name_and_bed.toml", "name", "missing"},
+      {"invalid_syntax.toml", "", "invalid TOML"},
+  };
+  for (const Case& c : cases) {
+    const fs::path out = scratch(c.file);
+    const Result res = crater(std::string("run tests/recipes/") + c.file + " --out " + out.string());
+    EXPECT_EQ(res.code, 2) << c.file << "\n" << res.output;
+    EXPECT_TRUE(contains(res.output, std::string("tests/recipes/") + c.file + ":")) << res.output;
+    EXPECT_TRUE(contains(res.output, c.key)) << res.output;
+    EXPECT_TRUE(contains(res.output, c.says)) << res.output;
+    EXPECT_FALSE(fs::exists(out)) << "bad input must write nothing: " << c.file;
+  }
+}
+
+TEST(Cli, BadOverrideAndUnwritableOutputAreBadInput) {
+  const Result r = crater("check recipes/default.toml --set bed.width=-1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.output, "--set bed.width=-1")) << r.output;
+  const fs::path file = scratch("a_file");
+  std::ofstream(file.string()) << "x";
+  const Result w = crater("run recipes/default.toml --out " + (file / "run").string());
+  EXPECT_EQ(w.code, 2);
+  EXPECT_TRUE(contains(w.output, "cannot create output folder")) << w.output;
+  EXPECT_EQ(crater("run no/such/recipe.toml").code, 2);
+}
+
+TEST(Cli, RunWritesRunFolderAndReusesTheCachedBed) {
+  const fs::path out1 = scratch("run1"), out2 = scratch("run2"), cache = scratch("cache");
+  const std::string env = "CRATER_CACHE=" + cache.string();
+  const std::string tiny = " --set bed.n_grains=300 --set bed.width=15 --set preparation.taps=1";
+  const Result first = crater("run recipes/default.toml --out " + out1.string() + tiny, env);
+  ASSERT_EQ(first.code, 0) << first.output;
+  for (const char* f : {"recipe.resolved.toml", "summary.json", "bed.bed", "packing_profile.csv"})
+    EXPECT_TRUE(fs::exists(out1 / f)) << f;
+  EXPECT_TRUE(contains(first.output, "preparing 300 grains"));
+  // The resolved recipe is itself a valid recipe with the overrides applied.
+  const Result again = crater("check " + (out1 / "recipe.resolved.toml").string());
+  EXPECT_EQ(again.code, 0) << again.output;
+  std::stringstream resolved;
+  resolved << std::ifstream(out1 / "recipe.resolved.toml").rdbuf();
+  EXPECT_TRUE(contains(resolved.str(), "n_grains = 300"));
+  // Second run: same bed parameters, so the cache answers.
+  const Result second = crater("run recipes/default.toml --out " + out2.string() + tiny, env);
+  ASSERT_EQ(second.code, 0) << second.output;
+  EXPECT_TRUE(contains(second.output, "reusing")) << second.output;
+  std::stringstream summary;
+  summary << std::ifstream(out2 / "summary.json").rdbuf();
+  EXPECT_TRUE(contains(summary.str(), "\"from_cache\": true"));
+  // Changing a key that shapes the bed misses the cache.
+  const Result third = crater("run recipes/default.toml --out " + scratch("run3").string() + tiny +
+                                  " --set bed.seed=7",
+                              env);
+  EXPECT_TRUE(contains(third.output, "preparing")) << third.output;
+}
+
+TEST(Cli, InterruptLeavesNoPartialOutputs) {
+  const fs::path out = scratch("interrupted");
+  const std::string cmd = std::string("cd " CRATER_SOURCE_DIR " && (CRATER_CACHE=") +
+                          scratch("cache_int").string() + " " CRATER_EXE " run recipes/small_bed.toml --out " +
+                          out.string() + " >/dev/null 2>&1 & pid=$!; sleep 1.5; kill -INT $pid; wait $pid)";
+  const int status = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  EXPECT_TRUE(fs::exists(out / "recipe.resolved.toml"));
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  EXPECT_FALSE(fs::exists(out / "bed.bed"));
+  for (const auto& e : fs::recursive_directory_iterator(out))
+    EXPECT_NE(e.path().extension(), ".part") << e.path();
+}
+
+TEST(Cli, ListShowsEveryRecipeWithItsDescription) {
+  const Result r = crater("list");
+  EXPECT_EQ(r.code, 0);
+  for (const char* f : {"default.toml", "small_bed.toml", "bed_preparation.toml"})
+    EXPECT_TRUE(contains(r.output, f)) << r.output;
+  EXPECT_TRUE(contains(r.output, "20,000 grains"));
+}
