@@ -7,6 +7,8 @@ add_library(crater_sim
   core/world.cpp
   io/bed_file.cpp
   protocols/bed_preparation.cpp
+  protocols/surface.cpp
+  protocols/impact.cpp
 )
 target_include_directories(crater_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crater_sim PRIVATE crater_warnings)

@@ -26,3 +26,4 @@ crater_test(test_cli)
 add_dependencies(test_cli crater)
 target_compile_definitions(test_cli PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                             CRATER_EXE="$<TARGET_FILE:crater>")
+crater_test(test_impact)

@@ -283,9 +283,33 @@ TEST(Recipe, PackingAboveOneIsRefused) {
 }
 
 TEST(Recipe, BadEnumListsTheChoices) {
-  const std::string msg = error_of(shipped("small_bed.toml"), {"bed.insertion=grid", "kind=impact"});
+  const std::string msg = error_of(shipped("small_bed.toml"), {"bed.insertion=grid", "kind=splash"});
   EXPECT_TRUE(Contains(msg, "bed.insertion = \"grid\": must be one of \"lattice\", \"random\""));
-  EXPECT_TRUE(Contains(msg, "kind = \"impact\": must be one of \"bed\""));
+  EXPECT_TRUE(Contains(msg, "kind = \"splash\": must be one of \"bed\", \"impact\""));
+}
+
+TEST(Recipe, ImpactRecipesLoadAndNameTheirBed) {
+  const crater::recipe::Recipe r = crater::recipe::load_recipe(shipped("small_impact.toml"));
+  EXPECT_EQ(r.kind, "impact");
+  EXPECT_NE(r.bed_recipe.find("small_bed.toml"), std::string::npos);
+  EXPECT_EQ(r.material.projectile.mu, r.ball_mu);
+  EXPECT_EQ(r.impact.diameter, 10.0);
+  // The resolved recipe reads back the same.
+  const crater::recipe::Recipe again = crater::recipe::load_recipe(shipped("fig2_energy_partition.toml"));
+  EXPECT_EQ(again.impact.v0, 13.85);
+}
+
+TEST(Recipe, ImpactWithBadBedOrStepIsRefused) {
+  const std::string missing = error_of(shipped("small_impact.toml"), {"impact.bed_recipe=\"nope.toml\""});
+  EXPECT_TRUE(Contains(missing, "impact.bed_recipe = \"nope.toml\": does not load")) << missing;
+  const std::string wrong_kind =
+      error_of(shipped("small_impact.toml"), {"impact.bed_recipe=\"fig2_energy_partition.toml\""});
+  EXPECT_TRUE(Contains(wrong_kind, "not a bed recipe")) << wrong_kind;
+  const std::string dt = error_of(shipped("small_impact.toml"), {"run.dt=0.001"});
+  EXPECT_TRUE(Contains(dt, "run.dt = 0.001")) << dt;
+  EXPECT_TRUE(Contains(dt, "t_c =")) << dt;
+  const std::string stray = error_of(shipped("small_impact.toml"), {"bed.n_grains=5"});
+  EXPECT_TRUE(Contains(stray, "not part of a 'impact' recipe")) << stray;
 }
 
 TEST(Recipe, DiameterMinAboveMaxIsRefused) {

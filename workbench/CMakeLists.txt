@@ -15,6 +15,7 @@ add_library(crater_cli
   cli/atomic_file.cpp
   cli/progress.cpp
   cli/bed_runner.cpp
+  cli/impact_runner.cpp
   cli/recipe_list.cpp
 )
 target_include_directories(crater_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,4 +1,5 @@
 #include "bed_preparation.hpp"
+#include "surface.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -187,29 +188,10 @@ BedDiagnostics measure_bed(const World& world) {
   const Particles& p = world.particles();
   const Box& box = world.config().box;
   BedDiagnostics d;
-  // Surface: the top of the highest grain in each 1-wide column.
-  const int columns = std::max(1, static_cast<int>(std::floor(box.width)));
-  const double column_width = box.width / columns;
-  std::vector<double> top(static_cast<std::size_t>(columns), -HUGE_VAL);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] != Kind::Grain) continue;
-    ++d.n_grains;
-    const auto c = static_cast<std::size_t>(
-        std::clamp(static_cast<int>((p.x[i] - box.x_min) / column_width), 0, columns - 1));
-    top[c] = std::max(top[c], p.y[i] + p.radius[i]);
-  }
-  double sum = 0.0, sum2 = 0.0;
-  int filled = 0;
-  for (double t : top) {
-    if (!std::isfinite(t)) continue;
-    sum += t;
-    sum2 += t * t;
-    ++filled;
-  }
-  if (filled > 0) {
-    d.surface_height = sum / filled;
-    d.surface_roughness = std::sqrt(std::max(0.0, sum2 / filled - d.surface_height * d.surface_height));
-  }
+  for (Kind k : p.kind) d.n_grains += k == Kind::Grain ? 1 : 0;
+  const SurfaceStats surface = surface_stats(surface_profile(p, box), box);
+  d.surface_height = surface.mean;
+  d.surface_roughness = surface.roughness;
   // Packing fraction per 5-wide horizontal bin, each disk counted in the bin
   // of its centre, and in the bulk slab away from floor and surface.
   const double y_floor = floor_top(p);

@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <filesystem>
 #include <set>
 #include <sstream>
 #include <string_view>
@@ -403,10 +404,22 @@ Recipe load_recipe(const std::string& path, const std::vector<std::string>& over
   recipe.path = path;
   const std::set<std::string> failed = apply_values(collected, recipe, diag);
   recipe.material.projectile = recipe.material.grain;
+  if (recipe.kind == "impact") {
+    recipe.material.projectile.mu = recipe.ball_mu;
+    recipe.bed_recipe = resolve_bed_recipe(recipe);
+  }
   check_structure(collected, recipe, diag);
   check_rules(collected, recipe, failed, diag);
   diag.throw_if_any();
   return recipe;
+}
+
+std::string resolve_bed_recipe(const Recipe& r) {
+  namespace fs = std::filesystem;
+  const fs::path given(r.bed_recipe);
+  if (given.empty() || given.is_absolute()) return r.bed_recipe;
+  const fs::path beside = (fs::path(r.path).parent_path() / given).lexically_normal();
+  return fs::exists(beside) ? beside.string() : r.bed_recipe;
 }
 
 std::string resolved_toml(const Recipe& recipe) {

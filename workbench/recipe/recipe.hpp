@@ -10,6 +10,7 @@
 #include "core/contact_law.hpp"
 #include "core/effects.hpp"
 #include "protocols/bed_preparation.hpp"
+#include "protocols/impact.hpp"
 #include "recipe/schema.hpp"
 
 namespace crater::recipe {
@@ -26,7 +27,18 @@ struct Recipe {
   sim::Material material;
   sim::Effects effects;
   double progress_interval = 5.0;  // wall-clock seconds between progress lines in a log
+  // An impact recipe: the bed it strikes (a bed recipe, found relative to
+  // this recipe's folder, else to the working folder), the ball, and when to
+  // stop. The ball–grain friction becomes material.projectile.mu.
+  std::string bed_recipe;
+  sim::ImpactSpec impact;
+  double ball_mu = 0.5;
+  sim::ImpactControl run;
 };
+
+// Where an impact recipe's bed recipe is: beside the recipe if it exists
+// there, else as written (relative to the working folder).
+std::string resolve_bed_recipe(const Recipe& impact);
 
 // Every problem of one recipe, one per line of what():
 //   recipes/x.toml:12: bed.diameter_min = -0.5: must be > 0 [d_g]

@@ -143,7 +143,9 @@ using sim::PreparationProtocol;
 std::vector<KeySpec> top_level_keys() {
   return {
       // Add "impact" to the choices here, with its sections.
-      key<&Recipe::kind>("kind", "what the recipe makes: \"bed\" prepares a granular bed").choices({"bed"}),
+      key<&Recipe::kind>("kind",
+                         "what the recipe makes: \"bed\" prepares a granular bed, \"impact\" drops a ball on one")
+          .choices({"bed", "impact"}),
       key<&Recipe::name>("name", "short name of the recipe, used to name its outputs").required(),
       key<&Recipe::description>("description", "one line saying what the recipe is for"),
   };
@@ -281,10 +283,57 @@ std::vector<KeySpec> output_keys() {
   };
 }
 
+std::vector<KeySpec> impact_keys() {
+  using I = sim::ImpactSpec;
+  return {
+      key<&Recipe::bed_recipe>("impact.bed_recipe",
+                               "the bed recipe to strike (prepared once, then taken from the cache)")
+          .required(),
+      key<&Recipe::impact, &I::diameter>("impact.diameter", "ball diameter D_b").unit(kLength).range(positive()),
+      key<&Recipe::impact, &I::density_ratio>(
+          "impact.density_ratio", "rho_b/rho_g, with rho_g the bed's bulk density (packing x grain density)")
+          .range(positive()),
+      key<&Recipe::impact, &I::x_fraction>("impact.x_fraction",
+                                           "horizontal position of the ball as a fraction of the width")
+          .range({Bound{0.0, true}, Bound{1.0, false}}),
+      key<&Recipe::impact, &I::v0>("impact.v0", "downward speed at release, the ball touching the surface")
+          .unit(kSpeed)
+          .range(non_negative()),
+      key<&Recipe::ball_mu>("impact.ball_mu", "ball-grain Coulomb friction coefficient").range(non_negative()),
+  };
+}
+
+std::vector<KeySpec> run_keys() {
+  using C = sim::ImpactControl;
+  const std::string dt_text = fmt::format(
+      "integration time step; at most {} t_c of the lightest grain contact", sim::kMaxTimeStepFraction);
+  return {
+      key<&Recipe::run, &C::dt>("run.dt", dt_text).unit(kTime).range(positive()),
+      key<&Recipe::run, &C::rest_speed>("run.rest_speed",
+                                        "at rest: the ball's speed stayed below this for rest_time")
+          .unit(kSpeed)
+          .range(positive()),
+      key<&Recipe::run, &C::rest_time>("run.rest_time", "how long the ball must stay slow and still")
+          .unit(kTime)
+          .range(positive()),
+      key<&Recipe::run, &C::creep_distance>(
+          "run.creep_distance", "at rest: the ball moved less than this over rest_time (no creeping)")
+          .unit(kLength)
+          .range(positive()),
+      key<&Recipe::run, &C::max_time>("run.max_time", "stop (and say so) if not at rest by then")
+          .unit(kTime)
+          .range(positive()),
+      key<&Recipe::run, &C::sample_interval>("run.sample_interval",
+                                             "time between rows of track.csv and energy.csv")
+          .unit(kTime)
+          .range(positive()),
+  };
+}
+
 std::vector<KeySpec> build_schema() {
   std::vector<KeySpec> all;
-  for (auto part :
-       {top_level_keys(), bed_keys(), material_keys(), preparation_keys(), effects_keys(), output_keys()})
+  for (auto part : {top_level_keys(), bed_keys(), impact_keys(), material_keys(), preparation_keys(),
+                    run_keys(), effects_keys(), output_keys()})
     all.insert(all.end(), std::make_move_iterator(part.begin()), std::make_move_iterator(part.end()));
   return all;
 }
@@ -306,6 +355,42 @@ std::string check_stable_time_step(const Recipe& r) {
     sim::check_time_step(Material{r.material.grain, r.material.grain}, lightest_mass, r.preparation.dt);
   } catch (const sim::TimeStepError& e) {
     return fmt::format("preparation.dt = {}: {}", format_double(r.preparation.dt), e.what());
+  }
+  return {};
+}
+
+// The bed an impact strikes must itself be a valid bed recipe.
+std::string check_bed_recipe(const Recipe& r) {
+  if (r.kind != "impact" || r.bed_recipe.empty()) return {};  // a missing key is reported as such
+  try {
+    const Recipe bed = load_recipe(r.bed_recipe);
+    if (bed.kind != "bed")
+      return fmt::format("impact.bed_recipe = {}: is a '{}' recipe, not a bed recipe", quote_toml(r.bed_recipe),
+                         bed.kind);
+  } catch (const RecipeError& e) {
+    return fmt::format("impact.bed_recipe = {}: does not load: {}", quote_toml(r.bed_recipe),
+                       e.messages().empty() ? std::string("?") : e.messages().front());
+  } catch (const std::exception& e) {
+    return fmt::format("impact.bed_recipe = {}: {}", quote_toml(r.bed_recipe), e.what());
+  }
+  return {};
+}
+
+// The impact's step must resolve the lightest grain of its bed against the
+// impact's own material (its ball–grain law included).
+std::string check_impact_time_step(const Recipe& r) {
+  if (r.kind != "impact") return {};
+  double d_min = r.bed.diameter_min;
+  try {
+    d_min = load_recipe(r.bed_recipe).bed.diameter_min;
+  } catch (const std::exception&) {
+    return {};  // reported by check_bed_recipe
+  }
+  const double lightest_mass = sim::kGrainDensity * std::numbers::pi * 0.25 * d_min * d_min;
+  try {
+    sim::check_time_step(r.material, lightest_mass, r.run.dt);
+  } catch (const sim::TimeStepError& e) {
+    return fmt::format("run.dt = {}: {}", format_double(r.run.dt), e.what());
   }
   return {};
 }
@@ -372,8 +457,13 @@ const std::vector<KeySpec>& schema() {
 const std::vector<SectionSpec>& sections() {
   static const std::vector<SectionSpec> all = {
       // name, kinds that use it, required
-      {"bed", {"bed"}, true},      {"material", {"bed"}, false}, {"preparation", {"bed"}, false},
-      {"effects", {"bed"}, false}, {"output", {"bed"}, false},
+      {"bed", {"bed"}, true},
+      {"impact", {"impact"}, true},
+      {"material", {"bed", "impact"}, false},
+      {"preparation", {"bed"}, false},
+      {"run", {"impact"}, false},
+      {"effects", {"bed", "impact"}, false},
+      {"output", {"bed", "impact"}, false},
   };
   return all;
 }
@@ -382,6 +472,8 @@ const std::vector<CrossCheck>& cross_checks() {
   static const std::vector<CrossCheck> all = {
       {{"bed.diameter_min", "bed.diameter_max"}, &check_diameter_order},
       {{"preparation.dt", "bed.diameter_min", "material.kn", "material.gamma_n"}, &check_stable_time_step},
+      {{"impact.bed_recipe"}, &check_bed_recipe},
+      {{"run.dt", "impact.bed_recipe", "material.kn", "material.gamma_n"}, &check_impact_time_step},
   };
   return all;
 }

@@ -1,0 +1,214 @@
+#include "impact.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "bed_preparation.hpp"
+#include "surface.hpp"
+
+namespace crater::sim {
+
+namespace {
+
+constexpr int kObserveEverySamples = 20;
+
+double per_class(const PerClass& a, ContactClass c) { return a[static_cast<std::size_t>(c)]; }
+
+EnergySample energy_sample(double t, const EnergyReport& r, double elastic0) {
+  using C = ContactClass;
+  EnergySample e{};
+  e.t = t;
+  e.ball_kinetic = r.kinetic_projectile_translational + r.kinetic_projectile_rotational;
+  e.grain_kinetic_trans = r.kinetic_grain_translational;
+  e.grain_kinetic_rot = r.kinetic_grain_rotational;
+  e.grain_potential = r.delta_potential_grain;
+  e.gg_normal = per_class(r.normal_dissipation, C::GrainGrain);
+  e.gg_tangential = per_class(r.tangential_dissipation, C::GrainGrain);
+  e.bg_normal = per_class(r.normal_dissipation, C::ProjectileGrain);
+  e.bg_tangential = per_class(r.tangential_dissipation, C::ProjectileGrain);
+  for (C c : {C::GrainFloor, C::GrainWall, C::ProjectileBoundary})
+    e.floor_dissipation += per_class(r.normal_dissipation, c) + per_class(r.tangential_dissipation, c);
+  e.elastic_change = r.elastic_total() - elastic0;
+  e.residual = r.residual;
+  return e;
+}
+
+double max_ball_overlap(const World& w, std::size_t ball) {
+  const Particles& p = w.particles();
+  double worst = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (i == ball) continue;
+    const double dx = w.config().box.wrap_dx(p.x[i] - p.x[ball]), dy = p.y[i] - p.y[ball];
+    worst = std::max(worst, p.radius[i] + p.radius[ball] - std::sqrt(dx * dx + dy * dy));
+  }
+  return worst;
+}
+
+// Stopping time: the first time ṡ comes back to zero after the ball has moved.
+double stopping_time(const std::vector<TrackSample>& track, double moving_speed) {
+  bool moved = false;
+  for (const TrackSample& s : track) {
+    if (s.s_dot > moving_speed) moved = true;
+    if (moved && s.s_dot <= 0.0) return s.t;
+  }
+  return track.empty() ? 0.0 : track.back().t;
+}
+
+// Deceleration in the penetration phase (20–80% of the stopping time):
+// a straight line fitted to ṡ(t), its R², and the spread of −s̈ there.
+void penetration_phase(const std::vector<TrackSample>& track, double t_stop, ImpactResult& r) {
+  double n = 0, st = 0, sv = 0, stt = 0, stv = 0, svv = 0;
+  std::vector<double> dec;
+  for (std::size_t k = 0; k + 1 < track.size(); ++k) {
+    const TrackSample& a = track[k];
+    if (a.t < 0.2 * t_stop || a.t > 0.8 * t_stop) continue;
+    n += 1;
+    st += a.t;
+    sv += a.s_dot;
+    stt += a.t * a.t;
+    stv += a.t * a.s_dot;
+    svv += a.s_dot * a.s_dot;
+    dec.push_back(-(track[k + 1].s_dot - a.s_dot) / (track[k + 1].t - a.t));
+  }
+  if (n < 3) return;
+  const double cov = stv / n - st / n * sv / n, var_t = stt / n - st / n * st / n,
+               var_v = svv / n - sv / n * sv / n;
+  if (var_t <= 0.0) return;
+  const double slope = cov / var_t;
+  r.penetration_deceleration = -slope;
+  r.penetration_fit_r2 = var_v > 0.0 ? cov * cov / (var_t * var_v) : 1.0;
+  double mean = 0.0, sq = 0.0;
+  for (double d : dec) mean += d;
+  mean /= static_cast<double>(dec.size());
+  for (double d : dec) sq += (d - mean) * (d - mean);
+  r.deceleration_cv = mean != 0.0 ? std::sqrt(sq / static_cast<double>(dec.size())) / std::fabs(mean) : 0.0;
+}
+
+// Rims: the highest rise of the surface on either side of the ball, outside
+// its footprint.
+CraterShape crater_shape(const SurfaceProfile& before, const SurfaceProfile& after, const Box& box,
+                         double x_ball, double R) {
+  CraterShape c;
+  double left = -HUGE_VAL, right = -HUGE_VAL, left_dx = 0.0, right_dx = 0.0;
+  for (std::size_t k = 0; k < after.top.size(); ++k) {
+    if (std::isnan(before.top[k]) || std::isnan(after.top[k])) continue;
+    const double dx = box.wrap_dx(after.x_of(k, box) - x_ball);
+    if (std::fabs(dx) < R) continue;
+    const double rise = after.top[k] - before.top[k];
+    if (dx < 0 && rise > left) left = rise, left_dx = dx;
+    if (dx > 0 && rise > right) right = rise, right_dx = dx;
+  }
+  if (!std::isfinite(left) || !std::isfinite(right)) return c;
+  c.rim_height = std::max(left, right);
+  c.rim_left_x = x_ball + left_dx;
+  c.rim_right_x = x_ball + right_dx;
+  c.width = right_dx - left_dx;
+  return c;
+}
+
+}  // namespace
+
+double touching_height(const World& world, double x, double R) {
+  const Particles& p = world.particles();
+  double y = -HUGE_VAL;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] == Kind::Projectile) continue;
+    const double dx = world.config().box.wrap_dx(p.x[i] - x);
+    const double reach = R + p.radius[i];
+    if (std::fabs(dx) < reach) y = std::max(y, p.y[i] + std::sqrt(reach * reach - dx * dx));
+  }
+  return y;
+}
+
+ImpactResult run_impact(World& w, const ImpactSpec& spec, const ImpactControl& control,
+                        const ImpactObserver& observer) {
+  ImpactResult r;
+  Effects effects = w.config().effects;
+  effects.energy_ledger = true;
+  w.set_effects(effects);
+  w.set_time_step(control.dt);
+  const Box& box = w.config().box;
+  const double g = w.config().gravity;
+  {
+    Particles& p = w.particles();  // the bed is at rest at release
+    std::fill(p.vx.begin(), p.vx.end(), 0.0);
+    std::fill(p.vy.begin(), p.vy.end(), 0.0);
+    std::fill(p.omega.begin(), p.omega.end(), 0.0);
+  }
+  r.bed_density = measure_bed(w).packing_bulk * kGrainDensity;
+
+  // Unperturbed surface: columns farther than 3/4 D_b from the ball.
+  const double R = 0.5 * spec.diameter;
+  const double x_ball = box.x_min + spec.x_fraction * box.width;
+  const SurfaceProfile before = surface_profile(w.particles(), box);
+  SurfaceStats far = surface_stats(before, box, [&](double x) {
+    return std::fabs(box.wrap_dx(x - x_ball)) > 0.75 * spec.diameter;
+  });
+  if (far.columns < 5) far = surface_stats(before, box);
+  r.surface0 = far.mean;
+
+  // Release: lowest point on the local surface, moving down at v0.
+  const double y0 = touching_height(w, x_ball, R);
+  const auto ball_id = static_cast<std::uint32_t>(
+      w.add(Kind::Projectile, x_ball, y0, R, spec.density_ratio * r.bed_density));
+  w.particles().vy[w.index_of(ball_id)] = -spec.v0;
+  r.ball_mass = w.particles().mass[w.index_of(ball_id)];
+  r.placement_overlap = max_ball_overlap(w, w.index_of(ball_id));
+  w.reset_ledger();
+  const double elastic0 = w.energy().elastic_total();
+
+  const auto steps_per_sample =
+      std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(control.sample_interval / control.dt)));
+  const auto window = static_cast<std::size_t>(std::ceil(control.rest_time / control.sample_interval));
+  std::vector<double> ball_y, ball_speed;
+  const double t_release = w.time();  // the bed's clock runs on from its preparation
+  const std::uint64_t steps_release = w.steps();
+  auto record = [&] {
+    const Particles& p = w.particles();
+    const auto b = w.index_of(ball_id);
+    const double s = r.surface0 - (p.y[b] - R);
+    const double t = w.time() - t_release;
+    r.track.push_back({t, s, -p.vy[b], -p.fy[b] / p.mass[b]});
+    r.energy.push_back(energy_sample(t, w.energy(), elastic0));
+    ball_y.push_back(p.y[b]);
+    ball_speed.push_back(std::hypot(p.vx[b], p.vy[b]));
+  };
+  record();
+  while (w.time() - t_release < control.max_time) {
+    w.run(steps_per_sample);
+    record();
+    const std::size_t n = ball_y.size();
+    if (n > window) {
+      const double fastest = *std::max_element(ball_speed.end() - static_cast<std::ptrdiff_t>(window), ball_speed.end());
+      const double crept = std::fabs(ball_y.back() - ball_y[n - 1 - window]);
+      if (fastest < control.rest_speed && crept < control.creep_distance) {
+        r.at_rest = true;
+        break;
+      }
+    }
+    if (observer && n % kObserveEverySamples == 0 &&
+        !observer(w, r.track.back().s, r.track.back().s_dot)) {
+      r.interrupted = true;
+      return r;
+    }
+  }
+
+  const double y_end = ball_y.back();
+  r.duration = w.time() - t_release;
+  r.steps = w.steps() - steps_release;
+  r.depth = r.surface0 - (y_end - R);
+  r.H = r.depth + spec.v0 * spec.v0 / (2.0 * g);
+  r.E0 = 0.5 * r.ball_mass * spec.v0 * spec.v0 + r.ball_mass * g * (y0 - y_end);
+  for (std::size_t k = 0; k < r.energy.size(); ++k)
+    r.energy[k].ball_potential = r.ball_mass * g * (ball_y[k] - y_end);
+
+  r.stopping_time = stopping_time(r.track, control.rest_speed);
+  for (const TrackSample& s : r.track)
+    if (s.t <= r.stopping_time) r.peak_deceleration = std::max(r.peak_deceleration, -s.s_ddot);
+  penetration_phase(r.track, r.stopping_time, r);
+  r.crater = crater_shape(before, surface_profile(w.particles(), box), box, x_ball, R);
+  return r;
+}
+
+}  // namespace crater::sim

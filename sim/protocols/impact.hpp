@@ -1,0 +1,93 @@
+#pragma once
+// An impact run (the paper's §2–3): a disk of diameter D_b and density ρ_b is
+// released touching the free surface of a prepared bed with downward velocity
+// v0 and penetrates until it comes to rest. The run records the ball's
+// trajectory s(t) (depth of its lowest point below the unperturbed surface,
+// positive downward) and every energy channel, and measures the crater.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/world.hpp"
+
+namespace crater::sim {
+
+struct ImpactSpec {
+  double diameter = 10.0;       // D_b [d_g]
+  double density_ratio = 2.0;   // ρ_b/ρ_g with ρ_g the bed's bulk density (packing × grain density)
+  double x_fraction = 0.5;      // horizontal position as a fraction of the box width
+  double v0 = 0.0;              // downward speed at release [sqrt(g d_g)]
+};
+
+struct ImpactControl {
+  double dt = 1.0e-4;           // [sqrt(d_g/g)]
+  // The ball is at rest once, over the last rest_time, its speed never
+  // exceeded rest_speed (which rules out rocking) and its lowest point moved
+  // less than creep_distance (which rules out slow creeping below that speed).
+  double rest_speed = 0.02;     // [sqrt(g d_g)]
+  double rest_time = 2.0;       // [sqrt(d_g/g)]
+  double creep_distance = 0.01; // [d_g]
+  double max_time = 60.0;       // give up (and say so) after [sqrt(d_g/g)]
+  double sample_interval = 0.01;  // time between rows of track.csv / energy.csv
+};
+
+struct TrackSample {
+  double t, s, s_dot, s_ddot;  // s̈ from the total force on the ball
+};
+
+// Energy channels at one instant, not yet normalised [m_g g d_g].
+struct EnergySample {
+  double t;
+  double ball_potential;       // U_b(t) − U_b(end): potential still to be released by the ball
+  double ball_kinetic;         // K_b, translational + rotational
+  double grain_kinetic_trans;  // K_g
+  double grain_kinetic_rot;
+  double grain_potential;      // ΔU_g since release
+  double gg_normal, gg_tangential;      // D_gg^n, D_gg^tμ
+  double bg_normal, bg_tangential;      // ball–grain dissipation
+  double floor_dissipation;             // at the fixed floor (grains and ball)
+  double elastic_change;                // stored elastic energy − at release
+  double residual;                      // closure residual of the ledger
+};
+
+struct CraterShape {
+  double rim_height = 0.0;   // highest rise of the surface above its initial level [d_g]
+  double rim_left_x = 0.0, rim_right_x = 0.0;  // where the rims stand (unwrapped about the ball)
+  double width = 0.0;        // distance between the two rims [d_g]
+};
+
+struct ImpactResult {
+  bool interrupted = false;
+  bool at_rest = false;           // false: stopped at max_time
+  double surface0 = 0.0;          // unperturbed free surface, away from the ball [d_g]
+  double ball_mass = 0.0, bed_density = 0.0;  // m_b [m_g], ρ_g [m_g/d_g²]
+  double depth = 0.0;             // d: surface0 − lowest point of the ball at rest [d_g]
+  double H = 0.0;                 // d + v0²/2g [d_g]
+  double E0 = 0.0;                // ½ m_b v0² + m_b g (y_b(0) − y_b(end)) [m_g g d_g]
+  double stopping_time = 0.0;     // first time ṡ returns to zero after the ball moved
+  double peak_deceleration = 0.0; // max of −s̈ before stopping [g]
+  double penetration_deceleration = 0.0;  // slope of a line fitted to ṡ(t) over 20–80% of the stop
+  double penetration_fit_r2 = 0.0;        // how straight ṡ(t) is there (1: constant deceleration)
+  double deceleration_cv = 0.0;           // std/mean of the deceleration there
+  double placement_overlap = 0.0;         // largest ball–grain overlap at release [d_g]
+  double duration = 0.0;                  // simulated time from release to the end [sqrt(d_g/g)]
+  std::uint64_t steps = 0;                // steps from release to the end
+  CraterShape crater;
+  std::vector<TrackSample> track;
+  std::vector<EnergySample> energy;
+};
+
+using ImpactObserver = std::function<bool(const World& world, double s, double s_dot)>;
+
+// Places the ball in `world` (a prepared bed, already configured with the
+// impact's material, effects and dt), runs to rest and measures. The ledger
+// is switched on.
+ImpactResult run_impact(World& world, const ImpactSpec& spec, const ImpactControl& control,
+                        const ImpactObserver& observer = {});
+
+// Height of the centre of a disk of radius R at horizontal position x that
+// just touches the grains below it.
+double touching_height(const World& world, double x, double R);
+
+}  // namespace crater::sim

@@ -1,0 +1,112 @@
+// Impacts on a small prepared bed (issue 4): the ledger closes to 1% of the
+// released energy, the depth is deterministic, the shares sum to one, friction
+// off leaves the friction channels exactly empty, and a ball released at rest
+// sinks to a positive depth.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "protocols/bed_preparation.hpp"
+#include "protocols/impact.hpp"
+
+using namespace crater::sim;
+
+namespace {
+
+// One small bed for every test of this file (prepared once, ~5 s).
+const World& small_bed() {
+  static const World bed = [] {
+    BedSpec spec;
+    spec.n_grains = 1200;
+    spec.width = 30.0;
+    PreparationProtocol protocol;
+    protocol.taps = 2;
+    return prepare_bed(spec, protocol, Material{}, Effects{}).world;
+  }();
+  return bed;
+}
+
+ImpactResult drop(double v0, double mu, bool friction = true) {
+  World w = small_bed();
+  Material m;
+  m.grain.mu = mu;
+  m.projectile = m.grain;
+  w.set_material(m);
+  Effects e = w.config().effects;
+  e.friction = friction;
+  w.set_effects(e);
+  ImpactSpec spec;
+  spec.diameter = 8.0;
+  spec.density_ratio = 2.0;
+  spec.v0 = v0;
+  ImpactControl control;
+  control.max_time = 25.0;
+  return run_impact(w, spec, control);
+}
+
+double final_share_sum(const ImpactResult& r) {
+  const EnergySample& e = r.energy.back();
+  return (e.ball_potential + e.ball_kinetic + e.grain_kinetic_trans + e.grain_kinetic_rot +
+          e.grain_potential + e.gg_normal + e.gg_tangential + e.bg_normal + e.bg_tangential +
+          e.floor_dissipation + e.elastic_change) /
+         r.E0;
+}
+
+}  // namespace
+
+TEST(Impact, LedgerClosesAndSharesSumToOne) {
+  const ImpactResult r = drop(4.0, 0.3);
+  ASSERT_TRUE(r.at_rest) << "did not come to rest within max_time";
+  EXPECT_GT(r.depth, 0.5);
+  EXPECT_LT(r.placement_overlap, 0.01);
+  double worst = 0.0;
+  for (const EnergySample& e : r.energy) worst = std::max(worst, std::fabs(e.residual));
+  EXPECT_LT(worst, 0.01 * r.E0) << "closure residual over the run";
+  // The channels account for E0 up to the residual.
+  EXPECT_NEAR(final_share_sum(r), 1.0, std::fabs(r.energy.back().residual) / r.E0 + 1e-9);
+  // At rest, nearly everything is dissipated or lifted, not moving.
+  const EnergySample& e = r.energy.back();
+  EXPECT_LT((e.ball_kinetic + e.grain_kinetic_trans + e.grain_kinetic_rot) / r.E0, 0.01);
+  EXPECT_GT(e.gg_tangential / r.E0, 0.1);  // grain friction is a main channel (paper: ~70%)
+  // At release the energy is the ball's: kinetic ½ m v0² and potential m g (y0 − y_end).
+  EXPECT_NEAR(r.energy.front().ball_kinetic, 0.5 * r.ball_mass * 16.0, 1e-9 * r.E0);
+  EXPECT_NEAR(r.energy.front().ball_potential + r.energy.front().ball_kinetic, r.E0, 1e-9 * r.E0);
+  EXPECT_NEAR(r.H, r.depth + 8.0, 1e-12);
+  EXPECT_GT(r.stopping_time, 0.0);
+  EXPECT_GT(r.peak_deceleration, 0.0);
+}
+
+TEST(Impact, DepthIsDeterministic) {
+  const ImpactResult a = drop(3.0, 0.3), b = drop(3.0, 0.3);
+  EXPECT_EQ(std::memcmp(&a.depth, &b.depth, sizeof a.depth), 0);
+  EXPECT_EQ(a.track.size(), b.track.size());
+  EXPECT_EQ(a.energy.back().gg_tangential, b.energy.back().gg_tangential);
+}
+
+TEST(Impact, FrictionOffLeavesFrictionChannelsExactlyZero) {
+  const ImpactResult r = drop(3.0, 0.3, /*friction=*/false);
+  for (const EnergySample& e : r.energy) {
+    ASSERT_EQ(e.gg_tangential, 0.0);
+    ASSERT_EQ(e.bg_tangential, 0.0);
+  }
+  EXPECT_GT(r.energy.back().gg_normal, 0.0);
+  double worst = 0.0;
+  for (const EnergySample& e : r.energy) worst = std::max(worst, std::fabs(e.residual));
+  EXPECT_LT(worst, 0.01 * r.E0);
+}
+
+TEST(Impact, BallReleasedAtRestSinksToPositiveDepth) {
+  const ImpactResult r = drop(0.0, 0.3);
+  EXPECT_TRUE(r.at_rest);
+  EXPECT_GT(r.depth, 0.0);
+  EXPECT_NEAR(r.H, r.depth, 1e-12);  // no free-fall height
+  EXPECT_LT(r.depth, 8.0);           // a shallow crater by its weight
+}
+
+TEST(Impact, FasterBallGoesDeeperAndRaisesARim) {
+  const ImpactResult slow = drop(1.0, 0.3), fast = drop(6.0, 0.3);
+  EXPECT_GT(fast.depth, slow.depth);
+  EXPECT_GT(fast.crater.rim_height, 0.0);
+  EXPECT_GT(fast.crater.width, 8.0);  // the rims stand outside the ball
+}

@@ -1,0 +1,172 @@
+#include "impact_runner.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "cli/atomic_file.hpp"
+#include "cli/bed_runner.hpp"
+#include "cli/json_writer.hpp"
+#include "cli/progress.hpp"
+
+namespace crater::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The paper's Fig. 2 channels, in the order energy.csv writes them.
+struct Channel {
+  const char* name;
+  double (*get)(const sim::EnergySample&);
+};
+constexpr std::array<Channel, 12> kChannels{{
+    {"U_b", [](const sim::EnergySample& e) { return e.ball_potential; }},
+    {"K_b", [](const sim::EnergySample& e) { return e.ball_kinetic; }},
+    {"K_g_trans", [](const sim::EnergySample& e) { return e.grain_kinetic_trans; }},
+    {"K_g_rot", [](const sim::EnergySample& e) { return e.grain_kinetic_rot; }},
+    {"D_gg_n", [](const sim::EnergySample& e) { return e.gg_normal; }},
+    {"D_gg_t", [](const sim::EnergySample& e) { return e.gg_tangential; }},
+    {"dU_g", [](const sim::EnergySample& e) { return e.grain_potential; }},
+    {"D_bg_n", [](const sim::EnergySample& e) { return e.bg_normal; }},
+    {"D_bg_t", [](const sim::EnergySample& e) { return e.bg_tangential; }},
+    {"D_floor", [](const sim::EnergySample& e) { return e.floor_dissipation; }},
+    {"dE_elastic", [](const sim::EnergySample& e) { return e.elastic_change; }},
+    {"residual", [](const sim::EnergySample& e) { return e.residual; }},
+}};
+
+JsonObject shares_json(const sim::EnergySample& e, double E0) {
+  JsonObject o;
+  double sum = 0.0;
+  for (const Channel& c : kChannels) {
+    if (std::string(c.name) == "residual") continue;
+    o.add(c.name, c.get(e) / E0);
+    sum += c.get(e) / E0;
+  }
+  o.add("sum", sum);
+  return o;
+}
+
+}  // namespace
+
+std::string track_csv(const sim::ImpactResult& r) {
+  std::string s = "t,s,s_dot,s_ddot\n";
+  for (const auto& k : r.track) s += fmt::format("{},{},{},{}\n", k.t, k.s, k.s_dot, k.s_ddot);
+  return s;
+}
+
+std::string energy_csv(const sim::ImpactResult& r) {
+  std::string s = "t";
+  for (const Channel& c : kChannels) s += fmt::format(",{}", c.name);
+  for (const Channel& c : kChannels) s += fmt::format(",{}_over_E0", c.name);
+  s += "\n";
+  for (const auto& e : r.energy) {
+    s += fmt::format("{}", e.t);
+    for (const Channel& c : kChannels) s += fmt::format(",{}", c.get(e));
+    for (const Channel& c : kChannels) s += fmt::format(",{}", c.get(e) / r.E0);
+    s += "\n";
+  }
+  return s;
+}
+
+ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_dir,
+                                  const fs::path& cache_dir) {
+  ImpactRunResult out;
+  ensure_writable_dir(run_dir);
+  write_text_atomic(run_dir / "recipe.resolved.toml", recipe::resolved_toml(r));
+  const auto start = std::chrono::steady_clock::now();
+
+  const recipe::Recipe bed_recipe = recipe::load_recipe(r.bed_recipe);
+  bool from_cache = false;
+  const sim::BedFile bed = obtain_bed(bed_recipe, cache_dir, &from_cache, &out.interrupted);
+  if (out.interrupted) return out;
+
+  sim::WorldConfig cfg;
+  cfg.box = bed.box;
+  cfg.material = r.material;
+  cfg.effects = r.effects;
+  cfg.dt = r.run.dt;
+  sim::World world(cfg);
+  world.restore(bed.state);
+  std::fprintf(stderr, "impact: D_b = %g, rho_b/rho_g = %g, v0 = %g, mu = %g (ball-grain %g)\n",
+               r.impact.diameter, r.impact.density_ratio, r.impact.v0, r.material.grain.mu,
+               r.material.projectile.mu);
+  Progress progress(r.run.max_time, r.progress_interval);
+  out.impact = sim::run_impact(world, r.impact, r.run, [&](const sim::World& w, double s, double v) {
+    return progress.update(fmt::format("s={:.2f} v={:.2f}", s, v), w.time(), w.steps());
+  });
+  progress.finish();
+  if (out.impact.interrupted) {
+    out.interrupted = true;
+    return out;
+  }
+  const sim::ImpactResult& res = out.impact;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  // Energy highlights: the initial split, the peak of K_g, the worst residual.
+  const sim::EnergySample& first = res.energy.front();
+  const sim::EnergySample& last = res.energy.back();
+  double kg_peak = 0.0, kg_peak_t = 0.0, worst_residual = 0.0;
+  for (const auto& e : res.energy) {
+    const double kg = e.grain_kinetic_trans + e.grain_kinetic_rot;
+    if (kg > kg_peak) kg_peak = kg, kg_peak_t = e.t;
+    worst_residual = std::max(worst_residual, std::fabs(e.residual));
+  }
+  JsonObject crater;
+  crater.add("rim_height", res.crater.rim_height)
+      .add("width", res.crater.width)
+      .add("rim_left_x", res.crater.rim_left_x)
+      .add("rim_right_x", res.crater.rim_right_x);
+  JsonObject split;
+  split.add("potential", first.ball_potential / res.E0).add("kinetic", first.ball_kinetic / res.E0);
+  JsonObject peak;
+  peak.add("value", kg_peak / res.E0).add("time", kg_peak_t);
+  JsonObject bed_info;
+  bed_info.add("recipe", r.bed_recipe)
+      .add("cache_key", bed_cache_key(bed_recipe))
+      .add("from_cache", from_cache)
+      .add("bulk_density", res.bed_density);
+
+  JsonObject summary;
+  summary.add("recipe", r.name).add("kind", r.kind).add("status", "completed");
+  summary.add("ended", res.at_rest ? "at_rest" : "max_time")
+      .add("depth", res.depth)
+      .add("H", res.H)
+      .add("E0", res.E0)
+      .add("stopping_time", res.stopping_time)
+      .add("peak_deceleration", res.peak_deceleration)
+      .add("penetration_deceleration", res.penetration_deceleration)
+      .add("penetration_fit_r2", res.penetration_fit_r2)
+      .add("deceleration_cv", res.deceleration_cv)
+      .add("crater", crater)
+      .add("surface_height", res.surface0)
+      .add("ball_mass", res.ball_mass)
+      .add("placement_overlap", res.placement_overlap)
+      .add("initial_split", split)
+      .add("grain_kinetic_peak", peak)
+      .add("final_shares", shares_json(last, res.E0))
+      .add("closure_residual_over_E0", last.residual / res.E0)
+      .add("max_abs_residual_over_E0", worst_residual / res.E0)
+      .add("bed", bed_info)
+      .add("simulated_time", res.duration)
+      .add("steps", static_cast<unsigned long long>(res.steps))
+      .add("particles", static_cast<unsigned long long>(world.particles().size()))
+      .add("wall_seconds", wall);
+  write_text_atomic(run_dir / "track.csv", track_csv(res));
+  write_text_atomic(run_dir / "energy.csv", energy_csv(res));
+  write_text_atomic(run_dir / "summary.json", summary.str() + "\n");
+  std::fprintf(stderr,
+               "impact: d = %.3f, H = %.3f, stopped at t = %.2f, %s; residual %.2e E0; shares: "
+               "D_gg^t %.3f, D_gg^n %.3f, dU_g %.3f, D_bg %.3f\n",
+               res.depth, res.H, res.stopping_time,
+               res.at_rest ? "at rest" : "NOT at rest (max_time reached)", last.residual / res.E0,
+               last.gg_tangential / res.E0, last.gg_normal / res.E0, last.grain_potential / res.E0,
+               (last.bg_normal + last.bg_tangential) / res.E0);
+  return out;
+}
+
+}  // namespace crater::cli

@@ -1,0 +1,23 @@
+#pragma once
+// Runs an impact recipe: takes its bed from the cache (preparing it once if
+// needed), drops the ball, and writes track.csv, energy.csv and summary.json.
+#include <filesystem>
+
+#include "protocols/impact.hpp"
+#include "recipe/recipe.hpp"
+
+namespace crater::cli {
+
+struct ImpactRunResult {
+  bool interrupted = false;
+  sim::ImpactResult impact;
+};
+
+ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const std::filesystem::path& run_dir,
+                                  const std::filesystem::path& cache_dir);
+
+// The energy partition as CSV: raw channels, then each divided by E0.
+std::string energy_csv(const sim::ImpactResult& r);
+std::string track_csv(const sim::ImpactResult& r);
+
+}  // namespace crater::cli
