@@ -188,7 +188,7 @@ ImpactResult run_impact(World& w, const ImpactSpec& spec, const ImpactControl& c
       }
     }
     if (observer && n % kObserveEverySamples == 0 &&
-        !observer(w, r.track.back().s, r.track.back().s_dot)) {
+        !observer(w, r.track.back().t, r.track.back().s, r.track.back().s_dot)) {
       r.interrupted = true;
       return r;
     }

@@ -23,11 +23,14 @@ struct ImpactSpec {
 struct ImpactControl {
   double dt = 1.0e-4;           // [sqrt(d_g/g)]
   // The ball is at rest once, over the last rest_time, its speed never
-  // exceeded rest_speed (which rules out rocking) and its lowest point moved
-  // less than creep_distance (which rules out slow creeping below that speed).
-  double rest_speed = 0.02;     // [sqrt(g d_g)]
+  // exceeded rest_speed (which rules out rocking: a ball that still rocks
+  // swings faster than that) and its lowest point moved less than
+  // creep_distance (which rules out slow creeping below that speed). A ball
+  // trembling on its contacts at a few hundredths of sqrt(g d_g) moves by
+  // less than 0.01 d_g and counts as at rest.
+  double rest_speed = 0.05;     // [sqrt(g d_g)]
   double rest_time = 2.0;       // [sqrt(d_g/g)]
-  double creep_distance = 0.01; // [d_g]
+  double creep_distance = 0.02; // [d_g]
   double max_time = 60.0;       // give up (and say so) after [sqrt(d_g/g)]
   double sample_interval = 0.01;  // time between rows of track.csv / energy.csv
 };
@@ -78,7 +81,9 @@ struct ImpactResult {
   std::vector<EnergySample> energy;
 };
 
-using ImpactObserver = std::function<bool(const World& world, double s, double s_dot)>;
+// Called every few samples with the time since release, s and ṡ; return
+// false to stop.
+using ImpactObserver = std::function<bool(const World& world, double t, double s, double s_dot)>;
 
 // Places the ball in `world` (a prepared bed, already configured with the
 // impact's material, effects and dt), runs to rest and measures. The ledger

@@ -96,9 +96,11 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
                r.impact.diameter, r.impact.density_ratio, r.impact.v0, r.material.grain.mu,
                r.material.projectile.mu);
   Progress progress(r.run.max_time, r.progress_interval);
-  out.impact = sim::run_impact(world, r.impact, r.run, [&](const sim::World& w, double s, double v) {
-    return progress.update(fmt::format("s={:.2f} v={:.2f}", s, v), w.time(), w.steps());
-  });
+  out.impact = sim::run_impact(world, r.impact, r.run,
+                               [&](const sim::World& w, double t, double s, double v) {
+                                 return progress.update(fmt::format("s={:.2f} v={:.2f}", s, v), t,
+                                                        w.steps());
+                               });
   progress.finish();
   if (out.impact.interrupted) {
     out.interrupted = true;
