@@ -95,11 +95,27 @@ sim::BedFile obtain_bed(const recipe::Recipe& r, const fs::path& cache_dir, bool
   return bed;
 }
 
+void open_run_folder(const fs::path& run_dir, const recipe::Recipe& r) {
+  ensure_writable_dir(run_dir);
+  write_text_atomic(run_dir / "recipe.resolved.toml", recipe::resolved_toml(r));
+}
+
+sim::World world_from_bed(const sim::BedFile& bed, const sim::Material& material,
+                          const sim::Effects& effects, double dt) {
+  sim::WorldConfig cfg;
+  cfg.box = bed.box;
+  cfg.material = material;
+  cfg.effects = effects;
+  cfg.dt = dt;
+  sim::World world(cfg);
+  world.restore(bed.state);
+  return world;
+}
+
 BedRunResult run_bed_recipe(const recipe::Recipe& r, const fs::path& run_dir,
                             const fs::path& cache_dir) {
   BedRunResult result;
-  ensure_writable_dir(run_dir);
-  write_text_atomic(run_dir / "recipe.resolved.toml", recipe::resolved_toml(r));
+  open_run_folder(run_dir, r);
   const auto start = std::chrono::steady_clock::now();
   sim::BedFile bed = obtain_bed(r, cache_dir, &result.from_cache, &result.interrupted);
   if (result.interrupted) return result;  // nothing half-made is left behind
@@ -107,13 +123,7 @@ BedRunResult run_bed_recipe(const recipe::Recipe& r, const fs::path& run_dir,
   sim::write_bed_file(result.bed_file.string(), bed);
 
   // Re-measure from the stored state, so a cached bed reports the same numbers.
-  sim::WorldConfig cfg;
-  cfg.box = bed.box;
-  cfg.material = r.material;
-  cfg.dt = r.preparation.dt;
-  sim::World world(cfg);
-  world.restore(bed.state);
-  world.rebuild_neighbours();
+  sim::World world = world_from_bed(bed, r.material, r.effects, r.preparation.dt);
   sim::BedDiagnostics d = sim::measure_bed(world);
   d.reached_rest = d.kinetic_per_grain < r.preparation.ke_threshold;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

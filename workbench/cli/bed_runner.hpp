@@ -26,6 +26,14 @@ std::filesystem::path bed_cache_path(const std::filesystem::path& cache_dir, con
 sim::BedFile obtain_bed(const recipe::Recipe& r, const std::filesystem::path& cache_dir,
                         bool* from_cache, bool* interrupted);
 
+// Creates the run folder and writes the resolved recipe into it first, so
+// every run folder says what produced it.
+void open_run_folder(const std::filesystem::path& run_dir, const recipe::Recipe& r);
+
+// A world holding a stored bed, with the given physics and step.
+sim::World world_from_bed(const sim::BedFile& bed, const sim::Material& material,
+                          const sim::Effects& effects, double dt);
+
 // The whole `crater run` of a bed recipe into `run_dir`.
 BedRunResult run_bed_recipe(const recipe::Recipe& r, const std::filesystem::path& run_dir,
                             const std::filesystem::path& cache_dir);

@@ -76,8 +76,7 @@ std::string energy_csv(const sim::ImpactResult& r) {
 ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_dir,
                                   const fs::path& cache_dir) {
   ImpactRunResult out;
-  ensure_writable_dir(run_dir);
-  write_text_atomic(run_dir / "recipe.resolved.toml", recipe::resolved_toml(r));
+  open_run_folder(run_dir, r);
   const auto start = std::chrono::steady_clock::now();
 
   const recipe::Recipe bed_recipe = recipe::load_recipe(r.bed_recipe);
@@ -85,13 +84,7 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
   const sim::BedFile bed = obtain_bed(bed_recipe, cache_dir, &from_cache, &out.interrupted);
   if (out.interrupted) return out;
 
-  sim::WorldConfig cfg;
-  cfg.box = bed.box;
-  cfg.material = r.material;
-  cfg.effects = r.effects;
-  cfg.dt = r.run.dt;
-  sim::World world(cfg);
-  world.restore(bed.state);
+  sim::World world = world_from_bed(bed, r.material, r.effects, r.run.dt);
   std::fprintf(stderr, "impact: D_b = %g, rho_b/rho_g = %g, v0 = %g, mu = %g (ball-grain %g)\n",
                r.impact.diameter, r.impact.density_ratio, r.impact.v0, r.material.grain.mu,
                r.material.projectile.mu);
