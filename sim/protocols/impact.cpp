@@ -207,7 +207,9 @@ ImpactResult run_impact(World& w, const ImpactSpec& spec, const ImpactControl& c
   for (const TrackSample& s : r.track)
     if (s.t <= r.stopping_time) r.peak_deceleration = std::max(r.peak_deceleration, -s.s_ddot);
   penetration_phase(r.track, r.stopping_time, r);
-  r.crater = crater_shape(before, surface_profile(w.particles(), box), box, x_ball, R);
+  // Grains still in flight from the splash are not part of the crater.
+  constexpr double kSettledSpeed = 0.5;
+  r.crater = crater_shape(before, surface_profile(w.particles(), box, 1.0, kSettledSpeed), box, x_ball, R);
   return r;
 }
 

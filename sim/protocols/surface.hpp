@@ -1,5 +1,6 @@
 #pragma once
 // The free surface of a bed as the top of the highest grain in each column.
+#include <cmath>
 #include <vector>
 
 #include "core/box.hpp"
@@ -14,8 +15,11 @@ struct SurfaceProfile {
   }
 };
 
-// Columns about one grain wide across the periodic box; only free grains count.
-SurfaceProfile surface_profile(const Particles& p, const Box& box, double column_width = 1.0);
+// Columns about one grain wide across the periodic box; only free grains
+// count, and only those slower than `max_speed` (so grains still flying after
+// a splash do not count as surface).
+SurfaceProfile surface_profile(const Particles& p, const Box& box, double column_width = 1.0,
+                               double max_speed = HUGE_VAL);
 
 struct SurfaceStats {
   double mean = 0.0, roughness = 0.0;  // mean top and its standard deviation
