@@ -85,16 +85,18 @@ void penetration_phase(const std::vector<TrackSample>& track, double t_stop, Imp
   r.deceleration_cv = mean != 0.0 ? std::sqrt(sq / static_cast<double>(dec.size())) / std::fabs(mean) : 0.0;
 }
 
-// Rims: the highest rise of the surface on either side of the ball, outside
-// its footprint.
+// Rims: the highest rise of the surface on either side of the ball, looked
+// for between the ball's edge and one diameter beyond it. Farther out the
+// displaced grains of a periodic box raise the whole surface, which is no rim.
 CraterShape crater_shape(const SurfaceProfile& before, const SurfaceProfile& after, const Box& box,
                          double x_ball, double R) {
   CraterShape c;
+  const double reach = std::min(3.0 * R, 0.5 * box.width);
   double left = -HUGE_VAL, right = -HUGE_VAL, left_dx = 0.0, right_dx = 0.0;
   for (std::size_t k = 0; k < after.top.size(); ++k) {
     if (std::isnan(before.top[k]) || std::isnan(after.top[k])) continue;
     const double dx = box.wrap_dx(after.x_of(k, box) - x_ball);
-    if (std::fabs(dx) < R) continue;
+    if (std::fabs(dx) < R || std::fabs(dx) > reach) continue;
     const double rise = after.top[k] - before.top[k];
     if (dx < 0 && rise > left) left = rise, left_dx = dx;
     if (dx > 0 && rise > right) right = rise, right_dx = dx;

@@ -55,7 +55,9 @@ struct EnergySample {
 };
 
 struct CraterShape {
-  double rim_height = 0.0;   // highest rise of the surface above its initial level [d_g]
+  // Highest rise of the settled surface above its initial level within one
+  // ball diameter of the crater's edge, on either side [d_g].
+  double rim_height = 0.0;
   double rim_left_x = 0.0, rim_right_x = 0.0;  // where the rims stand (unwrapped about the ball)
   double width = 0.0;        // distance between the two rims [d_g]
 };

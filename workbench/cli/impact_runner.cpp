@@ -151,6 +151,9 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
       .add("steps", static_cast<unsigned long long>(res.steps))
       .add("particles", static_cast<unsigned long long>(world.particles().size()))
       .add("wall_seconds", wall);
+  // The final state, so the crater can be measured or drawn again without a rerun.
+  sim::write_bed_file((run_dir / "final.bed").string(),
+                      sim::BedFile{world.state(), world.config().box, recipe::resolved_toml(r), ""});
   write_text_atomic(run_dir / "track.csv", track_csv(res));
   write_text_atomic(run_dir / "energy.csv", energy_csv(res));
   write_text_atomic(run_dir / "summary.json", summary.str() + "\n");
