@@ -20,6 +20,9 @@ PACKAGES=(
   libcli11-dev             # command line
   libfmt-dev               # formatting
   ffmpeg                   # movies
+  libfreetype-dev fonts-dejavu-core  # captions and labels in montages
+  gnuplot-nox              # charts (a saved script per chart)
+  xvfb                     # screenshots of the interactive workbench
 )
 
 if [ "${SKIP_APT:-0}" != 1 ]; then

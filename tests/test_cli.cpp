@@ -85,12 +85,12 @@ TEST(Cli, BadRecipesExitWithTwoAndNameFileLineKey) {
 }
 
 TEST(Cli, BadOverrideAndUnwritableOutputAreBadInput) {
-  const Result r = crater("check recipes/default.toml --set bed.width=-1");
+  const Result r = crater("check recipes/small_bed.toml --set bed.width=-1");
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(contains(r.output, "--set bed.width=-1")) << r.output;
   const fs::path file = scratch("a_file");
   std::ofstream(file.string()) << "x";
-  const Result w = crater("run recipes/default.toml --out " + (file / "run").string());
+  const Result w = crater("run recipes/small_bed.toml --out " + (file / "run").string());
   EXPECT_EQ(w.code, 2);
   EXPECT_TRUE(contains(w.output, "cannot create output folder")) << w.output;
   EXPECT_EQ(crater("run no/such/recipe.toml").code, 2);
@@ -100,7 +100,7 @@ TEST(Cli, RunWritesRunFolderAndReusesTheCachedBed) {
   const fs::path out1 = scratch("run1"), out2 = scratch("run2"), cache = scratch("cache");
   const std::string env = "CRATER_CACHE=" + cache.string();
   const std::string tiny = " --set bed.n_grains=300 --set bed.width=15 --set preparation.taps=1";
-  const Result first = crater("run recipes/default.toml --out " + out1.string() + tiny, env);
+  const Result first = crater("run recipes/small_bed.toml --out " + out1.string() + tiny, env);
   ASSERT_EQ(first.code, 0) << first.output;
   for (const char* f : {"recipe.resolved.toml", "summary.json", "bed.bed", "packing_profile.csv"})
     EXPECT_TRUE(fs::exists(out1 / f)) << f;
@@ -112,14 +112,14 @@ TEST(Cli, RunWritesRunFolderAndReusesTheCachedBed) {
   resolved << std::ifstream(out1 / "recipe.resolved.toml").rdbuf();
   EXPECT_TRUE(contains(resolved.str(), "n_grains = 300"));
   // Second run: same bed parameters, so the cache answers.
-  const Result second = crater("run recipes/default.toml --out " + out2.string() + tiny, env);
+  const Result second = crater("run recipes/small_bed.toml --out " + out2.string() + tiny, env);
   ASSERT_EQ(second.code, 0) << second.output;
   EXPECT_TRUE(contains(second.output, "reusing")) << second.output;
   std::stringstream summary;
   summary << std::ifstream(out2 / "summary.json").rdbuf();
   EXPECT_TRUE(contains(summary.str(), "\"from_cache\": true"));
   // Changing a key that shapes the bed misses the cache.
-  const Result third = crater("run recipes/default.toml --out " + scratch("run3").string() + tiny +
+  const Result third = crater("run recipes/small_bed.toml --out " + scratch("run3").string() + tiny +
                                   " --set bed.seed=7",
                               env);
   EXPECT_TRUE(contains(third.output, "preparing")) << third.output;

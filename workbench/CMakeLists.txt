@@ -16,10 +16,11 @@ add_library(crater_cli
   cli/progress.cpp
   cli/bed_runner.cpp
   cli/impact_runner.cpp
+  cli/frame_capture.cpp
   cli/recipe_list.cpp
 )
 target_include_directories(crater_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(crater_cli PUBLIC crater_recipe fmt::fmt PRIVATE crater_warnings)
+target_link_libraries(crater_cli PUBLIC crater_recipe crater_render fmt::fmt PRIVATE crater_warnings)
 
 add_executable(crater main.cpp)
 target_link_libraries(crater PRIVATE crater_cli CLI11::CLI11 crater_warnings)

@@ -124,7 +124,7 @@ double touching_height(const World& world, double x, double R) {
 }
 
 ImpactResult run_impact(World& w, const ImpactSpec& spec, const ImpactControl& control,
-                        const ImpactObserver& observer) {
+                        const ImpactObserver& observer, const SampleHook& on_sample) {
   ImpactResult r;
   Effects effects = w.config().effects;
   effects.energy_ledger = true;
@@ -175,6 +175,7 @@ ImpactResult run_impact(World& w, const ImpactSpec& spec, const ImpactControl& c
     r.energy.push_back(energy_sample(t, w.energy(), elastic0));
     ball_y.push_back(p.y[b]);
     ball_speed.push_back(std::hypot(p.vx[b], p.vy[b]));
+    if (on_sample) on_sample(w, t);
   };
   record();
   while (w.time() - t_release < control.max_time) {

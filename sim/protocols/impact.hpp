@@ -90,8 +90,11 @@ using ImpactObserver = std::function<bool(const World& world, double t, double s
 // Places the ball in `world` (a prepared bed, already configured with the
 // impact's material, effects and dt), runs to rest and measures. The ledger
 // is switched on.
+// Called after every sample with the time since release (frame capture).
+using SampleHook = std::function<void(const World& world, double t)>;
+
 ImpactResult run_impact(World& world, const ImpactSpec& spec, const ImpactControl& control,
-                        const ImpactObserver& observer = {});
+                        const ImpactObserver& observer = {}, const SampleHook& on_sample = {});
 
 // Height of the centre of a disk of radius R at horizontal position x that
 // just touches the grains below it.

@@ -20,13 +20,9 @@ namespace {
 
 using crater::bench::PreparedBed;
 
-// Each prepared scene is built once per process and copied per benchmark.
-const PreparedBed& bed(int n, double ball) {
-  static std::map<std::pair<int, double>, std::unique_ptr<PreparedBed>> cache;
-  auto& slot = cache[{n, ball}];
-  if (!slot) slot = std::make_unique<PreparedBed>(crater::bench::prepare_dense_bed(n, ball));
-  return *slot;
-}
+// Each prepared scene is built once per process and copied per benchmark
+// (the cache is shared with render_bench.cpp).
+const PreparedBed& bed(int n, double ball) { return crater::bench::cached_dense_bed(n, ball); }
 
 void run_steps(benchmark::State& state, crater::sim::World world) {
   world.step();  // validation and first build outside the timed loop

@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <map>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "scenes.hpp"
@@ -111,6 +114,14 @@ inline PreparedBed prepare_dense_bed(int n_grains, double ball_diameter = 0.0) {
                "kinetic energy per grain %.2e, fastest %.2e, %.1f s\n",
                n_grains, ball_diameter, phi, h, kinetic / static_cast<double>(p.size()), vmax, secs);
   return {world, phi, h, secs};
+}
+
+// Each prepared scene is built once per process (benchmarks copy it).
+inline const PreparedBed& cached_dense_bed(int n_grains, double ball_diameter = 0.0) {
+  static std::map<std::pair<int, double>, std::unique_ptr<PreparedBed>> cache;
+  auto& slot = cache[{n_grains, ball_diameter}];
+  if (!slot) slot = std::make_unique<PreparedBed>(prepare_dense_bed(n_grains, ball_diameter));
+  return *slot;
 }
 
 }  // namespace crater::bench

@@ -7,9 +7,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "cli/atomic_file.hpp"
 #include "cli/bed_runner.hpp"
+#include "cli/frame_capture.hpp"
+#include "render/chart.hpp"
 #include "cli/json_writer.hpp"
 #include "cli/progress.hpp"
 
@@ -88,12 +91,18 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
   std::fprintf(stderr, "impact: D_b = %g, rho_b/rho_g = %g, v0 = %g, mu = %g (ball-grain %g)\n",
                r.impact.diameter, r.impact.density_ratio, r.impact.v0, r.material.grain.mu,
                r.material.projectile.mu);
+  // Frame capture is attached only if the recipe asks for frames or snapshots.
+  std::unique_ptr<FrameCapture> capture;
+  if (r.frames.every > 0.0 || r.frames.snapshot_early >= 0.0 || r.frames.snapshot_late >= 0.0)
+    capture = std::make_unique<FrameCapture>(r, run_dir);
   Progress progress(r.run.max_time, r.progress_interval);
-  out.impact = sim::run_impact(world, r.impact, r.run,
-                               [&](const sim::World& w, double t, double s, double v) {
-                                 return progress.update(fmt::format("s={:.2f} v={:.2f}", s, v), t,
-                                                        w.steps());
-                               });
+  out.impact = sim::run_impact(
+      world, r.impact, r.run,
+      [&](const sim::World& w, double t, double s, double v) {
+        return progress.update(fmt::format("s={:.2f} v={:.2f}", s, v), t, w.steps());
+      },
+      capture ? sim::SampleHook([&](const sim::World& w, double t) { capture->on_sample(w, t); })
+              : sim::SampleHook{});
   progress.finish();
   if (out.impact.interrupted) {
     out.interrupted = true;
@@ -157,6 +166,17 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
   write_text_atomic(run_dir / "track.csv", track_csv(res));
   write_text_atomic(run_dir / "energy.csv", energy_csv(res));
   write_text_atomic(run_dir / "summary.json", summary.str() + "\n");
+  // The Fig. 2 chart, with its gnuplot script beside it for restyling.
+  try {
+    render::energy_partition_chart(
+        (run_dir / "energy.csv").string(), (run_dir / "energy_partition").string(),
+        fmt::format("Energy partition: D_b = {:g}, ρ_b/ρ_g = {:g}, v_0 = {:g}, μ = {:g}", r.impact.diameter,
+                    r.impact.density_ratio, r.impact.v0, r.material.grain.mu));
+    std::fprintf(stderr, "chart: %s\n", (run_dir / "energy_partition.png").c_str());
+  } catch (const render::RenderError& e) {
+    std::fprintf(stderr, "chart: not drawn (%s); energy.csv is complete\n", e.what());
+  }
+  if (capture) std::fprintf(stderr, "%s\n", capture->finish(res.depth).c_str());
   std::fprintf(stderr,
                "impact: d = %.3f, H = %.3f, stopped at t = %.2f, %s; residual %.2e E0; shares: "
                "D_gg^t %.3f, D_gg^n %.3f, dU_g %.3f, D_bg %.3f\n",

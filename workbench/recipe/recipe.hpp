@@ -15,6 +15,20 @@
 
 namespace crater::recipe {
 
+// What an impact recipe asks to see: frames every so often (0: none), a
+// movie of them, and two snapshots for a Fig. 1-like montage.
+struct FrameSettings {
+  double every = 0.0;           // time between frames [sqrt(d_g/g)]; 0: no frames
+  int width = 1920, height = 1080;
+  std::string colour = "initial_x";  // "initial_x" (Fig. 1 bands), "speed", "force"
+  double band_width = 10.0;     // [d_g]
+  std::string view = "bed";     // "bed" (whole bed) or "crater" (around the ball)
+  bool movie = true;
+  double fps = 25.0;
+  double snapshot_early = -1.0; // montage panel a at this time; < 0: none
+  double snapshot_late = -1.0;  // panel b
+};
+
 struct Recipe {
   std::string path;  // the file it was read from
   std::string kind = "bed";
@@ -34,6 +48,7 @@ struct Recipe {
   sim::ImpactSpec impact;
   double ball_mu = 0.5;
   sim::ImpactControl run;
+  FrameSettings frames;
 };
 
 // Where an impact recipe's bed recipe is: beside the recipe if it exists

@@ -115,6 +115,13 @@ class KeyBuilder {
   bool int_field_;
 };
 
+// One default-constructed recipe for every key's default (a temporary per key
+// also trips GCC 12's -Wmaybe-uninitialized on the std::string members).
+const Recipe& default_recipe() {
+  static const Recipe defaults{};
+  return defaults;
+}
+
 template <auto... Members>
 KeyBuilder key(std::string path, std::string description) {
   using F = FieldType<Members...>;
@@ -122,7 +129,7 @@ KeyBuilder key(std::string path, std::string description) {
   k.path = std::move(path);
   k.type = value_type_of<F>();
   k.unit = std::string(kDimensionless);
-  k.default_value = get_field<Members...>(Recipe{});
+  k.default_value = get_field<Members...>(default_recipe());
   k.description = std::move(description);
   k.get = &get_field<Members...>;
   k.set = &set_field<Members...>;
@@ -330,10 +337,37 @@ std::vector<KeySpec> run_keys() {
   };
 }
 
+std::vector<KeySpec> frames_keys() {
+  using F = FrameSettings;
+  return {
+      key<&Recipe::frames, &F::every>("frames.every", "time between captured frames; 0 captures none")
+          .unit(kTime)
+          .range(non_negative()),
+      key<&Recipe::frames, &F::width>("frames.width", "frame width").unit("px").range({Bound{16, true}, Bound{4096, true}}),
+      key<&Recipe::frames, &F::height>("frames.height", "frame height").unit("px").range({Bound{16, true}, Bound{4096, true}}),
+      key<&Recipe::frames, &F::colour>(
+          "frames.colour", "grain colours: initial-x bands (the paper's Fig. 1), speed, or contact force")
+          .choices({"initial_x", "speed", "force"}),
+      key<&Recipe::frames, &F::band_width>("frames.band_width", "width of the initial-x bands")
+          .unit(kLength)
+          .range(positive()),
+      key<&Recipe::frames, &F::view>("frames.view", "what a frame shows: the whole bed or the crater around the ball")
+          .choices({"bed", "crater"}),
+      key<&Recipe::frames, &F::movie>("frames.movie", "assemble the frames into movie.mp4 (needs ffmpeg)"),
+      key<&Recipe::frames, &F::fps>("frames.fps", "movie frame rate").unit("1/s").range(positive()),
+      key<&Recipe::frames, &F::snapshot_early>(
+          "frames.snapshot_early", "time of montage panel a (early penetration); negative: no montage")
+          .unit(kTime),
+      key<&Recipe::frames, &F::snapshot_late>("frames.snapshot_late",
+                                              "time of montage panel b (late penetration); negative: none")
+          .unit(kTime),
+  };
+}
+
 std::vector<KeySpec> build_schema() {
   std::vector<KeySpec> all;
   for (auto part : {top_level_keys(), bed_keys(), impact_keys(), material_keys(), preparation_keys(),
-                    run_keys(), effects_keys(), output_keys()})
+                    run_keys(), frames_keys(), effects_keys(), output_keys()})
     all.insert(all.end(), std::make_move_iterator(part.begin()), std::make_move_iterator(part.end()));
   return all;
 }
@@ -462,6 +496,7 @@ const std::vector<SectionSpec>& sections() {
       {"material", {"bed", "impact"}, false},
       {"preparation", {"bed"}, false},
       {"run", {"impact"}, false},
+      {"frames", {"impact"}, false},
       {"effects", {"bed", "impact"}, false},
       {"output", {"bed", "impact"}, false},
   };

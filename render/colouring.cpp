@@ -1,0 +1,170 @@
+#include "colouring.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace crater::render {
+
+namespace {
+
+struct Stop {
+  double t;
+  double r, g, b;
+};
+
+// Viridis sampled every 0.1 (matplotlib's table).
+constexpr std::array<Stop, 11> kViridis{{{0.0, 68, 1, 84},
+                                         {0.1, 72, 36, 117},
+                                         {0.2, 65, 68, 135},
+                                         {0.3, 53, 95, 141},
+                                         {0.4, 42, 120, 142},
+                                         {0.5, 33, 145, 140},
+                                         {0.6, 34, 168, 132},
+                                         {0.7, 68, 191, 112},
+                                         {0.8, 122, 209, 81},
+                                         {0.9, 189, 223, 38},
+                                         {1.0, 253, 231, 37}}};
+
+// Pale warm grey → orange → dark red → near-black.
+constexpr std::array<Stop, 5> kForce{{{0.0, 222, 212, 196},
+                                      {0.3, 238, 160, 70},
+                                      {0.6, 196, 62, 28},
+                                      {0.85, 110, 22, 12},
+                                      {1.0, 30, 10, 6}}};
+
+std::uint8_t channel(double v) {
+  return static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+}
+
+template <std::size_t N>
+Rgba lookup(const std::array<Stop, N>& table, double t) {
+  if (!(t > 0.0)) t = 0.0;  // also catches NaN
+  if (t > 1.0) t = 1.0;
+  std::size_t k = 1;
+  while (k + 1 < N && table[k].t < t) ++k;
+  const Stop& a = table[k - 1];
+  const Stop& b = table[k];
+  const double u = (t - a.t) / (b.t - a.t);
+  return {channel(a.r + u * (b.r - a.r)), channel(a.g + u * (b.g - a.g)),
+          channel(a.b + u * (b.b - a.b)), 255};
+}
+
+double ratio(double v, double max) { return max > 0.0 ? v / max : 0.0; }
+
+template <typename F>
+void for_each_contact(const sim::World& world, F&& f) {
+  const sim::Particles& p = world.particles();
+  const sim::Box& box = world.config().box;
+  const auto scan = [&](const sim::PairList& list, double kn) {
+    for (std::size_t r = 0; r < list.rows(); ++r) {
+      const std::uint32_t i = list.row_particle[r];
+      for (std::uint32_t k = list.row_start[r]; k < list.row_start[r + 1]; ++k) {
+        const std::uint32_t j = list.partner[k];
+        if (i >= p.size() || j >= p.size()) continue;
+        const double dx = box.wrap_dx(p.x[j] - p.x[i]);
+        const double dy = p.y[j] - p.y[i];
+        const double reach = p.radius[i] + p.radius[j];
+        const double d2 = dx * dx + dy * dy;
+        if (d2 >= reach * reach) continue;
+        f(i, j, dx, dy, kn * (reach - std::sqrt(d2)));
+      }
+    }
+  };
+  scan(world.neighbours().grains(), world.config().material.grain.kn);
+  scan(world.neighbours().large(), world.config().material.projectile.kn);
+}
+
+}  // namespace
+
+Rgba band_colour(double x_initial, double x_min, double band_width, double period) {
+  if (!(band_width > 0.0)) return kBandLight;
+  double u = x_initial - x_min;
+  if (period > 0.0) {
+    u -= period * std::floor(u / period);
+    if (u >= period) u = 0.0;
+  }
+  const double k = std::floor(u / band_width);
+  const double odd = k - 2.0 * std::floor(0.5 * k);  // 0 or 1, also for k < 0
+  return odd != 0.0 ? kBandDark : kBandLight;
+}
+
+Rgba speed_colour(double speed, double max) { return lookup(kViridis, ratio(speed, max)); }
+
+Rgba force_colour(double f, double max) { return lookup(kForce, ratio(f, max)); }
+
+double auto_speed_max(const sim::World& world) {
+  const sim::Particles& p = world.particles();
+  std::vector<double> speeds;
+  speeds.reserve(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == sim::Kind::Grain) speeds.push_back(std::hypot(p.vx[i], p.vy[i]));
+  if (speeds.empty()) return 1.0;
+  // Nearest rank: the smallest speed with at least 99% of the grains at or below it.
+  const auto n = static_cast<double>(speeds.size());
+  const auto k = static_cast<std::ptrdiff_t>(std::max(0.0, std::ceil(0.99 * n) - 1.0));
+  std::nth_element(speeds.begin(), speeds.begin() + k, speeds.end());
+  double v = speeds[static_cast<std::size_t>(k)];
+  if (!(v > 0.0)) v = *std::max_element(speeds.begin(), speeds.end());
+  return v > 0.0 ? v : 1.0;
+}
+
+double auto_force_max(const sim::World& world) {
+  double fmax = 0.0;
+  for_each_contact(world, [&](std::uint32_t, std::uint32_t, double, double, double f) {
+    fmax = std::max(fmax, f);
+  });
+  return fmax > 0.0 ? fmax : 1.0;
+}
+
+ColourContext make_colour_context(const sim::World& world, ColourMode mode, double band_width,
+                                  double speed_max) {
+  const sim::Box& box = world.config().box;
+  ColourContext c;
+  c.mode = mode;
+  c.band_width = band_width;
+  c.x_min = box.x_min;
+  c.period = box.periodic_x && box.width > 0.0 ? box.width : 0.0;
+  c.speed_max = 1.0;
+  if (mode == ColourMode::Speed) c.speed_max = speed_max > 0.0 ? speed_max : auto_speed_max(world);
+  return c;
+}
+
+Rgba colour_of(const sim::Particles& p, std::size_t i, const ColourContext& c) {
+  switch (p.kind[i]) {
+    case sim::Kind::Fixed: return kFixedColour;
+    case sim::Kind::Projectile: return kProjectileColour;
+    case sim::Kind::Wall: return kWallColour;
+    case sim::Kind::Grain: break;
+  }
+  switch (c.mode) {
+    case ColourMode::InitialX: return band_colour(p.x_initial[i], c.x_min, c.band_width, c.period);
+    case ColourMode::Speed: return speed_colour(std::hypot(p.vx[i], p.vy[i]), c.speed_max);
+    case ColourMode::Force: return kForceModeGrain;
+  }
+  return kBandLight;
+}
+
+std::vector<Rgba> colour_bar(ColourMode mode, int steps) {
+  std::vector<Rgba> out;
+  if (steps <= 0) return out;
+  out.reserve(static_cast<std::size_t>(steps));
+  for (int s = 0; s < steps; ++s) {
+    const double t = steps == 1 ? 0.0 : static_cast<double>(s) / (steps - 1);
+    switch (mode) {
+      case ColourMode::InitialX: out.push_back(s % 2 == 0 ? kBandLight : kBandDark); break;
+      case ColourMode::Speed: out.push_back(speed_colour(t, 1.0)); break;
+      case ColourMode::Force: out.push_back(force_colour(t, 1.0)); break;
+    }
+  }
+  return out;
+}
+
+void contact_forces(const sim::World& world, std::vector<Contact>& out) {
+  out.clear();
+  for_each_contact(world, [&](std::uint32_t i, std::uint32_t j, double dx, double dy, double fn) {
+    out.push_back({i, j, dx, dy, fn});
+  });
+}
+
+}  // namespace crater::render

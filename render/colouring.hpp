@@ -1,0 +1,95 @@
+#pragma once
+// Colours of particles, as pure functions (no GL), so they can be tested and
+// reused by legends.
+//
+//  - InitialX: the paper's Fig. 1 — vertical bands of two alternating grey
+//    shades by each grain's INITIAL horizontal position, so the deformation
+//    of the bed shows as bent bands.
+//  - Speed: |v| on a viridis-like sequential map over [0, speed_max].
+//  - Force: grains in one pale tone; the contact force network is drawn on
+//    top as lines (see disk_renderer.hpp), coloured by force_colour over
+//    [0, force_max].
+// In every mode the floor (Fixed), the projectile and wall grains keep their
+// own distinct colours.
+#include <cstdint>
+#include <vector>
+
+#include "core/world.hpp"
+#include "image.hpp"
+
+namespace crater::render {
+
+enum class ColourMode { InitialX, Speed, Force };
+
+// Shades and fixed colours.
+inline constexpr Rgba kBandLight{200, 200, 200, 255};
+inline constexpr Rgba kBandDark{110, 110, 110, 255};
+inline constexpr Rgba kFixedColour{40, 40, 40, 255};        // the floor
+inline constexpr Rgba kProjectileColour{225, 70, 25, 255};  // the ball
+inline constexpr Rgba kWallColour{55, 95, 165, 255};        // grains glued to a driven wall
+inline constexpr Rgba kForceModeGrain{232, 232, 232, 255};  // grains under a force network
+
+// Band k = floor((x_initial − x_min) / band_width) is light for even k, dark
+// for odd k (bands are half-open: [x_min + k w, x_min + (k+1) w)). Positions
+// left of x_min continue the alternation (k = −1 is dark). With period > 0,
+// x_initial is first wrapped into [x_min, x_min + period), so a periodic
+// image of a position has that position's shade even when the period is not
+// a multiple of 2·band_width. band_width <= 0 gives kBandLight.
+Rgba band_colour(double x_initial, double x_min, double band_width, double period = 0.0);
+
+// Viridis-like sequential map of speed / max (clamped to [0, 1]); max <= 0
+// maps everything to the low end.
+Rgba speed_colour(double speed, double max);
+
+// Sequential map for contact forces: pale warm grey at 0 through orange and
+// dark red to near-black at f >= max (darker = stronger).
+Rgba force_colour(double f, double max);
+
+// The value range a mode colours over ([0, 0] for InitialX, which has none).
+struct ColourRange {
+  double min = 0.0, max = 0.0;
+};
+
+// Automatic ranges (RenderOptions::speed_max / force_max = 0):
+//  - speed: the 99th percentile of the speeds of the free grains (Kind::Grain),
+//    so a few fast ejecta do not wash out the bed; falls back to the maximum,
+//    then to 1 when nothing moves;
+//  - force: the largest normal force k_n δ of a touching pair in the world's
+//    neighbour lists (grain law for world.neighbours().grains(), projectile
+//    law for large()); 1 when there is no contact.
+double auto_speed_max(const sim::World& world);
+double auto_force_max(const sim::World& world);
+
+// A touching pair of the world's neighbour lists: j sits at (x_i + dx, y_i + dy)
+// (minimum image across the periodic seam) and presses with fn = k_n δ.
+struct Contact {
+  std::uint32_t i, j;
+  double dx, dy;
+  double fn;
+};
+// Fills `out` (cleared first) with every touching pair. The lists are those of
+// the last build, so a World that has never stepped (or rebuilt) has none.
+void contact_forces(const sim::World& world, std::vector<Contact>& out);
+
+// What colour_of needs besides the particle.
+struct ColourContext {
+  ColourMode mode = ColourMode::InitialX;
+  double band_width = 10.0;
+  double x_min = 0.0;
+  double period = 0.0;     // box width when periodic in x, else 0
+  double speed_max = 1.0;  // resolved (not 0)
+};
+
+// The context for `world`: x_min and period from its box; for Speed, speed_max
+// (0: auto_speed_max).
+ColourContext make_colour_context(const sim::World& world, ColourMode mode, double band_width = 10.0,
+                                  double speed_max = 0.0);
+
+// Colour of particle i of `p`.
+Rgba colour_of(const sim::Particles& p, std::size_t i, const ColourContext& c);
+
+// `steps` colours from the low to the high end of the mode's map, for legends
+// (the montage draws them). InitialX gives the two band shades, alternating.
+std::vector<Rgba> colour_bar(ColourMode mode, int steps);
+
+}  // namespace crater::render

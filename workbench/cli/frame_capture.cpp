@@ -1,0 +1,99 @@
+#include "frame_capture.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+
+#include "cli/atomic_file.hpp"
+#include "render/montage.hpp"
+#include "render/movie.hpp"
+#include "render/png_io.hpp"
+
+namespace crater::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+render::ColourMode mode_of(const std::string& name) {
+  if (name == "speed") return render::ColourMode::Speed;
+  if (name == "force") return render::ColourMode::Force;
+  return render::ColourMode::InitialX;
+}
+
+std::size_t ball_index(const sim::World& w) {
+  const auto& kind = w.particles().kind;
+  return static_cast<std::size_t>(std::find(kind.begin(), kind.end(), sim::Kind::Projectile) - kind.begin());
+}
+}  // namespace
+
+FrameCapture::FrameCapture(const recipe::Recipe& r, const fs::path& run_dir)
+    : recipe_(r), dir_(run_dir / "frames") {
+  ensure_writable_dir(dir_);
+  options_.width = r.frames.width;
+  options_.height = r.frames.height;
+  options_.mode = mode_of(r.frames.colour);
+  options_.band_width = r.frames.band_width;
+  // Created once per run; a missing OSMesa is reported here, before the run.
+  context_ = std::make_unique<render::OffscreenContext>(options_.width, options_.height);
+  renderer_ = std::make_unique<render::DiskRenderer>(*context_);
+}
+
+render::Camera FrameCapture::camera(const sim::World& world) const {
+  if (recipe_.frames.view == "crater") {
+    const std::size_t b = ball_index(world);
+    const double D = recipe_.impact.diameter;
+    const double cx = b < world.particles().size() ? world.particles().x[b] : 0.5 * world.config().box.width;
+    // Framed on the initial surface, wide enough for the rims.
+    return render::frame_region(cx, surface_y_ - 0.5 * D, 4.0 * D, options_.width, options_.height);
+  }
+  // The whole bed, with room above the surface for the ball and its splash.
+  render::Camera cam = render::frame_world(world, options_.width, options_.height, 2.0);
+  cam.y1 = std::max(cam.y1, surface_y_ + 1.5 * recipe_.impact.diameter);
+  return cam;
+}
+
+void FrameCapture::on_sample(const sim::World& world, double t) {
+  if (!have_surface_) {
+    const std::size_t b = ball_index(world);
+    surface_y_ = b < world.particles().size() ? world.particles().y[b] - world.particles().radius[b] : 0.0;
+    have_surface_ = true;
+  }
+  const bool frame_due = recipe_.frames.every > 0.0 && t + 1e-9 >= next_frame_;
+  const bool early_due = early_t_ < 0.0 && recipe_.frames.snapshot_early >= 0.0 && t + 1e-9 >= recipe_.frames.snapshot_early;
+  const bool late_due = late_t_ < 0.0 && recipe_.frames.snapshot_late >= 0.0 && t + 1e-9 >= recipe_.frames.snapshot_late;
+  if (!frame_due && !early_due && !late_due) return;
+  render::Image image = renderer_->render(world, camera(world), options_);
+  if (frame_due) {
+    render::write_png((dir_ / fmt::format("frame_{:05d}.png", frames_)).string(), image,
+                      render::PngOptions::fast());
+    ++frames_;
+    next_frame_ += recipe_.frames.every;
+  }
+  if (early_due) early_ = image, early_t_ = t;
+  if (late_due) late_ = image, late_t_ = t;
+}
+
+std::string FrameCapture::finish(double depth) {
+  std::string log = fmt::format("frames: {} in {}", frames_, dir_.string());
+  if (recipe_.frames.movie && frames_ > 1) {
+    const render::MovieResult movie = render::make_movie(dir_.string(), "frame_%05d.png", recipe_.frames.fps,
+                                                         (dir_.parent_path() / "movie.mp4").string());
+    log += movie.made ? "; movie.mp4" : "; no movie: " + movie.message;
+  }
+  if (early_t_ >= 0.0 && late_t_ >= 0.0) {
+    const auto caption = [&](double t) {
+      return fmt::format("t = {:.2f}   D_b = {:g}, rho_b/rho_g = {:g}, v0 = {:g}, mu = {:g}", t,
+                         recipe_.impact.diameter, recipe_.impact.density_ratio, recipe_.impact.v0,
+                         recipe_.material.grain.mu);
+    };
+    render::MontageOptions opt;
+    opt.panel_width = std::min(options_.width, 960);
+    opt.title = fmt::format("{} (final depth d = {:.2f})", recipe_.name, depth);
+    const render::Image m = render::montage({{early_, caption(early_t_)}, {late_, caption(late_t_)}}, 2, opt);
+    render::write_png((dir_.parent_path() / "montage.png").string(), m);
+    log += "; montage.png";
+  }
+  return log;
+}
+
+}  // namespace crater::cli
