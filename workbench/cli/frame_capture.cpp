@@ -43,8 +43,9 @@ render::Camera FrameCapture::camera(const sim::World& world) const {
     const std::size_t b = ball_index(world);
     const double D = recipe_.impact.diameter;
     const double cx = b < world.particles().size() ? world.particles().x[b] : 0.5 * world.config().box.width;
-    // Framed on the initial surface, wide enough for the rims.
-    return render::frame_region(cx, surface_y_ - 0.5 * D, 4.0 * D, options_.width, options_.height);
+    // Framed on the initial surface, wide enough for the rims, with the ball
+    // in view from release (top at +D) to a depth of about one diameter.
+    return render::frame_region(cx, surface_y_ - 0.25 * D, 4.0 * D, options_.width, options_.height);
   }
   // The whole bed, with room above the surface for the ball and its splash.
   render::Camera cam = render::frame_world(world, options_.width, options_.height, 2.0);
@@ -82,7 +83,7 @@ std::string FrameCapture::finish(double depth) {
   }
   if (early_t_ >= 0.0 && late_t_ >= 0.0) {
     const auto caption = [&](double t) {
-      return fmt::format("t = {:.2f}   D_b = {:g}, rho_b/rho_g = {:g}, v0 = {:g}, mu = {:g}", t,
+      return fmt::format("t = {:.2f}   D_b = {:g},  ρ_b/ρ_g = {:g},  v₀ = {:g},  μ = {:g}", t,
                          recipe_.impact.diameter, recipe_.impact.density_ratio, recipe_.impact.v0,
                          recipe_.material.grain.mu);
     };
