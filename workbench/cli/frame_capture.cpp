@@ -64,6 +64,16 @@ void FrameCapture::on_sample(const sim::World& world, double t) {
   const bool late_due = late_t_ < 0.0 && recipe_.frames.snapshot_late >= 0.0 && t + 1e-9 >= recipe_.frames.snapshot_late;
   if (!frame_due && !early_due && !late_due) return;
   render::Image image = renderer_->render(world, camera(world), options_);
+  if (options_.mode != render::ColourMode::InitialX) {
+    // Speed and force need a legend: a labelled colour bar in the top-right corner.
+    const render::ColourRange range = renderer_->last_frame().range;
+    const std::string label = options_.mode == render::ColourMode::Speed ? "speed  [(g d_g)^1/2]"
+                                                                         : "normal force  [m_g g]";
+    const int bar_w = std::max(160, options_.width / 4), bar_h = std::max(48, options_.height / 14);
+    const render::Image bar = render::colour_bar(render::colour_bar(options_.mode, 64), range.min, range.max,
+                                                 label, bar_w, bar_h);
+    image.blit(bar, options_.width - bar_w - 12, 12);
+  }
   if (frame_due) {
     render::write_png((dir_ / fmt::format("frame_{:05d}.png", frames_)).string(), image,
                       render::PngOptions::fast());
