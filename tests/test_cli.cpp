@@ -146,3 +146,30 @@ TEST(Cli, ListShowsEveryRecipeWithItsDescription) {
     EXPECT_TRUE(contains(r.output, f)) << r.output;
   EXPECT_TRUE(contains(r.output, "20,000 grains"));
 }
+
+TEST(Cli, ImpactRunWritesTrackEnergyChartAndAskedForFrames) {
+  const fs::path out = scratch("impact"), plain = scratch("impact_plain"), cache = scratch("cache_impact");
+  const std::string env = "CRATER_CACHE=" + cache.string();
+  const std::string small =
+      " --set frames.width=160 --set frames.height=200 --set frames.every=0.5 --set run.max_time=6";
+  const Result r = crater("run recipes/default.toml --out " + out.string() + small, env);
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"recipe.resolved.toml", "summary.json", "track.csv", "energy.csv", "final.bed",
+                        "energy_partition.png", "energy_partition.svg", "energy_partition.gp", "montage.png",
+                        "movie.mp4", "frames/frame_00000.png", "frames/frame_00001.png"})
+    EXPECT_TRUE(fs::exists(out / f)) << f << "\n" << r.output;
+  std::stringstream summary;
+  summary << std::ifstream(out / "summary.json").rdbuf();
+  EXPECT_TRUE(contains(summary.str(), "\"depth\": "));
+  EXPECT_TRUE(contains(summary.str(), "\"final_shares\": "));
+  // Frame capture is attached only when the recipe asks for it.
+  const Result p = crater("run recipes/default.toml --out " + plain.string() +
+                              " --set frames.every=0 --set frames.snapshot_early=-1 --set frames.snapshot_late=-1"
+                              " --set run.max_time=6",
+                          env);
+  ASSERT_EQ(p.code, 0) << p.output;
+  EXPECT_TRUE(contains(p.output, "reusing")) << "the bed comes from the cache the first run filled";
+  EXPECT_FALSE(fs::exists(plain / "frames"));
+  EXPECT_FALSE(fs::exists(plain / "movie.mp4"));
+  EXPECT_TRUE(fs::exists(plain / "energy_partition.png"));
+}
