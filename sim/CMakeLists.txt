@@ -9,6 +9,8 @@ add_library(crater_sim
   protocols/bed_preparation.cpp
   protocols/surface.cpp
   protocols/impact.cpp
+  model/poncelet.cpp
 )
 target_include_directories(crater_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(crater_sim PRIVATE crater_warnings)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(crater_sim PRIVATE crater_warnings Eigen3::Eigen)

@@ -33,3 +33,4 @@ target_compile_definitions(test_render PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOUR
 crater_test(test_charts)
 target_link_libraries(test_charts PRIVATE crater_render)
 target_compile_definitions(test_charts PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+crater_test(test_poncelet)
