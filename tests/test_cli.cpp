@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -172,4 +173,18 @@ TEST(Cli, ImpactRunWritesTrackEnergyChartAndAskedForFrames) {
   EXPECT_FALSE(fs::exists(plain / "frames"));
   EXPECT_FALSE(fs::exists(plain / "movie.mp4"));
   EXPECT_TRUE(fs::exists(plain / "energy_partition.png"));
+}
+
+TEST(Cli, PonceletRecipeWritesCurvesAndCharts) {
+  const fs::path out = scratch("fig3");
+  const Result r = crater("run recipes/fig3_poncelet.toml --out " + out.string() + " --set model.points=8");
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"poncelet_curves.csv", "poncelet_3d.png", "poncelet_3d.gp", "poncelet_2d.svg"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  std::stringstream in;
+  in << std::ifstream(out / "poncelet_curves.csv").rdbuf();
+  const std::string csv = in.str();
+  EXPECT_EQ(csv.rfind("shape,rho_g_over_rho_b,v0,H,d\n", 0), 0u);
+  // 2 shapes × 3 ratios × (8 speeds + v0 = 0) rows.
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 3 * 9);
 }

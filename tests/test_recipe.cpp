@@ -400,3 +400,13 @@ TEST(Recipe, KeyReferenceHasARowPerKey) {
   EXPECT_TRUE(Contains(table, "| `bed.insertion_packing` | float | - | `0.35` | (0, 1] |"));
   EXPECT_TRUE(Contains(table, "| `name` | string | - | required | any |"));
 }
+
+TEST(Recipe, PonceletRecipesLoadAndCheckTheirDensityList) {
+  const crater::recipe::Recipe r = crater::recipe::load_recipe(shipped("fig3_poncelet.toml"));
+  EXPECT_EQ(r.kind, "poncelet");
+  EXPECT_EQ(crater::recipe::parse_number_list(r.model.rho_g_over_rho_b), (std::vector<double>{1.0, 0.3, 0.1}));
+  const std::string bad = error_of(shipped("fig3_poncelet.toml"), {"model.rho_g_over_rho_b=\"1, x\""});
+  EXPECT_TRUE(Contains(bad, "model.rho_g_over_rho_b = \"1, x\": 'x' is not a number")) << bad;
+  const std::string negative = error_of(shipped("fig3_poncelet.toml"), {"model.rho_g_over_rho_b=\"1, -2\""});
+  EXPECT_TRUE(Contains(negative, "every ratio must be > 0")) << negative;
+}

@@ -17,6 +17,7 @@ add_library(crater_cli
   cli/bed_runner.cpp
   cli/impact_runner.cpp
   cli/frame_capture.cpp
+  cli/poncelet_runner.cpp
   cli/recipe_list.cpp
 )
 target_include_directories(crater_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -12,6 +12,7 @@
 #include "cli/atomic_file.hpp"
 #include "cli/bed_runner.hpp"
 #include "cli/impact_runner.hpp"
+#include "cli/poncelet_runner.hpp"
 #include "cli/progress.hpp"
 #include "cli/recipe_list.hpp"
 #include "io/bed_file.hpp"
@@ -44,9 +45,13 @@ int run(const std::string& path, const std::string& out, const std::vector<std::
                                        : fs::path(out);
   cli::install_interrupt_handler();
   std::fprintf(stderr, "run: %s -> %s\n", path.c_str(), run_dir.c_str());
-  const bool interrupted = r.kind == "impact"
-                               ? cli::run_impact_recipe(r, run_dir, cache_dir()).interrupted
-                               : cli::run_bed_recipe(r, run_dir, cache_dir()).interrupted;
+  bool interrupted = false;
+  if (r.kind == "impact")
+    interrupted = cli::run_impact_recipe(r, run_dir, cache_dir()).interrupted;
+  else if (r.kind == "poncelet")
+    cli::run_poncelet_recipe(r, run_dir);
+  else
+    interrupted = cli::run_bed_recipe(r, run_dir, cache_dir()).interrupted;
   if (interrupted) {
     std::fprintf(stderr,
                  "run: interrupted; %s holds only the resolved recipe, no partial outputs\n",

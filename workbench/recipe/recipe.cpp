@@ -414,6 +414,29 @@ Recipe load_recipe(const std::string& path, const std::vector<std::string>& over
   return recipe;
 }
 
+std::vector<double> parse_number_list(const std::string& text) {
+  std::vector<double> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = std::min(text.find(',', start), text.size());
+    std::string item = text.substr(start, end - start);
+    item.erase(0, item.find_first_not_of(" \t"));
+    item.erase(item.find_last_not_of(" \t") + 1);
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      throw std::invalid_argument("'" + item + "' is not a number");
+    }
+    if (item.find_first_not_of(" \t", used) != std::string::npos)
+      throw std::invalid_argument("'" + item + "' is not a number");
+    out.push_back(v);
+    start = end + 1;
+  }
+  return out;
+}
+
 std::string resolve_bed_recipe(const Recipe& r) {
   namespace fs = std::filesystem;
   const fs::path given(r.bed_recipe);

@@ -29,6 +29,20 @@ struct FrameSettings {
   double snapshot_late = -1.0;  // panel b
 };
 
+// A model recipe (kind = "poncelet"): curves d(H) of Eq. (10) for a list of
+// density ratios, as in the paper's Fig. 3.
+struct PonceletRecipe {
+  double A = 100.0;
+  double B = 1.0;
+  std::string shape = "both";                // "3d", "2d" or "both"
+  std::string rho_g_over_rho_b = "1, 0.3, 0.1";  // comma-separated, each > 0
+  double v0_max = 30.0;                      // [sqrt(g D_b)]
+  int points = 60;                           // release speeds per curve, log-spaced, plus v0 = 0
+};
+
+// The numbers of a comma-separated list; throws std::invalid_argument naming the bad item.
+std::vector<double> parse_number_list(const std::string& text);
+
 struct Recipe {
   std::string path;  // the file it was read from
   std::string kind = "bed";
@@ -49,6 +63,7 @@ struct Recipe {
   double ball_mu = 0.5;
   sim::ImpactControl run;
   FrameSettings frames;
+  PonceletRecipe model;
 };
 
 // Where an impact recipe's bed recipe is: beside the recipe if it exists

@@ -152,7 +152,7 @@ std::vector<KeySpec> top_level_keys() {
       // Add "impact" to the choices here, with its sections.
       key<&Recipe::kind>("kind",
                          "what the recipe makes: \"bed\" prepares a granular bed, \"impact\" drops a ball on one")
-          .choices({"bed", "impact"}),
+          .choices({"bed", "impact", "poncelet"}),
       key<&Recipe::name>("name", "short name of the recipe, used to name its outputs").required(),
       key<&Recipe::description>("description", "one line saying what the recipe is for"),
   };
@@ -364,10 +364,25 @@ std::vector<KeySpec> frames_keys() {
   };
 }
 
+std::vector<KeySpec> model_keys() {
+  using M = PonceletRecipe;
+  return {
+      key<&Recipe::model, &M::A>("model.A", "static resistance constant A of Eq. (10)").range(positive()),
+      key<&Recipe::model, &M::B>("model.B", "dynamic friction constant B of Eq. (10)").range(non_negative()),
+      key<&Recipe::model, &M::shape>("model.shape", "static force shape f(x): 3D (Eq. 6), 2D (Eq. 7) or both")
+          .choices({"3d", "2d", "both"}),
+      key<&Recipe::model, &M::rho_g_over_rho_b>("model.rho_g_over_rho_b",
+                                                "density ratios rho_g/rho_b, one curve each, comma-separated"),
+      key<&Recipe::model, &M::v0_max>("model.v0_max", "largest release speed v0/sqrt(g D_b)").range(positive()),
+      key<&Recipe::model, &M::points>("model.points", "release speeds per curve (log-spaced, plus v0 = 0)")
+          .range({Bound{2, true}, Bound{10000, true}}),
+  };
+}
+
 std::vector<KeySpec> build_schema() {
   std::vector<KeySpec> all;
   for (auto part : {top_level_keys(), bed_keys(), impact_keys(), material_keys(), preparation_keys(),
-                    run_keys(), frames_keys(), effects_keys(), output_keys()})
+                    run_keys(), frames_keys(), model_keys(), effects_keys(), output_keys()})
     all.insert(all.end(), std::make_move_iterator(part.begin()), std::make_move_iterator(part.end()));
   return all;
 }
@@ -389,6 +404,18 @@ std::string check_stable_time_step(const Recipe& r) {
     sim::check_time_step(Material{r.material.grain, r.material.grain}, lightest_mass, r.preparation.dt);
   } catch (const sim::TimeStepError& e) {
     return fmt::format("preparation.dt = {}: {}", format_double(r.preparation.dt), e.what());
+  }
+  return {};
+}
+
+std::string check_density_list(const Recipe& r) {
+  if (r.kind != "poncelet") return {};
+  const std::string bad = fmt::format("model.rho_g_over_rho_b = {}: ", quote_toml(r.model.rho_g_over_rho_b));
+  try {
+    for (double v : parse_number_list(r.model.rho_g_over_rho_b))
+      if (!(v > 0.0)) return bad + fmt::format("every ratio must be > 0, got {}", v);
+  } catch (const std::invalid_argument& e) {
+    return bad + e.what() + "; write numbers separated by commas, e.g. \"1, 0.3, 0.1\"";
   }
   return {};
 }
@@ -497,8 +524,9 @@ const std::vector<SectionSpec>& sections() {
       {"preparation", {"bed"}, false},
       {"run", {"impact"}, false},
       {"frames", {"impact"}, false},
+      {"model", {"poncelet"}, false},
       {"effects", {"bed", "impact"}, false},
-      {"output", {"bed", "impact"}, false},
+      {"output", {"bed", "impact", "poncelet"}, false},
   };
   return all;
 }
@@ -508,6 +536,7 @@ const std::vector<CrossCheck>& cross_checks() {
       {{"bed.diameter_min", "bed.diameter_max"}, &check_diameter_order},
       {{"preparation.dt", "bed.diameter_min", "material.kn", "material.gamma_n"}, &check_stable_time_step},
       {{"impact.bed_recipe"}, &check_bed_recipe},
+      {{"model.rho_g_over_rho_b"}, &check_density_list},
       {{"run.dt", "impact.bed_recipe", "material.kn", "material.gamma_n"}, &check_impact_time_step},
   };
   return all;
