@@ -73,21 +73,18 @@ void World::select_kernel() {
   kernel_ = kKernels[static_cast<std::size_t>(bits)];
 }
 
-double World::collision_time() const {
+double World::lightest_mobile_mass() const {
   double m_min = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < p_.size(); ++i)
     if (p_.inv_mass[i] > 0.0) m_min = std::min(m_min, p_.mass[i]);
-  if (!std::isfinite(m_min)) m_min = 1.0;
-  return sim::collision_time(config_.material.grain, 0.5 * m_min);
+  return std::isfinite(m_min) ? m_min : 1.0;  // nothing moves: a grain of mass 1 stands in
 }
 
-void World::validate() const {
-  double m_min = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < p_.size(); ++i)
-    if (p_.inv_mass[i] > 0.0) m_min = std::min(m_min, p_.mass[i]);
-  if (!std::isfinite(m_min)) m_min = 1.0;
-  check_time_step(config_.material, m_min, config_.dt);
+double World::collision_time() const {
+  return sim::collision_time(config_.material.grain, 0.5 * lightest_mobile_mass());
 }
+
+void World::validate() const { check_time_step(config_.material, lightest_mobile_mass(), config_.dt); }
 
 void World::refresh_id_index() {
   index_of_id_.assign(p_.size(), 0);

@@ -98,6 +98,7 @@ class World {
 
  private:
   void prepare();
+  double lightest_mobile_mass() const;
   void select_kernel();
   void pack_bodies();
   void compute_contact_forces(bool count_work);

@@ -395,11 +395,13 @@ std::string check_diameter_order(const Recipe& r) {
                      format_double(r.bed.diameter_min), format_double(r.bed.diameter_max));
 }
 
+// Mass of a bed grain of diameter d (a grain of diameter 1 has mass 1).
+double grain_mass(double d) { return sim::kGrainDensity * std::numbers::pi * 0.25 * d * d; }
+
 // The lightest grain sets the shortest collision time; a bed recipe's only
 // law is the grain law, so it stands in for the projectile too.
 std::string check_stable_time_step(const Recipe& r) {
-  const double radius = 0.5 * r.bed.diameter_min;
-  const double lightest_mass = sim::kGrainDensity * std::numbers::pi * radius * radius;
+  const double lightest_mass = grain_mass(r.bed.diameter_min);
   try {
     sim::check_time_step(Material{r.material.grain, r.material.grain}, lightest_mass, r.preparation.dt);
   } catch (const sim::TimeStepError& e) {
@@ -447,7 +449,7 @@ std::string check_impact_time_step(const Recipe& r) {
   } catch (const std::exception&) {
     return {};  // reported by check_bed_recipe
   }
-  const double lightest_mass = sim::kGrainDensity * std::numbers::pi * 0.25 * d_min * d_min;
+  const double lightest_mass = grain_mass(d_min);
   try {
     sim::check_time_step(r.material, lightest_mass, r.run.dt);
   } catch (const sim::TimeStepError& e) {
