@@ -4,17 +4,12 @@
 #include <random>
 
 #include "core/world.hpp"
+#include "protocols/bed_preparation.hpp"
 
 namespace crater::test {
 
 // A row of fixed grains of diameter `d` along y = y0 spanning the periodic box.
-inline void add_floor(sim::World& world, double y0, double d = 1.0) {
-  const sim::Box& box = world.config().box;
-  const int n = static_cast<int>(std::floor(box.width / d));
-  const double pitch = box.width / n;
-  for (int k = 0; k < n; ++k)
-    world.add(sim::Kind::Fixed, box.x_min + (k + 0.5) * pitch, y0, 0.5 * d);
-}
+inline void add_floor(sim::World& world, double y0, double d = 1.0) { sim::add_fixed_row(world, y0, d); }
 
 // `n` grains with diameters uniform in [dmin, dmax] on a square lattice of
 // pitch dmax + gap above a floor at y = 0, with a small random jitter and

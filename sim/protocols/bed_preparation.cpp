@@ -45,12 +45,6 @@ double highest_grain_top(const Particles& p) {
   return top;
 }
 
-void add_floor(World& w, const BedSpec& bed) {
-  const int n = std::max(1, static_cast<int>(std::floor(bed.width / bed.floor_diameter)));
-  const double pitch = bed.width / n;
-  for (int k = 0; k < n; ++k) w.add(Kind::Fixed, (k + 0.5) * pitch, 0.0, 0.5 * bed.floor_diameter);
-}
-
 // Triangular lattice of pitch d_max: the densest start that cannot overlap.
 // Each grain gets a small random offset inside its site and a random velocity
 // so that the pile does not remember the lattice.
@@ -242,6 +236,13 @@ BedDiagnostics measure_bed(const World& world) {
   return d;
 }
 
+void add_fixed_row(World& w, double y, double diameter) {
+  const Box& box = w.config().box;
+  const int n = std::max(1, static_cast<int>(std::floor(box.width / diameter)));
+  const double pitch = box.width / n;
+  for (int k = 0; k < n; ++k) w.add(Kind::Fixed, box.x_min + (k + 0.5) * pitch, y, 0.5 * diameter);
+}
+
 double planned_duration(const PreparationProtocol& prot) {
   double t = prot.pour_time + prot.relax_drag_time;
   if (prot.compaction) t += prot.press_time + prot.shear_time + prot.taps * prot.tap_period;
@@ -262,7 +263,7 @@ PreparedBed prepare_bed(const BedSpec& bed, const PreparationProtocol& prot,
   World& w = out.world;
   std::mt19937_64 rng(bed.seed);
 
-  add_floor(w, bed);
+  add_fixed_row(w, 0.0, bed.floor_diameter);
   const double y0 = 0.5 * bed.floor_diameter;
   if (bed.insertion == "random")
     insert_random(w, bed, y0, rng);

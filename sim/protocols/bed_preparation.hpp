@@ -60,6 +60,10 @@ struct BedDiagnostics {
 
 BedDiagnostics measure_bed(const World& world);
 
+// A row of fixed grains of one diameter at height y, evenly spaced across the
+// periodic box: the floor (or a ceiling in closed test boxes).
+void add_fixed_row(World& world, double y, double diameter);
+
 // Called every few hundred steps with the phase name and simulated time, so a
 // command line can draw a progress line or stop the run (return false).
 using PreparationObserver = std::function<bool(const std::string& phase, const World& world)>;
