@@ -7,6 +7,7 @@
 #include <ctime>
 #include <filesystem>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "cli/atomic_file.hpp"
@@ -15,6 +16,7 @@
 #include "cli/poncelet_runner.hpp"
 #include "cli/progress.hpp"
 #include "cli/recipe_list.hpp"
+#include "cli/sweep_runner.hpp"
 #include "io/bed_file.hpp"
 #include "recipe/recipe.hpp"
 
@@ -37,12 +39,41 @@ fs::path cache_dir() {
   return "out/cache";
 }
 
-int run(const std::string& path, const std::string& out, const std::vector<std::string>& sets,
-        int jobs) {
-  const recipe::Recipe r = recipe::load_recipe(path, sets);
-  (void)jobs;  // one recipe is one run; -j spreads sweeps (issue 6)
-  const fs::path run_dir = out.empty() ? fs::path("out") / fmt::format("{}-{}", r.name, timestamp())
-                                       : fs::path(out);
+struct RunOptions {
+  std::string out;
+  std::vector<std::string> sets;
+  int jobs = 1;
+  long point = -1;        // one point of a sweep (how a sweep starts its runs)
+  std::string shard;      // "i/N"
+};
+
+int run_sweep(const recipe::Recipe& r, const std::string& path, const RunOptions& o) {
+  cli::SweepOptions so;
+  so.recipe_path = path;
+  so.sets = o.sets;
+  so.jobs = o.jobs;
+  so.cache_dir = cache_dir();
+  if (!o.shard.empty()) std::tie(so.shard, so.shards) = cli::parse_shard(o.shard);
+  // No timestamp: running the same command again resumes the same sweep.
+  const fs::path dir = o.out.empty() ? fs::path("out") / r.name : fs::path(o.out);
+  cli::install_interrupt_handler();
+  const cli::SweepOutcome s = cli::run_sweep(r, dir, so);
+  if (s.interrupted) {
+    std::fprintf(stderr, "sweep: interrupted; finished runs are kept, run the same command to resume\n");
+    return kRunFailure;
+  }
+  return s.failed == 0 && s.complete ? kOk : kRunFailure;
+}
+
+int run(const std::string& path, const RunOptions& o) {
+  recipe::Recipe r = recipe::load_recipe(path, o.sets);
+  if (!r.sweep.points.empty() && o.point < 0) return run_sweep(r, path, o);
+  if (o.point >= 0 && r.sweep.points.empty())
+    throw recipe::RecipeError({path + ": --point: the recipe has no [sweep]"});
+  if (!o.shard.empty()) throw recipe::RecipeError({path + ": --shard: the recipe has no [sweep]"});
+  if (o.point >= 0) r = cli::load_sweep_point(r, o.sets, static_cast<std::size_t>(o.point));
+  const fs::path run_dir = o.out.empty() ? fs::path("out") / fmt::format("{}-{}", r.name, timestamp())
+                                         : fs::path(o.out);
   cli::install_interrupt_handler();
   std::fprintf(stderr, "run: %s -> %s\n", path.c_str(), run_dir.c_str());
   bool interrupted = false;
@@ -70,13 +101,24 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   auto* run_cmd = app.add_subcommand("run", "run a recipe (default: recipes/default.toml)");
-  std::string recipe_path = "recipes/default.toml", out_dir;
-  std::vector<std::string> sets;
-  int jobs = 1;
+  std::string recipe_path = "recipes/default.toml";
+  RunOptions run_options;
   run_cmd->add_option("recipe", recipe_path, "recipe file")->capture_default_str();
-  run_cmd->add_option("--out", out_dir, "run folder (default out/NAME-TIMESTAMP)");
-  run_cmd->add_option("--set", sets, "override a key: --set bed.n_grains=500 (repeatable)");
-  run_cmd->add_option("-j,--jobs", jobs, "runs at a time (sweeps)")->check(CLI::PositiveNumber);
+  run_cmd->add_option("--out", run_options.out,
+                      "run folder (default out/NAME-TIMESTAMP; a sweep: out/NAME, so rerunning resumes)");
+  run_cmd->add_option("--set", run_options.sets, "override a key: --set bed.n_grains=500 (repeatable)");
+  run_cmd->add_option("-j,--jobs", run_options.jobs, "sweep runs at a time")->check(CLI::PositiveNumber);
+  run_cmd->add_option("--shard", run_options.shard, "run only share i of N of a sweep: --shard 2/8");
+  run_cmd->add_option("--point", run_options.point, "run only point K of a sweep (0-based), as a single run")
+      ->check(CLI::NonNegativeNumber);
+
+  auto* merge_cmd = app.add_subcommand("merge", "gather the runs of a sweep's shards into one results.csv");
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  bool merge_partial = false;
+  merge_cmd->add_option("folders", merge_dirs, "sweep folders (shards)")->required();
+  merge_cmd->add_option("--out", merge_out, "merged sweep folder (default: the first folder)");
+  merge_cmd->add_flag("--partial", merge_partial, "merge even if some runs are missing");
 
   auto* check_cmd = app.add_subcommand("check", "validate a recipe without running it");
   std::string check_path;
@@ -98,7 +140,12 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*run_cmd) return run(recipe_path, out_dir, sets, jobs);
+    if (*run_cmd) return run(recipe_path, run_options);
+    if (*merge_cmd) {
+      std::vector<fs::path> dirs(merge_dirs.begin(), merge_dirs.end());
+      const auto m = cli::merge_sweeps(dirs, merge_out.empty() ? dirs.front() : fs::path(merge_out), merge_partial);
+      return m.missing.empty() ? kOk : kRunFailure;
+    }
     if (*check_cmd) {
       const recipe::Recipe r = recipe::load_recipe(check_path, check_sets);
       std::printf("%s: ok (%s recipe '%s')\n", check_path.c_str(), r.kind.c_str(), r.name.c_str());
@@ -111,6 +158,9 @@ int main(int argc, char** argv) {
     }
   } catch (const recipe::RecipeError& e) {
     std::fprintf(stderr, "%s\n", e.what());
+    return kBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
     return kBadInput;
   } catch (const cli::OutputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

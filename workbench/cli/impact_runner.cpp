@@ -15,6 +15,7 @@
 #include "render/chart.hpp"
 #include "cli/json_writer.hpp"
 #include "cli/progress.hpp"
+#include "cli/result_row.hpp"
 
 namespace crater::cli {
 
@@ -82,7 +83,7 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
   open_run_folder(run_dir, r);
   const auto start = std::chrono::steady_clock::now();
 
-  const recipe::Recipe bed_recipe = recipe::load_recipe(r.bed_recipe);
+  const recipe::Recipe bed_recipe = recipe::load_bed_recipe(r);
   bool from_cache = false;
   const sim::BedFile bed = obtain_bed(bed_recipe, cache_dir, &from_cache, &out.interrupted);
   if (out.interrupted) return out;
@@ -165,7 +166,6 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
                       sim::BedFile{world.state(), world.config().box, recipe::resolved_toml(r), ""});
   write_text_atomic(run_dir / "track.csv", track_csv(res));
   write_text_atomic(run_dir / "energy.csv", energy_csv(res));
-  write_text_atomic(run_dir / "summary.json", summary.str() + "\n");
   // The Fig. 2 chart, with its gnuplot script beside it for restyling.
   try {
     render::energy_partition_chart(
@@ -177,6 +177,10 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
     std::fprintf(stderr, "chart: not drawn (%s); energy.csv is complete\n", e.what());
   }
   if (capture) std::fprintf(stderr, "%s\n", capture->finish(res.depth).c_str());
+  // Written last: a run folder with result.csv and summary.json is complete
+  // (a sweep that resumes relies on it).
+  write_text_atomic(run_dir / "result.csv", result_header() + "\n" + result_row(r, res, wall) + "\n");
+  write_text_atomic(run_dir / "summary.json", summary.str() + "\n");
   std::fprintf(stderr,
                "impact: d = %.3f, H = %.3f, stopped at t = %.2f, %s; residual %.2e E0; shares: "
                "D_gg^t %.3f, D_gg^n %.3f, dU_g %.3f, D_bg %.3f\n",

@@ -12,9 +12,9 @@ namespace crater::cli {
 
 namespace {
 std::atomic<bool> g_interrupted{false};
-extern "C" void on_sigint(int) {
+extern "C" void on_interrupt(int signal) {
   g_interrupted = true;
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C kills at once
+  std::signal(signal, SIG_DFL);  // a second Ctrl-C kills at once
 }
 
 std::string clock_text(double seconds) {
@@ -25,7 +25,12 @@ std::string clock_text(double seconds) {
 }
 }  // namespace
 
-void install_interrupt_handler() { std::signal(SIGINT, on_sigint); }
+// SIGTERM too: a scheduler (Slurm at the end of a job's time, `kill`) asks
+// for a clean stop that way.
+void install_interrupt_handler() {
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+}
 bool interrupt_requested() { return g_interrupted.load(); }
 
 Progress::Progress(double planned_time, double log_interval_seconds)

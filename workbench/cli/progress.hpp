@@ -1,8 +1,8 @@
 #pragma once
 // Progress of a long run: on a terminal a live line (phase, simulated time,
 // steps per second, ETA) redrawn in place; in a log a plain line every few
-// seconds. Also owns the Ctrl-C flag: the first SIGINT asks the run to stop
-// cleanly at the next observation.
+// seconds. Also owns the Ctrl-C flag: the first SIGINT (or SIGTERM) asks the
+// run to stop cleanly at the next observation.
 #include <chrono>
 #include <cstdint>
 #include <string>

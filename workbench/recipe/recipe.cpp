@@ -1,4 +1,6 @@
 #include "recipe/recipe.hpp"
+#include "recipe/diagnostics.hpp"
+#include "recipe/sweep.hpp"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -17,6 +19,8 @@
 
 namespace crater::recipe {
 
+using namespace detail;
+
 namespace {
 
 std::string join_lines(const std::vector<std::string>& lines) {
@@ -32,67 +36,7 @@ std::string trim(std::string_view s) {
   return std::string(s.substr(first, last - first + 1));
 }
 
-// ---- Where things came from, and the collected errors -------------------------
-
-struct Origin {
-  int line = 0;  // line in the file, from 1; for an override, its place on the command line
-  std::optional<std::string> override_text;  // the --set argument, if from the command line
-
-  bool is_override() const { return override_text.has_value(); }
-};
-
-template <class Node>
-Origin origin_of(const Node& node) {
-  return Origin{static_cast<int>(node.source().begin.line), {}};
-}
-
-// A problem at line 1 is one of the whole file (a missing key or section).
-const Origin kWholeFile{1, {}};
-
-// Gathers every problem of a recipe, so the user can fix them all at once.
-class Diagnostics {
- public:
-  explicit Diagnostics(std::string path) : path_(std::move(path)) {}
-
-  void error(const Origin& origin, const std::string& text) {
-    entries_.push_back({origin.is_override(), origin.line, where(origin) + ": " + text});
-  }
-
-  // File errors in line order (toml++ iterates a table by key name, not by
-  // line), then override errors in command-line order.
-  void throw_if_any() {
-    if (entries_.empty()) return;
-    std::stable_sort(entries_.begin(), entries_.end(), [](const Entry& a, const Entry& b) {
-      return std::tie(a.is_override, a.line) < std::tie(b.is_override, b.line);
-    });
-    std::vector<std::string> messages;
-    for (auto& e : entries_) messages.push_back(std::move(e.text));
-    throw RecipeError(std::move(messages));
-  }
-
- private:
-  struct Entry {
-    bool is_override;
-    int line;
-    std::string text;
-  };
-
-  std::string where(const Origin& origin) const {
-    if (origin.is_override()) return fmt::format("{} (--set {})", path_, *origin.override_text);
-    return fmt::format("{}:{}", path_, origin.line);
-  }
-
-  std::string path_;
-  std::vector<Entry> entries_;
-};
-
 // ---- Values as read, before the schema has seen them ------------------------
-
-struct RawValue {
-  std::optional<Value> value;  // absent for tables, arrays and dates: no key takes them
-  std::string type;            // as named in messages: "int", "float", ..., "table"
-  std::string text;            // as TOML, for messages; "" for a table
-};
 
 RawValue raw_scalar(Value v) {
   static constexpr const char* names[] = {"int", "float", "bool", "string"};
@@ -118,7 +62,9 @@ std::string node_type_name(toml::node_type type) {
   }
 }
 
-RawValue raw_value(const toml::node& node) {
+}  // namespace
+
+RawValue detail::raw_value(const toml::node& node) {
   if (const auto* i = node.as_integer()) return raw_scalar(i->get());
   if (const auto* f = node.as_floating_point()) return raw_scalar(f->get());
   if (const auto* b = node.as_boolean()) return raw_scalar(b->get());
@@ -132,10 +78,11 @@ RawValue raw_value(const toml::node& node) {
   return {std::nullopt, node_type_name(node.type()), std::move(text)};
 }
 
-// "bed.width = "wide"", or just the key when the value is a table.
-std::string describe(const std::string& path, const RawValue& raw) {
+std::string detail::describe(const std::string& path, const RawValue& raw) {
   return raw.text.empty() ? path : path + " = " + raw.text;
 }
+
+namespace {
 
 // ---- Suggestions for unknown names ------------------------------------------
 
@@ -163,7 +110,9 @@ std::pair<std::string, std::string> split_path(std::string_view path) {
   return {std::string(path.substr(0, dot)), std::string(path.substr(dot + 1))};
 }
 
-std::string unknown_key(const std::string& path) {
+}  // namespace
+
+std::string detail::unknown_key(const std::string& path) {
   const auto [section, name] = split_path(path);
   // Compare the names, with a penalty for another section: a misspelt key is
   // likelier than a key in the wrong section, but both happen.
@@ -184,6 +133,8 @@ std::string unknown_key(const std::string& path) {
   const std::string where = section.empty() ? "at the top level" : "in [" + section + "]";
   return fmt::format("{}: unknown key; the keys {} are: {}", path, where, valid);
 }
+
+namespace {
 
 std::string unknown_section(const std::string& name) {
   const SectionSpec* best = nullptr;
@@ -212,6 +163,8 @@ struct Assignment {
 struct Collected {
   std::map<std::string, Assignment> values;  // by key path; a later one replaces an earlier
   std::map<std::string, Origin> sections;    // sections the recipe mentions, where first
+  const toml::table* sweep = nullptr;        // the [sweep] section, read once the kind is known
+  Origin sweep_origin;
 };
 
 void collect_section(const std::string& name, const toml::node& node, const Origin& header, Collected& c,
@@ -236,7 +189,10 @@ void collect_section(const std::string& name, const toml::node& node, const Orig
 void collect_file(const toml::table& doc, Collected& c, Diagnostics& diag) {
   for (auto&& [k, node] : doc) {
     const std::string name(k.str());
-    if (find_section(name))
+    if (name == "sweep" && node.is_table()) {
+      c.sweep = node.as_table();
+      c.sweep_origin = origin_of(k);
+    } else if (find_section(name))
       collect_section(name, node, origin_of(k), c, diag);
     else if (find_key(name))
       c.values[name] = {raw_value(node), origin_of(node)};
@@ -410,6 +366,11 @@ Recipe load_recipe(const std::string& path, const std::vector<std::string>& over
   }
   check_structure(collected, recipe, diag);
   check_rules(collected, recipe, failed, diag);
+  if (collected.sweep && recipe.kind != "impact")
+    diag.error(collected.sweep_origin, fmt::format("[sweep]: only an impact recipe sweeps, this is a '{}' recipe",
+                                                   recipe.kind));
+  else if (collected.sweep)
+    recipe.sweep = parse_sweep(*collected.sweep, recipe, diag);
   diag.throw_if_any();
   return recipe;
 }
@@ -436,6 +397,20 @@ std::vector<double> parse_number_list(const std::string& text) {
   }
   return out;
 }
+
+std::vector<std::string> split_bed_set(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = std::min(text.find(';', start), text.size());
+    if (std::string item = trim(std::string_view(text).substr(start, end - start)); !item.empty())
+      out.push_back(std::move(item));
+    start = end + 1;
+  }
+  return out;
+}
+
+Recipe load_bed_recipe(const Recipe& impact) { return load_recipe(impact.bed_recipe, split_bed_set(impact.bed_set)); }
 
 std::string resolve_bed_recipe(const Recipe& r) {
   namespace fs = std::filesystem;

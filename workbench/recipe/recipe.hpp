@@ -40,6 +40,21 @@ struct PonceletRecipe {
   int points = 60;                           // release speeds per curve, log-spaced, plus v0 = 0
 };
 
+// One run of a sweep: the keys it sets, as --set strings and as values.
+struct SweepPoint {
+  std::vector<std::string> overrides;  // "impact.v0=4.0", applied after the file and --set
+  std::vector<std::pair<std::string, Value>> values;  // swept key path -> value, in key order
+  std::string label;  // its run folder's name: "diameter=30_density_ratio=1_v0=4"
+};
+
+// A [sweep] section: the swept keys and every point of their combination
+// (rows x product of the lists), in run order. Empty: a single run.
+struct Sweep {
+  std::vector<std::string> keys;  // swept key paths in order of first appearance
+  std::vector<SweepPoint> points;
+  std::string chart = "none";     // drawn when every point is done: "depth_scaling", "deceleration"
+};
+
 // The numbers of a comma-separated list; throws std::invalid_argument naming the bad item.
 std::vector<double> parse_number_list(const std::string& text);
 
@@ -59,12 +74,21 @@ struct Recipe {
   // this recipe's folder, else to the working folder), the ball, and when to
   // stop. The ball–grain friction becomes material.projectile.mu.
   std::string bed_recipe;
+  // Overrides of the bed recipe's keys, "bed.seed=3; bed.n_grains=500": how
+  // an impact (or a sweep over bed.seed) asks for a variant of its bed.
+  std::string bed_set;
   sim::ImpactSpec impact;
   double ball_mu = 0.5;
   sim::ImpactControl run;
   FrameSettings frames;
   PonceletRecipe model;
+  Sweep sweep;
 };
+
+// The bed recipe of an impact recipe, with its bed_set overrides applied.
+Recipe load_bed_recipe(const Recipe& impact);
+// "a=1; b=2" -> {"a=1", "b=2"} (blank items dropped).
+std::vector<std::string> split_bed_set(const std::string& text);
 
 // Where an impact recipe's bed recipe is: beside the recipe if it exists
 // there, else as written (relative to the working folder).

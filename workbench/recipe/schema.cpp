@@ -296,6 +296,9 @@ std::vector<KeySpec> impact_keys() {
       key<&Recipe::bed_recipe>("impact.bed_recipe",
                                "the bed recipe to strike (prepared once, then taken from the cache)")
           .required(),
+      key<&Recipe::bed_set>("impact.bed_set",
+                            "overrides of the bed recipe's keys, 'bed.seed=3; bed.n_grains=500' (a sweep over "
+                            "bed keys sets it)"),
       key<&Recipe::impact, &I::diameter>("impact.diameter", "ball diameter D_b").unit(kLength).range(positive()),
       key<&Recipe::impact, &I::density_ratio>(
           "impact.density_ratio", "rho_b/rho_g, with rho_g the bed's bulk density (packing x grain density)")
@@ -426,12 +429,13 @@ std::string check_density_list(const Recipe& r) {
 std::string check_bed_recipe(const Recipe& r) {
   if (r.kind != "impact" || r.bed_recipe.empty()) return {};  // a missing key is reported as such
   try {
-    const Recipe bed = load_recipe(r.bed_recipe);
+    const Recipe bed = load_bed_recipe(r);
     if (bed.kind != "bed")
       return fmt::format("impact.bed_recipe = {}: is a '{}' recipe, not a bed recipe", quote_toml(r.bed_recipe),
                          bed.kind);
   } catch (const RecipeError& e) {
-    return fmt::format("impact.bed_recipe = {}: does not load: {}", quote_toml(r.bed_recipe),
+    return fmt::format("impact.bed_recipe = {}{}: does not load: {}", quote_toml(r.bed_recipe),
+                       r.bed_set.empty() ? "" : " with bed_set " + quote_toml(r.bed_set),
                        e.messages().empty() ? std::string("?") : e.messages().front());
   } catch (const std::exception& e) {
     return fmt::format("impact.bed_recipe = {}: {}", quote_toml(r.bed_recipe), e.what());
@@ -445,7 +449,7 @@ std::string check_impact_time_step(const Recipe& r) {
   if (r.kind != "impact") return {};
   double d_min = r.bed.diameter_min;
   try {
-    d_min = load_recipe(r.bed_recipe).bed.diameter_min;
+    d_min = load_bed_recipe(r).bed.diameter_min;
   } catch (const std::exception&) {
     return {};  // reported by check_bed_recipe
   }
@@ -537,7 +541,7 @@ const std::vector<CrossCheck>& cross_checks() {
   static const std::vector<CrossCheck> all = {
       {{"bed.diameter_min", "bed.diameter_max"}, &check_diameter_order},
       {{"preparation.dt", "bed.diameter_min", "material.kn", "material.gamma_n"}, &check_stable_time_step},
-      {{"impact.bed_recipe"}, &check_bed_recipe},
+      {{"impact.bed_recipe", "impact.bed_set"}, &check_bed_recipe},
       {{"model.rho_g_over_rho_b"}, &check_density_list},
       {{"run.dt", "impact.bed_recipe", "material.kn", "material.gamma_n"}, &check_impact_time_step},
   };

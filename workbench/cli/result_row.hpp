@@ -1,0 +1,17 @@
+#pragma once
+// The one-row result of an impact run (result.csv in its run folder): the
+// unit a sweep gathers into results.csv. The run's parameters, its depth and
+// energy, its deceleration, its energy shares and its cost, in fixed columns.
+#include <string>
+
+#include "protocols/impact.hpp"
+#include "recipe/recipe.hpp"
+
+namespace crater::cli {
+
+// "diameter,density_ratio,v0,...,wall_seconds"; wall_seconds is last, the one
+// column that differs between two runs of the same recipe.
+std::string result_header();
+std::string result_row(const recipe::Recipe& r, const sim::ImpactResult& res, double wall_seconds);
+
+}  // namespace crater::cli
