@@ -13,47 +13,27 @@
 #include <sstream>
 #include <string>
 
+#include "cli_helpers.hpp"
+
 namespace fs = std::filesystem;
 
-namespace {
-
-struct Result {
-  int code;
-  std::string output;  // stdout and stderr
-};
-
-Result crater(const std::string& args, const std::string& env = "") {
-  const std::string cmd = "cd " CRATER_SOURCE_DIR " && " + env + " " CRATER_EXE " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (pipe && fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int status = pipe ? pclose(pipe) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("crater_cli_test_" + name);
-  fs::remove_all(p);
-  return p;
-}
-
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
-
-}  // namespace
+using crater::test::contains;
+using crater::test::run_crater;
+using crater::test::scratch;
+using Result = crater::test::CommandResult;
 
 TEST(Cli, VersionAndHelp) {
-  EXPECT_EQ(crater("--version").code, 0);
-  EXPECT_TRUE(contains(crater("--version").output, "crater "));
-  const Result help = crater("--help");
+  EXPECT_EQ(run_crater("--version").code, 0);
+  EXPECT_TRUE(contains(run_crater("--version").output, "crater "));
+  const Result help = run_crater("--help");
   EXPECT_EQ(help.code, 0);
   for (const char* sub : {"run", "check", "list"}) EXPECT_TRUE(contains(help.output, sub));
-  EXPECT_EQ(crater("frobnicate").code, 2);
+  EXPECT_EQ(run_crater("frobnicate").code, 2);
 }
 
 TEST(Cli, CheckAcceptsShippedRecipes) {
   for (const char* r : {"recipes/default.toml", "recipes/small_bed.toml", "recipes/bed_preparation.toml"}) {
-    const Result res = crater(std::string("check ") + r);
+    const Result res = run_crater(std::string("check ") + r);
     EXPECT_EQ(res.code, 0) << res.output;
   }
 }
@@ -76,7 +56,7 @@ TEST(Cli, BadRecipesExitWithTwoAndNameFileLineKey) {
   };
   for (const Case& c : cases) {
     const fs::path out = scratch(c.file);
-    const Result res = crater(std::string("run tests/recipes/") + c.file + " --out " + out.string());
+    const Result res = run_crater(std::string("run tests/recipes/") + c.file + " --out " + out.string());
     EXPECT_EQ(res.code, 2) << c.file << "\n" << res.output;
     EXPECT_TRUE(contains(res.output, std::string("tests/recipes/") + c.file + ":")) << res.output;
     EXPECT_TRUE(contains(res.output, c.key)) << res.output;
@@ -86,41 +66,41 @@ TEST(Cli, BadRecipesExitWithTwoAndNameFileLineKey) {
 }
 
 TEST(Cli, BadOverrideAndUnwritableOutputAreBadInput) {
-  const Result r = crater("check recipes/small_bed.toml --set bed.width=-1");
+  const Result r = run_crater("check recipes/small_bed.toml --set bed.width=-1");
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(contains(r.output, "--set bed.width=-1")) << r.output;
   const fs::path file = scratch("a_file");
   std::ofstream(file.string()) << "x";
-  const Result w = crater("run recipes/small_bed.toml --out " + (file / "run").string());
+  const Result w = run_crater("run recipes/small_bed.toml --out " + (file / "run").string());
   EXPECT_EQ(w.code, 2);
   EXPECT_TRUE(contains(w.output, "cannot create output folder")) << w.output;
-  EXPECT_EQ(crater("run no/such/recipe.toml").code, 2);
+  EXPECT_EQ(run_crater("run no/such/recipe.toml").code, 2);
 }
 
 TEST(Cli, RunWritesRunFolderAndReusesTheCachedBed) {
   const fs::path out1 = scratch("run1"), out2 = scratch("run2"), cache = scratch("cache");
   const std::string env = "CRATER_CACHE=" + cache.string();
   const std::string tiny = " --set bed.n_grains=300 --set bed.width=15 --set preparation.taps=1";
-  const Result first = crater("run recipes/small_bed.toml --out " + out1.string() + tiny, env);
+  const Result first = run_crater("run recipes/small_bed.toml --out " + out1.string() + tiny, env);
   ASSERT_EQ(first.code, 0) << first.output;
   for (const char* f : {"recipe.resolved.toml", "summary.json", "bed.bed", "packing_profile.csv"})
     EXPECT_TRUE(fs::exists(out1 / f)) << f;
   EXPECT_TRUE(contains(first.output, "preparing 300 grains"));
   // The resolved recipe is itself a valid recipe with the overrides applied.
-  const Result again = crater("check " + (out1 / "recipe.resolved.toml").string());
+  const Result again = run_crater("check " + (out1 / "recipe.resolved.toml").string());
   EXPECT_EQ(again.code, 0) << again.output;
   std::stringstream resolved;
   resolved << std::ifstream(out1 / "recipe.resolved.toml").rdbuf();
   EXPECT_TRUE(contains(resolved.str(), "n_grains = 300"));
   // Second run: same bed parameters, so the cache answers.
-  const Result second = crater("run recipes/small_bed.toml --out " + out2.string() + tiny, env);
+  const Result second = run_crater("run recipes/small_bed.toml --out " + out2.string() + tiny, env);
   ASSERT_EQ(second.code, 0) << second.output;
   EXPECT_TRUE(contains(second.output, "reusing")) << second.output;
   std::stringstream summary;
   summary << std::ifstream(out2 / "summary.json").rdbuf();
   EXPECT_TRUE(contains(summary.str(), "\"from_cache\": true"));
   // Changing a key that shapes the bed misses the cache.
-  const Result third = crater("run recipes/small_bed.toml --out " + scratch("run3").string() + tiny +
+  const Result third = run_crater("run recipes/small_bed.toml --out " + scratch("run3").string() + tiny +
                                   " --set bed.seed=7",
                               env);
   EXPECT_TRUE(contains(third.output, "preparing")) << third.output;
@@ -141,7 +121,7 @@ TEST(Cli, InterruptLeavesNoPartialOutputs) {
 }
 
 TEST(Cli, ListShowsEveryRecipeWithItsDescription) {
-  const Result r = crater("list");
+  const Result r = run_crater("list");
   EXPECT_EQ(r.code, 0);
   for (const char* f : {"default.toml", "small_bed.toml", "bed_preparation.toml"})
     EXPECT_TRUE(contains(r.output, f)) << r.output;
@@ -153,7 +133,7 @@ TEST(Cli, ImpactRunWritesTrackEnergyChartAndAskedForFrames) {
   const std::string env = "CRATER_CACHE=" + cache.string();
   const std::string small =
       " --set frames.width=160 --set frames.height=200 --set frames.every=0.5 --set run.max_time=6";
-  const Result r = crater("run recipes/default.toml --out " + out.string() + small, env);
+  const Result r = run_crater("run recipes/default.toml --out " + out.string() + small, env);
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* f : {"recipe.resolved.toml", "summary.json", "track.csv", "energy.csv", "final.bed",
                         "energy_partition.png", "energy_partition.svg", "energy_partition.gp", "montage.png",
@@ -164,7 +144,7 @@ TEST(Cli, ImpactRunWritesTrackEnergyChartAndAskedForFrames) {
   EXPECT_TRUE(contains(summary.str(), "\"depth\": "));
   EXPECT_TRUE(contains(summary.str(), "\"final_shares\": "));
   // Frame capture is attached only when the recipe asks for it.
-  const Result p = crater("run recipes/default.toml --out " + plain.string() +
+  const Result p = run_crater("run recipes/default.toml --out " + plain.string() +
                               " --set frames.every=0 --set frames.snapshot_early=-1 --set frames.snapshot_late=-1"
                               " --set run.max_time=6",
                           env);
@@ -177,7 +157,7 @@ TEST(Cli, ImpactRunWritesTrackEnergyChartAndAskedForFrames) {
 
 TEST(Cli, PonceletRecipeWritesCurvesAndCharts) {
   const fs::path out = scratch("fig3");
-  const Result r = crater("run recipes/fig3_poncelet.toml --out " + out.string() + " --set model.points=8");
+  const Result r = run_crater("run recipes/fig3_poncelet.toml --out " + out.string() + " --set model.points=8");
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* f : {"poncelet_curves.csv", "poncelet_3d.png", "poncelet_3d.gp", "poncelet_2d.svg"})
     EXPECT_TRUE(fs::exists(out / f)) << f;

@@ -1,0 +1,182 @@
+// Sweeps in recipes: lists, ranges and explicit rows expand into the runs a
+// physicist expects (rows x product, last list fastest), each run's recipe
+// is the sweep file with the point's values, a bed key reaches the bed
+// recipe, and every bad sweep is refused with file, line, key and what is valid.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cli/sweep_runner.hpp"
+#include "recipe/recipe.hpp"
+
+using namespace crater;
+using recipe::load_recipe;
+using recipe::Recipe;
+using recipe::RecipeError;
+
+namespace {
+
+const std::string kSmallBed = std::string(CRATER_SOURCE_DIR) + "/recipes/small_bed.toml";
+
+// An impact recipe on the small bed with `sweep` appended.
+std::string sweep_file(const std::string& name, const std::string& sweep) {
+  const std::string path = (std::filesystem::path(::testing::TempDir()) / (name + ".toml")).string();
+  std::ofstream(path) << "kind = \"impact\"\nname = \"" << name << "\"\n[impact]\nbed_recipe = \"" << kSmallBed
+                      << "\"\ndiameter = 10.0\n" << sweep;
+  return path;
+}
+
+std::string error_of(const std::string& path) {
+  try {
+    load_recipe(path);
+  } catch (const RecipeError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << path << " loaded without error";
+  return {};
+}
+
+::testing::AssertionResult Contains(const std::string& text, std::string_view part) {
+  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "'" << part << "' not in:\n" << text;
+}
+
+std::vector<std::string> labels(const Recipe& r) {
+  std::vector<std::string> out;
+  for (const auto& p : r.sweep.points) out.push_back(p.label);
+  return out;
+}
+
+}  // namespace
+
+TEST(SweepRecipe, ProductVariesTheLastListFastest) {
+  const Recipe r = load_recipe(sweep_file("product", "[sweep]\nimpact.v0 = [1.0, 2.0]\nmaterial.mu = [0.1, 0.3, 0.5]\n"));
+  ASSERT_EQ(r.sweep.points.size(), 6u);
+  EXPECT_EQ(r.sweep.keys, (std::vector<std::string>{"impact.v0", "material.mu"}));
+  EXPECT_EQ(labels(r).front(), "v0=1.0_mu=0.1");
+  EXPECT_EQ(r.sweep.points[1].label, "v0=1.0_mu=0.3");
+  EXPECT_EQ(r.sweep.points[3].label, "v0=2.0_mu=0.1");
+  EXPECT_EQ(r.sweep.chart, "none");
+}
+
+TEST(SweepRecipe, RowsCombineWithListsAndKeepTheirOrder) {
+  const Recipe r = load_recipe(sweep_file("rows", R"(
+[sweep]
+chart = "depth_scaling"
+impact.v0 = [0.0, 4.0]
+[[sweep.rows]]
+impact.diameter = 30.0
+impact.density_ratio = 1.0
+[[sweep.rows]]
+impact.diameter = 10.0
+impact.density_ratio = 7
+)"));
+  ASSERT_EQ(r.sweep.points.size(), 4u);
+  EXPECT_EQ(r.sweep.chart, "depth_scaling");
+  EXPECT_EQ(r.sweep.keys, (std::vector<std::string>{"impact.diameter", "impact.density_ratio", "impact.v0"}));
+  EXPECT_EQ(labels(r), (std::vector<std::string>{"diameter=30.0_density_ratio=1.0_v0=0.0",
+                                                 "diameter=30.0_density_ratio=1.0_v0=4.0",
+                                                 "diameter=10.0_density_ratio=7.0_v0=0.0",
+                                                 "diameter=10.0_density_ratio=7.0_v0=4.0"}));
+  // A point's recipe is the file with the point's values on top.
+  const Recipe p = cli::load_sweep_point(r, {}, 3);
+  EXPECT_EQ(p.impact.diameter, 10.0);
+  EXPECT_EQ(p.impact.density_ratio, 7.0);  // an integer literal is a fine float
+  EXPECT_EQ(p.impact.v0, 4.0);
+  EXPECT_EQ(p.kind, "impact");
+}
+
+TEST(SweepRecipe, RangesAreLinearOrGeometricWithExactEnds) {
+  const Recipe lin =
+      load_recipe(sweep_file("lin", "[sweep]\nimpact.v0 = { from = 0.0, to = 3.0, count = 4 }\n"));
+  ASSERT_EQ(lin.sweep.points.size(), 4u);
+  EXPECT_EQ(cli::load_sweep_point(lin, {}, 2).impact.v0, 2.0);
+  EXPECT_EQ(cli::load_sweep_point(lin, {}, 3).impact.v0, 3.0);
+  const Recipe geo =
+      load_recipe(sweep_file("geo", "[sweep]\nimpact.v0 = { from = 1.0, to = 16.0, count = 5, spacing = \"log\" }\n"));
+  ASSERT_EQ(geo.sweep.points.size(), 5u);
+  for (std::size_t k = 0; k < 5; ++k)
+    EXPECT_NEAR(cli::load_sweep_point(geo, {}, k).impact.v0, std::pow(2.0, static_cast<double>(k)), 1e-12);
+  EXPECT_EQ(cli::load_sweep_point(geo, {}, 4).impact.v0, 16.0);  // exactly, not 15.999...
+}
+
+TEST(SweepRecipe, BedKeysReachTheBedRecipe) {
+  const Recipe r = load_recipe(sweep_file("seeds", "[sweep]\nbed.seed = { from = 3, to = 5, count = 3 }\n"));
+  ASSERT_EQ(r.sweep.points.size(), 3u);
+  const Recipe p = cli::load_sweep_point(r, {}, 1);
+  EXPECT_EQ(p.bed_set, "bed.seed=4");
+  EXPECT_EQ(recipe::load_bed_recipe(p).bed.seed, 4u);
+  EXPECT_EQ(recipe::load_bed_recipe(p).bed.n_grains, load_recipe(kSmallBed).bed.n_grains);
+}
+
+TEST(SweepRecipe, UserOverridesApplyToEveryPoint) {
+  const Recipe r = load_recipe(sweep_file("sets", "[sweep]\nimpact.v0 = [1.0, 2.0]\n"));
+  const Recipe p = cli::load_sweep_point(r, {"material.mu=0.2"}, 1);
+  EXPECT_EQ(p.material.grain.mu, 0.2);
+  EXPECT_EQ(p.impact.v0, 2.0);
+}
+
+TEST(SweepRecipe, BadSweepsNameLineKeyAndWhatIsValid) {
+  const std::string path = sweep_file("bad", R"([sweep]
+chart = "fig4"
+impact.v0 = [0.0, -2.0, "fast"]
+impact.diamter = [1.0]
+material.mu = { from = 0.1, to = 0.5 }
+impact.density_ratio = 3.0
+impact.x_fraction = []
+)");
+  const std::string e = error_of(path);
+  EXPECT_TRUE(Contains(e, path + ":7: sweep.chart = \"fig4\": must be one of \"none\", \"depth_scaling\""));
+  EXPECT_TRUE(Contains(e, path + ":8: sweep.impact.v0 = -2.0: must be >= 0"));
+  EXPECT_TRUE(Contains(e, path + ":8: sweep.impact.v0 = \"fast\": expected float, got string"));
+  EXPECT_TRUE(Contains(e, path + ":9: sweep.impact.diamter: unknown key; did you mean 'impact.diameter'?"));
+  EXPECT_TRUE(Contains(e, path + ":10: sweep.material.mu: 'count' must be an integer"));
+  EXPECT_TRUE(Contains(e, path + ":11: sweep.impact.density_ratio: expected a list"));
+  EXPECT_TRUE(Contains(e, path + ":12: sweep.impact.x_fraction: the list is empty"));
+}
+
+TEST(SweepRecipe, ConflictsAndDuplicatesAreRefused) {
+  EXPECT_TRUE(Contains(error_of(sweep_file("twice", "[sweep]\nimpact.v0 = [1.0]\n[[sweep.rows]]\nimpact.v0 = 2.0\n")),
+                       "sweep.impact.v0: also set by [[sweep.rows]]"));
+  EXPECT_TRUE(Contains(error_of(sweep_file("dup", "[sweep]\nimpact.v0 = [1.0, 1.0]\n")), "listed twice"));
+  EXPECT_TRUE(Contains(error_of(sweep_file("fixed", "[sweep]\nimpact.bed_recipe = [\"a.toml\"]\n")),
+                       "cannot be swept"));
+  EXPECT_TRUE(Contains(error_of(sweep_file("log0", "[sweep]\nimpact.v0 = { from = 0.0, to = 1.0, count = 3, "
+                                                   "spacing = \"log\" }\n")),
+                       "a log range needs from > 0"));
+  EXPECT_TRUE(Contains(error_of(sweep_file("intrange", "[sweep]\nbed.seed = { from = 1, to = 2, count = 3 }\n")),
+                       "1.5 is not an integer"));
+  EXPECT_TRUE(Contains(error_of(sweep_file("empty", "[sweep]\nchart = \"none\"\n")), "no swept keys"));
+}
+
+TEST(SweepRecipe, OnlyImpactRecipesSweep) {
+  const std::string path = (std::filesystem::path(::testing::TempDir()) / "bed_sweep.toml").string();
+  std::ofstream(path) << "kind = \"bed\"\nname = \"b\"\n[bed]\nn_grains = 100\n[sweep]\nbed.seed = [1, 2]\n";
+  EXPECT_TRUE(Contains(error_of(path), path + ":5: [sweep]: only an impact recipe sweeps"));
+}
+
+TEST(SweepRecipe, PointOutOfRangeIsRefused) {
+  const Recipe r = load_recipe(sweep_file("range", "[sweep]\nimpact.v0 = [1.0, 2.0]\n"));
+  EXPECT_THROW(cli::load_sweep_point(r, {}, 2), RecipeError);
+}
+
+TEST(SweepRecipe, ShardTextIsChecked) {
+  EXPECT_EQ(cli::parse_shard("2/8"), std::make_pair(2, 8));
+  EXPECT_EQ(cli::parse_shard("1/1"), std::make_pair(1, 1));
+  for (const char* bad : {"0/2", "3/2", "2", "a/b", "1/2x", "-1/2"})
+    EXPECT_THROW(cli::parse_shard(bad), std::invalid_argument) << bad;
+}
+
+TEST(SweepRecipe, ShippedSweepsExpand) {
+  const Recipe fig4 = load_recipe(std::string(CRATER_SOURCE_DIR) + "/recipes/fig4_depth_scaling.toml");
+  EXPECT_EQ(fig4.sweep.points.size(), 42u);  // the paper's seven balls x six speeds
+  EXPECT_EQ(fig4.sweep.chart, "depth_scaling");
+  const Recipe pen = load_recipe(std::string(CRATER_SOURCE_DIR) + "/recipes/penetration_dynamics.toml");
+  EXPECT_EQ(pen.sweep.points.size(), 7u);
+  EXPECT_EQ(pen.sweep.chart, "deceleration");
+}
