@@ -9,17 +9,24 @@
 namespace crater::render {
 
 struct Series {
-  std::string label;  // gnuplot enhanced text: D_{gg}^n
+  std::string label;  // gnuplot enhanced text: D_{gg}^n; empty: left out of the legend
   std::vector<double> x, y;
   std::string style = "lines";  // or "points", "linespoints"
-  int point_type = 7;           // gnuplot pt (7: filled circle)
+  int point_type = 7;           // gnuplot pt (7: filled circle, 6: the same hollow)
   std::string colour;           // e.g. "#0072b2"; empty: the script's linetype for this series
+  double line_width = 2.0, point_size = 1.2;
+  // Non-empty (one per y): vertical error bars ±y_error on each point, so
+  // "points" draws yerrorbars and "linespoints" yerrorlines.
+  std::vector<double> y_error;
 };
 
-// y = prefactor * x^exponent, drawn dashed (power-law guides on log-log charts).
+// y = prefactor * x^exponent (power-law guides and fits on log-log charts).
 struct FitLine {
   std::string label;
   double prefactor = 1.0, exponent = 1.0;
+  int dash = 0;                    // gnuplot dt; 0: dashed, 2 + (its index % 4); 1: solid
+  std::string colour = "#333333";
+  double line_width = 2.0;
 };
 
 struct LineChart {
@@ -29,9 +36,37 @@ struct LineChart {
   bool log_x = false, log_y = false;
   std::optional<double> xmin, xmax, ymin, ymax;  // unset: gnuplot autoscale
   std::string legend_position = "top right";     // any gnuplot `set key` position
+  // Where the plot area ends, as a fraction of the canvas width (gnuplot
+  // `set rmargin at screen`); unset: gnuplot leaves room for the legend.
+  // Fixing it keeps an outside legend and a panel beside the plot apart.
+  std::optional<double> plot_right;
   int width = 1200, height = 800;
   int font_size = 16;
   bool enhanced_text = true;  // false: labels print literally (underscores stay)
+};
+
+// The colour series i gets when Series::colour is empty: Okabe-Ito
+// (colour-blind safe) without its yellow, repeating after eight. Callers that
+// draw two things in one series' colour (markers and a model curve) ask here.
+std::string palette_colour(std::size_t i);
+
+// Several charts on one canvas (gnuplot multiplot): an inset inside a main
+// chart, or panels side by side. Positions are fractions of the canvas,
+// measured from its lower left corner. Each panel's chart supplies its own
+// title, labels, axes, legend and font_size; its width, height and
+// enhanced_text are ignored (the canvas's count).
+struct ChartPanel {
+  LineChart chart;
+  double left = 0.0, bottom = 0.0, width = 1.0, height = 1.0;
+  bool opaque = false;  // paint the panel's area white first (an inset hides what is under it)
+};
+
+struct Figure {
+  std::string title;  // above all panels; empty: none
+  std::vector<ChartPanel> panels;  // drawn in order, so an inset comes after its main chart
+  int width = 1200, height = 800;
+  int font_size = 16;
+  bool enhanced_text = true;
 };
 
 struct ChartFiles {
@@ -44,6 +79,10 @@ struct ChartFiles {
 // RenderError naming the path for a missing/unwritable folder, with gnuplot's
 // own message when it fails, or "gnuplot not found: apt-get install gnuplot-nox".
 ChartFiles render_chart(const LineChart& chart, const std::string& stem);
+
+// The same files for a multi-panel figure; one .dat holds every panel's
+// series (indices count on across panels). Throws RenderError as render_chart.
+ChartFiles render_figure(const Figure& figure, const std::string& stem);
 
 // The paper's Fig. 2: energy channels of an impact normalised by E0 over
 // time, read from crater's energy.csv (the *_over_E0 columns). Throws

@@ -19,6 +19,9 @@ add_library(crater_cli
   cli/frame_capture.cpp
   cli/poncelet_runner.cpp
   cli/recipe_list.cpp
+  cli/csv_table.cpp
+  cli/sweep_charts.cpp
+  cli/penetration_charts.cpp
 )
 target_include_directories(crater_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crater_cli PUBLIC crater_recipe crater_render fmt::fmt PRIVATE crater_warnings)

@@ -1,0 +1,335 @@
+// The end-of-sweep analysis: CSV reading by column name, the Fig. 4 fits
+// (ξ, the v0 = 0 line, Eq. (10)'s A and B) and the penetration-dynamics
+// measurements, each on synthetic data whose answer is known, plus the files
+// the figures leave behind. Tolerances are stated where they are used.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli/csv_table.hpp"
+#include "cli/sweep_charts.hpp"
+#include "model/poncelet.hpp"
+#include "render/chart.hpp"
+#include "render/png_io.hpp"
+
+namespace fs = std::filesystem;
+using namespace crater::cli;
+
+namespace {
+
+class SweepCharts : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("crater_sweep_charts_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+            "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  // CRATER_KEEP_TEST_OUTPUT=1 keeps the folder, to look at the charts.
+  void TearDown() override {
+    if (std::getenv("CRATER_KEEP_TEST_OUTPUT")) std::fprintf(stderr, "kept %s\n", dir_.c_str());
+    else fs::remove_all(dir_);
+  }
+  fs::path dir_;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The number after `key` in a text (a JSON field or a legend entry).
+double number_after(const std::string& text, const std::string& key) {
+  const auto at = text.find(key);
+  if (at == std::string::npos) return std::nan("");
+  return std::stod(text.substr(at + key.size()));
+}
+
+struct Row {
+  double diameter, density_ratio, v0, depth;
+  int at_rest = 1;
+};
+
+// results.csv with the columns the analysis reads in an unusual order, among
+// others it must ignore (H is written consistent with d and v0).
+CsvTable write_results(const fs::path& file, const std::vector<Row>& rows) {
+  std::ofstream out(file);
+  out.precision(17);
+  out << "index,run,seed,v0,depth,mu,H,density_ratio,at_rest,diameter,wall_seconds\n";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Row& r = rows[i];
+    out << i << ",run_" << i << ",7," << r.v0 << "," << r.depth << ",0.5," << r.depth + 0.5 * r.v0 * r.v0 << ","
+        << r.density_ratio << "," << r.at_rest << "," << r.diameter << ",1.5\n";
+  }
+  out.close();
+  return read_csv_table(file);
+}
+
+const std::vector<std::pair<double, double>> kBalls{{10, 3}, {20, 3}, {30, 1}, {30, 2}, {50, 1}, {50, 2}};
+const std::vector<double> kSpeeds{0, 1, 2, 4, 8, 16};
+
+// d = 0.7 X^0.4 with X = ρ^{3/2} D² (d + v0²/2), solved for d by fixed-point
+// iteration (a contraction: the exponent is below one), then scattered by a
+// deterministic ±3 % so the fit has residuals.
+std::vector<Row> power_law_rows() {
+  std::vector<Row> rows;
+  int k = 0;
+  for (const auto& [D, rho] : kBalls)
+    for (double v0 : kSpeeds) {
+      const double c = std::pow(rho, 1.5) * D * D;
+      double d = 1.0;
+      for (int it = 0; it < 200; ++it) d = 0.7 * std::pow(c * (d + 0.5 * v0 * v0), 0.4);
+      rows.push_back({D, rho, v0, d * (1.0 + 0.03 * std::sin(1.7 * ++k))});
+    }
+  return rows;
+}
+
+}  // namespace
+
+TEST_F(SweepCharts, CsvTableFindsColumnsByNameAndNamesBadFields) {
+  std::ofstream(dir_ / "t.csv") << "a,b,c\n1,2.5,x\n\n3,nan,\r\n";
+  const CsvTable t = read_csv_table(dir_ / "t.csv");
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.column("c"), 2);
+  EXPECT_DOUBLE_EQ(t.number(0, "b"), 2.5);
+  EXPECT_TRUE(std::isnan(t.number(1, "b")));
+  EXPECT_EQ(t.text(1, "c"), "");  // a trailing empty field is a field
+  try {
+    t.number(0, "c");
+    FAIL() << "expected CsvError";
+  } catch (const CsvError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("t.csv line 2, column c"), std::string::npos) << m;
+  }
+  EXPECT_THROW(t.number(1, "c"), CsvError) << "empty is not a number";
+
+  std::ofstream(dir_ / "ragged.csv") << "a,b\n1,2\n3\n";
+  try {
+    read_csv_table(dir_ / "ragged.csv");
+    FAIL() << "expected CsvError";
+  } catch (const CsvError& e) {
+    EXPECT_NE(std::string(e.what()).find("ragged.csv line 3: 1 fields, the header has 2"), std::string::npos)
+        << e.what();
+  }
+  try {
+    read_csv_table(dir_ / "absent.csv");
+    FAIL() << "expected CsvError";
+  } catch (const CsvError& e) {
+    EXPECT_NE(std::string(e.what()).find((dir_ / "absent.csv").string()), std::string::npos) << e.what();
+  }
+}
+
+// (a) and (d): ξ of a synthetic power law, the flagged runs, and the files.
+TEST_F(SweepCharts, PowerLawExponentAndFigureFiles) {
+  std::vector<Row> rows = power_law_rows();
+  rows.push_back({30, 1, 12, 500.0, 0});  // still moving at max_time: far off the law, must not count
+  rows.push_back({30, 1, 3, 0.0, 1});     // d = 0: no logarithm
+  const CsvTable t = write_results(dir_ / "results.csv", rows);
+
+  const DepthScaling a = analyse_depth_scaling(t);
+  EXPECT_EQ(a.runs.size(), rows.size());
+  EXPECT_EQ(a.series.size(), kBalls.size());
+  EXPECT_EQ(a.n_fitted, rows.size() - 2);
+  EXPECT_EQ(a.n_not_at_rest, 1u);
+  EXPECT_EQ(a.n_nonpositive_depth, 1u);
+  // ±3 % scatter in d moves ξ by far less than 0.01 over three decades of X.
+  EXPECT_NEAR(a.xi, 0.4, 0.01);
+  EXPECT_NEAR(a.prefactor, 0.7, 0.05 * 0.7);
+  EXPECT_GT(a.xi_stderr, 0.0);
+  EXPECT_LT(a.xi_stderr, 0.01);
+  EXPECT_EQ(a.jackknife_blocks, "series");
+  EXPECT_GT(a.xi_jackknife_stderr, 0.0);
+  EXPECT_LT(a.xi_jackknife_stderr, 0.01);
+  EXPECT_GE(a.xi_error(), a.xi_stderr);
+  EXPECT_GT(a.log_fit.r2, 0.99);
+
+  const std::string summary = depth_scaling_figure(a, dir_);
+  EXPECT_NEAR(number_after(summary, "ξ = "), a.xi, 1e-3) << summary;
+  for (const char* ext : {".png", ".svg", ".gp", ".dat"})
+    EXPECT_TRUE(fs::exists(dir_ / (std::string("depth_scaling") + ext))) << ext;
+  const auto png = crater::render::read_png((dir_ / "depth_scaling.png").string());
+  EXPECT_EQ(png.width, 1500);
+  EXPECT_EQ(png.height, 900);
+  const std::string svg = slurp(dir_ / "depth_scaling.svg");
+  EXPECT_NEAR(number_after(svg, "fit: ξ = "), a.xi, 1e-3) << "the legend prints ξ";
+  EXPECT_NE(svg.find("hollow: not at rest"), std::string::npos);
+  EXPECT_NE(svg.find("slope 2/5"), std::string::npos);
+  EXPECT_NE(svg.find("slope 1/3"), std::string::npos);
+  EXPECT_NE(slurp(dir_ / "depth_scaling.gp").find("set multiplot"), std::string::npos) << "the v0 = 0 inset";
+
+  const std::string json = slurp(dir_ / "depth_scaling_fit.json");
+  EXPECT_NEAR(number_after(json, "\"xi\": "), a.xi, 1e-12);
+  EXPECT_EQ(number_after(json, "\"n_runs\": "), static_cast<double>(rows.size()));
+  EXPECT_EQ(number_after(json, "\"n_not_at_rest\": "), 1.0);
+  EXPECT_EQ(number_after(json, "\"n_nonpositive_depth\": "), 1.0);
+  for (const char* key : {"\"xi_stderr\"", "\"zero_velocity_fit\"", "\"poncelet_2d\"", "\"poncelet_3d\"", "\"series\""})
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+}
+
+// (b): the inset's line through d0 = 0.5 D_b.
+TEST_F(SweepCharts, ZeroVelocityDepthIsLinearInDiameter) {
+  std::vector<Row> rows;
+  for (const auto& [D, rho] : kBalls) {
+    rows.push_back({D, rho, 0.0, 0.5 * D});
+    rows.push_back({D, rho, 5.0, 0.9 * D});  // v0 > 0: not in the inset
+  }
+  const CsvTable t = write_results(dir_ / "results.csv", rows);
+  const DepthScaling a = analyse_depth_scaling(t);
+  EXPECT_EQ(a.zero_velocity.n, kBalls.size());
+  EXPECT_NEAR(a.zero_velocity.slope, 0.5, 1e-6);
+  EXPECT_NEAR(a.zero_velocity.intercept, 0.0, 1e-6);
+  EXPECT_NEAR(a.zero_velocity.r2, 1.0, 1e-9);
+
+  // Straight from results.csv, as the sweep calls it.
+  const std::string summary = depth_scaling_figure(t, dir_);
+  EXPECT_NE(summary.find("d0 = 0.5 D_b"), std::string::npos) << summary;
+  const std::string json = slurp(dir_ / "depth_scaling_fit.json");
+  const auto zero = json.find("\"zero_velocity_fit\"");
+  ASSERT_NE(zero, std::string::npos);
+  EXPECT_NEAR(number_after(json.substr(zero), "\"slope\": "), 0.5, 1e-6);
+  EXPECT_NEAR(number_after(json.substr(zero), "\"r2\": "), 1.0, 1e-9);
+  EXPECT_EQ(number_after(json.substr(zero), "\"n\": "), static_cast<double>(kBalls.size()));
+}
+
+// (c): Eq. (10) fitted to depths it produced itself gives back A and B.
+TEST_F(SweepCharts, PonceletFitRecoversModelParameters) {
+  crater::sim::PonceletParams truth;
+  truth.A = 100.0;
+  truth.B = 1.0;
+  truth.shape = crater::sim::ResistanceShape::TwoD;
+  std::vector<Row> rows;
+  for (double rho : {1.0, 2.0, 3.0})
+    for (double D : {10.0, 30.0})
+      for (double v0 : {0.0, 2.0, 5.0, 10.0, 20.0}) {
+        truth.density_ratio = rho;
+        rows.push_back({D, rho, v0, crater::sim::poncelet_depth(truth, D, v0)});
+      }
+  const CsvTable t = write_results(dir_ / "results.csv", rows);
+  const DepthScaling a = analyse_depth_scaling(t);
+  EXPECT_EQ(a.poncelet_n, rows.size());
+  EXPECT_TRUE(a.poncelet_2d.converged);
+  // 2 %: the fit integrates with a coarser step (1e-3) than the data (1e-4).
+  EXPECT_NEAR(a.poncelet_2d.A, 100.0, 2.0);
+  EXPECT_NEAR(a.poncelet_2d.B, 1.0, 0.02);
+  EXPECT_LT(a.poncelet_2d.rms, 1e-2);
+  // The 3D shape is the wrong model for these data: it fits worse.
+  EXPECT_GT(a.poncelet_3d.rms, a.poncelet_2d.rms);
+
+  depth_scaling_figure(a, dir_);
+  const std::string json = slurp(dir_ / "depth_scaling_fit.json");
+  const auto p2 = json.find("\"poncelet_2d\"");
+  ASSERT_NE(p2, std::string::npos);
+  EXPECT_NEAR(number_after(json.substr(p2), "\"A\": "), a.poncelet_2d.A, 1e-9);
+  EXPECT_NEAR(number_after(json.substr(p2), "\"B\": "), a.poncelet_2d.B, 1e-9);
+  EXPECT_NE(slurp(dir_ / "depth_scaling.svg").find("Eq. (10), 2D fit"), std::string::npos);
+}
+
+// (e): tracks decelerating at a = 2 v0 from v0 to rest (stop at t = 0.5 for
+// every v0), then resting.
+TEST_F(SweepCharts, ConstantDecelerationTracks) {
+  std::vector<Row> rows;
+  const std::vector<double> speeds{2, 4, 6, 8};
+  for (double v0 : speeds) rows.push_back({30, 1, v0, v0 * v0 / 4});  // d = v0²/2a, Eq. (3)
+  const CsvTable t = write_results(dir_ / "results.csv", rows);
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    const double v0 = speeds[i], a = 2 * v0;
+    fs::create_directories(dir_ / "runs" / ("run_" + std::to_string(i)));
+    std::ofstream out(dir_ / "runs" / ("run_" + std::to_string(i)) / "track.csv");
+    out.precision(17);
+    out << "t,s,s_dot,s_ddot\n";
+    for (int k = 0; k <= 100; ++k) {
+      const double tk = 0.01 * k, moving = tk < 0.5 ? 1.0 : 0.0, tm = std::min(tk, 0.5);
+      out << tk << "," << v0 * tm - 0.5 * a * tm * tm << "," << (v0 - a * tm) << "," << -a * moving << "\n";
+    }
+  }
+  const PenetrationDynamics p = analyse_penetration(t, dir_);
+  ASSERT_EQ(p.runs.size(), speeds.size());
+  for (const PenetrationRun& r : p.runs) {
+    EXPECT_TRUE(r.stopped) << r.run;
+    EXPECT_NEAR(r.stopping_time, 0.5, 0.005) << r.run;  // 1 %
+    EXPECT_NEAR(r.plateau_deceleration, 2 * r.v0, 0.02 * 2 * r.v0) << r.run;
+    EXPECT_NEAR(r.mean_deceleration, 2 * r.v0, 0.02 * 2 * r.v0) << r.run;
+    EXPECT_NEAR(r.plateau_r2, 1.0, 1e-9) << r.run;
+    // The running mean (0.2 wide) is exact away from the stop.
+    ASSERT_FALSE(r.t.empty());
+    for (std::size_t k = 0; k < r.t.size(); ++k)
+      if (r.t[k] > 0.1 && r.t[k] < 0.4) {
+        EXPECT_NEAR(r.deceleration[k], 2 * r.v0, 1e-9) << r.run << " t " << r.t[k];
+      }
+    EXPECT_LE(r.t.back(), 1.25 * 0.5 + 1e-9) << "the chart ends a little after the stop";
+  }
+  ASSERT_EQ(p.groups.size(), 1u);
+  const PenetrationGroup& g = p.groups[0];
+  EXPECT_EQ(g.n, speeds.size());
+  EXPECT_NEAR(g.deceleration_vs_v0.slope, 2.0, 0.04);
+  EXPECT_NEAR(g.slope_through_origin, 2.0, 0.04);
+  EXPECT_LT(g.stopping_time_spread, 0.01);
+
+  const std::string summary = deceleration_figure(t, dir_);
+  EXPECT_NE(summary.find("Ciamarra"), std::string::npos) << summary;
+  for (const char* stem : {"deceleration", "stopping"})
+    for (const char* ext : {".png", ".svg", ".gp", ".dat"})
+      EXPECT_TRUE(fs::exists(dir_ / (std::string(stem) + ext))) << stem << ext;
+  EXPECT_NE(slurp(dir_ / "deceleration.svg").find(" = 8"), std::string::npos) << "legend v_0 = 8";
+  EXPECT_NE(slurp(dir_ / "stopping.gp").find("yerrorbars"), std::string::npos);
+  const std::string json = slurp(dir_ / "penetration_dynamics.json");
+  EXPECT_NEAR(number_after(json, "\"stopping_time_spread\": "), g.stopping_time_spread, 1e-12);
+  EXPECT_NEAR(number_after(json, "\"slope\": "), g.deceleration_vs_v0.slope, 1e-12);
+  EXPECT_EQ(number_after(json, "\"n_stopped\": "), 4.0);
+}
+
+// (f): a missing column, a missing track and a track without s_ddot are named.
+TEST_F(SweepCharts, MissingInputsAreNamed) {
+  std::ofstream(dir_ / "results.csv") << "run,diameter,density_ratio,v0,H,at_rest\nrun_0,30,1,2,3,1\n";
+  const CsvTable t = read_csv_table(dir_ / "results.csv");
+  try {
+    depth_scaling_figure(t, dir_);
+    FAIL() << "expected CsvError";
+  } catch (const CsvError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'depth'"), std::string::npos) << m;
+    EXPECT_NE(m.find((dir_ / "results.csv").string()), std::string::npos) << m;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "depth_scaling.png"));
+  try {
+    deceleration_figure(t, dir_);
+    FAIL() << "expected CsvError";
+  } catch (const CsvError& e) {
+    EXPECT_NE(std::string(e.what()).find((dir_ / "runs" / "run_0" / "track.csv").string()), std::string::npos)
+        << e.what();
+  }
+  fs::create_directories(dir_ / "runs" / "run_0");
+  std::ofstream(dir_ / "runs" / "run_0" / "track.csv") << "t,s,s_dot\n0,0,1\n0.01,0.01,0.9\n";
+  try {
+    deceleration_figure(t, dir_);
+    FAIL() << "expected CsvError";
+  } catch (const CsvError& e) {
+    EXPECT_NE(std::string(e.what()).find("'s_ddot'"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "deceleration.png"));
+}
+
+TEST_F(SweepCharts, ErrorBarsMustMatchThePoints) {
+  crater::render::LineChart c;
+  crater::render::Series s;
+  s.label = "a";
+  s.style = "points";
+  s.x = {1, 2};
+  s.y = {1, 2};
+  s.y_error = {0.1};
+  c.series.push_back(s);
+  EXPECT_THROW(crater::render::render_chart(c, (dir_ / "bars").string()), crater::render::RenderError);
+  c.series[0].style = "lines";
+  c.series[0].y_error = {0.1, 0.2};
+  EXPECT_THROW(crater::render::render_chart(c, (dir_ / "bars").string()), crater::render::RenderError)
+      << "error bars need markers";
+}

@@ -1,0 +1,76 @@
+#include "csv_table.hpp"
+
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+#include <fstream>
+
+namespace crater::cli {
+
+namespace {
+// Splits on every comma, so "a,,b," gives four fields (getline would drop the last).
+std::vector<std::string> split_fields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::size_t start = 0;
+  for (std::size_t comma; (comma = line.find(',', start)) != std::string::npos; start = comma + 1)
+    fields.push_back(line.substr(start, comma - start));
+  fields.push_back(line.substr(start));
+  return fields;
+}
+}  // namespace
+
+bool CsvTable::has_column(std::string_view name) const {
+  for (const std::string& h : header)
+    if (h == name) return true;
+  return false;
+}
+
+int CsvTable::column(std::string_view name) const {
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return static_cast<int>(i);
+  throw CsvError(path + ": no column '" + std::string(name) + "' in the header");
+}
+
+const std::string& CsvTable::text(std::size_t row, std::string_view col) const {
+  const auto c = static_cast<std::size_t>(column(col));
+  if (row >= rows.size()) throw CsvError(path + ": no row " + std::to_string(row + 1));
+  return rows[row][c];
+}
+
+double CsvTable::number(std::size_t row, std::string_view col) const {
+  const std::string& field = text(row, col);
+  double v = 0.0;
+  const char* end = field.data() + field.size();
+  const auto [ptr, ec] = std::from_chars(field.data(), end, v);
+  if (field.empty() || ec != std::errc() || ptr != end)
+    throw CsvError(path + " line " + std::to_string(lines[row]) + ", column " + std::string(col) +
+                   ": not a number: '" + field + "'");
+  return v;
+}
+
+CsvTable read_csv_table(const std::filesystem::path& file) {
+  CsvTable t;
+  t.path = file.string();
+  std::ifstream in(file);
+  if (!in) throw CsvError("cannot read " + t.path + ": " + std::strerror(errno));
+  std::string line;
+  for (std::size_t line_no = 1; std::getline(in, line); ++line_no) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    std::vector<std::string> fields = split_fields(line);
+    if (t.header.empty()) {
+      t.header = std::move(fields);
+      continue;
+    }
+    if (fields.size() != t.header.size())
+      throw CsvError(t.path + " line " + std::to_string(line_no) + ": " + std::to_string(fields.size()) +
+                     " fields, the header has " + std::to_string(t.header.size()));
+    t.rows.push_back(std::move(fields));
+    t.lines.push_back(line_no);
+  }
+  if (in.bad()) throw CsvError("cannot read " + t.path + ": " + std::strerror(errno));
+  if (t.header.empty()) throw CsvError(t.path + ": empty file (no header)");
+  return t;
+}
+
+}  // namespace crater::cli

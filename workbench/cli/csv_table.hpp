@@ -1,0 +1,38 @@
+#pragma once
+// A CSV file read whole into strings, its columns found by header name, so
+// readers survive new or reordered columns (results.csv gains a column for
+// every swept key). Plain comma-separated values: crater writes no quotes.
+#include <cstddef>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace crater::cli {
+
+struct CsvError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct CsvTable {
+  std::string path;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::size_t> lines;  // line in the file of each row (1 is the header), for messages
+
+  bool has_column(std::string_view name) const;
+  // Index of the named column; throws CsvError naming the file and the column.
+  int column(std::string_view name) const;
+  // The field as a number ("nan" and "inf" included); throws CsvError naming
+  // the file, line and column if it is missing or not a number.
+  double number(std::size_t row, std::string_view col) const;
+  const std::string& text(std::size_t row, std::string_view col) const;
+};
+
+// Reads `file`; blank lines are skipped and a trailing '\r' is dropped.
+// Throws CsvError naming the file (and line) when it cannot be read, has no
+// header, or a row's field count differs from the header's.
+CsvTable read_csv_table(const std::filesystem::path& file);
+
+}  // namespace crater::cli

@@ -1,0 +1,319 @@
+// Penetration dynamics after Ciamarra et al. 2004 (the paper's Sec. 3.1):
+// after a short initial phase the ball decelerates at a roughly constant
+// rate a, proportional to v0, so the stopping time v0/a does not depend on v0
+// and d = v0²/2a, Eq. (3). Read from each run's track.csv (s̈ is the
+// downward acceleration from the force on the ball, so deceleration = −s̈).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+#include <utility>
+
+#include "cli/atomic_file.hpp"
+#include "cli/sweep_charts.hpp"
+#include "render/chart.hpp"
+#include "render/png_io.hpp"  // RenderError
+
+namespace crater::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Centred running mean over `window` in time (not in samples, so it means
+// the same whatever the track's sample interval).
+std::vector<double> running_mean(const std::vector<double>& t, const std::vector<double>& y, double window) {
+  std::vector<double> out(y.size());
+  std::size_t lo = 0, hi = 0;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    while (hi < y.size() && t[hi] <= t[i] + 0.5 * window) sum += y[hi++];
+    while (t[lo] < t[i] - 0.5 * window) sum -= y[lo++];
+    out[i] = sum / static_cast<double>(hi - lo);
+  }
+  return out;
+}
+
+double mean(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return v.empty() ? LineFit::nan : s / static_cast<double>(v.size());
+}
+
+// Sample standard deviation (n − 1): a handful of speeds per ball is typical.
+double sample_std(const std::vector<double>& v) {
+  if (v.size() < 2) return LineFit::nan;
+  const double m = mean(v);
+  double sq = 0.0;
+  for (double x : v) sq += (x - m) * (x - m);
+  return std::sqrt(sq / static_cast<double>(v.size() - 1));
+}
+
+std::string speed_label(const PenetrationRun& r, bool with_ball) {
+  return (with_ball ? detail::series_label(r.diameter, r.density_ratio) + ", " : std::string()) +
+         fmt::format("v_0 = {:g}", r.v0);
+}
+
+render::LineChart deceleration_chart(const PenetrationDynamics& p) {
+  render::LineChart c;
+  c.title = "Deceleration of the ball (Ciamarra et al. 2004: constant in the penetration phase)";
+  c.xlabel = "time since release t  [(d_g/g)^{1/2}]";
+  c.ylabel = fmt::format("deceleration −s̈  [g], running mean over {:g}", p.smoothing_window);
+  c.legend_position = "top right";
+  double lo = 0.0, hi = 0.0;
+  for (const PenetrationRun& r : p.runs) {
+    if (r.t.empty()) continue;
+    render::Series s;
+    s.label = speed_label(r, p.groups.size() > 1);
+    s.x = r.t;
+    s.y = r.deceleration;
+    for (double y : s.y) lo = std::min(lo, y), hi = std::max(hi, y);
+    c.series.push_back(std::move(s));
+  }
+  if (c.series.size() > 8) {  // a legend that long would cover the curves
+    c.legend_position = "outside right top";
+    c.width = 1500;
+  }
+  // A margin above and below: autoscale stops at the extreme tic, where a
+  // plateau on a round number would hide in the border.
+  if (hi > lo) c.ymin = lo - 0.08 * (hi - lo), c.ymax = hi + 0.08 * (hi - lo);
+  return c;
+}
+
+// Left: stopping time against v0; right: plateau deceleration (± the spread
+// of −s̈ in the penetration phase) with each ball's linear fit.
+render::Figure stopping_figure(const PenetrationDynamics& p) {
+  render::LineChart times, decel;
+  times.title = "Stopping time (Ciamarra: independent of v_0)";
+  decel.title = "Penetration-phase deceleration (Ciamarra: a ∝ v_0)";
+  times.xlabel = decel.xlabel = "release speed v_0  [(g d_g)^{1/2}]";
+  times.ylabel = "stopping time  [(d_g/g)^{1/2}]";
+  decel.ylabel = "deceleration a  [g]  (bars: std of −s̈)";
+  times.xmin = decel.xmin = times.ymin = 0.0;
+  times.legend_position = "bottom right";
+  decel.legend_position = "top left";
+  times.font_size = decel.font_size = 14;
+  const bool many = p.groups.size() > 1;
+  double t_max = 0.0;
+  for (std::size_t k = 0; k < p.groups.size(); ++k) {
+    const PenetrationGroup& g = p.groups[k];
+    render::Series ts, as;
+    ts.style = as.style = "points";
+    ts.colour = as.colour = render::palette_colour(k);
+    ts.point_type = as.point_type = 7 + 2 * static_cast<int>(k % 4);  // filled circle, triangles, diamond
+    ts.label = as.label = many ? detail::series_label(g.diameter, g.density_ratio) : "runs";
+    double v_max = 0.0;
+    for (const PenetrationRun& r : p.runs) {
+      if (r.diameter != g.diameter || r.density_ratio != g.density_ratio || !r.stopped) continue;
+      ts.x.push_back(r.v0);
+      ts.y.push_back(r.stopping_time);
+      if (std::isfinite(r.plateau_deceleration)) {
+        as.x.push_back(r.v0);
+        as.y.push_back(r.plateau_deceleration);
+        as.y_error.push_back(std::isfinite(r.deceleration_std) ? r.deceleration_std : 0.0);
+      }
+      v_max = std::max(v_max, r.v0);
+    }
+    for (double y : ts.y) t_max = std::max(t_max, y);
+    if (!ts.x.empty()) times.series.push_back(std::move(ts));
+    if (!as.x.empty()) decel.series.push_back(std::move(as));
+    if (g.deceleration_vs_v0.ok()) {
+      const LineFit& f = g.deceleration_vs_v0;
+      render::Series line;
+      line.colour = render::palette_colour(k);
+      line.line_width = 1.5;
+      line.label = fmt::format("fit: a = {:.3g} v_0 {} {:.3g}, R^2 = {:.3f}", f.slope, f.intercept < 0 ? "−" : "+",
+                               std::fabs(f.intercept), f.r2);
+      line.x = {0.0, 1.05 * v_max};
+      line.y = {f.intercept, f.intercept + f.slope * 1.05 * v_max};
+      decel.series.push_back(std::move(line));
+    }
+  }
+  if (t_max > 0.0) times.ymax = 1.15 * t_max;  // equal times must not sit on the border
+  bool negative = false;  // a ball still speeding up: let the axis show it
+  for (const render::Series& s : decel.series)
+    for (double y : s.y) negative = negative || y < 0.0;
+  if (!negative) decel.ymin = 0.0;
+  render::Figure f;
+  f.width = 1600;
+  f.height = 700;
+  f.panels.push_back({times, 0.0, 0.0, 0.5, 1.0, false});
+  f.panels.push_back({decel, 0.5, 0.0, 0.5, 1.0, false});
+  return f;
+}
+
+JsonObject run_json(const PenetrationRun& r) {
+  JsonObject o;
+  o.add("run", r.run).add("diameter", r.diameter).add("density_ratio", r.density_ratio).add("v0", r.v0);
+  o.add("stopped", r.stopped).add("stopping_time", r.stopping_time);
+  o.add("plateau_deceleration", r.plateau_deceleration).add("plateau_r2", r.plateau_r2);
+  o.add("mean_deceleration", r.mean_deceleration).add("deceleration_std", r.deceleration_std);
+  return o;
+}
+
+JsonObject group_json(const PenetrationGroup& g) {
+  const LineFit& f = g.deceleration_vs_v0;
+  JsonObject fit;
+  fit.add("slope", f.slope).add("intercept", f.intercept).add("r2", f.r2);
+  fit.add("slope_stderr", f.slope_stderr).add("intercept_stderr", f.intercept_stderr);
+  fit.add("n", static_cast<unsigned long long>(f.n));
+  JsonObject o;
+  o.add("diameter", g.diameter).add("density_ratio", g.density_ratio).add("n", static_cast<unsigned long long>(g.n));
+  o.add("deceleration_fit", fit).add("slope_through_origin", g.slope_through_origin);
+  o.add("stopping_time_mean", g.stopping_time_mean).add("stopping_time_spread", g.stopping_time_spread);
+  return o;
+}
+
+std::string summary(const PenetrationDynamics& p, bool stopping_drawn) {
+  std::size_t stopped = 0;
+  for (const PenetrationRun& r : p.runs) stopped += r.stopped;
+  std::string s = fmt::format("Penetration dynamics (deceleration.png{}): {} runs, {} stopped within their track. ",
+                              stopping_drawn ? ", stopping.png" : "", p.runs.size(), stopped);
+  for (const PenetrationGroup& g : p.groups) {
+    s += detail::series_label(g.diameter, g.density_ratio) + ": ";
+    const LineFit& f = g.deceleration_vs_v0;
+    if (f.ok())
+      s += fmt::format("plateau deceleration a = {:.3g} v0 {:+.3g} (R² = {:.3f}; through the origin a = {:.3g} v0; "
+                       "Ciamarra: a ∝ v0), ",
+                       f.slope, f.intercept, f.r2, g.slope_through_origin);
+    else
+      s += "too few speeds for a fit of a(v0), ";
+    s += fmt::format("stopping time {:.3g} with spread {:.1f} % over {} runs with v0 > 0 (Ciamarra: independent "
+                     "of v0). ",
+                     g.stopping_time_mean, 100.0 * g.stopping_time_spread, g.n);
+  }
+  return s;
+}
+
+}  // namespace
+
+PenetrationRun analyse_track(const CsvTable& track, double window) {
+  for (const char* c : {"t", "s_dot", "s_ddot"}) track.column(c);
+  if (track.rows.size() < 2) throw CsvError(track.path + ": fewer than two samples");
+  std::vector<double> t, v, decel;
+  for (std::size_t i = 0; i < track.rows.size(); ++i) {
+    t.push_back(track.number(i, "t"));
+    v.push_back(track.number(i, "s_dot"));
+    decel.push_back(-track.number(i, "s_ddot"));
+  }
+  PenetrationRun r;
+  const double peak = *std::max_element(v.begin(), v.end());
+  bool moved = false;
+  for (std::size_t k = 1; k < v.size() && !r.stopped && peak > 0.0; ++k) {
+    if (v[k - 1] > 0.1 * peak) moved = true;
+    if (moved && v[k] <= 0.0) {
+      r.stopped = true;
+      r.stopping_time = t[k - 1] + v[k - 1] / (v[k - 1] - v[k]) * (t[k] - t[k - 1]);
+    }
+  }
+  if (r.stopped) {
+    std::vector<double> tw, vw, aw;
+    for (std::size_t k = 0; k < t.size(); ++k)
+      if (t[k] >= 0.2 * r.stopping_time && t[k] <= 0.8 * r.stopping_time)
+        tw.push_back(t[k]), vw.push_back(v[k]), aw.push_back(decel[k]);
+    if (tw.size() >= 3) {
+      const LineFit f = fit_line(tw, vw);
+      r.plateau_deceleration = -f.slope;
+      r.plateau_r2 = f.r2;
+      r.mean_deceleration = mean(aw);
+      r.deceleration_std = sample_std(aw);
+    }
+  }
+  // The chart shows the stop and a little after; the smoothed curve is
+  // thinned to a quarter window, which loses nothing it shows.
+  const std::vector<double> smooth = running_mean(t, decel, window);
+  const double t_end = r.stopped ? 1.25 * r.stopping_time : t.back();
+  double next = t.front();
+  for (std::size_t k = 0; k < t.size() && t[k] <= t_end; ++k)
+    if (t[k] >= next) {
+      r.t.push_back(t[k]);
+      r.deceleration.push_back(smooth[k]);
+      next = t[k] + 0.25 * window;
+    }
+  return r;
+}
+
+PenetrationDynamics analyse_penetration(const CsvTable& results, const fs::path& sweep_dir, double window) {
+  for (const char* c : {"run", "diameter", "density_ratio", "v0"}) results.column(c);
+  if (results.rows.empty()) throw CsvError(results.path + ": no runs");
+  PenetrationDynamics p;
+  p.source = results.path;
+  p.smoothing_window = window;
+  for (std::size_t i = 0; i < results.rows.size(); ++i) {
+    const std::string& name = results.text(i, "run");
+    PenetrationRun r = analyse_track(read_csv_table(sweep_dir / "runs" / name / "track.csv"), window);
+    r.run = name;
+    r.diameter = results.number(i, "diameter");
+    r.density_ratio = results.number(i, "density_ratio");
+    r.v0 = results.number(i, "v0");
+    p.runs.push_back(std::move(r));
+  }
+  // Chart and legend order: by ball, then by speed.
+  std::stable_sort(p.runs.begin(), p.runs.end(), [](const PenetrationRun& a, const PenetrationRun& b) {
+    return std::tie(a.diameter, a.density_ratio, a.v0) < std::tie(b.diameter, b.density_ratio, b.v0);
+  });
+  std::map<std::pair<double, double>, std::vector<const PenetrationRun*>> balls;
+  for (const PenetrationRun& r : p.runs) balls[{r.diameter, r.density_ratio}].push_back(&r);
+  for (const auto& [ball, runs] : balls) {
+    PenetrationGroup g;
+    g.diameter = ball.first;
+    g.density_ratio = ball.second;
+    // Ciamarra's statements are about impacts: v0 = 0 runs are drawn but not fitted.
+    std::vector<double> v0, a, ts;
+    double va = 0.0, vv = 0.0;
+    for (const PenetrationRun* r : runs) {
+      if (!r->stopped || !(r->v0 > 0.0)) continue;
+      ts.push_back(r->stopping_time);
+      if (!std::isfinite(r->plateau_deceleration)) continue;
+      v0.push_back(r->v0);
+      a.push_back(r->plateau_deceleration);
+      va += r->v0 * r->plateau_deceleration;
+      vv += r->v0 * r->v0;
+    }
+    g.n = ts.size();
+    g.deceleration_vs_v0 = fit_line(v0, a);
+    if (vv > 0.0) g.slope_through_origin = va / vv;
+    g.stopping_time_mean = mean(ts);
+    g.stopping_time_spread = sample_std(ts) / g.stopping_time_mean;
+    p.groups.push_back(g);
+  }
+  return p;
+}
+
+std::string deceleration_figure(const CsvTable& results, const fs::path& dir) {
+  return deceleration_figure(analyse_penetration(results, dir), dir);
+}
+
+std::string deceleration_figure(const PenetrationDynamics& p, const fs::path& dir) {
+  const render::LineChart decel = deceleration_chart(p);
+  if (decel.series.empty()) throw render::RenderError(p.source + ": no track samples to plot");
+  render::render_chart(decel, (dir / "deceleration").string());
+  render::Figure stopping = stopping_figure(p);
+  // Without a single stopped run there is nothing to put against v0; without
+  // a penetration phase long enough to fit, only the stopping times.
+  const bool stopping_drawn = !stopping.panels[0].chart.series.empty();
+  if (stopping.panels[1].chart.series.empty()) {
+    stopping.panels.pop_back();
+    stopping.panels[0].width = 1.0;
+  }
+  if (stopping_drawn) render::render_figure(stopping, (dir / "stopping").string());
+
+  std::size_t stopped = 0;
+  std::vector<JsonObject> runs, groups;
+  for (const PenetrationRun& r : p.runs) runs.push_back(run_json(r)), stopped += r.stopped;
+  for (const PenetrationGroup& g : p.groups) groups.push_back(group_json(g));
+  JsonObject j;
+  j.add("figures", stopping_drawn ? "deceleration.png, stopping.png" : "deceleration.png");
+  j.add("smoothing_window", p.smoothing_window);
+  j.add("plateau_window", "20-80 % of the stopping time");
+  j.add("n_runs", static_cast<unsigned long long>(p.runs.size()));
+  j.add("n_stopped", static_cast<unsigned long long>(stopped));
+  j.add_json("runs", detail::json_array(runs));
+  j.add_json("groups", detail::json_array(groups));
+  write_text_atomic(dir / "penetration_dynamics.json", j.str() + "\n");
+  return summary(p, stopping_drawn);
+}
+
+}  // namespace crater::cli
