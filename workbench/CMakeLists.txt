@@ -7,6 +7,7 @@ find_package(CLI11 CONFIG REQUIRED)
 add_library(crater_recipe
   recipe/schema.cpp
   recipe/recipe.cpp
+  recipe/sweep.cpp
 )
 target_include_directories(crater_recipe PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crater_recipe PUBLIC crater_sim PkgConfig::TOMLPP fmt::fmt PRIVATE crater_warnings)
@@ -16,6 +17,8 @@ add_library(crater_cli
   cli/progress.cpp
   cli/bed_runner.cpp
   cli/impact_runner.cpp
+  cli/result_row.cpp
+  cli/sweep_runner.cpp
   cli/frame_capture.cpp
   cli/poncelet_runner.cpp
   cli/recipe_list.cpp
