@@ -15,11 +15,14 @@
 #include <vector>
 
 #include "recipe/recipe.hpp"
+#include "recipe_errors.hpp"
 
 using namespace crater;
 using recipe::load_recipe;
 using recipe::Recipe;
 using recipe::RecipeError;
+using test::Contains;
+using test::error_of;
 
 namespace {
 
@@ -27,22 +30,6 @@ const std::string kSourceDir = CRATER_SOURCE_DIR;
 
 std::string fixture(const std::string& name) { return kSourceDir + "/tests/recipes/" + name; }
 std::string shipped(const std::string& name) { return kSourceDir + "/recipes/" + name; }
-
-// The message load_recipe throws, or "" (and a failure) if it loads.
-std::string error_of(const std::string& path, const std::vector<std::string>& overrides = {}) {
-  try {
-    load_recipe(path, overrides);
-  } catch (const RecipeError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << path << " loaded without error";
-  return {};
-}
-
-::testing::AssertionResult Contains(const std::string& text, std::string_view part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "'" << part << "' not in:\n" << text;
-}
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -13,11 +13,14 @@
 
 #include "cli/sweep_runner.hpp"
 #include "recipe/recipe.hpp"
+#include "recipe_errors.hpp"
 
 using namespace crater;
 using recipe::load_recipe;
 using recipe::Recipe;
 using recipe::RecipeError;
+using test::Contains;
+using test::error_of;
 
 namespace {
 
@@ -29,21 +32,6 @@ std::string sweep_file(const std::string& name, const std::string& sweep) {
   std::ofstream(path) << "kind = \"impact\"\nname = \"" << name << "\"\n[impact]\nbed_recipe = \"" << kSmallBed
                       << "\"\ndiameter = 10.0\n" << sweep;
   return path;
-}
-
-std::string error_of(const std::string& path) {
-  try {
-    load_recipe(path);
-  } catch (const RecipeError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << path << " loaded without error";
-  return {};
-}
-
-::testing::AssertionResult Contains(const std::string& text, std::string_view part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "'" << part << "' not in:\n" << text;
 }
 
 std::vector<std::string> labels(const Recipe& r) {

@@ -79,6 +79,8 @@ struct RawValue {
 };
 
 RawValue raw_value(const toml::node& node);
+// check_value for a value as read; a table or array is a wrong type.
+std::optional<Value> check_raw_value(const KeySpec& key, const RawValue& raw, std::string& problem);
 // "bed.width = \"wide\"", or just the key when the value is a table.
 std::string describe(const std::string& path, const RawValue& raw);
 // "bed.widht: unknown key; did you mean 'bed.width'?"

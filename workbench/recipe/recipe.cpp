@@ -78,6 +78,12 @@ RawValue detail::raw_value(const toml::node& node) {
   return {std::nullopt, node_type_name(node.type()), std::move(text)};
 }
 
+std::optional<Value> detail::check_raw_value(const KeySpec& key, const RawValue& raw, std::string& problem) {
+  if (raw.value) return check_value(key, *raw.value, problem);
+  problem = fmt::format("expected {}, got {}", type_name(key.type), raw.type);
+  return std::nullopt;
+}
+
 std::string detail::describe(const std::string& path, const RawValue& raw) {
   return raw.text.empty() ? path : path + " = " + raw.text;
 }
@@ -256,11 +262,7 @@ std::set<std::string> apply_values(const Collected& c, Recipe& recipe, Diagnosti
     const KeySpec& key = *find_key(path);
     const RawValue& raw = assignment.raw;
     std::string problem;
-    std::optional<Value> value;
-    if (raw.value)
-      value = check_value(key, *raw.value, problem);
-    else
-      problem = fmt::format("expected {}, got {}", type_name(key.type), raw.type);
+    const std::optional<Value> value = check_raw_value(key, raw, problem);
     if (value) {
       key.set(recipe, *value);
     } else {

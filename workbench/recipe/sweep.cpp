@@ -60,11 +60,7 @@ std::optional<Value> checked(const KeySpec& key, const std::string& path, const 
                              const Origin& origin, Diagnostics& diag) {
   const RawValue raw = raw_value(node);
   std::string problem;
-  std::optional<Value> value;
-  if (raw.value)
-    value = check_value(key, *raw.value, problem);
-  else
-    problem = fmt::format("expected {}, got {}", type_name(key.type), raw.type);
+  const std::optional<Value> value = check_raw_value(key, raw, problem);
   if (!value) diag.error(origin, fmt::format("sweep.{}: {}", describe(path, raw), problem));
   return value;
 }
