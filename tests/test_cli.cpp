@@ -27,7 +27,7 @@ TEST(Cli, VersionAndHelp) {
   EXPECT_TRUE(contains(run_crater("--version").output, "crater "));
   const Result help = run_crater("--help");
   EXPECT_EQ(help.code, 0);
-  for (const char* sub : {"run", "check", "list"}) EXPECT_TRUE(contains(help.output, sub));
+  for (const char* sub : {"run", "check", "list", "merge", "--shard"}) EXPECT_TRUE(contains(help.output, sub));
   EXPECT_EQ(run_crater("frobnicate").code, 2);
 }
 
@@ -126,6 +126,7 @@ TEST(Cli, ListShowsEveryRecipeWithItsDescription) {
   for (const char* f : {"default.toml", "small_bed.toml", "bed_preparation.toml"})
     EXPECT_TRUE(contains(r.output, f)) << r.output;
   EXPECT_TRUE(contains(r.output, "20,000 grains"));
+  EXPECT_TRUE(contains(r.output, "impact sweep of 42")) << "a sweep says how many runs it makes\n" << r.output;
 }
 
 TEST(Cli, ImpactRunWritesTrackEnergyChartAndAskedForFrames) {

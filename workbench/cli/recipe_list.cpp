@@ -1,5 +1,6 @@
 #include "recipe_list.hpp"
 
+#include <string>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -23,9 +24,12 @@ bool print_recipe_list(const std::string& dir) {
   for (const fs::path& f : files) {
     try {
       const recipe::Recipe r = recipe::load_recipe(f.string());
-      std::printf("%-28s %-6s %s\n", f.filename().c_str(), r.kind.c_str(), r.description.c_str());
+      // A sweep says how many runs it makes: the first thing one wants to know of it.
+      const std::string kind =
+          r.sweep.points.empty() ? r.kind : r.kind + " sweep of " + std::to_string(r.sweep.points.size());
+      std::printf("%-28s %-18s %s\n", f.filename().c_str(), kind.c_str(), r.description.c_str());
     } catch (const recipe::RecipeError& e) {
-      std::printf("%-28s ?      (does not load: %s)\n", f.filename().c_str(),
+      std::printf("%-28s ?                  (does not load: %s)\n", f.filename().c_str(),
                   e.messages().empty() ? "?" : e.messages().front().c_str());
     }
   }
