@@ -27,7 +27,10 @@ TEST(Cli, VersionAndHelp) {
   EXPECT_TRUE(contains(run_crater("--version").output, "crater "));
   const Result help = run_crater("--help");
   EXPECT_EQ(help.code, 0);
-  for (const char* sub : {"run", "check", "list", "merge", "--shard"}) EXPECT_TRUE(contains(help.output, sub));
+  for (const char* sub : {"run", "check", "list", "merge"}) EXPECT_TRUE(contains(help.output, sub));
+  const Result run_help = run_crater("run --help");
+  for (const char* option : {"--out", "--set", "--jobs", "--shard", "--point"})
+    EXPECT_TRUE(contains(run_help.output, option)) << option;
   EXPECT_EQ(run_crater("frobnicate").code, 2);
 }
 
