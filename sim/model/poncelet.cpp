@@ -80,6 +80,16 @@ double poncelet_depth(const PonceletParams& p, double diameter, double v0) {
   return diameter * integrate_poncelet(p, v0 / std::sqrt(diameter)).depth;
 }
 
+double depth_log_residual(const PonceletParams& p, const PonceletSample& s) {
+  // A ball the resistance never stops (ρ_g/ρ_b A f below 1 on the plateau)
+  // counts as going a thousand diameters deep: far off, but finite, so the
+  // fit can still step away from it.
+  constexpr double kNeverStops = 1e3, kShallowest = 1e-9;
+  const PonceletStop stop = integrate_poncelet(p, s.v0_scaled, 1e-3);
+  const double model = stop.stopped ? std::max(stop.depth, kShallowest) : kNeverStops;
+  return std::log(model / std::max(s.depth_scaled, kShallowest));
+}
+
 PonceletFit fit_poncelet(const std::vector<PonceletSample>& data, ResistanceShape shape,
                          PonceletParams guess) {
   PonceletFit fit;
@@ -93,7 +103,7 @@ PonceletFit fit_poncelet(const std::vector<PonceletSample>& data, ResistanceShap
     p.B = std::exp(par[1]);
     for (std::size_t i = 0; i < data.size(); ++i) {
       p.density_ratio = data[i].density_ratio;
-      r[static_cast<Eigen::Index>(i)] = integrate_poncelet(p, data[i].v0_scaled, 1e-3).depth - data[i].depth_scaled;
+      r[static_cast<Eigen::Index>(i)] = depth_log_residual(p, data[i]);
     }
     return r;
   };

@@ -52,14 +52,20 @@ struct PonceletSample {
 
 struct PonceletFit {
   double A = 0.0, B = 0.0;
-  double rms = 0.0;      // of the depth residuals [D_b]
+  double rms = 0.0;      // of the log-depth residuals (a relative error: 0.1 is about 10 %)
   int iterations = 0;
   bool converged = false;
 };
 
+// log(d_model/d_measured) for one run: the residual the fit minimises. Depths
+// span more than a decade across a Fig. 4 sweep, so relative errors weigh a
+// shallow drop of a light ball as much as a deep plunge of a heavy one
+// (absolute residuals let the deepest few runs decide A and B alone).
+double depth_log_residual(const PonceletParams& p, const PonceletSample& s);
+
 // Least-squares fit of A and B (shape and match point fixed) to measured
-// depths, by Gauss–Newton with a Levenberg damping on log A, log B (both stay
-// positive). `guess` seeds it.
+// depths (depth_log_residual), by Gauss–Newton with a Levenberg damping on
+// log A, log B (both stay positive). `guess` seeds it.
 PonceletFit fit_poncelet(const std::vector<PonceletSample>& data, ResistanceShape shape,
                          PonceletParams guess = {});
 
