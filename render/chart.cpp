@@ -122,7 +122,7 @@ std::string plot_clause(const Series& s, std::size_t index, const std::string& d
   const std::string lw = " lw " + num(s.line_width);
   const std::string pt = " pt " + std::to_string(s.point_type) + " ps " + num(s.point_size);
   std::string with;
-  if (s.style == "lines" && !errors) with = "lines" + lw;
+  if (s.style == "lines" && !errors) with = "lines" + lw + (s.dash != 1 ? " dt " + std::to_string(s.dash) : "");
   else if (s.style == "points") with = errors ? "yerrorbars" + lw + pt : "points" + pt;
   else if (s.style == "linespoints") with = (errors ? "yerrorlines" : "linespoints") + lw + pt;
   else if (s.style == "lines") throw RenderError("series '" + s.label + "': error bars need points or linespoints");
@@ -179,6 +179,15 @@ std::string axes_text(const LineChart& c, bool enhanced, int font, bool reset) {
     if (log) g += std::string("set logscale ") + axis + " 10\nset format " + axis + decades + "\nset m" + axis + "tics 10\n";
     else if (reset) g += std::string("unset logscale ") + axis + "\nset format " + axis + " \"% h\"\nset m" + axis + "tics\n";
     else g += std::string("set m") + axis + "tics\n";
+  }
+  for (const auto& [tics, axis] : {std::pair{&c.xtics, "x"}, std::pair{&c.ytics, "y"}}) {
+    if (!tics->empty()) {
+      std::string list;
+      for (double v : *tics) list += (list.empty() ? "" : ", ") + gp_string(num(v)) + " " + num(v);
+      g += std::string("set ") + axis + "tics (" + list + ")\n";
+    } else if (reset) {
+      g += std::string("set ") + axis + "tics autofreq\n";
+    }
   }
   g += "set xrange " + range(c.xmin, c.xmax) + "\nset yrange " + range(c.ymin, c.ymax) + "\n";
   if (c.plot_right) g += "set rmargin at screen " + num(*c.plot_right) + "\n";

@@ -15,6 +15,7 @@ struct Series {
   int point_type = 7;           // gnuplot pt (7: filled circle, 6: the same hollow)
   std::string colour;           // e.g. "#0072b2"; empty: the script's linetype for this series
   double line_width = 2.0, point_size = 1.2;
+  int dash = 1;                 // gnuplot dashtype of lines: 1 solid, 2 dashed, 4 dash-dot
   // Non-empty (one per y): vertical error bars ±y_error on each point, so
   // "points" draws yerrorbars and "linespoints" yerrorlines.
   std::vector<double> y_error;
@@ -35,6 +36,10 @@ struct LineChart {
   std::vector<FitLine> fits;
   bool log_x = false, log_y = false;
   std::optional<double> xmin, xmax, ymin, ymax;  // unset: gnuplot autoscale
+  // Non-empty: the major tics, each labelled with its value (%g), in place of
+  // gnuplot's own (on a log axis those are decades only: a single label
+  // across a factor of ten).
+  std::vector<double> xtics, ytics;
   std::string legend_position = "top right";     // any gnuplot `set key` position
   // Where the plot area ends, as a fraction of the canvas width (gnuplot
   // `set rmargin at screen`); unset: gnuplot leaves room for the legend.

@@ -2,6 +2,7 @@
 // (ξ, the v0 = 0 line, Eq. (10)'s A and B) and the penetration-dynamics
 // measurements, each on synthetic data whose answer is known, plus the files
 // the figures leave behind. Tolerances are stated where they are used.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -11,6 +12,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "cli/csv_table.hpp"
 #include "cli/sweep_charts.hpp"
@@ -52,6 +55,18 @@ double number_after(const std::string& text, const std::string& key) {
   const auto at = text.find(key);
   if (at == std::string::npos) return std::nan("");
   return std::stod(text.substr(at + key.size()));
+}
+
+// The entry for one density ratio of a JSON array of per-density objects
+// under `array_key` (each opens with "density_ratio"): from its
+// density_ratio to the next one. Empty when absent.
+std::string density_entry(const std::string& json, const std::string& array_key, const std::string& rho) {
+  const auto array = json.find("\"" + array_key + "\"");
+  if (array == std::string::npos) return "";
+  const auto at = json.find("\"density_ratio\": " + rho + ",", array);
+  if (at == std::string::npos) return "";
+  const auto next = json.find("\"density_ratio\"", at + 1);
+  return json.substr(at, next == std::string::npos ? std::string::npos : next - at);
 }
 
 struct Row {
@@ -171,8 +186,36 @@ TEST_F(SweepCharts, PowerLawExponentAndFigureFiles) {
   EXPECT_EQ(number_after(json, "\"n_runs\": "), static_cast<double>(rows.size()));
   EXPECT_EQ(number_after(json, "\"n_not_at_rest\": "), 1.0);
   EXPECT_EQ(number_after(json, "\"n_nonpositive_depth\": "), 1.0);
-  for (const char* key : {"\"xi_stderr\"", "\"zero_velocity_fit\"", "\"poncelet_2d\"", "\"poncelet_3d\"", "\"series\""})
+  for (const char* key : {"\"xi_stderr\"", "\"zero_velocity_fit\"", "\"zero_velocity_by_density\"", "\"poncelet_2d\"",
+                          "\"poncelet_3d\"", "\"series\""})
     EXPECT_NE(json.find(key), std::string::npos) << key;
+
+  // The inset's lines through the origin, one per density (each at two D_b
+  // here), against least squares through the origin worked out here from the
+  // v0 = 0 rows themselves.
+  ASSERT_EQ(a.zero_velocity_by_density.size(), 3u);
+  const std::string gp = slurp(dir_ / "depth_scaling.gp");
+  for (double rho : {1.0, 2.0, 3.0}) {
+    double dd = 0, DD = 0;
+    std::vector<std::pair<double, double>> runs;
+    for (const Row& r : rows)
+      if (r.v0 == 0 && r.density_ratio == rho && r.at_rest && r.depth > 0)
+        dd += r.diameter * r.depth, DD += r.diameter * r.diameter, runs.emplace_back(r.diameter, r.depth);
+    const double c = dd / DD;
+    double worst = 0;
+    for (const auto& [D, d] : runs) worst = std::max(worst, std::fabs(d - c * D) / d);
+    const std::string rho_text = std::to_string(static_cast<int>(rho));
+    const std::string entry = density_entry(json, "zero_velocity_by_density", rho_text);
+    ASSERT_FALSE(entry.empty()) << rho;
+    EXPECT_NEAR(number_after(entry, "\"slope_through_origin\": "), c, 1e-12 * c) << rho;
+    EXPECT_NEAR(number_after(entry, "\"max_relative_deviation\": "), worst, 1e-12) << rho;
+    EXPECT_EQ(number_after(entry, "\"n\": "), 2.0) << rho;
+    EXPECT_EQ(number_after(entry, "\"n_diameters\": "), 2.0) << rho;
+    EXPECT_NE(entry.find("\"free_fit\": null"), std::string::npos) << "two D_b: no free line. " << entry;
+    // The legend names each density's slope (the .gp holds the labels as written).
+    EXPECT_NE(gp.find(fmt::format("ρ_b/ρ_g = {}: d_0 = {:.3g} D_b", rho_text, c)), std::string::npos) << rho;
+    EXPECT_NE(summary.find(fmt::format("ρ_b/ρ_g = {}: d0 = {:.3g} D_b", rho_text, c)), std::string::npos) << summary;
+  }
 }
 
 // (b): the inset's line through d0 = 0.5 D_b.
@@ -198,6 +241,144 @@ TEST_F(SweepCharts, ZeroVelocityDepthIsLinearInDiameter) {
   EXPECT_NEAR(number_after(json.substr(zero), "\"slope\": "), 0.5, 1e-6);
   EXPECT_NEAR(number_after(json.substr(zero), "\"r2\": "), 1.0, 1e-9);
   EXPECT_EQ(number_after(json.substr(zero), "\"n\": "), static_cast<double>(kBalls.size()));
+  // Per density the same line, exactly.
+  ASSERT_EQ(a.zero_velocity_by_density.size(), 3u);
+  for (const ZeroVelocityLine& z : a.zero_velocity_by_density) {
+    EXPECT_NEAR(z.slope_through_origin, 0.5, 1e-12) << z.density_ratio;
+    EXPECT_LT(z.max_relative_deviation, 1e-12) << z.density_ratio;
+  }
+  for (const char* rho : {"1", "2", "3"})
+    EXPECT_NEAR(number_after(density_entry(json, "zero_velocity_by_density", rho), "\"slope_through_origin\": "), 0.5,
+                1e-12)
+        << rho;
+}
+
+// d0 = 0.2 ρ^0.8 D_b at v0 = 0, five sizes at each of three densities, with
+// `noise` (a deterministic relative scatter of at most that size) and, if
+// `outlier`, D_b = 30 at ρ_b/ρ_g = 2 10 % deep. Rows with v0 > 0 and a v0 = 0
+// run not at rest, far off the law, must all be ignored by the fits.
+std::vector<Row> zero_velocity_rows(double noise, bool outlier) {
+  std::vector<Row> rows;
+  int k = 0;
+  for (double rho : {1.0, 2.0, 3.0})
+    for (double D : {10.0, 20.0, 30.0, 40.0, 50.0}) {
+      const double scatter = 1.0 + noise * std::sin(2.3 * ++k) + (outlier && rho == 2 && D == 30 ? 0.1 : 0.0);
+      rows.push_back({D, rho, 0.0, 0.2 * std::pow(rho, 0.8) * D * scatter});
+      rows.push_back({D, rho, 4.0, 3.0 * D});  // an impact: not in this chart
+    }
+  rows.push_back({20, 2, 0.0, 40.0, 0});  // still sinking at max_time: hollow, not fitted
+  rows.push_back({20, 1, 0.0, 0.0, 1});   // d = 0: not plotted
+  return rows;
+}
+
+TEST_F(SweepCharts, ZeroVelocityChartRecoversPerDensitySlopesAndExponent) {
+  const std::vector<Row> rows = zero_velocity_rows(0.0, false);
+  const CsvTable t = write_results(dir_ / "results.csv", rows);
+  const ZeroVelocity z = analyse_zero_velocity(t);
+  EXPECT_EQ(z.n_rows, rows.size());
+  EXPECT_EQ(z.runs.size(), 17u);  // 15 on the law, one not at rest, one with d = 0
+  EXPECT_EQ(z.n_fitted, 15u);
+  EXPECT_EQ(z.n_not_at_rest, 1u);
+  EXPECT_EQ(z.n_nonpositive_depth, 1u);
+  ASSERT_EQ(z.lines.size(), 3u);
+  for (const ZeroVelocityLine& l : z.lines) {
+    const double c = 0.2 * std::pow(l.density_ratio, 0.8);
+    EXPECT_EQ(l.n, 5u);
+    EXPECT_EQ(l.n_diameters, 5u);
+    EXPECT_NEAR(l.slope_through_origin, c, 1e-6) << l.density_ratio;
+    EXPECT_LT(l.max_relative_deviation, 1e-9) << l.density_ratio;
+    ASSERT_TRUE(l.free_fit.ok()) << "five D_b: a free line too";
+    EXPECT_NEAR(l.free_fit.slope, c, 1e-6);
+    EXPECT_NEAR(l.free_fit.intercept, 0.0, 1e-9);
+    EXPECT_NEAR(l.free_fit.r2, 1.0, 1e-12);
+  }
+  EXPECT_EQ(z.lines[1].n_not_at_rest, 1u);
+  EXPECT_NEAR(z.beta, 0.8, 1e-6);
+  EXPECT_NEAR(z.k, 0.2, 1e-6);
+  EXPECT_NEAR(z.power_law_of_slopes.slope, 0.8, 1e-6);
+
+  const std::string summary = zero_velocity_figure(t, dir_);
+  for (const char* ext : {".png", ".svg", ".gp", ".dat"})
+    EXPECT_TRUE(fs::exists(dir_ / (std::string("zero_velocity") + ext))) << ext;
+  const auto png = crater::render::read_png((dir_ / "zero_velocity.png").string());
+  EXPECT_EQ(png.width, 1600);
+  EXPECT_EQ(png.height, 700);
+  const std::string gp = slurp(dir_ / "zero_velocity.gp");
+  EXPECT_NE(gp.find("set multiplot"), std::string::npos) << "two panels";
+  EXPECT_NE(gp.find("set xtics (\"1\" 1, \"2\" 2, \"3\" 3)"), std::string::npos) << "panel (b) labels each density";
+  EXPECT_NE(gp.find("slope 2/3"), std::string::npos);
+  EXPECT_NE(gp.find("slope 1/2"), std::string::npos);
+  EXPECT_NE(gp.find("hollow: not at rest"), std::string::npos);
+  EXPECT_NE(summary.find("Linear in D_b"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("β = 0.8 over"), std::string::npos) << summary;
+
+  const std::string json = slurp(dir_ / "zero_velocity_fit.json");
+  EXPECT_EQ(number_after(json, "\"n_rows\": "), static_cast<double>(rows.size()));
+  EXPECT_EQ(number_after(json, "\"n_runs_v0_zero\": "), 17.0);
+  EXPECT_EQ(number_after(json, "\"n_fitted\": "), 15.0);
+  EXPECT_EQ(number_after(json, "\"n_not_at_rest\": "), 1.0);
+  for (const char* rho : {"1", "2", "3"}) {
+    const std::string entry = density_entry(json, "densities", rho);
+    ASSERT_FALSE(entry.empty()) << rho;
+    const double c = 0.2 * std::pow(std::stod(rho), 0.8);
+    EXPECT_NEAR(number_after(entry, "\"slope_through_origin\": "), c, 1e-6) << rho;
+    EXPECT_LT(number_after(entry, "\"max_relative_deviation\": "), 1e-9) << rho;
+    EXPECT_EQ(number_after(entry, "\"n\": "), 5.0) << rho;
+    const std::string free = entry.substr(entry.find("\"free_fit\""));
+    EXPECT_NEAR(number_after(free, "\"slope\": "), c, 1e-6) << rho;
+    EXPECT_NEAR(number_after(free, "\"intercept\": "), 0.0, 1e-9) << rho;
+    EXPECT_NEAR(number_after(free, "\"r2\": "), 1.0, 1e-12) << rho;
+  }
+  const std::string power = json.substr(json.find("\"power_law\""));
+  EXPECT_NEAR(number_after(power, "\"beta\": "), 0.8, 1e-6);
+  EXPECT_NEAR(number_after(power, "\"k\": "), 0.2, 1e-6);
+}
+
+// One density with a 10 % outlier among ±1 % scatter: its worst deviation is
+// the outlier's. Without scatter that is 1 − (1 + 0.1·30²/Σ D²)/1.1 = 0.0760
+// (the line through the origin leans 1.6 % towards the outlier); ±1 % on the
+// depths moves it by less than 0.02, and the other densities stay below that.
+TEST_F(SweepCharts, ZeroVelocityOutlierSetsItsDensitysWorstDeviation) {
+  const CsvTable t = write_results(dir_ / "results.csv", zero_velocity_rows(0.01, true));
+  const ZeroVelocity z = analyse_zero_velocity(t);
+  ASSERT_EQ(z.lines.size(), 3u);
+  const double sum_d2 = 100 + 400 + 900 + 1600 + 2500;
+  const double expected = 1.0 - (1.0 + 0.1 * 900 / sum_d2) / 1.1;
+  EXPECT_NEAR(expected, 0.0760, 1e-4);
+  EXPECT_NEAR(z.lines[1].max_relative_deviation, expected, 0.02);
+  for (std::size_t k : {0u, 2u}) {
+    EXPECT_LT(z.lines[k].max_relative_deviation, 0.02) << z.lines[k].density_ratio;
+    EXPECT_NEAR(z.lines[k].slope_through_origin, 0.2 * std::pow(z.lines[k].density_ratio, 0.8),
+                0.01 * z.lines[k].slope_through_origin);
+  }
+  // The free line through ρ = 2 is no longer exact.
+  EXPECT_LT(z.lines[1].free_fit.r2, 0.9999);
+  EXPECT_NEAR(z.beta, 0.8, 0.05);  // the outlier and the scatter move β a little
+
+  zero_velocity_figure(z, dir_);
+  const std::string json = slurp(dir_ / "zero_velocity_fit.json");
+  EXPECT_NEAR(number_after(density_entry(json, "densities", "2"), "\"max_relative_deviation\": "),
+              z.lines[1].max_relative_deviation, 1e-12);
+}
+
+TEST_F(SweepCharts, ZeroVelocityBadInputs) {
+  std::ofstream(dir_ / "results.csv") << "diameter,density_ratio,v0,at_rest\n30,1,0,1\n";
+  try {
+    zero_velocity_figure(read_csv_table(dir_ / "results.csv"), dir_);
+    FAIL() << "expected CsvError";
+  } catch (const CsvError& e) {
+    EXPECT_NE(std::string(e.what()).find("'depth'"), std::string::npos) << e.what();
+  }
+  // No run at v0 = 0: nothing to draw.
+  const CsvTable impacts = write_results(dir_ / "impacts.csv", {{30, 1, 2, 5}, {30, 1, 4, 8}});
+  EXPECT_THROW(zero_velocity_figure(impacts, dir_), crater::render::RenderError);
+  EXPECT_FALSE(fs::exists(dir_ / "zero_velocity.png"));
+  // One density ratio: panel (a) alone, and no exponent.
+  const CsvTable one = write_results(dir_ / "one.csv", {{10, 2, 0, 4}, {20, 2, 0, 8.2}, {30, 2, 0, 11.9}});
+  const std::string summary = zero_velocity_figure(one, dir_);
+  EXPECT_NE(summary.find("One density ratio"), std::string::npos) << summary;
+  EXPECT_EQ(crater::render::read_png((dir_ / "zero_velocity.png").string()).width, 900);
+  EXPECT_EQ(slurp(dir_ / "zero_velocity.gp").find("(b) "), std::string::npos);
 }
 
 // (c): Eq. (10) fitted to depths it produced itself gives back A and B.

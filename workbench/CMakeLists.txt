@@ -25,6 +25,7 @@ add_library(crater_cli
   cli/csv_table.cpp
   cli/sweep_charts.cpp
   cli/penetration_charts.cpp
+  cli/zero_velocity_chart.cpp
 )
 target_include_directories(crater_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crater_cli PUBLIC crater_recipe crater_render fmt::fmt PRIVATE crater_warnings)

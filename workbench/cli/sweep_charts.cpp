@@ -2,7 +2,8 @@
 // combination X = (ρ_b/ρ_g)^{3/2} D_b² H, which collapses runs of different
 // balls onto d ∝ X^ξ (paper: ξ close to 2/5, the low-energy 2D branch of
 // Eq. (9); the 3D branch of Eq. (8) gives 1/3). Inset: d at v0 = 0 against
-// D_b (linear, Eq. (2)). Overlaid: the generalized Poncelet model, Eq. (10),
+// D_b at each density ratio (linear, Eq. (2)), one line through the origin
+// per density. Overlaid: the generalized Poncelet model, Eq. (10),
 // with A and B fitted to the same runs.
 #include <fmt/format.h>
 
@@ -34,15 +35,34 @@ std::string json_array(const std::vector<JsonObject>& objects) {
   return s + "]";
 }
 
+// As Fig. 4's triangles, circles and squares.
+std::pair<int, int> marker_types(std::size_t i) {
+  constexpr std::pair<int, int> kMarkers[] = {{9, 8}, {11, 10}, {7, 6}, {5, 4}, {13, 12}, {15, 14}};
+  return kMarkers[i % std::size(kMarkers)];
+}
+
+std::string value_with_error(double v, double err) {
+  if (!std::isfinite(err) || err <= 0.0) return fmt::format("{:.3f}", v);
+  const int decimals = std::clamp(1 - static_cast<int>(std::floor(std::log10(err))), 2, 6);
+  return fmt::format("{:.{}f} ± {:.{}f}", v, decimals, err, decimals);
+}
+
+JsonObject line_fit_json(const LineFit& f) {
+  JsonObject o;
+  o.add("slope", f.slope).add("intercept", f.intercept).add("r2", f.r2);
+  o.add("slope_stderr", f.slope_stderr).add("intercept_stderr", f.intercept_stderr);
+  o.add("n", static_cast<unsigned long long>(f.n));
+  return o;
+}
+
 }  // namespace detail
 
 namespace {
 
-// Filled/hollow gnuplot point types, one shape per series as Fig. 4's
-// triangles, circles and squares: filled at rest, hollow still moving.
-constexpr std::pair<int, int> kMarkers[] = {{9, 8}, {11, 10}, {7, 6}, {5, 4}, {13, 12}, {15, 14}};
+using detail::line_fit_json;
+using detail::value_with_error;
 
-std::pair<int, int> markers(std::size_t series) { return kMarkers[series % std::size(kMarkers)]; }
+std::pair<int, int> markers(std::size_t series) { return detail::marker_types(series); }
 
 // ξ from the fitted runs whose block is not `skip` (npos: none skipped).
 double fitted_xi(const DepthScaling& a, const std::vector<std::size_t>& block, std::size_t skip) {
@@ -107,13 +127,6 @@ sim::PonceletFit fit_eq10(const std::vector<sim::PonceletSample>& samples, sim::
 
 std::string shape_name(sim::ResistanceShape s) { return s == sim::ResistanceShape::TwoD ? "2D" : "3D"; }
 
-// "0.392 ± 0.015": as many decimals as the error's first two digits need.
-std::string value_with_error(double v, double err) {
-  if (!std::isfinite(err) || err <= 0.0) return fmt::format("{:.3f}", v);
-  const int decimals = std::clamp(1 - static_cast<int>(std::floor(std::log10(err))), 2, 6);
-  return fmt::format("{:.{}f} ± {:.{}f}", v, decimals, err, decimals);
-}
-
 // d(v0) of Eq. (10) for one series' ball, mapped to Fig. 4's axes:
 // v0 = 0 and log-spaced speeds up to the series' fastest run.
 render::Series model_curve(const sim::PonceletParams& fitted, const DepthSeries& s, double v0_max) {
@@ -133,14 +146,6 @@ render::Series model_curve(const sim::PonceletParams& fitted, const DepthSeries&
     c.y.push_back(d);
   }
   return c;
-}
-
-JsonObject line_fit_json(const LineFit& f) {
-  JsonObject o;
-  o.add("slope", f.slope).add("intercept", f.intercept).add("r2", f.r2);
-  o.add("slope_stderr", f.slope_stderr).add("intercept_stderr", f.intercept_stderr);
-  o.add("n", static_cast<unsigned long long>(f.n));
-  return o;
 }
 
 JsonObject poncelet_json(const sim::PonceletFit& f, std::size_t n) {
@@ -228,7 +233,11 @@ render::LineChart main_chart(const DepthScaling& a) {
   return c;
 }
 
-// The inset: d0 against D_b for the v0 = 0 runs, and the linear fit.
+// The inset: d0 against D_b for the v0 = 0 runs with the markers of the main
+// chart, and for each density ratio at two or more D_b its line through the
+// origin, in the colour of that density's first (smallest D_b) series: d0
+// depends on ρ_b/ρ_g too, so one line pooled over densities would hide the
+// linearity in D_b.
 render::LineChart inset_chart(const DepthScaling& a) {
   render::LineChart c;
   c.xlabel = "D_b  [d_g]";
@@ -237,7 +246,7 @@ render::LineChart inset_chart(const DepthScaling& a) {
   c.legend_position = "top left reverse Left";  // sample first: the text may run past a small box
   c.xmin = 0.0;
   c.ymin = 0.0;
-  double d_max = 0.0;
+  double d_max = 0.0, y_max = 0.0;
   for (std::size_t k = 0; k < a.series.size(); ++k) {
     render::Series filled, hollow;
     filled.style = hollow.style = "points";
@@ -250,22 +259,30 @@ render::LineChart inset_chart(const DepthScaling& a) {
       (r.at_rest ? filled : hollow).x.push_back(r.diameter);
       (r.at_rest ? filled : hollow).y.push_back(r.depth);
       d_max = std::max(d_max, r.diameter);
+      y_max = std::max(y_max, r.depth);
     }
     for (render::Series* s : {&filled, &hollow})
       if (!s->x.empty()) c.series.push_back(std::move(*s));
   }
-  if (a.zero_velocity.ok()) {
-    const LineFit& f = a.zero_velocity;
-    // An intercept at rounding level of the line's span prints as 0, not −4.4e-16.
-    const double b = std::fabs(f.intercept) < 1e-9 * std::fabs(f.slope) * d_max ? 0.0 : f.intercept;
+  std::size_t drawn = 0;  // lines go first, under the markers, in order of density
+  for (const ZeroVelocityLine& z : a.zero_velocity_by_density) {
+    if (!z.line()) continue;
+    std::size_t colour = 0;  // series are sorted by D_b: the first with this density
+    while (colour < a.series.size() && a.series[colour].density_ratio != z.density_ratio) ++colour;
+    double d_top = 0.0;  // to a little past this density's largest ball
+    for (const DepthRun& r : a.runs)
+      if (r.v0 == 0.0 && r.fitted() && r.density_ratio == z.density_ratio) d_top = std::max(d_top, r.diameter);
     render::Series line;
-    line.label = fmt::format("d_0 = {:.3g} D_b {} {:.3g}, R^2 = {:.3f}", f.slope, b < 0 ? "−" : "+", std::fabs(b), f.r2);
-    line.colour = "#000000";
+    line.label = fmt::format("ρ_b/ρ_g = {:g}: d_0 = {:.3g} D_b", z.density_ratio, z.slope_through_origin);
+    line.colour = render::palette_colour(colour);
     line.line_width = 1.5;
-    line.x = {0.0, 1.1 * d_max};
-    line.y = {f.intercept, f.intercept + f.slope * 1.1 * d_max};
-    c.series.push_back(std::move(line));
+    line.x = {0.0, 1.08 * d_top};
+    line.y = {0.0, z.slope_through_origin * 1.08 * d_top};
+    y_max = std::max(y_max, line.y[1]);
+    c.series.insert(c.series.begin() + static_cast<std::ptrdiff_t>(drawn++), std::move(line));
   }
+  if (d_max > 0.0) c.xmax = 1.12 * d_max;
+  if (y_max > 0.0) c.ymax = 1.08 * y_max;  // raised above the legend once the inset's size is known
   return c;
 }
 
@@ -295,11 +312,20 @@ std::string summary(const DepthScaling& a) {
     s += fmt::format("too few runs at rest with d > 0 ({}) to fit ξ", a.n_fitted);
   s += fmt::format("; left out of the fits: {} not at rest (hollow), {} with d ≤ 0 (not plotted). ", a.n_not_at_rest,
                    a.n_nonpositive_depth);
-  const LineFit& z = a.zero_velocity;
-  if (z.ok())
-    s += fmt::format("Inset: d0 = {:.3g} D_b {:+.3g} (R² = {:.3f}, {} runs at v0 = 0). ", z.slope, z.intercept, z.r2, z.n);
-  else
-    s += fmt::format("Inset: {} runs at v0 = 0, too few distinct D_b for a line. ", z.n);
+  if (a.zero_velocity_by_density.empty()) s += "Inset: no run at v0 = 0 with d > 0. ";
+  else s += "Inset (v0 = 0, a line d0 = c D_b through the origin for each density): ";
+  for (std::size_t i = 0; i < a.zero_velocity_by_density.size(); ++i) {
+    const ZeroVelocityLine& z = a.zero_velocity_by_density[i];
+    s += fmt::format("ρ_b/ρ_g = {:g}: ", z.density_ratio);
+    if (z.line())
+      s += fmt::format("d0 = {:.3g} D_b over {} D_b (worst deviation {:.1f} %)", z.slope_through_origin, z.n_diameters,
+                       100.0 * z.max_relative_deviation);
+    else if (z.n > 0)
+      s += fmt::format("d0/D_b = {:.3g} at one D_b, no line", z.slope_through_origin);
+    else
+      s += "no run at rest";
+    s += i + 1 < a.zero_velocity_by_density.size() ? "; " : ". ";
+  }
   if (a.poncelet_n > 0) {
     for (const auto* f : {&a.poncelet_2d, &a.poncelet_3d})
       s += fmt::format("Eq. (10) {} fit: A = {:.4g}, B = {:.4g}, rms {:.3g} D_b{}; ",
@@ -365,6 +391,7 @@ DepthScaling analyse_depth_scaling(const CsvTable& t) {
   a.prefactor = std::exp(a.log_fit.intercept);
   jackknife_xi(a);
   a.zero_velocity = fit_line(d0_x, d0_y);
+  a.zero_velocity_by_density = fit_zero_velocity_lines(a.runs);
   if (samples.size() >= 2) {
     a.poncelet_n = samples.size();
     a.poncelet_2d = fit_eq10(samples, sim::ResistanceShape::TwoD);
@@ -389,7 +416,8 @@ std::string depth_scaling_figure(const DepthScaling& a, const fs::path& dir) {
     f.width = main.width;
     f.height = main.height;
     f.panels.push_back({main, 0.0, 0.0, 1.0, 1.0, false});
-    f.panels.push_back(inset_place(main, inset));
+    render::ChartPanel& p = f.panels.emplace_back(inset_place(main, inset));
+    detail::raise_above_legend(p.chart, true, p.width * f.width, p.height * f.height);
     render::render_figure(f, stem);
   }
 
@@ -402,7 +430,10 @@ std::string depth_scaling_figure(const DepthScaling& a, const fs::path& dir) {
   j.add("fits_use", "runs with at_rest = 1 and d > 0; not at rest: hollow markers; d <= 0: not plotted");
   j.add("xi", a.xi).add("xi_stderr", a.xi_stderr).add("xi_jackknife_stderr", a.xi_jackknife_stderr);
   j.add("jackknife_blocks", a.jackknife_blocks).add("prefactor", a.prefactor).add("log_fit_r2", a.log_fit.r2);
-  j.add("zero_velocity_fit", line_fit_json(a.zero_velocity));
+  j.add("zero_velocity_fit", line_fit_json(a.zero_velocity));  // pooled over densities
+  std::vector<JsonObject> by_density;
+  for (const ZeroVelocityLine& z : a.zero_velocity_by_density) by_density.push_back(detail::zero_velocity_line_json(z));
+  j.add_json("zero_velocity_by_density", detail::json_array(by_density));
   j.add("poncelet_n", static_cast<unsigned long long>(a.poncelet_n));
   j.add("poncelet_2d", poncelet_json(a.poncelet_2d, a.poncelet_n));
   j.add("poncelet_3d", poncelet_json(a.poncelet_3d, a.poncelet_n));

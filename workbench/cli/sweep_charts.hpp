@@ -4,17 +4,21 @@
 // run's runs/<run>/track.csv:
 //   - depth scaling, the paper's Fig. 4 (sweep_charts.cpp);
 //   - penetration dynamics after Ciamarra et al. 2004, Eq. (3)
-//     (penetration_charts.cpp).
+//     (penetration_charts.cpp);
+//   - the depth d0 of balls released at v0 = 0 against D_b and ρ_b/ρ_g
+//     (zero_velocity_chart.cpp).
 // Units: d_g = 1, g = 1; speeds in sqrt(g d_g), times in sqrt(d_g/g).
 #include <cstddef>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli/csv_table.hpp"
 #include "cli/json_writer.hpp"
 #include "cli/line_fit.hpp"
 #include "model/poncelet.hpp"
+#include "render/chart.hpp"
 
 namespace crater::cli {
 
@@ -35,6 +39,28 @@ struct DepthSeries {
   double diameter = 0, density_ratio = 0;  // one marker type per distinct pair, as in Fig. 4
 };
 
+// d0 = c D_b through the origin, fitted to the v0 = 0 runs of one density
+// ratio: the paper's "linear in the ball size" (Fig. 4 inset) at fixed ρ_b/ρ_g.
+// Over the fitted runs only (at rest, d > 0).
+struct ZeroVelocityLine {
+  double density_ratio = 0;
+  std::size_t n = 0;            // fitted runs at v0 = 0
+  std::size_t n_diameters = 0;  // distinct D_b among them (a line needs two)
+  std::size_t n_not_at_rest = 0;
+  double slope_through_origin = LineFit::nan;  // c = Σ D_b d0 / Σ D_b² (one D_b: d0/D_b)
+  double slope_stderr = LineFit::nan;          // residual variance over n − 1; NaN with n < 2
+  // d0 = slope D_b + intercept [d_g]: an intercept far from 0 is a departure
+  // from proportionality. Fitted with three or more distinct D_b only (a free
+  // line through two diameters fits any data); otherwise NaN fields.
+  LineFit free_fit;
+  double max_relative_deviation = LineFit::nan;  // max |d0 − c D_b| / d0 over the runs
+  bool line() const { return n_diameters >= 2; }  // drawn and counted as a test of linearity
+};
+
+// One ZeroVelocityLine per density ratio among the runs with v0 = 0 and
+// d > 0 (sorted by ρ_b/ρ_g; n = 0 when none of them is at rest).
+std::vector<ZeroVelocityLine> fit_zero_velocity_lines(const std::vector<DepthRun>& runs);
+
 struct DepthScaling {
   std::string source;  // the results.csv read, for messages
   std::vector<DepthRun> runs;
@@ -46,8 +72,11 @@ struct DepthScaling {
   double xi_stderr = LineFit::nan;            // OLS, assumes independent scatter
   double xi_jackknife_stderr = LineFit::nan;  // delete-one-block jackknife
   std::string jackknife_blocks;               // "series" (three or more) or "runs"
-  // The inset: d at v0 = 0 against D_b, d0 = slope D_b + intercept, pooled over densities.
+  // The inset: d at v0 = 0 against D_b, d0 = slope D_b + intercept, pooled
+  // over densities (in the JSON only: d0 depends on ρ_b/ρ_g as well) ...
   LineFit zero_velocity;
+  // ... and the lines the inset draws, d0 = c(ρ) D_b, one per density.
+  std::vector<ZeroVelocityLine> zero_velocity_by_density;
   // Eq. (10) with A and B fitted to every fitted run, for each resistance shape.
   sim::PonceletFit poncelet_2d, poncelet_3d;
   std::size_t poncelet_n = 0;  // runs in the Poncelet fits (0: not attempted)
@@ -78,8 +107,11 @@ struct PenetrationRun {
   // simulation's penetration_deceleration): −slope of a line fitted to ṡ(t),
   // that line's R², and the mean and standard deviation of −s̈ itself.
   double plateau_deceleration = LineFit::nan, plateau_r2 = LineFit::nan;
+  // The fit's standard error; the samples are correlated, so a lower bound.
+  double plateau_stderr = LineFit::nan;
+  double plateau_intercept = LineFit::nan;  // ṡ(0) of that line, to draw it
   double mean_deceleration = LineFit::nan, deceleration_std = LineFit::nan;
-  std::vector<double> t, deceleration;  // −s̈ smoothed by a running mean, for the chart
+  std::vector<double> t, deceleration, speed;  // −s̈ smoothed by a running mean, and ṡ, for the charts
 };
 
 struct PenetrationGroup {
@@ -114,9 +146,56 @@ PenetrationDynamics analyse_penetration(const CsvTable& results, const std::file
 std::string deceleration_figure(const CsvTable& results, const std::filesystem::path& dir);
 std::string deceleration_figure(const PenetrationDynamics& analysis, const std::filesystem::path& dir);
 
-// Shared by both figures.
+// ---- d0 at v0 = 0: linear in D_b at each ρ_b/ρ_g? --------------------------
+
+struct ZeroVelocity {
+  std::string source;  // the results.csv read, for messages
+  // The rows with v0 = 0 (H and scaled_energy unused; series: index into lines).
+  std::vector<DepthRun> runs;
+  std::size_t n_rows = 0;  // every row of results.csv
+  std::size_t n_fitted = 0, n_not_at_rest = 0, n_nonpositive_depth = 0;  // of `runs`
+  std::vector<ZeroVelocityLine> lines;  // one per density ratio, sorted
+  // log(d0/D_b) = log k + β log(ρ_b/ρ_g) over the fitted runs (NaN with one
+  // density ratio) ...
+  LineFit power_law;
+  double beta = LineFit::nan, beta_stderr = LineFit::nan, k = LineFit::nan;
+  // ... and over the densities' slopes c(ρ), one point each, so a density
+  // with many runs weighs no more than one with few.
+  LineFit power_law_of_slopes;
+};
+
+// Reads diameter, density_ratio, v0, depth and at_rest by name; throws
+// CsvError naming the file and column, or the line of a bad number.
+ZeroVelocity analyse_zero_velocity(const CsvTable& results);
+
+// dir/zero_velocity.{png,svg,gp,dat}: (a) d0 against D_b with one line
+// through the origin per density ratio, (b) d0/D_b against ρ_b/ρ_g on log–log
+// axes with the power-law fit and the reference slopes 2/3 (2D, Eq. 9) and
+// 1/2 (3D, Eq. 8) (left out with a single density ratio); writes
+// dir/zero_velocity_fit.json. Only rows with v0 = 0; not at rest: hollow and
+// left out of the fits. Returns a one-paragraph summary. Throws CsvError (bad
+// results.csv) or render::RenderError (no v0 = 0 run with d > 0, gnuplot
+// failure, unwritable dir).
+std::string zero_velocity_figure(const CsvTable& results, const std::filesystem::path& dir);
+std::string zero_velocity_figure(const ZeroVelocity& analysis, const std::filesystem::path& dir);
+
+// Shared by the figures.
 namespace detail {
 std::string series_label(double diameter, double density_ratio);  // "D_b = 30, ρ_b/ρ_g = 1"
+// Filled and hollow gnuplot point types for series i: one shape per series,
+// filled at rest, hollow still moving.
+std::pair<int, int> marker_types(std::size_t i);
+// "0.392 ± 0.015": as many decimals as the error's first two digits need.
+std::string value_with_error(double v, double err);
+JsonObject line_fit_json(const LineFit& f);
+// One ZeroVelocityLine, as both depth_scaling_fit.json and zero_velocity_fit.json write it (an element of json_array).
+JsonObject zero_velocity_line_json(const ZeroVelocityLine& z);
+// Raises c.ymax until no marker, series line or fit line lies under a legend
+// in the plot's top left (or top right) corner, the legend's size estimated
+// from its labels and c.font_size. c.xmin, c.xmax, c.ymin and c.ymax must be
+// set (otherwise nothing changes). panel_w × panel_h: the chart's panel in
+// pixels (the plot area inside it is estimated from the font size and title).
+void raise_above_legend(render::LineChart& c, bool left, double panel_w, double panel_h);
 // A JSON array of objects, laid out for JsonObject::add_json at the top level.
 std::string json_array(const std::vector<JsonObject>& objects);
 }  // namespace detail

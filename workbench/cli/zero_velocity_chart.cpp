@@ -1,0 +1,460 @@
+// The depth d0 of a ball released at v0 = 0. The paper (Fig. 4 inset, and
+// Eq. (1) with H = d) finds d0 linear in the ball size D_b; in our runs d0
+// also depends strongly on the density ratio, so linearity is judged at each
+// ρ_b/ρ_g on its own: a line d0 = c D_b through the origin, its worst relative
+// misfit, and with three or more sizes a free line whose intercept measures a
+// departure from proportionality. Across densities, d0/D_b = k (ρ_b/ρ_g)^β;
+// setting H = d in the small-depth branches of Eq. (9) (2D: (d/D_b)^{3/2} ∝
+// ρ_b/ρ_g) and Eq. (8) (3D: (d/D_b)² ∝ ρ_b/ρ_g) gives β = 2/3 and 1/2.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <iterator>
+#include <map>
+#include <set>
+#include <utility>
+
+#include "cli/atomic_file.hpp"
+#include "cli/sweep_charts.hpp"
+#include "render/chart.hpp"
+#include "render/png_io.hpp"  // RenderError
+
+namespace crater::cli {
+
+namespace fs = std::filesystem;
+
+std::vector<ZeroVelocityLine> fit_zero_velocity_lines(const std::vector<DepthRun>& runs) {
+  std::map<double, std::vector<const DepthRun*>> by_density;
+  for (const DepthRun& r : runs)
+    if (r.v0 == 0.0 && r.depth > 0.0) by_density[r.density_ratio].push_back(&r);
+  std::vector<ZeroVelocityLine> lines;
+  for (const auto& [rho, members] : by_density) {
+    ZeroVelocityLine z;
+    z.density_ratio = rho;
+    std::vector<double> D, d;
+    std::set<double> sizes;
+    for (const DepthRun* r : members) {
+      if (!r->fitted()) {
+        ++z.n_not_at_rest;
+        continue;
+      }
+      D.push_back(r->diameter);
+      d.push_back(r->depth);
+      sizes.insert(r->diameter);
+    }
+    z.n = D.size();
+    z.n_diameters = sizes.size();
+    if (z.n > 0) {
+      double dd = 0.0, DD = 0.0;
+      for (std::size_t i = 0; i < z.n; ++i) dd += D[i] * d[i], DD += D[i] * D[i];
+      const double c = dd / DD;
+      double ssr = 0.0, worst = 0.0;
+      for (std::size_t i = 0; i < z.n; ++i) {
+        const double r = d[i] - c * D[i];
+        ssr += r * r;
+        worst = std::max(worst, std::fabs(r) / d[i]);
+      }
+      z.slope_through_origin = c;
+      if (z.n >= 2) z.slope_stderr = std::sqrt(ssr / static_cast<double>(z.n - 1) / DD);
+      z.max_relative_deviation = worst;
+      if (z.n_diameters >= 3) z.free_fit = fit_line(D, d);
+    }
+    lines.push_back(std::move(z));
+  }
+  return lines;
+}
+
+namespace detail {
+
+JsonObject zero_velocity_line_json(const ZeroVelocityLine& z) {
+  JsonObject o;
+  o.add("density_ratio", z.density_ratio).add("n", static_cast<unsigned long long>(z.n));
+  o.add("n_diameters", static_cast<unsigned long long>(z.n_diameters));
+  o.add("n_not_at_rest", static_cast<unsigned long long>(z.n_not_at_rest));
+  o.add("line_drawn", z.line());
+  o.add("slope_through_origin", z.slope_through_origin).add("slope_stderr", z.slope_stderr);
+  // Laid out for an element of detail::json_array (one level in); null with
+  // fewer than three distinct D_b.
+  o.add_json("free_fit", z.free_fit.ok() ? line_fit_json(z.free_fit).str(2) : "");
+  o.add("max_relative_deviation", z.max_relative_deviation);
+  return o;
+}
+
+namespace {
+
+// Characters as drawn: UTF-8 continuation bytes and enhanced-text markup
+// take no room.
+std::size_t drawn_length(const std::string& s) {
+  std::size_t n = 0;
+  for (const unsigned char c : s)
+    if ((c & 0xC0) != 0x80 && c != '_' && c != '^' && c != '{' && c != '}') ++n;
+  return n;
+}
+
+}  // namespace
+
+void raise_above_legend(render::LineChart& c, bool left, double panel_w, double panel_h) {
+  // gnuplot's margins, measured on its pngcairo output: tic labels and the
+  // axis label below and to the left, the title (font + 4) above.
+  const double font = c.font_size;
+  const double plot_w = panel_w - (100.0 + 3.5 * font);
+  const double plot_h = panel_h - (70.0 + 2.5 * font) - (c.title.empty() ? 2.0 * font : 25.0 + 3.0 * (font + 4.0));
+  if (!c.xmin || !c.xmax || !c.ymin || !c.ymax || !(plot_w > 0.0) || !(plot_h > 0.0)) return;
+  if (c.log_x && !(*c.xmin > 0.0)) return;
+  if (c.log_y && !(*c.ymin > 0.0)) return;
+  std::size_t entries = 0, longest = 0;
+  for (const render::Series& s : c.series)
+    if (!s.label.empty()) ++entries, longest = std::max(longest, drawn_length(s.label));
+  for (const render::FitLine& f : c.fits)
+    if (!f.label.empty()) ++entries, longest = std::max(longest, drawn_length(f.label));
+  if (entries == 0) return;
+  // One line of the key is about 1.85 font sizes of pixels (spacing 1.2,
+  // enhanced text); a character about 0.62, the sample and gaps about five.
+  const double key_h = 1.85 * font * static_cast<double>(entries) + 16.0;
+  const double key_w = (0.62 * static_cast<double>(longest) + 5.0) * font;
+  const double hf = std::min(key_h / plot_h, 0.7), wf = std::min(key_w / plot_w, 1.0);
+  const auto tx = [&](double x) { return c.log_x ? std::log(x) : x; };
+  const auto ty = [&](double y) { return c.log_y ? std::log(y) : y; };
+  const double x0 = tx(*c.xmin), x1 = tx(*c.xmax);
+  const double lo = left ? x0 : x1 - wf * (x1 - x0), hi = left ? x0 + wf * (x1 - x0) : x1;
+  double top = -std::numeric_limits<double>::infinity();  // the highest thing under the key (axis units)
+  const auto consider = [&](double X, double Y) {
+    if (std::isfinite(X) && std::isfinite(Y) && X >= lo && X <= hi) top = std::max(top, Y);
+  };
+  constexpr int kSamples = 64;
+  for (const render::Series& s : c.series) {
+    const auto valid = [&](std::size_t i) {
+      return std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && (!c.log_x || s.x[i] > 0.0) &&
+             (!c.log_y || s.y[i] > 0.0);
+    };
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
+      if (valid(i)) consider(tx(s.x[i]), ty(s.y[i]));
+    if (s.style == "points") continue;
+    // Segments are straight on the screen, so in axis units.
+    for (std::size_t i = 1; i < s.x.size() && i < s.y.size(); ++i) {
+      if (!valid(i - 1) || !valid(i)) continue;
+      const double ax = tx(s.x[i - 1]), ay = ty(s.y[i - 1]), bx = tx(s.x[i]), by = ty(s.y[i]);
+      for (int k = 1; k < kSamples; ++k) {
+        const double u = k / static_cast<double>(kSamples);
+        consider(ax + u * (bx - ax), ay + u * (by - ay));
+      }
+    }
+  }
+  for (const render::FitLine& f : c.fits)
+    for (int k = 0; k <= kSamples; ++k) {
+      const double X = lo + (hi - lo) * k / static_cast<double>(kSamples);
+      const double x = c.log_x ? std::exp(X) : X;
+      const double y = f.prefactor * std::pow(x, f.exponent);
+      if (!c.log_y || y > 0.0) consider(X, ty(y));
+    }
+  if (!std::isfinite(top)) return;
+  // The key's lower edge sits hf of the height below the top, less a margin.
+  const double y0 = ty(*c.ymin), need = y0 + (top - y0) / (1.0 - hf - 0.03);
+  if (need > ty(*c.ymax)) c.ymax = c.log_y ? std::exp(need) : need;
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::value_with_error;
+
+// 1, 2, 5 times the decades inside [lo, hi]; finer steps when that gives
+// fewer than three labels.
+std::vector<double> log_tics(double lo, double hi) {
+  std::vector<double> tics;
+  for (const auto& steps : {std::vector<double>{1, 2, 5}, std::vector<double>{1, 1.5, 2, 3, 4, 5, 6, 7, 8, 9}}) {
+    tics.clear();
+    for (int e = static_cast<int>(std::floor(std::log10(lo))); e <= static_cast<int>(std::ceil(std::log10(hi))); ++e)
+      for (double m : steps) {
+        // Rounded to 12 significant digits: 3 × 10^-1 prints as 0.3.
+        const double v = std::stod(fmt::format("{:.12g}", m * std::pow(10.0, e)));
+        if (v >= lo && v <= hi) tics.push_back(v);
+      }
+    if (tics.size() >= 3) break;
+  }
+  return tics;
+}
+
+std::string density_label(double rho) { return fmt::format("ρ_b/ρ_g = {:g}", rho); }
+
+// "0.3482" when the error is at rounding level (exact data), else "0.348 ± 0.004".
+std::string with_error(double v, double err) {
+  if (!(err > 1e-9 * std::fabs(v))) return fmt::format("{:.4g}", v);
+  return value_with_error(v, err);
+}
+
+// "(0.348 ± 0.004) D_b", or "0.3482 D_b" without an error to show.
+std::string slope_text(const ZeroVelocityLine& l) {
+  const std::string v = with_error(l.slope_through_origin, l.slope_stderr);
+  return (v.find("±") == std::string::npos ? v : "(" + v + ")") + " D_b";
+}
+
+// Panel (a): d0 against D_b, one marker shape and colour per density, each
+// density's line through the origin in its colour (under the markers).
+render::LineChart size_panel(const ZeroVelocity& z) {
+  render::LineChart c;
+  c.title = "(a) Depth at v_0 = 0 against ball size";
+  c.xlabel = "ball diameter D_b  [d_g]";
+  c.ylabel = "final depth d_0  [d_g]";
+  c.font_size = 14;
+  c.legend_position = "top left reverse Left";
+  c.xmin = 0.0;
+  c.ymin = 0.0;
+  double d_max = 0.0, y_max = 0.0;
+  bool any_hollow = false;
+  std::vector<render::Series> lines;  // drawn first, under the markers
+  for (std::size_t k = 0; k < z.lines.size(); ++k) {
+    const ZeroVelocityLine& l = z.lines[k];
+    render::Series filled, hollow;
+    filled.style = hollow.style = "points";
+    filled.point_type = detail::marker_types(k).first;
+    hollow.point_type = detail::marker_types(k).second;
+    filled.colour = hollow.colour = render::palette_colour(k);
+    double d_top = 0.0;
+    for (const DepthRun& r : z.runs) {
+      if (r.series != k || !(r.depth > 0.0)) continue;
+      (r.at_rest ? filled : hollow).x.push_back(r.diameter);
+      (r.at_rest ? filled : hollow).y.push_back(r.depth);
+      d_max = std::max(d_max, r.diameter);
+      y_max = std::max(y_max, r.depth);
+      if (r.fitted()) d_top = std::max(d_top, r.diameter);
+    }
+    if (l.line()) {
+      render::Series line;
+      line.label = density_label(l.density_ratio) + ": d_0 = " + slope_text(l);
+      line.colour = filled.colour;
+      line.line_width = 1.5;
+      line.x = {0.0, 1.08 * d_top};
+      line.y = {0.0, l.slope_through_origin * 1.08 * d_top};
+      y_max = std::max(y_max, line.y[1]);
+      lines.push_back(std::move(line));
+    } else if (l.n > 0) {
+      filled.label =
+          density_label(l.density_ratio) + fmt::format(": d_0/D_b = {:.3g} (one D_b)", l.slope_through_origin);
+    } else {
+      hollow.label = density_label(l.density_ratio) + " (none at rest)";
+    }
+    if (!filled.x.empty()) c.series.push_back(std::move(filled));
+    if (!hollow.x.empty()) c.series.push_back(std::move(hollow)), any_hollow = true;
+  }
+  c.series.insert(c.series.begin(), std::make_move_iterator(lines.begin()), std::make_move_iterator(lines.end()));
+  if (any_hollow) {
+    render::Series key;  // a legend entry only: one point gnuplot skips
+    key.label = "hollow: not at rest (left out of fits)";
+    key.style = "points";
+    key.point_type = 6;
+    key.colour = "#555555";
+    key.x = key.y = {std::nan("")};
+    c.series.push_back(key);
+  }
+  c.xmax = 1.12 * d_max;
+  c.ymax = 1.08 * y_max;
+  return c;
+}
+
+// Panel (b): d0/D_b of every run against ρ_b/ρ_g in log–log, the power-law
+// fit (a straight segment in log–log, drawn under the markers) and the
+// reference slopes through the fitted runs' centre.
+render::LineChart density_panel(const ZeroVelocity& z) {
+  render::LineChart c;
+  c.title = "(b) d_0/D_b against density ratio";
+  c.xlabel = "density ratio ρ_b/ρ_g";
+  c.ylabel = "d_0/D_b";
+  c.font_size = 14;
+  c.log_x = c.log_y = true;
+  c.legend_position = "top left reverse Left";
+  double x_lo = std::numeric_limits<double>::infinity(), x_hi = 0.0, y_lo = x_lo, y_hi = 0.0;
+  for (std::size_t k = 0; k < z.lines.size(); ++k) {
+    render::Series filled, hollow;
+    filled.style = hollow.style = "points";
+    filled.point_type = detail::marker_types(k).first;
+    hollow.point_type = detail::marker_types(k).second;
+    filled.colour = hollow.colour = render::palette_colour(k);
+    for (const DepthRun& r : z.runs) {
+      if (r.series != k || !(r.depth > 0.0)) continue;
+      const double y = r.depth / r.diameter;
+      (r.at_rest ? filled : hollow).x.push_back(r.density_ratio);
+      (r.at_rest ? filled : hollow).y.push_back(y);
+      x_lo = std::min(x_lo, r.density_ratio), x_hi = std::max(x_hi, r.density_ratio);
+      y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
+    }
+    if (!filled.x.empty()) c.series.push_back(std::move(filled));
+    if (!hollow.x.empty()) c.series.push_back(std::move(hollow));
+  }
+  c.xmin = x_lo / 1.3;
+  c.xmax = x_hi * 1.3;
+  c.ymin = y_lo / 1.25;
+  c.ymax = y_hi * 1.25;
+  if (z.power_law.ok()) {
+    render::Series fit;
+    fit.label = fmt::format("fit: d_0/D_b = {:.3g} (ρ_b/ρ_g)^{{{}}}", z.k, with_error(z.beta, z.beta_stderr));
+    fit.colour = "#000000";
+    fit.line_width = 2.5;
+    fit.x = {*c.xmin, *c.xmax};
+    fit.y = {z.k * std::pow(*c.xmin, z.beta), z.k * std::pow(*c.xmax, z.beta)};
+    c.series.insert(c.series.begin(), std::move(fit));
+    double mx = 0.0, my = 0.0, n = 0.0;
+    for (const DepthRun& r : z.runs)
+      if (r.fitted()) mx += std::log(r.density_ratio), my += std::log(r.depth / r.diameter), n += 1.0;
+    mx /= n;
+    my /= n;
+    struct Guide {
+      const char* label;
+      double slope;
+      int dash;
+    };
+    for (const Guide& g : {Guide{"slope 2/3 (2D, Eq. 9 at H = d)", 2.0 / 3.0, 2},
+                           Guide{"slope 1/2 (3D, Eq. 8 at H = d)", 0.5, 4}})
+      c.fits.push_back({g.label, std::exp(my - g.slope * mx), g.slope, g.dash, "#777777", 1.5});
+  }
+  // The densities themselves label the x axis (a log axis would label decades only).
+  std::set<double> densities;
+  for (const ZeroVelocityLine& l : z.lines) densities.insert(l.density_ratio);
+  if (densities.size() <= 10) c.xtics.assign(densities.begin(), densities.end());
+  return c;
+}
+
+JsonObject power_law_json(const LineFit& f) {
+  JsonObject o;
+  o.add("beta", f.slope).add("beta_stderr", f.slope_stderr).add("k", std::exp(f.intercept)).add("r2", f.r2);
+  o.add("n", static_cast<unsigned long long>(f.n));
+  return o;
+}
+
+std::string summary(const ZeroVelocity& z, bool density_panel_drawn) {
+  std::string s = fmt::format(
+      "Depth at v0 = 0 (zero_velocity.png): {} of {} runs released at v0 = 0, {} at rest with d > 0 in the fits "
+      "({} not at rest, hollow; {} with d ≤ 0, not plotted). ",
+      z.runs.size(), z.n_rows, z.n_fitted, z.n_not_at_rest, z.n_nonpositive_depth);
+  s += "Linear in D_b at fixed density? ";
+  for (const ZeroVelocityLine& l : z.lines) {
+    s += density_label(l.density_ratio) + ": ";
+    if (l.line()) {
+      s += fmt::format("d0 = {} through the origin from {} runs at {} D_b, worst deviation from that line {:.2g} %",
+                       slope_text(l), l.n, l.n_diameters, 100.0 * l.max_relative_deviation);
+      if (l.free_fit.ok()) {
+        const LineFit& f = l.free_fit;
+        s += fmt::format("; free fit d0 = {:.3g} D_b {} {} d_g, R² = {:.4f}", f.slope, f.intercept < 0 ? "−" : "+",
+                         with_error(std::fabs(f.intercept), f.intercept_stderr), f.r2);
+      }
+      s += ". ";
+    } else if (l.n > 0) {
+      s += fmt::format("one D_b only, d0/D_b = {:.3g} ({} runs): no line. ", l.slope_through_origin, l.n);
+    } else {
+      s += "no run at rest. ";
+    }
+  }
+  if (z.power_law.ok()) {
+    s += fmt::format("Across densities d0/D_b = {:.3g} (ρ_b/ρ_g)^β with β = {} over {} runs", z.k,
+                     with_error(z.beta, z.beta_stderr), z.power_law.n);
+    if (z.power_law_of_slopes.ok())
+      s += fmt::format(" ({} over the {} densities' slopes)",
+                       with_error(z.power_law_of_slopes.slope, z.power_law_of_slopes.slope_stderr),
+                       z.power_law_of_slopes.n);
+    s += "; H = d in Eq. (9) (2D) gives β = 2/3, in Eq. (8) (3D) 1/2.";
+  } else {
+    s += density_panel_drawn ? "Too few runs at rest across densities to fit β."
+                             : "One density ratio: no fit of d0/D_b against ρ_b/ρ_g.";
+  }
+  return s;
+}
+
+}  // namespace
+
+ZeroVelocity analyse_zero_velocity(const CsvTable& t) {
+  for (const char* c : {"diameter", "density_ratio", "v0", "depth", "at_rest"}) t.column(c);
+  if (t.rows.empty()) throw CsvError(t.path + ": no runs");
+  ZeroVelocity z;
+  z.source = t.path;
+  z.n_rows = t.rows.size();
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    if (t.number(i, "v0") != 0.0) continue;  // only the v0 = 0 rows are read further
+    DepthRun r;
+    r.diameter = t.number(i, "diameter");
+    r.density_ratio = t.number(i, "density_ratio");
+    r.depth = r.H = t.number(i, "depth");
+    r.at_rest = t.number(i, "at_rest") != 0.0;
+    if (!(r.diameter > 0.0) || !(r.density_ratio > 0.0))
+      throw CsvError(t.path + " line " + std::to_string(t.lines[i]) + ": diameter and density_ratio must be positive");
+    z.n_not_at_rest += !r.at_rest;
+    z.n_nonpositive_depth += !(r.depth > 0.0);
+    z.n_fitted += r.fitted();
+    z.runs.push_back(r);
+  }
+  z.lines = fit_zero_velocity_lines(z.runs);
+  for (DepthRun& r : z.runs) {
+    r.series = z.lines.size();  // d ≤ 0 at a density with no d > 0: in no series
+    for (std::size_t k = 0; k < z.lines.size(); ++k)
+      if (z.lines[k].density_ratio == r.density_ratio) r.series = k;
+  }
+  std::vector<double> lx, ly;
+  for (const DepthRun& r : z.runs)
+    if (r.fitted()) lx.push_back(std::log(r.density_ratio)), ly.push_back(std::log(r.depth / r.diameter));
+  z.power_law = fit_line(lx, ly);
+  z.beta = z.power_law.slope;
+  z.beta_stderr = z.power_law.slope_stderr;
+  z.k = std::exp(z.power_law.intercept);
+  lx.clear();
+  ly.clear();
+  for (const ZeroVelocityLine& l : z.lines)
+    if (l.n > 0) lx.push_back(std::log(l.density_ratio)), ly.push_back(std::log(l.slope_through_origin));
+  z.power_law_of_slopes = fit_line(lx, ly);
+  return z;
+}
+
+std::string zero_velocity_figure(const CsvTable& results, const fs::path& dir) {
+  return zero_velocity_figure(analyse_zero_velocity(results), dir);
+}
+
+std::string zero_velocity_figure(const ZeroVelocity& z, const fs::path& dir) {
+  if (z.lines.empty()) throw render::RenderError(z.source + ": no run at v0 = 0 with d > 0 to plot");
+  render::Figure f;
+  f.height = 700;
+  render::LineChart sizes = size_panel(z);
+  // With one density ratio there is nothing to put against it.
+  const bool two = z.lines.size() >= 2;
+  f.width = two ? 1600 : 900;
+  const double panel_w = two ? 0.5 : 1.0;
+  const auto raise = [&](render::LineChart& c) { detail::raise_above_legend(c, true, panel_w * f.width, f.height); };
+  raise(sizes);
+  f.panels.push_back({sizes, 0.0, 0.0, panel_w, 1.0, false});
+  if (two) {
+    render::LineChart densities = density_panel(z);
+    raise(densities);
+    densities.ytics = log_tics(*densities.ymin, *densities.ymax);
+    f.panels.push_back({densities, 0.5, 0.0, 0.5, 1.0, false});
+  }
+  render::render_figure(f, (dir / "zero_velocity").string());
+
+  JsonObject j;
+  j.add("figure", "zero_velocity.png");
+  j.add("panels", two ? "(a) d0 [d_g] against D_b [d_g]; (b) d0/D_b against rho_b/rho_g, log-log"
+                      : "(a) d0 [d_g] against D_b [d_g] (one density ratio: no panel b)");
+  j.add("n_rows", static_cast<unsigned long long>(z.n_rows));
+  j.add("n_runs_v0_zero", static_cast<unsigned long long>(z.runs.size()));
+  j.add("n_ignored_v0_nonzero", static_cast<unsigned long long>(z.n_rows - z.runs.size()));
+  j.add("n_fitted", static_cast<unsigned long long>(z.n_fitted));
+  j.add("n_not_at_rest", static_cast<unsigned long long>(z.n_not_at_rest));
+  j.add("n_nonpositive_depth", static_cast<unsigned long long>(z.n_nonpositive_depth));
+  j.add("fits_use", "rows with v0 = 0, at_rest = 1 and d > 0; not at rest: hollow markers; d <= 0: not plotted");
+  j.add("line_fit", "d0 = c D_b through the origin per density ratio (drawn with two or more distinct D_b); "
+                    "free_fit d0 = slope D_b + intercept [d_g] with three or more, else null; "
+                    "max_relative_deviation = max |d0 - c D_b| / d0");
+  j.add("n_densities", static_cast<unsigned long long>(z.lines.size()));
+  std::vector<JsonObject> lines;
+  for (const ZeroVelocityLine& l : z.lines) lines.push_back(detail::zero_velocity_line_json(l));
+  j.add_json("densities", detail::json_array(lines));
+  j.add("power_law_form", "d0/D_b = k (rho_b/rho_g)^beta, least squares in log-log");
+  j.add("power_law", power_law_json(z.power_law));                      // over the fitted runs
+  j.add("power_law_of_slopes", power_law_json(z.power_law_of_slopes));  // over the densities' c
+  JsonObject ref;
+  ref.add("beta_2d_eq9", 2.0 / 3.0).add("beta_3d_eq8", 0.5);
+  j.add("reference_slopes", ref);
+  write_text_atomic(dir / "zero_velocity_fit.json", j.str() + "\n");
+  return summary(z, two);
+}
+
+}  // namespace crater::cli
