@@ -56,30 +56,51 @@ std::string speed_label(const PenetrationRun& r, bool with_ball) {
          fmt::format("v_0 = {:g}", r.v0);
 }
 
-render::LineChart deceleration_chart(const PenetrationDynamics& p) {
-  render::LineChart c;
-  c.title = "Deceleration of the ball (Ciamarra et al. 2004: constant in the penetration phase)";
-  c.xlabel = "time since release t  [(d_g/g)^{1/2}]";
-  c.ylabel = fmt::format("deceleration −s̈  [g], running mean over {:g}", p.smoothing_window);
-  c.legend_position = "top right";
+// Left: ṡ(t), with the line fitted over 20–80 % of the stop dashed on it; a
+// constant deceleration is a straight ṡ(t), which the eye judges far better
+// than a flat but noisy −s̈. Right: −s̈ smoothed by a running mean.
+render::Figure deceleration_chart(const PenetrationDynamics& p) {
+  render::LineChart speed, decel;
+  speed.title = "Speed of the ball, fitted penetration phase dashed";
+  decel.title = "Deceleration (Ciamarra et al. 2004: constant when penetrating)";
+  speed.xlabel = decel.xlabel = "time since release t  [(d_g/g)^{1/2}]";
+  speed.ylabel = "ṡ  [(g d_g)^{1/2}]";
+  decel.ylabel = fmt::format("−s̈  [g], running mean over {:g}", p.smoothing_window);
+  speed.legend_position = decel.legend_position = "top right";
+  speed.font_size = decel.font_size = 14;
   double lo = 0.0, hi = 0.0;
-  for (const PenetrationRun& r : p.runs) {
+  for (std::size_t k = 0; k < p.runs.size(); ++k) {
+    const PenetrationRun& r = p.runs[k];
     if (r.t.empty()) continue;
-    render::Series s;
-    s.label = speed_label(r, p.groups.size() > 1);
-    s.x = r.t;
-    s.y = r.deceleration;
-    for (double y : s.y) lo = std::min(lo, y), hi = std::max(hi, y);
-    c.series.push_back(std::move(s));
-  }
-  if (c.series.size() > 8) {  // a legend that long would cover the curves
-    c.legend_position = "outside right top";
-    c.width = 1500;
+    render::Series v, a;
+    v.label = a.label = speed_label(r, p.groups.size() > 1);
+    v.colour = a.colour = render::palette_colour(k);
+    v.x = a.x = r.t;
+    v.y = r.speed;
+    a.y = r.deceleration;
+    for (double y : a.y) lo = std::min(lo, y), hi = std::max(hi, y);
+    speed.series.push_back(std::move(v));
+    decel.series.push_back(std::move(a));
+    if (std::isfinite(r.plateau_deceleration)) {
+      render::Series line;  // no label: one legend entry per run is enough
+      line.colour = render::palette_colour(k);
+      line.dash = 2;
+      line.line_width = 2.0;
+      line.x = {0.2 * r.stopping_time, 0.8 * r.stopping_time};
+      line.y = {r.plateau_intercept - r.plateau_deceleration * line.x[0],
+                r.plateau_intercept - r.plateau_deceleration * line.x[1]};
+      speed.series.push_back(std::move(line));
+    }
   }
   // A margin above and below: autoscale stops at the extreme tic, where a
   // plateau on a round number would hide in the border.
-  if (hi > lo) c.ymin = lo - 0.08 * (hi - lo), c.ymax = hi + 0.08 * (hi - lo);
-  return c;
+  if (hi > lo) decel.ymin = lo - 0.08 * (hi - lo), decel.ymax = hi + 0.08 * (hi - lo);
+  render::Figure f;
+  f.width = 1800;
+  f.height = 750;
+  f.panels.push_back({speed, 0.0, 0.0, 0.5, 1.0, false});
+  f.panels.push_back({decel, 0.5, 0.0, 0.5, 1.0, false});
+  return f;
 }
 
 // Left: stopping time against v0; right: plateau deceleration (± the spread
@@ -90,7 +111,7 @@ render::Figure stopping_figure(const PenetrationDynamics& p) {
   decel.title = "Penetration-phase deceleration (Ciamarra: a ∝ v_0)";
   times.xlabel = decel.xlabel = "release speed v_0  [(g d_g)^{1/2}]";
   times.ylabel = "stopping time  [(d_g/g)^{1/2}]";
-  decel.ylabel = "deceleration a  [g]  (bars: std of −s̈)";
+  decel.ylabel = "deceleration a  [g]  (bars: fit standard error)";
   times.xmin = decel.xmin = times.ymin = 0.0;
   times.legend_position = "bottom right";
   decel.legend_position = "top left";
@@ -112,7 +133,7 @@ render::Figure stopping_figure(const PenetrationDynamics& p) {
       if (std::isfinite(r.plateau_deceleration)) {
         as.x.push_back(r.v0);
         as.y.push_back(r.plateau_deceleration);
-        as.y_error.push_back(std::isfinite(r.deceleration_std) ? r.deceleration_std : 0.0);
+        as.y_error.push_back(std::isfinite(r.plateau_stderr) ? r.plateau_stderr : 0.0);
       }
       v_max = std::max(v_max, r.v0);
     }
@@ -149,6 +170,7 @@ JsonObject run_json(const PenetrationRun& r) {
   o.add("run", r.run).add("diameter", r.diameter).add("density_ratio", r.density_ratio).add("v0", r.v0);
   o.add("stopped", r.stopped).add("stopping_time", r.stopping_time);
   o.add("plateau_deceleration", r.plateau_deceleration).add("plateau_r2", r.plateau_r2);
+  o.add("plateau_stderr", r.plateau_stderr);
   o.add("mean_deceleration", r.mean_deceleration).add("deceleration_std", r.deceleration_std);
   return o;
 }
@@ -217,6 +239,8 @@ PenetrationRun analyse_track(const CsvTable& track, double window) {
       const LineFit f = fit_line(tw, vw);
       r.plateau_deceleration = -f.slope;
       r.plateau_r2 = f.r2;
+      r.plateau_stderr = f.slope_stderr;
+      r.plateau_intercept = f.intercept;
       r.mean_deceleration = mean(aw);
       r.deceleration_std = sample_std(aw);
     }
@@ -230,6 +254,7 @@ PenetrationRun analyse_track(const CsvTable& track, double window) {
     if (t[k] >= next) {
       r.t.push_back(t[k]);
       r.deceleration.push_back(smooth[k]);
+      r.speed.push_back(v[k]);
       next = t[k] + 0.25 * window;
     }
   return r;
@@ -287,9 +312,9 @@ std::string deceleration_figure(const CsvTable& results, const fs::path& dir) {
 }
 
 std::string deceleration_figure(const PenetrationDynamics& p, const fs::path& dir) {
-  const render::LineChart decel = deceleration_chart(p);
-  if (decel.series.empty()) throw render::RenderError(p.source + ": no track samples to plot");
-  render::render_chart(decel, (dir / "deceleration").string());
+  const render::Figure decel = deceleration_chart(p);
+  if (decel.panels[0].chart.series.empty()) throw render::RenderError(p.source + ": no track samples to plot");
+  render::render_figure(decel, (dir / "deceleration").string());
   render::Figure stopping = stopping_figure(p);
   // Without a single stopped run there is nothing to put against v0; without
   // a penetration phase long enough to fit, only the stopping times.

@@ -117,7 +117,7 @@ sim::PonceletFit fit_eq10(const std::vector<sim::PonceletSample>& samples, sim::
       double cost = 0.0;
       for (const sim::PonceletSample& s : samples) {
         p.density_ratio = s.density_ratio;
-        const double r = sim::integrate_poncelet(p, s.v0_scaled, 1e-3).depth - s.depth_scaled;
+        const double r = sim::depth_log_residual(p, s);
         cost += r * r;
       }
       if (cost < best_cost) best_cost = cost, best = p;
@@ -151,7 +151,7 @@ render::Series model_curve(const sim::PonceletParams& fitted, const DepthSeries&
 JsonObject poncelet_json(const sim::PonceletFit& f, std::size_t n) {
   JsonObject o;
   if (n == 0) return o.add("fitted", false);
-  o.add("A", f.A).add("B", f.B).add("rms", f.rms).add("converged", f.converged).add("iterations", f.iterations);
+  o.add("A", f.A).add("B", f.B).add("rms_log_residual", f.rms).add("converged", f.converged).add("iterations", f.iterations);
   return o;
 }
 
@@ -328,7 +328,7 @@ std::string summary(const DepthScaling& a) {
   }
   if (a.poncelet_n > 0) {
     for (const auto* f : {&a.poncelet_2d, &a.poncelet_3d})
-      s += fmt::format("Eq. (10) {} fit: A = {:.4g}, B = {:.4g}, rms {:.3g} D_b{}; ",
+      s += fmt::format("Eq. (10) {} fit: A = {:.4g}, B = {:.4g}, rms log-depth residual {:.3g}{}; ",
                        shape_name(f == &a.poncelet_2d ? sim::ResistanceShape::TwoD : sim::ResistanceShape::ThreeD),
                        f->A, f->B, f->rms, f->converged ? "" : " (not converged)");
     s += fmt::format("{} runs (the 2D curves are drawn).", a.poncelet_n);

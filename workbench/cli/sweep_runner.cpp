@@ -151,8 +151,9 @@ void draw_chart(const std::string& chart, const fs::path& dir) {
   if (chart == "none") return;
   try {
     const CsvTable results = read_csv_table(dir / "results.csv");
-    const std::string summary =
-        chart == "depth_scaling" ? depth_scaling_figure(results, dir) : deceleration_figure(results, dir);
+    const std::string summary = chart == "depth_scaling"   ? depth_scaling_figure(results, dir)
+                                : chart == "zero_velocity" ? zero_velocity_figure(results, dir)
+                                                           : deceleration_figure(results, dir);
     std::fprintf(stderr, "chart: %s\n", summary.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "chart: not drawn (%s); results.csv is complete\n", e.what());

@@ -52,7 +52,7 @@ struct SweepPoint {
 struct Sweep {
   std::vector<std::string> keys;  // swept key paths in order of first appearance
   std::vector<SweepPoint> points;
-  std::string chart = "none";     // drawn when every point is done: "depth_scaling", "deceleration"
+  std::string chart = "none";  // drawn when every point is done: "depth_scaling", "deceleration", "zero_velocity"
 };
 
 // The numbers of a comma-separated list; throws std::invalid_argument naming the bad item.
