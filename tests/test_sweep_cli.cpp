@@ -57,9 +57,10 @@ std::size_t finished_runs(const fs::path& dir) {
 
 std::string cache_env() { return "CRATER_CACHE=" + (fs::temp_directory_path() / "crater_cli_test_sweep_cache").string(); }
 
-// The uninterrupted sweep every other result is compared with.
-fs::path reference_sweep() {
-  const fs::path dir = scratch("sweep_reference");
+// The uninterrupted sweep every other result is compared with, in a folder
+// of the calling test's own (ctest runs the tests of a suite in parallel).
+fs::path reference_sweep(const std::string& test) {
+  const fs::path dir = scratch("sweep_reference_" + test);
   const auto r = run_crater("run " + kSweep + " -j 2 --out " + dir.string(), cache_env());
   EXPECT_EQ(r.code, 0) << r.output;
   return dir;
@@ -68,7 +69,7 @@ fs::path reference_sweep() {
 }  // namespace
 
 TEST(SweepCli, RunsEveryPointInItsFolderAndGathersResults) {
-  const fs::path dir = reference_sweep();
+  const fs::path dir = reference_sweep("runs");
   const auto rows = lines_of(read_text(dir / "results.csv"));
   ASSERT_EQ(rows.size(), 1 + kPoints);
   EXPECT_EQ(rows[0].rfind("index,run,impact.diameter,impact.density_ratio,impact.v0,diameter,", 0), 0u) << rows[0];
@@ -95,7 +96,7 @@ TEST(SweepCli, RunsEveryPointInItsFolderAndGathersResults) {
 }
 
 TEST(SweepCli, InterruptedSweepResumesToTheSameResults) {
-  const fs::path reference = reference_sweep();
+  const fs::path reference = reference_sweep("interrupted");
   const fs::path dir = scratch("sweep_interrupted");
   // One run at a time; Ctrl-C (SIGINT) as soon as the first has finished.
   const std::string cmd = "cd " CRATER_SOURCE_DIR " && (" + cache_env() + " " CRATER_EXE " run " + kSweep +
@@ -119,7 +120,7 @@ TEST(SweepCli, InterruptedSweepResumesToTheSameResults) {
 }
 
 TEST(SweepCli, ShardsMergedEqualTheWhole) {
-  const fs::path reference = reference_sweep();
+  const fs::path reference = reference_sweep("shards");
   std::vector<fs::path> shards;
   std::string folders;
   for (int i = 1; i <= 3; ++i) {
