@@ -3,6 +3,7 @@
 // what is wrong. Writes are atomic: failures leave no partial file and keep
 // the previous one.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstring>
 #include <filesystem>
@@ -348,7 +349,8 @@ TEST_F(BedFile, FailedRenameLeavesNoPartFileAndTargetIntact) {
 TEST_F(BedFile, FailedOverwriteKeepsTheOldFile) {
   const std::string p = written();
   const Bytes before = read_bytes(p);
-  fs::create_directories(p + ".part/blocker");  // the partial file cannot be created
+  // The partial file (named with the writer's process id) cannot be created.
+  fs::create_directories(p + "." + std::to_string(::getpid()) + ".part/blocker");
   sim::BedFile other = sample_bed();
   other.summary = "{}";
   EXPECT_THROW(write_bed_file(p, other), BedFileError);

@@ -160,6 +160,27 @@ TEST(SweepCli, ShardsMergedEqualTheWhole) {
   EXPECT_TRUE(contains(foreign.output, "hold different sweeps")) << foreign.output;
 }
 
+// The README's Slurm example: every shard at once, in one shared folder
+// (each writes the folder's points.csv; temporary files carry the writer's
+// process id so they cannot collide; this test shows the workflow works, it
+// does not reliably provoke such a collision).
+TEST(SweepCli, ConcurrentShardsInOneFolderMergeToTheWhole) {
+  const fs::path reference = reference_sweep("shared");
+  const fs::path dir = scratch("sweep_shared");
+  std::string both = "cd " CRATER_SOURCE_DIR " && (";
+  for (int i = 1; i <= 2; ++i)
+    both += cache_env() + " " CRATER_EXE " run " + kSweep + " --shard " + std::to_string(i) + "/2 --out " +
+            dir.string() + " >" + dir.string() + "-" + std::to_string(i) + ".log 2>&1 & ";
+  both += "wait %1 && wait %2)";
+  const int status = std::system(both.c_str());
+  ASSERT_EQ(WEXITSTATUS(status), 0) << "a shard failed; see " << dir.string() << "-1.log and -2.log";
+  EXPECT_EQ(finished_runs(dir), kPoints);
+  const auto m = run_crater("merge " + dir.string());
+  ASSERT_EQ(m.code, 0) << m.output;
+  EXPECT_EQ(without_wall_time(dir / "results.csv"), without_wall_time(reference / "results.csv"));
+  for (const auto& e : fs::recursive_directory_iterator(dir)) EXPECT_NE(e.path().extension(), ".part") << e.path();
+}
+
 TEST(SweepCli, BadShardAndPointAreBadInput) {
   const fs::path dir = scratch("sweep_bad");
   for (const char* args : {" --shard 3/2", " --shard two", " --point 9"}) {

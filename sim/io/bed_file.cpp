@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace crater::sim {
@@ -487,7 +488,10 @@ void check_state(const std::string& path, const BedFile& bed) {
 void write_bed_file(const std::string& path, const BedFile& bed) {
   check_state(path, bed);
   const Bytes bytes = encode(bed);
-  const std::string part = path + ".part";
+  // The process id in the temporary name: two processes filling the same
+  // cache entry at once (shards of a sweep, parallel tests) must not rename
+  // each other's temporary file away.
+  const std::string part = path + "." + std::to_string(::getpid()) + ".part";
   bool created = false;
   if (const int error = write_durably(part, bytes, created); error != 0) {
     if (created) ::unlink(part.c_str());

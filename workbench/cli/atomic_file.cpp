@@ -5,13 +5,17 @@
 
 #include <cerrno>
 #include <cstring>
+#include <string>
 
 namespace crater::cli {
 
 namespace fs = std::filesystem;
 
 void write_text_atomic(const fs::path& path, const std::string& text) {
-  const fs::path part = path.string() + ".part";
+  // The temporary name carries the process id: shards of one sweep sharing a
+  // folder write its points.csv at the same moment, and must not rename each
+  // other's temporary file away.
+  const fs::path part = path.string() + "." + std::to_string(::getpid()) + ".part";
   const int fd = ::open(part.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0)
     throw OutputError("cannot write " + path.string() + ": " + std::strerror(errno));
