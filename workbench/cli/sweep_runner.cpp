@@ -8,11 +8,14 @@
 #include <toml++/toml.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <deque>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -286,8 +289,11 @@ SweepOutcome run_sweep(const recipe::Recipe& r, const fs::path& dir, const Sweep
     if (!in_shard(i)) continue;
     ++out.in_shard;
     const fs::path run = dir / "runs" / r.sweep.points[i].label;
-    // Reused only if it finished and ran exactly this point's recipe.
-    if (run_finished(run) && read_text(run / "recipe.resolved.toml") == recipe::resolved_toml(points[i]))
+    // Reused only if it finished, ran exactly this point's recipe, and wrote
+    // the columns this version writes (an older crater's run is run again).
+    const auto result = lines_of(read_text(run / "result.csv"));
+    if (run_finished(run) && read_text(run / "recipe.resolved.toml") == recipe::resolved_toml(points[i]) &&
+        !result.empty() && result.front() == result_header())
       ++out.reused;
     else
       queue.push_back(i);
