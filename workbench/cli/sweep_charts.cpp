@@ -41,6 +41,16 @@ std::pair<int, int> marker_types(std::size_t i) {
   return kMarkers[i % std::size(kMarkers)];
 }
 
+render::Series hollow_marker_key() {
+  render::Series key;  // a legend entry only: one point gnuplot skips
+  key.label = "hollow: not at rest (left out of fits)";
+  key.style = "points";
+  key.point_type = 6;
+  key.colour = "#555555";
+  key.x = key.y = {std::nan("")};
+  return key;
+}
+
 std::string value_with_error(double v, double err) {
   if (!std::isfinite(err) || err <= 0.0) return fmt::format("{:.3f}", v);
   const int decimals = std::clamp(1 - static_cast<int>(std::floor(std::log10(err))), 2, 6);
@@ -203,16 +213,7 @@ render::LineChart main_chart(const DepthScaling& a) {
     }
   }
   for (render::Series& m : curves) c.series.push_back(std::move(m));
-  if (any_hollow) {
-    // A legend entry only: one point gnuplot skips.
-    render::Series key;
-    key.label = "hollow: not at rest (left out of fits)";
-    key.style = "points";
-    key.point_type = 6;
-    key.colour = "#555555";
-    key.x = key.y = {std::nan("")};
-    c.series.push_back(key);
-  }
+  if (any_hollow) c.series.push_back(detail::hollow_marker_key());
   if (a.log_fit.ok()) {
     const std::string err = value_with_error(a.xi, a.xi_error());
     c.fits.push_back({"fit: ξ = " + err, a.prefactor, a.xi, 1, "#000000", 2.5});

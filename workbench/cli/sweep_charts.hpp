@@ -185,6 +185,8 @@ std::string series_label(double diameter, double density_ratio);  // "D_b = 30, 
 // Filled and hollow gnuplot point types for series i: one shape per series,
 // filled at rest, hollow still moving.
 std::pair<int, int> marker_types(std::size_t i);
+// The legend entry that explains hollow markers (runs not at rest).
+render::Series hollow_marker_key();
 // "0.392 ± 0.015": as many decimals as the error's first two digits need.
 std::string value_with_error(double v, double err);
 JsonObject line_fit_json(const LineFit& f);

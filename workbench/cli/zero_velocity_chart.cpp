@@ -241,15 +241,7 @@ render::LineChart size_panel(const ZeroVelocity& z) {
     if (!hollow.x.empty()) c.series.push_back(std::move(hollow)), any_hollow = true;
   }
   c.series.insert(c.series.begin(), std::make_move_iterator(lines.begin()), std::make_move_iterator(lines.end()));
-  if (any_hollow) {
-    render::Series key;  // a legend entry only: one point gnuplot skips
-    key.label = "hollow: not at rest (left out of fits)";
-    key.style = "points";
-    key.point_type = 6;
-    key.colour = "#555555";
-    key.x = key.y = {std::nan("")};
-    c.series.push_back(key);
-  }
+  if (any_hollow) c.series.push_back(detail::hollow_marker_key());
   c.xmax = 1.12 * d_max;
   c.ymax = 1.08 * y_max;
   return c;
