@@ -324,6 +324,15 @@ ChartFiles render_chart(const LineChart& c, const std::string& stem) {
   return run_gnuplot(stem, data_text(c.title, series), [&](const std::string& base) { return script_text(c, base); });
 }
 
+Figure side_by_side(LineChart left, LineChart right, int width, int height) {
+  Figure f;
+  f.width = width;
+  f.height = height;
+  f.panels.push_back({std::move(left), 0.0, 0.0, 0.5, 1.0, false});
+  f.panels.push_back({std::move(right), 0.5, 0.0, 0.5, 1.0, false});
+  return f;
+}
+
 ChartFiles render_figure(const Figure& f, const std::string& stem) {
   if (f.panels.empty()) throw RenderError("figure " + stem + ": no panels");
   for (const ChartPanel& p : f.panels) {

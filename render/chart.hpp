@@ -89,6 +89,9 @@ ChartFiles render_chart(const LineChart& chart, const std::string& stem);
 // series (indices count on across panels). Throws RenderError as render_chart.
 ChartFiles render_figure(const Figure& figure, const std::string& stem);
 
+// Two charts side by side, each half the width.
+Figure side_by_side(LineChart left, LineChart right, int width, int height);
+
 // The paper's Fig. 2: energy channels of an impact normalised by E0 over
 // time, read from crater's energy.csv (the *_over_E0 columns). Throws
 // RenderError naming the file and column if the CSV lacks one.

@@ -95,16 +95,11 @@ render::Figure deceleration_chart(const PenetrationDynamics& p) {
   // A margin above and below: autoscale stops at the extreme tic, where a
   // plateau on a round number would hide in the border.
   if (hi > lo) decel.ymin = lo - 0.08 * (hi - lo), decel.ymax = hi + 0.08 * (hi - lo);
-  render::Figure f;
-  f.width = 1800;
-  f.height = 750;
-  f.panels.push_back({speed, 0.0, 0.0, 0.5, 1.0, false});
-  f.panels.push_back({decel, 0.5, 0.0, 0.5, 1.0, false});
-  return f;
+  return render::side_by_side(std::move(speed), std::move(decel), 1800, 750);
 }
 
-// Left: stopping time against v0; right: plateau deceleration (± the spread
-// of −s̈ in the penetration phase) with each ball's linear fit.
+// Left: stopping time against v0; right: plateau deceleration (± the
+// standard error of its line fit) with each ball's linear fit.
 render::Figure stopping_figure(const PenetrationDynamics& p) {
   render::LineChart times, decel;
   times.title = "Stopping time (Ciamarra: independent of v_0)";
@@ -157,12 +152,7 @@ render::Figure stopping_figure(const PenetrationDynamics& p) {
   for (const render::Series& s : decel.series)
     for (double y : s.y) negative = negative || y < 0.0;
   if (!negative) decel.ymin = 0.0;
-  render::Figure f;
-  f.width = 1600;
-  f.height = 700;
-  f.panels.push_back({times, 0.0, 0.0, 0.5, 1.0, false});
-  f.panels.push_back({decel, 0.5, 0.0, 0.5, 1.0, false});
-  return f;
+  return render::side_by_side(std::move(times), std::move(decel), 1600, 700);
 }
 
 JsonObject run_json(const PenetrationRun& r) {

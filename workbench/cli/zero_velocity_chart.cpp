@@ -403,23 +403,26 @@ std::string zero_velocity_figure(const CsvTable& results, const fs::path& dir) {
 
 std::string zero_velocity_figure(const ZeroVelocity& z, const fs::path& dir) {
   if (z.lines.empty()) throw render::RenderError(z.source + ": no run at v0 = 0 with d > 0 to plot");
-  render::Figure f;
-  f.height = 700;
-  render::LineChart sizes = size_panel(z);
   // With one density ratio there is nothing to put against it.
   const bool two = z.lines.size() >= 2;
-  f.width = two ? 1600 : 900;
-  const double panel_w = two ? 0.5 : 1.0;
-  const auto raise = [&](render::LineChart& c) { detail::raise_above_legend(c, true, panel_w * f.width, f.height); };
+  constexpr int kHeight = 700;
+  const int panel_width = two ? 800 : 900;  // the legend estimate needs each panel's pixel size
+  const auto raise = [&](render::LineChart& c) { detail::raise_above_legend(c, true, panel_width, kHeight); };
+  render::LineChart sizes = size_panel(z);
   raise(sizes);
-  f.panels.push_back({sizes, 0.0, 0.0, panel_w, 1.0, false});
   if (two) {
     render::LineChart densities = density_panel(z);
     raise(densities);
     densities.ytics = log_tics(*densities.ymin, *densities.ymax);
-    f.panels.push_back({densities, 0.5, 0.0, 0.5, 1.0, false});
+    render::render_figure(render::side_by_side(std::move(sizes), std::move(densities), 2 * panel_width, kHeight),
+                          (dir / "zero_velocity").string());
+  } else {
+    render::Figure f;
+    f.width = panel_width;
+    f.height = kHeight;
+    f.panels.push_back({sizes, 0.0, 0.0, 1.0, 1.0, false});
+    render::render_figure(f, (dir / "zero_velocity").string());
   }
-  render::render_figure(f, (dir / "zero_velocity").string());
 
   JsonObject j;
   j.add("figure", "zero_velocity.png");
