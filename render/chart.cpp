@@ -1,4 +1,4 @@
-#include "chart.hpp"
+#include "render/chart.hpp"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,7 +14,7 @@
 #include <map>
 #include <sstream>
 
-#include "png_io.hpp"  // RenderError
+#include "render/png_io.hpp"  // RenderError
 
 namespace fs = std::filesystem;
 

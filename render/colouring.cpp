@@ -1,4 +1,4 @@
-#include "colouring.hpp"
+#include "render/colouring.hpp"
 
 #include <algorithm>
 #include <array>

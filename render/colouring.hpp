@@ -14,8 +14,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/world.hpp"
-#include "image.hpp"
+#include "render/image.hpp"
+#include "sim/core/world.hpp"
 
 namespace crater::render {
 

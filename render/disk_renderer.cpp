@@ -1,4 +1,4 @@
-#include "disk_renderer.hpp"
+#include "render/disk_renderer.hpp"
 
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>

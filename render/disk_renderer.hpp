@@ -17,10 +17,10 @@
 #include <cstddef>
 #include <vector>
 
-#include "colouring.hpp"
-#include "core/world.hpp"
-#include "gl_context.hpp"
-#include "image.hpp"
+#include "render/colouring.hpp"
+#include "render/gl_context.hpp"
+#include "render/image.hpp"
+#include "sim/core/world.hpp"
 
 namespace crater::render {
 

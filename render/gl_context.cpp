@@ -1,4 +1,4 @@
-#include "gl_context.hpp"
+#include "render/gl_context.hpp"
 
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>

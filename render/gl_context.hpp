@@ -8,8 +8,8 @@
 // every frame, so several contexts can coexist in one process).
 #include <string>
 
-#include "image.hpp"
-#include "png_io.hpp"  // RenderError
+#include "render/image.hpp"
+#include "render/png_io.hpp"  // RenderError
 
 namespace crater::render {
 

@@ -1,4 +1,4 @@
-#include "image.hpp"
+#include "render/image.hpp"
 
 #include <algorithm>
 #include <cstring>

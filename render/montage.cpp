@@ -1,12 +1,12 @@
-#include "montage.hpp"
+#include "render/montage.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
 
-#include "png_io.hpp"  // RenderError
-#include "text.hpp"
+#include "render/png_io.hpp"  // RenderError
+#include "render/text.hpp"
 
 namespace crater::render {
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "image.hpp"
+#include "render/image.hpp"
 
 namespace crater::render {
 

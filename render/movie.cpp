@@ -1,9 +1,9 @@
-#include "movie.hpp"
+#include "render/movie.hpp"
 
 #include <cstdio>
 #include <filesystem>
 
-#include "chart.hpp"  // detail:: process helpers
+#include "render/chart.hpp"  // detail:: process helpers
 
 namespace fs = std::filesystem;
 

@@ -1,4 +1,4 @@
-#include "png_io.hpp"
+#include "render/png_io.hpp"
 
 #include <png.h>
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "image.hpp"
+#include "render/image.hpp"
 
 namespace crater::render {
 

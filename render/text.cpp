@@ -1,4 +1,4 @@
-#include "text.hpp"
+#include "render/text.hpp"
 
 #include <ft2build.h>
 #include FT_FREETYPE_H
@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "png_io.hpp"  // RenderError
+#include "render/png_io.hpp"  // RenderError
 
 namespace crater::render {
 

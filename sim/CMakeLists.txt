@@ -11,6 +11,6 @@ add_library(crater_sim
   protocols/impact.cpp
   model/poncelet.cpp
 )
-target_include_directories(crater_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(crater_sim PUBLIC ${PROJECT_SOURCE_DIR})  # every include is written from the root: "sim/core/world.hpp"
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(crater_sim PRIVATE crater_warnings Eigen3::Eigen)

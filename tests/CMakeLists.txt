@@ -6,7 +6,7 @@ include(GoogleTest)
 function(crater_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE crater_sim crater_warnings GTest::gtest GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "recipe/recipe.hpp"
+#include "workbench/recipe/recipe.hpp"
 
 namespace crater::test {
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <random>
 
-#include "core/world.hpp"
-#include "protocols/bed_preparation.hpp"
+#include "sim/core/world.hpp"
+#include "sim/protocols/bed_preparation.hpp"
 
 namespace crater::test {
 

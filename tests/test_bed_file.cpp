@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "core/world.hpp"
-#include "io/bed_file.hpp"
-#include "scenes.hpp"
+#include "sim/core/world.hpp"
+#include "sim/io/bed_file.hpp"
+#include "tests/scenes.hpp"
 
 namespace fs = std::filesystem;
 namespace sim = crater::sim;

@@ -3,7 +3,7 @@
 // no overlap above 1% of a grain diameter, and rest.
 #include <gtest/gtest.h>
 
-#include "protocols/bed_preparation.hpp"
+#include "sim/protocols/bed_preparation.hpp"
 
 using namespace crater::sim;
 

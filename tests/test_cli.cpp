@@ -13,7 +13,7 @@
 #include <sstream>
 #include <string>
 
-#include "cli_helpers.hpp"
+#include "tests/cli_helpers.hpp"
 
 namespace fs = std::filesystem;
 

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "core/world.hpp"
+#include "sim/core/world.hpp"
 
 using namespace crater::sim;
 

@@ -5,8 +5,8 @@
 #include <cstring>
 #include <vector>
 
-#include "core/world.hpp"
-#include "scenes.hpp"
+#include "sim/core/world.hpp"
+#include "tests/scenes.hpp"
 
 using namespace crater::sim;
 

@@ -9,8 +9,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/world.hpp"
-#include "scenes.hpp"
+#include "sim/core/world.hpp"
+#include "tests/scenes.hpp"
 
 using namespace crater::sim;
 

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstring>
 
-#include "protocols/bed_preparation.hpp"
-#include "protocols/impact.hpp"
+#include "sim/protocols/bed_preparation.hpp"
+#include "sim/protocols/impact.hpp"
 
 using namespace crater::sim;
 

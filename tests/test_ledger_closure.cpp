@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "core/world.hpp"
-#include "scenes.hpp"
+#include "sim/core/world.hpp"
+#include "tests/scenes.hpp"
 
 using namespace crater::sim;
 

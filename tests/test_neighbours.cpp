@@ -8,7 +8,7 @@
 #include <set>
 #include <utility>
 
-#include "core/world.hpp"
+#include "sim/core/world.hpp"
 
 using namespace crater::sim;
 

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "model/poncelet.hpp"
+#include "sim/model/poncelet.hpp"
 
 using namespace crater::sim;
 

@@ -14,8 +14,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "recipe/recipe.hpp"
-#include "recipe_errors.hpp"
+#include "tests/recipe_errors.hpp"
+#include "workbench/recipe/recipe.hpp"
 
 using namespace crater;
 using recipe::load_recipe;

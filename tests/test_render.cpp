@@ -23,7 +23,7 @@
 #include "render/disk_renderer.hpp"
 #include "render/gl_context.hpp"
 #include "render/png_io.hpp"
-#include "scenes.hpp"
+#include "tests/scenes.hpp"
 
 namespace fs = std::filesystem;
 using namespace crater;

@@ -15,11 +15,11 @@
 #include <utility>
 #include <vector>
 
-#include "cli/csv_table.hpp"
-#include "cli/sweep_charts.hpp"
-#include "model/poncelet.hpp"
 #include "render/chart.hpp"
 #include "render/png_io.hpp"
+#include "sim/model/poncelet.hpp"
+#include "workbench/cli/csv_table.hpp"
+#include "workbench/cli/sweep_charts.hpp"
 
 namespace fs = std::filesystem;
 using namespace crater::cli;

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "cli_helpers.hpp"
+#include "tests/cli_helpers.hpp"
 
 namespace fs = std::filesystem;
 using crater::test::contains;

@@ -11,9 +11,9 @@
 #include <string_view>
 #include <vector>
 
-#include "cli/sweep_runner.hpp"
-#include "recipe/recipe.hpp"
-#include "recipe_errors.hpp"
+#include "tests/recipe_errors.hpp"
+#include "workbench/cli/sweep_runner.hpp"
+#include "workbench/recipe/recipe.hpp"
 
 using namespace crater;
 using recipe::load_recipe;

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "core/world.hpp"
+#include "sim/core/world.hpp"
 
 using namespace crater::sim;
 

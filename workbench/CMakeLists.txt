@@ -9,7 +9,7 @@ add_library(crater_recipe
   recipe/recipe.cpp
   recipe/sweep.cpp
 )
-target_include_directories(crater_recipe PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(crater_recipe PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crater_recipe PUBLIC crater_sim PkgConfig::TOMLPP fmt::fmt PRIVATE crater_warnings)
 
 add_library(crater_cli
@@ -27,7 +27,7 @@ add_library(crater_cli
   cli/penetration_charts.cpp
   cli/zero_velocity_chart.cpp
 )
-target_include_directories(crater_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(crater_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crater_cli PUBLIC crater_recipe crater_render fmt::fmt PRIVATE crater_warnings)
 
 add_executable(crater main.cpp)

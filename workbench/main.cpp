@@ -10,15 +10,15 @@
 #include <tuple>
 #include <vector>
 
-#include "cli/atomic_file.hpp"
-#include "cli/bed_runner.hpp"
-#include "cli/impact_runner.hpp"
-#include "cli/poncelet_runner.hpp"
-#include "cli/progress.hpp"
-#include "cli/recipe_list.hpp"
-#include "cli/sweep_runner.hpp"
-#include "io/bed_file.hpp"
-#include "recipe/recipe.hpp"
+#include "sim/io/bed_file.hpp"
+#include "workbench/cli/atomic_file.hpp"
+#include "workbench/cli/bed_runner.hpp"
+#include "workbench/cli/impact_runner.hpp"
+#include "workbench/cli/poncelet_runner.hpp"
+#include "workbench/cli/progress.hpp"
+#include "workbench/cli/recipe_list.hpp"
+#include "workbench/cli/sweep_runner.hpp"
+#include "workbench/recipe/recipe.hpp"
 
 namespace fs = std::filesystem;
 using namespace crater;

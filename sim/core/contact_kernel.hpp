@@ -18,11 +18,11 @@
 #include <cmath>
 #include <cstdint>
 
-#include "box.hpp"
-#include "contact_law.hpp"
-#include "energy_ledger.hpp"
-#include "pair_list.hpp"
-#include "particles.hpp"
+#include "sim/core/box.hpp"
+#include "sim/core/contact_law.hpp"
+#include "sim/core/energy_ledger.hpp"
+#include "sim/core/pair_list.hpp"
+#include "sim/core/particles.hpp"
 
 namespace crater::sim {
 

@@ -1,4 +1,4 @@
-#include "contact_law.hpp"
+#include "sim/core/contact_law.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "energy_ledger.hpp"
+#include "sim/core/energy_ledger.hpp"
 
 #include <numeric>
 

@@ -7,7 +7,7 @@
 #include <array>
 #include <cstdint>
 
-#include "particles.hpp"
+#include "sim/core/particles.hpp"
 
 namespace crater::sim {
 

@@ -13,9 +13,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "box.hpp"
-#include "pair_list.hpp"
-#include "particles.hpp"
+#include "sim/core/box.hpp"
+#include "sim/core/pair_list.hpp"
+#include "sim/core/particles.hpp"
 
 namespace crater::sim {
 

@@ -1,4 +1,4 @@
-#include "particles.hpp"
+#include "sim/core/particles.hpp"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "world.hpp"
+#include "sim/core/world.hpp"
 
 #include <algorithm>
 #include <array>
@@ -7,7 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "contact_kernel.hpp"
+#include "sim/core/contact_kernel.hpp"
 
 namespace crater::sim {
 

@@ -5,13 +5,13 @@
 #include <cstdint>
 #include <vector>
 
-#include "box.hpp"
-#include "contact_kernel.hpp"
-#include "contact_law.hpp"
-#include "effects.hpp"
-#include "energy_ledger.hpp"
-#include "neighbour_list.hpp"
-#include "particles.hpp"
+#include "sim/core/box.hpp"
+#include "sim/core/contact_kernel.hpp"
+#include "sim/core/contact_law.hpp"
+#include "sim/core/effects.hpp"
+#include "sim/core/energy_ledger.hpp"
+#include "sim/core/neighbour_list.hpp"
+#include "sim/core/particles.hpp"
 
 namespace crater::sim {
 

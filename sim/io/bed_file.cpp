@@ -1,4 +1,4 @@
-#include "io/bed_file.hpp"
+#include "sim/io/bed_file.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>

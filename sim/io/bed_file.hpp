@@ -43,8 +43,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/box.hpp"
-#include "core/world.hpp"
+#include "sim/core/box.hpp"
+#include "sim/core/world.hpp"
 
 namespace crater::sim {
 

@@ -1,4 +1,4 @@
-#include "poncelet.hpp"
+#include "sim/model/poncelet.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>

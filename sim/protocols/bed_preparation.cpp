@@ -1,5 +1,5 @@
-#include "bed_preparation.hpp"
-#include "surface.hpp"
+#include "sim/protocols/bed_preparation.hpp"
+#include "sim/protocols/surface.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/world.hpp"
+#include "sim/core/world.hpp"
 
 namespace crater::sim {
 

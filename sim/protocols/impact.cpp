@@ -1,11 +1,11 @@
-#include "impact.hpp"
+#include "sim/protocols/impact.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "bed_preparation.hpp"
-#include "surface.hpp"
+#include "sim/protocols/bed_preparation.hpp"
+#include "sim/protocols/surface.hpp"
 
 namespace crater::sim {
 

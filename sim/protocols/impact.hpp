@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/world.hpp"
+#include "sim/core/world.hpp"
 
 namespace crater::sim {
 

@@ -1,4 +1,4 @@
-#include "surface.hpp"
+#include "sim/protocols/surface.hpp"
 
 #include <algorithm>
 #include <limits>

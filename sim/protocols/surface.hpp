@@ -3,8 +3,8 @@
 #include <cmath>
 #include <vector>
 
-#include "core/box.hpp"
-#include "core/particles.hpp"
+#include "sim/core/box.hpp"
+#include "sim/core/particles.hpp"
 
 namespace crater::sim {
 

@@ -13,8 +13,8 @@
 #include <memory>
 #include <string>
 
-#include "dense_bed.hpp"
-#include "lammps_export.hpp"
+#include "tests/bench/dense_bed.hpp"
+#include "tests/bench/lammps_export.hpp"
 
 namespace {
 

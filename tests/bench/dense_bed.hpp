@@ -11,9 +11,9 @@
 #include <utility>
 #include <vector>
 
-#include "protocols/bed_preparation.hpp"
-#include "protocols/impact.hpp"
-#include "scenes.hpp"
+#include "sim/protocols/bed_preparation.hpp"
+#include "sim/protocols/impact.hpp"
+#include "tests/scenes.hpp"
 
 namespace crater::bench {
 

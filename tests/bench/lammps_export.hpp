@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/world.hpp"
+#include "sim/core/world.hpp"
 
 namespace crater::bench {
 

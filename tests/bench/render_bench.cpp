@@ -16,10 +16,10 @@
 #include <memory>
 #include <string>
 
-#include "dense_bed.hpp"
 #include "render/disk_renderer.hpp"
 #include "render/gl_context.hpp"
 #include "render/png_io.hpp"
+#include "tests/bench/dense_bed.hpp"
 
 namespace {
 

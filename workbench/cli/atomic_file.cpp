@@ -1,4 +1,4 @@
-#include "atomic_file.hpp"
+#include "workbench/cli/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -1,13 +1,13 @@
-#include "bed_runner.hpp"
+#include "workbench/cli/bed_runner.hpp"
 
 #include <fmt/core.h>
 
 #include <chrono>
 #include <cstdio>
 
-#include "cli/atomic_file.hpp"
-#include "cli/json_writer.hpp"
-#include "cli/progress.hpp"
+#include "workbench/cli/atomic_file.hpp"
+#include "workbench/cli/json_writer.hpp"
+#include "workbench/cli/progress.hpp"
 
 namespace crater::cli {
 

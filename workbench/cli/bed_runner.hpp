@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <string>
 
-#include "io/bed_file.hpp"
-#include "recipe/recipe.hpp"
+#include "sim/io/bed_file.hpp"
+#include "workbench/recipe/recipe.hpp"
 
 namespace crater::cli {
 

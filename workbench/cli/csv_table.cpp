@@ -1,4 +1,4 @@
-#include "csv_table.hpp"
+#include "workbench/cli/csv_table.hpp"
 
 #include <cerrno>
 #include <charconv>

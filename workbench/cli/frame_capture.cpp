@@ -1,13 +1,13 @@
-#include "frame_capture.hpp"
+#include "workbench/cli/frame_capture.hpp"
 
 #include <fmt/core.h>
 
 #include <algorithm>
 
-#include "cli/atomic_file.hpp"
 #include "render/montage.hpp"
 #include "render/movie.hpp"
 #include "render/png_io.hpp"
+#include "workbench/cli/atomic_file.hpp"
 
 namespace crater::cli {
 

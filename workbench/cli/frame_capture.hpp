@@ -7,10 +7,10 @@
 #include <memory>
 #include <string>
 
-#include "core/world.hpp"
-#include "recipe/recipe.hpp"
 #include "render/disk_renderer.hpp"
 #include "render/image.hpp"
+#include "sim/core/world.hpp"
+#include "workbench/recipe/recipe.hpp"
 
 namespace crater::cli {
 

@@ -1,4 +1,4 @@
-#include "impact_runner.hpp"
+#include "workbench/cli/impact_runner.hpp"
 
 #include <fmt/core.h>
 
@@ -9,13 +9,13 @@
 #include <cstdio>
 #include <memory>
 
-#include "cli/atomic_file.hpp"
-#include "cli/bed_runner.hpp"
-#include "cli/frame_capture.hpp"
 #include "render/chart.hpp"
-#include "cli/json_writer.hpp"
-#include "cli/progress.hpp"
-#include "cli/result_row.hpp"
+#include "workbench/cli/atomic_file.hpp"
+#include "workbench/cli/bed_runner.hpp"
+#include "workbench/cli/frame_capture.hpp"
+#include "workbench/cli/json_writer.hpp"
+#include "workbench/cli/progress.hpp"
+#include "workbench/cli/result_row.hpp"
 
 namespace crater::cli {
 

@@ -3,8 +3,8 @@
 // needed), drops the ball, and writes track.csv, energy.csv and summary.json.
 #include <filesystem>
 
-#include "protocols/impact.hpp"
-#include "recipe/recipe.hpp"
+#include "sim/protocols/impact.hpp"
+#include "workbench/recipe/recipe.hpp"
 
 namespace crater::cli {
 

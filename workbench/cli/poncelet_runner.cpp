@@ -1,14 +1,14 @@
-#include "poncelet_runner.hpp"
+#include "workbench/cli/poncelet_runner.hpp"
 
 #include <fmt/core.h>
 
 #include <cmath>
 #include <cstdio>
 
-#include "cli/atomic_file.hpp"
-#include "cli/bed_runner.hpp"
-#include "model/poncelet.hpp"
 #include "render/chart.hpp"
+#include "sim/model/poncelet.hpp"
+#include "workbench/cli/atomic_file.hpp"
+#include "workbench/cli/bed_runner.hpp"
 
 namespace crater::cli {
 

@@ -3,7 +3,7 @@
 // each density ratio and shape, as CSV and as log-log charts (the paper's Fig. 3).
 #include <filesystem>
 
-#include "recipe/recipe.hpp"
+#include "workbench/recipe/recipe.hpp"
 
 namespace crater::cli {
 

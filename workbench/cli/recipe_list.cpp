@@ -1,4 +1,4 @@
-#include "recipe_list.hpp"
+#include "workbench/cli/recipe_list.hpp"
 
 #include <string>
 #include <algorithm>
@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "recipe/recipe.hpp"
+#include "workbench/recipe/recipe.hpp"
 
 namespace crater::cli {
 

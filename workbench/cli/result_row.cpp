@@ -1,4 +1,4 @@
-#include "cli/result_row.hpp"
+#include "workbench/cli/result_row.hpp"
 
 #include <fmt/format.h>
 

@@ -4,8 +4,8 @@
 // energy, its deceleration, its energy shares and its cost, in fixed columns.
 #include <string>
 
-#include "protocols/impact.hpp"
-#include "recipe/recipe.hpp"
+#include "sim/protocols/impact.hpp"
+#include "workbench/recipe/recipe.hpp"
 
 namespace crater::cli {
 

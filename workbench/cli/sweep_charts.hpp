@@ -14,11 +14,11 @@
 #include <utility>
 #include <vector>
 
-#include "cli/csv_table.hpp"
-#include "cli/json_writer.hpp"
-#include "cli/line_fit.hpp"
-#include "model/poncelet.hpp"
 #include "render/chart.hpp"
+#include "sim/model/poncelet.hpp"
+#include "workbench/cli/csv_table.hpp"
+#include "workbench/cli/json_writer.hpp"
+#include "workbench/cli/line_fit.hpp"
 
 namespace crater::cli {
 

@@ -1,4 +1,4 @@
-#include "cli/sweep_runner.hpp"
+#include "workbench/cli/sweep_runner.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -22,11 +22,11 @@
 #include <stdexcept>
 #include <thread>
 
-#include "cli/atomic_file.hpp"
-#include "cli/bed_runner.hpp"
-#include "cli/progress.hpp"
-#include "cli/result_row.hpp"
-#include "cli/sweep_charts.hpp"
+#include "workbench/cli/atomic_file.hpp"
+#include "workbench/cli/bed_runner.hpp"
+#include "workbench/cli/progress.hpp"
+#include "workbench/cli/result_row.hpp"
+#include "workbench/cli/sweep_charts.hpp"
 
 extern char** environ;
 

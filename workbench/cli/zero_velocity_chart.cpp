@@ -16,10 +16,10 @@
 #include <set>
 #include <utility>
 
-#include "cli/atomic_file.hpp"
-#include "cli/sweep_charts.hpp"
 #include "render/chart.hpp"
 #include "render/png_io.hpp"  // RenderError
+#include "workbench/cli/atomic_file.hpp"
+#include "workbench/cli/sweep_charts.hpp"
 
 namespace crater::cli {
 

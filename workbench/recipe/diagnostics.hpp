@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "recipe/recipe.hpp"
+#include "workbench/recipe/recipe.hpp"
 
 namespace crater::recipe::detail {
 

@@ -1,6 +1,6 @@
-#include "recipe/recipe.hpp"
-#include "recipe/diagnostics.hpp"
-#include "recipe/sweep.hpp"
+#include "workbench/recipe/diagnostics.hpp"
+#include "workbench/recipe/recipe.hpp"
+#include "workbench/recipe/sweep.hpp"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>

@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "core/contact_law.hpp"
-#include "core/effects.hpp"
-#include "protocols/bed_preparation.hpp"
-#include "protocols/impact.hpp"
-#include "recipe/schema.hpp"
+#include "sim/core/contact_law.hpp"
+#include "sim/core/effects.hpp"
+#include "sim/protocols/bed_preparation.hpp"
+#include "sim/protocols/impact.hpp"
+#include "workbench/recipe/schema.hpp"
 
 namespace crater::recipe {
 

@@ -1,4 +1,4 @@
-#include "recipe/schema.hpp"
+#include "workbench/recipe/schema.hpp"
 
 #include <fmt/format.h>
 
@@ -9,8 +9,8 @@
 #include <type_traits>
 #include <utility>
 
-#include "core/particles.hpp"
-#include "recipe/recipe.hpp"
+#include "sim/core/particles.hpp"
+#include "workbench/recipe/recipe.hpp"
 
 namespace crater::recipe {
 

@@ -1,4 +1,4 @@
-#include "recipe/sweep.hpp"
+#include "workbench/recipe/sweep.hpp"
 
 #include <cmath>
 #include <map>

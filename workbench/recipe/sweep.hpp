@@ -17,7 +17,7 @@
 // without lists, the rows.
 #include <toml++/toml.h>
 
-#include "recipe/diagnostics.hpp"
+#include "workbench/recipe/diagnostics.hpp"
 
 namespace crater::recipe::detail {
 
