@@ -14,6 +14,8 @@ add_library(crater_render
   montage.cpp
   chart.cpp
   movie.cpp
+  process.cpp
+  output_file.cpp
 )
 target_include_directories(crater_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crater_render PUBLIC crater_sim PNG::PNG PkgConfig::OSMESA PkgConfig::FREETYPE

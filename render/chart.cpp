@@ -1,8 +1,5 @@
 #include "render/chart.hpp"
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -14,59 +11,14 @@
 #include <map>
 #include <sstream>
 
-#include "render/png_io.hpp"  // RenderError
+#include "render/output_file.hpp"
+#include "render/process.hpp"
+#include "render/render_error.hpp"
+#include "sim/io/atomic_file.hpp"
 
 namespace fs = std::filesystem;
 
 namespace crater::render {
-
-namespace detail {
-
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string find_program(const std::string& name) {
-  const auto runnable = [](const std::string& p) { return fs::is_regular_file(p) && ::access(p.c_str(), X_OK) == 0; };
-  if (name.find('/') != std::string::npos) return runnable(name) ? name : "";
-  const char* path = std::getenv("PATH");
-  std::stringstream dirs(path ? path : "");
-  for (std::string dir; std::getline(dirs, dir, ':');)
-    if (!dir.empty() && runnable(dir + "/" + name)) return dir + "/" + name;
-  return "";
-}
-
-CommandOutput run_captured(const std::string& shell_command) {
-  CommandOutput r;
-  FILE* pipe = ::popen((shell_command + " 2>&1").c_str(), "r");
-  if (!pipe) throw RenderError("cannot start a shell for: " + shell_command + " (" + std::strerror(errno) + ")");
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) r.output.append(buf, n);
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-void write_file_atomic(const std::string& path, const std::string& contents) {
-  const std::string part = path + ".part";
-  {
-    std::ofstream out(part, std::ios::binary);
-    if (!out) throw RenderError("cannot write " + path + ": " + std::strerror(errno));
-    out << contents;
-    out.close();
-    if (!out) {
-      fs::remove(part);
-      throw RenderError("cannot write " + path + " (disk full?)");
-    }
-  }
-  std::error_code ec;
-  fs::rename(part, path, ec);
-  if (ec) throw RenderError("cannot rename " + part + " to " + path + ": " + ec.message());
-}
-
-}  // namespace detail
 
 namespace {
 
@@ -278,31 +230,31 @@ ChartFiles run_gnuplot(const std::string& stem, const std::string& data,
   const fs::path folder = stem_path.has_parent_path() ? stem_path.parent_path() : fs::path(".");
   if (base.empty()) throw RenderError("chart stem names a folder, not a file: " + stem);
   if (!fs::is_directory(folder)) throw RenderError("chart output folder does not exist: " + folder.string());
-  const std::string gnuplot = detail::find_program("gnuplot");
+  const std::string gnuplot = find_program("gnuplot");
   if (gnuplot.empty()) throw RenderError("gnuplot not found: apt-get install gnuplot-nox");
 
   ChartFiles files{stem + ".dat", stem + ".gp", stem + ".png", stem + ".svg", ""};
   // The script is built first so a bad style throws before any file is touched.
   const std::string script = script_for(base);
-  detail::write_file_atomic(files.data, data);
-  detail::write_file_atomic(files.script, script);
+  write_output_file(files.data, data);
+  write_output_file(files.script, script);
 
-  // Run inside the folder so the script's relative names are the ones a user gets.
-  const std::string vars = "png_out='" + base + ".png.part'; svg_out='" + base + ".svg.part'";
-  const auto run = detail::run_captured("cd " + detail::shell_quote(folder.string()) + " && " +
-                                        detail::shell_quote(gnuplot) + " -e " + detail::shell_quote(vars) + " " +
-                                        detail::shell_quote(base + ".gp"));
-  const std::string png_part = files.png + ".part", svg_part = files.svg + ".part";
+  // Run inside the folder so the script's relative names are the ones a
+  // user gets; gnuplot writes temporaries that are published on success.
+  const fs::path png_part = sim::temporary_for(files.png), svg_part = sim::temporary_for(files.svg);
+  const std::string vars = "png_out='" + png_part.filename().string() + "'; svg_out='" +
+                           svg_part.filename().string() + "'";
+  const auto run = run_captured("cd " + shell_quote(folder.string()) + " && " + shell_quote(gnuplot) + " -e " +
+                                shell_quote(vars) + " " + shell_quote(base + ".gp"));
   if (run.exit_code != 0 || !fs::exists(png_part) || !fs::exists(svg_part)) {
-    fs::remove(png_part);
-    fs::remove(svg_part);
+    std::error_code ec;
+    fs::remove(png_part, ec);
+    fs::remove(svg_part, ec);
     throw RenderError("gnuplot failed on " + files.script + " (exit " + std::to_string(run.exit_code) +
                       "): " + run.output);
   }
-  std::error_code ec;
-  fs::rename(png_part, files.png, ec);
-  if (!ec) fs::rename(svg_part, files.svg, ec);
-  if (ec) throw RenderError("cannot rename gnuplot output for " + stem + ": " + ec.message());
+  publish_output(png_part, files.png);
+  publish_output(svg_part, files.svg);
   files.gnuplot_messages = run.output;
   return files;
 }
@@ -343,75 +295,6 @@ ChartFiles render_figure(const Figure& f, const std::string& stem) {
   const std::string title = f.title.empty() ? f.panels.front().chart.title : f.title;
   return run_gnuplot(stem, data_text(title, all_series(f)),
                      [&](const std::string& base) { return figure_script_text(f, base); });
-}
-
-ChartFiles energy_partition_chart(const std::string& energy_csv, const std::string& stem, const std::string& title) {
-  std::ifstream in(energy_csv);
-  if (!in) throw RenderError("cannot read " + energy_csv + ": " + std::strerror(errno));
-  std::string line;
-  std::getline(in, line);
-  std::map<std::string, std::size_t> column;
-  {
-    std::stringstream header(line);
-    std::size_t i = 0;
-    for (std::string name; std::getline(header, name, ',');) column[name] = i++;
-  }
-  std::vector<std::vector<double>> rows;
-  for (int line_no = 2; std::getline(in, line); ++line_no) {
-    if (line.empty()) continue;
-    std::vector<double> v;
-    std::stringstream fields(line);
-    for (std::string f; std::getline(fields, f, ',');) {
-      char* end = nullptr;
-      v.push_back(std::strtod(f.c_str(), &end));
-      if (end == f.c_str()) throw RenderError(energy_csv + " line " + std::to_string(line_no) + ": not a number: " + f);
-    }
-    if (v.size() != column.size())
-      throw RenderError(energy_csv + " line " + std::to_string(line_no) + ": " + std::to_string(v.size()) +
-                        " fields, header has " + std::to_string(column.size()));
-    rows.push_back(std::move(v));
-  }
-  if (rows.empty()) throw RenderError(energy_csv + ": no data rows");
-
-  // Sums of columns, so K_g = trans + rot and D_bg = normal + tangential.
-  const auto col = [&](std::initializer_list<const char*> names) {
-    std::vector<std::size_t> idx;
-    for (const char* n : names) {
-      const auto it = column.find(n);
-      if (it == column.end()) throw RenderError(energy_csv + ": missing column " + n);
-      idx.push_back(it->second);
-    }
-    std::vector<double> out;
-    for (const auto& r : rows) {
-      double s = 0.0;
-      for (std::size_t i : idx) s += r[i];
-      out.push_back(s);
-    }
-    return out;
-  };
-  LineChart chart;
-  chart.title = title;
-  chart.xlabel = "time t  [(d_g/g)^{1/2}]";
-  chart.ylabel = "energy / E_0";
-  chart.ymin = -0.05;
-  chart.ymax = 1.0;
-  chart.legend_position = "right center";  // top right would hide D_gg^t, which climbs to ~0.7
-  const std::vector<double> t = col({"t"});
-  const auto add = [&](const char* label, std::vector<double> y) {
-    Series s;
-    s.label = label;
-    s.x = t;
-    s.y = std::move(y);
-    chart.series.push_back(std::move(s));
-  };
-  add("ΔU_b  ball potential", col({"U_b_over_E0"}));
-  add("K_b  ball kinetic", col({"K_b_over_E0"}));
-  add("K_g  grain kinetic", col({"K_g_trans_over_E0", "K_g_rot_over_E0"}));
-  add("D_{gg}^n  grain–grain normal damping", col({"D_gg_n_over_E0"}));
-  add("D_{gg}^{tμ}  grain–grain friction", col({"D_gg_t_over_E0"}));
-  add("ΔU_g  grain potential", col({"dU_g_over_E0"}));
-  add("D_{bg}  ball–grain dissipation", col({"D_bg_n_over_E0", "D_bg_t_over_E0"}));
-  return render_chart(chart, stem);
 }
 
 }  // namespace crater::render

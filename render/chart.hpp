@@ -92,22 +92,4 @@ ChartFiles render_figure(const Figure& figure, const std::string& stem);
 // Two charts side by side, each half the width.
 Figure side_by_side(LineChart left, LineChart right, int width, int height);
 
-// The paper's Fig. 2: energy channels of an impact normalised by E0 over
-// time, read from crater's energy.csv (the *_over_E0 columns). Throws
-// RenderError naming the file and column if the CSV lacks one.
-ChartFiles energy_partition_chart(const std::string& energy_csv, const std::string& stem, const std::string& title);
-
-// Process helpers shared with movie.cpp.
-namespace detail {
-std::string shell_quote(const std::string& s);       // POSIX single quotes
-std::string find_program(const std::string& name);   // full path on $PATH, or "" if absent
-struct CommandOutput {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr interleaved
-};
-CommandOutput run_captured(const std::string& shell_command);
-// Writes path + ".part" and renames it over path; throws RenderError naming path.
-void write_file_atomic(const std::string& path, const std::string& contents);
-}  // namespace detail
-
 }  // namespace crater::render

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "render/image.hpp"
-#include "render/png_io.hpp"  // RenderError
+#include "render/render_error.hpp"
 
 namespace crater::render {
 

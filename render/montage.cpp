@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <optional>
 
-#include "render/png_io.hpp"  // RenderError
+#include "render/render_error.hpp"
 #include "render/text.hpp"
 
 namespace crater::render {

@@ -3,7 +3,10 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "render/chart.hpp"  // detail:: process helpers
+#include "render/output_file.hpp"
+#include "render/process.hpp"
+#include "render/render_error.hpp"
+#include "sim/io/atomic_file.hpp"
 
 namespace fs = std::filesystem;
 
@@ -25,13 +28,6 @@ std::string frame_name(const std::string& pattern, int n) {
   return pattern.substr(0, pos) + digits + pattern.substr(end + 1);
 }
 
-// "movie.mp4" -> "movie.part.mp4": the temporary keeps the extension ffmpeg
-// uses to pick the container.
-std::string part_name(const std::string& out) {
-  const fs::path p(out);
-  return (p.parent_path() / (p.stem().string() + ".part" + p.extension().string())).string();
-}
-
 }  // namespace
 
 MovieResult make_movie(const std::string& frames_dir, const std::string& pattern, double fps,
@@ -44,21 +40,21 @@ MovieResult make_movie(const std::string& frames_dir, const std::string& pattern
   if (!(fps > 0.0)) return {false, "no movie: frame rate must be positive, got " + std::to_string(fps)};
   const fs::path out_folder = fs::path(out_mp4).has_parent_path() ? fs::path(out_mp4).parent_path() : fs::path(".");
   if (!fs::is_directory(out_folder)) return {false, "no movie: output folder does not exist: " + out_folder.string()};
-  const std::string ffmpeg = detail::find_program("ffmpeg");
+  const std::string ffmpeg = find_program("ffmpeg");
   if (ffmpeg.empty())
     return {false, "no movie: ffmpeg not found (apt-get install ffmpeg); the frames are kept in " + frames_dir};
 
   char rate[32];
   std::snprintf(rate, sizeof rate, "%.6g", fps);
-  const std::string part = part_name(out_mp4);
-  using detail::shell_quote;
+  // The temporary keeps the extension ffmpeg picks the container by.
+  const std::string part = sim::temporary_for(out_mp4, /*keep_extension=*/true).string();
   const std::string cmd = shell_quote(ffmpeg) + " -nostdin -hide_banner -loglevel error -y -framerate " + rate +
                           " -i " + shell_quote((fs::path(frames_dir) / pattern).string()) +
                           " -c:v libx264 -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2'" +
                           " -movflags +faststart " + shell_quote(part);
-  detail::CommandOutput run;
+  CommandOutput run;
   try {
-    run = detail::run_captured(cmd);
+    run = run_captured(cmd);
   } catch (const std::exception& e) {
     return {false, std::string("no movie: ") + e.what()};
   }
@@ -67,8 +63,11 @@ MovieResult make_movie(const std::string& frames_dir, const std::string& pattern
     fs::remove(part, ec);
     return {false, "no movie: ffmpeg failed (exit " + std::to_string(run.exit_code) + "): " + run.output};
   }
-  fs::rename(part, out_mp4, ec);
-  if (ec) return {false, "no movie: cannot rename " + part + " to " + out_mp4 + ": " + ec.message()};
+  try {
+    publish_output(part, out_mp4);
+  } catch (const RenderError& e) {
+    return {false, std::string("no movie: ") + e.what()};
+  }
   return {true, "wrote " + out_mp4};
 }
 

@@ -1,42 +1,42 @@
 #include "render/png_io.hpp"
 
+#include "render/output_file.hpp"
+#include "render/render_error.hpp"
+
 #include <png.h>
 
-#include <cerrno>
 #include <csetjmp>
-#include <cstdio>
 #include <cstring>
-#include <memory>
-#include <vector>
+#include <string>
 
 namespace crater::render {
 
 namespace {
-struct FileCloser {
-  void operator()(std::FILE* f) const {
-    if (f) std::fclose(f);
-  }
-};
+
+// libpng writes through this callback into memory; the bytes then go to disk
+// in one atomic write (render/output_file.hpp).
+void append_bytes(png_structp png, png_bytep data, png_size_t length) {
+  auto* out = static_cast<std::string*>(png_get_io_ptr(png));
+  out->append(reinterpret_cast<const char*>(data), length);
+}
+
+void no_flush(png_structp) {}
+
 }  // namespace
 
 void write_png(const std::string& path, const Image& image, const PngOptions& options) {
-  const std::string part = path + ".part";
-  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(part.c_str(), "wb"));
-  if (!file) throw RenderError("cannot write " + path + ": " + std::strerror(errno));
+  std::string bytes;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info) {
     png_destroy_write_struct(&png, &info);
-    std::remove(part.c_str());
     throw RenderError("cannot write " + path + ": libpng could not start");
   }
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    file.reset();
-    std::remove(part.c_str());
-    throw RenderError("cannot write " + path + ": libpng failed (disk full?)");
+    throw RenderError("cannot write " + path + ": libpng failed to encode the image");
   }
-  png_init_io(png, file.get());
+  png_set_write_fn(png, &bytes, append_bytes, no_flush);
   png_set_compression_level(png, options.compression_level);
   png_set_filter(png, 0, options.filter_rows ? PNG_ALL_FILTERS : PNG_FILTER_NONE);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
@@ -47,17 +47,7 @@ void write_png(const std::string& path, const Image& image, const PngOptions& op
     png_write_row(png, &image.rgba[static_cast<std::size_t>(y) * image.width * 4]);
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fflush(file.get()) != 0) {
-    file.reset();
-    std::remove(part.c_str());
-    throw RenderError("cannot finish " + path + ": " + std::strerror(errno));
-  }
-  file.reset();
-  if (std::rename(part.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    std::remove(part.c_str());
-    throw RenderError("cannot move " + part + " to " + path + ": " + std::strerror(err));
-  }
+  write_output_file(path, bytes);
 }
 
 Image read_png(const std::string& path) {

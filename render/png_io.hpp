@@ -1,17 +1,13 @@
 #pragma once
 // PNG files through libpng. Frame capture favours speed (low zlib level, no
 // row filter); figures for the README favour size. Writes are atomic
-// (temporary name, then rename).
-#include <stdexcept>
+// (render/output_file.hpp).
 #include <string>
 
 #include "render/image.hpp"
+#include "render/render_error.hpp"
 
 namespace crater::render {
-
-struct RenderError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 struct PngOptions {
   int compression_level = 6;  // zlib 0 (none) .. 9 (smallest)

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "render/png_io.hpp"  // RenderError
+#include "render/render_error.hpp"
 
 namespace crater::render {
 

@@ -5,6 +5,7 @@ add_library(crater_sim
   core/neighbour_list.cpp
   core/energy_ledger.cpp
   core/world.cpp
+  io/atomic_file.cpp
   io/bed_file.cpp
   protocols/bed_preparation.cpp
   protocols/surface.cpp

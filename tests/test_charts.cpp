@@ -16,10 +16,13 @@
 #include "render/montage.hpp"
 #include "render/movie.hpp"
 #include "render/png_io.hpp"
+#include "render/process.hpp"
 #include "render/text.hpp"
+#include "workbench/figures/energy_partition.hpp"
 
 namespace fs = std::filesystem;
 using namespace crater::render;
+using crater::figures::energy_partition_chart;
 
 namespace {
 
@@ -185,7 +188,7 @@ TEST_F(Charts, ScriptRerunsStandalone) {
   fs::remove(f.png);
   fs::remove(f.svg);
   // From the script's own folder, as a user would.
-  const auto r = detail::run_captured("cd " + detail::shell_quote(path("sub")) + " && gnuplot rerun.gp");
+  const auto r = run_captured("cd " + shell_quote(path("sub")) + " && gnuplot rerun.gp");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   ASSERT_TRUE(fs::exists(f.png));
   EXPECT_TRUE(fs::exists(f.svg));
@@ -362,7 +365,7 @@ TEST_F(Charts, ColourBarHasRampAndLabels) {
 }
 
 TEST_F(Charts, MovieFromTinyFrames) {
-  if (detail::find_program("ffmpeg").empty()) GTEST_SKIP() << "ffmpeg not installed";
+  if (find_program("ffmpeg").empty()) GTEST_SKIP() << "ffmpeg not installed";
   fs::create_directories(dir_ / "frames");
   for (int i = 0; i < 10; ++i) {
     Image f(33, 21, {static_cast<std::uint8_t>(20 * i), 100, 200, 255});  // odd size: must be padded

@@ -18,11 +18,14 @@
 #include "render/chart.hpp"
 #include "render/png_io.hpp"
 #include "sim/model/poncelet.hpp"
-#include "workbench/cli/csv_table.hpp"
-#include "workbench/cli/sweep_charts.hpp"
+#include "workbench/figures/depth_scaling.hpp"
+#include "workbench/figures/penetration.hpp"
+#include "workbench/figures/zero_velocity.hpp"
+#include "workbench/files/csv_table.hpp"
 
 namespace fs = std::filesystem;
-using namespace crater::cli;
+using namespace crater::figures;
+using namespace crater::files;
 
 namespace {
 

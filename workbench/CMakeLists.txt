@@ -12,8 +12,28 @@ add_library(crater_recipe
 target_include_directories(crater_recipe PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crater_recipe PUBLIC crater_sim PkgConfig::TOMLPP fmt::fmt PRIVATE crater_warnings)
 
+# files: the CSV table, the JSON writer and output folders, shared by the
+# runners and the figures (the atomic write itself is sim/io/atomic_file.hpp).
+add_library(crater_files
+  files/csv_table.cpp
+  files/output_folder.cpp
+)
+target_include_directories(crater_files PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(crater_files PUBLIC fmt::fmt PRIVATE crater_warnings)
+
+# figures: the paper's analyses and charts (Figs. 2 and 4, zero-velocity
+# drops, penetration dynamics), usable by the command line and the GUI alike.
+add_library(crater_figures
+  figures/figure_style.cpp
+  figures/energy_partition.cpp
+  figures/zero_velocity.cpp
+  figures/depth_scaling.cpp
+  figures/penetration.cpp
+)
+target_include_directories(crater_figures PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(crater_figures PUBLIC crater_files crater_render crater_sim fmt::fmt PRIVATE crater_warnings)
+
 add_library(crater_cli
-  cli/atomic_file.cpp
   cli/progress.cpp
   cli/bed_runner.cpp
   cli/impact_runner.cpp
@@ -22,13 +42,10 @@ add_library(crater_cli
   cli/frame_capture.cpp
   cli/poncelet_runner.cpp
   cli/recipe_list.cpp
-  cli/csv_table.cpp
-  cli/sweep_charts.cpp
-  cli/penetration_charts.cpp
-  cli/zero_velocity_chart.cpp
 )
 target_include_directories(crater_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(crater_cli PUBLIC crater_recipe crater_render fmt::fmt PRIVATE crater_warnings)
+target_link_libraries(crater_cli PUBLIC crater_recipe crater_figures crater_files crater_render fmt::fmt
+                      PRIVATE crater_warnings)
 
 add_executable(crater main.cpp)
 target_link_libraries(crater PRIVATE crater_cli CLI11::CLI11 crater_warnings)

@@ -10,14 +10,15 @@
 #include <tuple>
 #include <vector>
 
+#include "sim/io/atomic_file.hpp"
 #include "sim/io/bed_file.hpp"
-#include "workbench/cli/atomic_file.hpp"
 #include "workbench/cli/bed_runner.hpp"
 #include "workbench/cli/impact_runner.hpp"
 #include "workbench/cli/poncelet_runner.hpp"
 #include "workbench/cli/progress.hpp"
 #include "workbench/cli/recipe_list.hpp"
 #include "workbench/cli/sweep_runner.hpp"
+#include "workbench/files/output_folder.hpp"
 #include "workbench/recipe/recipe.hpp"
 
 namespace fs = std::filesystem;
@@ -162,7 +163,10 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kBadInput;
-  } catch (const cli::OutputError& e) {
+  } catch (const files::OutputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kBadInput;
+  } catch (const sim::FileWriteError& e) {  // an output file that cannot be written, like its folder
     std::fprintf(stderr, "error: %s\n", e.what());
     return kBadInput;
   } catch (const sim::BedFileError& e) {

@@ -1,5 +1,7 @@
 #include "sim/io/bed_file.hpp"
 
+#include "sim/io/atomic_file.hpp"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -190,46 +192,6 @@ Bytes encode(const BedFile& bed) {
   w.put_raw(bed.summary.data(), bed.summary.size());
   w.put(fnv1a(w.bytes().data(), w.bytes().size()));
   return std::move(w.bytes());
-}
-
-// Writes all of `bytes` to a new file and fsyncs it; returns 0 or an errno.
-// `created` tells the caller whether there is a partial file to remove.
-int write_durably(const std::string& file, const Bytes& bytes, bool& created) {
-  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return errno;
-  created = true;
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      const int error = errno;
-      ::close(fd);
-      return error;
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0) {
-    const int error = errno;
-    ::close(fd);
-    return error;
-  }
-  return ::close(fd) == 0 ? 0 : errno;
-}
-
-std::string folder_of(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  if (slash == std::string::npos) return ".";
-  return slash == 0 ? "/" : path.substr(0, slash);
-}
-
-// Makes the rename itself durable. Best effort: the file is already complete
-// and in place, so a failure here is not worth failing the write for.
-void sync_folder(const std::string& folder) {
-  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) return;
-  ::fsync(fd);
-  ::close(fd);
 }
 
 // ---- Reading -------------------------------------------------------------
@@ -488,24 +450,11 @@ void check_state(const std::string& path, const BedFile& bed) {
 void write_bed_file(const std::string& path, const BedFile& bed) {
   check_state(path, bed);
   const Bytes bytes = encode(bed);
-  // The process id in the temporary name: two processes filling the same
-  // cache entry at once (shards of a sweep, parallel tests) must not rename
-  // each other's temporary file away.
-  const std::string part = path + "." + std::to_string(::getpid()) + ".part";
-  bool created = false;
-  if (const int error = write_durably(part, bytes, created); error != 0) {
-    if (created) ::unlink(part.c_str());
-    std::string what = "cannot write '" + part + "': " + os_reason(error);
-    if (error == ENOENT || error == ENOTDIR)
-      what += " (the folder '" + folder_of(path) + "' does not exist or is not a folder)";
-    fail(path, what);
+  try {
+    write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  } catch (const FileWriteError& e) {
+    throw BedFileError(e.what());  // the same message, path first, as the other bed-file errors
   }
-  if (std::rename(part.c_str(), path.c_str()) != 0) {
-    const int error = errno;
-    ::unlink(part.c_str());
-    fail(path, "cannot replace with '" + part + "': " + os_reason(error));
-  }
-  sync_folder(folder_of(path));
 }
 
 BedFile read_bed_file(const std::string& path) {

@@ -62,9 +62,9 @@ struct BedFileError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Writes atomically: to path + ".part" in the same folder, fsync, then rename
-// over `path`, so a reader never sees a half-written file and a failed write
-// leaves any previous file at `path` intact (and no ".part" behind).
+// Writes atomically (sim/io/atomic_file.hpp: a temporary beside `path`,
+// fsync, rename), so a reader never sees a half-written file and a failed
+// write leaves any previous file at `path` intact (and no temporary behind).
 void write_bed_file(const std::string& path, const BedFile& bed);
 
 // Reads and verifies a bed file (see the layout above); throws BedFileError

@@ -4,10 +4,12 @@
 // Atom types: 1 free grain, 2 fixed floor grain, 3 projectile.
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
 #include "sim/core/world.hpp"
+#include "sim/io/atomic_file.hpp"
 
 namespace crater::bench {
 
@@ -19,9 +21,11 @@ inline void write_lammps_data(const sim::World& world, const std::string& path) 
     ylo = std::min(ylo, p.y[i] - p.radius[i]);
     yhi = std::max(yhi, p.y[i] + p.radius[i]);
   }
-  const std::string tmp = path + ".part";
-  std::FILE* f = std::fopen(tmp.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot write " + tmp);
+  // Formatted in memory, then written by the one atomic write.
+  char* text = nullptr;
+  std::size_t size = 0;
+  std::FILE* f = ::open_memstream(&text, &size);
+  if (!f) throw std::runtime_error("cannot format " + path);
   std::fprintf(f, "crater bed export (2d, grain units: d_g, m_g, g)\n\n");
   std::fprintf(f, "%zu atoms\n3 atom types\n\n", p.size());
   std::fprintf(f, "%.10g %.10g xlo xhi\n%.10g %.10g ylo yhi\n-0.5 0.5 zlo zhi\n\n", box.x_min,
@@ -37,8 +41,11 @@ inline void write_lammps_data(const sim::World& world, const std::string& path) 
   std::fprintf(f, "\nVelocities\n\n");
   for (std::size_t i = 0; i < p.size(); ++i)
     std::fprintf(f, "%zu %.17g %.17g 0 0 0 %.17g\n", i + 1, p.vx[i], p.vy[i], p.omega[i]);
-  if (std::fclose(f) != 0) throw std::runtime_error("cannot finish " + tmp);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp);
+  const bool formatted = std::fclose(f) == 0;
+  const std::string bytes = formatted ? std::string(text, size) : std::string();
+  std::free(text);
+  if (!formatted) throw std::runtime_error("cannot format " + path);
+  sim::write_file_atomic(path, bytes);
 }
 
 }  // namespace crater::bench

@@ -5,9 +5,10 @@
 #include <chrono>
 #include <cstdio>
 
-#include "workbench/cli/atomic_file.hpp"
-#include "workbench/cli/json_writer.hpp"
+#include "sim/io/atomic_file.hpp"
 #include "workbench/cli/progress.hpp"
+#include "workbench/files/json_writer.hpp"
+#include "workbench/files/output_folder.hpp"
 
 namespace crater::cli {
 
@@ -15,8 +16,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-JsonObject diagnostics_json(const sim::BedDiagnostics& d) {
-  JsonObject o;
+files::JsonObject diagnostics_json(const sim::BedDiagnostics& d) {
+  files::JsonObject o;
   o.add("n_grains", d.n_grains)
       .add("packing_fraction_bulk", d.packing_bulk)
       .add("coordination_mean", d.coordination)
@@ -85,19 +86,19 @@ sim::BedFile obtain_bed(const recipe::Recipe& r, const fs::path& cache_dir, bool
     *interrupted = true;
     return bed;
   }
-  JsonObject summary = diagnostics_json(prepared.diagnostics);
+  files::JsonObject summary = diagnostics_json(prepared.diagnostics);
   summary.add("simulated_time", prepared.world.time())
       .add("steps", static_cast<unsigned long long>(prepared.world.steps()))
       .add("wall_seconds", wall);
   bed.summary = summary.str();
-  ensure_writable_dir(cached.parent_path());
+  files::ensure_writable_dir(cached.parent_path());
   sim::write_bed_file(cached.string(), bed);
   return bed;
 }
 
 void open_run_folder(const fs::path& run_dir, const recipe::Recipe& r) {
-  ensure_writable_dir(run_dir);
-  write_text_atomic(run_dir / "recipe.resolved.toml", recipe::resolved_toml(r));
+  files::ensure_writable_dir(run_dir);
+  sim::write_file_atomic(run_dir / "recipe.resolved.toml", recipe::resolved_toml(r));
 }
 
 sim::World world_from_bed(const sim::BedFile& bed, const sim::Material& material,
@@ -128,7 +129,7 @@ BedRunResult run_bed_recipe(const recipe::Recipe& r, const fs::path& run_dir,
   d.reached_rest = d.kinetic_per_grain < r.preparation.ke_threshold;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  JsonObject summary;
+  files::JsonObject summary;
   summary.add("recipe", r.name).add("kind", r.kind).add("status", "completed");
   summary.add("bed", diagnostics_json(d));
   summary.add("from_cache", result.from_cache)
@@ -137,8 +138,8 @@ BedRunResult run_bed_recipe(const recipe::Recipe& r, const fs::path& run_dir,
       .add("steps", static_cast<unsigned long long>(bed.state.steps))
       .add("wall_seconds", wall)
       .add_json("preparation", bed.summary);
-  write_text_atomic(run_dir / "packing_profile.csv", profile_csv(d));
-  write_text_atomic(run_dir / "summary.json", summary.str() + "\n");
+  sim::write_file_atomic(run_dir / "packing_profile.csv", profile_csv(d));
+  sim::write_file_atomic(run_dir / "summary.json", summary.str() + "\n");
   std::fprintf(stderr,
                "bed: %d grains, packing %.4f (bulk), coordination %.2f, surface %.2f ± %.2f, "
                "kinetic energy %.2e per grain%s\n",

@@ -7,7 +7,7 @@
 #include "render/montage.hpp"
 #include "render/movie.hpp"
 #include "render/png_io.hpp"
-#include "workbench/cli/atomic_file.hpp"
+#include "workbench/files/output_folder.hpp"
 
 namespace crater::cli {
 
@@ -28,7 +28,7 @@ std::size_t ball_index(const sim::World& w) {
 
 FrameCapture::FrameCapture(const recipe::Recipe& r, const fs::path& run_dir)
     : recipe_(r), dir_(run_dir / "frames") {
-  ensure_writable_dir(dir_);
+  files::ensure_writable_dir(dir_);
   options_.width = r.frames.width;
   options_.height = r.frames.height;
   options_.mode = mode_of(r.frames.colour);

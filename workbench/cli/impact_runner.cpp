@@ -3,77 +3,26 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 
-#include "render/chart.hpp"
-#include "workbench/cli/atomic_file.hpp"
+#include "sim/io/atomic_file.hpp"
 #include "workbench/cli/bed_runner.hpp"
 #include "workbench/cli/frame_capture.hpp"
-#include "workbench/cli/json_writer.hpp"
 #include "workbench/cli/progress.hpp"
 #include "workbench/cli/result_row.hpp"
+#include "workbench/figures/energy_partition.hpp"
+#include "workbench/files/json_writer.hpp"
 
 namespace crater::cli {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-// The paper's Fig. 2 channels, in the order energy.csv writes them.
-struct Channel {
-  const char* name;
-  double (*get)(const sim::EnergySample&);
-};
-constexpr std::array<Channel, 12> kChannels{{
-    {"U_b", [](const sim::EnergySample& e) { return e.ball_potential; }},
-    {"K_b", [](const sim::EnergySample& e) { return e.ball_kinetic; }},
-    {"K_g_trans", [](const sim::EnergySample& e) { return e.grain_kinetic_trans; }},
-    {"K_g_rot", [](const sim::EnergySample& e) { return e.grain_kinetic_rot; }},
-    {"D_gg_n", [](const sim::EnergySample& e) { return e.gg_normal; }},
-    {"D_gg_t", [](const sim::EnergySample& e) { return e.gg_tangential; }},
-    {"dU_g", [](const sim::EnergySample& e) { return e.grain_potential; }},
-    {"D_bg_n", [](const sim::EnergySample& e) { return e.bg_normal; }},
-    {"D_bg_t", [](const sim::EnergySample& e) { return e.bg_tangential; }},
-    {"D_floor", [](const sim::EnergySample& e) { return e.floor_dissipation; }},
-    {"dE_elastic", [](const sim::EnergySample& e) { return e.elastic_change; }},
-    {"residual", [](const sim::EnergySample& e) { return e.residual; }},
-}};
-
-JsonObject shares_json(const sim::EnergySample& e, double E0) {
-  JsonObject o;
-  double sum = 0.0;
-  for (const Channel& c : kChannels) {
-    if (std::string(c.name) == "residual") continue;
-    o.add(c.name, c.get(e) / E0);
-    sum += c.get(e) / E0;
-  }
-  o.add("sum", sum);
-  return o;
-}
-
-}  // namespace
-
 std::string track_csv(const sim::ImpactResult& r) {
   std::string s = "t,s,s_dot,s_ddot\n";
   for (const auto& k : r.track) s += fmt::format("{},{},{},{}\n", k.t, k.s, k.s_dot, k.s_ddot);
-  return s;
-}
-
-std::string energy_csv(const sim::ImpactResult& r) {
-  std::string s = "t";
-  for (const Channel& c : kChannels) s += fmt::format(",{}", c.name);
-  for (const Channel& c : kChannels) s += fmt::format(",{}_over_E0", c.name);
-  s += "\n";
-  for (const auto& e : r.energy) {
-    s += fmt::format("{}", e.t);
-    for (const Channel& c : kChannels) s += fmt::format(",{}", c.get(e));
-    for (const Channel& c : kChannels) s += fmt::format(",{}", c.get(e) / r.E0);
-    s += "\n";
-  }
   return s;
 }
 
@@ -121,22 +70,22 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
     if (kg > kg_peak) kg_peak = kg, kg_peak_t = e.t;
     worst_residual = std::max(worst_residual, std::fabs(e.residual));
   }
-  JsonObject crater;
+  files::JsonObject crater;
   crater.add("rim_height", res.crater.rim_height)
       .add("width", res.crater.width)
       .add("rim_left_x", res.crater.rim_left_x)
       .add("rim_right_x", res.crater.rim_right_x);
-  JsonObject split;
+  files::JsonObject split;
   split.add("potential", first.ball_potential / res.E0).add("kinetic", first.ball_kinetic / res.E0);
-  JsonObject peak;
+  files::JsonObject peak;
   peak.add("value", kg_peak / res.E0).add("time", kg_peak_t);
-  JsonObject bed_info;
+  files::JsonObject bed_info;
   bed_info.add("recipe", r.bed_recipe)
       .add("cache_key", bed_cache_key(bed_recipe))
       .add("from_cache", from_cache)
       .add("bulk_density", res.bed_density);
 
-  JsonObject summary;
+  files::JsonObject summary;
   summary.add("recipe", r.name).add("kind", r.kind).add("status", "completed");
   summary.add("ended", res.at_rest ? "at_rest" : "max_time")
       .add("depth", res.depth)
@@ -153,7 +102,7 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
       .add("placement_overlap", res.placement_overlap)
       .add("initial_split", split)
       .add("grain_kinetic_peak", peak)
-      .add("final_shares", shares_json(last, res.E0))
+      .add("final_shares", figures::energy_shares_json(last, res.E0))
       .add("closure_residual_over_E0", last.residual / res.E0)
       .add("max_abs_residual_over_E0", worst_residual / res.E0)
       .add("bed", bed_info)
@@ -164,11 +113,11 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
   // The final state, so the crater can be measured or drawn again without a rerun.
   sim::write_bed_file((run_dir / "final.bed").string(),
                       sim::BedFile{world.state(), world.config().box, recipe::resolved_toml(r), ""});
-  write_text_atomic(run_dir / "track.csv", track_csv(res));
-  write_text_atomic(run_dir / "energy.csv", energy_csv(res));
+  sim::write_file_atomic(run_dir / "track.csv", track_csv(res));
+  sim::write_file_atomic(run_dir / "energy.csv", figures::energy_csv(res));
   // The Fig. 2 chart, with its gnuplot script beside it for restyling.
   try {
-    render::energy_partition_chart(
+    figures::energy_partition_chart(
         (run_dir / "energy.csv").string(), (run_dir / "energy_partition").string(),
         fmt::format("Energy partition: D_b = {:g}, ρ_b/ρ_g = {:g}, v_0 = {:g}, μ = {:g}", r.impact.diameter,
                     r.impact.density_ratio, r.impact.v0, r.material.grain.mu));
@@ -179,8 +128,8 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
   if (capture) std::fprintf(stderr, "%s\n", capture->finish(res.depth).c_str());
   // Written last: a run folder with result.csv and summary.json is complete
   // (a sweep that resumes relies on it).
-  write_text_atomic(run_dir / "result.csv", result_header() + "\n" + result_row(r, res, wall) + "\n");
-  write_text_atomic(run_dir / "summary.json", summary.str() + "\n");
+  sim::write_file_atomic(run_dir / "result.csv", result_header() + "\n" + result_row(r, res, wall) + "\n");
+  sim::write_file_atomic(run_dir / "summary.json", summary.str() + "\n");
   std::fprintf(stderr,
                "impact: d = %.3f, H = %.3f, stopped at t = %.2f, %s; residual %.2e E0; shares: "
                "D_gg^t %.3f, D_gg^n %.3f, dU_g %.3f, D_bg %.3f\n",

@@ -16,8 +16,7 @@ struct ImpactRunResult {
 ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const std::filesystem::path& run_dir,
                                   const std::filesystem::path& cache_dir);
 
-// The energy partition as CSV: raw channels, then each divided by E0.
-std::string energy_csv(const sim::ImpactResult& r);
+// The ball's track as CSV: t, s, ṡ, s̈ (energy.csv: figures/energy_partition.hpp).
 std::string track_csv(const sim::ImpactResult& r);
 
 }  // namespace crater::cli

@@ -6,8 +6,8 @@
 #include <cstdio>
 
 #include "render/chart.hpp"
+#include "sim/io/atomic_file.hpp"
 #include "sim/model/poncelet.hpp"
-#include "workbench/cli/atomic_file.hpp"
 #include "workbench/cli/bed_runner.hpp"
 
 namespace crater::cli {
@@ -64,7 +64,7 @@ void run_poncelet_recipe(const recipe::Recipe& r, const fs::path& run_dir) {
     const render::ChartFiles files = render::render_chart(chart, (run_dir / ("poncelet_" + name)).string());
     std::fprintf(stderr, "chart: %s\n", files.png.c_str());
   }
-  write_text_atomic(run_dir / "poncelet_curves.csv", csv);
+  sim::write_file_atomic(run_dir / "poncelet_curves.csv", csv);
 }
 
 }  // namespace crater::cli

@@ -22,11 +22,14 @@
 #include <stdexcept>
 #include <thread>
 
-#include "workbench/cli/atomic_file.hpp"
+#include "sim/io/atomic_file.hpp"
 #include "workbench/cli/bed_runner.hpp"
 #include "workbench/cli/progress.hpp"
 #include "workbench/cli/result_row.hpp"
-#include "workbench/cli/sweep_charts.hpp"
+#include "workbench/figures/depth_scaling.hpp"
+#include "workbench/figures/penetration.hpp"
+#include "workbench/figures/zero_velocity.hpp"
+#include "workbench/files/output_folder.hpp"
 
 extern char** environ;
 
@@ -105,7 +108,7 @@ PointsTable read_points(const fs::path& dir) {
   t.text = read_text(dir / "points.csv");
   const auto lines = lines_of(t.text);
   if (lines.empty() || lines.front().rfind("index,run", 0) != 0)
-    throw OutputError((dir / "points.csv").string() + ": missing or not a sweep's points.csv");
+    throw files::OutputError((dir / "points.csv").string() + ": missing or not a sweep's points.csv");
   t.header = lines.front();
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const auto a = lines[i].find(','), b = lines[i].find(',', a + 1);
@@ -125,7 +128,7 @@ bool run_finished(const fs::path& run) {
 std::string result_line(const fs::path& run) {
   const auto lines = lines_of(read_text(run / "result.csv"));
   if (lines.size() != 2 || lines[0] != result_header())
-    throw OutputError((run / "result.csv").string() +
+    throw files::OutputError((run / "result.csv").string() +
                       ": not a result of this version of crater (other columns); delete the run folder to rerun it");
   return lines[1];
 }
@@ -153,10 +156,10 @@ std::string gather(const PointsTable& points, const std::vector<fs::path>& dirs,
 void draw_chart(const std::string& chart, const fs::path& dir) {
   if (chart == "none") return;
   try {
-    const CsvTable results = read_csv_table(dir / "results.csv");
-    const std::string summary = chart == "depth_scaling"   ? depth_scaling_figure(results, dir)
-                                : chart == "zero_velocity" ? zero_velocity_figure(results, dir)
-                                                           : deceleration_figure(results, dir);
+    const files::CsvTable results = files::read_csv_table(dir / "results.csv");
+    const std::string summary = chart == "depth_scaling"   ? figures::depth_scaling_figure(results, dir)
+                                : chart == "zero_velocity" ? figures::zero_velocity_figure(results, dir)
+                                                           : figures::deceleration_figure(results, dir);
     std::fprintf(stderr, "chart: %s\n", summary.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "chart: not drawn (%s); results.csv is complete\n", e.what());
@@ -279,9 +282,9 @@ SweepOutcome run_sweep(const recipe::Recipe& r, const fs::path& dir, const Sweep
   }
   if (!problems.empty()) throw recipe::RecipeError(std::move(problems));
 
-  ensure_writable_dir(dir);
-  write_text_atomic(dir / "points.csv", points_csv(r.sweep, points));
-  write_text_atomic(dir / "sweep.toml", sweep_toml(r));
+  files::ensure_writable_dir(dir);
+  sim::write_file_atomic(dir / "points.csv", points_csv(r.sweep, points));
+  sim::write_file_atomic(dir / "sweep.toml", sweep_toml(r));
 
   const auto in_shard = [&](std::size_t i) { return static_cast<int>(i % o.shards) == o.shard - 1; };
   std::deque<std::size_t> queue;
@@ -365,7 +368,7 @@ SweepOutcome run_sweep(const recipe::Recipe& r, const fs::path& dir, const Sweep
   const std::string csv = gather(read_points(dir), {dir}, in_shard, missing);
   const std::string results_name =
       o.shards > 1 ? fmt::format("results-shard-{}-of-{}.csv", o.shard, o.shards) : std::string("results.csv");
-  write_text_atomic(dir / results_name, csv);
+  sim::write_file_atomic(dir / results_name, csv);
   out.complete = missing.empty();
   out.wall_seconds = elapsed_since(start);
   std::fprintf(stderr, "sweep: %zu of %zu runs finished (%zu reused, %zu ran now, %zu failed) in %s wall -> %s\n",
@@ -381,11 +384,11 @@ SweepOutcome run_sweep(const recipe::Recipe& r, const fs::path& dir, const Sweep
 }
 
 MergeOutcome merge_sweeps(const std::vector<fs::path>& dirs, const fs::path& out_dir, bool partial) {
-  if (dirs.empty()) throw OutputError("merge: name at least one sweep folder");
+  if (dirs.empty()) throw files::OutputError("merge: name at least one sweep folder");
   const PointsTable points = read_points(dirs.front());
   for (std::size_t d = 1; d < dirs.size(); ++d)
     if (read_points(dirs[d]).text != points.text)
-      throw OutputError(fmt::format("merge: {} and {} hold different sweeps (their points.csv differ)",
+      throw files::OutputError(fmt::format("merge: {} and {} hold different sweeps (their points.csv differ)",
                                     dirs.front().string(), dirs[d].string()));
   MergeOutcome m;
   m.points = points.lines.size();
@@ -397,31 +400,31 @@ MergeOutcome merge_sweeps(const std::vector<fs::path>& dirs, const fs::path& out
     std::string list;
     for (std::size_t i = 0; i < missing.size() && i < 10; ++i) list += "\n  " + missing[i];
     if (missing.size() > 10) list += fmt::format("\n  ... and {} more", missing.size() - 10);
-    throw OutputError(fmt::format("merge: {} of {} runs have no finished result in the folders given (--partial "
+    throw files::OutputError(fmt::format("merge: {} of {} runs have no finished result in the folders given (--partial "
                                   "merges what there is):{}",
                                   missing.size(), m.points, list));
   }
 
   // The merged folder is a whole sweep folder: copy in the runs it lacks.
-  ensure_writable_dir(out_dir / "runs");
+  files::ensure_writable_dir(out_dir / "runs");
   for (const std::string& label : points.labels) {
     const fs::path target = out_dir / "runs" / label;
     if (run_finished(target)) continue;
     for (const fs::path& dir : dirs) {
       const fs::path run = dir / "runs" / label;
       if (!run_finished(run)) continue;
-      const fs::path part = out_dir / "runs" / (label + ".part");
+      // Copied whole under a temporary name, then published in one rename.
+      const fs::path part = sim::temporary_for(target);
       fs::remove_all(part);
       fs::copy(run, part, fs::copy_options::recursive);
-      fs::remove_all(target);
-      fs::rename(part, target);
+      sim::publish(part, target);
       break;
     }
   }
-  write_text_atomic(out_dir / "points.csv", points.text);
-  if (!fs::exists(out_dir / "sweep.toml")) write_text_atomic(out_dir / "sweep.toml", read_text(dirs.front() / "sweep.toml"));
+  sim::write_file_atomic(out_dir / "points.csv", points.text);
+  if (!fs::exists(out_dir / "sweep.toml")) sim::write_file_atomic(out_dir / "sweep.toml", read_text(dirs.front() / "sweep.toml"));
   std::vector<std::string> unused;
-  write_text_atomic(out_dir / "results.csv", gather(points, {out_dir}, [](std::size_t) { return true; }, unused));
+  sim::write_file_atomic(out_dir / "results.csv", gather(points, {out_dir}, [](std::size_t) { return true; }, unused));
   std::fprintf(stderr, "merge: %zu of %zu runs -> %s\n", m.found, m.points, (out_dir / "results.csv").c_str());
   if (missing.empty()) draw_chart(chart_of(out_dir), out_dir);
   return m;

@@ -48,7 +48,7 @@ SweepOutcome run_sweep(const recipe::Recipe& sweep, const std::filesystem::path&
 // `crater merge`: gathers the runs of the same sweep from several folders
 // (shards run on other machines, or in one shared folder) into `out`, which
 // then holds a whole sweep folder: points.csv, runs/, results.csv, charts.
-// Throws OutputError if the folders are not of one sweep, or (unless
+// Throws files::OutputError if the folders are not of one sweep, or (unless
 // `partial`) if a point has no finished run in any of them.
 struct MergeOutcome {
   std::size_t points = 0, found = 0;

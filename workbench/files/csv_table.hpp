@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-namespace crater::cli {
+namespace crater::files {
 
 struct CsvError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -35,4 +35,4 @@ struct CsvTable {
 // header, or a row's field count differs from the header's.
 CsvTable read_csv_table(const std::filesystem::path& file);
 
-}  // namespace crater::cli
+}  // namespace crater::files

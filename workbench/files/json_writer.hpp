@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace crater::cli {
+namespace crater::files {
 
 class JsonObject {
  public:
@@ -68,4 +68,4 @@ class JsonObject {
   int indent_ = 0;
 };
 
-}  // namespace crater::cli
+}  // namespace crater::files

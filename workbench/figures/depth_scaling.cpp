@@ -14,65 +14,18 @@
 #include <utility>
 
 #include "render/chart.hpp"
-#include "render/png_io.hpp"  // RenderError
-#include "workbench/cli/atomic_file.hpp"
-#include "workbench/cli/sweep_charts.hpp"
+#include "render/render_error.hpp"
+#include "sim/io/atomic_file.hpp"
+#include "workbench/figures/depth_scaling.hpp"
+#include "workbench/figures/figure_style.hpp"
 
-namespace crater::cli {
+namespace crater::figures {
 
 namespace fs = std::filesystem;
 
-namespace detail {
-
-std::string series_label(double diameter, double density_ratio) {
-  return fmt::format("D_b = {:g}, ρ_b/ρ_g = {:g}", diameter, density_ratio);
-}
-
-std::string json_array(const std::vector<JsonObject>& objects) {
-  if (objects.empty()) return "[]";
-  std::string s = "[\n";
-  for (std::size_t i = 0; i < objects.size(); ++i) s += "  " + objects[i].str(2) + (i + 1 < objects.size() ? ",\n" : "\n");
-  return s + "]";
-}
-
-// As Fig. 4's triangles, circles and squares.
-std::pair<int, int> marker_types(std::size_t i) {
-  constexpr std::pair<int, int> kMarkers[] = {{9, 8}, {11, 10}, {7, 6}, {5, 4}, {13, 12}, {15, 14}};
-  return kMarkers[i % std::size(kMarkers)];
-}
-
-render::Series hollow_marker_key() {
-  render::Series key;  // a legend entry only: one point gnuplot skips
-  key.label = "hollow: not at rest (left out of fits)";
-  key.style = "points";
-  key.point_type = 6;
-  key.colour = "#555555";
-  key.x = key.y = {std::nan("")};
-  return key;
-}
-
-std::string value_with_error(double v, double err) {
-  if (!std::isfinite(err) || err <= 0.0) return fmt::format("{:.3f}", v);
-  const int decimals = std::clamp(1 - static_cast<int>(std::floor(std::log10(err))), 2, 6);
-  return fmt::format("{:.{}f} ± {:.{}f}", v, decimals, err, decimals);
-}
-
-JsonObject line_fit_json(const LineFit& f) {
-  JsonObject o;
-  o.add("slope", f.slope).add("intercept", f.intercept).add("r2", f.r2);
-  o.add("slope_stderr", f.slope_stderr).add("intercept_stderr", f.intercept_stderr);
-  o.add("n", static_cast<unsigned long long>(f.n));
-  return o;
-}
-
-}  // namespace detail
-
 namespace {
 
-using detail::line_fit_json;
-using detail::value_with_error;
-
-std::pair<int, int> markers(std::size_t series) { return detail::marker_types(series); }
+std::pair<int, int> markers(std::size_t series) { return marker_types(series); }
 
 // ξ from the fitted runs whose block is not `skip` (npos: none skipped).
 double fitted_xi(const DepthScaling& a, const std::vector<std::size_t>& block, std::size_t skip) {
@@ -158,8 +111,8 @@ render::Series model_curve(const sim::PonceletParams& fitted, const DepthSeries&
   return c;
 }
 
-JsonObject poncelet_json(const sim::PonceletFit& f, std::size_t n) {
-  JsonObject o;
+files::JsonObject poncelet_json(const sim::PonceletFit& f, std::size_t n) {
+  files::JsonObject o;
   if (n == 0) return o.add("fitted", false);
   o.add("A", f.A).add("B", f.B).add("rms_log_residual", f.rms).add("converged", f.converged).add("iterations", f.iterations);
   return o;
@@ -185,7 +138,7 @@ render::LineChart main_chart(const DepthScaling& a) {
   std::vector<render::Series> curves;  // after all markers, so the legend lists the series together
   for (std::size_t k = 0; k < a.series.size(); ++k) {
     render::Series filled, hollow;
-    filled.label = detail::series_label(a.series[k].diameter, a.series[k].density_ratio);
+    filled.label = series_label(a.series[k].diameter, a.series[k].density_ratio);
     filled.style = hollow.style = "points";
     filled.point_type = markers(k).first;
     hollow.point_type = markers(k).second;
@@ -213,7 +166,7 @@ render::LineChart main_chart(const DepthScaling& a) {
     }
   }
   for (render::Series& m : curves) c.series.push_back(std::move(m));
-  if (any_hollow) c.series.push_back(detail::hollow_marker_key());
+  if (any_hollow) c.series.push_back(hollow_marker_key());
   if (a.log_fit.ok()) {
     const std::string err = value_with_error(a.xi, a.xi_error());
     c.fits.push_back({"fit: ξ = " + err, a.prefactor, a.xi, 1, "#000000", 2.5});
@@ -347,9 +300,9 @@ double DepthScaling::xi_error() const {
   return ols ? xi_stderr : jack ? xi_jackknife_stderr : LineFit::nan;
 }
 
-DepthScaling analyse_depth_scaling(const CsvTable& t) {
+DepthScaling analyse_depth_scaling(const files::CsvTable& t) {
   for (const char* c : {"diameter", "density_ratio", "v0", "depth", "H", "at_rest"}) t.column(c);
-  if (t.rows.empty()) throw CsvError(t.path + ": no runs");
+  if (t.rows.empty()) throw files::CsvError(t.path + ": no runs");
   DepthScaling a;
   a.source = t.path;
   std::set<std::pair<double, double>> pairs;
@@ -362,7 +315,7 @@ DepthScaling analyse_depth_scaling(const CsvTable& t) {
     r.H = t.number(i, "H");
     r.at_rest = t.number(i, "at_rest") != 0.0;
     if (!(r.diameter > 0.0) || !(r.density_ratio > 0.0))
-      throw CsvError(t.path + " line " + std::to_string(t.lines[i]) + ": diameter and density_ratio must be positive");
+      throw files::CsvError(t.path + " line " + std::to_string(t.lines[i]) + ": diameter and density_ratio must be positive");
     r.scaled_energy = std::pow(r.density_ratio, 1.5) * r.diameter * r.diameter * r.H;
     pairs.insert({r.diameter, r.density_ratio});
     a.runs.push_back(r);
@@ -401,7 +354,7 @@ DepthScaling analyse_depth_scaling(const CsvTable& t) {
   return a;
 }
 
-std::string depth_scaling_figure(const CsvTable& results, const fs::path& dir) {
+std::string depth_scaling_figure(const files::CsvTable& results, const fs::path& dir) {
   return depth_scaling_figure(analyse_depth_scaling(results), dir);
 }
 
@@ -418,11 +371,11 @@ std::string depth_scaling_figure(const DepthScaling& a, const fs::path& dir) {
     f.height = main.height;
     f.panels.push_back({main, 0.0, 0.0, 1.0, 1.0, false});
     render::ChartPanel& p = f.panels.emplace_back(inset_place(main, inset));
-    detail::raise_above_legend(p.chart, true, p.width * f.width, p.height * f.height);
+    raise_above_legend(p.chart, true, p.width * f.width, p.height * f.height);
     render::render_figure(f, stem);
   }
 
-  JsonObject j;
+  files::JsonObject j;
   j.add("figure", "depth_scaling.png").add("x", "(rho_b/rho_g)^(3/2) D_b^2 H [d_g^3]").add("y", "d [d_g]");
   j.add("n_runs", static_cast<unsigned long long>(a.runs.size()));
   j.add("n_fitted", static_cast<unsigned long long>(a.n_fitted));
@@ -432,25 +385,25 @@ std::string depth_scaling_figure(const DepthScaling& a, const fs::path& dir) {
   j.add("xi", a.xi).add("xi_stderr", a.xi_stderr).add("xi_jackknife_stderr", a.xi_jackknife_stderr);
   j.add("jackknife_blocks", a.jackknife_blocks).add("prefactor", a.prefactor).add("log_fit_r2", a.log_fit.r2);
   j.add("zero_velocity_fit", line_fit_json(a.zero_velocity));  // pooled over densities
-  std::vector<JsonObject> by_density;
-  for (const ZeroVelocityLine& z : a.zero_velocity_by_density) by_density.push_back(detail::zero_velocity_line_json(z));
-  j.add_json("zero_velocity_by_density", detail::json_array(by_density));
+  std::vector<files::JsonObject> by_density;
+  for (const ZeroVelocityLine& z : a.zero_velocity_by_density) by_density.push_back(zero_velocity_line_json(z));
+  j.add_json("zero_velocity_by_density", json_array(by_density));
   j.add("poncelet_n", static_cast<unsigned long long>(a.poncelet_n));
   j.add("poncelet_2d", poncelet_json(a.poncelet_2d, a.poncelet_n));
   j.add("poncelet_3d", poncelet_json(a.poncelet_3d, a.poncelet_n));
-  std::vector<JsonObject> series;
+  std::vector<files::JsonObject> series;
   for (std::size_t k = 0; k < a.series.size(); ++k) {
     std::size_t n = 0, fitted = 0;
     for (const DepthRun& r : a.runs)
       if (r.series == k) ++n, fitted += r.fitted();
-    JsonObject o;
+    files::JsonObject o;
     o.add("diameter", a.series[k].diameter).add("density_ratio", a.series[k].density_ratio);
     o.add("n_runs", static_cast<unsigned long long>(n)).add("n_fitted", static_cast<unsigned long long>(fitted));
     series.push_back(std::move(o));
   }
-  j.add_json("series", detail::json_array(series));
-  write_text_atomic(dir / "depth_scaling_fit.json", j.str() + "\n");
+  j.add_json("series", json_array(series));
+  sim::write_file_atomic(dir / "depth_scaling_fit.json", j.str() + "\n");
   return summary(a);
 }
 
-}  // namespace crater::cli
+}  // namespace crater::figures

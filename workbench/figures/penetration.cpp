@@ -12,11 +12,12 @@
 #include <utility>
 
 #include "render/chart.hpp"
-#include "render/png_io.hpp"  // RenderError
-#include "workbench/cli/atomic_file.hpp"
-#include "workbench/cli/sweep_charts.hpp"
+#include "render/render_error.hpp"
+#include "sim/io/atomic_file.hpp"
+#include "workbench/figures/figure_style.hpp"
+#include "workbench/figures/penetration.hpp"
 
-namespace crater::cli {
+namespace crater::figures {
 
 namespace fs = std::filesystem;
 
@@ -52,7 +53,7 @@ double sample_std(const std::vector<double>& v) {
 }
 
 std::string speed_label(const PenetrationRun& r, bool with_ball) {
-  return (with_ball ? detail::series_label(r.diameter, r.density_ratio) + ", " : std::string()) +
+  return (with_ball ? series_label(r.diameter, r.density_ratio) + ", " : std::string()) +
          fmt::format("v_0 = {:g}", r.v0);
 }
 
@@ -119,7 +120,7 @@ render::Figure stopping_figure(const PenetrationDynamics& p) {
     ts.style = as.style = "points";
     ts.colour = as.colour = render::palette_colour(k);
     ts.point_type = as.point_type = 7 + 2 * static_cast<int>(k % 4);  // filled circle, triangles, diamond
-    ts.label = as.label = many ? detail::series_label(g.diameter, g.density_ratio) : "runs";
+    ts.label = as.label = many ? series_label(g.diameter, g.density_ratio) : "runs";
     double v_max = 0.0;
     for (const PenetrationRun& r : p.runs) {
       if (r.diameter != g.diameter || r.density_ratio != g.density_ratio || !r.stopped) continue;
@@ -155,8 +156,8 @@ render::Figure stopping_figure(const PenetrationDynamics& p) {
   return render::side_by_side(std::move(times), std::move(decel), 1600, 700);
 }
 
-JsonObject run_json(const PenetrationRun& r) {
-  JsonObject o;
+files::JsonObject run_json(const PenetrationRun& r) {
+  files::JsonObject o;
   o.add("run", r.run).add("diameter", r.diameter).add("density_ratio", r.density_ratio).add("v0", r.v0);
   o.add("stopped", r.stopped).add("stopping_time", r.stopping_time);
   o.add("plateau_deceleration", r.plateau_deceleration).add("plateau_r2", r.plateau_r2);
@@ -165,13 +166,13 @@ JsonObject run_json(const PenetrationRun& r) {
   return o;
 }
 
-JsonObject group_json(const PenetrationGroup& g) {
+files::JsonObject group_json(const PenetrationGroup& g) {
   const LineFit& f = g.deceleration_vs_v0;
-  JsonObject fit;
+  files::JsonObject fit;
   fit.add("slope", f.slope).add("intercept", f.intercept).add("r2", f.r2);
   fit.add("slope_stderr", f.slope_stderr).add("intercept_stderr", f.intercept_stderr);
   fit.add("n", static_cast<unsigned long long>(f.n));
-  JsonObject o;
+  files::JsonObject o;
   o.add("diameter", g.diameter).add("density_ratio", g.density_ratio).add("n", static_cast<unsigned long long>(g.n));
   o.add("deceleration_fit", fit).add("slope_through_origin", g.slope_through_origin);
   o.add("stopping_time_mean", g.stopping_time_mean).add("stopping_time_spread", g.stopping_time_spread);
@@ -184,7 +185,7 @@ std::string summary(const PenetrationDynamics& p, bool stopping_drawn) {
   std::string s = fmt::format("Penetration dynamics (deceleration.png{}): {} runs, {} stopped within their track. ",
                               stopping_drawn ? ", stopping.png" : "", p.runs.size(), stopped);
   for (const PenetrationGroup& g : p.groups) {
-    s += detail::series_label(g.diameter, g.density_ratio) + ": ";
+    s += series_label(g.diameter, g.density_ratio) + ": ";
     const LineFit& f = g.deceleration_vs_v0;
     if (f.ok())
       s += fmt::format("plateau deceleration a = {:.3g} v0 {:+.3g} (R² = {:.3f}; through the origin a = {:.3g} v0; "
@@ -201,9 +202,9 @@ std::string summary(const PenetrationDynamics& p, bool stopping_drawn) {
 
 }  // namespace
 
-PenetrationRun analyse_track(const CsvTable& track, double window) {
+PenetrationRun analyse_track(const files::CsvTable& track, double window) {
   for (const char* c : {"t", "s_dot", "s_ddot"}) track.column(c);
-  if (track.rows.size() < 2) throw CsvError(track.path + ": fewer than two samples");
+  if (track.rows.size() < 2) throw files::CsvError(track.path + ": fewer than two samples");
   std::vector<double> t, v, decel;
   for (std::size_t i = 0; i < track.rows.size(); ++i) {
     t.push_back(track.number(i, "t"));
@@ -250,15 +251,15 @@ PenetrationRun analyse_track(const CsvTable& track, double window) {
   return r;
 }
 
-PenetrationDynamics analyse_penetration(const CsvTable& results, const fs::path& sweep_dir, double window) {
+PenetrationDynamics analyse_penetration(const files::CsvTable& results, const fs::path& sweep_dir, double window) {
   for (const char* c : {"run", "diameter", "density_ratio", "v0"}) results.column(c);
-  if (results.rows.empty()) throw CsvError(results.path + ": no runs");
+  if (results.rows.empty()) throw files::CsvError(results.path + ": no runs");
   PenetrationDynamics p;
   p.source = results.path;
   p.smoothing_window = window;
   for (std::size_t i = 0; i < results.rows.size(); ++i) {
     const std::string& name = results.text(i, "run");
-    PenetrationRun r = analyse_track(read_csv_table(sweep_dir / "runs" / name / "track.csv"), window);
+    PenetrationRun r = analyse_track(files::read_csv_table(sweep_dir / "runs" / name / "track.csv"), window);
     r.run = name;
     r.diameter = results.number(i, "diameter");
     r.density_ratio = results.number(i, "density_ratio");
@@ -297,7 +298,7 @@ PenetrationDynamics analyse_penetration(const CsvTable& results, const fs::path&
   return p;
 }
 
-std::string deceleration_figure(const CsvTable& results, const fs::path& dir) {
+std::string deceleration_figure(const files::CsvTable& results, const fs::path& dir) {
   return deceleration_figure(analyse_penetration(results, dir), dir);
 }
 
@@ -316,19 +317,19 @@ std::string deceleration_figure(const PenetrationDynamics& p, const fs::path& di
   if (stopping_drawn) render::render_figure(stopping, (dir / "stopping").string());
 
   std::size_t stopped = 0;
-  std::vector<JsonObject> runs, groups;
+  std::vector<files::JsonObject> runs, groups;
   for (const PenetrationRun& r : p.runs) runs.push_back(run_json(r)), stopped += r.stopped;
   for (const PenetrationGroup& g : p.groups) groups.push_back(group_json(g));
-  JsonObject j;
+  files::JsonObject j;
   j.add("figures", stopping_drawn ? "deceleration.png, stopping.png" : "deceleration.png");
   j.add("smoothing_window", p.smoothing_window);
   j.add("plateau_window", "20-80 % of the stopping time");
   j.add("n_runs", static_cast<unsigned long long>(p.runs.size()));
   j.add("n_stopped", static_cast<unsigned long long>(stopped));
-  j.add_json("runs", detail::json_array(runs));
-  j.add_json("groups", detail::json_array(groups));
-  write_text_atomic(dir / "penetration_dynamics.json", j.str() + "\n");
+  j.add_json("runs", json_array(runs));
+  j.add_json("groups", json_array(groups));
+  sim::write_file_atomic(dir / "penetration_dynamics.json", j.str() + "\n");
   return summary(p, stopping_drawn);
 }
 
-}  // namespace crater::cli
+}  // namespace crater::figures

@@ -1,11 +1,11 @@
-#include "workbench/cli/csv_table.hpp"
+#include "workbench/files/csv_table.hpp"
 
 #include <cerrno>
 #include <charconv>
 #include <cstring>
 #include <fstream>
 
-namespace crater::cli {
+namespace crater::files {
 
 namespace {
 // Splits on every comma, so "a,,b," gives four fields (getline would drop the last).
@@ -73,4 +73,4 @@ CsvTable read_csv_table(const std::filesystem::path& file) {
   return t;
 }
 
-}  // namespace crater::cli
+}  // namespace crater::files

@@ -17,11 +17,12 @@
 #include <utility>
 
 #include "render/chart.hpp"
-#include "render/png_io.hpp"  // RenderError
-#include "workbench/cli/atomic_file.hpp"
-#include "workbench/cli/sweep_charts.hpp"
+#include "render/render_error.hpp"
+#include "sim/io/atomic_file.hpp"
+#include "workbench/figures/figure_style.hpp"
+#include "workbench/figures/zero_velocity.hpp"
 
-namespace crater::cli {
+namespace crater::figures {
 
 namespace fs = std::filesystem;
 
@@ -66,16 +67,14 @@ std::vector<ZeroVelocityLine> fit_zero_velocity_lines(const std::vector<DepthRun
   return lines;
 }
 
-namespace detail {
-
-JsonObject zero_velocity_line_json(const ZeroVelocityLine& z) {
-  JsonObject o;
+files::JsonObject zero_velocity_line_json(const ZeroVelocityLine& z) {
+  files::JsonObject o;
   o.add("density_ratio", z.density_ratio).add("n", static_cast<unsigned long long>(z.n));
   o.add("n_diameters", static_cast<unsigned long long>(z.n_diameters));
   o.add("n_not_at_rest", static_cast<unsigned long long>(z.n_not_at_rest));
   o.add("line_drawn", z.line());
   o.add("slope_through_origin", z.slope_through_origin).add("slope_stderr", z.slope_stderr);
-  // Laid out for an element of detail::json_array (one level in); null with
+  // Laid out for an element of json_array (one level in); null with
   // fewer than three distinct D_b.
   o.add_json("free_fit", z.free_fit.ok() ? line_fit_json(z.free_fit).str(2) : "");
   o.add("max_relative_deviation", z.max_relative_deviation);
@@ -83,83 +82,6 @@ JsonObject zero_velocity_line_json(const ZeroVelocityLine& z) {
 }
 
 namespace {
-
-// Characters as drawn: UTF-8 continuation bytes and enhanced-text markup
-// take no room.
-std::size_t drawn_length(const std::string& s) {
-  std::size_t n = 0;
-  for (const unsigned char c : s)
-    if ((c & 0xC0) != 0x80 && c != '_' && c != '^' && c != '{' && c != '}') ++n;
-  return n;
-}
-
-}  // namespace
-
-void raise_above_legend(render::LineChart& c, bool left, double panel_w, double panel_h) {
-  // gnuplot's margins, measured on its pngcairo output: tic labels and the
-  // axis label below and to the left, the title (font + 4) above.
-  const double font = c.font_size;
-  const double plot_w = panel_w - (100.0 + 3.5 * font);
-  const double plot_h = panel_h - (70.0 + 2.5 * font) - (c.title.empty() ? 2.0 * font : 25.0 + 3.0 * (font + 4.0));
-  if (!c.xmin || !c.xmax || !c.ymin || !c.ymax || !(plot_w > 0.0) || !(plot_h > 0.0)) return;
-  if (c.log_x && !(*c.xmin > 0.0)) return;
-  if (c.log_y && !(*c.ymin > 0.0)) return;
-  std::size_t entries = 0, longest = 0;
-  for (const render::Series& s : c.series)
-    if (!s.label.empty()) ++entries, longest = std::max(longest, drawn_length(s.label));
-  for (const render::FitLine& f : c.fits)
-    if (!f.label.empty()) ++entries, longest = std::max(longest, drawn_length(f.label));
-  if (entries == 0) return;
-  // One line of the key is about 1.85 font sizes of pixels (spacing 1.2,
-  // enhanced text); a character about 0.62, the sample and gaps about five.
-  const double key_h = 1.85 * font * static_cast<double>(entries) + 16.0;
-  const double key_w = (0.62 * static_cast<double>(longest) + 5.0) * font;
-  const double hf = std::min(key_h / plot_h, 0.7), wf = std::min(key_w / plot_w, 1.0);
-  const auto tx = [&](double x) { return c.log_x ? std::log(x) : x; };
-  const auto ty = [&](double y) { return c.log_y ? std::log(y) : y; };
-  const double x0 = tx(*c.xmin), x1 = tx(*c.xmax);
-  const double lo = left ? x0 : x1 - wf * (x1 - x0), hi = left ? x0 + wf * (x1 - x0) : x1;
-  double top = -std::numeric_limits<double>::infinity();  // the highest thing under the key (axis units)
-  const auto consider = [&](double X, double Y) {
-    if (std::isfinite(X) && std::isfinite(Y) && X >= lo && X <= hi) top = std::max(top, Y);
-  };
-  constexpr int kSamples = 64;
-  for (const render::Series& s : c.series) {
-    const auto valid = [&](std::size_t i) {
-      return std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && (!c.log_x || s.x[i] > 0.0) &&
-             (!c.log_y || s.y[i] > 0.0);
-    };
-    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
-      if (valid(i)) consider(tx(s.x[i]), ty(s.y[i]));
-    if (s.style == "points") continue;
-    // Segments are straight on the screen, so in axis units.
-    for (std::size_t i = 1; i < s.x.size() && i < s.y.size(); ++i) {
-      if (!valid(i - 1) || !valid(i)) continue;
-      const double ax = tx(s.x[i - 1]), ay = ty(s.y[i - 1]), bx = tx(s.x[i]), by = ty(s.y[i]);
-      for (int k = 1; k < kSamples; ++k) {
-        const double u = k / static_cast<double>(kSamples);
-        consider(ax + u * (bx - ax), ay + u * (by - ay));
-      }
-    }
-  }
-  for (const render::FitLine& f : c.fits)
-    for (int k = 0; k <= kSamples; ++k) {
-      const double X = lo + (hi - lo) * k / static_cast<double>(kSamples);
-      const double x = c.log_x ? std::exp(X) : X;
-      const double y = f.prefactor * std::pow(x, f.exponent);
-      if (!c.log_y || y > 0.0) consider(X, ty(y));
-    }
-  if (!std::isfinite(top)) return;
-  // The key's lower edge sits hf of the height below the top, less a margin.
-  const double y0 = ty(*c.ymin), need = y0 + (top - y0) / (1.0 - hf - 0.03);
-  if (need > ty(*c.ymax)) c.ymax = c.log_y ? std::exp(need) : need;
-}
-
-}  // namespace detail
-
-namespace {
-
-using detail::value_with_error;
 
 // 1, 2, 5 times the decades inside [lo, hi]; finer steps when that gives
 // fewer than three labels.
@@ -210,8 +132,8 @@ render::LineChart size_panel(const ZeroVelocity& z) {
     const ZeroVelocityLine& l = z.lines[k];
     render::Series filled, hollow;
     filled.style = hollow.style = "points";
-    filled.point_type = detail::marker_types(k).first;
-    hollow.point_type = detail::marker_types(k).second;
+    filled.point_type = marker_types(k).first;
+    hollow.point_type = marker_types(k).second;
     filled.colour = hollow.colour = render::palette_colour(k);
     double d_top = 0.0;
     for (const DepthRun& r : z.runs) {
@@ -241,7 +163,7 @@ render::LineChart size_panel(const ZeroVelocity& z) {
     if (!hollow.x.empty()) c.series.push_back(std::move(hollow)), any_hollow = true;
   }
   c.series.insert(c.series.begin(), std::make_move_iterator(lines.begin()), std::make_move_iterator(lines.end()));
-  if (any_hollow) c.series.push_back(detail::hollow_marker_key());
+  if (any_hollow) c.series.push_back(hollow_marker_key());
   c.xmax = 1.12 * d_max;
   c.ymax = 1.08 * y_max;
   return c;
@@ -262,8 +184,8 @@ render::LineChart density_panel(const ZeroVelocity& z) {
   for (std::size_t k = 0; k < z.lines.size(); ++k) {
     render::Series filled, hollow;
     filled.style = hollow.style = "points";
-    filled.point_type = detail::marker_types(k).first;
-    hollow.point_type = detail::marker_types(k).second;
+    filled.point_type = marker_types(k).first;
+    hollow.point_type = marker_types(k).second;
     filled.colour = hollow.colour = render::palette_colour(k);
     for (const DepthRun& r : z.runs) {
       if (r.series != k || !(r.depth > 0.0)) continue;
@@ -309,8 +231,8 @@ render::LineChart density_panel(const ZeroVelocity& z) {
   return c;
 }
 
-JsonObject power_law_json(const LineFit& f) {
-  JsonObject o;
+files::JsonObject power_law_json(const LineFit& f) {
+  files::JsonObject o;
   o.add("beta", f.slope).add("beta_stderr", f.slope_stderr).add("k", std::exp(f.intercept)).add("r2", f.r2);
   o.add("n", static_cast<unsigned long long>(f.n));
   return o;
@@ -356,9 +278,9 @@ std::string summary(const ZeroVelocity& z, bool density_panel_drawn) {
 
 }  // namespace
 
-ZeroVelocity analyse_zero_velocity(const CsvTable& t) {
+ZeroVelocity analyse_zero_velocity(const files::CsvTable& t) {
   for (const char* c : {"diameter", "density_ratio", "v0", "depth", "at_rest"}) t.column(c);
-  if (t.rows.empty()) throw CsvError(t.path + ": no runs");
+  if (t.rows.empty()) throw files::CsvError(t.path + ": no runs");
   ZeroVelocity z;
   z.source = t.path;
   z.n_rows = t.rows.size();
@@ -370,7 +292,7 @@ ZeroVelocity analyse_zero_velocity(const CsvTable& t) {
     r.depth = r.H = t.number(i, "depth");
     r.at_rest = t.number(i, "at_rest") != 0.0;
     if (!(r.diameter > 0.0) || !(r.density_ratio > 0.0))
-      throw CsvError(t.path + " line " + std::to_string(t.lines[i]) + ": diameter and density_ratio must be positive");
+      throw files::CsvError(t.path + " line " + std::to_string(t.lines[i]) + ": diameter and density_ratio must be positive");
     z.n_not_at_rest += !r.at_rest;
     z.n_nonpositive_depth += !(r.depth > 0.0);
     z.n_fitted += r.fitted();
@@ -397,7 +319,7 @@ ZeroVelocity analyse_zero_velocity(const CsvTable& t) {
   return z;
 }
 
-std::string zero_velocity_figure(const CsvTable& results, const fs::path& dir) {
+std::string zero_velocity_figure(const files::CsvTable& results, const fs::path& dir) {
   return zero_velocity_figure(analyse_zero_velocity(results), dir);
 }
 
@@ -407,7 +329,7 @@ std::string zero_velocity_figure(const ZeroVelocity& z, const fs::path& dir) {
   const bool two = z.lines.size() >= 2;
   constexpr int kHeight = 700;
   const int panel_width = two ? 800 : 900;  // the legend estimate needs each panel's pixel size
-  const auto raise = [&](render::LineChart& c) { detail::raise_above_legend(c, true, panel_width, kHeight); };
+  const auto raise = [&](render::LineChart& c) { raise_above_legend(c, true, panel_width, kHeight); };
   render::LineChart sizes = size_panel(z);
   raise(sizes);
   if (two) {
@@ -424,7 +346,7 @@ std::string zero_velocity_figure(const ZeroVelocity& z, const fs::path& dir) {
     render::render_figure(f, (dir / "zero_velocity").string());
   }
 
-  JsonObject j;
+  files::JsonObject j;
   j.add("figure", "zero_velocity.png");
   j.add("panels", two ? "(a) d0 [d_g] against D_b [d_g]; (b) d0/D_b against rho_b/rho_g, log-log"
                       : "(a) d0 [d_g] against D_b [d_g] (one density ratio: no panel b)");
@@ -439,17 +361,17 @@ std::string zero_velocity_figure(const ZeroVelocity& z, const fs::path& dir) {
                     "free_fit d0 = slope D_b + intercept [d_g] with three or more, else null; "
                     "max_relative_deviation = max |d0 - c D_b| / d0");
   j.add("n_densities", static_cast<unsigned long long>(z.lines.size()));
-  std::vector<JsonObject> lines;
-  for (const ZeroVelocityLine& l : z.lines) lines.push_back(detail::zero_velocity_line_json(l));
-  j.add_json("densities", detail::json_array(lines));
+  std::vector<files::JsonObject> lines;
+  for (const ZeroVelocityLine& l : z.lines) lines.push_back(zero_velocity_line_json(l));
+  j.add_json("densities", json_array(lines));
   j.add("power_law_form", "d0/D_b = k (rho_b/rho_g)^beta, least squares in log-log");
   j.add("power_law", power_law_json(z.power_law));                      // over the fitted runs
   j.add("power_law_of_slopes", power_law_json(z.power_law_of_slopes));  // over the densities' c
-  JsonObject ref;
+  files::JsonObject ref;
   ref.add("beta_2d_eq9", 2.0 / 3.0).add("beta_3d_eq8", 0.5);
   j.add("reference_slopes", ref);
-  write_text_atomic(dir / "zero_velocity_fit.json", j.str() + "\n");
+  sim::write_file_atomic(dir / "zero_velocity_fit.json", j.str() + "\n");
   return summary(z, two);
 }
 
-}  // namespace crater::cli
+}  // namespace crater::figures

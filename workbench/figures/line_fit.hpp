@@ -1,7 +1,7 @@
 #pragma once
 // Ordinary least squares for a straight line y = intercept + slope x, with the
 // textbook standard errors (residual variance over n − 2 degrees of freedom).
-// Shared by the sweep charts: ξ is a line in log–log, d0(D_b) and a(v0) are
+// Shared by the figures: ξ is a line in log–log, d0(D_b) and a(v0) are
 // lines in linear axes.
 #include <cmath>
 #include <algorithm>
@@ -9,7 +9,7 @@
 #include <limits>
 #include <vector>
 
-namespace crater::cli {
+namespace crater::figures {
 
 struct LineFit {
   static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
@@ -53,4 +53,4 @@ inline LineFit fit_line(const std::vector<double>& x, const std::vector<double>&
   return f;
 }
 
-}  // namespace crater::cli
+}  // namespace crater::figures
