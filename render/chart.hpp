@@ -80,7 +80,7 @@ struct ChartFiles {
 };
 
 // Writes stem.dat, stem.gp, stem.png (pngcairo) and stem.svg, each atomically
-// (gnuplot writes *.part names that are renamed on success). Throws
+// (gnuplot writes temporaries that are published on success). Throws
 // RenderError naming the path for a missing/unwritable folder, with gnuplot's
 // own message when it fails, or "gnuplot not found: apt-get install gnuplot-nox".
 ChartFiles render_chart(const LineChart& chart, const std::string& stem);

@@ -11,8 +11,8 @@ struct MovieResult {
 };
 
 // Encodes frames_dir/pattern (printf-style, e.g. "frame_%05d.png", numbered
-// from 0..4 as ffmpeg expects) at `fps` into out_mp4, via out.part.mp4 and a
-// rename. Odd frame sizes are padded to even ones (yuv420p needs them).
+// from 0..4 as ffmpeg expects) at `fps` into out_mp4, via a temporary
+// "out.<pid>.part.mp4" that is published on success. Odd frame sizes are padded to even ones (yuv420p needs them).
 MovieResult make_movie(const std::string& frames_dir, const std::string& pattern, double fps,
                        const std::string& out_mp4);
 
