@@ -105,7 +105,7 @@ void bump_all(Tuple fields) {
 
 TEST(Recipe, ShippedRecipesLoad) {
   const Recipe small = load_recipe(shipped("small_bed.toml"));
-  EXPECT_EQ(small.kind, "bed");
+  EXPECT_EQ(small.kind, recipe::RecipeKind::Bed);
   EXPECT_EQ(small.name, "small_bed");
   EXPECT_FALSE(small.description.empty());
   EXPECT_EQ(small.bed.n_grains, 2000);
@@ -125,7 +125,7 @@ TEST(Recipe, DefaultsAreFilled) {
   write_text(path, "name = \"minimal\"\n[bed]\n");
   const Recipe r = load_recipe(path);
   EXPECT_EQ(r.path, path);
-  EXPECT_EQ(r.kind, "bed");
+  EXPECT_EQ(r.kind, recipe::RecipeKind::Bed);
   EXPECT_EQ(r.description, "");
   const sim::BedSpec bed;
   const sim::PreparationProtocol protocol;
@@ -277,7 +277,7 @@ TEST(Recipe, BadEnumListsTheChoices) {
 
 TEST(Recipe, ImpactRecipesLoadAndNameTheirBed) {
   const crater::recipe::Recipe r = crater::recipe::load_recipe(shipped("small_impact.toml"));
-  EXPECT_EQ(r.kind, "impact");
+  EXPECT_EQ(r.kind, recipe::RecipeKind::Impact);
   EXPECT_NE(r.bed_recipe.find("small_bed.toml"), std::string::npos);
   EXPECT_EQ(r.material.projectile.mu, r.ball_mu);
   EXPECT_EQ(r.impact.diameter, 10.0);
@@ -390,7 +390,7 @@ TEST(Recipe, KeyReferenceHasARowPerKey) {
 
 TEST(Recipe, PonceletRecipesLoadAndCheckTheirDensityList) {
   const crater::recipe::Recipe r = crater::recipe::load_recipe(shipped("fig3_poncelet.toml"));
-  EXPECT_EQ(r.kind, "poncelet");
+  EXPECT_EQ(r.kind, recipe::RecipeKind::Poncelet);
   EXPECT_EQ(crater::recipe::parse_number_list(r.model.rho_g_over_rho_b), (std::vector<double>{1.0, 0.3, 0.1}));
   const std::string bad = error_of(shipped("fig3_poncelet.toml"), {"model.rho_g_over_rho_b=\"1, x\""});
   EXPECT_TRUE(Contains(bad, "model.rho_g_over_rho_b = \"1, x\": 'x' is not a number")) << bad;

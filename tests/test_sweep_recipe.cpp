@@ -76,7 +76,7 @@ impact.density_ratio = 7
   EXPECT_EQ(p.impact.diameter, 10.0);
   EXPECT_EQ(p.impact.density_ratio, 7.0);  // an integer literal is a fine float
   EXPECT_EQ(p.impact.v0, 4.0);
-  EXPECT_EQ(p.kind, "impact");
+  EXPECT_EQ(p.kind, recipe::RecipeKind::Impact);
 }
 
 TEST(SweepRecipe, RangesAreLinearOrGeometricWithExactEnds) {

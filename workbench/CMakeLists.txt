@@ -5,6 +5,7 @@ find_package(fmt REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 
 add_library(crater_recipe
+  recipe/recipe_kind.cpp
   recipe/schema.cpp
   recipe/recipe.cpp
   recipe/sweep.cpp

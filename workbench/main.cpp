@@ -77,12 +77,17 @@ int run(const std::string& path, const RunOptions& o) {
   cli::install_interrupt_handler();
   std::fprintf(stderr, "run: %s -> %s\n", path.c_str(), run_dir.c_str());
   bool interrupted = false;
-  if (r.kind == "impact")
-    interrupted = cli::run_impact_recipe(r, run_dir, cache_dir()).interrupted;
-  else if (r.kind == "poncelet")
-    cli::run_poncelet_recipe(r, run_dir);
-  else
-    interrupted = cli::run_bed_recipe(r, run_dir, cache_dir()).interrupted;
+  switch (r.kind) {
+    case recipe::RecipeKind::Impact:
+      interrupted = cli::run_impact_recipe(r, run_dir, cache_dir()).interrupted;
+      break;
+    case recipe::RecipeKind::Poncelet:
+      cli::run_poncelet_recipe(r, run_dir);
+      break;
+    case recipe::RecipeKind::Bed:
+      interrupted = cli::run_bed_recipe(r, run_dir, cache_dir()).interrupted;
+      break;
+  }
   if (interrupted) {
     std::fprintf(stderr,
                  "run: interrupted; %s holds only the resolved recipe, no partial outputs\n",
@@ -148,7 +153,7 @@ int main(int argc, char** argv) {
     }
     if (*check_cmd) {
       const recipe::Recipe r = recipe::load_recipe(check_path, check_sets);
-      std::printf("%s: ok (%s recipe '%s')\n", check_path.c_str(), r.kind.c_str(), r.name.c_str());
+      std::printf("%s: ok (%s recipe '%s')\n", check_path.c_str(), to_string(r.kind).c_str(), r.name.c_str());
       return kOk;
     }
     if (*list_cmd) return cli::print_recipe_list(list_dir) ? kOk : kBadInput;

@@ -129,7 +129,7 @@ BedRunResult run_bed_recipe(const recipe::Recipe& r, const fs::path& run_dir,
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   JsonObject summary;
-  summary.add("recipe", r.name).add("kind", r.kind).add("status", "completed");
+  summary.add("recipe", r.name).add("kind", to_string(r.kind)).add("status", "completed");
   summary.add("bed", diagnostics_json(d));
   summary.add("from_cache", result.from_cache)
       .add("bed_cache_key", bed_cache_key(r))

@@ -137,7 +137,7 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
       .add("bulk_density", res.bed_density);
 
   JsonObject summary;
-  summary.add("recipe", r.name).add("kind", r.kind).add("status", "completed");
+  summary.add("recipe", r.name).add("kind", to_string(r.kind)).add("status", "completed");
   summary.add("ended", res.at_rest ? "at_rest" : "max_time")
       .add("depth", res.depth)
       .add("H", res.H)

@@ -76,7 +76,7 @@ std::string cell(const recipe::Value& v) {
 recipe::Value resolved_value(const recipe::Recipe& point, const std::string& path) {
   const recipe::KeySpec& key = *recipe::find_key(path);
   const auto section = recipe::find_section(key.section());
-  if (section && !section->used_by("impact")) return key.get(recipe::load_bed_recipe(point));
+  if (section && !section->used_by(recipe::RecipeKind::Impact)) return key.get(recipe::load_bed_recipe(point));
   return key.get(point);
 }
 

@@ -273,7 +273,7 @@ std::set<std::string> apply_values(const Collected& c, Recipe& recipe, Diagnosti
   return failed;
 }
 
-bool key_used_by(const std::string& path, const std::string& kind) {
+bool key_used_by(const std::string& path, RecipeKind kind) {
   const std::string section = split_path(path).first;
   return section.empty() || find_section(section)->used_by(kind);
 }
@@ -284,10 +284,10 @@ void check_structure(const Collected& c, const Recipe& recipe, Diagnostics& diag
     const auto it = c.sections.find(s.name);
     const bool used = s.used_by(recipe.kind);
     if (it != c.sections.end() && !used)
-      diag.error(it->second, fmt::format("[{}]: not part of a '{}' recipe", s.name, recipe.kind));
+      diag.error(it->second, fmt::format("[{}]: not part of a '{}' recipe", s.name, to_string(recipe.kind)));
     if (it == c.sections.end() && used && s.required)
       diag.error(kWholeFile,
-                 fmt::format("[{}]: missing section; a '{}' recipe needs one", s.name, recipe.kind));
+                 fmt::format("[{}]: missing section; a '{}' recipe needs one", s.name, to_string(recipe.kind)));
   }
   for (const KeySpec& k : schema()) {
     if (!k.required || c.values.contains(k.path) || !key_used_by(k.path, recipe.kind)) continue;
@@ -362,15 +362,15 @@ Recipe load_recipe(const std::string& path, const std::vector<std::string>& over
   recipe.path = path;
   const std::set<std::string> failed = apply_values(collected, recipe, diag);
   recipe.material.projectile = recipe.material.grain;
-  if (recipe.kind == "impact") {
+  if (recipe.kind == RecipeKind::Impact) {
     recipe.material.projectile.mu = recipe.ball_mu;
     recipe.bed_recipe = resolve_bed_recipe(recipe);
   }
   check_structure(collected, recipe, diag);
   check_rules(collected, recipe, failed, diag);
-  if (collected.sweep && recipe.kind != "impact")
+  if (collected.sweep && recipe.kind != RecipeKind::Impact)
     diag.error(collected.sweep_origin, fmt::format("[sweep]: only an impact recipe sweeps, this is a '{}' recipe",
-                                                   recipe.kind));
+                                                   to_string(recipe.kind)));
   else if (collected.sweep)
     recipe.sweep = parse_sweep(*collected.sweep, recipe, diag);
   diag.throw_if_any();

@@ -11,6 +11,7 @@
 #include "sim/core/effects.hpp"
 #include "sim/protocols/bed_preparation.hpp"
 #include "sim/protocols/impact.hpp"
+#include "workbench/recipe/recipe_kind.hpp"
 #include "workbench/recipe/schema.hpp"
 
 namespace crater::recipe {
@@ -60,7 +61,7 @@ std::vector<double> parse_number_list(const std::string& text);
 
 struct Recipe {
   std::string path;  // the file it was read from
-  std::string kind = "bed";
+  RecipeKind kind = RecipeKind::Bed;
   std::string name;
   std::string description;
   sim::BedSpec bed;

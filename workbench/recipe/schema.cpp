@@ -34,6 +34,8 @@ template <class F>
 Value to_value(const F& x) {
   if constexpr (std::is_same_v<F, bool> || std::is_same_v<F, double> || std::is_same_v<F, std::string>)
     return x;
+  else if constexpr (std::is_same_v<F, RecipeKind>)
+    return to_string(x);  // an enum key's value is its name
   else
     return static_cast<std::int64_t>(x);  // int, std::uint64_t: checked ranges keep them in int64
 }
@@ -42,6 +44,8 @@ template <class F>
 void assign(F& target, const Value& v) {
   if constexpr (std::is_same_v<F, bool> || std::is_same_v<F, double> || std::is_same_v<F, std::string>)
     target = std::get<F>(v);
+  else if constexpr (std::is_same_v<F, RecipeKind>)
+    target = *parse_recipe_kind(std::get<std::string>(v));  // check_value allowed only the choices
   else
     target = static_cast<F>(std::get<std::int64_t>(v));
 }
@@ -147,12 +151,18 @@ using sim::Effects;
 using sim::Material;
 using sim::PreparationProtocol;
 
+// The choices of `kind`: the names of every RecipeKind.
+std::vector<std::string> kind_names() {
+  std::vector<std::string> names;
+  for (RecipeKind kind : recipe_kinds()) names.push_back(to_string(kind));
+  return names;
+}
+
 std::vector<KeySpec> top_level_keys() {
   return {
-      // Add "impact" to the choices here, with its sections.
       key<&Recipe::kind>("kind",
                          "what the recipe makes: \"bed\" prepares a granular bed, \"impact\" drops a ball on one")
-          .choices({"bed", "impact", "poncelet"}),
+          .choices(kind_names()),
       key<&Recipe::name>("name", "short name of the recipe, used to name its outputs").required(),
       key<&Recipe::description>("description", "one line saying what the recipe is for"),
   };
@@ -414,7 +424,7 @@ std::string check_stable_time_step(const Recipe& r) {
 }
 
 std::string check_density_list(const Recipe& r) {
-  if (r.kind != "poncelet") return {};
+  if (r.kind != RecipeKind::Poncelet) return {};
   const std::string bad = fmt::format("model.rho_g_over_rho_b = {}: ", quote_toml(r.model.rho_g_over_rho_b));
   try {
     for (double v : parse_number_list(r.model.rho_g_over_rho_b))
@@ -427,12 +437,12 @@ std::string check_density_list(const Recipe& r) {
 
 // The bed an impact strikes must itself be a valid bed recipe.
 std::string check_bed_recipe(const Recipe& r) {
-  if (r.kind != "impact" || r.bed_recipe.empty()) return {};  // a missing key is reported as such
+  if (r.kind != RecipeKind::Impact || r.bed_recipe.empty()) return {};  // a missing key is reported as such
   try {
     const Recipe bed = load_bed_recipe(r);
-    if (bed.kind != "bed")
+    if (bed.kind != RecipeKind::Bed)
       return fmt::format("impact.bed_recipe = {}: is a '{}' recipe, not a bed recipe", quote_toml(r.bed_recipe),
-                         bed.kind);
+                         to_string(bed.kind));
   } catch (const RecipeError& e) {
     return fmt::format("impact.bed_recipe = {}{}: does not load: {}", quote_toml(r.bed_recipe),
                        r.bed_set.empty() ? "" : " with bed_set " + quote_toml(r.bed_set),
@@ -446,7 +456,7 @@ std::string check_bed_recipe(const Recipe& r) {
 // The impact's step must resolve the lightest grain of its bed against the
 // impact's own material (its ball–grain law included).
 std::string check_impact_time_step(const Recipe& r) {
-  if (r.kind != "impact") return {};
+  if (r.kind != RecipeKind::Impact) return {};
   double d_min = r.bed.diameter_min;
   try {
     d_min = load_bed_recipe(r).bed.diameter_min;
@@ -512,7 +522,7 @@ std::string KeySpec::name() const {
   return dot == std::string::npos ? path : path.substr(dot + 1);
 }
 
-bool SectionSpec::used_by(std::string_view kind) const {
+bool SectionSpec::used_by(RecipeKind kind) const {
   return std::find(kinds.begin(), kinds.end(), kind) != kinds.end();
 }
 
@@ -522,17 +532,18 @@ const std::vector<KeySpec>& schema() {
 }
 
 const std::vector<SectionSpec>& sections() {
+  using enum RecipeKind;
   static const std::vector<SectionSpec> all = {
       // name, kinds that use it, required
-      {"bed", {"bed"}, true},
-      {"impact", {"impact"}, true},
-      {"material", {"bed", "impact"}, false},
-      {"preparation", {"bed"}, false},
-      {"run", {"impact"}, false},
-      {"frames", {"impact"}, false},
-      {"model", {"poncelet"}, false},
-      {"effects", {"bed", "impact"}, false},
-      {"output", {"bed", "impact", "poncelet"}, false},
+      {"bed", {Bed}, true},
+      {"impact", {Impact}, true},
+      {"material", {Bed, Impact}, false},
+      {"preparation", {Bed}, false},
+      {"run", {Impact}, false},
+      {"frames", {Impact}, false},
+      {"model", {Poncelet}, false},
+      {"effects", {Bed, Impact}, false},
+      {"output", {Bed, Impact, Poncelet}, false},
   };
   return all;
 }

@@ -11,6 +11,8 @@
 #include <variant>
 #include <vector>
 
+#include "workbench/recipe/recipe_kind.hpp"
+
 namespace crater::recipe {
 
 struct Recipe;
@@ -53,10 +55,10 @@ struct KeySpec {
 
 struct SectionSpec {
   std::string name;                // "bed" for [bed]
-  std::vector<std::string> kinds;  // recipe kinds that use the section
+  std::vector<RecipeKind> kinds;   // recipe kinds that use the section
   bool required = false;           // a recipe of those kinds must have it
 
-  bool used_by(std::string_view kind) const;
+  bool used_by(RecipeKind kind) const;
 };
 
 // A rule spanning several keys. An error is reported at the first of `keys`

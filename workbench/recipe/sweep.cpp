@@ -38,8 +38,8 @@ std::optional<Target> target_of(const std::string& path, const Origin& origin, D
                                    path));
     return std::nullopt;
   }
-  if (section->used_by("impact")) return Target{key, false};
-  if (section->used_by("bed")) return Target{key, true};
+  if (section->used_by(RecipeKind::Impact)) return Target{key, false};
+  if (section->used_by(RecipeKind::Bed)) return Target{key, true};
   diag.error(origin, fmt::format("sweep.{}: [{}] is not part of an impact recipe or of its bed", path,
                                  section->name));
   return std::nullopt;

@@ -1,0 +1,23 @@
+#pragma once
+// What a recipe makes. A closed set rather than a string, so a misspelt kind
+// is a compile error instead of a comparison that is silently false, and a
+// switch over the kinds is checked for completeness. Recipes, outputs and
+// messages spell a kind as its name ("bed", "impact", "poncelet").
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace crater::recipe {
+
+enum class RecipeKind { Bed, Impact, Poncelet };
+
+// Every kind, in the order the schema offers them as choices.
+const std::vector<RecipeKind>& recipe_kinds();
+
+// The kind's name: "bed", "impact", "poncelet".
+std::string to_string(RecipeKind kind);
+// The kind of that name; nullopt for any other text.
+std::optional<RecipeKind> parse_recipe_kind(std::string_view name);
+
+}  // namespace crater::recipe
