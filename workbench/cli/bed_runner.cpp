@@ -43,8 +43,9 @@ std::string profile_csv(const sim::BedDiagnostics& d) {
 std::string bed_cache_key(const recipe::Recipe& r) {
   recipe::Recipe shape = r;
   shape.name = "bed";
-  shape.description.clear();
-  shape.progress_interval = 5.0;
+  // The keys that do not shape the bed take the schema's defaults, so recipes
+  // of one bed that differ only in them share a cache entry.
+  for (const char* key : {"description", "output.progress_interval"}) recipe::reset_to_default(shape, key);
   shape.path.clear();
   return sim::content_hash(recipe::resolved_toml(shape));
 }

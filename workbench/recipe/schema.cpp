@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 #include <type_traits>
 #include <utility>
 
@@ -569,6 +570,12 @@ const SectionSpec* find_section(std::string_view name) {
   const auto& all = sections();
   const auto it = std::find_if(all.begin(), all.end(), [&](const SectionSpec& s) { return s.name == name; });
   return it == all.end() ? nullptr : &*it;
+}
+
+void reset_to_default(Recipe& recipe, std::string_view path) {
+  const KeySpec* key = find_key(path);
+  if (!key) throw std::logic_error("reset_to_default: no key " + std::string(path));
+  key->set(recipe, key->default_value);
 }
 
 std::string type_name(ValueType type) {

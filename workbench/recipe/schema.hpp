@@ -78,6 +78,10 @@ const std::vector<CrossCheck>& cross_checks();
 const KeySpec* find_key(std::string_view path);          // nullptr if unknown
 const SectionSpec* find_section(std::string_view name);  // nullptr if unknown
 
+// Sets the key at `path` (which must exist) back to its default, so code that
+// needs a key's default takes it from here instead of typing it again.
+void reset_to_default(Recipe& recipe, std::string_view path);
+
 std::string type_name(ValueType type);  // "int", "float", "bool", "string", "enum"
 // What values are accepted: "> 0", "(0, 1]", "\"lattice\", \"random\"", "any".
 std::string valid_text(const KeySpec& key);
