@@ -83,7 +83,7 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
   open_run_folder(run_dir, r);
   const auto start = std::chrono::steady_clock::now();
 
-  const recipe::Recipe bed_recipe = recipe::load_bed_recipe(r);
+  const recipe::Recipe& bed_recipe = recipe::bed_of(r);
   bool from_cache = false;
   const sim::BedFile bed = obtain_bed(bed_recipe, cache_dir, &from_cache, &out.interrupted);
   if (out.interrupted) return out;

@@ -76,7 +76,7 @@ std::string cell(const recipe::Value& v) {
 recipe::Value resolved_value(const recipe::Recipe& point, const std::string& path) {
   const recipe::KeySpec& key = *recipe::find_key(path);
   const auto section = recipe::find_section(key.section());
-  if (section && !section->used_by(recipe::RecipeKind::Impact)) return key.get(recipe::load_bed_recipe(point));
+  if (section && !section->used_by(recipe::RecipeKind::Impact)) return key.get(recipe::bed_of(point));
   return key.get(point);
 }
 
@@ -305,7 +305,7 @@ SweepOutcome run_sweep(const recipe::Recipe& r, const fs::path& dir, const Sweep
   // The beds, each prepared once here so no two runs prepare the same one.
   std::set<std::string> beds;
   for (std::size_t i : queue) {
-    const recipe::Recipe bed = recipe::load_bed_recipe(points[i]);
+    const recipe::Recipe& bed = recipe::bed_of(points[i]);
     if (!beds.insert(bed_cache_key(bed)).second) continue;
     bool from_cache = false;
     obtain_bed(bed, o.cache_dir, &from_cache, &out.interrupted);

@@ -328,6 +328,17 @@ toml::table read_document(const std::string& path) {
   }
 }
 
+// An impact recipe's bed, read once here for the checks and the runners; a
+// bed that does not load is kept as its error, for check_bed_recipe to report.
+LoadedBed load_bed(const Recipe& impact) {
+  if (impact.bed_recipe.empty()) return {};  // a missing key is reported as such
+  try {
+    return {std::make_shared<const Recipe>(load_bed_recipe(impact)), nullptr};
+  } catch (...) {
+    return {nullptr, std::current_exception()};
+  }
+}
+
 // ---- Printing ---------------------------------------------------------------
 
 // The keys of one section, with their unit comments lined up; a long line
@@ -365,6 +376,7 @@ Recipe load_recipe(const std::string& path, const std::vector<std::string>& over
   if (recipe.kind == RecipeKind::Impact) {
     recipe.material.projectile.mu = recipe.ball_mu;
     recipe.bed_recipe = resolve_bed_recipe(recipe);
+    recipe.loaded_bed = load_bed(recipe);
   }
   check_structure(collected, recipe, diag);
   check_rules(collected, recipe, failed, diag);
@@ -413,6 +425,12 @@ std::vector<std::string> split_bed_set(const std::string& text) {
 }
 
 Recipe load_bed_recipe(const Recipe& impact) { return load_recipe(impact.bed_recipe, split_bed_set(impact.bed_set)); }
+
+const Recipe& bed_of(const Recipe& impact) {
+  if (impact.loaded_bed.recipe) return *impact.loaded_bed.recipe;
+  if (impact.loaded_bed.error) std::rethrow_exception(impact.loaded_bed.error);
+  throw std::logic_error(impact.path + ": no bed recipe was loaded with this recipe");
+}
 
 std::string resolve_bed_recipe(const Recipe& r) {
   namespace fs = std::filesystem;

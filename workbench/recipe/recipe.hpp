@@ -3,6 +3,8 @@
 // the schema (schema.hpp) as a whole, and every problem is reported with its
 // file, line, key, bad value and what would be valid, so a run never starts
 // from a half-understood file.
+#include <exception>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -59,6 +61,15 @@ struct Sweep {
 // The numbers of a comma-separated list; throws std::invalid_argument naming the bad item.
 std::vector<double> parse_number_list(const std::string& text);
 
+struct Recipe;
+
+// An impact recipe's bed recipe as load_recipe read it: the recipe, or what
+// stopped it from loading (the bed_recipe check reports that).
+struct LoadedBed {
+  std::shared_ptr<const Recipe> recipe;
+  std::exception_ptr error;
+};
+
 struct Recipe {
   std::string path;  // the file it was read from
   RecipeKind kind = RecipeKind::Bed;
@@ -78,6 +89,9 @@ struct Recipe {
   // Overrides of the bed recipe's keys, "bed.seed=3; bed.n_grains=500": how
   // an impact (or a sweep over bed.seed) asks for a variant of its bed.
   std::string bed_set;
+  // The bed recipe with bed_set applied, read from disk once, when this
+  // recipe is loaded: the checks and the runners all use this copy (bed_of).
+  LoadedBed loaded_bed;
   sim::ImpactSpec impact;
   double ball_mu = 0.5;
   sim::ImpactControl run;
@@ -86,8 +100,13 @@ struct Recipe {
   Sweep sweep;
 };
 
-// The bed recipe of an impact recipe, with its bed_set overrides applied.
+// The bed recipe of an impact recipe, with its bed_set overrides applied,
+// read from disk (load_recipe does it once; use bed_of for what it read).
 Recipe load_bed_recipe(const Recipe& impact);
+// The bed recipe an impact recipe loaded with it; rethrows what stopped it
+// from loading, and throws std::logic_error for a recipe that loaded none
+// (not an impact recipe, or not made by load_recipe).
+const Recipe& bed_of(const Recipe& impact);
 // "a=1; b=2" -> {"a=1", "b=2"} (blank items dropped).
 std::vector<std::string> split_bed_set(const std::string& text);
 

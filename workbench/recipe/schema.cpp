@@ -120,10 +120,11 @@ class KeyBuilder {
   bool int_field_;
 };
 
-// One default-constructed recipe for every key's default (a temporary per key
-// also trips GCC 12's -Wmaybe-uninitialized on the std::string members).
+// One default-constructed recipe for every key's default. A temporary per
+// key, or `defaults{}`, trips GCC 12's -Wmaybe-uninitialized on the
+// std::string members; a static is zero-initialised anyway, so `{}` adds nothing.
 const Recipe& default_recipe() {
-  static const Recipe defaults{};
+  static const Recipe defaults;
   return defaults;
 }
 
@@ -440,7 +441,7 @@ std::string check_density_list(const Recipe& r) {
 std::string check_bed_recipe(const Recipe& r) {
   if (r.kind != RecipeKind::Impact || r.bed_recipe.empty()) return {};  // a missing key is reported as such
   try {
-    const Recipe bed = load_bed_recipe(r);
+    const Recipe& bed = bed_of(r);
     if (bed.kind != RecipeKind::Bed)
       return fmt::format("impact.bed_recipe = {}: is a '{}' recipe, not a bed recipe", quote_toml(r.bed_recipe),
                          to_string(bed.kind));
@@ -460,7 +461,7 @@ std::string check_impact_time_step(const Recipe& r) {
   if (r.kind != RecipeKind::Impact) return {};
   double d_min = r.bed.diameter_min;
   try {
-    d_min = load_bed_recipe(r).bed.diameter_min;
+    d_min = bed_of(r).bed.diameter_min;
   } catch (const std::exception&) {
     return {};  // reported by check_bed_recipe
   }
