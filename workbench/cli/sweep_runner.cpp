@@ -253,7 +253,7 @@ recipe::Recipe load_sweep_point(const recipe::Recipe& sweep, const std::vector<s
   const recipe::SweepPoint& p = sweep.sweep.points[index];
   all.insert(all.end(), p.overrides.begin(), p.overrides.end());
   try {
-    return recipe::load_recipe(sweep.path, all);
+    return recipe::load_recipe(sweep.path, all, &sweep);  // a point of an unswept bed shares the sweep's
   } catch (const recipe::RecipeError& e) {
     std::vector<std::string> messages;
     for (const auto& m : e.messages()) messages.push_back(fmt::format("run {} ({}): {}", index, p.label, m));

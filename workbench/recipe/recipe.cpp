@@ -339,6 +339,12 @@ LoadedBed load_bed(const Recipe& impact) {
   }
 }
 
+// Two impact recipes whose bed recipes load the same: one file, one bed_set.
+bool same_bed(const Recipe& a, const Recipe& b) {
+  return a.kind == RecipeKind::Impact && b.kind == RecipeKind::Impact && a.bed_recipe == b.bed_recipe &&
+         a.bed_set == b.bed_set;
+}
+
 // ---- Printing ---------------------------------------------------------------
 
 // The keys of one section, with their unit comments lined up; a long line
@@ -361,7 +367,7 @@ void print_section_keys(std::string& out, const Recipe& recipe, const std::strin
 RecipeError::RecipeError(std::vector<std::string> messages)
     : std::runtime_error(join_lines(messages)), messages_(std::move(messages)) {}
 
-Recipe load_recipe(const std::string& path, const std::vector<std::string>& overrides) {
+Recipe load_recipe(const std::string& path, const std::vector<std::string>& overrides, const Recipe* known) {
   const toml::table doc = read_document(path);
   Diagnostics diag(path);
   Collected collected;
@@ -376,7 +382,7 @@ Recipe load_recipe(const std::string& path, const std::vector<std::string>& over
   if (recipe.kind == RecipeKind::Impact) {
     recipe.material.projectile.mu = recipe.ball_mu;
     recipe.bed_recipe = resolve_bed_recipe(recipe);
-    recipe.loaded_bed = load_bed(recipe);
+    recipe.loaded_bed = known && same_bed(*known, recipe) ? known->loaded_bed : load_bed(recipe);
   }
   check_structure(collected, recipe, diag);
   check_rules(collected, recipe, failed, diag);

@@ -130,7 +130,11 @@ class RecipeError : public std::runtime_error {
 // the command line (--set bed.n_grains=500); the value is read as TOML, and
 // as a plain string if it is not valid TOML (--set bed.insertion=random).
 // Throws RecipeError listing every problem found.
-Recipe load_recipe(const std::string& path, const std::vector<std::string>& overrides = {});
+// `known`: an impact recipe loaded before (a sweep's, when loading one of its
+// points); if this recipe strikes the same bed (the same bed_recipe and
+// bed_set), it shares that recipe's loaded bed instead of reading it again.
+Recipe load_recipe(const std::string& path, const std::vector<std::string>& overrides = {},
+                   const Recipe* known = nullptr);
 
 // Every key with its value, defaults filled in, grouped by section, each line
 // commented with its unit. load_recipe reads it back to an identical Recipe.
