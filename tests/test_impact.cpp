@@ -1,11 +1,13 @@
 // Impacts on a small prepared bed (issue 4): the ledger closes to 1% of the
 // released energy, the depth is deterministic, the shares sum to one, friction
-// off leaves the friction channels exactly empty, and a ball released at rest
-// sinks to a positive depth.
+// off leaves the friction channels exactly empty, a ball released at rest
+// sinks to a positive depth, and a world not made for the impact is refused.
+// Each drop starts from the bed's stored state, as a `crater run` does.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 #include "sim/protocols/bed_preparation.hpp"
 #include "sim/protocols/impact.hpp"
@@ -27,21 +29,21 @@ const World& small_bed() {
   return bed;
 }
 
+// The bed's state in the impact's world (impact_world), as the runner makes it.
 ImpactResult drop(double v0, double mu, bool friction = true) {
-  World w = small_bed();
+  const World& bed = small_bed();
   Material m;
   m.grain.mu = mu;
   m.projectile = m.grain;
-  w.set_material(m);
-  Effects e = w.config().effects;
+  Effects e = bed.config().effects;
   e.friction = friction;
-  w.set_effects(e);
   ImpactSpec spec;
   spec.diameter = 8.0;
   spec.density_ratio = 2.0;
   spec.v0 = v0;
   ImpactControl control;
   control.max_time = 25.0;
+  World w = impact_world(bed.state(), bed.config().box, m, e, control);
   return run_impact(w, spec, control);
 }
 
@@ -109,4 +111,19 @@ TEST(Impact, FasterBallGoesDeeperAndRaisesARim) {
   EXPECT_GT(fast.depth, slow.depth);
   EXPECT_GT(fast.crater.rim_height, 0.0);
   EXPECT_GT(fast.crater.width, 8.0);  // the rims stand outside the ball
+}
+
+TEST(Impact, RefusesAWorldNotMadeForTheImpact) {
+  ImpactSpec spec;
+  spec.diameter = 8.0;
+  ImpactControl control;
+  World no_ledger = small_bed();  // as bed preparation leaves it: the ledger off
+  ASSERT_FALSE(no_ledger.config().effects.energy_ledger);
+  EXPECT_THROW(run_impact(no_ledger, spec, control), std::invalid_argument);
+  const World& bed = small_bed();
+  World w = impact_world(bed.state(), bed.config().box, Material{}, Effects{}, control);
+  EXPECT_TRUE(w.config().effects.energy_ledger);
+  control.dt = 0.5 * w.dt();
+  EXPECT_THROW(run_impact(w, spec, control), std::invalid_argument);
+  EXPECT_EQ(w.particles().size(), bed.particles().size()) << "a refused world is left as it was";
 }

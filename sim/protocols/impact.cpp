@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
+#include <stdexcept>
 
 #include "sim/protocols/bed_preparation.hpp"
 #include "sim/protocols/surface.hpp"
@@ -109,6 +111,22 @@ CraterShape crater_shape(const SurfaceProfile& before, const SurfaceProfile& aft
   return c;
 }
 
+// run_impact takes the world as impact_world_config made it; a world that
+// differs was made some other way, and quietly fixing it would hide that.
+void require_impact_world(const World& w, const ImpactControl& control) {
+  if (!w.config().effects.energy_ledger)
+    throw std::invalid_argument(
+        "run_impact: the world's energy ledger is off; an impact reads energy.csv and E0 from it "
+        "(make the world with impact_world)");
+  if (w.dt() != control.dt) {
+    std::ostringstream text;
+    text.precision(17);
+    text << "run_impact: the world's time step " << w.dt() << " is not the impact's dt " << control.dt
+         << " (make the world with impact_world)";
+    throw std::invalid_argument(text.str());
+  }
+}
+
 }  // namespace
 
 double touching_height(const World& world, double x, double R) {
@@ -123,13 +141,28 @@ double touching_height(const World& world, double x, double R) {
   return y;
 }
 
+WorldConfig impact_world_config(const Box& box, const Material& material, const Effects& effects,
+                                const ImpactControl& control) {
+  WorldConfig cfg;
+  cfg.box = box;
+  cfg.material = material;
+  cfg.effects = effects;
+  cfg.effects.energy_ledger = true;  // energy.csv, the shares and E0 come from the ledger
+  cfg.dt = control.dt;
+  return cfg;
+}
+
+World impact_world(const WorldState& bed, const Box& box, const Material& material, const Effects& effects,
+                   const ImpactControl& control) {
+  World world(impact_world_config(box, material, effects, control));
+  world.restore(bed);
+  return world;
+}
+
 ImpactResult run_impact(World& w, const ImpactSpec& spec, const ImpactControl& control,
                         const ImpactObserver& observer, const SampleHook& on_sample) {
+  require_impact_world(w, control);
   ImpactResult r;
-  Effects effects = w.config().effects;
-  effects.energy_ledger = true;
-  w.set_effects(effects);
-  w.set_time_step(control.dt);
   const Box& box = w.config().box;
   const double g = w.config().gravity;
   {

@@ -86,13 +86,25 @@ struct ImpactResult {
 // Called every few samples with the time since release, s and ṡ; return
 // false to stop.
 using ImpactObserver = std::function<bool(const World& world, double t, double s, double s_dot)>;
-
-// Places the ball in `world` (a prepared bed, already configured with the
-// impact's material, effects and dt), runs to rest and measures. The ledger
-// is switched on.
 // Called after every sample with the time since release (frame capture).
 using SampleHook = std::function<void(const World& world, double t)>;
 
+// The configuration of the world an impact runs in, decided here and only
+// here: the bed's box, the impact's material and effects, control.dt, and the
+// energy ledger on whatever the effects say, because energy.csv, the shares
+// and the E0 accounting are all read from the ledger.
+WorldConfig impact_world_config(const Box& box, const Material& material, const Effects& effects,
+                                const ImpactControl& control);
+
+// A world ready for run_impact: a prepared bed's state (particles, springs,
+// clock) in impact_world_config.
+World impact_world(const WorldState& bed, const Box& box, const Material& material, const Effects& effects,
+                   const ImpactControl& control);
+
+// Places the ball in `world` (a prepared bed, as impact_world makes it), runs
+// to rest and measures. The world is used as given: one whose ledger is off
+// or whose dt is not control.dt is refused with std::invalid_argument rather
+// than reconfigured behind its maker's back.
 ImpactResult run_impact(World& world, const ImpactSpec& spec, const ImpactControl& control,
                         const ImpactObserver& observer = {}, const SampleHook& on_sample = {});
 

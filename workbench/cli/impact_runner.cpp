@@ -88,7 +88,7 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
   const sim::BedFile bed = obtain_bed(bed_recipe, cache_dir, &from_cache, &out.interrupted);
   if (out.interrupted) return out;
 
-  sim::World world = world_from_bed(bed, r.material, r.effects, r.run.dt);
+  sim::World world = sim::impact_world(bed.state, bed.box, r.material, r.effects, r.run);
   std::fprintf(stderr, "impact: D_b = %g, rho_b/rho_g = %g, v0 = %g, mu = %g (ball-grain %g)\n",
                r.impact.diameter, r.impact.density_ratio, r.impact.v0, r.material.grain.mu,
                r.material.projectile.mu);
