@@ -20,6 +20,7 @@ add_library(crater_cli
   cli/impact_runner.cpp
   cli/result_row.cpp
   cli/sweep_runner.cpp
+  cli/sweep_folder.cpp
   cli/frame_capture.cpp
   cli/poncelet_runner.cpp
   cli/recipe_list.cpp

@@ -14,7 +14,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <deque>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <set>
@@ -27,6 +26,7 @@
 #include "workbench/cli/progress.hpp"
 #include "workbench/cli/result_row.hpp"
 #include "workbench/cli/sweep_charts.hpp"
+#include "workbench/cli/sweep_folder.hpp"
 
 extern char** environ;
 
@@ -37,22 +37,6 @@ namespace fs = std::filesystem;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return {};
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty()) out.push_back(line);
-  return out;
-}
 
 double elapsed_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -113,21 +97,6 @@ PointsTable read_points(const fs::path& dir) {
     t.labels.push_back(lines[i].substr(a + 1, b == std::string::npos ? std::string::npos : b - a - 1));
   }
   return t;
-}
-
-// A run folder with its result written (result.csv and summary.json come last).
-bool run_finished(const fs::path& run) {
-  return fs::exists(run / "result.csv") && fs::exists(run / "summary.json");
-}
-
-// The result row of a finished run; throws if it was written by another
-// version of crater (other columns).
-std::string result_line(const fs::path& run) {
-  const auto lines = lines_of(read_text(run / "result.csv"));
-  if (lines.size() != 2 || lines[0] != result_header())
-    throw OutputError((run / "result.csv").string() +
-                      ": not a result of this version of crater (other columns); delete the run folder to rerun it");
-  return lines[1];
 }
 
 // results.csv: points.csv's columns then result.csv's, for the points `want`

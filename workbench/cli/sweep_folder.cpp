@@ -1,0 +1,41 @@
+#include "workbench/cli/sweep_folder.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "workbench/cli/atomic_file.hpp"
+#include "workbench/cli/result_row.hpp"
+
+namespace crater::cli {
+
+namespace fs = std::filesystem;
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return {};
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) out.push_back(line);
+  return out;
+}
+
+bool run_finished(const fs::path& run) {
+  return fs::exists(run / "result.csv") && fs::exists(run / "summary.json");
+}
+
+std::string result_line(const fs::path& run) {
+  const auto lines = lines_of(read_text(run / "result.csv"));
+  if (lines.size() != 2 || lines[0] != result_header())
+    throw OutputError((run / "result.csv").string() +
+                      ": not a result of this version of crater (other columns); delete the run folder to rerun it");
+  return lines[1];
+}
+
+}  // namespace crater::cli
