@@ -21,6 +21,7 @@ add_library(crater_cli
   cli/result_row.cpp
   cli/sweep_runner.cpp
   cli/sweep_folder.cpp
+  cli/sweep_children.cpp
   cli/frame_capture.cpp
   cli/poncelet_runner.cpp
   cli/recipe_list.cpp
