@@ -124,6 +124,98 @@ std::string chart_of(const fs::path& dir) {
   }
 }
 
+// ---- The steps of a sweep (run_sweep) -------------------------------------------
+
+// Every point is checked before anything runs: a bad value in the last row
+// should not surface an hour in. Throws RecipeError listing every problem.
+std::vector<recipe::Recipe> load_points(const recipe::Recipe& r, const SweepOptions& o) {
+  std::vector<recipe::Recipe> points;
+  std::vector<std::string> problems;
+  for (std::size_t i = 0; i < r.sweep.points.size(); ++i) {
+    try {
+      points.push_back(load_sweep_point(r, o.sets, i));
+    } catch (const recipe::RecipeError& e) {
+      problems.insert(problems.end(), e.messages().begin(), e.messages().end());
+    }
+  }
+  if (!problems.empty()) throw recipe::RecipeError(std::move(problems));
+  return points;
+}
+
+// The sweep's definition, written before any run: points.csv and sweep.toml.
+void open_sweep_folder(const fs::path& dir, const recipe::Recipe& r, const std::vector<recipe::Recipe>& points) {
+  ensure_writable_dir(dir);
+  write_text_atomic(dir / "points.csv", points_csv(r.sweep, points));
+  write_text_atomic(dir / "sweep.toml", sweep_toml(r));
+}
+
+// --shard i/N: this process runs the points with index % N == i - 1.
+bool in_shard(std::size_t index, const SweepOptions& o) { return static_cast<int>(index % o.shards) == o.shard - 1; }
+
+// A run is reused only if it finished, ran exactly this point's recipe, and
+// wrote the columns this version writes (an older crater's run is run again).
+bool reusable(const fs::path& run, const recipe::Recipe& point) {
+  const auto result = lines_of(read_text(run / "result.csv"));
+  return run_finished(run) && read_text(run / "recipe.resolved.toml") == recipe::resolved_toml(point) &&
+         !result.empty() && result.front() == result_header();
+}
+
+// The points of this shard still to run, in order; counts the shard's runs
+// and those reused into `out`, and says so.
+std::deque<std::size_t> plan_runs(const recipe::Recipe& r, const std::vector<recipe::Recipe>& points,
+                                  const fs::path& dir, const SweepOptions& o, SweepOutcome& out) {
+  std::deque<std::size_t> queue;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!in_shard(i, o)) continue;
+    ++out.in_shard;
+    if (reusable(dir / "runs" / r.sweep.points[i].label, points[i]))
+      ++out.reused;
+    else
+      queue.push_back(i);
+  }
+  std::fprintf(stderr, "sweep: %zu runs%s: %zu finished before, %zu to run, %d at a time -> %s\n", out.in_shard,
+               o.shards > 1 ? fmt::format(" (shard {}/{} of {})", o.shard, o.shards, out.points).c_str() : "",
+               out.reused, queue.size(), o.jobs, dir.c_str());
+  return queue;
+}
+
+// The beds of the queued runs, each prepared once here so no two runs
+// prepare the same one. Returns false if the user stopped a preparation.
+bool prepare_beds(const std::vector<recipe::Recipe>& points, const std::deque<std::size_t>& queue,
+                  const fs::path& cache_dir) {
+  std::set<std::string> beds;
+  for (std::size_t i : queue) {
+    const recipe::Recipe& bed = recipe::bed_of(points[i]);
+    if (!beds.insert(bed_cache_key(bed)).second) continue;
+    bool from_cache = false, interrupted = false;
+    obtain_bed(bed, cache_dir, &from_cache, &interrupted);
+    if (interrupted) return false;
+  }
+  return true;
+}
+
+// results.csv (or this shard's share) from every finished run of the shard,
+// the closing report, and the chart once the whole sweep is there.
+void gather_results(const recipe::Recipe& r, const fs::path& dir, const SweepOptions& o,
+                    SweepClock::time_point start, SweepOutcome& out) {
+  std::vector<std::string> missing;
+  const std::string csv = gather(read_points(dir), {dir}, [&](std::size_t i) { return in_shard(i, o); }, missing);
+  const std::string results_name =
+      o.shards > 1 ? fmt::format("results-shard-{}-of-{}.csv", o.shard, o.shards) : std::string("results.csv");
+  write_text_atomic(dir / results_name, csv);
+  out.complete = missing.empty();
+  out.wall_seconds = elapsed_since(start);
+  std::fprintf(stderr, "sweep: %zu of %zu runs finished (%zu reused, %zu ran now, %zu failed) in %s wall -> %s\n",
+               out.in_shard - missing.size(), out.in_shard, out.reused, out.ran, out.failed,
+               clock_text(out.wall_seconds).c_str(), (dir / results_name).c_str());
+  if (!out.complete)
+    std::fprintf(stderr, "sweep: %zu run(s) missing; run the same command again to resume\n", missing.size());
+  else if (o.shards == 1)
+    draw_chart(r.sweep.chart, dir);
+  else
+    std::fprintf(stderr, "sweep: shard done; gather all shards with `crater merge`\n");
+}
+
 }  // namespace
 
 std::pair<int, int> parse_shard(const std::string& text) {
@@ -162,71 +254,13 @@ SweepOutcome run_sweep(const recipe::Recipe& r, const fs::path& dir, const Sweep
   const auto start = SweepClock::now();
   SweepOutcome out;
   out.points = r.sweep.points.size();
-
-  // Every point is checked before anything runs: a bad value in the last
-  // row should not surface an hour in.
-  std::vector<recipe::Recipe> points;
-  std::vector<std::string> problems;
-  for (std::size_t i = 0; i < out.points; ++i) {
-    try {
-      points.push_back(load_sweep_point(r, o.sets, i));
-    } catch (const recipe::RecipeError& e) {
-      problems.insert(problems.end(), e.messages().begin(), e.messages().end());
-    }
-  }
-  if (!problems.empty()) throw recipe::RecipeError(std::move(problems));
-
-  ensure_writable_dir(dir);
-  write_text_atomic(dir / "points.csv", points_csv(r.sweep, points));
-  write_text_atomic(dir / "sweep.toml", sweep_toml(r));
-
-  const auto in_shard = [&](std::size_t i) { return static_cast<int>(i % o.shards) == o.shard - 1; };
-  std::deque<std::size_t> queue;
-  for (std::size_t i = 0; i < out.points; ++i) {
-    if (!in_shard(i)) continue;
-    ++out.in_shard;
-    const fs::path run = dir / "runs" / r.sweep.points[i].label;
-    // Reused only if it finished, ran exactly this point's recipe, and wrote
-    // the columns this version writes (an older crater's run is run again).
-    const auto result = lines_of(read_text(run / "result.csv"));
-    if (run_finished(run) && read_text(run / "recipe.resolved.toml") == recipe::resolved_toml(points[i]) &&
-        !result.empty() && result.front() == result_header())
-      ++out.reused;
-    else
-      queue.push_back(i);
-  }
-  std::fprintf(stderr, "sweep: %zu runs%s: %zu finished before, %zu to run, %d at a time -> %s\n", out.in_shard,
-               o.shards > 1 ? fmt::format(" (shard {}/{} of {})", o.shard, o.shards, out.points).c_str() : "",
-               out.reused, queue.size(), o.jobs, dir.c_str());
-
-  // The beds, each prepared once here so no two runs prepare the same one.
-  std::set<std::string> beds;
-  for (std::size_t i : queue) {
-    const recipe::Recipe& bed = recipe::bed_of(points[i]);
-    if (!beds.insert(bed_cache_key(bed)).second) continue;
-    bool from_cache = false;
-    obtain_bed(bed, o.cache_dir, &from_cache, &out.interrupted);
-    if (out.interrupted) return out;
-  }
-
+  const std::vector<recipe::Recipe> points = load_points(r, o);
+  open_sweep_folder(dir, r, points);
+  std::deque<std::size_t> queue = plan_runs(r, points, dir, o, out);
+  out.interrupted = !prepare_beds(points, queue, o.cache_dir);
+  if (out.interrupted) return out;
   run_children(std::move(queue), r.sweep.points, dir, o, start, out);
-
-  std::vector<std::string> missing;
-  const std::string csv = gather(read_points(dir), {dir}, in_shard, missing);
-  const std::string results_name =
-      o.shards > 1 ? fmt::format("results-shard-{}-of-{}.csv", o.shard, o.shards) : std::string("results.csv");
-  write_text_atomic(dir / results_name, csv);
-  out.complete = missing.empty();
-  out.wall_seconds = elapsed_since(start);
-  std::fprintf(stderr, "sweep: %zu of %zu runs finished (%zu reused, %zu ran now, %zu failed) in %s wall -> %s\n",
-               out.in_shard - missing.size(), out.in_shard, out.reused, out.ran, out.failed,
-               clock_text(out.wall_seconds).c_str(), (dir / results_name).c_str());
-  if (!out.complete)
-    std::fprintf(stderr, "sweep: %zu run(s) missing; run the same command again to resume\n", missing.size());
-  else if (o.shards == 1)
-    draw_chart(r.sweep.chart, dir);
-  else
-    std::fprintf(stderr, "sweep: shard done; gather all shards with `crater merge`\n");
+  gather_results(r, dir, o, start, out);
   return out;
 }
 
