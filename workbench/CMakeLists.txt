@@ -5,6 +5,7 @@ find_package(fmt REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 
 add_library(crater_recipe
+  recipe/recipe_kind.cpp
   recipe/schema.cpp
   recipe/recipe.cpp
   recipe/sweep.cpp
@@ -39,6 +40,8 @@ add_library(crater_cli
   cli/impact_runner.cpp
   cli/result_row.cpp
   cli/sweep_runner.cpp
+  cli/sweep_folder.cpp
+  cli/sweep_children.cpp
   cli/frame_capture.cpp
   cli/poncelet_runner.cpp
   cli/recipe_list.cpp

@@ -44,8 +44,9 @@ std::string profile_csv(const sim::BedDiagnostics& d) {
 std::string bed_cache_key(const recipe::Recipe& r) {
   recipe::Recipe shape = r;
   shape.name = "bed";
-  shape.description.clear();
-  shape.progress_interval = 5.0;
+  // The keys that do not shape the bed take the schema's defaults, so recipes
+  // of one bed that differ only in them share a cache entry.
+  for (const char* key : {"description", "output.progress_interval"}) recipe::reset_to_default(shape, key);
   shape.path.clear();
   return sim::content_hash(recipe::resolved_toml(shape));
 }
@@ -130,7 +131,7 @@ BedRunResult run_bed_recipe(const recipe::Recipe& r, const fs::path& run_dir,
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   files::JsonObject summary;
-  summary.add("recipe", r.name).add("kind", r.kind).add("status", "completed");
+  summary.add("recipe", r.name).add("kind", to_string(r.kind)).add("status", "completed");
   summary.add("bed", diagnostics_json(d));
   summary.add("from_cache", result.from_cache)
       .add("bed_cache_key", bed_cache_key(r))

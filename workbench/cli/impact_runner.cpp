@@ -32,12 +32,12 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
   open_run_folder(run_dir, r);
   const auto start = std::chrono::steady_clock::now();
 
-  const recipe::Recipe bed_recipe = recipe::load_bed_recipe(r);
+  const recipe::Recipe& bed_recipe = recipe::bed_of(r);
   bool from_cache = false;
   const sim::BedFile bed = obtain_bed(bed_recipe, cache_dir, &from_cache, &out.interrupted);
   if (out.interrupted) return out;
 
-  sim::World world = world_from_bed(bed, r.material, r.effects, r.run.dt);
+  sim::World world = sim::impact_world(bed.state, bed.box, r.material, r.effects, r.run);
   std::fprintf(stderr, "impact: D_b = %g, rho_b/rho_g = %g, v0 = %g, mu = %g (ball-grain %g)\n",
                r.impact.diameter, r.impact.density_ratio, r.impact.v0, r.material.grain.mu,
                r.material.projectile.mu);
@@ -86,7 +86,7 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
       .add("bulk_density", res.bed_density);
 
   files::JsonObject summary;
-  summary.add("recipe", r.name).add("kind", r.kind).add("status", "completed");
+  summary.add("recipe", r.name).add("kind", to_string(r.kind)).add("status", "completed");
   summary.add("ended", res.at_rest ? "at_rest" : "max_time")
       .add("depth", res.depth)
       .add("H", res.H)

@@ -1,70 +1,31 @@
 #include "workbench/cli/sweep_runner.hpp"
 
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <toml++/toml.h>
-#include <unistd.h>
 
-#include <cerrno>
-#include <chrono>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <deque>
-#include <fstream>
 #include <functional>
-#include <map>
 #include <set>
-#include <sstream>
 #include <stdexcept>
-#include <thread>
+#include <utility>
 
 #include "sim/io/atomic_file.hpp"
 #include "workbench/cli/bed_runner.hpp"
-#include "workbench/cli/progress.hpp"
 #include "workbench/cli/result_row.hpp"
+#include "workbench/cli/sweep_children.hpp"
+#include "workbench/cli/sweep_clock.hpp"
+#include "workbench/cli/sweep_folder.hpp"
 #include "workbench/figures/depth_scaling.hpp"
 #include "workbench/figures/penetration.hpp"
 #include "workbench/figures/zero_velocity.hpp"
 #include "workbench/files/output_folder.hpp"
-
-extern char** environ;
 
 namespace crater::cli {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return {};
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty()) out.push_back(line);
-  return out;
-}
-
-double elapsed_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-std::string clock_text(double seconds) {
-  const auto s = static_cast<long>(seconds);
-  return fmt::format("{}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60);
-}
 
 // A value as a CSV cell: strings bare, commas (never in a number) replaced.
 std::string cell(const recipe::Value& v) {
@@ -79,7 +40,7 @@ std::string cell(const recipe::Value& v) {
 recipe::Value resolved_value(const recipe::Recipe& point, const std::string& path) {
   const recipe::KeySpec& key = *recipe::find_key(path);
   const auto section = recipe::find_section(key.section());
-  if (section && !section->used_by("impact")) return key.get(recipe::load_bed_recipe(point));
+  if (section && !section->used_by(recipe::RecipeKind::Impact)) return key.get(recipe::bed_of(point));
   return key.get(point);
 }
 
@@ -116,21 +77,6 @@ PointsTable read_points(const fs::path& dir) {
     t.labels.push_back(lines[i].substr(a + 1, b == std::string::npos ? std::string::npos : b - a - 1));
   }
   return t;
-}
-
-// A run folder with its result written (result.csv and summary.json come last).
-bool run_finished(const fs::path& run) {
-  return fs::exists(run / "result.csv") && fs::exists(run / "summary.json");
-}
-
-// The result row of a finished run; throws if it was written by another
-// version of crater (other columns).
-std::string result_line(const fs::path& run) {
-  const auto lines = lines_of(read_text(run / "result.csv"));
-  if (lines.size() != 2 || lines[0] != result_header())
-    throw files::OutputError((run / "result.csv").string() +
-                      ": not a result of this version of crater (other columns); delete the run folder to rerun it");
-  return lines[1];
 }
 
 // results.csv: points.csv's columns then result.csv's, for the points `want`
@@ -181,53 +127,96 @@ std::string chart_of(const fs::path& dir) {
   }
 }
 
-// ---- Child processes ----------------------------------------------------------
+// ---- The steps of a sweep (run_sweep) -------------------------------------------
 
-// Starts `crater run RECIPE --point K --out RUN` with its output in RUN/log.txt,
-// in a process group of its own: a Ctrl-C reaches the sweep, which passes it
-// on once, so each run stops cleanly instead of being killed by a second one.
-pid_t spawn_point(const std::string& exe, const SweepOptions& o, std::size_t index, const fs::path& run) {
-  fs::create_directories(run);
-  std::vector<std::string> args = {exe, "run", o.recipe_path, "--point", std::to_string(index), "--out", run.string()};
-  for (const auto& s : o.sets) args.insert(args.end(), {"--set", s});
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-
-  const std::string log = (run / "log.txt").string();
-  posix_spawn_file_actions_t files;
-  posix_spawn_file_actions_init(&files);
-  posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&files, STDOUT_FILENO, STDERR_FILENO);
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
-  posix_spawnattr_setpgroup(&attr, 0);
-  pid_t pid = -1;
-  const int err = posix_spawn(&pid, exe.c_str(), &files, &attr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&files);
-  posix_spawnattr_destroy(&attr);
-  if (err != 0) throw std::runtime_error(fmt::format("cannot start {}: {}", exe, std::strerror(err)));
-  return pid;
+// Every point is checked before anything runs: a bad value in the last row
+// should not surface an hour in. Throws RecipeError listing every problem.
+std::vector<recipe::Recipe> load_points(const recipe::Recipe& r, const SweepOptions& o) {
+  std::vector<recipe::Recipe> points;
+  std::vector<std::string> problems;
+  for (std::size_t i = 0; i < r.sweep.points.size(); ++i) {
+    try {
+      points.push_back(load_sweep_point(r, o.sets, i));
+    } catch (const recipe::RecipeError& e) {
+      problems.insert(problems.end(), e.messages().begin(), e.messages().end());
+    }
+  }
+  if (!problems.empty()) throw recipe::RecipeError(std::move(problems));
+  return points;
 }
 
-std::string tail_of(const fs::path& file, std::size_t n) {
-  const auto lines = lines_of(read_text(file));
-  std::string out;
-  for (std::size_t i = lines.size() > n ? lines.size() - n : 0; i < lines.size(); ++i) out += "    " + lines[i] + "\n";
-  return out;
+// The sweep's definition, written before any run: points.csv and sweep.toml.
+void open_sweep_folder(const fs::path& dir, const recipe::Recipe& r, const std::vector<recipe::Recipe>& points) {
+  files::ensure_writable_dir(dir);
+  sim::write_file_atomic(dir / "points.csv", points_csv(r.sweep, points));
+  sim::write_file_atomic(dir / "sweep.toml", sweep_toml(r));
 }
 
-// "d = 12.3, H = 40.1, at rest, 83 s" from a finished run's result row.
-std::string result_brief(const fs::path& run) {
-  std::vector<std::string> names, values;
-  std::istringstream h(result_header()), v(result_line(run));
-  for (std::string s; std::getline(h, s, ',');) names.push_back(s);
-  for (std::string s; std::getline(v, s, ',');) values.push_back(s);
-  std::map<std::string, std::string> m;
-  for (std::size_t i = 0; i < names.size() && i < values.size(); ++i) m[names[i]] = values[i];
-  return fmt::format("d = {:.2f}, H = {:.1f}, {}, {:.0f} s wall", std::stod(m["depth"]), std::stod(m["H"]),
-                     m["at_rest"] == "1" ? "at rest" : "NOT at rest (max_time)", std::stod(m["wall_seconds"]));
+// --shard i/N: this process runs the points with index % N == i - 1.
+bool in_shard(std::size_t index, const SweepOptions& o) { return static_cast<int>(index % o.shards) == o.shard - 1; }
+
+// A run is reused only if it finished, ran exactly this point's recipe, and
+// wrote the columns this version writes (an older crater's run is run again).
+bool reusable(const fs::path& run, const recipe::Recipe& point) {
+  const auto result = lines_of(read_text(run / "result.csv"));
+  return run_finished(run) && read_text(run / "recipe.resolved.toml") == recipe::resolved_toml(point) &&
+         !result.empty() && result.front() == result_header();
+}
+
+// The points of this shard still to run, in order; counts the shard's runs
+// and those reused into `out`, and says so.
+std::deque<std::size_t> plan_runs(const recipe::Recipe& r, const std::vector<recipe::Recipe>& points,
+                                  const fs::path& dir, const SweepOptions& o, SweepOutcome& out) {
+  std::deque<std::size_t> queue;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!in_shard(i, o)) continue;
+    ++out.in_shard;
+    if (reusable(dir / "runs" / r.sweep.points[i].label, points[i]))
+      ++out.reused;
+    else
+      queue.push_back(i);
+  }
+  std::fprintf(stderr, "sweep: %zu runs%s: %zu finished before, %zu to run, %d at a time -> %s\n", out.in_shard,
+               o.shards > 1 ? fmt::format(" (shard {}/{} of {})", o.shard, o.shards, out.points).c_str() : "",
+               out.reused, queue.size(), o.jobs, dir.c_str());
+  return queue;
+}
+
+// The beds of the queued runs, each prepared once here so no two runs
+// prepare the same one. Returns false if the user stopped a preparation.
+bool prepare_beds(const std::vector<recipe::Recipe>& points, const std::deque<std::size_t>& queue,
+                  const fs::path& cache_dir) {
+  std::set<std::string> beds;
+  for (std::size_t i : queue) {
+    const recipe::Recipe& bed = recipe::bed_of(points[i]);
+    if (!beds.insert(bed_cache_key(bed)).second) continue;
+    bool from_cache = false, interrupted = false;
+    obtain_bed(bed, cache_dir, &from_cache, &interrupted);
+    if (interrupted) return false;
+  }
+  return true;
+}
+
+// results.csv (or this shard's share) from every finished run of the shard,
+// the closing report, and the chart once the whole sweep is there.
+void gather_results(const recipe::Recipe& r, const fs::path& dir, const SweepOptions& o,
+                    SweepClock::time_point start, SweepOutcome& out) {
+  std::vector<std::string> missing;
+  const std::string csv = gather(read_points(dir), {dir}, [&](std::size_t i) { return in_shard(i, o); }, missing);
+  const std::string results_name =
+      o.shards > 1 ? fmt::format("results-shard-{}-of-{}.csv", o.shard, o.shards) : std::string("results.csv");
+  sim::write_file_atomic(dir / results_name, csv);
+  out.complete = missing.empty();
+  out.wall_seconds = elapsed_since(start);
+  std::fprintf(stderr, "sweep: %zu of %zu runs finished (%zu reused, %zu ran now, %zu failed) in %s wall -> %s\n",
+               out.in_shard - missing.size(), out.in_shard, out.reused, out.ran, out.failed,
+               clock_text(out.wall_seconds).c_str(), (dir / results_name).c_str());
+  if (!out.complete)
+    std::fprintf(stderr, "sweep: %zu run(s) missing; run the same command again to resume\n", missing.size());
+  else if (o.shards == 1)
+    draw_chart(r.sweep.chart, dir);
+  else
+    std::fprintf(stderr, "sweep: shard done; gather all shards with `crater merge`\n");
 }
 
 }  // namespace
@@ -256,7 +245,7 @@ recipe::Recipe load_sweep_point(const recipe::Recipe& sweep, const std::vector<s
   const recipe::SweepPoint& p = sweep.sweep.points[index];
   all.insert(all.end(), p.overrides.begin(), p.overrides.end());
   try {
-    return recipe::load_recipe(sweep.path, all);
+    return recipe::load_recipe(sweep.path, all, &sweep);  // a point of an unswept bed shares the sweep's
   } catch (const recipe::RecipeError& e) {
     std::vector<std::string> messages;
     for (const auto& m : e.messages()) messages.push_back(fmt::format("run {} ({}): {}", index, p.label, m));
@@ -265,121 +254,16 @@ recipe::Recipe load_sweep_point(const recipe::Recipe& sweep, const std::vector<s
 }
 
 SweepOutcome run_sweep(const recipe::Recipe& r, const fs::path& dir, const SweepOptions& o) {
-  const auto start = Clock::now();
+  const auto start = SweepClock::now();
   SweepOutcome out;
   out.points = r.sweep.points.size();
-
-  // Every point is checked before anything runs: a bad value in the last
-  // row should not surface an hour in.
-  std::vector<recipe::Recipe> points;
-  std::vector<std::string> problems;
-  for (std::size_t i = 0; i < out.points; ++i) {
-    try {
-      points.push_back(load_sweep_point(r, o.sets, i));
-    } catch (const recipe::RecipeError& e) {
-      problems.insert(problems.end(), e.messages().begin(), e.messages().end());
-    }
-  }
-  if (!problems.empty()) throw recipe::RecipeError(std::move(problems));
-
-  files::ensure_writable_dir(dir);
-  sim::write_file_atomic(dir / "points.csv", points_csv(r.sweep, points));
-  sim::write_file_atomic(dir / "sweep.toml", sweep_toml(r));
-
-  const auto in_shard = [&](std::size_t i) { return static_cast<int>(i % o.shards) == o.shard - 1; };
-  std::deque<std::size_t> queue;
-  for (std::size_t i = 0; i < out.points; ++i) {
-    if (!in_shard(i)) continue;
-    ++out.in_shard;
-    const fs::path run = dir / "runs" / r.sweep.points[i].label;
-    // Reused only if it finished, ran exactly this point's recipe, and wrote
-    // the columns this version writes (an older crater's run is run again).
-    const auto result = lines_of(read_text(run / "result.csv"));
-    if (run_finished(run) && read_text(run / "recipe.resolved.toml") == recipe::resolved_toml(points[i]) &&
-        !result.empty() && result.front() == result_header())
-      ++out.reused;
-    else
-      queue.push_back(i);
-  }
-  std::fprintf(stderr, "sweep: %zu runs%s: %zu finished before, %zu to run, %d at a time -> %s\n", out.in_shard,
-               o.shards > 1 ? fmt::format(" (shard {}/{} of {})", o.shard, o.shards, out.points).c_str() : "",
-               out.reused, queue.size(), o.jobs, dir.c_str());
-
-  // The beds, each prepared once here so no two runs prepare the same one.
-  std::set<std::string> beds;
-  for (std::size_t i : queue) {
-    const recipe::Recipe bed = recipe::load_bed_recipe(points[i]);
-    if (!beds.insert(bed_cache_key(bed)).second) continue;
-    bool from_cache = false;
-    obtain_bed(bed, o.cache_dir, &from_cache, &out.interrupted);
-    if (out.interrupted) return out;
-  }
-
-  ::setenv("CRATER_CACHE", o.cache_dir.c_str(), 1);
-  const std::string exe = fs::read_symlink("/proc/self/exe").string();
-  std::map<pid_t, std::size_t> running;
-  const std::size_t to_run = queue.size();
-  std::size_t ended = 0;
-  while (!queue.empty() || !running.empty()) {
-    if (interrupt_requested() && !out.interrupted) {
-      out.interrupted = true;
-      std::fprintf(stderr, "sweep: stopping; waiting for %zu running run(s) to stop cleanly\n", running.size());
-      for (const auto& [pid, i] : running) ::kill(pid, SIGINT);
-      queue.clear();
-    }
-    while (!out.interrupted && static_cast<int>(running.size()) < o.jobs && !queue.empty()) {
-      const std::size_t i = queue.front();
-      queue.pop_front();
-      running[spawn_point(exe, o, i, dir / "runs" / r.sweep.points[i].label)] = i;
-    }
-    int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
-    if (pid == 0 || (pid < 0 && errno == EINTR)) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      continue;
-    }
-    if (pid < 0) throw std::runtime_error(fmt::format("waiting for the runs: {}", std::strerror(errno)));
-    const auto it = running.find(pid);
-    if (it == running.end()) continue;
-    const std::size_t i = it->second;
-    running.erase(it);
-    ++ended;
-    const std::string& label = r.sweep.points[i].label;
-    const fs::path run = dir / "runs" / label;
-    const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && run_finished(run);
-    if (ok) {
-      ++out.ran;
-      const double wall = elapsed_since(start);
-      const double eta = wall / static_cast<double>(ended) * static_cast<double>(to_run - ended);
-      std::fprintf(stderr, "sweep: [%zu/%zu] %s: %s   elapsed %s, ETA %s\n", out.reused + out.ran, out.in_shard,
-                   label.c_str(), result_brief(run).c_str(), clock_text(wall).c_str(), clock_text(eta).c_str());
-    } else if (out.interrupted) {
-      std::fprintf(stderr, "sweep: %s stopped; it will rerun on resume\n", label.c_str());
-    } else {
-      ++out.failed;
-      std::fprintf(stderr, "sweep: %s FAILED (%s); last lines of %s:\n%s", label.c_str(),
-                   WIFEXITED(status) ? fmt::format("exit {}", WEXITSTATUS(status)).c_str()
-                                     : fmt::format("signal {}", WTERMSIG(status)).c_str(),
-                   (run / "log.txt").c_str(), tail_of(run / "log.txt", 5).c_str());
-    }
-  }
-
-  std::vector<std::string> missing;
-  const std::string csv = gather(read_points(dir), {dir}, in_shard, missing);
-  const std::string results_name =
-      o.shards > 1 ? fmt::format("results-shard-{}-of-{}.csv", o.shard, o.shards) : std::string("results.csv");
-  sim::write_file_atomic(dir / results_name, csv);
-  out.complete = missing.empty();
-  out.wall_seconds = elapsed_since(start);
-  std::fprintf(stderr, "sweep: %zu of %zu runs finished (%zu reused, %zu ran now, %zu failed) in %s wall -> %s\n",
-               out.in_shard - missing.size(), out.in_shard, out.reused, out.ran, out.failed,
-               clock_text(out.wall_seconds).c_str(), (dir / results_name).c_str());
-  if (!out.complete)
-    std::fprintf(stderr, "sweep: %zu run(s) missing; run the same command again to resume\n", missing.size());
-  else if (o.shards == 1)
-    draw_chart(r.sweep.chart, dir);
-  else
-    std::fprintf(stderr, "sweep: shard done; gather all shards with `crater merge`\n");
+  const std::vector<recipe::Recipe> points = load_points(r, o);
+  open_sweep_folder(dir, r, points);
+  std::deque<std::size_t> queue = plan_runs(r, points, dir, o, out);
+  out.interrupted = !prepare_beds(points, queue, o.cache_dir);
+  if (out.interrupted) return out;
+  run_children(std::move(queue), r.sweep.points, dir, o, start, out);
+  gather_results(r, dir, o, start, out);
   return out;
 }
 

@@ -273,7 +273,7 @@ std::set<std::string> apply_values(const Collected& c, Recipe& recipe, Diagnosti
   return failed;
 }
 
-bool key_used_by(const std::string& path, const std::string& kind) {
+bool key_used_by(const std::string& path, RecipeKind kind) {
   const std::string section = split_path(path).first;
   return section.empty() || find_section(section)->used_by(kind);
 }
@@ -284,10 +284,10 @@ void check_structure(const Collected& c, const Recipe& recipe, Diagnostics& diag
     const auto it = c.sections.find(s.name);
     const bool used = s.used_by(recipe.kind);
     if (it != c.sections.end() && !used)
-      diag.error(it->second, fmt::format("[{}]: not part of a '{}' recipe", s.name, recipe.kind));
+      diag.error(it->second, fmt::format("[{}]: not part of a '{}' recipe", s.name, to_string(recipe.kind)));
     if (it == c.sections.end() && used && s.required)
       diag.error(kWholeFile,
-                 fmt::format("[{}]: missing section; a '{}' recipe needs one", s.name, recipe.kind));
+                 fmt::format("[{}]: missing section; a '{}' recipe needs one", s.name, to_string(recipe.kind)));
   }
   for (const KeySpec& k : schema()) {
     if (!k.required || c.values.contains(k.path) || !key_used_by(k.path, recipe.kind)) continue;
@@ -328,6 +328,23 @@ toml::table read_document(const std::string& path) {
   }
 }
 
+// An impact recipe's bed, read once here for the checks and the runners; a
+// bed that does not load is kept as its error, for check_bed_recipe to report.
+LoadedBed load_bed(const Recipe& impact) {
+  if (impact.bed_recipe.empty()) return {};  // a missing key is reported as such
+  try {
+    return {std::make_shared<const Recipe>(load_bed_recipe(impact)), nullptr};
+  } catch (...) {
+    return {nullptr, std::current_exception()};
+  }
+}
+
+// Two impact recipes whose bed recipes load the same: one file, one bed_set.
+bool same_bed(const Recipe& a, const Recipe& b) {
+  return a.kind == RecipeKind::Impact && b.kind == RecipeKind::Impact && a.bed_recipe == b.bed_recipe &&
+         a.bed_set == b.bed_set;
+}
+
 // ---- Printing ---------------------------------------------------------------
 
 // The keys of one section, with their unit comments lined up; a long line
@@ -350,7 +367,7 @@ void print_section_keys(std::string& out, const Recipe& recipe, const std::strin
 RecipeError::RecipeError(std::vector<std::string> messages)
     : std::runtime_error(join_lines(messages)), messages_(std::move(messages)) {}
 
-Recipe load_recipe(const std::string& path, const std::vector<std::string>& overrides) {
+Recipe load_recipe(const std::string& path, const std::vector<std::string>& overrides, const Recipe* known) {
   const toml::table doc = read_document(path);
   Diagnostics diag(path);
   Collected collected;
@@ -362,15 +379,16 @@ Recipe load_recipe(const std::string& path, const std::vector<std::string>& over
   recipe.path = path;
   const std::set<std::string> failed = apply_values(collected, recipe, diag);
   recipe.material.projectile = recipe.material.grain;
-  if (recipe.kind == "impact") {
+  if (recipe.kind == RecipeKind::Impact) {
     recipe.material.projectile.mu = recipe.ball_mu;
     recipe.bed_recipe = resolve_bed_recipe(recipe);
+    recipe.loaded_bed = known && same_bed(*known, recipe) ? known->loaded_bed : load_bed(recipe);
   }
   check_structure(collected, recipe, diag);
   check_rules(collected, recipe, failed, diag);
-  if (collected.sweep && recipe.kind != "impact")
+  if (collected.sweep && recipe.kind != RecipeKind::Impact)
     diag.error(collected.sweep_origin, fmt::format("[sweep]: only an impact recipe sweeps, this is a '{}' recipe",
-                                                   recipe.kind));
+                                                   to_string(recipe.kind)));
   else if (collected.sweep)
     recipe.sweep = parse_sweep(*collected.sweep, recipe, diag);
   diag.throw_if_any();
@@ -413,6 +431,12 @@ std::vector<std::string> split_bed_set(const std::string& text) {
 }
 
 Recipe load_bed_recipe(const Recipe& impact) { return load_recipe(impact.bed_recipe, split_bed_set(impact.bed_set)); }
+
+const Recipe& bed_of(const Recipe& impact) {
+  if (impact.loaded_bed.recipe) return *impact.loaded_bed.recipe;
+  if (impact.loaded_bed.error) std::rethrow_exception(impact.loaded_bed.error);
+  throw std::logic_error(impact.path + ": no bed recipe was loaded with this recipe");
+}
 
 std::string resolve_bed_recipe(const Recipe& r) {
   namespace fs = std::filesystem;

@@ -11,6 +11,8 @@
 #include <variant>
 #include <vector>
 
+#include "workbench/recipe/recipe_kind.hpp"
+
 namespace crater::recipe {
 
 struct Recipe;
@@ -53,10 +55,10 @@ struct KeySpec {
 
 struct SectionSpec {
   std::string name;                // "bed" for [bed]
-  std::vector<std::string> kinds;  // recipe kinds that use the section
+  std::vector<RecipeKind> kinds;   // recipe kinds that use the section
   bool required = false;           // a recipe of those kinds must have it
 
-  bool used_by(std::string_view kind) const;
+  bool used_by(RecipeKind kind) const;
 };
 
 // A rule spanning several keys. An error is reported at the first of `keys`
@@ -75,6 +77,10 @@ const std::vector<CrossCheck>& cross_checks();
 
 const KeySpec* find_key(std::string_view path);          // nullptr if unknown
 const SectionSpec* find_section(std::string_view name);  // nullptr if unknown
+
+// Sets the key at `path` (which must exist) back to its default, so code that
+// needs a key's default takes it from here instead of typing it again.
+void reset_to_default(Recipe& recipe, std::string_view path);
 
 std::string type_name(ValueType type);  // "int", "float", "bool", "string", "enum"
 // What values are accepted: "> 0", "(0, 1]", "\"lattice\", \"random\"", "any".
