@@ -94,3 +94,68 @@ TEST(BedPreparation, RemovingTheWallKeepsSurvivorsSprings) {
   EXPECT_EQ(after.size(), survivors);
   EXPECT_EQ(w.particles().size(), 20u);
 }
+
+// ---- Reaching a target packing (issue 11) -----------------------------------
+
+namespace {
+// Grains dropped from random places, as the paper's "dropping 20,000
+// particles", on the small bed's footprint.
+BedSpec dropped_bed() {
+  BedSpec bed = small_bed();
+  bed.insertion = "random";
+  bed.insertion_packing = 0.45;
+  return bed;
+}
+PreparationProtocol loose_pour() {
+  PreparationProtocol p;
+  p.pour_time = 20.0;  // a fall of ~90 d_g takes ~13 time units
+  p.pour_mu = 1.0;
+  p.max_relax_time = 40.0;
+  return p;
+}
+}  // namespace
+
+TEST(BedPreparation, FrictionDuringThePourLoosensThePile) {
+  // Deposition with more friction jams the grains earlier: a looser pile.
+  PreparationProtocol p = loose_pour();
+  p.compaction = false;
+  p.pour_mu = 0.1;
+  const double slippery = prepare_bed(dropped_bed(), p, Material{}, Effects{}).compaction.after_pour;
+  p.pour_mu = 1.0;
+  const double rough = prepare_bed(dropped_bed(), p, Material{}, Effects{}).compaction.after_pour;
+  EXPECT_GT(slippery, rough + 0.005) << "pour_mu 0.1: " << slippery << ", pour_mu 1.0: " << rough;
+}
+
+TEST(BedPreparation, CompactionStopsAtTheTargetPacking) {
+  PreparationProtocol p = loose_pour();
+  p.target_packing = 0.82;
+  p.taps = 20;
+  p.tap_amplitude = 4.0;
+  const PreparedBed bed = prepare_bed(dropped_bed(), p, Material{}, Effects{});
+  const CompactionRecord& c = bed.compaction;
+  EXPECT_LT(c.after_pour, p.target_packing);  // the pour left work for the compaction
+  EXPECT_TRUE(c.reached) << "stopped after " << c.stopped_after << " at " << c.at_stop;
+  EXPECT_NE(c.stopped_after, "protocol end");  // it stopped early, not after all 20 taps
+  // One tap raises the bulk packing by a few 1e-3 here, so the check that
+  // stops the compaction overshoots the target by less than 0.005.
+  EXPECT_GE(c.at_stop, p.target_packing);
+  EXPECT_LT(c.at_stop, p.target_packing + 0.005);
+  // Removing the wall and relaxing changes the bulk packing of this small
+  // bed (a 25 d_g slab of ~800 grains) by a few 1e-3 at most.
+  EXPECT_NEAR(bed.diagnostics.packing_bulk, p.target_packing, 0.006);
+  EXPECT_TRUE(bed.diagnostics.reached_rest);
+}
+
+TEST(BedPreparation, APourAboveTheTargetIsNotCompacted) {
+  PreparationProtocol p = loose_pour();
+  p.target_packing = 0.70;  // any random pile is denser
+  std::vector<std::string> phases;
+  const PreparedBed bed = prepare_bed(dropped_bed(), p, Material{}, Effects{},
+                                      [&](const std::string& phase, const World&) {
+                                        if (phases.empty() || phases.back() != phase) phases.push_back(phase);
+                                        return true;
+                                      });
+  EXPECT_EQ(bed.compaction.stopped_after, "pour");
+  EXPECT_TRUE(bed.compaction.reached);
+  for (const std::string& phase : phases) EXPECT_TRUE(phase == "pour" || phase.rfind("relax", 0) == 0) << phase;
+}

@@ -12,6 +12,7 @@ namespace crater::sim {
 namespace {
 
 constexpr int kObserveEvery = 500;  // steps between observer calls
+constexpr double kTargetCheck = 0.5;  // shear time between checks of the target packing [sqrt(d_g/g)]
 
 // Runs `duration` of simulated time, calling `each_step` before every step
 // and the observer every kObserveEvery steps. Returns false if interrupted.
@@ -259,7 +260,7 @@ PreparedBed prepare_bed(const BedSpec& bed, const PreparationProtocol& prot,
   cfg.effects.gravity = true;
   cfg.effects.energy_ledger = false;
   cfg.dt = prot.dt;
-  PreparedBed out{World(cfg), {}, false};
+  PreparedBed out{World(cfg), {}, {}, false};
   World& w = out.world;
   std::mt19937_64 rng(bed.seed);
 
@@ -275,29 +276,58 @@ PreparedBed prepare_bed(const BedSpec& bed, const PreparationProtocol& prot,
     out.interrupted = !ok;
     return out.interrupted;
   };
+  // The pour at its own friction; the material's μ from then on.
+  Material pour_material = material;
+  pour_material.grain.mu = prot.pour_mu;
+  w.set_material(pour_material);
   if (interrupted(run_phase(w, prot.pour_time, "pour", observer))) return out;
+  w.set_material(material);
 
-  if (prot.compaction) {
+  CompactionRecord& record = out.compaction;
+  record.target = prot.target_packing;
+  record.after_pour = measure_bed(w).packing_bulk;
+  record.at_stop = record.after_pour;
+  record.stopped_after = "pour";
+  // True once the bulk packing has reached the target (never without one).
+  const auto at_target = [&](const std::string& stage) {
+    if (!(prot.target_packing > 0.0)) return false;
+    record.at_stop = measure_bed(w).packing_bulk;
+    record.stopped_after = stage;
+    return record.at_stop >= prot.target_packing;
+  };
+  const bool compact = prot.compaction && !(prot.target_packing > 0.0 && record.after_pour >= prot.target_packing);
+  if (compact) {
     RoughWall wall(w, bed, prot);
-    if (interrupted(run_phase(w, prot.press_time, "press", observer, [&] { wall.press(0.0); })))
-      return out;
-    if (interrupted(run_phase(w, prot.shear_time, "shear", observer,
-                              [&] { wall.press(prot.shear_velocity); })))
-      return out;
-    // Each tap: lift by the amplitude in a quarter period, then the loaded
-    // wall falls back and presses for the rest of the period.
-    const double lift_time = 0.25 * prot.tap_period;
-    for (int t = 0; t < prot.taps; ++t) {
-      const std::string phase = "tap " + std::to_string(t + 1) + "/" + std::to_string(prot.taps);
-      if (interrupted(run_phase(w, lift_time, phase, observer,
-                                [&] { wall.lift(prot.tap_amplitude / lift_time); })))
-        return out;
-      if (interrupted(run_phase(w, prot.tap_period - lift_time, phase, observer,
-                                [&] { wall.press(0.0); })))
-        return out;
-    }
+    const auto compaction = [&]() -> bool {  // false: interrupted; returns at the target
+      if (interrupted(run_phase(w, prot.press_time, "press", observer, [&] { wall.press(0.0); }))) return false;
+      if (at_target("press")) return true;
+      for (double t = 0.0; t < prot.shear_time - 1e-9; t += kTargetCheck) {
+        const double chunk = std::min(kTargetCheck, prot.shear_time - t);
+        if (interrupted(run_phase(w, chunk, "shear", observer, [&] { wall.press(prot.shear_velocity); })))
+          return false;
+        if (at_target("shear")) return true;
+      }
+      // Each tap: lift by the amplitude in a quarter period, then the loaded
+      // wall falls back and presses for the rest of the period.
+      const double lift_time = 0.25 * prot.tap_period;
+      for (int t = 0; t < prot.taps; ++t) {
+        const std::string phase = "tap " + std::to_string(t + 1) + "/" + std::to_string(prot.taps);
+        if (interrupted(run_phase(w, lift_time, phase, observer,
+                                  [&] { wall.lift(prot.tap_amplitude / lift_time); })))
+          return false;
+        if (interrupted(run_phase(w, prot.tap_period - lift_time, phase, observer,
+                                  [&] { wall.press(0.0); })))
+          return false;
+        if (at_target("tap " + std::to_string(t + 1))) return true;
+      }
+      if (!(prot.target_packing > 0.0)) record.at_stop = measure_bed(w).packing_bulk;
+      record.stopped_after = "protocol end";
+      return true;
+    };
+    if (!compaction()) return out;
     w.remove_kind(Kind::Wall);
   }
+  record.reached = prot.target_packing > 0.0 && record.at_stop >= prot.target_packing;
 
   w.set_viscous_damping(prot.relax_drag);
   if (interrupted(run_phase(w, prot.relax_drag_time, "relax (drag)", observer))) return out;

@@ -26,6 +26,17 @@ struct BedSpec {
 struct PreparationProtocol {
   double dt = 2.5e-4;           // step of the preparation (t_c/20 for the default material) [sqrt(d_g/g)]
   double pour_time = 12.0;      // free pour under gravity [sqrt(d_g/g)]
+  // Grain friction while the grains are dropped and come to rest: a higher
+  // μ freezes a looser pile (deposition "with friction", the usual way to
+  // make a loose random packing); compaction and relaxation use the
+  // material's μ.
+  double pour_mu = 0.5;
+  // A bulk packing fraction to stop at (0: none, the whole protocol runs).
+  // The compaction is checked after the press, every half time unit of
+  // the shear and after every tap, and ends (the wall is removed) at the first
+  // check at or above the target; compaction only raises the packing, so a
+  // pour already above it skips the compaction and the summary says so.
+  double target_packing = 0.0;
   // Compaction by the rough wall.
   bool compaction = true;
   double wall_pressure = 20.0;  // load on the wall per unit width [m_g g / d_g]
@@ -41,6 +52,15 @@ struct PreparationProtocol {
   double relax_drag_time = 3.0;  // [sqrt(d_g/g)]
   double ke_threshold = 1.0e-6;  // stop when kinetic energy per grain falls below [m_g g d_g]
   double max_relax_time = 20.0;  // give up (and say so) after [sqrt(d_g/g)]
+};
+
+// How the compaction went against preparation.target_packing.
+struct CompactionRecord {
+  double target = 0.0;          // 0: no target
+  double after_pour = 0.0;      // bulk packing when the pour had settled
+  double at_stop = 0.0;         // bulk packing at the check that ended the compaction (or its end)
+  std::string stopped_after;    // "pour", "press", "shear", "tap k", or "protocol end"
+  bool reached = false;         // at_stop >= target
 };
 
 // What the preparation measured at the end.
@@ -71,6 +91,7 @@ using PreparationObserver = std::function<bool(const std::string& phase, const W
 struct PreparedBed {
   World world;
   BedDiagnostics diagnostics;
+  CompactionRecord compaction;
   bool interrupted = false;
 };
 

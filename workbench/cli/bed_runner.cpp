@@ -32,6 +32,26 @@ files::JsonObject diagnostics_json(const sim::BedDiagnostics& d) {
   return o;
 }
 
+// How close the preparation came to preparation.target_packing, and where
+// its compaction stopped.
+files::JsonObject compaction_json(const sim::CompactionRecord& c) {
+  files::JsonObject o;
+  o.add("target_packing", c.target)
+      .add("packing_after_pour", c.after_pour)
+      .add("packing_at_stop", c.at_stop)
+      .add("stopped_after", c.stopped_after)
+      .add("target_reached", c.reached);
+  if (c.target > 0.0) {
+    std::fprintf(stderr, "bed: target packing %.4f: %.4f after the pour, %.4f when the compaction stopped (after %s)%s\n",
+                 c.target, c.after_pour, c.at_stop, c.stopped_after.c_str(),
+                 c.reached ? "" : c.stopped_after == "pour" ? "" : " (NOT reached: more or stronger taps?)");
+    if (c.stopped_after == "pour")
+      std::fprintf(stderr, "bed: the pour alone is at or above the target; no compaction (raise preparation.pour_mu "
+                           "for a looser pour)\n");
+  }
+  return o;
+}
+
 std::string profile_csv(const sim::BedDiagnostics& d) {
   std::string s = "height,packing_fraction\n";
   for (std::size_t b = 0; b < d.packing_profile.size(); ++b)
@@ -88,6 +108,7 @@ sim::BedFile obtain_bed(const recipe::Recipe& r, const fs::path& cache_dir, bool
     return bed;
   }
   files::JsonObject summary = diagnostics_json(prepared.diagnostics);
+  summary.add("compaction", compaction_json(prepared.compaction));
   summary.add("simulated_time", prepared.world.time())
       .add("steps", static_cast<unsigned long long>(prepared.world.steps()))
       .add("wall_seconds", wall);

@@ -231,6 +231,16 @@ std::vector<KeySpec> preparation_keys() {
                                                "duration of the free pour under gravity")
           .unit(kTime)
           .range(non_negative()),
+      key<&Recipe::preparation, &P::pour_mu>(
+          "preparation.pour_mu",
+          "grain friction while the grains are dropped and settle (higher: a looser pour); compaction and "
+          "relaxation use material.mu")
+          .range(non_negative()),
+      key<&Recipe::preparation, &P::target_packing>(
+          "preparation.target_packing",
+          "bulk packing fraction at which the compaction stops (checked after the press, every 0.5 of the "
+          "shear and after each tap); 0: no target, the whole protocol runs")
+          .range({Bound{0.0, true}, Bound{0.9069, true}}),
       key<&Recipe::preparation, &P::compaction>(
           "preparation.compaction", "compact the poured bed with a rough wall: press, shear, tap"),
       key<&Recipe::preparation, &P::wall_pressure>("preparation.wall_pressure",
