@@ -23,6 +23,7 @@ PACKAGES=(
   libfreetype-dev fonts-dejavu-core  # captions and labels in montages
   gnuplot-nox              # charts (a saved script per chart)
   xvfb                     # screenshots of the interactive workbench
+  lammps                   # the reference engine for the contact law (lmp), run by the cross-check tests
 )
 
 if [ "${SKIP_APT:-0}" != 1 ]; then
