@@ -7,6 +7,8 @@ add_library(crater_sim
   core/world.cpp
   io/atomic_file.cpp
   io/bed_file.cpp
+  io/lammps_data.cpp
+  io/lammps_bed.cpp
   protocols/bed_preparation.cpp
   protocols/surface.cpp
   protocols/impact.cpp

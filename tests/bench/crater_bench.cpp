@@ -12,9 +12,10 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 
+#include "sim/io/lammps_bed.hpp"
 #include "tests/bench/dense_bed.hpp"
-#include "tests/bench/lammps_export.hpp"
 
 namespace {
 
@@ -81,8 +82,11 @@ int main(int argc, char** argv) {
   }
   if (!lammps_dir.empty()) {
     std::filesystem::create_directories(lammps_dir);
-    crater::bench::write_lammps_data(bed(20000, 0.0).world, lammps_dir + "/dense_bed.data");
-    crater::bench::write_lammps_data(bed(20000, 50.0).world, lammps_dir + "/dense_bed_ball.data");
+    for (const auto& [ball, name] : {std::pair{0.0, "dense_bed"}, std::pair{50.0, "dense_bed_ball"}}) {
+      const crater::sim::World& w = bed(20000, ball).world;
+      crater::sim::write_lammps_data(lammps_dir + "/" + name + ".data",
+                                     crater::sim::lammps_data_of(w.particles(), w.config().box));
+    }
     std::fprintf(stderr, "wrote %s/dense_bed.data and dense_bed_ball.data\n", lammps_dir.c_str());
   }
   benchmark::Initialize(&argc, argv);
