@@ -11,6 +11,7 @@ add_library(crater_sim
   io/lammps_bed.cpp
   protocols/bed_preparation.cpp
   protocols/surface.cpp
+  protocols/ball_placement.cpp
   protocols/impact.cpp
   model/poncelet.cpp
 )

@@ -6,7 +6,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sim/protocols/bed_preparation.hpp"
 #include "sim/protocols/surface.hpp"
 
 namespace crater::sim {
@@ -129,18 +128,6 @@ void require_impact_world(const World& w, const ImpactControl& control) {
 
 }  // namespace
 
-double touching_height(const World& world, double x, double R) {
-  const Particles& p = world.particles();
-  double y = -HUGE_VAL;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] == Kind::Projectile) continue;
-    const double dx = world.config().box.wrap_dx(p.x[i] - x);
-    const double reach = R + p.radius[i];
-    if (std::fabs(dx) < reach) y = std::max(y, p.y[i] + std::sqrt(reach * reach - dx * dx));
-  }
-  return y;
-}
-
 WorldConfig impact_world_config(const Box& box, const Material& material, const Effects& effects,
                                 const ImpactControl& control) {
   WorldConfig cfg;
@@ -171,23 +158,13 @@ ImpactResult run_impact(World& w, const ImpactSpec& spec, const ImpactControl& c
     std::fill(p.vy.begin(), p.vy.end(), 0.0);
     std::fill(p.omega.begin(), p.omega.end(), 0.0);
   }
-  r.bed_density = measure_bed(w).packing_bulk * kGrainDensity;
-
-  // Unperturbed surface: columns farther than 3/4 D_b from the ball.
-  const double R = 0.5 * spec.diameter;
-  const double x_ball = box.x_min + spec.x_fraction * box.width;
-  const SurfaceProfile before = surface_profile(w.particles(), box);
-  SurfaceStats far = surface_stats(before, box, [&](double x) {
-    return std::fabs(box.wrap_dx(x - x_ball)) > 0.75 * spec.diameter;
-  });
-  if (far.columns < 5) far = surface_stats(before, box);
-  r.surface0 = far.mean;
-
   // Release: lowest point on the local surface, moving down at v0.
-  const double y0 = touching_height(w, x_ball, R);
-  const auto ball_id = static_cast<std::uint32_t>(
-      w.add(Kind::Projectile, x_ball, y0, R, spec.density_ratio * r.bed_density));
-  w.particles().vy[w.index_of(ball_id)] = -spec.v0;
+  const BallPlacement ball = place_ball(w, spec);
+  r.bed_density = ball.bed_density;
+  r.surface0 = ball.surface;
+  const double R = ball.radius, x_ball = ball.x, y0 = ball.y;
+  const SurfaceProfile before = surface_profile(w.particles(), box);  // for the crater's rims
+  const std::uint32_t ball_id = add_ball(w, ball);
   r.ball_mass = w.particles().mass[w.index_of(ball_id)];
   r.placement_overlap = max_ball_overlap(w, w.index_of(ball_id));
   w.reset_ledger();

@@ -10,15 +10,9 @@
 #include <vector>
 
 #include "sim/core/world.hpp"
+#include "sim/protocols/ball_placement.hpp"
 
 namespace crater::sim {
-
-struct ImpactSpec {
-  double diameter = 10.0;       // D_b [d_g]
-  double density_ratio = 2.0;   // ρ_b/ρ_g with ρ_g the bed's bulk density (packing × grain density)
-  double x_fraction = 0.5;      // horizontal position as a fraction of the box width
-  double v0 = 0.0;              // downward speed at release [sqrt(g d_g)]
-};
 
 struct ImpactControl {
   double dt = 1.0e-4;           // [sqrt(d_g/g)]
@@ -101,15 +95,12 @@ WorldConfig impact_world_config(const Box& box, const Material& material, const 
 World impact_world(const WorldState& bed, const Box& box, const Material& material, const Effects& effects,
                    const ImpactControl& control);
 
-// Places the ball in `world` (a prepared bed, as impact_world makes it), runs
+// Places the ball in `world` (a prepared bed, as impact_world makes it) as
+// place_ball does (ball_placement.hpp), runs
 // to rest and measures. The world is used as given: one whose ledger is off
 // or whose dt is not control.dt is refused with std::invalid_argument rather
 // than reconfigured behind its maker's back.
 ImpactResult run_impact(World& world, const ImpactSpec& spec, const ImpactControl& control,
                         const ImpactObserver& observer = {}, const SampleHook& on_sample = {});
-
-// Height of the centre of a disk of radius R at horizontal position x that
-// just touches the grains below it.
-double touching_height(const World& world, double x, double R);
 
 }  // namespace crater::sim

@@ -1,0 +1,44 @@
+#pragma once
+// Where and how an impact's ball starts (the paper's §2): its lowest point on
+// the local free surface, touching the highest grain under it, the bed at
+// rest, moving down at v0, its density ρ_b = (ρ_b/ρ_g) ρ_g with ρ_g the bed's
+// bulk density. One function decides it, so run_impact and the LAMMPS export
+// (which writes the same scene for another engine) place the very same ball.
+#include <cstdint>
+
+#include "sim/core/world.hpp"
+
+namespace crater::sim {
+
+struct ImpactSpec {
+  double diameter = 10.0;       // D_b [d_g]
+  double density_ratio = 2.0;   // ρ_b/ρ_g with ρ_g the bed's bulk density (packing × grain density)
+  double x_fraction = 0.5;      // horizontal position as a fraction of the box width
+  double v0 = 0.0;              // downward speed at release [sqrt(g d_g)]
+};
+
+struct BallPlacement {
+  double x = 0.0, y = 0.0;     // centre at release [d_g]
+  double radius = 0.0;         // D_b / 2
+  double density = 0.0;        // areal density ρ_b [m_g/d_g²]
+  double v0 = 0.0;             // downward speed [sqrt(g d_g)]
+  double bed_density = 0.0;    // ρ_g [m_g/d_g²]
+  double surface = 0.0;        // unperturbed free surface, away from the ball: s = surface − (y − R) [d_g]
+};
+
+// Height of the centre of a disk of radius R at horizontal position x that
+// just touches the grains below it.
+double touching_height(const World& world, double x, double R);
+
+// The bed's bulk density ρ_g: its bulk packing fraction (measure_bed) times
+// the grains' areal density, which is 4/π for every bed crater prepares and
+// the grains' own mean mass per area for an imported one.
+double bed_bulk_density(const World& bed);
+
+// The ball `spec` asks for, on `bed` (positions only: velocities play no part).
+BallPlacement place_ball(const World& bed, const ImpactSpec& spec);
+
+// Adds the ball to the world, moving down at v0; returns its stable id.
+std::uint32_t add_ball(World& world, const BallPlacement& ball);
+
+}  // namespace crater::sim
