@@ -9,6 +9,7 @@ add_library(crater_sim
   io/bed_file.cpp
   io/lammps_data.cpp
   io/lammps_bed.cpp
+  io/lammps_deck.cpp
   protocols/bed_preparation.cpp
   protocols/surface.cpp
   protocols/ball_placement.cpp

@@ -5,12 +5,20 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
 #include <string>
 
 #include "sim/io/lammps_bed.hpp"
 #include "sim/io/lammps_data.hpp"
+#include "sim/io/lammps_deck.hpp"
+#include "sim/protocols/ball_placement.hpp"
 #include "sim/protocols/bed_preparation.hpp"
+#include "sim/protocols/impact.hpp"
 
 using namespace crater::sim;
 namespace fs = std::filesystem;
@@ -18,12 +26,13 @@ namespace fs = std::filesystem;
 namespace {
 
 // A few hundred grains at rest on a floor, from a quick preparation (~1 s):
-// real overlaps, real springs.
+// real overlaps, real springs, deep enough (about 35 grains) for a bulk
+// density to place a ball by.
 const World& small_bed() {
   static const World bed = [] {
     BedSpec spec;
-    spec.n_grains = 300;
-    spec.width = 15.0;
+    spec.n_grains = 400;
+    spec.width = 12.0;
     PreparationProtocol protocol;
     protocol.taps = 1;
     protocol.pour_time = 6.0;
@@ -56,6 +65,136 @@ std::string two_atoms(const std::string& atoms = "1 1 1.0 1.2732395447351628 5.0
 }
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+// ---- Running LAMMPS ----------------------------------------------------------
+
+bool have_lmp() { return std::system("command -v lmp > /dev/null 2>&1") == 0; }
+
+// Runs the deck in `dir` (its log in dir/log.lammps).
+void run_lmp(const fs::path& dir, const std::string& vars) {
+  const std::string cmd =
+      "cd '" + dir.string() + "' && OMP_NUM_THREADS=1 lmp -in in.scene -log log.lammps -screen none " + vars;
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "lmp failed; see " << (dir / "log.lammps");
+}
+
+struct DumpedForce {
+  int type = 0;
+  double fx = 0, fy = 0, torque = 0;
+};
+
+// The atoms of a `dump custom ... id type fx fy tqz` file, by atom id.
+std::map<long, DumpedForce> read_force_dump(const fs::path& path) {
+  std::ifstream in(path);
+  std::map<long, DumpedForce> out;
+  std::string line;
+  bool atoms = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("ITEM:", 0) == 0) {
+      atoms = line.rfind("ITEM: ATOMS", 0) == 0;
+      continue;
+    }
+    if (!atoms) continue;
+    std::istringstream f(line);
+    long id = 0;
+    DumpedForce d;
+    f >> id >> d.type >> d.fx >> d.fy >> d.torque;
+    out[id] = d;
+  }
+  return out;
+}
+
+// The bed's state in a world of the given physics, its springs dropped: a
+// data file carries none, and LAMMPS starts every spring at zero.
+World unsprung(const Material& m, const Effects& e) {
+  WorldState s = small_bed().state();
+  s.springs.clear();
+  WorldConfig cfg = small_bed().config();
+  cfg.material = m;
+  cfg.effects = e;
+  cfg.dt = 1e-4;
+  World w(cfg);
+  w.restore(s);
+  return w;
+}
+
+void random_velocities(World& w, double v, double spin, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Particles& p = w.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (is_immobile(p.kind[i])) continue;
+    p.vx[i] = v * u(rng);
+    p.vy[i] = v * u(rng);
+    p.omega[i] = spin * u(rng);
+  }
+}
+
+// A scale for the force on each particle: its weight plus the magnitudes of
+// every contact force on it (normal spring and both dashpots), i.e. what
+// the summation rounds; the torque's scale is r times it.
+std::vector<double> force_scale(const World& w) {
+  const Particles& p = w.particles();
+  const Box& box = w.config().box;
+  const ContactLaw& law = w.config().material.grain;
+  std::vector<double> scale(p.size(), 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    scale[i] += p.mass[i] * w.config().gravity;
+    for (std::size_t j = i + 1; j < p.size(); ++j) {
+      const double dx = box.wrap_dx(p.x[i] - p.x[j]), dy = p.y[i] - p.y[j];
+      const double gap = std::hypot(dx, dy) - p.radius[i] - p.radius[j];
+      if (gap >= 0.0) continue;
+      const double m_eff = 1.0 / (p.inv_mass[i] + p.inv_mass[j]);
+      const double v = std::hypot(p.vx[i] - p.vx[j], p.vy[i] - p.vy[j]) +
+                       std::fabs(p.omega[i] * p.radius[i]) + std::fabs(p.omega[j] * p.radius[j]);
+      const double f = law.kn * -gap + (law.gamma_n + law.gamma_t) * m_eff * v;
+      scale[i] += f;
+      scale[j] += f;
+    }
+  }
+  return scale;
+}
+
+struct ForceAgreement {
+  double worst = 0.0;       // largest |F_crater − F_LAMMPS| / scale over the mobile particles
+  std::size_t compared = 0;
+  std::string deck;         // the deck LAMMPS ran
+};
+
+// LAMMPS's forces at step 0 (`run 0`: its setup force, springs as stored,
+// i.e. zero) against crater's on the same state. crater's first evaluation
+// adds the step's spring increment k_t v_t dt to the stored spring (its
+// kernel updates ξ before the force); at a vanishing step (dt = 1e-20,
+// k_t v_t dt ~ 1e-16) it evaluates exactly the stored-spring force LAMMPS's
+// setup does. Gravity is in both (fix gravity acts in LAMMPS's setup too).
+ForceAgreement compare_forces(World w, const std::string& name) {
+  ForceAgreement r;
+  const fs::path dir = scratch(name);
+  const LammpsScene scene = lammps_scene(w, LammpsDeckOptions{.steps = 0, .source = name});
+  write_lammps_scene(dir.string(), scene);
+  r.deck = scene.deck;
+  run_lmp(dir, "-var dump_forces 1");
+  const std::map<long, DumpedForce> lammps = read_force_dump(dir / "forces.txt");
+  w.set_time_step(1e-20);
+  w.evaluate_forces();
+  const Particles& p = w.particles();
+  const std::vector<double> scale = force_scale(w);
+  EXPECT_EQ(lammps.size(), p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (is_immobile(p.kind[i])) continue;  // fix freeze zeroes the floor's force in LAMMPS
+    const auto it = lammps.find(static_cast<long>(p.id[i]) + 1);
+    if (it == lammps.end()) {
+      ADD_FAILURE() << "atom " << p.id[i] + 1 << " is not in the dump";
+      continue;
+    }
+    const DumpedForce& f = it->second;
+    const double e = std::max({std::fabs(f.fx - p.fx[i]), std::fabs(f.fy - p.fy[i]),
+                               std::fabs(f.torque - p.torque[i]) / p.radius[i]}) /
+                     scale[i];
+    r.worst = std::max(r.worst, e);
+    ++r.compared;
+  }
+  return r;
+}
 
 }  // namespace
 
@@ -191,4 +330,211 @@ TEST(LammpsData, BadFilesAreRefusedWithFileAndLine) {
   LammpsImportOptions o;
   o.fixed_types = {5};
   EXPECT_THROW(bed_from_lammps(parse_lammps_data(two_atoms(), "t.data"), o, "t.data"), LammpsDataError);
+}
+
+// ---- The same forces ---------------------------------------------------------
+
+// The forces are compared per particle against a scale of what the sum
+// adds up (weight plus every contact force's magnitude, force_scale), to
+// 1e-9. Measured: 1.7e-11 at rest, 3e-12 moving. At rest the overlaps are
+// ~1e-5 of a diameter, so δ = r_i + r_j − |x_i − x_j| loses five digits to
+// cancellation, and LAMMPS forms x_i − x_j across the periodic seam from a
+// ghost's rounded x + L where crater takes the minimum image of x_i − x_j.
+
+// The bed at rest: normal springs on the real overlaps of a prepared bed,
+// gravity on every mobile grain with LAMMPS's masses (the 2d density fix),
+// the floor frozen. pair_style gran/hooke/history.
+TEST(LammpsForces, BedAtRestEqualsCratersTo1e9) {
+  if (!have_lmp()) GTEST_SKIP() << "lmp (LAMMPS) is not on PATH; setup.sh installs it";
+  World w = unsprung(Material{}, Effects{});
+  for (double& v : w.particles().vy) v = 0.0;
+  for (double& v : w.particles().vx) v = 0.0;
+  for (double& v : w.particles().omega) v = 0.0;
+  const ForceAgreement a = compare_forces(w, "forces_at_rest");
+  EXPECT_TRUE(contains(a.deck, "pair_style      gran/hooke/history")) << a.deck;
+  EXPECT_GT(a.compared, 390u);
+  EXPECT_LT(a.worst, 1e-9);
+  std::printf("forces at rest: worst |dF|/scale = %.3g over %zu grains\n", a.worst, a.compared);
+}
+
+// Moving grains: the normal dashpot with m_eff (m_free against the frozen
+// floor), a tangential dashpot γ_t = 20 from translation and rotation, and
+// the torques. μ = 1000 keeps every contact off the Coulomb cap: with a zero
+// spring LAMMPS's gran/hooke/history drops the whole tangential force of a
+// contact over the cap (`fs1 = fs2 = fs3 = 0` when shrmag = 0), where crater
+// keeps it on the cap.
+TEST(LammpsForces, MovingGrainsEqualCratersTo1e9) {
+  if (!have_lmp()) GTEST_SKIP() << "lmp (LAMMPS) is not on PATH; setup.sh installs it";
+  Material m;
+  m.grain.gamma_t = 20.0;
+  m.grain.mu = 1000.0;
+  m.projectile = m.grain;
+  Effects e;
+  e.tangential_damping = true;
+  World w = unsprung(m, e);
+  random_velocities(w, 0.1, 0.2, 7);
+  const ForceAgreement a = compare_forces(w, "forces_moving");
+  EXPECT_TRUE(contains(a.deck, "gran/hooke/history 200000 57142.85714285713")) << a.deck;
+  EXPECT_LT(a.worst, 1e-9);
+  std::printf("forces moving: worst |dF|/scale = %.3g over %zu grains\n", a.worst, a.compared);
+}
+
+// A ball pressed into the bed with a friction of its own (crater's
+// impact.ball_mu): gran/hooke/history has one xmu for all pairs, so the deck
+// runs two instances of it under pair_style hybrid; the forces and torques
+// (the ball's included) are still crater's. (pair_style granular, the other
+// way to per-type coefficients, puts the torque arm at r − δ/2: 5e-5 off
+// here.)
+TEST(LammpsForces, BallWithItsOwnFrictionEqualsCratersTo1e9) {
+  if (!have_lmp()) GTEST_SKIP() << "lmp (LAMMPS) is not on PATH; setup.sh installs it";
+  Material m;
+  m.grain.gamma_t = 20.0;
+  m.grain.mu = 1000.0;
+  m.projectile = m.grain;
+  m.projectile.mu = 500.0;
+  Effects e;
+  e.tangential_damping = true;
+  World w = unsprung(m, e);
+  ImpactSpec spec;
+  spec.diameter = 6.0;
+  BallPlacement ball = place_ball(w, spec);
+  ball.y -= 0.02;  // pressed in: overlaps of up to 0.02
+  add_ball(w, ball);
+  random_velocities(w, 0.1, 0.2, 8);
+  const ForceAgreement a = compare_forces(w, "forces_ball");
+  EXPECT_TRUE(contains(a.deck, "pair_style      hybrid gran/hooke/history")) << a.deck;
+  EXPECT_TRUE(contains(a.deck, "pair_coeff      * 3 gran/hooke/history 2")) << a.deck;
+  EXPECT_LT(a.worst, 1e-9);
+  std::printf("forces with a ball: worst |dF|/scale = %.3g over %zu particles\n", a.worst, a.compared);
+}
+
+// ---- The same impact -----------------------------------------------------------
+
+namespace {
+
+// The small bed struck by a ball placed as run_impact places it
+// (place_ball), both engines from one state with every spring at zero.
+struct Drop {
+  World world;
+  double surface = 0.0;
+};
+
+Drop drop_world(double diameter, double v0, double ball_mu, bool friction) {
+  Material m;
+  m.grain.mu = 0.3;
+  m.projectile = m.grain;
+  m.projectile.mu = ball_mu;
+  ImpactControl control;
+  WorldState s = small_bed().state();
+  s.springs.clear();
+  for (auto* v : {&s.particles.vx, &s.particles.vy, &s.particles.omega}) std::fill(v->begin(), v->end(), 0.0);
+  Effects e;
+  e.friction = friction;
+  Drop d{impact_world(s, small_bed().config().box, m, e, control), 0.0};
+  ImpactSpec spec;
+  spec.diameter = diameter;
+  spec.v0 = v0;
+  const BallPlacement ball = place_ball(d.world, spec);
+  d.surface = ball.surface;
+  add_ball(d.world, ball);
+  return d;
+}
+
+
+struct TrackAgreement {
+  double worst_s = 0.0, worst_s_dot = 0.0;  // largest |crater − LAMMPS|
+  double worst_kg = 0.0;  // largest |ΔK_g| over the largest K_g of the run (it starts at 0)
+  double speed_lost = 0.0;  // v0 − ṡ at the end: how much of the collision the comparison covers
+  std::size_t rows = 0;
+};
+
+// Both engines from one state for `steps` steps of 1e-4; crater's ball (s,
+// ṡ) and grains' kinetic energy against the track LAMMPS printed.
+TrackAgreement compare_tracks(Drop d, std::uint64_t steps, double v0, const std::string& name) {
+  const fs::path dir = scratch(name);
+  LammpsDeckOptions o;
+  o.steps = steps;
+  o.sample_interval = 0.01;  // a row every 100 steps
+  o.surface = d.surface;
+  o.source = name;
+  write_lammps_scene(dir.string(), lammps_scene(d.world, o));
+  run_lmp(dir, "");
+  const std::vector<LammpsTrackRow> lammps = read_lammps_track((dir / "track.txt").string());
+  EXPECT_EQ(lammps.size(), steps / 100 + 1);
+  std::uint32_t ball = 0;
+  double radius = 0.0;
+  for (std::size_t i = 0; i < d.world.particles().size(); ++i)
+    if (d.world.particles().kind[i] == Kind::Projectile) ball = d.world.particles().id[i], radius = d.world.particles().radius[i];
+  TrackAgreement a;
+  double kg_peak = 0.0;
+  for (std::size_t k = 0; k < lammps.size(); ++k) {
+    if (k > 0) d.world.run(100);
+    const Particles& p = d.world.particles();
+    const auto b = d.world.index_of(ball);
+    const double s = d.surface - (p.y[b] - radius), s_dot = -p.vy[b];
+    double kg = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.kind[i] == Kind::Grain)
+        kg += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) + 0.5 * p.inertia[i] * p.omega[i] * p.omega[i];
+    EXPECT_NEAR(lammps[k].t, d.world.time() - small_bed().time(), 1e-9);
+    a.worst_s = std::max(a.worst_s, std::fabs(lammps[k].s - s));
+    a.worst_s_dot = std::max(a.worst_s_dot, std::fabs(lammps[k].s_dot - s_dot));
+    a.worst_kg = std::max(a.worst_kg, std::fabs(lammps[k].grain_kinetic_trans + lammps[k].grain_kinetic_rot - kg));
+    kg_peak = std::max(kg_peak, kg);
+    a.speed_lost = v0 - s_dot;
+    ++a.rows;
+  }
+  a.worst_kg /= kg_peak;
+  return a;
+}
+
+}  // namespace
+
+// How far the two engines agree, and why. Both integrate by velocity Verlet
+// from the same state, so they differ only by the order of floating-point
+// operations (force summation, the minimum image of a ghost atom, masses a
+// rounding apart) and by one modelling detail. Chaos amplifies any
+// difference: two crater runs whose grains differ by one ulp in x stay
+// within 1e-12 in the ball's speed for 2,000 steps of this drop (D_b = 4,
+// v0 = 3 on the 400-grain bed), then grow to 1e-8 by step 3,000 and 1e-3 by
+// step 7,500. The comparisons therefore stop at 2,000 steps (0.2 time
+// units: the first collision, the ball loses ~1.2 of its 3 sqrt(g d_g)).
+//
+// Without friction LAMMPS and crater agree to roundoff: measured 3e-14 in s,
+// 6e-13 in ṡ and 2.4e-11 of the peak in the grains' kinetic energy K_g over
+// the 2,000 steps; the bounds, 1e-10, 1e-9 and 1e-8, leave two to three
+// orders of magnitude for other machines and compilers.
+TEST(LammpsTrajectory, FrictionlessImpactAgreesToRoundoff) {
+  if (!have_lmp()) GTEST_SKIP() << "lmp (LAMMPS) is not on PATH; setup.sh installs it";
+  const TrackAgreement a = compare_tracks(drop_world(4.0, 3.0, 0.3, false), 2000, 3.0, "track_frictionless");
+  EXPECT_EQ(a.rows, 21u);
+  EXPECT_GT(a.speed_lost, 0.5) << "the comparison must cover the collision";
+  EXPECT_LT(a.worst_s, 1e-10);
+  EXPECT_LT(a.worst_s_dot, 1e-9);
+  EXPECT_LT(a.worst_kg, 1e-8);
+  std::printf("frictionless track: |ds| %.3g, |ds_dot| %.3g, |dK_g|/max K_g %.3g over 2000 steps\n", a.worst_s,
+              a.worst_s_dot, a.worst_kg);
+}
+
+// With friction they differ systematically, if slightly: LAMMPS keeps its
+// spring as a 3-vector and projects it onto the new tangent plane each step,
+// shrinking it by cos(dθ) as the contact turns by dθ, where crater carries
+// its scalar ξ rigidly along t = ẑ × n; the springs part by ξ dθ²/2 per
+// step (dθ ~ 1e-4 here). Measured over the 2,000 steps: 6e-9 in s, 4.5e-8
+// in ṡ, growing about linearly with the time in contact, and 3.8e-5 of the
+// peak in K_g, which the many sliding grain contacts carry (the ball's
+// friction differs from the grains', so the deck runs two gran/hooke/history
+// instances under pair_style hybrid). The bounds, 1e-6, 1e-5 (3e-6 of v0)
+// and 1e-3, leave one to two orders of magnitude; past ~2,500 steps chaos
+// takes over, as for two crater runs one ulp apart.
+TEST(LammpsTrajectory, ImpactWithFrictionAgrees) {
+  if (!have_lmp()) GTEST_SKIP() << "lmp (LAMMPS) is not on PATH; setup.sh installs it";
+  const TrackAgreement a = compare_tracks(drop_world(4.0, 3.0, 0.5, true), 2000, 3.0, "track_friction");
+  EXPECT_EQ(a.rows, 21u);
+  EXPECT_GT(a.speed_lost, 0.5) << "the comparison must cover the collision";
+  EXPECT_LT(a.worst_s, 1e-6);
+  EXPECT_LT(a.worst_s_dot, 1e-5);
+  EXPECT_LT(a.worst_kg, 1e-3);
+  std::printf("frictional track: |ds| %.3g, |ds_dot| %.3g, |dK_g|/max K_g %.3g over 2000 steps\n", a.worst_s,
+              a.worst_s_dot, a.worst_kg);
 }

@@ -61,6 +61,11 @@ class World {
   // or parameters validates the time step and builds the neighbour lists.
   void step();
   void run(std::uint64_t n);
+  // Validates and evaluates the forces of the current state without stepping
+  // (what the next step starts from; nothing if they are current). The
+  // springs are left as stored, though the force includes the step's
+  // increment v_t dt of each (the kernel's ξ_old + v_t dt).
+  void evaluate_forces() { prepare(); }
 
   double time() const { return time_; }
   std::uint64_t steps() const { return steps_; }
