@@ -14,6 +14,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "sim/core/world.hpp"
+#include "sim/io/bed_file.hpp"
 #include "tests/recipe_errors.hpp"
 #include "workbench/recipe/recipe.hpp"
 
@@ -297,6 +299,77 @@ TEST(Recipe, ImpactWithBadBedOrStepIsRefused) {
   EXPECT_TRUE(Contains(dt, "t_c =")) << dt;
   const std::string stray = error_of(shipped("small_impact.toml"), {"bed.n_grains=5"});
   EXPECT_TRUE(Contains(stray, "not part of a 'impact' recipe")) << stray;
+}
+
+// ---- impact.bed_file ------------------------------------------------------------
+
+namespace {
+
+// A tiny bed file: a row of floor grains and two grains on it, the lighter
+// of diameter `d_small`.
+std::string tiny_bed_file(const std::string& name, double d_small) {
+  sim::World w{sim::WorldConfig{}};
+  for (int k = 0; k < 10; ++k) w.add(sim::Kind::Fixed, 0.5 + 10.0 * k, 0.0, 0.5);
+  w.add(sim::Kind::Grain, 30.0, 1.0, 0.5);
+  w.add(sim::Kind::Grain, 40.0, 1.0, 0.5 * d_small);
+  const std::string path = temp_path(name);
+  sim::write_bed_file(path, sim::BedFile{w.state(), w.config().box, "", ""});
+  return path;
+}
+
+std::string impact_on(const std::string& name, const std::string& impact_lines) {
+  const std::string path = temp_path(name);
+  write_text(path, "kind = \"impact\"\nname = \"x\"\n[impact]\n" + impact_lines);
+  return path;
+}
+
+}  // namespace
+
+TEST(Recipe, ImpactOnABedFileLoadsItOnce) {
+  const std::string bed = tiny_bed_file("tiny.bed", 0.9);
+  const Recipe r = load_recipe(impact_on("on_file.toml", "bed_file = \"" + bed + "\"\n"));
+  EXPECT_EQ(r.bed_file, bed);
+  EXPECT_TRUE(r.bed_recipe.empty());
+  EXPECT_EQ(recipe::bed_file_of(r).state.particles.size(), 12u);
+  EXPECT_THROW(recipe::bed_of(r), std::logic_error);
+  // The resolved recipe names the file and loads back the same.
+  const std::string resolved = temp_path("on_file.resolved.toml");
+  write_text(resolved, recipe::resolved_toml(r));
+  EXPECT_EQ(load_recipe(resolved).bed_file, bed);
+}
+
+TEST(Recipe, ImpactNeedsExactlyOneOfBedRecipeAndBedFile) {
+  const std::string bed = tiny_bed_file("tiny_one.bed", 0.9);
+  const std::string both = error_of(impact_on("both.toml", "bed_recipe = \"" + shipped("small_bed.toml") +
+                                                               "\"\nbed_file = \"" + bed + "\"\n"));
+  EXPECT_TRUE(Contains(both, "both.toml:5: impact.bed_recipe = ")) << both;
+  EXPECT_TRUE(Contains(both, "give exactly one")) << both;
+  const std::string neither = error_of(impact_on("neither.toml", "diameter = 4.0\n"));
+  EXPECT_TRUE(Contains(neither, "neither.toml:3: impact.bed_recipe, impact.bed_file: missing")) << neither;
+}
+
+TEST(Recipe, CorruptOrMissingBedFileIsRefusedBeforeRunning) {
+  const std::string bed = tiny_bed_file("corrupt.bed", 0.9);
+  {
+    std::fstream f(bed, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(200);
+    f.put('\x5a');  // one byte of the payload: the checksum no longer matches
+  }
+  const std::string corrupt = error_of(impact_on("corrupt.toml", "bed_file = \"" + bed + "\"\n"));
+  EXPECT_TRUE(Contains(corrupt, "corrupt.toml:4: impact.bed_file = \"" + bed + "\": cannot be used: " + bed))
+      << corrupt;
+  EXPECT_TRUE(Contains(corrupt, "checksum")) << corrupt;
+  const std::string missing = error_of(impact_on("missing.toml", "bed_file = \"no_such.bed\"\n"));
+  EXPECT_TRUE(Contains(missing, "missing.toml:4: impact.bed_file = \"no_such.bed\": cannot be used")) << missing;
+}
+
+TEST(Recipe, ImpactTimeStepIsCheckedAgainstTheBedFilesLightestGrain) {
+  // A grain of diameter 0.1 (mass 0.01) has t_c = pi sqrt(0.005 / 2e5) = 5e-4:
+  // the default dt = 1e-4 is above 0.1 t_c.
+  const std::string bed = tiny_bed_file("light.bed", 0.1);
+  const std::string msg = error_of(impact_on("light.toml", "bed_file = \"" + bed + "\"\n"));
+  EXPECT_TRUE(Contains(msg, "run.dt = 0.0001: time step dt = 0.0001 is above the stable limit")) << msg;
+  EXPECT_NO_THROW(load_recipe(impact_on("light_ok.toml", "bed_file = \"" + bed + "\"\n[run]\ndt = 2e-5\n")));
 }
 
 TEST(Recipe, DiameterMinAboveMaxIsRefused) {

@@ -37,6 +37,7 @@ target_link_libraries(crater_figures PUBLIC crater_files crater_render crater_si
 add_library(crater_cli
   cli/progress.cpp
   cli/bed_runner.cpp
+  cli/impact_bed.cpp
   cli/impact_runner.cpp
   cli/result_row.cpp
   cli/sweep_runner.cpp

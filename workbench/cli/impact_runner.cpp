@@ -11,6 +11,7 @@
 #include "sim/io/atomic_file.hpp"
 #include "workbench/cli/bed_runner.hpp"
 #include "workbench/cli/frame_capture.hpp"
+#include "workbench/cli/impact_bed.hpp"
 #include "workbench/cli/progress.hpp"
 #include "workbench/cli/result_row.hpp"
 #include "workbench/figures/energy_partition.hpp"
@@ -32,12 +33,11 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
   open_run_folder(run_dir, r);
   const auto start = std::chrono::steady_clock::now();
 
-  const recipe::Recipe& bed_recipe = recipe::bed_of(r);
-  bool from_cache = false;
-  const sim::BedFile bed = obtain_bed(bed_recipe, cache_dir, &from_cache, &out.interrupted);
+  ImpactBed bed = impact_bed(r, cache_dir);
+  out.interrupted = bed.interrupted;
   if (out.interrupted) return out;
 
-  sim::World world = sim::impact_world(bed.state, bed.box, r.material, r.effects, r.run);
+  sim::World world = impact_world_on(bed, r);
   std::fprintf(stderr, "impact: D_b = %g, rho_b/rho_g = %g, v0 = %g, mu = %g (ball-grain %g)\n",
                r.impact.diameter, r.impact.density_ratio, r.impact.v0, r.material.grain.mu,
                r.material.projectile.mu);
@@ -79,11 +79,8 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
   split.add("potential", first.ball_potential / res.E0).add("kinetic", first.ball_kinetic / res.E0);
   files::JsonObject peak;
   peak.add("value", kg_peak / res.E0).add("time", kg_peak_t);
-  files::JsonObject bed_info;
-  bed_info.add("recipe", r.bed_recipe)
-      .add("cache_key", bed_cache_key(bed_recipe))
-      .add("from_cache", from_cache)
-      .add("bulk_density", res.bed_density);
+  files::JsonObject& bed_info = bed.info;
+  bed_info.add("bulk_density", res.bed_density);
 
   files::JsonObject summary;
   summary.add("recipe", r.name).add("kind", to_string(r.kind)).add("status", "completed");

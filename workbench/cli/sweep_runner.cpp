@@ -188,6 +188,7 @@ bool prepare_beds(const std::vector<recipe::Recipe>& points, const std::deque<st
                   const fs::path& cache_dir) {
   std::set<std::string> beds;
   for (std::size_t i : queue) {
+    if (!points[i].bed_file.empty()) continue;  // a bed file needs no preparing
     const recipe::Recipe& bed = recipe::bed_of(points[i]);
     if (!beds.insert(bed_cache_key(bed)).second) continue;
     bool from_cache = false, interrupted = false;

@@ -329,20 +329,47 @@ toml::table read_document(const std::string& path) {
 }
 
 // An impact recipe's bed, read once here for the checks and the runners; a
-// bed that does not load is kept as its error, for check_bed_recipe to report.
+// bed that does not load is kept as its error, for check_bed_recipe or
+// check_bed_file to report. Naming both or neither is check_bed_source's.
 LoadedBed load_bed(const Recipe& impact) {
-  if (impact.bed_recipe.empty()) return {};  // a missing key is reported as such
+  if (impact.bed_recipe.empty() == impact.bed_file.empty()) return {};
   try {
-    return {std::make_shared<const Recipe>(load_bed_recipe(impact)), nullptr};
+    if (!impact.bed_file.empty())
+      return {nullptr, std::make_shared<const sim::BedFile>(sim::read_bed_file(impact.bed_file)), nullptr};
+    return {std::make_shared<const Recipe>(load_bed_recipe(impact)), nullptr, nullptr};
   } catch (...) {
-    return {nullptr, std::current_exception()};
+    return {nullptr, nullptr, std::current_exception()};
   }
 }
 
-// Two impact recipes whose bed recipes load the same: one file, one bed_set.
+// Two impact recipes that load the same bed: one bed recipe and one bed_set,
+// or one bed file.
 bool same_bed(const Recipe& a, const Recipe& b) {
   return a.kind == RecipeKind::Impact && b.kind == RecipeKind::Impact && a.bed_recipe == b.bed_recipe &&
-         a.bed_set == b.bed_set;
+         a.bed_set == b.bed_set && a.bed_file == b.bed_file;
+}
+
+// Exactly one of impact.bed_recipe and impact.bed_file: both named is
+// refused at the second, neither at [impact] (or the empty key's line).
+void check_bed_source(const Collected& c, const Recipe& recipe, Diagnostics& diag) {
+  if (recipe.kind != RecipeKind::Impact) return;
+  const auto origin = [&](const char* key) {
+    if (const auto it = c.values.find(key); it != c.values.end()) return it->second.origin;
+    const auto section = c.sections.find("impact");
+    return section == c.sections.end() ? kWholeFile : section->second;
+  };
+  if (!recipe.bed_recipe.empty() && !recipe.bed_file.empty()) {
+    const Origin a = origin("impact.bed_recipe"), b = origin("impact.bed_file");
+    const bool file_later = std::make_pair(b.is_override(), b.line) >= std::make_pair(a.is_override(), a.line);
+    diag.error(file_later ? b : a,
+               fmt::format("impact.bed_recipe = {} and impact.bed_file = {}: give exactly one (a bed recipe, "
+                           "prepared once and cached, or a bed file)",
+                           quote_toml(recipe.bed_recipe), quote_toml(recipe.bed_file)));
+  } else if (recipe.bed_recipe.empty() && recipe.bed_file.empty()) {
+    diag.error(origin(c.values.contains("impact.bed_file") ? "impact.bed_file" : "impact.bed_recipe"),
+               "impact.bed_recipe, impact.bed_file: missing; an impact strikes exactly one: a bed recipe "
+               "(impact.bed_recipe = \"small_bed.toml\") or a bed file (impact.bed_file = \"bed.bed\")");
+  }
 }
 
 // ---- Printing ---------------------------------------------------------------
@@ -381,10 +408,12 @@ Recipe load_recipe(const std::string& path, const std::vector<std::string>& over
   recipe.material.projectile = recipe.material.grain;
   if (recipe.kind == RecipeKind::Impact) {
     recipe.material.projectile.mu = recipe.ball_mu;
-    recipe.bed_recipe = resolve_bed_recipe(recipe);
+    recipe.bed_recipe = resolve_beside(recipe, recipe.bed_recipe);
+    recipe.bed_file = resolve_beside(recipe, recipe.bed_file);
     recipe.loaded_bed = known && same_bed(*known, recipe) ? known->loaded_bed : load_bed(recipe);
   }
   check_structure(collected, recipe, diag);
+  check_bed_source(collected, recipe, diag);
   check_rules(collected, recipe, failed, diag);
   if (collected.sweep && recipe.kind != RecipeKind::Impact)
     diag.error(collected.sweep_origin, fmt::format("[sweep]: only an impact recipe sweeps, this is a '{}' recipe",
@@ -434,16 +463,22 @@ Recipe load_bed_recipe(const Recipe& impact) { return load_recipe(impact.bed_rec
 
 const Recipe& bed_of(const Recipe& impact) {
   if (impact.loaded_bed.recipe) return *impact.loaded_bed.recipe;
-  if (impact.loaded_bed.error) std::rethrow_exception(impact.loaded_bed.error);
+  if (impact.loaded_bed.error && impact.bed_file.empty()) std::rethrow_exception(impact.loaded_bed.error);
   throw std::logic_error(impact.path + ": no bed recipe was loaded with this recipe");
 }
 
-std::string resolve_bed_recipe(const Recipe& r) {
+const sim::BedFile& bed_file_of(const Recipe& impact) {
+  if (impact.loaded_bed.file) return *impact.loaded_bed.file;
+  if (impact.loaded_bed.error && !impact.bed_file.empty()) std::rethrow_exception(impact.loaded_bed.error);
+  throw std::logic_error(impact.path + ": no bed file was loaded with this recipe");
+}
+
+std::string resolve_beside(const Recipe& r, const std::string& path) {
   namespace fs = std::filesystem;
-  const fs::path given(r.bed_recipe);
-  if (given.empty() || given.is_absolute()) return r.bed_recipe;
+  const fs::path given(path);
+  if (given.empty() || given.is_absolute()) return path;
   const fs::path beside = (fs::path(r.path).parent_path() / given).lexically_normal();
-  return fs::exists(beside) ? beside.string() : r.bed_recipe;
+  return fs::exists(beside) ? beside.string() : path;
 }
 
 std::string resolved_toml(const Recipe& recipe) {

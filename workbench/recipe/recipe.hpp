@@ -11,6 +11,7 @@
 
 #include "sim/core/contact_law.hpp"
 #include "sim/core/effects.hpp"
+#include "sim/io/bed_file.hpp"
 #include "sim/protocols/bed_preparation.hpp"
 #include "sim/protocols/impact.hpp"
 #include "workbench/recipe/recipe_kind.hpp"
@@ -63,10 +64,12 @@ std::vector<double> parse_number_list(const std::string& text);
 
 struct Recipe;
 
-// An impact recipe's bed recipe as load_recipe read it: the recipe, or what
-// stopped it from loading (the bed_recipe check reports that).
+// The bed an impact recipe strikes, as load_recipe read it: its bed recipe
+// (impact.bed_recipe) or its bed file (impact.bed_file, checksum verified),
+// or what stopped it from loading (the checks of those keys report that).
 struct LoadedBed {
   std::shared_ptr<const Recipe> recipe;
+  std::shared_ptr<const sim::BedFile> file;
   std::exception_ptr error;
 };
 
@@ -82,15 +85,19 @@ struct Recipe {
   sim::Material material;
   sim::Effects effects;
   double progress_interval = 5.0;  // wall-clock seconds between progress lines in a log
-  // An impact recipe: the bed it strikes (a bed recipe, found relative to
-  // this recipe's folder, else to the working folder), the ball, and when to
-  // stop. The ball–grain friction becomes material.projectile.mu.
+  // An impact recipe: the bed it strikes (a bed recipe, or a bed file such
+  // as an imported bed or an earlier run's final.bed: exactly one of the two,
+  // found relative to this recipe's folder, else to the working folder), the
+  // ball, and when to stop. The ball–grain friction becomes
+  // material.projectile.mu.
   std::string bed_recipe;
+  std::string bed_file;
   // Overrides of the bed recipe's keys, "bed.seed=3; bed.n_grains=500": how
   // an impact (or a sweep over bed.seed) asks for a variant of its bed.
   std::string bed_set;
-  // The bed recipe with bed_set applied, read from disk once, when this
-  // recipe is loaded: the checks and the runners all use this copy (bed_of).
+  // The bed recipe with bed_set applied, or the bed file, read from disk
+  // once, when this recipe is loaded: the checks and the runners all use this
+  // copy (bed_of, bed_file_of).
   LoadedBed loaded_bed;
   sim::ImpactSpec impact;
   double ball_mu = 0.5;
@@ -107,12 +114,16 @@ Recipe load_bed_recipe(const Recipe& impact);
 // from loading, and throws std::logic_error for a recipe that loaded none
 // (not an impact recipe, or not made by load_recipe).
 const Recipe& bed_of(const Recipe& impact);
+// The bed file an impact recipe loaded with it (impact.bed_file); rethrows
+// what stopped it from loading (a sim::BedFileError naming the file), and
+// throws std::logic_error for a recipe that names no bed file.
+const sim::BedFile& bed_file_of(const Recipe& impact);
 // "a=1; b=2" -> {"a=1", "b=2"} (blank items dropped).
 std::vector<std::string> split_bed_set(const std::string& text);
 
-// Where an impact recipe's bed recipe is: beside the recipe if it exists
-// there, else as written (relative to the working folder).
-std::string resolve_bed_recipe(const Recipe& impact);
+// Where a file a recipe names (its bed recipe or bed file) is: beside the
+// recipe if it exists there, else as written (relative to the working folder).
+std::string resolve_beside(const Recipe& recipe, const std::string& path);
 
 // Every problem of one recipe, one per line of what():
 //   recipes/x.toml:12: bed.diameter_min = -0.5: must be > 0 [d_g]

@@ -306,8 +306,11 @@ std::vector<KeySpec> impact_keys() {
   using I = sim::ImpactSpec;
   return {
       key<&Recipe::bed_recipe>("impact.bed_recipe",
-                               "the bed recipe to strike (prepared once, then taken from the cache)")
-          .required(),
+                               "the bed recipe to strike (prepared once, then taken from the cache); this or "
+                               "impact.bed_file"),
+      key<&Recipe::bed_file>("impact.bed_file",
+                             "a bed file to strike instead (crater import lammps makes one, a run's final.bed is "
+                             "one); this or impact.bed_recipe"),
       key<&Recipe::bed_set>("impact.bed_set",
                             "overrides of the bed recipe's keys, 'bed.seed=3; bed.n_grains=500' (a sweep over "
                             "bed keys sets it)"),
@@ -439,7 +442,8 @@ std::string check_density_list(const Recipe& r) {
 
 // The bed an impact strikes must itself be a valid bed recipe.
 std::string check_bed_recipe(const Recipe& r) {
-  if (r.kind != RecipeKind::Impact || r.bed_recipe.empty()) return {};  // a missing key is reported as such
+  if (r.kind != RecipeKind::Impact || r.bed_recipe.empty() || !r.bed_file.empty())
+    return {};  // a missing key, or two, is check_bed_source's
   try {
     const Recipe& bed = bed_of(r);
     if (bed.kind != RecipeKind::Bed)
@@ -455,17 +459,45 @@ std::string check_bed_recipe(const Recipe& r) {
   return {};
 }
 
+// A bed file must read whole (its checksum and values verified) and hold
+// grains to strike.
+std::string check_bed_file(const Recipe& r) {
+  if (r.kind != RecipeKind::Impact || r.bed_file.empty() || !r.bed_recipe.empty()) return {};
+  try {
+    const sim::Particles& p = bed_file_of(r).state.particles;
+    if (std::find(p.kind.begin(), p.kind.end(), sim::Kind::Grain) == p.kind.end())
+      return fmt::format("impact.bed_file = {}: holds no free grains to strike", quote_toml(r.bed_file));
+  } catch (const std::exception& e) {
+    return fmt::format("impact.bed_file = {}: cannot be used: {}", quote_toml(r.bed_file), e.what());
+  }
+  return {};
+}
+
+// The lightest free grain the impact strikes: from the bed recipe's smallest
+// diameter, or from the bed file's particles themselves (masses are per
+// particle there, whatever their density).
+double lightest_grain_mass(const Recipe& r) {
+  if (!r.bed_file.empty()) {
+    const sim::Particles& p = bed_file_of(r).state.particles;
+    double m = HUGE_VAL;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.kind[i] == sim::Kind::Grain) m = std::min(m, p.mass[i]);
+    if (!std::isfinite(m)) throw std::invalid_argument("no grains");  // reported by check_bed_file
+    return m;
+  }
+  return grain_mass(bed_of(r).bed.diameter_min);
+}
+
 // The impact's step must resolve the lightest grain of its bed against the
 // impact's own material (its ball–grain law included).
 std::string check_impact_time_step(const Recipe& r) {
   if (r.kind != RecipeKind::Impact) return {};
-  double d_min = r.bed.diameter_min;
+  double lightest_mass = 0.0;
   try {
-    d_min = bed_of(r).bed.diameter_min;
+    lightest_mass = lightest_grain_mass(r);
   } catch (const std::exception&) {
-    return {};  // reported by check_bed_recipe
+    return {};  // reported by check_bed_recipe, check_bed_file or check_bed_source
   }
-  const double lightest_mass = grain_mass(d_min);
   try {
     sim::check_time_step(r.material, lightest_mass, r.run.dt);
   } catch (const sim::TimeStepError& e) {
@@ -556,7 +588,9 @@ const std::vector<CrossCheck>& cross_checks() {
       {{"preparation.dt", "bed.diameter_min", "material.kn", "material.gamma_n"}, &check_stable_time_step},
       {{"impact.bed_recipe", "impact.bed_set"}, &check_bed_recipe},
       {{"model.rho_g_over_rho_b"}, &check_density_list},
-      {{"run.dt", "impact.bed_recipe", "material.kn", "material.gamma_n"}, &check_impact_time_step},
+      {{"impact.bed_file"}, &check_bed_file},
+      {{"run.dt", "impact.bed_recipe", "impact.bed_file", "material.kn", "material.gamma_n"},
+       &check_impact_time_step},
   };
   return all;
 }

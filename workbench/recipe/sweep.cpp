@@ -32,7 +32,7 @@ std::optional<Target> target_of(const std::string& path, const Origin& origin, D
     return std::nullopt;
   }
   const SectionSpec* section = find_section(key->section());
-  if (!section || path == "impact.bed_recipe" || path == "impact.bed_set") {
+  if (!section || path == "impact.bed_recipe" || path == "impact.bed_set" || path == "impact.bed_file") {
     diag.error(origin, fmt::format("sweep.{}: cannot be swept; sweep the keys of [impact], [material], [run], "
                                    "[effects], [frames] or of the bed ([bed], [preparation])",
                                    path));
@@ -168,6 +168,12 @@ Sweep parse_sweep(const toml::table& table, const Recipe& recipe, Diagnostics& d
     if (!targets.contains(e.path)) {
       const auto t = target_of(e.path, e.origin, diag);
       if (!t) return nullptr;
+      if (t->of_bed && recipe.bed_recipe.empty() && !recipe.bed_file.empty()) {
+        diag.error(e.origin, fmt::format("sweep.{}: the recipe strikes impact.bed_file, which has no bed recipe "
+                                         "whose keys a sweep could vary",
+                                         e.path));
+        return nullptr;
+      }
       targets[e.path] = *t;
       sweep.keys.push_back(e.path);
     }
