@@ -4,6 +4,7 @@
 // the same state and follows the same impact.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -19,6 +20,7 @@
 #include "sim/protocols/ball_placement.hpp"
 #include "sim/protocols/bed_preparation.hpp"
 #include "sim/protocols/impact.hpp"
+#include "tests/cli_helpers.hpp"
 
 using namespace crater::sim;
 namespace fs = std::filesystem;
@@ -537,4 +539,112 @@ TEST(LammpsTrajectory, ImpactWithFrictionAgrees) {
   EXPECT_LT(a.worst_kg, 1e-3);
   std::printf("frictional track: |ds| %.3g, |ds_dot| %.3g, |dK_g|/max K_g %.3g over 2000 steps\n", a.worst_s,
               a.worst_s_dot, a.worst_kg);
+}
+
+// ---- The commands: crater import lammps, crater export lammps, a crosscheck run ----
+
+namespace {
+
+// One bed cache for the command tests: the quick bed is prepared once (~5 s).
+std::string cli_cache() {
+  return "CRATER_CACHE=" + (fs::temp_directory_path() / "crater_lammps_cli_cache").string();
+}
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST(LammpsCli, ImportRefusesABadDataFileAndWritesNothing) {
+  const fs::path dir = scratch("cli_bad");
+  std::ofstream(dir / "bad.data") << two_atoms("1 1 1.0 1.0 5.0 1.0 0\n");  // the header says 2 atoms
+  const crater::test::CommandResult r =
+      crater::test::run_crater("import lammps " + (dir / "bad.data").string() + " --out " + (dir / "bed.bed").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, (dir / "bad.data").string() + ":12: the Atoms section (line 9) ends after 1 lines"))
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir / "bed.bed"));
+}
+
+// Export an impact, import its data file, strike the imported bed
+// (impact.bed_file): the ball exported with it is removed first.
+TEST(LammpsCli, ExportImportAndStrikeTheImportedBed) {
+  const fs::path dir = scratch("cli_round");
+  const std::string recipe = "tests/recipes/small_crosscheck.toml";
+  const crater::test::CommandResult e =
+      crater::test::run_crater("export lammps " + recipe + " --out " + (dir / "scene").string(), cli_cache());
+  ASSERT_EQ(e.code, 0) << e.output;
+  EXPECT_TRUE(contains(e.output, "pair_style gran/hooke/history")) << e.output;
+  EXPECT_TRUE(contains(e.output, "LAMMPS starts every tangential spring at zero")) << e.output;
+  EXPECT_TRUE(contains(e.output, "mpirun -np N lmp -in in.scene")) << e.output;
+  const std::string deck = read_all(dir / "scene" / "in.scene");
+  EXPECT_TRUE(contains(deck, "fix             frz floor freeze")) << deck;
+  EXPECT_TRUE(contains(deck, "timestep        0.0001")) << deck;
+  const LammpsData data = read_lammps_data((dir / "scene" / "scene.data").string());
+  EXPECT_EQ(data.atoms.size(), 1031u);  // 1,000 grains, 30 floor grains, the ball
+
+  const crater::test::CommandResult i = crater::test::run_crater(
+      "import lammps " + (dir / "scene" / "scene.data").string() + " --out " + (dir / "imported.bed").string());
+  ASSERT_EQ(i.code, 0) << i.output;
+  EXPECT_TRUE(contains(i.output, "atom type 3: 1 atoms -> the projectile")) << i.output;
+  EXPECT_TRUE(contains(i.output, "crater's unit")) << i.output;
+
+  std::ofstream(dir / "strike.toml") << "kind = \"impact\"\nname = \"strike\"\n[impact]\nbed_file = \"imported.bed\"\n"
+                                        "diameter = 6.0\nv0 = 2.0\n[run]\nmax_time = 0.2\n";
+  const crater::test::CommandResult s = crater::test::run_crater(
+      "run " + (dir / "strike.toml").string() + " --out " + (dir / "strike").string(), cli_cache());
+  ASSERT_EQ(s.code, 0) << s.output;
+  EXPECT_TRUE(contains(s.output, "removed the ball of an earlier run")) << s.output;
+  const std::string summary = read_all(dir / "strike" / "summary.json");
+  EXPECT_TRUE(contains(summary, "\"removed_projectiles\": 1")) << summary;
+  EXPECT_TRUE(contains(summary, "imported.bed")) << summary;
+  EXPECT_TRUE(fs::exists(dir / "strike" / "track.csv"));
+}
+
+TEST(LammpsCli, CrosscheckWithoutLammpsIsRefusedBeforeRunning) {
+  const fs::path out = scratch("cli_no_lmp") / "run";
+  const crater::test::CommandResult r =
+      crater::test::run_crater("run tests/recipes/small_crosscheck.toml --out " + out.string() +
+                                   " --set lammps.executable=no_such_lammps",
+                               cli_cache());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "lammps.executable = \"no_such_lammps\": not found on PATH")) << r.output;
+  EXPECT_FALSE(fs::exists(out)) << "nothing runs, nothing is written";
+}
+
+// The small cross-check recipe: the same impact in both engines, both
+// starting with every spring at zero. The runs outlast the 2,500 steps over
+// which the two stay within roundoff-and-rotation of each other (see
+// LammpsTrajectory), so only the physics must agree: the final depths within
+// 3 % (measured 0.13 % at t = 0.5).
+TEST(LammpsCli, CrosscheckRunsBothEnginesAndCompares) {
+  if (!have_lmp()) GTEST_SKIP() << "lmp (LAMMPS) is not on PATH; setup.sh installs it";
+  const fs::path out = scratch("cli_crosscheck") / "run";
+  const crater::test::CommandResult r = crater::test::run_crater(
+      "run tests/recipes/small_crosscheck.toml --out " + out.string() + " --set lammps.zero_springs=true", cli_cache());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"tracks.png", "kinetic.png", "comparison.csv", "comparison.md", "crater_track.csv",
+                        "lammps_track.csv", "lammps/in.scene", "lammps/log.lammps", "summary.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  std::istringstream csv(read_all(out / "comparison.csv"));
+  std::string header, crater_row, lammps_row;
+  std::getline(csv, header);
+  std::getline(csv, crater_row);
+  std::getline(csv, lammps_row);
+  ASSERT_EQ(crater_row.rfind("crater,", 0), 0u) << crater_row;
+  ASSERT_EQ(lammps_row.rfind("LAMMPS,", 0), 0u) << lammps_row;
+  const double d_crater = std::stod(crater_row.substr(7)), d_lammps = std::stod(lammps_row.substr(7));
+  EXPECT_GT(d_crater, 0.5);
+  EXPECT_NEAR(d_lammps, d_crater, 0.03 * d_crater);
+  // Same sampling, same duration: one row per 0.01 in each track.
+  const auto lines = [&](const char* f) {
+    const std::string text = read_all(out / f);
+    return std::count(text.begin(), text.end(), '\n');
+  };
+  EXPECT_EQ(lines("crater_track.csv"), lines("lammps_track.csv"));
+  EXPECT_TRUE(contains(read_all(out / "comparison.md"), "LAMMPS − crater: Δd")) << read_all(out / "comparison.md");
 }

@@ -30,6 +30,7 @@ add_library(crater_figures
   figures/zero_velocity.cpp
   figures/depth_scaling.cpp
   figures/penetration.cpp
+  figures/crosscheck.cpp
 )
 target_include_directories(crater_figures PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crater_figures PUBLIC crater_files crater_render crater_sim fmt::fmt PRIVATE crater_warnings)
@@ -39,6 +40,9 @@ add_library(crater_cli
   cli/bed_runner.cpp
   cli/impact_bed.cpp
   cli/impact_runner.cpp
+  cli/lammps_import.cpp
+  cli/lammps_export.cpp
+  cli/crosscheck_runner.cpp
   cli/result_row.cpp
   cli/sweep_runner.cpp
   cli/sweep_folder.cpp

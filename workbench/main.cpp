@@ -12,8 +12,12 @@
 
 #include "sim/io/atomic_file.hpp"
 #include "sim/io/bed_file.hpp"
+#include "sim/io/lammps_data.hpp"
 #include "workbench/cli/bed_runner.hpp"
+#include "workbench/cli/crosscheck_runner.hpp"
 #include "workbench/cli/impact_runner.hpp"
+#include "workbench/cli/lammps_export.hpp"
+#include "workbench/cli/lammps_import.hpp"
 #include "workbench/cli/poncelet_runner.hpp"
 #include "workbench/cli/progress.hpp"
 #include "workbench/cli/recipe_list.hpp"
@@ -88,6 +92,9 @@ int run(const std::string& path, const RunOptions& o) {
     case recipe::RecipeKind::Bed:
       interrupted = cli::run_bed_recipe(r, run_dir, cache_dir()).interrupted;
       break;
+    case recipe::RecipeKind::Crosscheck:
+      interrupted = cli::run_crosscheck_recipe(r, run_dir, cache_dir()).interrupted;
+      break;
   }
   if (interrupted) {
     std::fprintf(stderr,
@@ -138,6 +145,35 @@ int main(int argc, char** argv) {
 
   auto* keys_cmd = app.add_subcommand("keys", "print the reference of every recipe key (Markdown)");
 
+  auto* import_cmd = app.add_subcommand("import", "make a crater bed file from another engine's file");
+  import_cmd->require_subcommand(1);
+  auto* import_lammps = import_cmd->add_subcommand(
+      "lammps", "a LAMMPS data file (atom_style sphere, 2d, periodic in x) as a crater bed file");
+  cli::LammpsImportArgs import_args;
+  double floor_y = 0.0;
+  import_lammps->add_option("datafile", import_args.data_file, "LAMMPS data file")->required();
+  import_lammps->add_option("--out", import_args.out, "the bed file to write")->required();
+  auto* floor_y_opt = import_lammps->add_option(
+      "--floor-y", floor_y, "a flat granular wall (fix wall/gran ... yplane Y) becomes a row of fixed grains below Y");
+  import_lammps->add_option("--floor-diameter", import_args.floor_diameter, "diameter of those fixed grains")
+      ->capture_default_str();
+  import_lammps->add_option("--fixed-types", import_args.fixed_types, "atom types that become fixed grains (the floor)")
+      ->delimiter(',');
+  import_lammps->add_option("--projectile-types", import_args.projectile_types, "atom types that become the projectile")
+      ->delimiter(',');
+  import_lammps->add_option("--boundary", import_args.boundary,
+                            "the input's boundary, e.g. \"p m p\", when the file's title does not say it");
+  import_lammps->add_flag("--zero-velocities", import_args.zero_velocities, "ignore a Velocities section");
+
+  auto* export_cmd = app.add_subcommand("export", "write a crater scene for another engine");
+  export_cmd->require_subcommand(1);
+  auto* export_lammps = export_cmd->add_subcommand(
+      "lammps", "a bed file, bed recipe or impact recipe as a LAMMPS data file and input deck");
+  cli::LammpsExportArgs export_args;
+  export_lammps->add_option("input", export_args.input, "bed file, or bed or impact recipe (.toml)")->required();
+  export_lammps->add_option("--out", export_args.out, "folder for scene.data and in.scene (default out/lammps/NAME)");
+  export_lammps->add_option("--set", export_args.sets, "override a recipe key (repeatable)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -158,6 +194,17 @@ int main(int argc, char** argv) {
       return kOk;
     }
     if (*list_cmd) return cli::print_recipe_list(list_dir) ? kOk : kBadInput;
+    if (*import_lammps) {
+      if (*floor_y_opt) import_args.floor_y = floor_y;
+      cli::import_lammps(import_args);
+      return kOk;
+    }
+    if (*export_lammps) {
+      export_args.cache_dir = cache_dir();
+      cli::install_interrupt_handler();
+      cli::export_lammps(export_args);
+      return kOk;
+    }
     if (*keys_cmd) {
       std::printf("%s", recipe::key_reference_markdown().c_str());
       return kOk;
@@ -172,6 +219,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kBadInput;
   } catch (const sim::FileWriteError& e) {  // an output file that cannot be written, like its folder
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kBadInput;
+  } catch (const sim::LammpsDataError& e) {  // a data file refused, like a bad recipe
     std::fprintf(stderr, "error: %s\n", e.what());
     return kBadInput;
   } catch (const sim::BedFileError& e) {

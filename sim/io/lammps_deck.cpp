@@ -203,8 +203,8 @@ LammpsScene lammps_scene(const World& w, const LammpsDeckOptions& o) {
   for (const SpringMemory& s : w.state().springs) springs += s.xi != 0.0 ? 1 : 0;
   notes.push_back("gamma_t written explicitly (" + num(effective(c.material.grain, c.effects).gamma_t) +
                   "): LAMMPS reads NULL as gamma_n/2, crater's default is 0");
-  notes.push_back("contact history: LAMMPS starts every tangential spring at zero (a data file carries none); this "
-                  "scene had " + std::to_string(springs) + " loaded springs in crater");
+  notes.push_back("contact history: LAMMPS starts every tangential spring at zero (a data file carries none); the "
+                  "crater scene carries " + std::to_string(springs) + " non-zero springs");
   notes.push_back("floor: " + std::to_string(a.floor) + " fixed grains as type 2 under fix freeze (m_eff = m_free)");
   notes.push_back("mass: checked on atom " + std::to_string(a.reference_id) +
                   " after read_data; a LAMMPS reading 2d densities as 3d gets set density/disc");

@@ -46,16 +46,6 @@ double max_ball_overlap(const World& w, std::size_t ball) {
   return worst;
 }
 
-// Stopping time: the first time ṡ comes back to zero after the ball has moved.
-double stopping_time(const std::vector<TrackSample>& track, double moving_speed) {
-  bool moved = false;
-  for (const TrackSample& s : track) {
-    if (s.s_dot > moving_speed) moved = true;
-    if (moved && s.s_dot <= 0.0) return s.t;
-  }
-  return track.empty() ? 0.0 : track.back().t;
-}
-
 // Deceleration in the penetration phase (20–80% of the stopping time):
 // a straight line fitted to ṡ(t), its R², and the spread of −s̈ there.
 void penetration_phase(const std::vector<TrackSample>& track, double t_stop, ImpactResult& r) {
@@ -127,6 +117,15 @@ void require_impact_world(const World& w, const ImpactControl& control) {
 }
 
 }  // namespace
+
+double stopping_time(const std::vector<TrackSample>& track, double moving_speed) {
+  bool moved = false;
+  for (const TrackSample& s : track) {
+    if (s.s_dot > moving_speed) moved = true;
+    if (moved && s.s_dot <= 0.0) return s.t;
+  }
+  return track.empty() ? 0.0 : track.back().t;
+}
 
 WorldConfig impact_world_config(const Box& box, const Material& material, const Effects& effects,
                                 const ImpactControl& control) {

@@ -90,6 +90,11 @@ using SampleHook = std::function<void(const World& world, double t)>;
 WorldConfig impact_world_config(const Box& box, const Material& material, const Effects& effects,
                                 const ImpactControl& control);
 
+// Stopping time of a track: the first time ṡ comes back to zero after the
+// ball has moved faster than `moving_speed` (ImpactResult::stopping_time
+// with run.rest_speed; the LAMMPS cross-check reads its track the same way).
+double stopping_time(const std::vector<TrackSample>& track, double moving_speed);
+
 // A world ready for run_impact: a prepared bed's state (particles, springs,
 // clock) in impact_world_config.
 World impact_world(const WorldState& bed, const Box& box, const Material& material, const Effects& effects,

@@ -345,14 +345,14 @@ LoadedBed load_bed(const Recipe& impact) {
 // Two impact recipes that load the same bed: one bed recipe and one bed_set,
 // or one bed file.
 bool same_bed(const Recipe& a, const Recipe& b) {
-  return a.kind == RecipeKind::Impact && b.kind == RecipeKind::Impact && a.bed_recipe == b.bed_recipe &&
+  return strikes_a_bed(a.kind) && strikes_a_bed(b.kind) && a.bed_recipe == b.bed_recipe &&
          a.bed_set == b.bed_set && a.bed_file == b.bed_file;
 }
 
 // Exactly one of impact.bed_recipe and impact.bed_file: both named is
 // refused at the second, neither at [impact] (or the empty key's line).
 void check_bed_source(const Collected& c, const Recipe& recipe, Diagnostics& diag) {
-  if (recipe.kind != RecipeKind::Impact) return;
+  if (!strikes_a_bed(recipe.kind)) return;
   const auto origin = [&](const char* key) {
     if (const auto it = c.values.find(key); it != c.values.end()) return it->second.origin;
     const auto section = c.sections.find("impact");
@@ -406,7 +406,7 @@ Recipe load_recipe(const std::string& path, const std::vector<std::string>& over
   recipe.path = path;
   const std::set<std::string> failed = apply_values(collected, recipe, diag);
   recipe.material.projectile = recipe.material.grain;
-  if (recipe.kind == RecipeKind::Impact) {
+  if (strikes_a_bed(recipe.kind)) {
     recipe.material.projectile.mu = recipe.ball_mu;
     recipe.bed_recipe = resolve_beside(recipe, recipe.bed_recipe);
     recipe.bed_file = resolve_beside(recipe, recipe.bed_file);

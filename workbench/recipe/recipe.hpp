@@ -62,6 +62,16 @@ struct Sweep {
 // The numbers of a comma-separated list; throws std::invalid_argument naming the bad item.
 std::vector<double> parse_number_list(const std::string& text);
 
+// A cross-check recipe (kind = "crosscheck"): the impact its [impact],
+// [material], [run] describe, run in crater and in LAMMPS.
+struct LammpsSettings {
+  std::string executable = "lmp";
+  // Start crater's run with every tangential spring at zero too, as LAMMPS
+  // starts (a data file carries none): what is left between the two runs is
+  // then the engines' own difference, not the bed's contact history.
+  bool zero_springs = false;
+};
+
 struct Recipe;
 
 // The bed an impact recipe strikes, as load_recipe read it: its bed recipe
@@ -104,6 +114,7 @@ struct Recipe {
   sim::ImpactControl run;
   FrameSettings frames;
   PonceletRecipe model;
+  LammpsSettings lammps;
   Sweep sweep;
 };
 

@@ -3,7 +3,8 @@
 namespace crater::recipe {
 
 const std::vector<RecipeKind>& recipe_kinds() {
-  static const std::vector<RecipeKind> all = {RecipeKind::Bed, RecipeKind::Impact, RecipeKind::Poncelet};
+  static const std::vector<RecipeKind> all = {RecipeKind::Bed, RecipeKind::Impact, RecipeKind::Poncelet,
+                                              RecipeKind::Crosscheck};
   return all;
 }
 
@@ -15,6 +16,8 @@ std::string to_string(RecipeKind kind) {
       return "impact";
     case RecipeKind::Poncelet:
       return "poncelet";
+    case RecipeKind::Crosscheck:
+      return "crosscheck";
   }
   return "?";
 }

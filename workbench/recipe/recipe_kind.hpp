@@ -2,7 +2,7 @@
 // What a recipe makes. A closed set rather than a string, so a misspelt kind
 // is a compile error instead of a comparison that is silently false, and a
 // switch over the kinds is checked for completeness. Recipes, outputs and
-// messages spell a kind as its name ("bed", "impact", "poncelet").
+// messages spell a kind as its name ("bed", "impact", "poncelet", "crosscheck").
 #include <optional>
 #include <string>
 #include <string_view>
@@ -10,12 +10,17 @@
 
 namespace crater::recipe {
 
-enum class RecipeKind { Bed, Impact, Poncelet };
+enum class RecipeKind { Bed, Impact, Poncelet, Crosscheck };
 
 // Every kind, in the order the schema offers them as choices.
 const std::vector<RecipeKind>& recipe_kinds();
 
-// The kind's name: "bed", "impact", "poncelet".
+// Whether recipes of the kind drop a ball on a bed (an impact, and the
+// cross-check that runs one impact in crater and in LAMMPS): they name a bed
+// and read [impact], [material], [run].
+constexpr bool strikes_a_bed(RecipeKind kind) { return kind == RecipeKind::Impact || kind == RecipeKind::Crosscheck; }
+
+// The kind's name: "bed", "impact", "poncelet", "crosscheck".
 std::string to_string(RecipeKind kind);
 // The kind of that name; nullopt for any other text.
 std::optional<RecipeKind> parse_recipe_kind(std::string_view name);

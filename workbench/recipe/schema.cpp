@@ -163,7 +163,8 @@ std::vector<std::string> kind_names() {
 std::vector<KeySpec> top_level_keys() {
   return {
       key<&Recipe::kind>("kind",
-                         "what the recipe makes: \"bed\" prepares a granular bed, \"impact\" drops a ball on one")
+                         "what the recipe makes: \"bed\" prepares a granular bed, \"impact\" drops a ball on one, "
+                         "\"poncelet\" draws the model's curves, \"crosscheck\" runs one impact in crater and LAMMPS")
           .choices(kind_names()),
       key<&Recipe::name>("name", "short name of the recipe, used to name its outputs").required(),
       key<&Recipe::description>("description", "one line saying what the recipe is for"),
@@ -397,10 +398,20 @@ std::vector<KeySpec> model_keys() {
   };
 }
 
+std::vector<KeySpec> lammps_keys() {
+  return {
+      key<&Recipe::lammps, &LammpsSettings::executable>(
+          "lammps.executable", "the LAMMPS program the cross-check runs (a name on PATH, or a path)"),
+      key<&Recipe::lammps, &LammpsSettings::zero_springs>(
+          "lammps.zero_springs",
+          "start crater's run with every tangential spring at zero, as LAMMPS starts (a data file carries none)"),
+  };
+}
+
 std::vector<KeySpec> build_schema() {
   std::vector<KeySpec> all;
   for (auto part : {top_level_keys(), bed_keys(), impact_keys(), material_keys(), preparation_keys(),
-                    run_keys(), frames_keys(), model_keys(), effects_keys(), output_keys()})
+                    run_keys(), frames_keys(), model_keys(), lammps_keys(), effects_keys(), output_keys()})
     all.insert(all.end(), std::make_move_iterator(part.begin()), std::make_move_iterator(part.end()));
   return all;
 }
@@ -442,7 +453,7 @@ std::string check_density_list(const Recipe& r) {
 
 // The bed an impact strikes must itself be a valid bed recipe.
 std::string check_bed_recipe(const Recipe& r) {
-  if (r.kind != RecipeKind::Impact || r.bed_recipe.empty() || !r.bed_file.empty())
+  if (!strikes_a_bed(r.kind) || r.bed_recipe.empty() || !r.bed_file.empty())
     return {};  // a missing key, or two, is check_bed_source's
   try {
     const Recipe& bed = bed_of(r);
@@ -462,7 +473,7 @@ std::string check_bed_recipe(const Recipe& r) {
 // A bed file must read whole (its checksum and values verified) and hold
 // grains to strike.
 std::string check_bed_file(const Recipe& r) {
-  if (r.kind != RecipeKind::Impact || r.bed_file.empty() || !r.bed_recipe.empty()) return {};
+  if (!strikes_a_bed(r.kind) || r.bed_file.empty() || !r.bed_recipe.empty()) return {};
   try {
     const sim::Particles& p = bed_file_of(r).state.particles;
     if (std::find(p.kind.begin(), p.kind.end(), sim::Kind::Grain) == p.kind.end())
@@ -491,7 +502,7 @@ double lightest_grain_mass(const Recipe& r) {
 // The impact's step must resolve the lightest grain of its bed against the
 // impact's own material (its ball–grain law included).
 std::string check_impact_time_step(const Recipe& r) {
-  if (r.kind != RecipeKind::Impact) return {};
+  if (!strikes_a_bed(r.kind)) return {};
   double lightest_mass = 0.0;
   try {
     lightest_mass = lightest_grain_mass(r);
@@ -570,14 +581,15 @@ const std::vector<SectionSpec>& sections() {
   static const std::vector<SectionSpec> all = {
       // name, kinds that use it, required
       {"bed", {Bed}, true},
-      {"impact", {Impact}, true},
-      {"material", {Bed, Impact}, false},
+      {"impact", {Impact, Crosscheck}, true},
+      {"material", {Bed, Impact, Crosscheck}, false},
       {"preparation", {Bed}, false},
-      {"run", {Impact}, false},
+      {"run", {Impact, Crosscheck}, false},
       {"frames", {Impact}, false},
       {"model", {Poncelet}, false},
-      {"effects", {Bed, Impact}, false},
-      {"output", {Bed, Impact, Poncelet}, false},
+      {"lammps", {Crosscheck}, false},
+      {"effects", {Bed, Impact, Crosscheck}, false},
+      {"output", {Bed, Impact, Poncelet, Crosscheck}, false},
   };
   return all;
 }
