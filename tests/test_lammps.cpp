@@ -329,6 +329,12 @@ TEST(LammpsData, BadFilesAreRefusedWithFileAndLine) {
   } catch (const LammpsDataError& e) {
     EXPECT_TRUE(contains(e.what(), "open.data: boundary f m p: x is not periodic")) << e.what();
   }
+  // The input's boundary, given as an option, overrides the title's.
+  LammpsImportOptions shrink;
+  shrink.boundary = "s m p";
+  EXPECT_THROW(bed_from_lammps(parse_lammps_data("t boundary p m p\n" + two_atoms().substr(6), "p.data"), shrink,
+                               "p.data"),
+               LammpsDataError);
   LammpsImportOptions o;
   o.fixed_types = {5};
   EXPECT_THROW(bed_from_lammps(parse_lammps_data(two_atoms(), "t.data"), o, "t.data"), LammpsDataError);

@@ -162,7 +162,7 @@ int main(int argc, char** argv) {
   import_lammps->add_option("--projectile-types", import_args.projectile_types, "atom types that become the projectile")
       ->delimiter(',');
   import_lammps->add_option("--boundary", import_args.boundary,
-                            "the input's boundary, e.g. \"p m p\", when the file's title does not say it");
+                            "the boundary of the input that ran the file, e.g. \"p m p\" (a data file does not record it)");
   import_lammps->add_flag("--zero-velocities", import_args.zero_velocities, "ignore a Velocities section");
 
   auto* export_cmd = app.add_subcommand("export", "write a crater scene for another engine");

@@ -123,7 +123,7 @@ LammpsImport bed_from_lammps(const LammpsData& d, const LammpsImportOptions& o, 
   LammpsImport out;
   std::vector<std::string>& report = out.report;
   const double width = d.xhi - d.xlo;
-  require_periodic_x(d.boundary.empty() ? o.boundary : d.boundary, source, report, width);
+  require_periodic_x(o.boundary.empty() ? d.boundary : o.boundary, source, report, width);
   const std::vector<Kind> kind_of = kinds_of_types(d, o, source);
   if (o.floor_y && !(o.floor_diameter > 0.0 && std::isfinite(o.floor_diameter)))
     throw LammpsDataError(source + ": floor diameter " + format("%g", o.floor_diameter) + ": must be > 0");

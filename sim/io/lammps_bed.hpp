@@ -55,7 +55,8 @@ struct LammpsImportOptions {
   // tops at floor_y, so a grain resting on the wall rests on the row.
   std::optional<double> floor_y;
   double floor_diameter = 1.0;
-  // Boundary flags ("p m p") when the file's title does not carry them.
+  // Boundary flags ("p m p") of the input that ran the file: they override
+  // the ones crater's title carries; with neither, x is taken as periodic.
   std::string boundary;
   bool keep_velocities = true;  // from the Velocities section, if there is one
 };

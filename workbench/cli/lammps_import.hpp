@@ -17,7 +17,7 @@ struct LammpsImportArgs {
   std::vector<int> projectile_types;    // --projectile-types
   std::optional<double> floor_y;        // --floor-y: a fix wall/gran yplane at this height
   double floor_diameter = 1.0;          // --floor-diameter
-  std::string boundary;                 // --boundary "p m p", when the file's title lacks it
+  std::string boundary;                 // --boundary "p m p": the input's, over the title's
   bool zero_velocities = false;         // --zero-velocities: ignore a Velocities section
 };
 
