@@ -8,6 +8,20 @@
 
 namespace crater::test {
 
+// A bed prepared by the paper's protocol (bed_preparation.hpp) with the
+// default material: `n_grains` in a box `width` wide, `taps` taps, a pour of
+// `pour_time` (the protocol's default unless given).
+inline sim::World prepared_bed(int n_grains, double width, int taps,
+                               double pour_time = sim::PreparationProtocol{}.pour_time) {
+  sim::BedSpec spec;
+  spec.n_grains = n_grains;
+  spec.width = width;
+  sim::PreparationProtocol protocol;
+  protocol.taps = taps;
+  protocol.pour_time = pour_time;
+  return sim::prepare_bed(spec, protocol, sim::Material{}, sim::Effects{}).world;
+}
+
 // A row of fixed grains of diameter `d` along y = y0 spanning the periodic box.
 inline void add_floor(sim::World& world, double y0, double d = 1.0) { sim::add_fixed_row(world, y0, d); }
 

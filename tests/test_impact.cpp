@@ -11,6 +11,7 @@
 
 #include "sim/protocols/bed_preparation.hpp"
 #include "sim/protocols/impact.hpp"
+#include "tests/scenes.hpp"
 
 using namespace crater::sim;
 
@@ -18,14 +19,7 @@ namespace {
 
 // One small bed for every test of this file (prepared once, ~5 s).
 const World& small_bed() {
-  static const World bed = [] {
-    BedSpec spec;
-    spec.n_grains = 1200;
-    spec.width = 30.0;
-    PreparationProtocol protocol;
-    protocol.taps = 2;
-    return prepare_bed(spec, protocol, Material{}, Effects{}).world;
-  }();
+  static const World bed = crater::test::prepared_bed(1200, 30.0, 2);
   return bed;
 }
 

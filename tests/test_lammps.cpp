@@ -21,6 +21,7 @@
 #include "sim/protocols/bed_preparation.hpp"
 #include "sim/protocols/impact.hpp"
 #include "tests/cli_helpers.hpp"
+#include "tests/scenes.hpp"
 
 using namespace crater::sim;
 namespace fs = std::filesystem;
@@ -31,15 +32,7 @@ namespace {
 // real overlaps, real springs, deep enough (about 35 grains) for a bulk
 // density to place a ball by.
 const World& small_bed() {
-  static const World bed = [] {
-    BedSpec spec;
-    spec.n_grains = 400;
-    spec.width = 12.0;
-    PreparationProtocol protocol;
-    protocol.taps = 1;
-    protocol.pour_time = 6.0;
-    return prepare_bed(spec, protocol, Material{}, Effects{}).world;
-  }();
+  static const World bed = crater::test::prepared_bed(400, 12.0, 1, 6.0);
   return bed;
 }
 
@@ -117,6 +110,24 @@ World unsprung(const Material& m, const Effects& e) {
   World w(cfg);
   w.restore(s);
   return w;
+}
+
+void at_rest(World& w) {
+  for (auto* v : {&w.particles().vx, &w.particles().vy, &w.particles().omega}) std::fill(v->begin(), v->end(), 0.0);
+}
+
+// Grains with both dashpots (γ_t = 20) and a friction too high for any
+// contact to reach the Coulomb cap (see MovingGrainsEqualCratersTo1e9); the
+// ball's friction `ball_mu`.
+World damped_unsprung(double ball_mu) {
+  Material m;
+  m.grain.gamma_t = 20.0;
+  m.grain.mu = 1000.0;
+  m.projectile = m.grain;
+  m.projectile.mu = ball_mu;
+  Effects e;
+  e.tangential_damping = true;
+  return unsprung(m, e);
 }
 
 void random_velocities(World& w, double v, double spin, unsigned seed) {
@@ -355,9 +366,7 @@ TEST(LammpsData, BadFilesAreRefusedWithFileAndLine) {
 TEST(LammpsForces, BedAtRestEqualsCratersTo1e9) {
   if (!have_lmp()) GTEST_SKIP() << "lmp (LAMMPS) is not on PATH; setup.sh installs it";
   World w = unsprung(Material{}, Effects{});
-  for (double& v : w.particles().vy) v = 0.0;
-  for (double& v : w.particles().vx) v = 0.0;
-  for (double& v : w.particles().omega) v = 0.0;
+  at_rest(w);
   const ForceAgreement a = compare_forces(w, "forces_at_rest");
   EXPECT_TRUE(contains(a.deck, "pair_style      gran/hooke/history")) << a.deck;
   EXPECT_GT(a.compared, 390u);
@@ -373,13 +382,7 @@ TEST(LammpsForces, BedAtRestEqualsCratersTo1e9) {
 // keeps it on the cap.
 TEST(LammpsForces, MovingGrainsEqualCratersTo1e9) {
   if (!have_lmp()) GTEST_SKIP() << "lmp (LAMMPS) is not on PATH; setup.sh installs it";
-  Material m;
-  m.grain.gamma_t = 20.0;
-  m.grain.mu = 1000.0;
-  m.projectile = m.grain;
-  Effects e;
-  e.tangential_damping = true;
-  World w = unsprung(m, e);
+  World w = damped_unsprung(1000.0);
   random_velocities(w, 0.1, 0.2, 7);
   const ForceAgreement a = compare_forces(w, "forces_moving");
   EXPECT_TRUE(contains(a.deck, "gran/hooke/history 200000 57142.85714285713")) << a.deck;
@@ -395,14 +398,7 @@ TEST(LammpsForces, MovingGrainsEqualCratersTo1e9) {
 // here.)
 TEST(LammpsForces, BallWithItsOwnFrictionEqualsCratersTo1e9) {
   if (!have_lmp()) GTEST_SKIP() << "lmp (LAMMPS) is not on PATH; setup.sh installs it";
-  Material m;
-  m.grain.gamma_t = 20.0;
-  m.grain.mu = 1000.0;
-  m.projectile = m.grain;
-  m.projectile.mu = 500.0;
-  Effects e;
-  e.tangential_damping = true;
-  World w = unsprung(m, e);
+  World w = damped_unsprung(500.0);
   ImpactSpec spec;
   spec.diameter = 6.0;
   BallPlacement ball = place_ball(w, spec);
@@ -435,10 +431,10 @@ Drop drop_world(double diameter, double v0, double ball_mu, bool friction) {
   ImpactControl control;
   WorldState s = small_bed().state();
   s.springs.clear();
-  for (auto* v : {&s.particles.vx, &s.particles.vy, &s.particles.omega}) std::fill(v->begin(), v->end(), 0.0);
   Effects e;
   e.friction = friction;
   Drop d{impact_world(s, small_bed().config().box, m, e, control), 0.0};
+  at_rest(d.world);
   ImpactSpec spec;
   spec.diameter = diameter;
   spec.v0 = v0;
