@@ -88,6 +88,7 @@ double track_time(const fs::path& track) {
 // "ERROR: ..." and what follows in a LAMMPS log, or its last lines.
 std::string log_error(const fs::path& log) {
   std::ifstream in(log);
+  if (!in) return "it wrote no log (is it LAMMPS?)";
   std::string line, out;
   std::vector<std::string> tail;
   while (std::getline(in, line)) {
@@ -106,11 +107,16 @@ struct LammpsOutcome {
 
 // Runs `lmp -in in.scene -var steps N` in `dir`, one rank, one thread, in a
 // process group of its own so a Ctrl-C reaches crater, which stops it.
+// LAMMPS writes its track and log under temporary names that are published
+// as track.txt and log.lammps once it has ended (the log also when it
+// failed, for the message), so a stopped run leaves neither half-written.
 LammpsOutcome run_lammps(const std::string& lmp, const fs::path& dir, std::uint64_t steps, double duration,
                          double progress_interval) {
   ::setenv("OMP_NUM_THREADS", "1", 1);
-  std::vector<std::string> args = {lmp, "-in", "in.scene", "-var", "steps", std::to_string(steps),
-                                   "-log", "log.lammps", "-screen", "none"};
+  const fs::path track = sim::temporary_for(dir / "track.txt"), log = sim::temporary_for(dir / "log.lammps");
+  std::vector<std::string> args = {lmp,     "-in",  "in.scene", "-var", "steps", std::to_string(steps),
+                                   "-var",  "track", track.filename().string(),
+                                   "-log",  log.filename().string(), "-screen", "none"};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -136,13 +142,22 @@ LammpsOutcome run_lammps(const std::string& lmp, const fs::path& dir, std::uint6
       ::kill(-pid, SIGTERM);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    const double t = track_time(dir / "track.txt");
+    const double t = track_time(track);
     progress.update("lammps", t, static_cast<std::uint64_t>(t / duration * static_cast<double>(steps)));
   }
   progress.finish();
   out.wall = seconds_since(start);
-  if (out.interrupted) return out;
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+  std::error_code ignored;
+  if (out.interrupted) {
+    fs::remove(track, ignored);
+    fs::remove(log, ignored);
+    return out;
+  }
+  if (fs::exists(log)) sim::publish(log, dir / "log.lammps");
+  const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  if (ok && fs::exists(track)) sim::publish(track, dir / "track.txt");
+  fs::remove(track, ignored);
+  if (!ok)
     throw std::runtime_error(fmt::format("LAMMPS failed ({}); {}: {}",
                                          WIFEXITED(status) ? fmt::format("exit {}", WEXITSTATUS(status))
                                                            : fmt::format("signal {}", WTERMSIG(status)),
@@ -196,14 +211,19 @@ CrosscheckRunResult run_crosscheck_recipe(const recipe::Recipe& r, const fs::pat
     return progress.update(fmt::format("crater s={:.2f} v={:.2f}", s, v), t, w.steps());
   });
   progress.finish();
-  if ((out.interrupted = res.interrupted)) return out;
+  // A stopped run keeps only its resolved recipe, as every crater run does.
+  const auto stopped = [&] {
+    fs::remove_all(lammps_dir);
+    out.interrupted = true;
+    return out;
+  };
+  if (res.interrupted) return stopped();
   out.runs.push_back(crater_run(res, world.particles().size(), seconds_since(start)));
-  sim::write_file_atomic(run_dir / "crater_energy.csv", figures::energy_csv(res));
 
   std::fprintf(stderr, "crosscheck: LAMMPS (%s): %llu steps on %zu atoms, one core; log in %s\n", lmp.c_str(),
                static_cast<unsigned long long>(res.steps), scene.data.atoms.size(), (lammps_dir / "log.lammps").c_str());
   const LammpsOutcome ran = run_lammps(lmp, lammps_dir, res.steps, res.duration, r.progress_interval);
-  if ((out.interrupted = ran.interrupted)) return out;
+  if (ran.interrupted) return stopped();
   out.runs.push_back(lammps_run(sim::read_lammps_track((lammps_dir / "track.txt").string()), r, res.steps,
                                 scene.data.atoms.size(), ran.wall));
 
@@ -211,6 +231,7 @@ CrosscheckRunResult run_crosscheck_recipe(const recipe::Recipe& r, const fs::pat
   const std::string title = fmt::format("crater and LAMMPS: D_b = {:g}, ρ_b/ρ_g = {:g}, v_0 = {:g}, μ = {:g}",
                                         r.impact.diameter, r.impact.density_ratio, r.impact.v0, r.material.grain.mu);
   sim::write_file_atomic(run_dir / "crater_track.csv", figures::engine_track_csv(out.runs[0]));
+  sim::write_file_atomic(run_dir / "crater_energy.csv", figures::energy_csv(res));
   sim::write_file_atomic(run_dir / "lammps_track.csv", figures::engine_track_csv(out.runs[1]));
   try {
     figures::track_chart(out.runs, (run_dir / "tracks").string(), title);
