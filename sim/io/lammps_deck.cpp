@@ -113,43 +113,42 @@ std::string pair_lines(const World& w, std::vector<std::string>& notes) {
          "\npair_coeff      1*2 1*2 gran/hooke/history 1\npair_coeff      * 3 gran/hooke/history 2\n";
 }
 
-}  // namespace
-
-LammpsScene lammps_scene(const World& w, const LammpsDeckOptions& o) {
-  LammpsScene scene;
-  const Particles& p = w.particles();
-  const WorldConfig& c = w.config();
-  scene.data = lammps_data_of(p, c.box);
-  const Atoms a = survey(p);
-  std::vector<std::string>& notes = scene.notes;
-  const std::string pair = pair_lines(w, notes);
-  const double g = c.effects.gravity ? c.gravity : 0.0;
-  const auto every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(o.sample_interval / c.dt)));
-
-  std::string d = header(w, o, a);
+// The variables a user may set on the command line (-var NAME VALUE).
+std::string variables(const LammpsDeckOptions& o, std::uint64_t every) {
+  std::string d;
   d += "variable        data index scene.data\n";
   d += "variable        steps index " + std::to_string(o.steps) + "\n";
   d += "variable        every index " + std::to_string(every) + "   # steps between rows of the track file\n";
   d += "variable        track index track.txt\n";
   d += "variable        dump_forces index 0\nvariable        forces index forces.txt\n";
   d += "variable        dump_every index 1000000000\n\n";
-  d += "units           lj\ndimension       2\natom_style      sphere\n";
-  d += std::string("boundary        ") + (c.box.periodic_x ? "p" : "m") +
+  return d;
+}
+
+// Units, box, the data file and the groups.
+std::string system(const Box& box) {
+  std::string d = "units           lj\ndimension       2\natom_style      sphere\n";
+  d += std::string("boundary        ") + (box.periodic_x ? "p" : "m") +
        " m p    # y open and shrink-wrapped: an ejected grain is never lost\n";
   d += "atom_modify     map array   # the track reads the ball by its atom id\n";
   d += "comm_modify     vel yes\nnewton          on\n";
   d += "read_data       ${data}\n\n";
   d += "group           grains type 1\ngroup           floor type 2\ngroup           ball type 3\n";
   d += "group           mobile type 1 3\n\n";
-  // Mass: density is mass per area in 2d; this LAMMPS may read it as 3d.
-  // Checked and fixed before the pair style exists: `set` with an atom-style
-  // variable refuses the values once a gran pair style is defined (29 Sep 2021).
-  d += "# Mass check: atom " + std::to_string(a.reference_id) + " must have mass " + num(a.reference_mass) +
-       " (density pi r^2). A LAMMPS that reads\n";
+  return d;
+}
+
+// Mass: density is mass per area in 2d; this LAMMPS may read it as 3d.
+// Checked and fixed before the pair style exists: `set` with an atom-style
+// variable refuses the values once a gran pair style is defined (29 Sep 2021).
+std::string mass_check(const Atoms& a) {
+  const std::string id = std::to_string(a.reference_id);
+  std::string d = "# Mass check: atom " + id + " must have mass " + num(a.reference_mass) +
+                  " (density pi r^2). A LAMMPS that reads\n";
   d += "# the 2d density column as a 3d density (4/3 pi r^3 rho: 29 Sep 2021 does) gets the masses reset\n";
   d += "# as discs from the density it read.\n";
   d += "compute         pa all property/atom radius omegaz\n";
-  d += "variable        mref equal mass[" + std::to_string(a.reference_id) + "]\n";
+  d += "variable        mref equal mass[" + id + "]\n";
   d += "variable        mbad equal \"abs(v_mref/" + num(a.reference_mass) + " - 1) > 1e-12\"\n";
   d += "variable        rho3d atom mass/(4.0/3.0*PI*c_pa[1]^3)\n";
   d += "compute         rmax all reduce max c_pa[1]   # thermo invokes it in the run 0 below, so c_pa is current\n";
@@ -158,10 +157,14 @@ LammpsScene lammps_scene(const World& w, const LammpsDeckOptions& o) {
        "                \"print 'MASS CHECK: the density column was read as 3d; resetting masses with set density/disc'\" &\n"
        "                \"run 0 post no\" &\n"
        "                \"set group all density/disc v_rho3d\"\n";
-  d += "print           \"MASS CHECK atom " + std::to_string(a.reference_id) + ": mass $(v_mref:%.17g), expected " +
-       num(a.reference_mass) + "\"\n\n";
+  d += "print           \"MASS CHECK atom " + id + ": mass $(v_mref:%.17g), expected " + num(a.reference_mass) +
+       "\"\n\n";
+  return d;
+}
 
-  d += "# F_n = k_n delta - gamma_n m_eff v_n; F_t = -k_t xi - gamma_t m_eff v_t, |F_t| <= mu |F_n|.\n";
+// The contact law, neighbour lists, step, floor, gravity and integrator.
+std::string physics(const WorldConfig& c, const Atoms& a, const std::string& pair, double g) {
+  std::string d = "# F_n = k_n delta - gamma_n m_eff v_n; F_t = -k_t xi - gamma_t m_eff v_t, |F_t| <= mu |F_n|.\n";
   d += "# gamma_t is written explicitly: LAMMPS reads NULL as gamma_n/2, crater's default is 0.\n";
   d += pair;
   // A ball makes `bin` size every bin for its cutoff; `multi` bins by size.
@@ -173,15 +176,19 @@ LammpsScene lammps_scene(const World& w, const LammpsDeckOptions& o) {
   d += "fix             frz floor freeze\n";
   if (g != 0.0) d += "fix             grav mobile gravity " + num(g) + " vector 0 -1 0\n";
   d += "fix             integ mobile nve/sphere disc\nfix             e2d all enforce2d\n\n";
+  return d;
+}
 
-  // The track.
-  d += "variable        t equal step*dt\n";
+// The track file (the ball, by its atom id, and the grains' kinetic
+// energy with disc inertia), the optional force dump, thermo and the run.
+std::string track_and_run(const Atoms& a, double surface, std::uint64_t every) {
+  std::string d = "variable        t equal step*dt\n";
   d += "variable        erot atom 0.25*mass*c_pa[1]^2*c_pa[2]^2   # disc: I = m r^2 / 2\n";
   d += "compute         keg grains ke\ncompute         kegr grains reduce sum v_erot\n";
   std::string row = "$(v_t:%.17g)";
   if (a.ball_id) {
     const std::string id = std::to_string(a.ball_id);
-    d += "variable        s equal " + num(o.surface) + "-(y[" + id + "]-" + num(a.ball_radius) + ")\n";
+    d += "variable        s equal " + num(surface) + "-(y[" + id + "]-" + num(a.ball_radius) + ")\n";
     d += "variable        sdot equal -vy[" + id + "]\n";
     d += "variable        sddot equal -fy[" + id + "]/mass[" + id + "]\n";
     d += "variable        bx equal x[" + id + "]\nvariable        by equal y[" + id + "]\n";
@@ -197,7 +204,22 @@ LammpsScene lammps_scene(const World& w, const LammpsDeckOptions& o) {
   d += "thermo_style    custom step time atoms c_keg c_kegr cpu\nthermo          " + std::to_string(every * 100) +
        "\nthermo_modify   flush yes\n";
   d += "run             ${steps}\n";
-  scene.deck = d;
+  return d;
+}
+
+}  // namespace
+
+LammpsScene lammps_scene(const World& w, const LammpsDeckOptions& o) {
+  LammpsScene scene;
+  const WorldConfig& c = w.config();
+  scene.data = lammps_data_of(w.particles(), c.box);
+  const Atoms a = survey(w.particles());
+  std::vector<std::string>& notes = scene.notes;
+  const std::string pair = pair_lines(w, notes);
+  const double g = c.effects.gravity ? c.gravity : 0.0;
+  const auto every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(o.sample_interval / c.dt)));
+  scene.deck = header(w, o, a) + variables(o, every) + system(c.box) + mass_check(a) + physics(c, a, pair, g) +
+               track_and_run(a, o.surface, every);
 
   std::size_t springs = 0;
   for (const SpringMemory& s : w.state().springs) springs += s.xi != 0.0 ? 1 : 0;
