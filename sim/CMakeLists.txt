@@ -7,8 +7,12 @@ add_library(crater_sim
   core/world.cpp
   io/atomic_file.cpp
   io/bed_file.cpp
+  io/lammps_data.cpp
+  io/lammps_bed.cpp
+  io/lammps_deck.cpp
   protocols/bed_preparation.cpp
   protocols/surface.cpp
+  protocols/ball_placement.cpp
   protocols/impact.cpp
   model/poncelet.cpp
 )
