@@ -68,8 +68,8 @@ auto law_fields(Law& l) {
 }
 template <class Fx>
 auto effects_fields(Fx& e) {
-  auto& [f0, f1, f2, f3, f4] = e;
-  return std::tie(f0, f1, f2, f3, f4);
+  auto& [f0, f1, f2, f3, f4, f5, f6, f7, f8, f9] = e;
+  return std::tie(f0, f1, f2, f3, f4, f5, f6, f7, f8, f9);
 }
 
 // Everything but the path, which says where a recipe was read from.

@@ -10,6 +10,22 @@ struct Effects {
   bool friction = true;             // Cundall–Strack spring −k_t ξ with Coulomb cap μ|F_n|
   bool tangential_damping = false;  // −γ_t m_eff v_t (only with friction)
   bool energy_ledger = false;       // per-channel dissipation and stored energy
+
+  // The active region (active_region.hpp): grains at rest, far from any
+  // motion, leave the step loop until a neighbour moves or their contact
+  // force changes. With every threshold at zero nothing ever freezes and a
+  // run is bit for bit the run without it.
+  bool freeze_at_rest = false;
+  // A free grain freezes when, at two successive checks, its speed
+  // |v| + |ω| r and that of every neighbour within the skin (the ball
+  // included) are below freeze_speed [sqrt(g d_g)].
+  double freeze_speed = 1.0e-2;
+  // It thaws, at the step it happens, when a neighbour moves faster than
+  // thaw_speed [sqrt(g d_g)] or its total contact force has changed since it
+  // froze by more than thaw_force_fraction of its own weight m g.
+  double thaw_speed = 2.0e-2;
+  double thaw_force_fraction = 0.1;
+  double freeze_check_interval = 0.05;  // time between freeze checks [sqrt(d_g/g)]
 };
 
 // Compile-time image of Effects for the kernel.

@@ -2,7 +2,7 @@
 // The energy ledger (DESIGN.md, the paper's Fig. 2): cumulative dissipation
 // per channel and contact class, stored elastic energy, kinetic and
 // gravitational energies, and the closure residual
-//   residual = [K + U + E_elastic + D_contacts + D_drag − W_boundary] − [same at reset],
+//   residual = [K + U + E_elastic + D_contacts + D_drag + K_frozen − W_boundary] − [same at reset],
 // which is zero up to integration error.
 #include <array>
 #include <cstdint>
@@ -42,6 +42,7 @@ struct LedgerSums {
   PerClass elastic{};                 // ½ k_n δ² + ½ k_t ξ² of the last force evaluation
   double boundary_work = 0.0;         // work done on the grains by driven walls
   double drag_dissipation = 0.0;      // removed by background viscous drag (bed preparation)
+  double frozen_kinetic = 0.0;        // kinetic energy of grains set to rest as they froze
 };
 
 // One reading of every channel.
@@ -52,6 +53,7 @@ struct EnergyReport {
   PerClass elastic{}, normal_dissipation{}, tangential_dissipation{};
   double boundary_work = 0;
   double drag_dissipation = 0;
+  double frozen_kinetic = 0;
   double residual = 0;
 
   double kinetic() const;

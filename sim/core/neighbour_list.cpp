@@ -135,10 +135,12 @@ std::vector<int> NeighbourList::neighbour_columns(int cx, const Box& box) const 
   return cols;
 }
 
-void NeighbourList::build_grain_rows(const Particles& p, const Box& box) {
+void NeighbourList::build_grain_rows(const Particles& p, const Box& box, const std::uint8_t* frozen) {
   const std::size_t n = p.size();
   PairList& list = grains_;
   list.clear();
+  dormant_.clear();
+  const auto still = [&](std::uint32_t k) { return p.inv_mass[k] == 0.0 || frozen[k] != 0; };
   list.row_particle.reserve(n);
   list.row_start.reserve(n + 1);
   // Column stencils are the same for every particle of a column: compute once.
@@ -150,6 +152,8 @@ void NeighbourList::build_grain_rows(const Particles& p, const Box& box) {
     list.row_particle.push_back(i);
     if (!is_large_[i]) {
       const std::size_t begin = list.partner.size();
+      const std::size_t begin_dormant = dormant_.partner.size();
+      const bool i_still = frozen && still(i);
       const int cx = grid_.column(p.x[i]);
       const int cy = grid_.row(p.y[i]);
       for (int dy = -1; dy <= 1; ++dy) {
@@ -163,15 +167,22 @@ void NeighbourList::build_grain_rows(const Particles& p, const Box& box) {
             if (j <= i || both_immobile(p, i, j)) continue;
             const double dx = box.wrap_dx(p.x[i] - p.x[j]);
             const double dyy = p.y[i] - p.y[j];
-            if (dx * dx + dyy * dyy < squared_gap_limit(p, i, j, skin_)) list.partner.push_back(j);
+            if (dx * dx + dyy * dyy >= squared_gap_limit(p, i, j, skin_)) continue;
+            (i_still && still(j) ? dormant_ : list).partner.push_back(j);
           }
         }
       }
       sort_row(list.partner, begin);
+      if (dormant_.partner.size() > begin_dormant) {
+        sort_row(dormant_.partner, begin_dormant);
+        dormant_.row_particle.push_back(i);
+        dormant_.row_start.push_back(static_cast<std::uint32_t>(dormant_.partner.size()));
+      }
     }
     list.row_start.push_back(static_cast<std::uint32_t>(list.partner.size()));
   }
   list.history.assign(list.partner.size(), 0.0);
+  dormant_.history.assign(dormant_.partner.size(), 0.0);
 }
 
 void NeighbourList::build_large_rows(const Particles& p, const Box& box) {
@@ -233,7 +244,7 @@ void NeighbourList::build_large_rows(const Particles& p, const Box& box) {
 
 std::vector<SpringMemory> NeighbourList::remember_springs(const Particles& p) const {
   std::vector<SpringMemory> memory;
-  for (const PairList* list : {&grains_, &large_}) {
+  for (const PairList* list : {&grains_, &large_, &dormant_}) {
     for (std::size_t r = 0; r < list->rows(); ++r) {
       const std::uint32_t i = list->row_particle[r];
       for (std::uint32_t k = list->row_start[r]; k < list->row_start[r + 1]; ++k) {
@@ -262,20 +273,22 @@ void NeighbourList::restore_springs(const Particles& p, PairList& list,
 }
 
 void NeighbourList::build(const Particles& p, const Box& box,
-                          const std::vector<SpringMemory>& memory) {
+                          const std::vector<SpringMemory>& memory, const std::uint8_t* frozen) {
   // Springs are keyed by stable id, so a rebuild after spatial reordering
   // finds them too.
   classify(p);
   bin(p, box);
-  build_grain_rows(p, box);
+  build_grain_rows(p, box, frozen);
   build_large_rows(p, box);
   restore_springs(p, grains_, memory);
   restore_springs(p, large_, memory);
+  restore_springs(p, dormant_, memory);
   x_ref_ = p.x;
   y_ref_ = p.y;
   ++stats_.builds;
   stats_.grain_pairs = grains_.pairs();
   stats_.large_pairs = large_.pairs();
+  stats_.dormant_pairs = dormant_.pairs();
 }
 
 std::vector<std::uint32_t> NeighbourList::grid_order(const Particles& p, const Box& box) {

@@ -7,7 +7,11 @@
 //  - `large`: one row per large particle (the projectile, or any disk much
 //    larger than the median), filled by scanning only the grid cells under its
 //    own footprint; large–large pairs are checked directly (there are few).
-// Pairs of two immobile particles are never listed. A pair enters a list when
+// Pairs of two immobile particles are never listed. Pairs of two particles
+// that are each immobile or frozen (the active region, active_region.hpp) go
+// to a third list, `dormant`: their force is constant while both stay put,
+// so it is evaluated once per build, not per step, and their springs are kept.
+// A pair enters a list when
 // its gap is below the skin, so the lists stay valid until some particle has
 // moved by more than skin/2.
 #include <cstdint>
@@ -23,6 +27,7 @@ struct NeighbourStats {
   std::uint64_t builds = 0;
   std::size_t grain_pairs = 0;
   std::size_t large_pairs = 0;
+  std::size_t dormant_pairs = 0;
   std::size_t cells = 0;
   double cell_size = 0.0;
 };
@@ -40,9 +45,14 @@ class NeighbourList {
 
   // Rebuilds both lists around the current positions, carrying every
   // tangential spring of a pair that is still listed over to its new slot.
-  void build(const Particles& p, const Box& box) { build(p, box, remember_springs(p)); }
+  // `frozen` (by index, or null: none) routes pairs of two still particles to
+  // the dormant list.
+  void build(const Particles& p, const Box& box, const std::uint8_t* frozen = nullptr) {
+    build(p, box, remember_springs(p), frozen);
+  }
   // The same with springs remembered earlier (before the particles were permuted).
-  void build(const Particles& p, const Box& box, const std::vector<SpringMemory>& springs);
+  void build(const Particles& p, const Box& box, const std::vector<SpringMemory>& springs,
+             const std::uint8_t* frozen = nullptr);
 
   // Springs of the current lists keyed by stable ids (for rebuilds and checkpoints).
   std::vector<SpringMemory> remember_springs(const Particles& p) const;
@@ -51,6 +61,8 @@ class NeighbourList {
   const PairList& grains() const { return grains_; }
   PairList& large() { return large_; }
   const PairList& large() const { return large_; }
+  PairList& dormant() { return dormant_; }
+  const PairList& dormant() const { return dormant_; }
 
   // Positions at the last build; the integrator measures displacement against them.
   const std::vector<double>& x_at_build() const { return x_ref_; }
@@ -74,7 +86,7 @@ class NeighbourList {
   };
   void classify(const Particles& p);
   void bin(const Particles& p, const Box& box);
-  void build_grain_rows(const Particles& p, const Box& box);
+  void build_grain_rows(const Particles& p, const Box& box, const std::uint8_t* frozen);
   void build_large_rows(const Particles& p, const Box& box);
   void restore_springs(const Particles& p, PairList& list,
                        const std::vector<SpringMemory>& memory) const;
@@ -85,7 +97,7 @@ class NeighbourList {
   std::vector<std::uint8_t> is_large_;
   std::vector<std::uint32_t> large_index_;
   double r_max_small_ = 0.5;
-  PairList grains_, large_;
+  PairList grains_, large_, dormant_;
   std::vector<double> x_ref_, y_ref_;
   NeighbourStats stats_;
 };

@@ -44,6 +44,7 @@ World::World(WorldConfig config) : config_(config), neighbours_(config.skin) {
 std::size_t World::add(Kind kind, double x, double y, double r, double density) {
   dirty_ = true;
   const std::size_t index = p_.add(kind, config_.box.wrap_x(x), y, r, density);
+  region_.append();  // it starts moving; frozen grains it touches thaw once it does
   // A new particle is findable by id at once (ids equal indices until a sort).
   if (index_of_id_.size() <= p_.id[index]) index_of_id_.resize(p_.id[index] + 1);
   index_of_id_[p_.id[index]] = static_cast<std::uint32_t>(index);
@@ -98,14 +99,13 @@ void World::prepare() {
   if (!dirty_) return;
   validate();
   neighbours_.set_skin(config_.skin);
-  neighbours_.build(p_, config_.box);
-  refresh_id_index();
+  pack_bodies();
+  build_lists();
   // Forces of the current state. No step has been taken, so the evaluation
   // must not advance the springs or book dissipation: both are restored.
   const std::vector<double> grain_springs = neighbours_.grains().history;
   const std::vector<double> large_springs = neighbours_.large().history;
   const LedgerSums before = ledger_.sums();
-  pack_bodies();
   compute_contact_forces(false);
   store_forces(0.0);
   neighbours_.grains().history = grain_springs;
@@ -123,6 +123,7 @@ std::size_t World::remove_kind(Kind kind) {
     if (p_.kind[i] != kind) keep.push_back(static_cast<std::uint32_t>(i));
   const std::size_t removed = p_.size() - keep.size();
   if (removed == 0) return 0;
+  thaw_all();
   // New id = rank of the old id among the survivors.
   constexpr std::uint32_t kGone = 0xffffffffu;
   std::vector<std::uint32_t> new_id(p_.size(), kGone);
@@ -150,6 +151,7 @@ WorldState World::state() const {
 
 void World::restore(const WorldState& s) {
   p_ = s.particles;
+  region_.clear(p_.size());
   time_ = s.time;
   steps_ = s.steps;
   neighbours_.build(p_, config_.box, s.springs);
@@ -157,17 +159,17 @@ void World::restore(const WorldState& s) {
   dirty_ = true;  // the next step validates dt and evaluates forces (springs kept)
 }
 
-void World::rebuild_neighbours() {
-  neighbours_.build(p_, config_.box);
-  refresh_id_index();
-}
+void World::rebuild_neighbours() { build_lists(); }
 
 void World::sort_spatially() {
   const std::vector<SpringMemory> springs = neighbours_.remember_springs(p_);
   const std::vector<std::uint32_t> order = neighbours_.grid_order(p_, config_.box);
   p_.permute(order);
-  neighbours_.build(p_, config_.box, springs);
+  region_.permute(order);
+  pack_bodies();  // the particles were permuted
+  neighbours_.build(p_, config_.box, springs, region_.mask());
   refresh_id_index();
+  if (region_.any()) refresh_region();
   builds_since_sort_ = 0;
 }
 
@@ -189,6 +191,8 @@ void World::compute_contact_forces(bool count_work) {
           config_.material.grain, config_.dt, sums);
   kernel_(neighbours_.large(), body_.data(), force_.data(), p_.kind.data(), config_.box,
           config_.material.projectile, config_.dt, sums);
+  if (sums && region_.any())  // frozen pairs store what they stored when last evaluated
+    for (int c = 0; c < kNumContactClasses; ++c) sums->elastic[c] += region_.dormant_elastic[c];
   if (sums) {
     // Work done on the system by driven walls: minus the contact force on the
     // wall grain times its prescribed displacement, with the force averaged
@@ -208,10 +212,19 @@ void World::compute_contact_forces(bool count_work) {
 }
 
 void World::store_forces(double kick) {
+  // Frozen grains are out of the loop: their force is taken when they thaw.
+  if (region_.any())
+    store_forces_over<true>(region_.moving.data(), region_.moving.size(), kick);
+  else
+    store_forces_over<false>(nullptr, p_.size(), kick);
+  if (config_.viscous_damping > 0.0 && kick > 0.0) apply_viscous_damping();
+}
+
+template <bool Indexed>
+void World::store_forces_over(const std::uint32_t* index, std::size_t count, double kick) {
   // Total force = contacts + gravity (immobile particles feel only contacts),
   // then the closing half kick of velocity Verlet (kick = dt/2, or 0).
   const double g = config_.effects.gravity ? config_.gravity : 0.0;
-  const std::size_t n = p_.size();
   double* __restrict fx = p_.fx.data();
   double* __restrict fy = p_.fy.data();
   double* __restrict tq = p_.torque.data();
@@ -222,7 +235,8 @@ void World::store_forces(double kick) {
   const double* __restrict im = p_.inv_mass.data();
   const double* __restrict ii = p_.inv_inertia.data();
   const KernelForce* __restrict f = force_.data();
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t i = Indexed ? index[k] : k;
     fx[i] = f[i].fx;
     fy[i] = f[i].fy + (im[i] > 0.0 ? -m[i] * g : 0.0);
     tq[i] = f[i].torque;
@@ -230,7 +244,6 @@ void World::store_forces(double kick) {
     vy[i] += kick * fy[i] * im[i];
     w[i] += kick * tq[i] * ii[i];
   }
-  if (config_.viscous_damping > 0.0 && kick > 0.0) apply_viscous_damping();
 }
 
 void World::apply_viscous_damping() {
@@ -253,10 +266,16 @@ void World::apply_viscous_damping() {
 }
 
 double World::kick_drift() {
+  body_.resize(p_.size());
+  if (region_.any()) return kick_drift_over<true>(region_.moving.data(), region_.moving.size());
+  return kick_drift_over<false>(nullptr, p_.size());
+}
+
+template <bool Indexed>
+double World::kick_drift_over(const std::uint32_t* index, std::size_t count) {
   // Opening half kick, drift, and the packed copy the force kernel reads.
   const double dt = config_.dt, h = 0.5 * dt;
   const Box& box = config_.box;
-  const std::size_t n = p_.size();
   double* __restrict x = p_.x.data();
   double* __restrict y = p_.y.data();
   double* __restrict th = p_.theta.data();
@@ -271,12 +290,12 @@ double World::kick_drift() {
   const double* __restrict r = p_.radius.data();
   const double* __restrict xr = neighbours_.x_at_build().data();
   const double* __restrict yr = neighbours_.y_at_build().data();
-  body_.resize(n);
   KernelBody* __restrict b = body_.data();
   const double lo = box.x_min, hi = box.x_min + box.width, width = box.width;
   const bool periodic = box.periodic_x;
   double worst = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t i = Indexed ? index[k] : k;
     const double vxn = vx[i] + h * fx[i] * im[i];
     const double vyn = vy[i] + h * fy[i] * im[i];
     const double wn = w[i] + h * tq[i] * ii[i];
@@ -308,7 +327,6 @@ void World::step() {
     if (config_.sort_every_builds > 0 &&
         builds_since_sort_ >= static_cast<std::uint64_t>(config_.sort_every_builds)) {
       sort_spatially();
-      pack_bodies();  // the particles were permuted
     } else {
       rebuild_neighbours();
     }
@@ -317,6 +335,7 @@ void World::step() {
   store_forces(0.5 * config_.dt);
   time_ += config_.dt;
   ++steps_;
+  if (config_.effects.freeze_at_rest) update_active_region();
 }
 
 void World::run(std::uint64_t n) {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sim/core/active_region.hpp"
 #include "sim/core/box.hpp"
 #include "sim/core/contact_kernel.hpp"
 #include "sim/core/contact_law.hpp"
@@ -98,6 +99,11 @@ class World {
   // Rebuilds now (tests), and reorders particles along the grid.
   void rebuild_neighbours();
   void sort_spatially();
+  // The active region (Effects::freeze_at_rest): which grains are frozen now,
+  // and what freezing has done so far.
+  const ActiveRegionStats& active_region() const { return region_.stats; }
+  bool is_frozen(std::size_t index) const { return region_.any() && region_.frozen[index] != 0; }
+
   // Current index of the particle with stable id `id` (ids never change).
   std::uint32_t index_of(std::uint32_t id) const { return index_of_id_[id]; }
 
@@ -108,7 +114,18 @@ class World {
   void pack_bodies();
   void compute_contact_forces(bool count_work);
   void store_forces(double kick);
+  template <bool Indexed>
+  void store_forces_over(const std::uint32_t* index, std::size_t count, double kick);
   double kick_drift();
+  template <bool Indexed>
+  double kick_drift_over(const std::uint32_t* index, std::size_t count);
+  // The active region (world_active_region.cpp).
+  void build_lists();                 // neighbour lists with the frozen mask, then the region's own lists
+  void refresh_region();              // moving, frontier and dormant forces after a build
+  void update_active_region();        // after a step: thaw, then (at check steps) freeze
+  bool thaw_where_disturbed();
+  bool freeze_quiet_grains();
+  void thaw_all();
   void apply_viscous_damping();  // returns the largest squared displacement since the last build
   void refresh_id_index();
 
@@ -116,6 +133,7 @@ class World {
   Particles p_;
   NeighbourList neighbours_;
   EnergyLedger ledger_;
+  ActiveRegion region_;
   Kernel kernel_ = nullptr;
   std::vector<std::uint32_t> index_of_id_;
   std::vector<std::uint32_t> driven_;  // wall grains: their work enters the ledger

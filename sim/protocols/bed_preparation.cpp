@@ -259,6 +259,9 @@ PreparedBed prepare_bed(const BedSpec& bed, const PreparationProtocol& prot,
   cfg.effects = effects;
   cfg.effects.gravity = true;
   cfg.effects.energy_ledger = false;
+  // Every phase of a preparation moves the whole bed (pour, press, shear,
+  // taps), and its end is judged by the kinetic energy of every grain.
+  cfg.effects.freeze_at_rest = false;
   cfg.dt = prot.dt;
   PreparedBed out{World(cfg), {}, {}, false};
   World& w = out.world;

@@ -31,6 +31,7 @@ EnergySample energy_sample(double t, const EnergyReport& r, double elastic0) {
   for (C c : {C::GrainFloor, C::GrainWall, C::ProjectileBoundary})
     e.floor_dissipation += per_class(r.normal_dissipation, c) + per_class(r.tangential_dissipation, c);
   e.elastic_change = r.elastic_total() - elastic0;
+  e.frozen_kinetic = r.frozen_kinetic;
   e.residual = r.residual;
   return e;
 }

@@ -45,6 +45,7 @@ struct EnergySample {
   double bg_normal, bg_tangential;      // ball–grain dissipation
   double floor_dissipation;             // at the fixed floor (grains and ball)
   double elastic_change;                // stored elastic energy − at release
+  double frozen_kinetic;                // set aside as grains froze (effects.freeze_at_rest)
   double residual;                      // closure residual of the ledger
 };
 

@@ -61,14 +61,25 @@ std::string profile_csv(const sim::BedDiagnostics& d) {
 
 }  // namespace
 
+// The keys that shape a prepared bed: every key of [bed], [material] and
+// [preparation], and the contact effects. Not the name or the description,
+// nor the effects bed preparation sets itself (gravity on; ledger and the
+// active region off), nor a key of another kind of recipe: adding such a key
+// to the schema must not orphan every cached bed.
+namespace {
+bool shapes_the_bed(const recipe::KeySpec& key) {
+  const std::string section = key.section();
+  if (section == "bed" || section == "material" || section == "preparation") return true;
+  return key.path == "effects.normal_damping" || key.path == "effects.friction" ||
+         key.path == "effects.tangential_damping";
+}
+}  // namespace
+
 std::string bed_cache_key(const recipe::Recipe& r) {
-  recipe::Recipe shape = r;
-  shape.name = "bed";
-  // The keys that do not shape the bed take the schema's defaults, so recipes
-  // of one bed that differ only in them share a cache entry.
-  for (const char* key : {"description", "output.progress_interval"}) recipe::reset_to_default(shape, key);
-  shape.path.clear();
-  return sim::content_hash(recipe::resolved_toml(shape));
+  std::string shape;
+  for (const recipe::KeySpec& key : recipe::schema())
+    if (shapes_the_bed(key)) shape += key.path + " = " + recipe::format_value(key.get(r)) + "\n";
+  return sim::content_hash(shape);
 }
 
 fs::path bed_cache_path(const fs::path& cache_dir, const recipe::Recipe& r) {

@@ -82,6 +82,19 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
   files::JsonObject& bed_info = bed.info;
   bed_info.add("bulk_density", res.bed_density);
 
+  // What the active region saved: the mean share of grains out of the step loop.
+  const sim::ActiveRegionStats& region = world.active_region();
+  files::JsonObject active;
+  active.add("enabled", r.effects.freeze_at_rest)
+      .add("mean_frozen_fraction",
+           res.steps > 0 ? region.frozen_particle_steps /
+                               (static_cast<double>(res.steps) * static_cast<double>(world.particles().size()))
+                         : 0.0)
+      .add("frozen_at_end", static_cast<unsigned long long>(region.frozen))
+      .add("freezes", static_cast<unsigned long long>(region.freezes))
+      .add("thaws", static_cast<unsigned long long>(region.thaws))
+      .add("rebuilds", static_cast<unsigned long long>(region.rebuilds));
+
   files::JsonObject summary;
   summary.add("recipe", r.name).add("kind", to_string(r.kind)).add("status", "completed");
   summary.add("ended", res.at_rest ? "at_rest" : "max_time")
@@ -103,6 +116,7 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
       .add("closure_residual_over_E0", last.residual / res.E0)
       .add("max_abs_residual_over_E0", worst_residual / res.E0)
       .add("bed", bed_info)
+      .add("active_region", active)
       .add("simulated_time", res.duration)
       .add("steps", static_cast<unsigned long long>(res.steps))
       .add("particles", static_cast<unsigned long long>(world.particles().size()))

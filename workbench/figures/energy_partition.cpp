@@ -18,7 +18,7 @@ struct Channel {
   const char* name;
   double (*get)(const sim::EnergySample&);
 };
-constexpr std::array<Channel, 12> kChannels{{
+constexpr std::array<Channel, 13> kChannels{{
     {"U_b", [](const sim::EnergySample& e) { return e.ball_potential; }},
     {"K_b", [](const sim::EnergySample& e) { return e.ball_kinetic; }},
     {"K_g_trans", [](const sim::EnergySample& e) { return e.grain_kinetic_trans; }},
@@ -30,6 +30,7 @@ constexpr std::array<Channel, 12> kChannels{{
     {"D_bg_t", [](const sim::EnergySample& e) { return e.bg_tangential; }},
     {"D_floor", [](const sim::EnergySample& e) { return e.floor_dissipation; }},
     {"dE_elastic", [](const sim::EnergySample& e) { return e.elastic_change; }},
+    {"K_frozen", [](const sim::EnergySample& e) { return e.frozen_kinetic; }},
     {"residual", [](const sim::EnergySample& e) { return e.residual; }},
 }};
 

@@ -301,6 +301,28 @@ std::vector<KeySpec> effects_keys() {
       key<&Recipe::effects, &Effects::energy_ledger>(
           "effects.energy_ledger",
           "track dissipation and stored energy per channel (bed preparation turns it off)"),
+      key<&Recipe::effects, &Effects::freeze_at_rest>(
+          "effects.freeze_at_rest",
+          "take grains at rest, far from any motion, out of the step loop until something reaches them "
+          "(impacts; bed preparation turns it off)"),
+      key<&Recipe::effects, &Effects::freeze_speed>(
+          "effects.freeze_speed",
+          "a grain freezes when it and every neighbour move slower than this at two successive checks; 0: "
+          "none ever freezes")
+          .unit(kSpeed)
+          .range(non_negative()),
+      key<&Recipe::effects, &Effects::thaw_speed>("effects.thaw_speed",
+                                                  "a frozen grain thaws when a neighbour moves faster than this")
+          .unit(kSpeed)
+          .range(non_negative()),
+      key<&Recipe::effects, &Effects::thaw_force_fraction>(
+          "effects.thaw_force_fraction",
+          "... or when its contact force has changed since it froze by more than this fraction of its weight")
+          .range(non_negative()),
+      key<&Recipe::effects, &Effects::freeze_check_interval>("effects.freeze_check_interval",
+                                                             "time between checks for grains to freeze")
+          .unit(kTime)
+          .range(positive()),
   };
 }
 

@@ -1,0 +1,193 @@
+// World's active region (active_region.hpp): freezing grains at rest and
+// thawing them when something reaches them.
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "sim/core/world.hpp"
+
+namespace crater::sim {
+
+void ActiveRegion::clear(std::size_t n) {
+  frozen.assign(n, 0);
+  quiet_checks.assign(n, 0);
+  ref_fx.assign(n, 0.0);
+  ref_fy.assign(n, 0.0);
+  moving.clear();
+  frontier.clear();
+  frontier_grains.clear();
+  dormant_force.clear();
+  dormant_elastic = {};
+  stats.frozen = 0;
+}
+
+void ActiveRegion::append() {
+  frozen.push_back(0);
+  quiet_checks.push_back(0);
+  ref_fx.push_back(0.0);
+  ref_fy.push_back(0.0);
+}
+
+void ActiveRegion::permute(const std::vector<std::uint32_t>& order) {
+  if (frozen.size() != order.size()) return clear(order.size());
+  const auto apply = [&](auto& v) {
+    auto out = v;
+    for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
+    v.swap(out);
+  };
+  apply(frozen);
+  apply(quiet_checks);
+  apply(ref_fx);
+  apply(ref_fy);
+}
+
+namespace {
+// Speed of a particle's fastest point: |v| + |ω| r.
+double speed(const Particles& p, std::size_t i) {
+  return std::hypot(p.vx[i], p.vy[i]) + std::fabs(p.omega[i]) * p.radius[i];
+}
+
+template <class F>
+void for_each_pair(const PairList& list, F&& f) {
+  for (std::size_t r = 0; r < list.rows(); ++r) {
+    const std::uint32_t i = list.row_particle[r];
+    for (std::uint32_t k = list.row_start[r]; k < list.row_start[r + 1]; ++k) f(i, list.partner[k]);
+  }
+}
+}  // namespace
+
+void World::thaw_all() {
+  region_.clear(p_.size());
+  neighbours_.dormant().clear();
+}
+
+void World::build_lists() {
+  neighbours_.build(p_, config_.box, region_.mask());
+  refresh_id_index();
+  if (region_.any())
+    refresh_region();
+  else
+    region_.dormant_elastic = {};
+}
+
+void World::refresh_region() {
+  const std::size_t n = p_.size();
+  ActiveRegion& a = region_;
+  a.moving.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    if (!a.frozen[i]) a.moving.push_back(static_cast<std::uint32_t>(i));
+  a.frontier.clear();
+  a.frontier_grains.clear();
+  std::vector<std::uint8_t> listed(n, 0);
+  const auto frontier_pair = [&](std::uint32_t i, std::uint32_t j) {
+    if (a.frozen[i] == a.frozen[j]) return;
+    const std::uint32_t f = a.frozen[i] ? i : j, other = a.frozen[i] ? j : i;
+    a.frontier.emplace_back(f, other);
+    if (!listed[f]) listed[f] = 1, a.frontier_grains.push_back(f);
+  };
+  for_each_pair(neighbours_.grains(), frontier_pair);
+  for_each_pair(neighbours_.large(), frontier_pair);
+  // Pairs of two still particles: their force is constant while both stay,
+  // so it is evaluated here, once. Both sides are at rest, so v_n = v_t = 0:
+  // the evaluation dissipates nothing and leaves the springs as they are
+  // (save one that has opened or must slide, booked as in any step).
+  a.dormant_force.assign(n, KernelForce{0.0, 0.0, 0.0, 0.0});
+  LedgerSums local;
+  const bool ledger = config_.effects.energy_ledger;
+  kernel_(neighbours_.dormant(), body_.data(), a.dormant_force.data(), p_.kind.data(), config_.box,
+          config_.material.grain, config_.dt, ledger ? &local : nullptr);
+  a.dormant_elastic = local.elastic;
+  if (ledger)
+    for (int c = 0; c < kNumContactClasses; ++c) {
+      ledger_.sums().normal_dissipation[c] += local.normal_dissipation[c];
+      ledger_.sums().tangential_dissipation[c] += local.tangential_dissipation[c];
+    }
+}
+
+bool World::thaw_where_disturbed() {
+  ActiveRegion& a = region_;
+  const Effects& e = config_.effects;
+  const double g = e.gravity ? config_.gravity : 0.0;
+  std::vector<std::uint32_t> thaw;
+  for (const auto& [f, other] : a.frontier)
+    if (speed(p_, other) > e.thaw_speed) thaw.push_back(f);
+  for (const std::uint32_t f : a.frontier_grains) {
+    const double fx = force_[f].fx + a.dormant_force[f].fx, fy = force_[f].fy + a.dormant_force[f].fy;
+    if (std::hypot(fx - a.ref_fx[f], fy - a.ref_fy[f]) > e.thaw_force_fraction * p_.mass[f] * g)
+      thaw.push_back(f);
+  }
+  if (thaw.empty()) return false;
+  for (const std::uint32_t f : thaw) {
+    if (!a.frozen[f]) continue;  // listed twice
+    a.frozen[f] = 0;
+    a.quiet_checks[f] = 0;
+    --a.stats.frozen;
+    ++a.stats.thaws;
+    // Its force now: what the moving partners exerted this step plus the
+    // still ones' (constant), and gravity; its velocity is zero.
+    p_.fx[f] = force_[f].fx + a.dormant_force[f].fx;
+    p_.fy[f] = force_[f].fy + a.dormant_force[f].fy - p_.mass[f] * g;
+    p_.torque[f] = force_[f].torque + a.dormant_force[f].torque;
+  }
+  return true;
+}
+
+bool World::freeze_quiet_grains() {
+  ActiveRegion& a = region_;
+  const Effects& e = config_.effects;
+  const std::size_t n = p_.size();
+  const double v_rest = e.freeze_speed;
+  // A grain is quiet if it and every listed neighbour move slower than v_rest.
+  std::vector<std::uint8_t> loud(n, 0), loud_near(n, 0);
+  for (std::size_t i = 0; i < n; ++i) loud[i] = !a.frozen[i] && !(speed(p_, i) < v_rest);
+  const auto mark = [&](std::uint32_t i, std::uint32_t j) {
+    loud_near[i] |= loud[j];
+    loud_near[j] |= loud[i];
+  };
+  for_each_pair(neighbours_.grains(), mark);
+  for_each_pair(neighbours_.large(), mark);
+  std::vector<std::uint8_t> large(n, 0);
+  for (const std::uint32_t L : neighbours_.large_particles()) large[L] = 1;
+  bool froze = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (a.frozen[i] || p_.kind[i] != Kind::Grain || large[i]) continue;
+    if (loud[i] || loud_near[i]) {
+      a.quiet_checks[i] = 0;
+      continue;
+    }
+    if (++a.quiet_checks[i] < 2) continue;
+    // Freeze: set to rest, the kinetic energy it had booked so the ledger closes.
+    if (e.energy_ledger)
+      ledger_.sums().frozen_kinetic += 0.5 * p_.mass[i] * (p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i]) +
+                                       0.5 * p_.inertia[i] * p_.omega[i] * p_.omega[i];
+    p_.vx[i] = p_.vy[i] = p_.omega[i] = 0.0;
+    body_[i].vx = body_[i].vy = body_[i].omega = 0.0;
+    a.ref_fx[i] = force_[i].fx;  // every pair of a moving grain is per-step: this is its whole contact force
+    a.ref_fy[i] = force_[i].fy;
+    a.frozen[i] = 1;
+    ++a.stats.frozen;
+    ++a.stats.freezes;
+    froze = true;
+  }
+  return froze;
+}
+
+void World::update_active_region() {
+  ActiveRegion& a = region_;
+  if (a.frozen.size() != p_.size()) a.clear(p_.size());
+  if (a.any() && thaw_where_disturbed()) {
+    build_lists();
+    ++a.stats.rebuilds;
+  }
+  if (steps_ >= a.next_check_step) {
+    const double every = std::max(config_.effects.freeze_check_interval, config_.dt);
+    a.next_check_step = steps_ + static_cast<std::uint64_t>(std::llround(every / config_.dt));
+    if (freeze_quiet_grains()) {
+      build_lists();
+      ++a.stats.rebuilds;
+    }
+  }
+  a.stats.frozen_particle_steps += static_cast<double>(a.stats.frozen);
+}
+
+}  // namespace crater::sim
