@@ -14,7 +14,10 @@
 //    in the ledger's frozen_kinetic channel, so the ledger still closes;
 //  - it thaws, at the step it happens, when a listed neighbour moves faster
 //    than thaw_speed or its total contact force has changed since it froze by
-//    more than thaw_force_fraction of its weight.
+//    more than thaw_force_fraction of the contact forces it carried then
+//    (Σ k_n δ over its contacts, at least its weight): a grain deep in the
+//    bed carries tens of its weight, and their ordinary fluctuation must not
+//    thaw it.
 // Tangential springs of frozen pairs are kept (in the dormant pair list).
 #include <cstdint>
 #include <utility>
@@ -28,6 +31,7 @@ namespace crater::sim {
 struct ActiveRegionStats {
   std::size_t frozen = 0;                  // grains frozen now
   std::uint64_t freezes = 0, thaws = 0;    // events, counted per grain
+  std::uint64_t thaws_by_force = 0;        // of which its contact force changed (the rest: a fast neighbour)
   std::uint64_t rebuilds = 0;              // neighbour-list builds that freezing or thawing asked for
   double frozen_particle_steps = 0.0;      // Σ over steps of the number of frozen grains
 };
@@ -36,6 +40,7 @@ struct ActiveRegion {
   std::vector<std::uint8_t> frozen;        // by particle index
   std::vector<std::uint8_t> quiet_checks;  // successive checks a grain was found quiet
   std::vector<double> ref_fx, ref_fy;      // its contact force when it froze
+  std::vector<double> ref_scale;           // Σ|F_n| of its contacts then (at least its weight)
   std::vector<std::uint32_t> moving;       // every particle not frozen, ascending
   // Pairs of the per-step lists with exactly one frozen member: (frozen, other).
   std::vector<std::pair<std::uint32_t, std::uint32_t>> frontier;

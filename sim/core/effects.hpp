@@ -22,7 +22,8 @@ struct Effects {
   double freeze_speed = 1.0e-2;
   // It thaws, at the step it happens, when a neighbour moves faster than
   // thaw_speed [sqrt(g d_g)] or its total contact force has changed since it
-  // froze by more than thaw_force_fraction of its own weight m g.
+  // froze by more than thaw_force_fraction of the contact forces it carried
+  // (Σ k_n δ over its contacts, at least its weight m g).
   double thaw_speed = 2.0e-2;
   double thaw_force_fraction = 0.1;
   double freeze_check_interval = 0.05;  // time between freeze checks [sqrt(d_g/g)]

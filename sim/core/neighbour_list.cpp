@@ -291,6 +291,46 @@ void NeighbourList::build(const Particles& p, const Box& box,
   stats_.dormant_pairs = dormant_.pairs();
 }
 
+void NeighbourList::reroute(const Particles& p, const std::uint8_t* frozen) {
+  const auto still = [&](std::uint32_t k) { return p.inv_mass[k] == 0.0 || (frozen && frozen[k] != 0); };
+  PairList grains, dormant;
+  grains.row_particle.reserve(grains_.rows());
+  grains.partner.reserve(grains_.pairs() + dormant_.pairs());
+  grains.history.reserve(grains_.pairs() + dormant_.pairs());
+  std::size_t d = 0;  // dormant rows are a subsequence of the grain rows (both ascending)
+  for (std::size_t r = 0; r < grains_.rows(); ++r) {
+    const std::uint32_t i = grains_.row_particle[r];
+    const bool i_still = still(i);
+    const std::size_t dormant_begin = dormant.partner.size();
+    // Merge the two sorted partner runs of i, so rows stay sorted.
+    std::uint32_t a = grains_.row_start[r], a_end = grains_.row_start[r + 1];
+    std::uint32_t b = 0, b_end = 0;
+    if (d < dormant_.rows() && dormant_.row_particle[d] == i) {
+      b = dormant_.row_start[d];
+      b_end = dormant_.row_start[d + 1];
+      ++d;
+    }
+    while (a < a_end || b < b_end) {
+      const bool take_a = b == b_end || (a < a_end && grains_.partner[a] < dormant_.partner[b]);
+      const std::uint32_t j = take_a ? grains_.partner[a] : dormant_.partner[b];
+      const double xi = take_a ? grains_.history[a++] : dormant_.history[b++];
+      PairList& to = i_still && still(j) ? dormant : grains;
+      to.partner.push_back(j);
+      to.history.push_back(xi);
+    }
+    grains.row_particle.push_back(i);
+    grains.row_start.push_back(static_cast<std::uint32_t>(grains.partner.size()));
+    if (dormant.partner.size() > dormant_begin) {
+      dormant.row_particle.push_back(i);
+      dormant.row_start.push_back(static_cast<std::uint32_t>(dormant.partner.size()));
+    }
+  }
+  grains_ = std::move(grains);
+  dormant_ = std::move(dormant);
+  stats_.grain_pairs = grains_.pairs();
+  stats_.dormant_pairs = dormant_.pairs();
+}
+
 std::vector<std::uint32_t> NeighbourList::grid_order(const Particles& p, const Box& box) {
   classify(p);
   bin(p, box);

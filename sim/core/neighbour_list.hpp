@@ -54,6 +54,12 @@ class NeighbourList {
   void build(const Particles& p, const Box& box, const std::vector<SpringMemory>& springs,
              const std::uint8_t* frozen = nullptr);
 
+  // Re-sorts the listed pairs between `grains` and `dormant` for a new
+  // frozen mask (null: none), springs carried along, without looking for
+  // pairs again: the particles have not moved since the lists were valid, so
+  // the pairs are the same and only their list changes. O(pairs).
+  void reroute(const Particles& p, const std::uint8_t* frozen);
+
   // Springs of the current lists keyed by stable ids (for rebuilds and checkpoints).
   std::vector<SpringMemory> remember_springs(const Particles& p) const;
 

@@ -122,6 +122,7 @@ class World {
   // The active region (world_active_region.cpp).
   void build_lists();                 // neighbour lists with the frozen mask, then the region's own lists
   void refresh_region();              // moving, frontier and dormant forces after a build
+  void reroute_region();              // the lists for a changed frozen mask, pairs unchanged
   void update_active_region();        // after a step: thaw, then (at check steps) freeze
   bool thaw_where_disturbed();
   bool freeze_quiet_grains();

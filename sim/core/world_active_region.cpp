@@ -13,6 +13,7 @@ void ActiveRegion::clear(std::size_t n) {
   quiet_checks.assign(n, 0);
   ref_fx.assign(n, 0.0);
   ref_fy.assign(n, 0.0);
+  ref_scale.assign(n, 0.0);
   moving.clear();
   frontier.clear();
   frontier_grains.clear();
@@ -26,6 +27,7 @@ void ActiveRegion::append() {
   quiet_checks.push_back(0);
   ref_fx.push_back(0.0);
   ref_fy.push_back(0.0);
+  ref_scale.push_back(0.0);
 }
 
 void ActiveRegion::permute(const std::vector<std::uint32_t>& order) {
@@ -39,6 +41,7 @@ void ActiveRegion::permute(const std::vector<std::uint32_t>& order) {
   apply(quiet_checks);
   apply(ref_fx);
   apply(ref_fy);
+  apply(ref_scale);
 }
 
 namespace {
@@ -64,6 +67,15 @@ void World::thaw_all() {
 void World::build_lists() {
   neighbours_.build(p_, config_.box, region_.mask());
   refresh_id_index();
+  if (region_.any())
+    refresh_region();
+  else
+    region_.dormant_elastic = {};
+}
+
+void World::reroute_region() {
+  neighbours_.reroute(p_, region_.mask());
+  ++region_.stats.rebuilds;
   if (region_.any())
     refresh_region();
   else
@@ -111,14 +123,17 @@ bool World::thaw_where_disturbed() {
   std::vector<std::uint32_t> thaw;
   for (const auto& [f, other] : a.frontier)
     if (speed(p_, other) > e.thaw_speed) thaw.push_back(f);
+  const std::size_t by_speed = thaw.size();
   for (const std::uint32_t f : a.frontier_grains) {
     const double fx = force_[f].fx + a.dormant_force[f].fx, fy = force_[f].fy + a.dormant_force[f].fy;
-    if (std::hypot(fx - a.ref_fx[f], fy - a.ref_fy[f]) > e.thaw_force_fraction * p_.mass[f] * g)
+    if (std::hypot(fx - a.ref_fx[f], fy - a.ref_fy[f]) > e.thaw_force_fraction * a.ref_scale[f])
       thaw.push_back(f);
   }
   if (thaw.empty()) return false;
-  for (const std::uint32_t f : thaw) {
+  for (std::size_t k = 0; k < thaw.size(); ++k) {
+    const std::uint32_t f = thaw[k];
     if (!a.frozen[f]) continue;  // listed twice
+    if (k >= by_speed) ++a.stats.thaws_by_force;
     a.frozen[f] = 0;
     a.quiet_checks[f] = 0;
     --a.stats.frozen;
@@ -146,6 +161,22 @@ bool World::freeze_quiet_grains() {
   };
   for_each_pair(neighbours_.grains(), mark);
   for_each_pair(neighbours_.large(), mark);
+  // The contact forces each grain carries, Σ k_n δ (what a thaw by force is
+  // measured against); the dormant pairs of frozen neighbours count too.
+  std::vector<double> carried(n, 0.0);
+  const Box& box = config_.box;
+  const auto carry = [&](const PairList& list, double kn) {
+    for_each_pair(list, [&](std::uint32_t i, std::uint32_t j) {
+      const double dx = box.wrap_dx(p_.x[i] - p_.x[j]), dy = p_.y[i] - p_.y[j];
+      const double overlap = p_.radius[i] + p_.radius[j] - std::sqrt(dx * dx + dy * dy);
+      if (overlap <= 0.0) return;
+      carried[i] += kn * overlap;
+      carried[j] += kn * overlap;
+    });
+  };
+  carry(neighbours_.grains(), config_.material.grain.kn);
+  carry(neighbours_.large(), config_.material.projectile.kn);
+  const double g = e.gravity ? config_.gravity : 0.0;
   std::vector<std::uint8_t> large(n, 0);
   for (const std::uint32_t L : neighbours_.large_particles()) large[L] = 1;
   bool froze = false;
@@ -164,6 +195,7 @@ bool World::freeze_quiet_grains() {
     body_[i].vx = body_[i].vy = body_[i].omega = 0.0;
     a.ref_fx[i] = force_[i].fx;  // every pair of a moving grain is per-step: this is its whole contact force
     a.ref_fy[i] = force_[i].fy;
+    a.ref_scale[i] = std::max(carried[i], p_.mass[i] * g);
     a.frozen[i] = 1;
     ++a.stats.frozen;
     ++a.stats.freezes;
@@ -175,17 +207,11 @@ bool World::freeze_quiet_grains() {
 void World::update_active_region() {
   ActiveRegion& a = region_;
   if (a.frozen.size() != p_.size()) a.clear(p_.size());
-  if (a.any() && thaw_where_disturbed()) {
-    build_lists();
-    ++a.stats.rebuilds;
-  }
+  if (a.any() && thaw_where_disturbed()) reroute_region();
   if (steps_ >= a.next_check_step) {
     const double every = std::max(config_.effects.freeze_check_interval, config_.dt);
     a.next_check_step = steps_ + static_cast<std::uint64_t>(std::llround(every / config_.dt));
-    if (freeze_quiet_grains()) {
-      build_lists();
-      ++a.stats.rebuilds;
-    }
+    if (freeze_quiet_grains()) reroute_region();
   }
   a.stats.frozen_particle_steps += static_cast<double>(a.stats.frozen);
 }
