@@ -47,3 +47,8 @@ crater_test(test_sweep_cli)
 add_dependencies(test_sweep_cli crater)
 target_compile_definitions(test_sweep_cli PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                   CRATER_EXE="$<TARGET_FILE:crater>")
+crater_test(test_effects)
+target_link_libraries(test_effects PRIVATE crater_cli)
+add_dependencies(test_effects crater)
+target_compile_definitions(test_effects PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                CRATER_EXE="$<TARGET_FILE:crater>")

@@ -1,7 +1,8 @@
 // Impacts on a small prepared bed (issue 4): the ledger closes to 1% of the
 // released energy, the depth is deterministic, the shares sum to one, friction
 // off leaves the friction channels exactly empty, a ball released at rest
-// sinks to a positive depth, and a world not made for the impact is refused.
+// sinks to a positive depth, and a world of another time step is refused.
+// (A run with the ledger off: tests/test_effects.cpp.)
 // Each drop starts from the bed's stored state, as a `crater run` does.
 #include <gtest/gtest.h>
 
@@ -31,6 +32,7 @@ ImpactResult drop(double v0, double mu, bool friction = true) {
   m.projectile = m.grain;
   Effects e = bed.config().effects;
   e.friction = friction;
+  e.energy_ledger = true;  // every test here reads the energy channels
   ImpactSpec spec;
   spec.diameter = 8.0;
   spec.density_ratio = 2.0;
@@ -107,16 +109,13 @@ TEST(Impact, FasterBallGoesDeeperAndRaisesARim) {
   EXPECT_GT(fast.crater.width, 8.0);  // the rims stand outside the ball
 }
 
-TEST(Impact, RefusesAWorldNotMadeForTheImpact) {
+TEST(Impact, RefusesAWorldOfAnotherTimeStep) {
   ImpactSpec spec;
   spec.diameter = 8.0;
   ImpactControl control;
-  World no_ledger = small_bed();  // as bed preparation leaves it: the ledger off
-  ASSERT_FALSE(no_ledger.config().effects.energy_ledger);
-  EXPECT_THROW(run_impact(no_ledger, spec, control), std::invalid_argument);
   const World& bed = small_bed();
   World w = impact_world(bed.state(), bed.config().box, Material{}, Effects{}, control);
-  EXPECT_TRUE(w.config().effects.energy_ledger);
+  EXPECT_EQ(w.dt(), control.dt);
   control.dt = 0.5 * w.dt();
   EXPECT_THROW(run_impact(w, spec, control), std::invalid_argument);
   EXPECT_EQ(w.particles().size(), bed.particles().size()) << "a refused world is left as it was";

@@ -577,8 +577,9 @@ TEST(LammpsCli, ImportRefusesABadDataFileAndWritesNothing) {
 TEST(LammpsCli, ExportImportAndStrikeTheImportedBed) {
   const fs::path dir = scratch("cli_round");
   const std::string recipe = "tests/recipes/small_crosscheck.toml";
-  const crater::test::CommandResult e =
-      crater::test::run_crater("export lammps " + recipe + " --out " + (dir / "scene").string(), cli_cache());
+  // An explicit run.dt, to find it in the deck (the default, "auto", is t_c/20 of the bed's lightest grain).
+  const crater::test::CommandResult e = crater::test::run_crater(
+      "export lammps " + recipe + " --set run.dt=0.0001 --out " + (dir / "scene").string(), cli_cache());
   ASSERT_EQ(e.code, 0) << e.output;
   EXPECT_TRUE(contains(e.output, "pair_style gran/hooke/history")) << e.output;
   EXPECT_TRUE(contains(e.output, "LAMMPS starts every tangential spring at zero")) << e.output;

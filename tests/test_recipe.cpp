@@ -71,6 +71,11 @@ auto effects_fields(Fx& e) {
   auto& [f0, f1, f2, f3, f4] = e;
   return std::tie(f0, f1, f2, f3, f4);
 }
+template <class Control>
+auto run_fields(Control& c) {
+  auto& [f0, f1, f2, f3, f4, f5] = c;
+  return std::tie(f0, f1, f2, f3, f4, f5);
+}
 
 // Everything but the path, which says where a recipe was read from.
 void expect_same_settings(const Recipe& a, const Recipe& b) {
@@ -83,6 +88,10 @@ void expect_same_settings(const Recipe& a, const Recipe& b) {
   EXPECT_TRUE(law_fields(a.material.projectile) == law_fields(b.material.projectile));
   EXPECT_TRUE(effects_fields(a.effects) == effects_fields(b.effects));
   EXPECT_EQ(a.progress_interval, b.progress_interval);
+  EXPECT_EQ(a.output_energy, b.output_energy);
+  EXPECT_TRUE(run_fields(a.run) == run_fields(b.run));
+  EXPECT_EQ(a.dt_auto, b.dt_auto);
+  EXPECT_EQ(a.dt_fraction, b.dt_fraction);
 }
 
 // Moves a setting off its default, to digits that do not print short.
@@ -364,12 +373,55 @@ TEST(Recipe, CorruptOrMissingBedFileIsRefusedBeforeRunning) {
 }
 
 TEST(Recipe, ImpactTimeStepIsCheckedAgainstTheBedFilesLightestGrain) {
-  // A grain of diameter 0.1 (mass 0.01) has t_c = pi sqrt(0.005 / 2e5) = 5e-4:
-  // the default dt = 1e-4 is above 0.1 t_c.
+  // A grain of diameter 0.1 (mass 0.01) has t_c = pi / sqrt(2e5 / 0.005 - 25^2) = 4.97e-4:
+  // dt = 1e-4 is above 0.1 t_c.
   const std::string bed = tiny_bed_file("light.bed", 0.1);
-  const std::string msg = error_of(impact_on("light.toml", "bed_file = \"" + bed + "\"\n"));
+  const std::string msg = error_of(impact_on("light.toml", "bed_file = \"" + bed + "\"\n[run]\ndt = 0.0001\n"));
   EXPECT_TRUE(Contains(msg, "run.dt = 0.0001: time step dt = 0.0001 is above the stable limit")) << msg;
   EXPECT_NO_THROW(load_recipe(impact_on("light_ok.toml", "bed_file = \"" + bed + "\"\n[run]\ndt = 2e-5\n")));
+  // The default, "auto", takes its step from that grain: 2.5e-5, where a fixed 1e-4 would be refused.
+  const Recipe automatic = load_recipe(impact_on("light_auto.toml", "bed_file = \"" + bed + "\"\n"));
+  EXPECT_NEAR(automatic.run.dt, 2.49e-5, 0.01e-5);
+}
+
+TEST(Recipe, TimeStepIsAPositiveNumberOrAuto) {
+  const std::string path = shipped("small_impact.toml");
+  // (A later --set of a key replaces an earlier one: one at a time.)
+  EXPECT_TRUE(Contains(error_of(path, {"run.dt=true"}),
+                       "(--set run.dt=true): run.dt = true: expected a positive number or \"auto\", got bool"));
+  EXPECT_TRUE(Contains(error_of(path, {"run.dt=\"fast\""}),
+                       "run.dt = \"fast\": expected a positive number or \"auto\", got \"fast\""));
+  EXPECT_TRUE(Contains(error_of(path, {"run.dt=-1.0"}), "run.dt = -1.0: must be > 0 [sqrt(d_g/g)] or \"auto\""));
+  EXPECT_TRUE(Contains(error_of(path, {"run.dt_fraction=0.2"}), "run.dt_fraction = 0.2: must be in (0, 0.1]"));
+  const std::string array = error_of(path, {"run.dt=[1e-4]"});
+  EXPECT_TRUE(Contains(array, "expected a positive number or \"auto\", got array")) << array;
+  EXPECT_TRUE(Contains(recipe::key_reference_markdown(),
+                       "| `run.dt` | float or \"auto\" | sqrt(d_g/g) | `\"auto\"` | > 0 or \"auto\" |"));
+}
+
+// An impact recipe's resolved text says "auto" where the user asked for it
+// (and the number they gave otherwise), and reads back to the same recipe,
+// derived effects and all.
+TEST(Recipe, ImpactResolvedTomlRoundTrips) {
+  const std::vector<std::vector<std::string>> variants = {
+      {},
+      {"run.dt_fraction=0.03", "output.energy=false", "material.gamma_n=0.0", "material.gamma_t=4.0"},
+      {"run.dt=0.00011", "material.mu=0.0", "impact.ball_mu=0.0", "effects.normal_damping=false"},
+  };
+  for (const auto& sets : variants) {
+    const Recipe original = load_recipe(shipped("small_impact.toml"), sets);
+    const std::string text = recipe::resolved_toml(original);
+    SCOPED_TRACE(text);
+    EXPECT_TRUE(Contains(text, original.dt_auto ? "\ndt = \"auto\"" : "\ndt = 0.00011"));
+    const std::string path = temp_path("impact_round_trip.toml");
+    write_text(path, text);
+    const Recipe loaded = load_recipe(path);
+    expect_same_settings(original, loaded);
+    EXPECT_EQ(loaded.run.dt, original.run.dt);  // "auto" resolves to the very same step
+    Recipe unpathed = loaded;
+    unpathed.path = original.path;
+    EXPECT_EQ(recipe::resolved_toml(unpathed), text);
+  }
 }
 
 TEST(Recipe, DiameterMinAboveMaxIsRefused) {

@@ -18,6 +18,7 @@
 #include "render/chart.hpp"
 #include "render/png_io.hpp"
 #include "sim/model/poncelet.hpp"
+#include "workbench/cli/result_row.hpp"
 #include "workbench/figures/depth_scaling.hpp"
 #include "workbench/figures/penetration.hpp"
 #include "workbench/figures/zero_velocity.hpp"
@@ -516,4 +517,47 @@ TEST_F(SweepCharts, ErrorBarsMustMatchThePoints) {
   c.series[0].y_error = {0.1, 0.2};
   EXPECT_THROW(crater::render::render_chart(c, (dir_ / "bars").string()), crater::render::RenderError)
       << "error bars need markers";
+}
+
+// Runs with output.energy = false leave result.csv's energy columns (D_gg_t
+// to residual) empty; results.csv gathers them as they are, and every sweep
+// figure reads it: none of them reads an energy column.
+TEST_F(SweepCharts, ResultsWithEmptyEnergyColumnsAreRead) {
+  {
+    std::ofstream out(dir_ / "results.csv");
+    out << "index,run,impact.v0," << crater::cli::result_header() << "\n";
+    int k = 0;
+    for (double rho : {1.0, 2.0})
+      for (double D : {10.0, 20.0, 30.0})
+        for (double v0 : {0.0, 2.0, 4.0}) {
+          const double d = 0.25 * D * std::pow(rho, 0.8) * (1.0 + 0.1 * v0), H = d + 0.5 * v0 * v0;
+          const std::string run = fmt::format("run_{}", k);
+          // diameter..deceleration_cv, seven empty energy columns, steps, simulated_time, wall_seconds
+          out << fmt::format("{},{},{},{},{},{},0.3,0.3,0.5,{},{},{},100.0,1,0.5,3.0,{},0.9,0.1,,,,,,,,1000,10.0,1.0\n",
+                             k, run, v0, D, rho, v0, d, H, std::pow(rho, 1.5) * D * D * H, 2 * v0);
+          fs::create_directories(dir_ / "runs" / run);
+          std::ofstream track(dir_ / "runs" / run / "track.csv");
+          track << "t,s,s_dot,s_ddot\n";
+          const double a = 2 * std::max(v0, 1.0);
+          for (int j = 0; j <= 100; ++j) {
+            const double t = 0.01 * j, tm = std::min(t, std::max(v0, 1.0) / a);
+            track << t << "," << std::max(v0, 1.0) * tm - 0.5 * a * tm * tm << "," << std::max(v0, 1.0) - a * tm
+                  << "," << (t < tm + 1e-12 ? -a : 0.0) << "\n";
+          }
+          ++k;
+        }
+  }
+  const CsvTable t = read_csv_table(dir_ / "results.csv");
+  EXPECT_EQ(t.text(0, "D_gg_t"), "");
+  const DepthScaling a = analyse_depth_scaling(t);
+  EXPECT_EQ(a.runs.size(), 18u);
+  EXPECT_EQ(a.n_fitted, 18u);
+  EXPECT_TRUE(std::isfinite(a.xi));
+  const ZeroVelocity z = analyse_zero_velocity(t);
+  ASSERT_EQ(z.lines.size(), 2u);
+  EXPECT_NEAR(z.lines[0].slope_through_origin, 0.25, 1e-12);
+  const PenetrationDynamics p = analyse_penetration(t, dir_);
+  EXPECT_EQ(p.runs.size(), 18u);
+  EXPECT_NO_THROW(depth_scaling_figure(a, dir_));
+  EXPECT_TRUE(fs::exists(dir_ / "depth_scaling.png"));
 }

@@ -41,6 +41,12 @@ double restitution_coefficient(const ContactLaw& law, double m_eff);
 // (tests/test_collision.cpp measures both).
 inline constexpr double kMaxTimeStepFraction = 0.1;
 
+// The default time step of an impact (run.dt = "auto", run.dt_fraction), as a
+// fraction of the same t_c: t_c/20. The one place it is set; the accuracy
+// study of issue 12 confirms or changes it.
+inline constexpr double kDefaultTimeStepFraction = 0.05;
+static_assert(kDefaultTimeStepFraction > 0.0 && kDefaultTimeStepFraction <= kMaxTimeStepFraction);
+
 struct TimeStepError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };

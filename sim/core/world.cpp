@@ -66,11 +66,23 @@ void World::set_effects(const Effects& e) {
 }
 void World::set_gravity(double g) { config_.gravity = g; }
 
-void World::select_kernel() {
-  const Effects& e = config_.effects;
-  const int bits = (e.friction ? 8 : 0) | (e.friction && e.tangential_damping ? 4 : 0) |
-                   (e.normal_damping ? 2 : 0) | (e.energy_ledger ? 1 : 0);
-  kernel_ = kKernels[static_cast<std::size_t>(bits)];
+namespace {
+// The index into kKernels of the kernel `e` selects (tangential damping only with friction).
+int kernel_bits(const Effects& e) {
+  return (e.friction ? 8 : 0) | (e.friction && e.tangential_damping ? 4 : 0) | (e.normal_damping ? 2 : 0) |
+         (e.energy_ledger ? 1 : 0);
+}
+}  // namespace
+
+void World::select_kernel() { kernel_ = kKernels[static_cast<std::size_t>(kernel_bits(config_.effects))]; }
+
+std::string World::kernel_name() const {
+  const int bits = kernel_bits(config_.effects);
+  std::string name = (bits & 8) ? "friction" : "frictionless";
+  if (bits & 4) name += "+tangential_damping";
+  name += (bits & 2) ? "+normal_damping" : "+undamped";
+  if (bits & 1) name += "+ledger";
+  return name;
 }
 
 double World::lightest_mobile_mass() const {

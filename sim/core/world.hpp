@@ -3,6 +3,7 @@
 // step. It can be stepped a few steps at a time and inspected between steps
 // (the workbench and the probes rely on that).
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "sim/core/box.hpp"
@@ -77,6 +78,9 @@ class World {
   void set_effects(const Effects& e);
   void set_gravity(double g);
   void set_viscous_damping(double rate) { config_.viscous_damping = rate; }
+  // The force kernel the effects selected, by what it computes:
+  // "friction+normal_damping+ledger", "frictionless+undamped", ...
+  std::string kernel_name() const;
 
   // The evolving state, and its replacement (particles, springs, clock).
   WorldState state() const;

@@ -16,7 +16,7 @@ constexpr int kObserveEverySamples = 20;
 
 double per_class(const PerClass& a, ContactClass c) { return a[static_cast<std::size_t>(c)]; }
 
-EnergySample energy_sample(double t, const EnergyReport& r, double elastic0) {
+EnergySample energy_sample(double t, const EnergyReport& r, double elastic0, bool ledger) {
   using C = ContactClass;
   EnergySample e{};
   e.t = t;
@@ -24,6 +24,12 @@ EnergySample energy_sample(double t, const EnergyReport& r, double elastic0) {
   e.grain_kinetic_trans = r.kinetic_grain_translational;
   e.grain_kinetic_rot = r.kinetic_grain_rotational;
   e.grain_potential = r.delta_potential_grain;
+  if (!ledger) {  // kinetic and potential energies are read off the particles; the rest is the ledger's
+    constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+    e.gg_normal = e.gg_tangential = e.bg_normal = e.bg_tangential = kNone;
+    e.floor_dissipation = e.elastic_change = e.residual = kNone;
+    return e;
+  }
   e.gg_normal = per_class(r.normal_dissipation, C::GrainGrain);
   e.gg_tangential = per_class(r.tangential_dissipation, C::GrainGrain);
   e.bg_normal = per_class(r.normal_dissipation, C::ProjectileGrain);
@@ -103,10 +109,6 @@ CraterShape crater_shape(const SurfaceProfile& before, const SurfaceProfile& aft
 // run_impact takes the world as impact_world_config made it; a world that
 // differs was made some other way, and quietly fixing it would hide that.
 void require_impact_world(const World& w, const ImpactControl& control) {
-  if (!w.config().effects.energy_ledger)
-    throw std::invalid_argument(
-        "run_impact: the world's energy ledger is off; an impact reads energy.csv and E0 from it "
-        "(make the world with impact_world)");
   if (w.dt() != control.dt) {
     std::ostringstream text;
     text.precision(17);
@@ -133,7 +135,6 @@ WorldConfig impact_world_config(const Box& box, const Material& material, const 
   cfg.box = box;
   cfg.material = material;
   cfg.effects = effects;
-  cfg.effects.energy_ledger = true;  // energy.csv, the shares and E0 come from the ledger
   cfg.dt = control.dt;
   return cfg;
 }
@@ -167,6 +168,7 @@ ImpactResult run_impact(World& w, const ImpactSpec& spec, const ImpactControl& c
   r.ball_mass = w.particles().mass[w.index_of(ball_id)];
   r.placement_overlap = max_ball_overlap(w, w.index_of(ball_id));
   w.reset_ledger();
+  r.energy_ledger = w.config().effects.energy_ledger;
   const double elastic0 = w.energy().elastic_total();
 
   const auto steps_per_sample =
@@ -181,7 +183,7 @@ ImpactResult run_impact(World& w, const ImpactSpec& spec, const ImpactControl& c
     const double s = r.surface0 - (p.y[b] - R);
     const double t = w.time() - t_release;
     r.track.push_back({t, s, -p.vy[b], -p.fy[b] / p.mass[b]});
-    r.energy.push_back(energy_sample(t, w.energy(), elastic0));
+    r.energy.push_back(energy_sample(t, w.energy(), elastic0, r.energy_ledger));
     ball_y.push_back(p.y[b]);
     ball_speed.push_back(std::hypot(p.vx[b], p.vy[b]));
     if (on_sample) on_sample(w, t);

@@ -3,7 +3,8 @@
 // released touching the free surface of a prepared bed with downward velocity
 // v0 and penetrates until it comes to rest. The run records the ball's
 // trajectory s(t) (depth of its lowest point below the unperturbed surface,
-// positive downward) and every energy channel, and measures the crater.
+// positive downward) and, if the world's energy ledger is on, every energy
+// channel, and measures the crater.
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -33,7 +34,9 @@ struct TrackSample {
   double t, s, s_dot, s_ddot;  // s̈ from the total force on the ball
 };
 
-// Energy channels at one instant, not yet normalised [m_g g d_g].
+// Energy channels at one instant, not yet normalised [m_g g d_g]. With the
+// ledger off only what needs no ledger is recorded (t, U_b, K_b, K_g, ΔU_g);
+// the dissipation channels, the elastic change and the residual are NaN.
 struct EnergySample {
   double t;
   double ball_potential;       // U_b(t) − U_b(end): potential still to be released by the ball
@@ -72,6 +75,7 @@ struct ImpactResult {
   double placement_overlap = 0.0;         // largest ball–grain overlap at release [d_g]
   double duration = 0.0;                  // simulated time from release to the end [sqrt(d_g/g)]
   std::uint64_t steps = 0;                // steps from release to the end
+  bool energy_ledger = false;             // the energy samples carry the ledger's channels
   CraterShape crater;
   std::vector<TrackSample> track;
   std::vector<EnergySample> energy;
@@ -84,9 +88,9 @@ using ImpactObserver = std::function<bool(const World& world, double t, double s
 using SampleHook = std::function<void(const World& world, double t)>;
 
 // The configuration of the world an impact runs in, decided here and only
-// here: the bed's box, the impact's material and effects, control.dt, and the
-// energy ledger on whatever the effects say, because energy.csv, the shares
-// and the E0 accounting are all read from the ledger.
+// here: the bed's box, the impact's material and effects (the energy ledger
+// among them: on when energy.csv and the shares are wanted; E0, the depth and
+// the track need no ledger), and control.dt.
 WorldConfig impact_world_config(const Box& box, const Material& material, const Effects& effects,
                                 const ImpactControl& control);
 
@@ -102,9 +106,10 @@ World impact_world(const WorldState& bed, const Box& box, const Material& materi
 
 // Places the ball in `world` (a prepared bed, as impact_world makes it) as
 // place_ball does (ball_placement.hpp), runs
-// to rest and measures. The world is used as given: one whose ledger is off
-// or whose dt is not control.dt is refused with std::invalid_argument rather
-// than reconfigured behind its maker's back.
+// to rest and measures. The world is used as given: one whose dt is not
+// control.dt is refused with std::invalid_argument rather than reconfigured
+// behind its maker's back. With its ledger off the run measures everything
+// but the ledger's channels (ImpactResult::energy_ledger is false).
 ImpactResult run_impact(World& world, const ImpactSpec& spec, const ImpactControl& control,
                         const ImpactObserver& observer = {}, const SampleHook& on_sample = {});
 

@@ -203,8 +203,10 @@ CrosscheckRunResult run_crosscheck_recipe(const recipe::Recipe& r, const fs::pat
   files::ensure_writable_dir(lammps_dir);
   sim::write_lammps_scene(lammps_dir.string(), scene);
 
-  std::fprintf(stderr, "crosscheck: crater: D_b = %g, rho_b/rho_g = %g, v0 = %g, mu = %g (ball-grain %g)\n",
-               r.impact.diameter, r.impact.density_ratio, r.impact.v0, r.material.grain.mu, r.material.projectile.mu);
+  const RunPhysics physics = run_physics(r, world);
+  std::fprintf(stderr, "crosscheck: crater: D_b = %g, rho_b/rho_g = %g, v0 = %g, mu = %g (ball-grain %g); %s\n",
+               r.impact.diameter, r.impact.density_ratio, r.impact.v0, r.material.grain.mu, r.material.projectile.mu,
+               describe(physics).c_str());
   Progress progress(r.run.max_time, r.progress_interval);
   const auto start = Clock::now();
   const sim::ImpactResult res = sim::run_impact(world, r.impact, r.run, [&](const sim::World& w, double t, double s, double v) {
@@ -231,7 +233,8 @@ CrosscheckRunResult run_crosscheck_recipe(const recipe::Recipe& r, const fs::pat
   const std::string title = fmt::format("crater and LAMMPS: D_b = {:g}, ρ_b/ρ_g = {:g}, v_0 = {:g}, μ = {:g}",
                                         r.impact.diameter, r.impact.density_ratio, r.impact.v0, r.material.grain.mu);
   sim::write_file_atomic(run_dir / "crater_track.csv", figures::engine_track_csv(out.runs[0]));
-  sim::write_file_atomic(run_dir / "crater_energy.csv", figures::energy_csv(res));
+  if (r.output_energy && res.energy_ledger)
+    sim::write_file_atomic(run_dir / "crater_energy.csv", figures::energy_csv(res));
   sim::write_file_atomic(run_dir / "lammps_track.csv", figures::engine_track_csv(out.runs[1]));
   try {
     figures::track_chart(out.runs, (run_dir / "tracks").string(), title);
@@ -248,8 +251,9 @@ CrosscheckRunResult run_crosscheck_recipe(const recipe::Recipe& r, const fs::pat
   summary.add("crater", engine_json(out.runs[0]))
       .add("lammps", engine_json(out.runs[1]))
       .add("depth_difference", out.runs[1].depth - out.runs[0].depth)
-      .add("crater_ended", res.at_rest ? "at_rest" : "max_time")
-      .add("bed", bed.info)
+      .add("crater_ended", res.at_rest ? "at_rest" : "max_time");
+  add_run_physics(summary, physics);
+  summary.add("bed", bed.info)
       .add("particles", static_cast<unsigned long long>(scene.data.atoms.size()));
   sim::write_file_atomic(run_dir / "summary.json", summary.str() + "\n");
   std::fprintf(stderr, "crosscheck: depth d: crater %.4f, LAMMPS %.4f; stopping time: crater %.3f, LAMMPS %.3f; "

@@ -1,5 +1,7 @@
 #include "workbench/cli/impact_bed.hpp"
 
+#include <fmt/format.h>
+
 #include <cstdio>
 
 #include "sim/protocols/impact.hpp"
@@ -33,6 +35,23 @@ sim::World impact_world_on(ImpactBed& bed, const recipe::Recipe& r) {
     bed.info.add("removed_projectiles", static_cast<unsigned long long>(removed));
   }
   return world;
+}
+
+RunPhysics run_physics(const recipe::Recipe& r, const sim::World& world) {
+  RunPhysics p;
+  p.dt = world.dt();
+  p.dt_over_tc = p.dt / recipe::lightest_contact_time(r);
+  p.dt_mode = r.dt_auto ? "auto" : "explicit";
+  p.kernel = world.kernel_name();
+  return p;
+}
+
+std::string describe(const RunPhysics& p) {
+  return fmt::format("dt = {:.6g} = t_c/{:.1f} ({}), kernel {}", p.dt, 1.0 / p.dt_over_tc, p.dt_mode, p.kernel);
+}
+
+void add_run_physics(files::JsonObject& summary, const RunPhysics& p) {
+  summary.add("dt", p.dt).add("dt_over_tc", p.dt_over_tc).add("dt_mode", p.dt_mode).add("kernel", p.kernel);
 }
 
 }  // namespace crater::cli

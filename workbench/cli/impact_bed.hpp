@@ -6,6 +6,7 @@
 // they strike the same bed.
 #include <filesystem>
 #include <memory>
+#include <string>
 
 #include "sim/core/world.hpp"
 #include "sim/io/bed_file.hpp"
@@ -27,5 +28,21 @@ ImpactBed impact_bed(const recipe::Recipe& r, const std::filesystem::path& cache
 // it is removed (and said on stderr and in `bed.info`), so the new ball
 // strikes the crater it left.
 sim::World impact_world_on(ImpactBed& bed, const recipe::Recipe& r);
+
+// How an impact's world steps, for its log line and summary.json: the dt it
+// uses, that dt over t_c of the lightest grain contact
+// (recipe::lightest_contact_time), whether run.dt was "auto" or a number, and
+// the force kernel its effects selected.
+struct RunPhysics {
+  double dt = 0.0;
+  double dt_over_tc = 0.0;
+  std::string dt_mode;  // "auto" or "explicit"
+  std::string kernel;   // sim::World::kernel_name()
+};
+RunPhysics run_physics(const recipe::Recipe& r, const sim::World& world);
+// "dt = 0.000224 = t_c/20.0 (auto), kernel friction+normal_damping+ledger"
+std::string describe(const RunPhysics& p);
+// Adds dt, dt_over_tc, dt_mode and kernel to a summary.
+void add_run_physics(files::JsonObject& summary, const RunPhysics& p);
 
 }  // namespace crater::cli

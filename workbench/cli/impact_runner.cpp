@@ -38,9 +38,10 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
   if (out.interrupted) return out;
 
   sim::World world = impact_world_on(bed, r);
-  std::fprintf(stderr, "impact: D_b = %g, rho_b/rho_g = %g, v0 = %g, mu = %g (ball-grain %g)\n",
+  const RunPhysics physics = run_physics(r, world);
+  std::fprintf(stderr, "impact: D_b = %g, rho_b/rho_g = %g, v0 = %g, mu = %g (ball-grain %g); %s\n",
                r.impact.diameter, r.impact.density_ratio, r.impact.v0, r.material.grain.mu,
-               r.material.projectile.mu);
+               r.material.projectile.mu, describe(physics).c_str());
   // Frame capture is attached only if the recipe asks for frames or snapshots.
   std::unique_ptr<FrameCapture> capture;
   if (r.frames.every > 0.0 || r.frames.snapshot_early >= 0.0 || r.frames.snapshot_late >= 0.0)
@@ -61,24 +62,11 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
   const sim::ImpactResult& res = out.impact;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  // Energy highlights: the initial split, the peak of K_g, the worst residual.
-  const sim::EnergySample& first = res.energy.front();
-  const sim::EnergySample& last = res.energy.back();
-  double kg_peak = 0.0, kg_peak_t = 0.0, worst_residual = 0.0;
-  for (const auto& e : res.energy) {
-    const double kg = e.grain_kinetic_trans + e.grain_kinetic_rot;
-    if (kg > kg_peak) kg_peak = kg, kg_peak_t = e.t;
-    worst_residual = std::max(worst_residual, std::fabs(e.residual));
-  }
   files::JsonObject crater;
   crater.add("rim_height", res.crater.rim_height)
       .add("width", res.crater.width)
       .add("rim_left_x", res.crater.rim_left_x)
       .add("rim_right_x", res.crater.rim_right_x);
-  files::JsonObject split;
-  split.add("potential", first.ball_potential / res.E0).add("kinetic", first.ball_kinetic / res.E0);
-  files::JsonObject peak;
-  peak.add("value", kg_peak / res.E0).add("time", kg_peak_t);
   files::JsonObject& bed_info = bed.info;
   bed_info.add("bulk_density", res.bed_density);
 
@@ -96,13 +84,32 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
       .add("crater", crater)
       .add("surface_height", res.surface0)
       .add("ball_mass", res.ball_mass)
-      .add("placement_overlap", res.placement_overlap)
-      .add("initial_split", split)
-      .add("grain_kinetic_peak", peak)
-      .add("final_shares", figures::energy_shares_json(last, res.E0))
-      .add("closure_residual_over_E0", last.residual / res.E0)
-      .add("max_abs_residual_over_E0", worst_residual / res.E0)
-      .add("bed", bed_info)
+      .add("placement_overlap", res.placement_overlap);
+  // The energy partition, if the recipe asks for it (output.energy).
+  const bool energy = r.output_energy && res.energy_ledger;
+  const sim::EnergySample& first = res.energy.front();
+  const sim::EnergySample& last = res.energy.back();
+  summary.add("energy", energy ? "on" : "off");
+  if (energy) {
+    // Highlights: the initial split, the peak of K_g, the worst residual.
+    double kg_peak = 0.0, kg_peak_t = 0.0, worst_residual = 0.0;
+    for (const auto& e : res.energy) {
+      const double kg = e.grain_kinetic_trans + e.grain_kinetic_rot;
+      if (kg > kg_peak) kg_peak = kg, kg_peak_t = e.t;
+      worst_residual = std::max(worst_residual, std::fabs(e.residual));
+    }
+    files::JsonObject split;
+    split.add("potential", first.ball_potential / res.E0).add("kinetic", first.ball_kinetic / res.E0);
+    files::JsonObject peak;
+    peak.add("value", kg_peak / res.E0).add("time", kg_peak_t);
+    summary.add("initial_split", split)
+        .add("grain_kinetic_peak", peak)
+        .add("final_shares", figures::energy_shares_json(last, res.E0))
+        .add("closure_residual_over_E0", last.residual / res.E0)
+        .add("max_abs_residual_over_E0", worst_residual / res.E0);
+  }
+  add_run_physics(summary, physics);
+  summary.add("bed", bed_info)
       .add("simulated_time", res.duration)
       .add("steps", static_cast<unsigned long long>(res.steps))
       .add("particles", static_cast<unsigned long long>(world.particles().size()))
@@ -111,29 +118,32 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
   sim::write_bed_file((run_dir / "final.bed").string(),
                       sim::BedFile{world.state(), world.config().box, recipe::resolved_toml(r), ""});
   sim::write_file_atomic(run_dir / "track.csv", track_csv(res));
-  sim::write_file_atomic(run_dir / "energy.csv", figures::energy_csv(res));
-  // The Fig. 2 chart, with its gnuplot script beside it for restyling.
-  try {
-    figures::energy_partition_chart(
-        (run_dir / "energy.csv").string(), (run_dir / "energy_partition").string(),
-        fmt::format("Energy partition: D_b = {:g}, ρ_b/ρ_g = {:g}, v_0 = {:g}, μ = {:g}", r.impact.diameter,
-                    r.impact.density_ratio, r.impact.v0, r.material.grain.mu));
-    std::fprintf(stderr, "chart: %s\n", (run_dir / "energy_partition.png").c_str());
-  } catch (const render::RenderError& e) {
-    std::fprintf(stderr, "chart: not drawn (%s); energy.csv is complete\n", e.what());
+  if (energy) {
+    sim::write_file_atomic(run_dir / "energy.csv", figures::energy_csv(res));
+    // The Fig. 2 chart, with its gnuplot script beside it for restyling.
+    try {
+      figures::energy_partition_chart(
+          (run_dir / "energy.csv").string(), (run_dir / "energy_partition").string(),
+          fmt::format("Energy partition: D_b = {:g}, ρ_b/ρ_g = {:g}, v_0 = {:g}, μ = {:g}", r.impact.diameter,
+                      r.impact.density_ratio, r.impact.v0, r.material.grain.mu));
+      std::fprintf(stderr, "chart: %s\n", (run_dir / "energy_partition.png").c_str());
+    } catch (const render::RenderError& e) {
+      std::fprintf(stderr, "chart: not drawn (%s); energy.csv is complete\n", e.what());
+    }
   }
   if (capture) std::fprintf(stderr, "%s\n", capture->finish(res.depth).c_str());
   // Written last: a run folder with result.csv and summary.json is complete
   // (a sweep that resumes relies on it).
-  sim::write_file_atomic(run_dir / "result.csv", result_header() + "\n" + result_row(r, res, wall) + "\n");
+  sim::write_file_atomic(run_dir / "result.csv",
+                         result_header() + "\n" + result_row(r, res, wall, energy) + "\n");
   sim::write_file_atomic(run_dir / "summary.json", summary.str() + "\n");
-  std::fprintf(stderr,
-               "impact: d = %.3f, H = %.3f, stopped at t = %.2f, %s; residual %.2e E0; shares: "
-               "D_gg^t %.3f, D_gg^n %.3f, dU_g %.3f, D_bg %.3f\n",
-               res.depth, res.H, res.stopping_time,
-               res.at_rest ? "at rest" : "NOT at rest (max_time reached)", last.residual / res.E0,
-               last.gg_tangential / res.E0, last.gg_normal / res.E0, last.grain_potential / res.E0,
-               (last.bg_normal + last.bg_tangential) / res.E0);
+  const std::string shares =
+      energy ? fmt::format("residual {:.2e} E0; shares: D_gg^t {:.3f}, D_gg^n {:.3f}, dU_g {:.3f}, D_bg {:.3f}",
+                           last.residual / res.E0, last.gg_tangential / res.E0, last.gg_normal / res.E0,
+                           last.grain_potential / res.E0, (last.bg_normal + last.bg_tangential) / res.E0)
+             : std::string("energy off (output.energy = false)");
+  std::fprintf(stderr, "impact: d = %.3f, H = %.3f, stopped at t = %.2f, %s; %s\n", res.depth, res.H,
+               res.stopping_time, res.at_rest ? "at rest" : "NOT at rest (max_time reached)", shares.c_str());
   return out;
 }
 

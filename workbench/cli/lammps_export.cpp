@@ -66,8 +66,10 @@ Made from_bed_file(const LammpsExportArgs& args) {
   const recipe::Recipe defaults;
   std::fprintf(stderr, "export: a bed file carries no physics; the deck uses the defaults (recipes/README.md) "
                        "and run.dt; export an impact recipe with impact.bed_file to choose them\n");
-  return bed_scene(world_from_bed(bed, defaults.material, defaults.effects, defaults.run.dt),
-                   "the bed file " + args.input, fs::path(args.input).stem().string());
+  sim::World world = world_from_bed(bed, defaults.material, defaults.effects, defaults.run.dt);
+  // run.dt's default, "auto": its fraction of t_c of the bed's lightest contact.
+  if (defaults.dt_auto) world.set_time_step(defaults.dt_fraction * world.collision_time());
+  return bed_scene(world, "the bed file " + args.input, fs::path(args.input).stem().string());
 }
 
 }  // namespace

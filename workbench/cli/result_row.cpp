@@ -12,19 +12,21 @@ std::string result_header() {
          "D_floor,K_final,residual,steps,simulated_time,wall_seconds";
 }
 
-std::string result_row(const recipe::Recipe& r, const sim::ImpactResult& res, double wall_seconds) {
+std::string result_row(const recipe::Recipe& r, const sim::ImpactResult& res, double wall_seconds, bool energy) {
   const sim::EnergySample& e = res.energy.back();
   const double E0 = res.E0;
   const sim::ImpactSpec& b = r.impact;
   // Fig. 4's abscissa: the scaled energy of Uehara et al., (ρ_b/ρ_g)^{3/2} D_b² H.
   const double scaled_energy = std::pow(b.density_ratio, 1.5) * b.diameter * b.diameter * res.H;
-  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.1f}", b.diameter,
-                     b.density_ratio, b.v0, r.material.grain.mu, r.material.projectile.mu, b.x_fraction, res.depth,
-                     res.H, scaled_energy, E0, res.at_rest ? 1 : 0, res.stopping_time, res.peak_deceleration,
-                     res.penetration_deceleration, res.penetration_fit_r2, res.deceleration_cv,
-                     e.gg_tangential / E0, e.gg_normal / E0, e.grain_potential / E0,
-                     (e.bg_normal + e.bg_tangential) / E0, e.floor_dissipation / E0,
-                     (e.ball_kinetic + e.grain_kinetic_trans + e.grain_kinetic_rot) / E0, e.residual / E0, res.steps,
+  const std::string shares =
+      energy ? fmt::format("{},{},{},{},{},{},{}", e.gg_tangential / E0, e.gg_normal / E0, e.grain_potential / E0,
+                           (e.bg_normal + e.bg_tangential) / E0, e.floor_dissipation / E0,
+                           (e.ball_kinetic + e.grain_kinetic_trans + e.grain_kinetic_rot) / E0, e.residual / E0)
+             : std::string(",,,,,,");
+  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.1f}", b.diameter, b.density_ratio,
+                     b.v0, r.material.grain.mu, r.material.projectile.mu, b.x_fraction, res.depth, res.H,
+                     scaled_energy, E0, res.at_rest ? 1 : 0, res.stopping_time, res.peak_deceleration,
+                     res.penetration_deceleration, res.penetration_fit_r2, res.deceleration_cv, shares, res.steps,
                      res.duration, wall_seconds);
 }
 

@@ -10,8 +10,11 @@
 namespace crater::cli {
 
 // "diameter,density_ratio,v0,...,wall_seconds"; wall_seconds is last, the one
-// column that differs between two runs of the same recipe.
+// column that differs between two runs of the same recipe. Without `energy`
+// (output.energy = false) the energy columns, D_gg_t to residual, are empty;
+// the sweep figures read none of them.
 std::string result_header();
-std::string result_row(const recipe::Recipe& r, const sim::ImpactResult& res, double wall_seconds);
+std::string result_row(const recipe::Recipe& r, const sim::ImpactResult& res, double wall_seconds,
+                       bool energy = true);
 
 }  // namespace crater::cli

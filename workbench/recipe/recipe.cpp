@@ -80,7 +80,7 @@ RawValue detail::raw_value(const toml::node& node) {
 
 std::optional<Value> detail::check_raw_value(const KeySpec& key, const RawValue& raw, std::string& problem) {
   if (raw.value) return check_value(key, *raw.value, problem);
-  problem = fmt::format("expected {}, got {}", type_name(key.type), raw.type);
+  problem = fmt::format("expected {}, got {}", expected_text(key), raw.type);
   return std::nullopt;
 }
 
@@ -273,10 +273,7 @@ std::set<std::string> apply_values(const Collected& c, Recipe& recipe, Diagnosti
   return failed;
 }
 
-bool key_used_by(const std::string& path, RecipeKind kind) {
-  const std::string section = split_path(path).first;
-  return section.empty() || find_section(section)->used_by(kind);
-}
+bool key_used_by(const std::string& path, RecipeKind kind) { return find_key(path)->used_by(kind); }
 
 // Sections the recipe's kind needs or does not know, and required keys.
 void check_structure(const Collected& c, const Recipe& recipe, Diagnostics& diag) {
@@ -288,6 +285,16 @@ void check_structure(const Collected& c, const Recipe& recipe, Diagnostics& diag
     if (it == c.sections.end() && used && s.required)
       diag.error(kWholeFile,
                  fmt::format("[{}]: missing section; a '{}' recipe needs one", s.name, to_string(recipe.kind)));
+  }
+  // A key of a section the kind uses that the kind itself does not (output.energy in a bed recipe).
+  for (const auto& [path, assignment] : c.values) {
+    const KeySpec& k = *find_key(path);
+    const SectionSpec* s = find_section(k.section());
+    if (k.used_by(recipe.kind) || (s && !s->used_by(recipe.kind))) continue;  // the section's error says it
+    std::string kinds;
+    for (RecipeKind kind : k.kinds) kinds += (kinds.empty() ? "'" : ", '") + to_string(kind) + "'";
+    diag.error(assignment.origin, fmt::format("{}: not part of a '{}' recipe (only of {})", path,
+                                              to_string(recipe.kind), kinds));
   }
   for (const KeySpec& k : schema()) {
     if (!k.required || c.values.contains(k.path) || !key_used_by(k.path, recipe.kind)) continue;
@@ -372,6 +379,35 @@ void check_bed_source(const Collected& c, const Recipe& recipe, Diagnostics& dia
   }
 }
 
+// ---- What follows from the values -------------------------------------------
+
+// run.dt = "auto": a fraction of the lightest grain contact's t_c. A bed that
+// did not load leaves dt as it is; check_bed_recipe or check_bed_file says why.
+void resolve_time_step(Recipe& r) {
+  if (!r.dt_auto) return;
+  try {
+    r.run.dt = r.dt_fraction * lightest_contact_time(r);
+  } catch (const std::exception&) {
+  }
+}
+
+// Each effect the recipe leaves unset follows from the values, so nothing a
+// scene does not need is computed: friction only if a μ the scene uses is
+// above zero (the ball–grain contacts have no tangential spring without it),
+// a dashpot only with its γ, the ledger only for an output that reads it. A
+// bed's preparation adds its pour_mu; it turns the ledger off and gravity on
+// whatever the effects say.
+void derive_effects(const Collected& c, Recipe& r) {
+  const auto unset = [&](const char* key) { return !c.values.contains(key); };
+  sim::Effects& e = r.effects;
+  if (unset("effects.friction"))
+    e.friction = r.material.grain.mu > 0.0 || (strikes_a_bed(r.kind) && r.ball_mu > 0.0) ||
+                 (r.kind == RecipeKind::Bed && r.preparation.pour_mu > 0.0);
+  if (unset("effects.normal_damping")) e.normal_damping = r.material.grain.gamma_n > 0.0;
+  if (unset("effects.tangential_damping")) e.tangential_damping = r.material.grain.gamma_t > 0.0;
+  if (unset("effects.energy_ledger")) e.energy_ledger = strikes_a_bed(r.kind) && r.output_energy;
+}
+
 // ---- Printing ---------------------------------------------------------------
 
 // The keys of one section, with their unit comments lined up; a long line
@@ -382,7 +418,7 @@ void print_section_keys(std::string& out, const Recipe& recipe, const std::strin
   std::vector<std::pair<std::string, std::string>> lines;  // assignment, unit
   std::size_t width = 0;
   for (const KeySpec& k : schema()) {
-    if (k.section() != section) continue;
+    if (k.section() != section || !k.used_by(recipe.kind)) continue;
     lines.emplace_back(k.name() + " = " + format_value(k.get(recipe)), k.unit);
     if (lines.back().first.size() <= kLongLine) width = std::max(width, lines.back().first.size());
   }
@@ -411,7 +447,9 @@ Recipe load_recipe(const std::string& path, const std::vector<std::string>& over
     recipe.bed_recipe = resolve_beside(recipe, recipe.bed_recipe);
     recipe.bed_file = resolve_beside(recipe, recipe.bed_file);
     recipe.loaded_bed = known && same_bed(*known, recipe) ? known->loaded_bed : load_bed(recipe);
+    resolve_time_step(recipe);
   }
+  derive_effects(collected, recipe);
   check_structure(collected, recipe, diag);
   check_bed_source(collected, recipe, diag);
   check_rules(collected, recipe, failed, diag);

@@ -93,8 +93,14 @@ struct Recipe {
   // [material] sets the grain law; a bed recipe has no projectile, so the
   // projectile law is a copy of it (the time-step check reads both).
   sim::Material material;
+  // Each effect the recipe leaves unset follows from the values when it loads
+  // (friction from the μ the scene uses, the dampings from γ_n and γ_t, the
+  // ledger from output.energy); one it sets wins.
   sim::Effects effects;
   double progress_interval = 5.0;  // wall-clock seconds between progress lines in a log
+  // output.energy (impact, crosscheck): energy.csv, the Fig. 2 chart and the
+  // energy shares; the ledger runs for them.
+  bool output_energy = true;
   // An impact recipe: the bed it strikes (a bed recipe, or a bed file such
   // as an imported bed or an earlier run's final.bed: exactly one of the two,
   // found relative to this recipe's folder, else to the working folder), the
@@ -112,6 +118,10 @@ struct Recipe {
   sim::ImpactSpec impact;
   double ball_mu = 0.5;
   sim::ImpactControl run;
+  // run.dt = "auto" (the default): run.dt is dt_fraction × lightest_contact_time(),
+  // set when the recipe loads, so the runners read a number; false: as written.
+  bool dt_auto = true;
+  double dt_fraction = sim::kDefaultTimeStepFraction;
   FrameSettings frames;
   PonceletRecipe model;
   LammpsSettings lammps;
@@ -129,6 +139,14 @@ const Recipe& bed_of(const Recipe& impact);
 // what stopped it from loading (a sim::BedFileError naming the file), and
 // throws std::logic_error for a recipe that names no bed file.
 const sim::BedFile& bed_file_of(const Recipe& impact);
+// The lightest free grain an impact (or cross-check) recipe strikes [m_g]:
+// from its bed recipe's bed.diameter_min, or the lightest free grain of its
+// bed file; rethrows what stopped the bed from loading.
+double lightest_grain_mass(const Recipe& impact);
+// The collision time of that grain's grain–grain contact under the recipe's
+// grain law, sim::collision_time(material.grain, m_min / 2): what run.dt =
+// "auto" takes run.dt_fraction of, and what the summary's dt_over_tc divides by.
+double lightest_contact_time(const Recipe& impact);
 // "a=1; b=2" -> {"a=1", "b=2"} (blank items dropped).
 std::vector<std::string> split_bed_set(const std::string& text);
 

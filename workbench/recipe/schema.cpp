@@ -106,6 +106,14 @@ class KeyBuilder {
     spec_.required = true;
     return *this;
   }
+  KeyBuilder& words(std::vector<std::string> words) {
+    spec_.words = std::move(words);
+    return *this;
+  }
+  KeyBuilder& kinds(std::vector<RecipeKind> kinds) {
+    spec_.kinds = std::move(kinds);
+    return *this;
+  }
 
   operator KeySpec() const {  // NOLINT(google-explicit-constructor): reads as a table
     KeySpec spec = spec_;
@@ -288,19 +296,25 @@ std::vector<KeySpec> preparation_keys() {
   };
 }
 
+// Each effect a recipe leaves unset follows from the values (load_recipe's
+// derive_effects); the descriptions say from what.
 std::vector<KeySpec> effects_keys() {
   return {
       key<&Recipe::effects, &Effects::gravity>(
           "effects.gravity", "gravity on the free grains (bed preparation always turns it on)"),
-      key<&Recipe::effects, &Effects::normal_damping>("effects.normal_damping",
-                                                      "normal dashpot -gamma_n m_eff v_n"),
-      key<&Recipe::effects, &Effects::friction>("effects.friction",
-                                                "Cundall-Strack tangential spring with Coulomb cap mu |F_n|"),
+      key<&Recipe::effects, &Effects::normal_damping>(
+          "effects.normal_damping", "normal dashpot -gamma_n m_eff v_n; unset: on if material.gamma_n > 0"),
+      key<&Recipe::effects, &Effects::friction>(
+          "effects.friction",
+          "Cundall-Strack tangential spring with Coulomb cap mu |F_n|, in every contact (the ball's too); unset: on "
+          "if a mu the scene uses is > 0 (material.mu, impact.ball_mu, a bed's preparation.pour_mu)"),
       key<&Recipe::effects, &Effects::tangential_damping>(
-          "effects.tangential_damping", "tangential dashpot -gamma_t m_eff v_t (only with friction)"),
+          "effects.tangential_damping",
+          "tangential dashpot -gamma_t m_eff v_t (only with friction); unset: on if material.gamma_t > 0"),
       key<&Recipe::effects, &Effects::energy_ledger>(
           "effects.energy_ledger",
-          "track dissipation and stored energy per channel (bed preparation turns it off)"),
+          "track dissipation and stored energy per channel; unset: as output.energy in an impact or cross-check, "
+          "off in a bed recipe (bed preparation turns it off); false with output.energy = true is refused"),
   };
 }
 
@@ -310,6 +324,11 @@ std::vector<KeySpec> output_keys() {
                                       "wall-clock seconds between progress lines in a non-interactive log")
           .unit("s")
           .range(positive()),
+      key<&Recipe::output_energy>(
+          "output.energy",
+          "impact and cross-check: write energy.csv (crater_energy.csv), the Fig. 2 chart energy_partition and the "
+          "energy shares of summary.json and result.csv, for which the energy ledger runs; false: none of them")
+          .kinds({RecipeKind::Impact, RecipeKind::Crosscheck}),
   };
 }
 
@@ -339,12 +358,40 @@ std::vector<KeySpec> impact_keys() {
   };
 }
 
+// run.dt is a number or "auto" (Recipe::dt_auto); "auto" becomes a number
+// when the recipe loads.
+constexpr std::string_view kAuto = "auto";
+
+Value get_run_dt(const Recipe& r) { return r.dt_auto ? Value(std::string(kAuto)) : Value(r.run.dt); }
+
+void set_run_dt(Recipe& r, const Value& v) {
+  r.dt_auto = std::holds_alternative<std::string>(v);  // check_value lets only "auto" through
+  if (!r.dt_auto) r.run.dt = std::get<double>(v);
+}
+
+KeyBuilder run_dt_key(std::string description) {
+  KeySpec k;
+  k.path = "run.dt";
+  k.type = ValueType::Float;
+  k.unit = std::string(kTime);
+  k.default_value = get_run_dt(default_recipe());
+  k.description = std::move(description);
+  k.get = &get_run_dt;
+  k.set = &set_run_dt;
+  return KeyBuilder(std::move(k), false).range(positive()).words({std::string(kAuto)});
+}
+
 std::vector<KeySpec> run_keys() {
   using C = sim::ImpactControl;
   const std::string dt_text = fmt::format(
-      "integration time step; at most {} t_c of the lightest grain contact", sim::kMaxTimeStepFraction);
+      "integration time step, or \"auto\": run.dt_fraction x t_c of the lightest grain-grain contact of the bed "
+      "struck (t_c with [material]'s k_n and gamma_n); at most {} t_c",
+      sim::kMaxTimeStepFraction);
   return {
-      key<&Recipe::run, &C::dt>("run.dt", dt_text).unit(kTime).range(positive()),
+      run_dt_key(dt_text),
+      key<&Recipe::dt_fraction>("run.dt_fraction",
+                                "the fraction of t_c that run.dt = \"auto\" steps by; ignored with a number for run.dt")
+          .range({Bound{0.0, false}, Bound{sim::kMaxTimeStepFraction, true}}),
       key<&Recipe::run, &C::rest_speed>("run.rest_speed",
                                         "at rest: the ball's speed stayed below this for rest_time")
           .unit(kSpeed)
@@ -494,21 +541,6 @@ std::string check_bed_file(const Recipe& r) {
   return {};
 }
 
-// The lightest free grain the impact strikes: from the bed recipe's smallest
-// diameter, or from the bed file's particles themselves (masses are per
-// particle there, whatever their density).
-double lightest_grain_mass(const Recipe& r) {
-  if (!r.bed_file.empty()) {
-    const sim::Particles& p = bed_file_of(r).state.particles;
-    double m = HUGE_VAL;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (p.kind[i] == sim::Kind::Grain) m = std::min(m, p.mass[i]);
-    if (!std::isfinite(m)) throw std::invalid_argument("no grains");  // reported by check_bed_file
-    return m;
-  }
-  return grain_mass(bed_of(r).bed.diameter_min);
-}
-
 // The impact's step must resolve the lightest grain of its bed against the
 // impact's own material (its ball–grain law included).
 std::string check_impact_time_step(const Recipe& r) {
@@ -525,6 +557,13 @@ std::string check_impact_time_step(const Recipe& r) {
     return fmt::format("run.dt = {}: {}", format_double(r.run.dt), e.what());
   }
   return {};
+}
+
+// The ledger is what energy.csv, the chart and the shares are read from.
+std::string check_energy_output(const Recipe& r) {
+  if (!strikes_a_bed(r.kind) || !r.output_energy || r.effects.energy_ledger) return {};
+  return "effects.energy_ledger = false: output.energy = true needs the ledger (energy.csv, the Fig. 2 chart, the "
+         "energy shares); leave effects.energy_ledger unset or set it true, or set output.energy = false";
 }
 
 // ---- Text --------------------------------------------------------------------
@@ -545,9 +584,23 @@ const char* raw_type_name(const Value& v) {
   return names[v.index()];
 }
 
+// The accepted numbers alone: "> 0", "(0, 1]", "any".
+std::string valid_numbers(const KeySpec& key) {
+  const auto& [min, max] = key.range;
+  if (min && max)
+    return fmt::format("{}{}, {}{}", min->inclusive ? "[" : "(", format_bound(min->value, key.type),
+                       format_bound(max->value, key.type), max->inclusive ? "]" : ")");
+  if (min) return fmt::format("{} {}", min->inclusive ? ">=" : ">", format_bound(min->value, key.type));
+  if (max) return fmt::format("{} {}", max->inclusive ? "<=" : "<", format_bound(max->value, key.type));
+  return "any";
+}
+
+std::string or_words(const KeySpec& key) { return key.words.empty() ? "" : " or " + quoted_list(key.words); }
+
 std::string range_problem(const KeySpec& key) {
   const bool interval = key.range.min && key.range.max;
-  return fmt::format("must be {}{}{}", interval ? "in " : "", valid_text(key), unit_suffix(key));
+  return fmt::format("must be {}{}{}{}", interval ? "in " : "", valid_numbers(key), unit_suffix(key),
+                     or_words(key));
 }
 
 std::string markdown_cell(std::string text) {
@@ -579,6 +632,30 @@ std::string KeySpec::name() const {
 
 bool SectionSpec::used_by(RecipeKind kind) const {
   return std::find(kinds.begin(), kinds.end(), kind) != kinds.end();
+}
+
+bool KeySpec::used_by(RecipeKind kind) const {
+  const SectionSpec* s = find_section(section());
+  if (s && !s->used_by(kind)) return false;
+  return kinds.empty() || std::find(kinds.begin(), kinds.end(), kind) != kinds.end();
+}
+
+double lightest_grain_mass(const Recipe& r) {
+  // From the bed recipe's smallest diameter, or from the bed file's particles
+  // themselves (masses are per particle there, whatever their density).
+  if (!r.bed_file.empty()) {
+    const sim::Particles& p = bed_file_of(r).state.particles;
+    double m = HUGE_VAL;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.kind[i] == sim::Kind::Grain) m = std::min(m, p.mass[i]);
+    if (!std::isfinite(m)) throw std::invalid_argument("no grains");  // reported by check_bed_file
+    return m;
+  }
+  return grain_mass(bed_of(r).bed.diameter_min);
+}
+
+double lightest_contact_time(const Recipe& r) {
+  return sim::collision_time(r.material.grain, 0.5 * lightest_grain_mass(r));
 }
 
 const std::vector<KeySpec>& schema() {
@@ -613,6 +690,7 @@ const std::vector<CrossCheck>& cross_checks() {
       {{"impact.bed_file"}, &check_bed_file},
       {{"run.dt", "impact.bed_recipe", "impact.bed_file", "material.kn", "material.gamma_n"},
        &check_impact_time_step},
+      {{"effects.energy_ledger", "output.energy"}, &check_energy_output},
   };
   return all;
 }
@@ -651,6 +729,18 @@ std::string type_name(ValueType type) {
   return "?";
 }
 
+std::string type_text(const KeySpec& key) { return type_name(key.type) + or_words(key); }
+
+std::string expected_text(const KeySpec& key) {
+  if (!key.words.empty()) {
+    const bool positive_only = key.range.min && !key.range.min->inclusive && key.range.min->value == 0.0 &&
+                               !key.range.max;
+    return (positive_only ? std::string("a positive number") : "a number " + valid_numbers(key)) + or_words(key);
+  }
+  const std::string choices = key.type == ValueType::Enum ? " (one of " + valid_text(key) + ")" : "";
+  return type_name(key.type) + choices;
+}
+
 std::string valid_text(const KeySpec& key) {
   switch (key.type) {
     case ValueType::Boolean:
@@ -663,13 +753,7 @@ std::string valid_text(const KeySpec& key) {
     case ValueType::Float:
       break;
   }
-  const auto& [min, max] = key.range;
-  if (min && max)
-    return fmt::format("{}{}, {}{}", min->inclusive ? "[" : "(", format_bound(min->value, key.type),
-                       format_bound(max->value, key.type), max->inclusive ? "]" : ")");
-  if (min) return fmt::format("{} {}", min->inclusive ? ">=" : ">", format_bound(min->value, key.type));
-  if (max) return fmt::format("{} {}", max->inclusive ? "<=" : "<", format_bound(max->value, key.type));
-  return "any";
+  return valid_numbers(key) + or_words(key);
 }
 
 std::string unit_suffix(const KeySpec& key) {
@@ -731,10 +815,14 @@ std::string format_value(const Value& value) {
 
 std::optional<Value> check_value(const KeySpec& key, const Value& raw, std::string& problem) {
   const auto mismatch = [&]() -> std::optional<Value> {
-    const std::string choices = key.type == ValueType::Enum ? " (one of " + valid_text(key) + ")" : "";
-    problem = fmt::format("expected {}{}, got {}", type_name(key.type), choices, raw_type_name(raw));
+    problem = fmt::format("expected {}, got {}", expected_text(key), raw_type_name(raw));
     return std::nullopt;
   };
+  if (const auto* word = std::get_if<std::string>(&raw); word && !key.words.empty()) {
+    if (std::find(key.words.begin(), key.words.end(), *word) != key.words.end()) return raw;
+    problem = fmt::format("expected {}, got {}", expected_text(key), quote_toml(*word));
+    return std::nullopt;
+  }
   Value value = raw;
   switch (key.type) {
     case ValueType::Integer:
@@ -783,7 +871,7 @@ std::string key_reference_markdown() {
   for (const KeySpec& k : schema()) {
     const std::string def = k.required ? "required" : fmt::format("`{}`", format_value(k.default_value));
     out +=
-        fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", k.path, type_name(k.type), markdown_cell(k.unit),
+        fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", k.path, markdown_cell(type_text(k)), markdown_cell(k.unit),
                     markdown_cell(def), markdown_cell(valid_text(k)), markdown_cell(k.description));
   }
   return out;

@@ -44,6 +44,10 @@ struct KeySpec {
   Range range;                       // numeric keys only
   bool required = false;
   std::string description;
+  // Words a numeric key takes in place of a number (run.dt = "auto").
+  std::vector<std::string> words;
+  // The recipe kinds that use the key; empty: every kind that uses its section.
+  std::vector<RecipeKind> kinds;
   // Read and write the Recipe field the key stands for. `set` expects a value
   // that has passed check_value.
   Value (*get)(const Recipe&) = nullptr;
@@ -51,6 +55,7 @@ struct KeySpec {
 
   std::string section() const;  // "bed"; "" for a top-level key
   std::string name() const;     // "n_grains"
+  bool used_by(RecipeKind kind) const;  // its section is, and `kinds` allows it
 };
 
 struct SectionSpec {
@@ -83,7 +88,12 @@ const SectionSpec* find_section(std::string_view name);  // nullptr if unknown
 void reset_to_default(Recipe& recipe, std::string_view path);
 
 std::string type_name(ValueType type);  // "int", "float", "bool", "string", "enum"
-// What values are accepted: "> 0", "(0, 1]", "\"lattice\", \"random\"", "any".
+// The key's type as the reference names it: type_name, and its words ("float or \"auto\"").
+std::string type_text(const KeySpec& key);
+// What a value of the key must be, for a wrong type: "float", "enum (one of
+// \"lattice\", \"random\")", "a positive number or \"auto\"".
+std::string expected_text(const KeySpec& key);
+// What values are accepted: "> 0", "(0, 1]", "\"lattice\", \"random\"", "any", "> 0 or \"auto\"".
 std::string valid_text(const KeySpec& key);
 // "[d_g]", or "" for a dimensionless key; appended to range errors.
 std::string unit_suffix(const KeySpec& key);
