@@ -48,11 +48,15 @@ void DenseBedWithBall(benchmark::State& state) {
   run_steps(state, b.world);
 }
 
-// What switching effects on and off costs on the same bed.
+// What switching one effect on or off costs on the same bed: each capture
+// against `baseline` (friction, normal damping, no tangential damping, no
+// ledger: the bed as DenseBed steps it), every one a kernel of its own
+// (sim/core/effects.hpp). The counter `kernel` is not printable; the name says it.
 void DenseBedEffects(benchmark::State& state, crater::sim::Effects effects) {
   crater::sim::World world = bed(static_cast<int>(state.range(0)), 0.0).world;
   world.set_effects(effects);
   if (effects.energy_ledger) world.reset_ledger();
+  state.SetLabel(world.kernel_name());
   run_steps(state, world);
 }
 
@@ -60,11 +64,16 @@ void DenseBedEffects(benchmark::State& state, crater::sim::Effects effects) {
 
 BENCHMARK(DenseBed)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(DenseBedWithBall)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK_CAPTURE(DenseBedEffects, baseline, crater::sim::Effects{})
+    ->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(DenseBedEffects, ledger_on,
                   crater::sim::Effects{.energy_ledger = true})
     ->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(DenseBedEffects, frictionless,
                   crater::sim::Effects{.friction = false})
+    ->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(DenseBedEffects, undamped,
+                  crater::sim::Effects{.normal_damping = false})
     ->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(DenseBedEffects, tangential_damping_on,
                   crater::sim::Effects{.tangential_damping = true})

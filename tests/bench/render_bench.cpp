@@ -8,11 +8,20 @@
 //    draw_ms / readback_ms / encode_ms;
 //  - RenderDraw, RenderReadBack, RenderEncode: each part alone;
 //  - RenderFrameZoom/20000: the same frame with the box width across (grains
-//    ~10 px in radius, the lower part of the bed cut off), for bigger disks.
+//    ~10 px in radius, the lower part of the bed cut off), for bigger disks;
+//  - DenseBedFrames/20000/N: the dense bed stepped with a frame captured as
+//    FrameCapture does (drawn, read back, PNG-encoded) every N steps, and a
+//    sampling hook asked every step whether a frame is due; N = 0: the hook
+//    alone, never due. items_per_second against DenseBedEffects/baseline is
+//    what frame capture costs.
+//
+//   ./build/tests/bench/crater_bench --benchmark_filter=DenseBedFrames
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -133,8 +142,55 @@ void RenderEncode(benchmark::State& state) {
   std::filesystem::remove(path);
 }
 
+// Stepping with frame capture every `every` steps (0: never). Real time:
+// llvmpipe draws on threads of its own, which the CPU time of this one misses.
+// Counters: frame_ms, the mean wall time of one frame (draw, read-back,
+// PNG), and frame_share, the fraction of the loop's wall time spent in frames
+// (both from the same run, so the machine's load cancels out of the share).
+void DenseBedFrames(benchmark::State& state) {
+  const bench::PreparedBed& bed = bench::cached_dense_bed(static_cast<int>(state.range(0)));
+  const std::int64_t every = state.range(1);
+  sim::World world = bed.world;
+  Gl& g = gl();
+  const render::RenderOptions options;
+  const render::Camera camera = whole_bed(world);
+  const std::string path = frame_path();
+  g.renderer.render(world, camera, options);  // warm-up: shader JIT, buffer sizes
+  world.step();                               // validation and first build outside the timed loop
+  // The hook run_impact calls after a sample, as FrameCapture::on_sample
+  // answers it: a frame when one is due, nothing otherwise.
+  std::int64_t step = 0, frames = 0;
+  double frame_ms = 0.0;
+  const std::function<void(const sim::World&)> on_sample = [&](const sim::World& w) {
+    if (every <= 0 || ++step % every != 0) return;
+    const auto t0 = Clock::now();
+    const render::Image image = g.renderer.render(w, camera, options);
+    render::write_png(path, image, render::PngOptions::fast());
+    frame_ms += ms(Clock::now() - t0);
+    ++frames;
+  };
+  const auto start = Clock::now();
+  for (auto _ : state) {
+    world.step();
+    on_sample(world);
+  }
+  const double loop_ms = ms(Clock::now() - start);
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(world.particles().size()));
+  state.counters["frames"] = static_cast<double>(frames);
+  state.counters["frame_ms"] = frames > 0 ? frame_ms / static_cast<double>(frames) : 0.0;
+  state.counters["frame_share"] = loop_ms > 0.0 ? frame_ms / loop_ms : 0.0;
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 
+BENCHMARK(DenseBedFrames)
+    ->Args({20000, 0})
+    ->Args({20000, 100})
+    ->Args({20000, 1000})
+    ->Iterations(10000)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(RenderFrame)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(RenderFrameZoom)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(RenderDraw)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
