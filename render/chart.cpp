@@ -51,18 +51,27 @@ std::vector<const Series*> all_series(const Figure& f) {
   return out;
 }
 
+// A label as one quoted field of a .dat line (its quotes and line breaks dropped).
+std::string data_label(const std::string& text) {
+  std::string q = "\"";
+  for (char c : text)
+    if (c != '"' && c != '\n' && c != '\r') q += c;
+  return q + "\"";
+}
+
 std::string data_text(const std::string& title, const std::vector<const Series*>& series) {
   std::string d = "# " + title + "\n# One block per series, separated by two blank lines (gnuplot `index`).\n";
   for (std::size_t i = 0; i < series.size(); ++i) {
     const Series& s = *series[i];
-    const bool errors = !s.y_error.empty();
-    d += (i ? "\n\n" : "") + std::string("# index ") + std::to_string(i) + ": " + s.label +
-         (errors ? "\n# x y y_error\n" : "\n# x y\n");
+    const bool errors = !s.y_error.empty(), labels = !s.point_labels.empty();
+    d += (i ? "\n\n" : "") + std::string("# index ") + std::to_string(i) + ": " + s.label + "\n# x y" +
+         (errors ? " y_error" : "") + (labels ? " label" : "") + "\n";
     for (std::size_t k = 0; k < s.x.size(); ++k) {
       d += num(s.x[k]);
       d += ' ';
       d += num(s.y[k]);
       if (errors) d.append(" ").append(num(s.y_error[k]));
+      if (labels) d.append(" ").append(data_label(s.point_labels[k]));
       d += '\n';
     }
   }
@@ -80,8 +89,15 @@ std::string plot_clause(const Series& s, std::size_t index, const std::string& d
   else if (s.style == "lines") throw RenderError("series '" + s.label + "': error bars need points or linespoints");
   else throw RenderError("series '" + s.label + "': unknown style '" + s.style + "' (lines, points, linespoints)");
   if (!s.colour.empty()) with += " lc rgb " + gp_string(s.colour);
-  return gp_string(dat) + " index " + std::to_string(index) + " using " + (errors ? "1:2:3" : "1:2") + " with " +
-         with + (s.label.empty() ? std::string(" notitle") : " title " + gp_string(s.label));
+  std::string clause = gp_string(dat) + " index " + std::to_string(index) + " using " +
+                       (errors ? "1:2:3" : "1:2") + " with " + with +
+                       (s.label.empty() ? std::string(" notitle") : " title " + gp_string(s.label));
+  if (!s.point_labels.empty())  // the texts from the last column, up and right of each point
+    clause += ", \\\n  " + gp_string(dat) + " index " + std::to_string(index) + " using 1:2:" +
+              (errors ? "4" : "3") + " with labels left offset char 0.8," + (s.labels_below ? "-0.7" : "0.7") +
+              " noenhanced" +
+              (s.colour.empty() ? std::string() : " textcolor rgb " + gp_string(s.colour)) + " notitle";
+  return clause;
 }
 
 std::string terminal_options(int width, int height, bool enhanced, int font_size) {
@@ -217,6 +233,9 @@ void check_series(const LineChart& c, const std::string& stem) {
     if (!s.y_error.empty() && s.y_error.size() != s.y.size())
       throw RenderError("chart " + stem + ": series '" + s.label + "' has " + std::to_string(s.y.size()) + " y but " +
                         std::to_string(s.y_error.size()) + " error values");
+    if (!s.point_labels.empty() && s.point_labels.size() != s.x.size())
+      throw RenderError("chart " + stem + ": series '" + s.label + "' has " + std::to_string(s.x.size()) +
+                        " points but " + std::to_string(s.point_labels.size()) + " labels");
     if (s.x.empty()) throw RenderError("chart " + stem + ": series '" + s.label + "' has no points");
   }
 }

@@ -19,6 +19,10 @@ struct Series {
   // Non-empty (one per y): vertical error bars ±y_error on each point, so
   // "points" draws yerrorbars and "linespoints" yerrorlines.
   std::vector<double> y_error;
+  // Non-empty (one per point): a text printed beside each point, literally
+  // (gnuplot `with labels`, no enhanced markup); "" leaves a point bare.
+  std::vector<std::string> point_labels;
+  bool labels_below = false;  // the texts right of and below the points (default: above)
 };
 
 // y = prefactor * x^exponent (power-law guides and fits on log-log charts).

@@ -47,3 +47,9 @@ crater_test(test_sweep_cli)
 add_dependencies(test_sweep_cli crater)
 target_compile_definitions(test_sweep_cli PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                   CRATER_EXE="$<TARGET_FILE:crater>")
+crater_test(test_accuracy)
+target_link_libraries(test_accuracy PRIVATE crater_cli)
+add_dependencies(test_accuracy crater)
+target_compile_definitions(test_accuracy PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                 CRATER_EXE="$<TARGET_FILE:crater>"
+                                                 CRATER_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_output")

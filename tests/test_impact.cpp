@@ -121,3 +121,37 @@ TEST(Impact, RefusesAWorldNotMadeForTheImpact) {
   EXPECT_THROW(run_impact(w, spec, control), std::invalid_argument);
   EXPECT_EQ(w.particles().size(), bed.particles().size()) << "a refused world is left as it was";
 }
+
+// The largest overlap the run reports is the largest over every pair (found
+// here by brute force over all particle pairs, minimum image in x) at every
+// sample: the pair lists it is read from miss no contact. And run.skin
+// reaches the world.
+TEST(Impact, MaxOverlapIsTheLargestOfAllPairsOverEverySample) {
+  const World& bed = small_bed();
+  ImpactSpec spec;
+  spec.diameter = 8.0;
+  spec.density_ratio = 2.0;
+  spec.v0 = 6.0;
+  ImpactControl control;
+  control.max_time = 1.0;  // the violent part: the ball's deepest overlaps come early
+  control.skin = 0.15;
+  World w = impact_world(bed.state(), bed.config().box, Material{}, Effects{}, control);
+  EXPECT_EQ(w.config().skin, 0.15);
+  double brute = 0.0;
+  ContactClass brute_class = ContactClass::GrainGrain;
+  const ImpactResult r = run_impact(w, spec, control, {}, [&](const World& world, double) {
+    const Particles& p = world.particles();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t j = i + 1; j < p.size(); ++j) {
+        if (is_immobile(p.kind[i]) && is_immobile(p.kind[j])) continue;  // never in contact: never listed
+        const double dx = world.config().box.wrap_dx(p.x[i] - p.x[j]), dy = p.y[i] - p.y[j];
+        const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy);
+        if (overlap > brute) brute = overlap, brute_class = contact_class(p.kind[i], p.kind[j]);
+      }
+  });
+  EXPECT_GT(r.max_overlap, 0.0);
+  EXPECT_NEAR(r.max_overlap, brute, 1e-12);
+  EXPECT_EQ(r.max_overlap_class, brute_class);
+  EXPECT_GE(r.max_overlap, r.placement_overlap - 1e-12) << "the release is a sample too";
+  EXPECT_LT(r.max_overlap, 0.05) << "a stiff contact: overlaps stay a few hundredths of d_g";
+}

@@ -66,6 +66,11 @@ auto law_fields(Law& l) {
   auto& [f0, f1, f2, f3, f4] = l;
   return std::tie(f0, f1, f2, f3, f4);
 }
+template <class Control>
+auto control_fields(Control& c) {
+  auto& [f0, f1, f2, f3, f4, f5, f6] = c;
+  return std::tie(f0, f1, f2, f3, f4, f5, f6);
+}
 template <class Fx>
 auto effects_fields(Fx& e) {
   auto& [f0, f1, f2, f3, f4] = e;
@@ -286,6 +291,21 @@ TEST(Recipe, ImpactRecipesLoadAndNameTheirBed) {
   // The resolved recipe reads back the same.
   const crater::recipe::Recipe again = crater::recipe::load_recipe(shipped("fig2_energy_partition.toml"));
   EXPECT_EQ(again.impact.v0, 13.85);
+}
+
+TEST(Recipe, ImpactRunSettingsRoundTrip) {
+  Recipe original = load_recipe(shipped("small_impact.toml"));
+  // Unset keys take the core's defaults: the skin is the world's own.
+  EXPECT_EQ(original.run.skin, sim::WorldConfig{}.skin);
+  bump_all(control_fields(original.run));  // dt 1.1e-4 stays below 0.1 t_c of the small bed
+  const std::string text = recipe::resolved_toml(original);
+  EXPECT_TRUE(Contains(text, "\nskin = 0.275 ")) << text;
+  const std::string path = temp_path("recipe_run_round_trip.toml");
+  write_text(path, text);
+  const Recipe loaded = load_recipe(path);
+  EXPECT_TRUE(control_fields(loaded.run) == control_fields(original.run)) << text;
+  const std::string bad = error_of(shipped("small_impact.toml"), {"run.skin=0.0"});
+  EXPECT_TRUE(Contains(bad, "run.skin = 0.0: must be > 0 [d_g]")) << bad;
 }
 
 TEST(Recipe, ImpactWithBadBedOrStepIsRefused) {

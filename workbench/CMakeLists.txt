@@ -17,6 +17,7 @@ target_link_libraries(crater_recipe PUBLIC crater_sim PkgConfig::TOMLPP fmt::fmt
 # runners and the figures (the atomic write itself is sim/io/atomic_file.hpp).
 add_library(crater_files
   files/csv_table.cpp
+  files/json_reader.cpp
   files/output_folder.cpp
 )
 target_include_directories(crater_files PUBLIC ${PROJECT_SOURCE_DIR})
@@ -31,6 +32,7 @@ add_library(crater_figures
   figures/depth_scaling.cpp
   figures/penetration.cpp
   figures/crosscheck.cpp
+  figures/accuracy.cpp
 )
 target_include_directories(crater_figures PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crater_figures PUBLIC crater_files crater_render crater_sim fmt::fmt PRIVATE crater_warnings)

@@ -46,6 +46,32 @@ double max_ball_overlap(const World& w, std::size_t ball) {
   return worst;
 }
 
+// The largest overlap among the listed pairs (the lists are valid between
+// steps: World::step rebuilds them before it evaluates forces), and its class.
+// O(pairs), as one force evaluation: cheap at every sample.
+struct PairOverlap {
+  double overlap = 0.0;
+  ContactClass cls = ContactClass::GrainGrain;
+};
+PairOverlap max_pair_overlap(const World& w) {
+  const Particles& p = w.particles();
+  const Box& box = w.config().box;
+  PairOverlap worst;
+  for (const PairList* list : {&w.neighbours().grains(), &w.neighbours().large()})
+    for (std::size_t r = 0; r < list->rows(); ++r) {
+      const std::uint32_t i = list->row_particle[r];
+      for (auto k = list->row_start[r]; k < list->row_start[r + 1]; ++k) {
+        const std::uint32_t j = list->partner[k];
+        const double dx = box.wrap_dx(p.x[i] - p.x[j]), dy = p.y[i] - p.y[j];
+        const double reach = p.radius[i] + p.radius[j] - worst.overlap;
+        if (reach <= 0.0 || dx * dx + dy * dy >= reach * reach) continue;  // not deeper than the worst so far
+        worst.overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy);
+        worst.cls = contact_class(p.kind[i], p.kind[j]);
+      }
+    }
+  return worst;
+}
+
 // Deceleration in the penetration phase (20–80% of the stopping time):
 // a straight line fitted to ṡ(t), its R², and the spread of −s̈ there.
 void penetration_phase(const std::vector<TrackSample>& track, double t_stop, ImpactResult& r) {
@@ -135,6 +161,7 @@ WorldConfig impact_world_config(const Box& box, const Material& material, const 
   cfg.effects = effects;
   cfg.effects.energy_ledger = true;  // energy.csv, the shares and E0 come from the ledger
   cfg.dt = control.dt;
+  cfg.skin = control.skin;
   return cfg;
 }
 
@@ -184,6 +211,11 @@ ImpactResult run_impact(World& w, const ImpactSpec& spec, const ImpactControl& c
     r.energy.push_back(energy_sample(t, w.energy(), elastic0));
     ball_y.push_back(p.y[b]);
     ball_speed.push_back(std::hypot(p.vx[b], p.vy[b]));
+    if (const PairOverlap o = max_pair_overlap(w); o.overlap > r.max_overlap) {
+      r.max_overlap = o.overlap;
+      r.max_overlap_class = o.cls;
+      r.max_overlap_time = t;
+    }
     if (on_sample) on_sample(w, t);
   };
   record();

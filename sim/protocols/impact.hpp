@@ -27,6 +27,7 @@ struct ImpactControl {
   double creep_distance = 0.02; // [d_g]
   double max_time = 60.0;       // give up (and say so) after [sqrt(d_g/g)]
   double sample_interval = 0.01;  // time between rows of track.csv / energy.csv
+  double skin = WorldConfig{}.skin;  // Verlet neighbour skin of the impact's world [d_g]
 };
 
 struct TrackSample {
@@ -70,6 +71,11 @@ struct ImpactResult {
   double penetration_fit_r2 = 0.0;        // how straight ṡ(t) is there (1: constant deceleration)
   double deceleration_cv = 0.0;           // std/mean of the deceleration there
   double placement_overlap = 0.0;         // largest ball–grain overlap at release [d_g]
+  // Largest overlap of two particles in contact (any listed pair: grain–grain,
+  // ball–grain, grain–floor) over the samples of the run, its class and when [d_g].
+  double max_overlap = 0.0;
+  ContactClass max_overlap_class = ContactClass::GrainGrain;
+  double max_overlap_time = 0.0;
   double duration = 0.0;                  // simulated time from release to the end [sqrt(d_g/g)]
   std::uint64_t steps = 0;                // steps from release to the end
   CraterShape crater;
@@ -84,9 +90,9 @@ using ImpactObserver = std::function<bool(const World& world, double t, double s
 using SampleHook = std::function<void(const World& world, double t)>;
 
 // The configuration of the world an impact runs in, decided here and only
-// here: the bed's box, the impact's material and effects, control.dt, and the
-// energy ledger on whatever the effects say, because energy.csv, the shares
-// and the E0 accounting are all read from the ledger.
+// here: the bed's box, the impact's material and effects, control.dt and
+// control.skin, and the energy ledger on whatever the effects say, because
+// energy.csv, the shares and the E0 accounting are all read from the ledger.
 WorldConfig impact_world_config(const Box& box, const Material& material, const Effects& effects,
                                 const ImpactControl& control);
 

@@ -97,6 +97,9 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
       .add("surface_height", res.surface0)
       .add("ball_mass", res.ball_mass)
       .add("placement_overlap", res.placement_overlap)
+      .add("max_overlap", res.max_overlap)  // over every sample, any contact [d_g]
+      .add("max_overlap_class", sim::to_string(res.max_overlap_class))
+      .add("max_overlap_time", res.max_overlap_time)
       .add("initial_split", split)
       .add("grain_kinetic_peak", peak)
       .add("final_shares", figures::energy_shares_json(last, res.E0))
@@ -106,7 +109,10 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
       .add("simulated_time", res.duration)
       .add("steps", static_cast<unsigned long long>(res.steps))
       .add("particles", static_cast<unsigned long long>(world.particles().size()))
-      .add("wall_seconds", wall);
+      .add("wall_seconds", wall)
+      .add("steps_per_second", static_cast<double>(res.steps) / wall)
+      .add("particle_steps_per_second",
+           static_cast<double>(res.steps) * static_cast<double>(world.particles().size()) / wall);
   // The final state, so the crater can be measured or drawn again without a rerun.
   sim::write_bed_file((run_dir / "final.bed").string(),
                       sim::BedFile{world.state(), world.config().box, recipe::resolved_toml(r), ""});

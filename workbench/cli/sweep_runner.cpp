@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <deque>
 #include <functional>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <utility>
@@ -16,6 +17,7 @@
 #include "workbench/cli/sweep_children.hpp"
 #include "workbench/cli/sweep_clock.hpp"
 #include "workbench/cli/sweep_folder.hpp"
+#include "workbench/figures/accuracy.hpp"
 #include "workbench/figures/depth_scaling.hpp"
 #include "workbench/figures/penetration.hpp"
 #include "workbench/figures/zero_velocity.hpp"
@@ -99,9 +101,42 @@ std::string gather(const PointsTable& points, const std::vector<fs::path>& dirs,
   return csv;
 }
 
+// The sweep recipe's own values of the swept keys (the recipe named in
+// sweep.toml, loaded with no point applied), as points.csv writes values:
+// the accuracy chart marks the point that has them all as the default.
+// Empty, with `note` saying why, if the recipe is gone or no longer loads.
+std::optional<figures::SweptValues> recipe_values(const fs::path& dir, std::string& note) {
+  std::string path;
+  try {
+    path = toml::parse_file((dir / "sweep.toml").string())["recipe"].value_or(std::string());
+  } catch (const toml::parse_error& e) {
+    note = fmt::format("{} does not name the sweep's recipe ({})", (dir / "sweep.toml").string(), e.description());
+    return std::nullopt;
+  }
+  try {
+    const recipe::Recipe base = recipe::load_recipe(path);
+    figures::SweptValues values;
+    for (const std::string& key : base.sweep.keys) values[key] = cell(resolved_value(base, key));
+    return values;
+  } catch (const std::exception& e) {
+    note = fmt::format("the sweep's recipe {} does not load here ({})", path, e.what());
+    return std::nullopt;
+  }
+}
+
+std::string accuracy_chart(const fs::path& dir) {
+  std::string note;
+  const std::optional<figures::SweptValues> values = recipe_values(dir, note);
+  return figures::accuracy_figure(dir, values ? &*values : nullptr, note);
+}
+
 void draw_chart(const std::string& chart, const fs::path& dir) {
   if (chart == "none") return;
   try {
+    if (chart == "accuracy") {
+      std::fprintf(stderr, "chart: %s\n", accuracy_chart(dir).c_str());
+      return;
+    }
     const files::CsvTable results = files::read_csv_table(dir / "results.csv");
     const std::string summary = chart == "depth_scaling"   ? figures::depth_scaling_figure(results, dir)
                                 : chart == "zero_velocity" ? figures::zero_velocity_figure(results, dir)

@@ -56,7 +56,9 @@ struct SweepPoint {
 struct Sweep {
   std::vector<std::string> keys;  // swept key paths in order of first appearance
   std::vector<SweepPoint> points;
-  std::string chart = "none";  // drawn when every point is done: "depth_scaling", "deceleration", "zero_velocity"
+  // Drawn when every point is done: "depth_scaling", "deceleration", "zero_velocity",
+  // "accuracy" (every point against the first, figures/accuracy.hpp).
+  std::string chart = "none";
 };
 
 // The numbers of a comma-separated list; throws std::invalid_argument naming the bad item.

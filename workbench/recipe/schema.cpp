@@ -363,6 +363,11 @@ std::vector<KeySpec> run_keys() {
                                              "time between rows of track.csv and energy.csv")
           .unit(kTime)
           .range(positive()),
+      key<&Recipe::run, &C::skin>("run.skin",
+                                  "Verlet neighbour skin: pairs closer than this are listed, the lists rebuilt "
+                                  "when a particle has moved half of it (changes the cost, not the forces)")
+          .unit(kLength)
+          .range(positive()),
   };
 }
 

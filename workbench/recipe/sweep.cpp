@@ -9,7 +9,7 @@ namespace crater::recipe::detail {
 namespace {
 
 constexpr std::size_t kMaxPoints = 100000;  // a typo in a range should not start a million runs
-const std::vector<std::string> kCharts = {"none", "depth_scaling", "deceleration", "zero_velocity"};
+const std::vector<std::string> kCharts = {"none", "depth_scaling", "deceleration", "zero_velocity", "accuracy"};
 
 // One swept assignment as written, with its line.
 struct Entry {
@@ -135,7 +135,7 @@ Sweep parse_sweep(const toml::table& table, const Recipe& recipe, Diagnostics& d
       const auto* s = node.as_string();
       if (!s || std::find(kCharts.begin(), kCharts.end(), s->get()) == kCharts.end())
         diag.error(origin_of(node), fmt::format("sweep.chart = {}: must be one of \"none\", \"depth_scaling\", "
-                                                "\"deceleration\", \"zero_velocity\"",
+                                                "\"deceleration\", \"zero_velocity\", \"accuracy\"",
                                                 raw_value(node).text));
       else
         sweep.chart = s->get();
