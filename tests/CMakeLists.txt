@@ -53,3 +53,9 @@ target_link_libraries(test_effects PRIVATE crater_cli)
 add_dependencies(test_effects crater)
 target_compile_definitions(test_effects PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                 CRATER_EXE="$<TARGET_FILE:crater>")
+crater_test(test_accuracy)
+target_link_libraries(test_accuracy PRIVATE crater_cli)
+add_dependencies(test_accuracy crater)
+target_compile_definitions(test_accuracy PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                 CRATER_EXE="$<TARGET_FILE:crater>"
+                                                 CRATER_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_output")

@@ -28,6 +28,7 @@ struct ImpactControl {
   double creep_distance = 0.02; // [d_g]
   double max_time = 60.0;       // give up (and say so) after [sqrt(d_g/g)]
   double sample_interval = 0.01;  // time between rows of track.csv / energy.csv
+  double skin = WorldConfig{}.skin;  // Verlet neighbour skin of the impact's world [d_g]
 };
 
 struct TrackSample {
@@ -74,6 +75,11 @@ struct ImpactResult {
   double penetration_fit_r2 = 0.0;        // how straight ṡ(t) is there (1: constant deceleration)
   double deceleration_cv = 0.0;           // std/mean of the deceleration there
   double placement_overlap = 0.0;         // largest ball–grain overlap at release [d_g]
+  // Largest overlap of two particles in contact (any listed pair: grain–grain,
+  // ball–grain, grain–floor) over the samples of the run, its class and when [d_g].
+  double max_overlap = 0.0;
+  ContactClass max_overlap_class = ContactClass::GrainGrain;
+  double max_overlap_time = 0.0;
   double duration = 0.0;                  // simulated time from release to the end [sqrt(d_g/g)]
   std::uint64_t steps = 0;                // steps from release to the end
   bool energy_ledger = false;             // the energy samples carry the ledger's channels
@@ -91,7 +97,7 @@ using SampleHook = std::function<void(const World& world, double t)>;
 // The configuration of the world an impact runs in, decided here and only
 // here: the bed's box, the impact's material and effects (the energy ledger
 // among them: on when energy.csv and the shares are wanted; E0, the depth and
-// the track need no ledger), and control.dt.
+// the track need no ledger), control.dt and control.skin.
 WorldConfig impact_world_config(const Box& box, const Material& material, const Effects& effects,
                                 const ImpactControl& control);
 
