@@ -37,8 +37,15 @@ ImpactControl control() {
   return c;
 }
 
-Effects freezing(double freeze_speed, double thaw_speed, double force_fraction) {
+// The bed's effects with the ledger on, as an impact that writes energy.csv runs.
+Effects impact_effects() {
   Effects e = small_bed().config().effects;
+  e.energy_ledger = true;
+  return e;
+}
+
+Effects freezing(double freeze_speed, double thaw_speed, double force_fraction) {
+  Effects e = impact_effects();
   e.freeze_at_rest = true;
   e.freeze_speed = freeze_speed;
   e.thaw_speed = thaw_speed;
@@ -70,7 +77,7 @@ std::size_t free_grains(const World& w) {
 // checks themselves must not disturb anything: positions, velocities and
 // springs agree bit for bit with the run without freezing.
 TEST(Freezing, ZeroThresholdsEqualTheUnfrozenRun) {
-  World plain = impact_on_bed(small_bed().config().effects);
+  World plain = impact_on_bed(impact_effects());
   World zero = impact_on_bed(freezing(0.0, 0.0, 0.0));
   const ImpactResult a = run_impact(plain, small_ball(), control());
   const ImpactResult b = run_impact(zero, small_ball(), control());
@@ -137,7 +144,7 @@ TEST(Freezing, BallStrikingAFrozenBedThawsItAndLandsWithinTheUnfrozenScatter) {
   std::vector<double> depths;
   for (int delay = 0; delay < 5; ++delay) {
     World plain = impact_world(frozen_bed, w.config().box, w.config().material,
-                               small_bed().config().effects, control());
+                               impact_effects(), control());
     plain.run(static_cast<std::uint64_t>(delay));
     const ImpactResult r = run_impact(plain, small_ball(), control());
     ASSERT_TRUE(r.at_rest);

@@ -301,6 +301,7 @@ TEST(Recipe, ImpactRunSettingsRoundTrip) {
   Recipe original = load_recipe(shipped("small_impact.toml"));
   // Unset keys take the core's defaults: the skin is the world's own.
   EXPECT_EQ(original.run.skin, sim::WorldConfig{}.skin);
+  original.dt_auto = false;  // an explicit step, so the bumped value is what is written
   bump_all(control_fields(original.run));  // dt 1.1e-4 stays below 0.1 t_c of the small bed
   const std::string text = recipe::resolved_toml(original);
   EXPECT_TRUE(Contains(text, "\nskin = 0.275 ")) << text;
