@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "tests/cli_helpers.hpp"
+#include "tests/scratch_folder.hpp"
 #include "workbench/figures/accuracy.hpp"
 #include "workbench/files/csv_table.hpp"
 #include "workbench/files/json_reader.hpp"
@@ -105,17 +106,9 @@ const AccuracyRun& run_named(const figures::Accuracy& a, const std::string& labe
 
 class Accuracy : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(CRATER_TEST_OUTPUT_DIR) /
-           fmt::format("accuracy_{}_{}", ::testing::UnitTest::GetInstance()->current_test_info()->name(), ::getpid());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = test::fresh_test_folder(CRATER_TEST_OUTPUT_DIR, "accuracy_"); }
   // CRATER_KEEP_TEST_OUTPUT=1 keeps the folder, to look at the chart.
-  void TearDown() override {
-    if (std::getenv("CRATER_KEEP_TEST_OUTPUT")) std::fprintf(stderr, "kept %s\n", dir_.c_str());
-    else fs::remove_all(dir_);
-  }
+  void TearDown() override { test::drop_test_folder(dir_); }
   fs::path dir_;
 };
 
@@ -305,13 +298,14 @@ TEST_F(Accuracy, JsonReaderReadsWhatTheWriterWrites) {
 TEST_F(Accuracy, SmallStudyRecipeLoads) {
   const recipe::Recipe r = recipe::load_recipe(CRATER_SOURCE_DIR "/recipes/accuracy_vs_cost_small.toml");
   EXPECT_EQ(r.sweep.chart, "accuracy");
-  ASSERT_EQ(r.sweep.points.size(), 5u);
-  EXPECT_EQ(r.sweep.points[0].label, "dt=2.5e-05");
+  ASSERT_EQ(r.sweep.points.size(), 7u);
   for (const recipe::SweepPoint& p : r.sweep.points)
     for (const auto& [key, value] : p.values)
-      if (key == "run.dt") {
-        EXPECT_GE(std::get<double>(value), 2.5e-5) << p.label << ": the reference is the finest";
+      if (key == "run.dt_fraction") {
+        EXPECT_GE(std::get<double>(value), std::get<double>(r.sweep.points[0].values[0].second))
+            << p.label << ": the reference is the finest";
       }
+  EXPECT_EQ(r.sweep.points[0].values[0].first, "run.dt_fraction");
   const auto check = test::run_crater("check recipes/accuracy_vs_cost_small.toml");
   EXPECT_EQ(check.code, 0) << check.output;
 }

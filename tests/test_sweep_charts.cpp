@@ -18,6 +18,7 @@
 #include "render/chart.hpp"
 #include "render/png_io.hpp"
 #include "sim/model/poncelet.hpp"
+#include "tests/scratch_folder.hpp"
 #include "workbench/cli/result_row.hpp"
 #include "workbench/figures/depth_scaling.hpp"
 #include "workbench/figures/penetration.hpp"
@@ -32,18 +33,9 @@ namespace {
 
 class SweepCharts : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("crater_sweep_charts_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-            "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = crater::test::fresh_test_folder(fs::temp_directory_path(), "crater_sweep_charts_"); }
   // CRATER_KEEP_TEST_OUTPUT=1 keeps the folder, to look at the charts.
-  void TearDown() override {
-    if (std::getenv("CRATER_KEEP_TEST_OUTPUT")) std::fprintf(stderr, "kept %s\n", dir_.c_str());
-    else fs::remove_all(dir_);
-  }
+  void TearDown() override { crater::test::drop_test_folder(dir_); }
   fs::path dir_;
 };
 

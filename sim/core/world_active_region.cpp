@@ -45,6 +45,9 @@ void ActiveRegion::permute(const std::vector<std::uint32_t>& order) {
 }
 
 namespace {
+// How far (in neighbour layers) a grain must be from any motion to freeze.
+constexpr int kQuietLayers = 2;
+
 // Speed of a particle's fastest point: |v| + |ω| r.
 double speed(const Particles& p, std::size_t i) {
   return std::hypot(p.vx[i], p.vy[i]) + std::fabs(p.omega[i]) * p.radius[i];
@@ -152,15 +155,22 @@ bool World::freeze_quiet_grains() {
   const Effects& e = config_.effects;
   const std::size_t n = p_.size();
   const double v_rest = e.freeze_speed;
-  // A grain is quiet if it and every listed neighbour move slower than v_rest.
-  std::vector<std::uint8_t> loud(n, 0), loud_near(n, 0);
+  // A grain is quiet if nothing within kQuietLayers neighbour layers moves
+  // faster than v_rest: the quiet grains between a frozen region and the
+  // motion are a buffer, so a disturbance that dies out in it thaws nothing.
+  std::vector<std::uint8_t> loud(n, 0);
   for (std::size_t i = 0; i < n; ++i) loud[i] = !a.frozen[i] && !(speed(p_, i) < v_rest);
-  const auto mark = [&](std::uint32_t i, std::uint32_t j) {
-    loud_near[i] |= loud[j];
-    loud_near[j] |= loud[i];
-  };
-  for_each_pair(neighbours_.grains(), mark);
-  for_each_pair(neighbours_.large(), mark);
+  std::vector<std::uint8_t> loud_near = loud;
+  for (int layer = 0; layer < kQuietLayers; ++layer) {
+    std::vector<std::uint8_t> grown = loud_near;
+    const auto mark = [&](std::uint32_t i, std::uint32_t j) {
+      grown[i] |= loud_near[j];
+      grown[j] |= loud_near[i];
+    };
+    for_each_pair(neighbours_.grains(), mark);
+    for_each_pair(neighbours_.large(), mark);
+    loud_near.swap(grown);
+  }
   // The contact forces each grain carries, Σ k_n δ (what a thaw by force is
   // measured against); the dormant pairs of frozen neighbours count too.
   std::vector<double> carried(n, 0.0);

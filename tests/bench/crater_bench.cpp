@@ -60,8 +60,26 @@ void DenseBedEffects(benchmark::State& state, crater::sim::Effects effects) {
   run_steps(state, world);
 }
 
+// The active region (effects.freeze_at_rest, default thresholds) on the bed
+// at rest, with and without a D_b = 50 ball resting on it: how cheap a step
+// becomes once the still grains are out of the loop. The grains freeze over
+// the first two checks (0.1 time units), outside the timed loop; the counter
+// frozen_fraction says how much of the bed was frozen when timing ended.
+void DenseBedFrozen(benchmark::State& state, double ball) {
+  crater::sim::World world = bed(static_cast<int>(state.range(0)), ball).world;
+  crater::sim::Effects e = world.config().effects;
+  e.freeze_at_rest = true;
+  world.set_effects(e);
+  world.run(static_cast<std::uint64_t>(0.15 / world.dt()));
+  state.counters["frozen_fraction"] = static_cast<double>(world.active_region().frozen) /
+                                      static_cast<double>(world.particles().size());
+  run_steps(state, world);
+}
+
 }  // namespace
 
+BENCHMARK_CAPTURE(DenseBedFrozen, bed, 0.0)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(DenseBedFrozen, with_ball, 50.0)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(DenseBed)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(DenseBedWithBall)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK_CAPTURE(DenseBedEffects, baseline, crater::sim::Effects{})

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "render/chart.hpp"
 #include "render/render_error.hpp"
@@ -196,6 +197,39 @@ std::vector<double> log_tics(double lo, double hi) {
   return tics;
 }
 
+// A value as a chart shows it: a number to 4 significant digits, else as is.
+std::string short_value(const std::string& cell) {
+  char* end = nullptr;
+  const double x = std::strtod(cell.c_str(), &end);
+  if (end == cell.c_str() || *end != '\0') return cell;
+  return fmt::format("{:.4g}", x);
+}
+
+// What a point changes against `base` (the default point, else the
+// reference): "dt_fraction=0.01", the section dropped where the key's name
+// is unique, numbers short, at most two keys ("kn=2e+04, kt=5714 …").
+std::string chart_label(const Accuracy& a, const AccuracyRun& r, const AccuracyRun& base) {
+  std::vector<std::string> parts;
+  for (std::size_t k = 0; k < a.swept_keys.size(); ++k) {
+    if (r.values[k] == base.values[k]) continue;
+    const std::string& key = a.swept_keys[k];
+    const auto dot = key.find('.');
+    const auto same_name = [&](const std::string& other) {
+      return other != key && other.substr(other.find('.') + 1) == key.substr(dot + 1);
+    };
+    const bool unique = dot != std::string::npos && std::none_of(a.swept_keys.begin(), a.swept_keys.end(), same_name);
+    parts.push_back((unique ? key.substr(dot + 1) : key) + "=" + short_value(r.values[k]));
+  }
+  if (parts.empty()) return &r == &base ? "itself" : "the same values";
+  std::string out = parts[0];
+  if (parts.size() > 1) out += ", " + parts[1];
+  if (parts.size() > 2) out += " …";
+  return out;
+}
+std::string chart_label(const Accuracy& a, const AccuracyRun& r) {
+  return chart_label(a, r, a.default_run ? a.runs[*a.default_run] : a.reference());
+}
+
 // |depth error| against wall time, log–log.
 render::LineChart accuracy_chart(const Accuracy& a) {
   render::LineChart c;
@@ -216,7 +250,8 @@ render::LineChart accuracy_chart(const Accuracy& a) {
   clamped.point_type = 6;
   plain.point_size = plain_below.point_size = clamped.point_size = 1.6;
   plain_below.labels_below = true;
-  plain.label = "variant (labelled with what it changes)";
+  plain.label = a.default_run ? "variant (labelled with what it changes against the default)"
+                                : "variant (labelled with what it changes)";
   clamped.label = fmt::format("|error| < {:g} %, drawn at {:g} %", kErrorFloorPercent, kErrorFloorPercent);
   star.point_type = 3;
   star.point_size = 4.0;
@@ -238,19 +273,10 @@ render::LineChart accuracy_chart(const Accuracy& a) {
     if (!r.is_default && err >= kErrorFloorPercent) below = !below;
     into.x.push_back(r.wall_seconds);
     into.y.push_back(y);
-    std::string changes = r.changes;  // "run.dt=0.0001; run.skin=0.1" -> "dt=0.0001, skin=0.1"
-    for (std::size_t at; (at = changes.find("; ")) != std::string::npos;) changes.replace(at, 2, ", ");
-    for (const std::string& key : a.swept_keys) {  // the section dropped where the key's name is unique
-      const auto dot = key.find('.');
-      const auto same_name = [&](const std::string& other) {
-        return other != key && other.substr(other.find('.') + 1) == key.substr(dot + 1);
-      };
-      if (dot == std::string::npos || std::any_of(a.swept_keys.begin(), a.swept_keys.end(), same_name)) continue;
-      if (const auto at = changes.find(key + "="); at != std::string::npos) changes.erase(at, dot + 1);
-    }
+    const std::string changes = chart_label(a, r);
     into.point_labels.push_back(r.is_default ? "default" : changes);
     if (r.is_default)
-      star.label = literal_text(fmt::format("default: {}{}", r.run,
+      star.label = literal_text(fmt::format("default: {}{}", chart_label(a, r, a.reference()),
                                             err < kErrorFloorPercent ? " (drawn at the floor)" : ""));
   }
   const AccuracyRun& ref = a.reference();
@@ -269,7 +295,8 @@ render::LineChart accuracy_chart(const Accuracy& a) {
     if (!s->x.empty()) c.series.push_back(std::move(*s));
   if (ref_line) {
     render::Series line;
-    line.label = literal_text(fmt::format("reference {}: wall time {} s", ref.run, seconds_text(ref.wall_seconds)));
+    const std::string against = a.default_run ? chart_label(a, ref) : ref.run;
+    line.label = literal_text(fmt::format("reference ({}): wall time {} s", against, seconds_text(ref.wall_seconds)));
     line.colour = "#333333";
     line.dash = 2;
     line.line_width = 1.5;
