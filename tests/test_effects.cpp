@@ -135,12 +135,10 @@ TEST(Effects, AnExplicitEffectKeyWinsOverTheDerivedValue) {
   std::vector<std::string> forced = smooth;
   forced.push_back("effects.friction=true");
   EXPECT_EQ(kernel_of(recipe::load_recipe(impact, forced)), "friction+normal_damping+ledger");
-  // γ_t > 0 switches the tangential dashpot on; an explicit false keeps it off
-  // (accepted for now, though it contradicts γ_t).
+  // γ_t > 0 switches the tangential dashpot on; an explicit false with a γ_t
+  // given is refused (Recipe.ImpactsThatWouldGoUnstableAreRefusedWithTheNumbers).
   EXPECT_EQ(kernel_of(recipe::load_recipe(impact, {"material.gamma_t=10.0"})),
             "friction+tangential_damping+normal_damping+ledger");
-  EXPECT_EQ(kernel_of(recipe::load_recipe(impact, {"material.gamma_t=10.0", "effects.tangential_damping=false"})),
-            "friction+normal_damping+ledger");
   // A bed's pour uses preparation.pour_mu: friction stays on for it.
   const std::string bed = kSourceDir + "/recipes/small_bed.toml";
   EXPECT_TRUE(recipe::load_recipe(bed, {"material.mu=0.0"}).effects.friction);

@@ -160,6 +160,9 @@ TEST(Recipe, ResolvedTomlRoundTrips) {
   bump_all(law_fields(original.material.grain));
   original.material.projectile = original.material.grain;
   bump_all(effects_fields(original.effects));
+  // A bumped rate with its dashpot switched off is refused (a rate that
+  // would be ignored); keep the dashpots on.
+  original.effects.normal_damping = original.effects.tangential_damping = true;
   bump(original.progress_interval);
 
   const std::string text = recipe::resolved_toml(original);
@@ -537,4 +540,24 @@ TEST(Recipe, PonceletRecipesLoadAndCheckTheirDensityList) {
   EXPECT_TRUE(Contains(bad, "model.rho_g_over_rho_b = \"1, x\": 'x' is not a number")) << bad;
   const std::string negative = error_of(shipped("fig3_poncelet.toml"), {"model.rho_g_over_rho_b=\"1, -2\""});
   EXPECT_TRUE(Contains(negative, "every ratio must be > 0")) << negative;
+}
+
+// Refused before the run starts, with the numbers and a fix: a ball so fast
+// that it would cross a tenth of the smallest grain radius per step, a
+// contact so soft that a struck grain would overlap the ball by more than
+// half its radius, and a damping rate given while its dashpot is switched off.
+TEST(Recipe, ImpactsThatWouldGoUnstableAreRefusedWithTheNumbers) {
+  const std::string path = shipped("small_impact.toml");
+  EXPECT_NO_THROW(load_recipe(path, {"impact.v0=14.0"})) << "the paper's speeds pass";
+  const std::string fast = error_of(path, {"impact.v0=400.0"});
+  EXPECT_TRUE(Contains(fast, "would move 0.0895 d_g per step, more than 0.1 of the smallest grain radius 0.45")) << fast;
+  EXPECT_TRUE(Contains(fast, "lower run.dt to at most 0.000112")) << fast;
+  EXPECT_TRUE(Contains(fast, "v0 sqrt(m/k_n) = 0.805 d_g, 179 % of its radius 0.45 (at most 50 %)")) << fast;
+  EXPECT_TRUE(Contains(fast, "lower impact.v0 to at most 112 or raise material.kn to at least 2.56e+06")) << fast;
+  const std::string soft = error_of(path, {"material.kn=2000.0", "material.kt=571.4", "impact.v0=14.0"});
+  EXPECT_TRUE(Contains(soft, "impact.v0 = 14.0: a grain struck head-on")) << soft;
+  const std::string ignored = error_of(path, {"material.gamma_t=10.0", "effects.tangential_damping=false"});
+  EXPECT_TRUE(Contains(ignored, "material.gamma_t = 10.0: would be ignored, effects.tangential_damping = false"))
+      << ignored;
+  EXPECT_NO_THROW(load_recipe(path, {"material.gamma_t=10.0"})) << "unset, the effect follows the rate";
 }

@@ -55,3 +55,21 @@ TEST(TimeStep, StifferMaterialLowersTheLimit) {
   w.set_material(stiff);
   EXPECT_THROW(w.step(), TimeStepError);
 }
+
+// The dashpots are explicit too: γ dt above kMaxDampingStep is refused with
+// the numbers and both fixes, even where the spring limit would pass.
+TEST(TimeStep, DashpotAboveItsLimitIsRefused) {
+  Material m;
+  m.grain.gamma_n = 2000.0;  // overdamped: t_c falls back to the undamped π sqrt(m/k)
+  m.projectile = m.grain;
+  EXPECT_NO_THROW(check_time_step(m, 0.81, 1.0e-4));  // γ_n dt = 0.2: at the limit
+  try {
+    check_time_step(m, 0.81, 2.0e-4);  // γ_n dt = 0.4, dt still below 0.1 t_c = 4.5e-4
+    FAIL() << "gamma_n dt = 0.4 should have been refused";
+  } catch (const TimeStepError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("gamma_n dt = 0.4"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("at most 0.0001"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("gamma_n to at most 1000"), std::string::npos) << msg;
+  }
+}

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <utility>
 
 namespace crater::sim {
 
@@ -37,6 +38,17 @@ void check_time_step(const Material& material, double lightest_mass, double dt) 
         << ", and dt must be in (0, " << limit << "] (" << kMaxTimeStepFraction << " t_c)";
     throw TimeStepError(msg.str());
   }
+  for (const auto& [law, which] : {std::pair{&material.grain, "grain"}, std::pair{&material.projectile, "projectile"}})
+    for (const auto& [gamma, name] : {std::pair{law->gamma_n, "gamma_n"}, std::pair{law->gamma_t, "gamma_t"}})
+      if (gamma * dt > kMaxDampingStep) {
+        std::ostringstream msg;
+        msg.precision(4);
+        msg << "time step dt = " << dt << " is above the dashpot's stable limit: the " << which << " law's "
+            << name << " = " << gamma << " gives " << name << " dt = " << gamma * dt << ", more than "
+            << kMaxDampingStep << "; lower dt to at most " << kMaxDampingStep / gamma << " or " << name
+            << " to at most " << kMaxDampingStep / dt;
+        throw TimeStepError(msg.str());
+      }
 }
 
 void validate(const ContactLaw& law, const std::string& name) {

@@ -40,6 +40,11 @@ double restitution_coefficient(const ContactLaw& law, double m_eff);
 // dt ≤ t_c/50 (the usual choice) and to 3% at this limit
 // (tests/test_collision.cpp measures both).
 inline constexpr double kMaxTimeStepFraction = 0.1;
+// The dashpots are integrated explicitly too: a damping rate γ kicks a
+// velocity by −γ v dt per step (at most: m_eff ≤ m), which must stay a small
+// fraction of v. Refused above γ dt = 0.2 (for the defaults, γ_n = 50 at
+// t_c/10, γ_n dt = 0.022).
+inline constexpr double kMaxDampingStep = 0.2;
 
 // The default time step of an impact (run.dt = "auto", run.dt_fraction), as a
 // fraction of the same t_c: t_c/20. The one place it is set; the accuracy
@@ -52,7 +57,8 @@ struct TimeStepError : std::runtime_error {
 };
 
 // Throws TimeStepError, naming dt, t_c and the limit, if dt is not positive or
-// exceeds kMaxTimeStepFraction · t_c for the lightest contact (m_eff = m_min/2).
+// exceeds kMaxTimeStepFraction · t_c for the lightest contact (m_eff = m_min/2),
+// or if γ dt exceeds kMaxDampingStep for either dashpot of either law.
 void check_time_step(const Material& material, double lightest_mass, double dt);
 
 // The law's validity (k_n > 0, k_t ≥ 0, γ ≥ 0, μ ≥ 0); throws std::invalid_argument.

@@ -408,6 +408,32 @@ void derive_effects(const Collected& c, Recipe& r) {
   if (unset("effects.energy_ledger")) e.energy_ledger = strikes_a_bed(r.kind) && r.output_energy;
 }
 
+// A damping rate the recipe gives (other than its default) while it
+// explicitly switches its dashpot off would be silently ignored: refused, at
+// the rate's line. A rate at its default is not a choice (and a resolved
+// recipe writes every rate), so switching the dashpot off leaves it alone.
+void check_damping_without_effect(const Collected& c, const Recipe& r, Diagnostics& diag) {
+  const struct {
+    const char* rate;
+    double value;
+    const char* effect;
+    bool on;
+    const char* dashpot;
+  } pairs[] = {
+      {"material.gamma_n", r.material.grain.gamma_n, "effects.normal_damping", r.effects.normal_damping, "normal"},
+      {"material.gamma_t", r.material.grain.gamma_t, "effects.tangential_damping", r.effects.tangential_damping,
+       "tangential"},
+  };
+  for (const auto& p : pairs) {
+    if (!c.values.contains(p.rate) || !c.values.contains(p.effect) || p.on || !(p.value > 0.0)) continue;
+    if (find_key(p.rate)->default_value == Value(p.value)) continue;
+    diag.error(c.values.at(p.rate).origin,
+               fmt::format("{} = {}: would be ignored, {} = false switches the {} dashpot off; set {} = 0, or {} = "
+                           "true (or leave it unset: it follows {})",
+                           p.rate, format_double(p.value), p.effect, p.dashpot, p.rate, p.effect, p.rate));
+  }
+}
+
 // ---- Printing ---------------------------------------------------------------
 
 // The keys of one section, with their unit comments lined up; a long line
@@ -450,6 +476,7 @@ Recipe load_recipe(const std::string& path, const std::vector<std::string>& over
     resolve_time_step(recipe);
   }
   derive_effects(collected, recipe);
+  check_damping_without_effect(collected, recipe, diag);
   check_structure(collected, recipe, diag);
   check_bed_source(collected, recipe, diag);
   check_rules(collected, recipe, failed, diag);

@@ -586,6 +586,81 @@ std::string check_impact_time_step(const Recipe& r) {
   return {};
 }
 
+// The height of the bed an impact strikes: its highest free grain (a bed
+// file), or its grains' area over the width at packing 0.8 (a bed recipe).
+double bed_height(const Recipe& r) {
+  if (!r.bed_file.empty()) {
+    const sim::Particles& p = bed_file_of(r).state.particles;
+    double top = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.kind[i] == sim::Kind::Grain) top = std::max(top, p.y[i]);
+    return top;
+  }
+  const sim::BedSpec& b = bed_of(r).bed;
+  const double mean_d2 = (b.diameter_min * b.diameter_min + b.diameter_min * b.diameter_max +
+                          b.diameter_max * b.diameter_max) / 3.0;  // <d²> of diameters uniform in [min, max]
+  return b.n_grains * 0.25 * std::numbers::pi * mean_d2 / (0.8 * b.width);
+}
+
+// The radius of the lightest grain (grain mass = density π r²).
+double lightest_grain_radius(const Recipe& r) {
+  return std::sqrt(lightest_grain_mass(r) / (sim::kGrainDensity * std::numbers::pi));
+}
+
+// The fastest body of an impact is the ball: at most its v0 plus what it
+// gains falling through the whole bed unresisted. Per step it must move less
+// than kMaxStepTravel of the smallest grain radius, or a contact could be
+// stepped over in a few steps.
+constexpr double kMaxStepTravel = 0.1;
+std::string check_ball_step(const Recipe& r) {
+  if (!strikes_a_bed(r.kind)) return {};
+  double r_min = 0.0, height = 0.0;
+  try {
+    r_min = lightest_grain_radius(r);
+    height = bed_height(r);
+  } catch (const std::exception&) {
+    return {};  // reported by the bed checks
+  }
+  const double g = 1.0;
+  const double v_max = std::sqrt(r.impact.v0 * r.impact.v0 + 2.0 * g * height);
+  const double travel = v_max * r.run.dt;
+  if (travel <= kMaxStepTravel * r_min) return {};
+  const double dt_max = kMaxStepTravel * r_min / v_max;
+  const std::string fraction =
+      r.dt_auto ? fmt::format(" (run.dt_fraction to at most {:.3g})", dt_max / r.run.dt * r.dt_fraction) : "";
+  return fmt::format(
+      "run.dt = {}: the ball can reach {:.4g} sqrt(g d_g) (v0 = {:g}, then falling through the {:.4g} d_g bed) and "
+      "would move {:.3g} d_g per step, more than {} of the smallest grain radius {:.3g}; lower run.dt to at most "
+      "{:.3g}{} or impact.v0",
+      format_double(r.run.dt), v_max, r.impact.v0, height, travel, kMaxStepTravel, r_min, dt_max, fraction);
+}
+
+// A head-on hit at v0 presses a struck grain of mass m into the ball by about
+// δ = v0 sqrt(m / k_n) (the spring's amplitude, damping aside). Above
+// kMaxImpactOverlap of the grain's radius the soft-contact model no longer
+// describes two grains touching.
+constexpr double kMaxImpactOverlap = 0.5;
+std::string check_impact_overlap(const Recipe& r) {
+  if (!strikes_a_bed(r.kind)) return {};
+  double m = 0.0, r_min = 0.0;
+  try {
+    m = lightest_grain_mass(r);
+    r_min = lightest_grain_radius(r);
+  } catch (const std::exception&) {
+    return {};
+  }
+  const double kn = std::min(r.material.grain.kn, r.material.projectile.kn);
+  const double overlap = r.impact.v0 * std::sqrt(m / kn);
+  if (overlap <= kMaxImpactOverlap * r_min) return {};
+  const double v0_max = kMaxImpactOverlap * r_min / std::sqrt(m / kn);
+  const double kn_min = m * std::pow(r.impact.v0 / (kMaxImpactOverlap * r_min), 2);
+  return fmt::format(
+      "impact.v0 = {}: a grain struck head-on at this speed would overlap the ball by about v0 sqrt(m/k_n) = "
+      "{:.3g} d_g, {:.0f} % of its radius {:.3g} (at most {:.0f} %); lower impact.v0 to at most {:.3g} or raise "
+      "material.kn to at least {:.3g}",
+      format_double(r.impact.v0), overlap, 100.0 * overlap / r_min, r_min, 100.0 * kMaxImpactOverlap, v0_max, kn_min);
+}
+
 // The ledger is what energy.csv, the chart and the shares are read from.
 std::string check_energy_output(const Recipe& r) {
   if (!strikes_a_bed(r.kind) || !r.output_energy || r.effects.energy_ledger) return {};
@@ -718,6 +793,8 @@ const std::vector<CrossCheck>& cross_checks() {
       {{"run.dt", "impact.bed_recipe", "impact.bed_file", "material.kn", "material.gamma_n"},
        &check_impact_time_step},
       {{"effects.energy_ledger", "output.energy"}, &check_energy_output},
+      {{"run.dt", "impact.v0", "impact.bed_recipe", "impact.bed_file"}, &check_ball_step},
+      {{"impact.v0", "material.kn", "impact.bed_recipe", "impact.bed_file"}, &check_impact_overlap},
   };
   return all;
 }
