@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+#include <vector>
 
 #include "sim/protocols/bed_preparation.hpp"
 #include "sim/protocols/impact.hpp"
@@ -153,4 +154,22 @@ TEST(Impact, MaxOverlapIsTheLargestOfAllPairsOverEverySample) {
   EXPECT_EQ(r.max_overlap_class, brute_class);
   EXPECT_GE(r.max_overlap, r.placement_overlap - 1e-12) << "the release is a sample too";
   EXPECT_LT(r.max_overlap, 0.05) << "a stiff contact: overlaps stay a few hundredths of d_g";
+}
+
+// A ball released at v0 = 0 that never sinks faster than run.rest_speed still
+// gets the time it stops, not the end of the run: "moving" is then half its
+// own top speed. A ball that never moved down stops at once.
+TEST(Impact, StoppingTimeOfASlowSinkingBallIsWhenItStops) {
+  std::vector<TrackSample> track;
+  for (int k = 0; k <= 100; ++k) {
+    const double t = 0.1 * k;  // ṡ = 0.1 sin(π t/3) for t < 3, then a small rocking about zero
+    const double v = t < 3.0 ? 0.1 * std::sin(3.14159265358979 * t / 3.0) : -0.01 * std::sin(5.0 * t);
+    track.push_back({t, 0.0, v, 0.0});
+  }
+  const double t_stop = stopping_time(track, 0.25);
+  EXPECT_NEAR(t_stop, 3.0, 0.1 + 1e-9);  // the first sample with ṡ <= 0 after the rise
+  EXPECT_LT(t_stop, track.back().t);
+  std::vector<TrackSample> still(10, TrackSample{0.0, 0.0, 0.0, 0.0});
+  for (std::size_t k = 0; k < still.size(); ++k) still[k].t = 0.1 * static_cast<double>(k);
+  EXPECT_EQ(stopping_time(still, 0.25), 0.0);
 }

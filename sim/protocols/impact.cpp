@@ -148,12 +148,16 @@ void require_impact_world(const World& w, const ImpactControl& control) {
 }  // namespace
 
 double stopping_time(const std::vector<TrackSample>& track, double moving_speed) {
+  double top = 0.0;
+  for (const TrackSample& s : track) top = std::max(top, s.s_dot);
+  if (!(top > 0.0)) return track.empty() ? 0.0 : track.front().t;
+  const double moving = std::min(moving_speed, 0.5 * top);
   bool moved = false;
   for (const TrackSample& s : track) {
-    if (s.s_dot > moving_speed) moved = true;
+    if (s.s_dot > moving) moved = true;
     if (moved && s.s_dot <= 0.0) return s.t;
   }
-  return track.empty() ? 0.0 : track.back().t;
+  return track.back().t;  // still sinking when the run ended
 }
 
 WorldConfig impact_world_config(const Box& box, const Material& material, const Effects& effects,

@@ -102,8 +102,11 @@ WorldConfig impact_world_config(const Box& box, const Material& material, const 
                                 const ImpactControl& control);
 
 // Stopping time of a track: the first time ṡ comes back to zero after the
-// ball has moved faster than `moving_speed` (ImpactResult::stopping_time
-// with run.rest_speed; the LAMMPS cross-check reads its track the same way).
+// ball has moved faster than `moving_speed`, or than half its own top speed
+// if it never did (a ball released at v0 = 0 that sinks slower than
+// run.rest_speed); ImpactResult::stopping_time with run.rest_speed, and the
+// LAMMPS cross-check reads its track the same way. A ball that never moved
+// down at all stops at t = 0.
 double stopping_time(const std::vector<TrackSample>& track, double moving_speed);
 
 // A world ready for run_impact: a prepared bed's state (particles, springs,
