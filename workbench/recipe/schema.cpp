@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
@@ -607,21 +608,30 @@ double lightest_grain_radius(const Recipe& r) {
   return std::sqrt(lightest_grain_mass(r) / (sim::kGrainDensity * std::numbers::pi));
 }
 
+// What the impact checks read of the bed struck: its lightest grain and its
+// height; nothing if the bed did not load (the bed checks report that).
+struct StruckBed {
+  double grain_mass, grain_radius, height;
+};
+std::optional<StruckBed> struck_bed(const Recipe& r) {
+  if (!strikes_a_bed(r.kind)) return std::nullopt;
+  try {
+    return StruckBed{lightest_grain_mass(r), lightest_grain_radius(r), bed_height(r)};
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
 // The fastest body of an impact is the ball: at most its v0 plus what it
 // gains falling through the whole bed unresisted. Per step it must move less
 // than kMaxStepTravel of the smallest grain radius, or a contact could be
 // stepped over in a few steps.
 constexpr double kMaxStepTravel = 0.1;
 std::string check_ball_step(const Recipe& r) {
-  if (!strikes_a_bed(r.kind)) return {};
-  double r_min = 0.0, height = 0.0;
-  try {
-    r_min = lightest_grain_radius(r);
-    height = bed_height(r);
-  } catch (const std::exception&) {
-    return {};  // reported by the bed checks
-  }
-  const double g = 1.0;
+  const std::optional<StruckBed> bed = struck_bed(r);
+  if (!bed) return {};
+  const double r_min = bed->grain_radius, height = bed->height;
+  const double g = 1.0;  // the unit of acceleration
   const double v_max = std::sqrt(r.impact.v0 * r.impact.v0 + 2.0 * g * height);
   const double travel = v_max * r.run.dt;
   if (travel <= kMaxStepTravel * r_min) return {};
@@ -641,14 +651,9 @@ std::string check_ball_step(const Recipe& r) {
 // describes two grains touching.
 constexpr double kMaxImpactOverlap = 0.5;
 std::string check_impact_overlap(const Recipe& r) {
-  if (!strikes_a_bed(r.kind)) return {};
-  double m = 0.0, r_min = 0.0;
-  try {
-    m = lightest_grain_mass(r);
-    r_min = lightest_grain_radius(r);
-  } catch (const std::exception&) {
-    return {};
-  }
+  const std::optional<StruckBed> bed = struck_bed(r);
+  if (!bed) return {};
+  const double m = bed->grain_mass, r_min = bed->grain_radius;
   const double kn = std::min(r.material.grain.kn, r.material.projectile.kn);
   const double overlap = r.impact.v0 * std::sqrt(m / kn);
   if (overlap <= kMaxImpactOverlap * r_min) return {};
