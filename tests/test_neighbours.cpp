@@ -129,3 +129,26 @@ TEST(Neighbours, SpringHistorySurvivesRebuildAndReordering) {
       }
   EXPECT_EQ(checked, pairs_before);
 }
+
+// The law of a pair follows the kinds of its particles, never their size: a
+// grain six times the median radius is still a grain (grain law), a ball of
+// the same size takes the projectile law. Two disks pressed together by δ,
+// at rest, with gravity off, feel exactly k_n δ.
+TEST(Neighbours, ContactLawFollowsKindsNotSize) {
+  for (const Kind big : {Kind::Grain, Kind::Projectile}) {
+    WorldConfig cfg;
+    cfg.box.width = 60.0;
+    cfg.effects.gravity = false;
+    cfg.material.projectile.kn = 10.0 * cfg.material.grain.kn;
+    World w(cfg);
+    for (int k = 0; k < 5; ++k) w.add(Kind::Grain, 40.0 + 2.0 * k, 20.0, 0.5);  // the median: small grains
+    const double R = 3.0, delta = 1e-3;
+    const auto b = w.add(big, 10.0, 10.0, R);
+    const auto s = w.add(Kind::Grain, 10.0 + R + 0.5 - delta, 10.0, 0.5);
+    w.evaluate_forces();
+    const double kn = big == Kind::Projectile ? cfg.material.projectile.kn : cfg.material.grain.kn;
+    EXPECT_NEAR(w.particles().fx[w.index_of(static_cast<std::uint32_t>(s))], kn * delta, 1e-9 * kn * delta)
+        << (big == Kind::Projectile ? "ball" : "large grain");
+    EXPECT_NEAR(w.particles().fx[w.index_of(static_cast<std::uint32_t>(b))], -kn * delta, 1e-9 * kn * delta);
+  }
+}

@@ -17,6 +17,10 @@ double squared_gap_limit(const Particles& p, std::uint32_t i, std::uint32_t j, d
   return reach * reach;
 }
 
+template <class Take>
+void large_pairs_after(const Particles& p, const Box& box, const std::vector<std::uint32_t>& large,
+                       std::size_t a, double skin, Take&& take, std::vector<std::uint32_t>& out);
+
 // Partners within a row are kept sorted; rows are short, so insertion sort.
 void sort_row(std::vector<std::uint32_t>& v, std::size_t begin) {
   for (std::size_t a = begin + 1; a < v.size(); ++a) {
@@ -178,6 +182,27 @@ void NeighbourList::build_grain_rows(const Particles& p, const Box& box, const s
         dormant_.row_particle.push_back(i);
         dormant_.row_start.push_back(static_cast<std::uint32_t>(dormant_.partner.size()));
       }
+    } else if (p.kind[i] != Kind::Projectile) {
+      // A large grain is a grain: its pairs are grain pairs, under the grain
+      // law, found by scanning the cells under its footprint (the small
+      // grains never see it, as it is not binned, so its row lists them all)
+      // and its large non-projectile neighbours after it. A projectile's
+      // pairs are build_large_rows'.
+      std::vector<std::uint32_t> near;
+      scan_footprint(p, box, i, near);
+      const auto a = static_cast<std::size_t>(
+          std::lower_bound(large_index_.begin(), large_index_.end(), i) - large_index_.begin());
+      large_pairs_after(p, box, large_index_, a, skin_,
+                        [&](std::size_t b, std::uint32_t M) { return p.kind[M] != Kind::Projectile && b > a; }, near);
+      std::sort(near.begin(), near.end());
+      const bool i_still = frozen && still(i);
+      for (const std::uint32_t j : near) (i_still && still(j) ? dormant_ : list).partner.push_back(j);
+      const std::size_t dormant_count = std::count_if(near.begin(), near.end(),
+                                                      [&](std::uint32_t j) { return i_still && still(j); });
+      if (dormant_count > 0) {
+        dormant_.row_particle.push_back(i);
+        dormant_.row_start.push_back(static_cast<std::uint32_t>(dormant_.partner.size()));
+      }
     }
     list.row_start.push_back(static_cast<std::uint32_t>(list.partner.size()));
   }
@@ -185,57 +210,77 @@ void NeighbourList::build_grain_rows(const Particles& p, const Box& box, const s
   dormant_.history.assign(dormant_.partner.size(), 0.0);
 }
 
+void NeighbourList::scan_footprint(const Particles& p, const Box& box, std::uint32_t L,
+                                   std::vector<std::uint32_t>& out) const {
+  if (box.periodic_x && box.width < 2.0 * (p.radius[L] + r_max_small_ + skin_))
+    throw std::runtime_error("the periodic box (width " + std::to_string(box.width) +
+                             ") is too narrow for a particle of radius " +
+                             std::to_string(p.radius[L]) + ": it would touch its own image");
+  const double reach = p.radius[L] + r_max_small_ + skin_;
+  // Cells under the footprint only: the grid stays sized for grains.
+  const int r0 = grid_.row(p.y[L] - reach), r1 = grid_.row(p.y[L] + reach);
+  const bool below = p.y[L] + reach < grid_.y0;
+  const bool above = p.y[L] - reach > grid_.y0 + grid_.ny * grid_.ch;
+  if (below || above) return;
+  std::vector<int> cols;
+  const int c0 = static_cast<int>(std::floor((p.x[L] - reach - grid_.x0) / grid_.cw));
+  const int c1 = static_cast<int>(std::floor((p.x[L] + reach - grid_.x0) / grid_.cw));
+  if (box.periodic_x) {
+    if (c1 - c0 + 1 >= grid_.nx) {
+      for (int c = 0; c < grid_.nx; ++c) cols.push_back(c);
+    } else {
+      for (int c = c0; c <= c1; ++c) cols.push_back(((c % grid_.nx) + grid_.nx) % grid_.nx);
+    }
+  } else {
+    for (int c = std::max(c0, 0); c <= std::min(c1, grid_.nx - 1); ++c) cols.push_back(c);
+  }
+  for (int r = r0; r <= r1; ++r) {
+    for (int c : cols) {
+      const std::size_t cell = static_cast<std::size_t>(r) * static_cast<std::size_t>(grid_.nx) +
+                               static_cast<std::size_t>(c);
+      for (std::uint32_t k = grid_.start[cell]; k < grid_.start[cell + 1]; ++k) {
+        const std::uint32_t j = grid_.items[k];
+        if (both_immobile(p, L, j)) continue;
+        const double dx = box.wrap_dx(p.x[L] - p.x[j]);
+        const double dy = p.y[L] - p.y[j];
+        if (dx * dx + dy * dy < squared_gap_limit(p, L, j, skin_)) out.push_back(j);
+      }
+    }
+  }
+}
+
+namespace {
+// Large–large pairs of L (large[a]) with the large particles that `take`
+// accepts (by their position b in `large` and index M).
+template <class Take>
+void large_pairs_after(const Particles& p, const Box& box, const std::vector<std::uint32_t>& large,
+                       std::size_t a, double skin, Take&& take, std::vector<std::uint32_t>& out) {
+  const std::uint32_t L = large[a];
+  for (std::size_t b = 0; b < large.size(); ++b) {
+    const std::uint32_t M = large[b];
+    if (M == L || !take(b, M) || both_immobile(p, L, M)) continue;
+    const double dx = box.wrap_dx(p.x[L] - p.x[M]);
+    const double dy = p.y[L] - p.y[M];
+    if (dx * dx + dy * dy < squared_gap_limit(p, L, M, skin)) out.push_back(M);
+  }
+}
+}  // namespace
+
+// The projectiles' rows: everything near a projectile, each projectile pair
+// once (in the earlier projectile's row). Only these pairs take the
+// projectile's law; a large grain is a grain (build_grain_rows).
 void NeighbourList::build_large_rows(const Particles& p, const Box& box) {
   PairList& list = large_;
   list.clear();
   for (std::size_t a = 0; a < large_index_.size(); ++a) {
     const std::uint32_t L = large_index_[a];
+    if (p.kind[L] != Kind::Projectile) continue;
     const std::size_t begin = list.partner.size();
     list.row_particle.push_back(L);
-    if (box.periodic_x && box.width < 2.0 * (p.radius[L] + r_max_small_ + skin_))
-      throw std::runtime_error("the periodic box (width " + std::to_string(box.width) +
-                               ") is too narrow for a particle of radius " +
-                               std::to_string(p.radius[L]) + ": it would touch its own image");
-    const double reach = p.radius[L] + r_max_small_ + skin_;
-    // Cells under the footprint only: the grid stays sized for grains.
-    const int r0 = grid_.row(p.y[L] - reach), r1 = grid_.row(p.y[L] + reach);
-    const bool below = p.y[L] + reach < grid_.y0;
-    const bool above = p.y[L] - reach > grid_.y0 + grid_.ny * grid_.ch;
-    std::vector<int> cols;
-    const int c0 = static_cast<int>(std::floor((p.x[L] - reach - grid_.x0) / grid_.cw));
-    const int c1 = static_cast<int>(std::floor((p.x[L] + reach - grid_.x0) / grid_.cw));
-    if (box.periodic_x) {
-      if (c1 - c0 + 1 >= grid_.nx) {
-        for (int c = 0; c < grid_.nx; ++c) cols.push_back(c);
-      } else {
-        for (int c = c0; c <= c1; ++c) cols.push_back(((c % grid_.nx) + grid_.nx) % grid_.nx);
-      }
-    } else {
-      for (int c = std::max(c0, 0); c <= std::min(c1, grid_.nx - 1); ++c) cols.push_back(c);
-    }
-    if (!below && !above) {
-      for (int r = r0; r <= r1; ++r) {
-        for (int c : cols) {
-          const std::size_t cell = static_cast<std::size_t>(r) * static_cast<std::size_t>(grid_.nx) +
-                                   static_cast<std::size_t>(c);
-          for (std::uint32_t k = grid_.start[cell]; k < grid_.start[cell + 1]; ++k) {
-            const std::uint32_t j = grid_.items[k];
-            if (both_immobile(p, L, j)) continue;
-            const double dx = box.wrap_dx(p.x[L] - p.x[j]);
-            const double dy = p.y[L] - p.y[j];
-            if (dx * dx + dy * dy < squared_gap_limit(p, L, j, skin_)) list.partner.push_back(j);
-          }
-        }
-      }
-    }
-    // Large–large pairs, each once (in the row of the earlier large particle).
-    for (std::size_t b = a + 1; b < large_index_.size(); ++b) {
-      const std::uint32_t M = large_index_[b];
-      if (both_immobile(p, L, M)) continue;
-      const double dx = box.wrap_dx(p.x[L] - p.x[M]);
-      const double dy = p.y[L] - p.y[M];
-      if (dx * dx + dy * dy < squared_gap_limit(p, L, M, skin_)) list.partner.push_back(M);
-    }
+    scan_footprint(p, box, L, list.partner);
+    large_pairs_after(p, box, large_index_, a, skin_,
+                      [&](std::size_t b, std::uint32_t M) { return p.kind[M] != Kind::Projectile || b > a; },
+                      list.partner);
     std::sort(list.partner.begin() + static_cast<std::ptrdiff_t>(begin), list.partner.end());
     list.row_start.push_back(static_cast<std::uint32_t>(list.partner.size()));
   }

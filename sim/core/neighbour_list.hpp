@@ -4,9 +4,13 @@
 // Two pair lists keep a large projectile from coarsening everybody's grid:
 //  - `grains`: pairs of ordinary particles, found through a grid whose cells are
 //    sized for the largest ordinary particle (2 r_max + skin);
-//  - `large`: one row per large particle (the projectile, or any disk much
-//    larger than the median), filled by scanning only the grid cells under its
-//    own footprint; large–large pairs are checked directly (there are few).
+//  - `large`: one row per projectile, filled by scanning only the grid cells
+//    under its own footprint; its pairs with other large particles are checked
+//    directly (there are few). Only these pairs take the projectile's law.
+// A large grain (a disk much larger than the median that is not a
+// projectile) is not binned either and is found the same way, but its pairs
+// are grain pairs, in `grains`, under the grain law: the law of a pair
+// follows the kinds of its particles, never their size.
 // Pairs of two immobile particles are never listed. Pairs of two particles
 // that are each immobile or frozen (the active region, active_region.hpp) go
 // to a third list, `dormant`: their force is constant while both stay put,
@@ -94,6 +98,8 @@ class NeighbourList {
   void bin(const Particles& p, const Box& box);
   void build_grain_rows(const Particles& p, const Box& box, const std::uint8_t* frozen);
   void build_large_rows(const Particles& p, const Box& box);
+  // The grains near large particle L, from the cells under its footprint.
+  void scan_footprint(const Particles& p, const Box& box, std::uint32_t L, std::vector<std::uint32_t>& out) const;
   void restore_springs(const Particles& p, PairList& list,
                        const std::vector<SpringMemory>& memory) const;
   std::vector<int> neighbour_columns(int cx, const Box& box) const;
