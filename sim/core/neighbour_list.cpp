@@ -17,9 +17,20 @@ double squared_gap_limit(const Particles& p, std::uint32_t i, std::uint32_t j, d
   return reach * reach;
 }
 
+// Large–large pairs of L (large[a]) with the large particles that `take`
+// accepts (by their position b in `large` and index M).
 template <class Take>
 void large_pairs_after(const Particles& p, const Box& box, const std::vector<std::uint32_t>& large,
-                       std::size_t a, double skin, Take&& take, std::vector<std::uint32_t>& out);
+                       std::size_t a, double skin, Take&& take, std::vector<std::uint32_t>& out) {
+  const std::uint32_t L = large[a];
+  for (std::size_t b = 0; b < large.size(); ++b) {
+    const std::uint32_t M = large[b];
+    if (M == L || !take(b, M) || both_immobile(p, L, M)) continue;
+    const double dx = box.wrap_dx(p.x[L] - p.x[M]);
+    const double dy = p.y[L] - p.y[M];
+    if (dx * dx + dy * dy < squared_gap_limit(p, L, M, skin)) out.push_back(M);
+  }
+}
 
 // Partners within a row are kept sorted; rows are short, so insertion sort.
 void sort_row(std::vector<std::uint32_t>& v, std::size_t begin) {
@@ -249,22 +260,6 @@ void NeighbourList::scan_footprint(const Particles& p, const Box& box, std::uint
   }
 }
 
-namespace {
-// Large–large pairs of L (large[a]) with the large particles that `take`
-// accepts (by their position b in `large` and index M).
-template <class Take>
-void large_pairs_after(const Particles& p, const Box& box, const std::vector<std::uint32_t>& large,
-                       std::size_t a, double skin, Take&& take, std::vector<std::uint32_t>& out) {
-  const std::uint32_t L = large[a];
-  for (std::size_t b = 0; b < large.size(); ++b) {
-    const std::uint32_t M = large[b];
-    if (M == L || !take(b, M) || both_immobile(p, L, M)) continue;
-    const double dx = box.wrap_dx(p.x[L] - p.x[M]);
-    const double dy = p.y[L] - p.y[M];
-    if (dx * dx + dy * dy < squared_gap_limit(p, L, M, skin)) out.push_back(M);
-  }
-}
-}  // namespace
 
 // The projectiles' rows: everything near a projectile, each projectile pair
 // once (in the earlier projectile's row). Only these pairs take the
