@@ -20,7 +20,7 @@ double squared_gap_limit(const Particles& p, std::uint32_t i, std::uint32_t j, d
 // Large–large pairs of L (large[a]) with the large particles that `take`
 // accepts (by their position b in `large` and index M).
 template <class Take>
-void large_pairs_after(const Particles& p, const Box& box, const std::vector<std::uint32_t>& large,
+void large_pairs_of(const Particles& p, const Box& box, const std::vector<std::uint32_t>& large,
                        std::size_t a, double skin, Take&& take, std::vector<std::uint32_t>& out) {
   const std::uint32_t L = large[a];
   for (std::size_t b = 0; b < large.size(); ++b) {
@@ -203,7 +203,7 @@ void NeighbourList::build_grain_rows(const Particles& p, const Box& box, const s
       scan_footprint(p, box, i, near);
       const auto a = static_cast<std::size_t>(
           std::lower_bound(large_index_.begin(), large_index_.end(), i) - large_index_.begin());
-      large_pairs_after(p, box, large_index_, a, skin_,
+      large_pairs_of(p, box, large_index_, a, skin_,
                         [&](std::size_t b, std::uint32_t M) { return p.kind[M] != Kind::Projectile && b > a; }, near);
       std::sort(near.begin(), near.end());
       const bool i_still = frozen && still(i);
@@ -273,7 +273,7 @@ void NeighbourList::build_large_rows(const Particles& p, const Box& box) {
     const std::size_t begin = list.partner.size();
     list.row_particle.push_back(L);
     scan_footprint(p, box, L, list.partner);
-    large_pairs_after(p, box, large_index_, a, skin_,
+    large_pairs_of(p, box, large_index_, a, skin_,
                       [&](std::size_t b, std::uint32_t M) { return p.kind[M] != Kind::Projectile || b > a; },
                       list.partner);
     std::sort(list.partner.begin() + static_cast<std::ptrdiff_t>(begin), list.partner.end());
