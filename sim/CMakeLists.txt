@@ -5,6 +5,7 @@ add_library(crater_sim
   core/neighbour_list.cpp
   core/energy_ledger.cpp
   core/world.cpp
+  core/health_check.cpp
   core/world_active_region.cpp
   io/atomic_file.cpp
   io/bed_file.cpp

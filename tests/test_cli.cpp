@@ -123,6 +123,29 @@ TEST(Cli, InterruptLeavesNoPartialOutputs) {
     EXPECT_NE(e.path().extension(), ".part") << e.path();
 }
 
+// A run that breaks a health limit (here an overlap limit far below what a
+// pour reaches) stops with exit 1, says why, and leaves the diagnostic and no
+// result: no summary, no bed, nothing half written, nothing cached.
+TEST(Cli, HealthFailureStopsTheRunWithADiagnosticAndNoResult) {
+  const fs::path out = scratch("health"), cache = scratch("cache_health");
+  const Result r = run_crater("run recipes/small_bed.toml --out " + out.string() +
+                                  " --set bed.n_grains=300 --set bed.width=15 --set health.max_overlap=0.001",
+                              "CRATER_CACHE=" + cache.string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "health check failed at step")) << r.output;
+  EXPECT_TRUE(contains(r.output, "past health.max_overlap = 0.001")) << r.output;
+  std::stringstream report;
+  report << std::ifstream(out / "health_failure.txt").rdbuf();
+  for (const char* part : {"step: ", "time: ", "fault: overlap", "particle grain ", "position (", "velocity (",
+                           "(in contact)"})
+    EXPECT_TRUE(contains(report.str(), part)) << part << "\n" << report.str();
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  EXPECT_FALSE(fs::exists(out / "bed.bed"));
+  EXPECT_FALSE(fs::exists(cache / "beds")) << "a failed preparation is not cached";
+  for (const auto& e : fs::recursive_directory_iterator(out))
+    EXPECT_NE(e.path().extension(), ".part") << e.path();
+}
+
 TEST(Cli, ListShowsEveryRecipeWithItsDescription) {
   const Result r = run_crater("list");
   EXPECT_EQ(r.code, 0);

@@ -439,7 +439,7 @@ Drop drop_world(double diameter, double v0, double ball_mu, bool friction) {
   spec.diameter = diameter;
   spec.v0 = v0;
   const BallPlacement ball = place_ball(d.world, spec);
-  d.surface = ball.surface;
+  d.surface = ball.release_level();
   add_ball(d.world, ball);
   return d;
 }

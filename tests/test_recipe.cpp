@@ -58,8 +58,8 @@ auto bed_fields(Bed& b) {
 }
 template <class Protocol>
 auto protocol_fields(Protocol& p) {
-  auto& [f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, f13, f14, f15, f16] = p;
-  return std::tie(f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, f13, f14, f15, f16);
+  auto& [f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, f13, f14, f15, f16, health] = p;
+  return std::tie(f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, f13, f14, f15, f16, health);
 }
 template <class Law>
 auto law_fields(Law& l) {
@@ -68,8 +68,13 @@ auto law_fields(Law& l) {
 }
 template <class Control>
 auto control_fields(Control& c) {
-  auto& [f0, f1, f2, f3, f4, f5, f6] = c;
-  return std::tie(f0, f1, f2, f3, f4, f5, f6);
+  auto& [f0, f1, f2, f3, f4, f5, f6, health] = c;
+  return std::tie(f0, f1, f2, f3, f4, f5, f6, health);
+}
+template <class Health>
+auto health_fields(Health& h) {
+  auto& [f0, f1, f2] = h;
+  return std::tie(f0, f1, f2);
 }
 template <class Fx>
 auto effects_fields(Fx& e) {
@@ -90,6 +95,7 @@ void expect_same_settings(const Recipe& a, const Recipe& b) {
   EXPECT_EQ(a.progress_interval, b.progress_interval);
   EXPECT_EQ(a.output_energy, b.output_energy);
   EXPECT_TRUE(control_fields(a.run) == control_fields(b.run));
+  EXPECT_TRUE(health_fields(a.health) == health_fields(b.health));
   EXPECT_EQ(a.dt_auto, b.dt_auto);
   EXPECT_EQ(a.dt_fraction, b.dt_fraction);
 }
@@ -164,6 +170,9 @@ TEST(Recipe, ResolvedTomlRoundTrips) {
   // would be ignored); keep the dashpots on.
   original.effects.normal_damping = original.effects.tangential_damping = true;
   bump(original.progress_interval);
+  bump_all(health_fields(original.health));
+  original.health.max_overlap = 0.45;  // within (0, 1]
+  original.run.health = original.preparation.health = original.health;  // as the loader copies it
 
   const std::string text = recipe::resolved_toml(original);
   const std::string path = temp_path("recipe_round_trip.toml");

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sim/io/atomic_file.hpp"
+#include "sim/core/health_check.hpp"
 #include "sim/io/bed_file.hpp"
 #include "sim/io/lammps_data.hpp"
 #include "workbench/cli/bed_runner.hpp"
@@ -82,6 +83,7 @@ int run(const std::string& path, const RunOptions& o) {
   cli::install_interrupt_handler();
   std::fprintf(stderr, "run: %s -> %s\n", path.c_str(), run_dir.c_str());
   bool interrupted = false;
+  try {
   switch (r.kind) {
     case recipe::RecipeKind::Impact:
       interrupted = cli::run_impact_recipe(r, run_dir, cache_dir()).interrupted;
@@ -95,6 +97,15 @@ int run(const std::string& path, const RunOptions& o) {
     case recipe::RecipeKind::Crosscheck:
       interrupted = cli::run_crosscheck_recipe(r, run_dir, cache_dir()).interrupted;
       break;
+  }
+  } catch (const sim::HealthError& e) {
+    // The run went wrong: no result is written, only what happened.
+    const fs::path report = run_dir / "health_failure.txt";
+    fs::create_directories(run_dir);
+    sim::write_file_atomic(report, e.report);
+    std::fprintf(stderr, "run: %s\nrun: stopped; the particle, its neighbours and contacts are in %s\n", e.what(),
+                 report.c_str());
+    return kRunFailure;
   }
   if (interrupted) {
     std::fprintf(stderr,

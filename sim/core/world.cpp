@@ -5,7 +5,9 @@
 #include <utility>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
+#include <string>
 
 #include "sim/core/contact_kernel.hpp"
 
@@ -348,6 +350,15 @@ void World::step() {
   time_ += config_.dt;
   ++steps_;
   if (config_.effects.freeze_at_rest) update_active_region();
+  if (config_.health.every > 0 && steps_ % config_.health.every == 0) check_health();
+}
+
+void World::check_health() const {
+  const std::optional<HealthProblem> problem = find_health_problem(p_, neighbours_, config_.box, config_.health);
+  if (!problem) return;
+  throw HealthError(*problem, health_report(*problem, p_, neighbours_, config_.box, steps_, time_),
+                    "health check failed at step " + std::to_string(steps_) + " (t = " + std::to_string(time_) +
+                        "): " + problem->what);
 }
 
 void World::run(std::uint64_t n) {

@@ -12,6 +12,7 @@
 #include "sim/core/contact_law.hpp"
 #include "sim/core/effects.hpp"
 #include "sim/core/energy_ledger.hpp"
+#include "sim/core/health_check.hpp"
 #include "sim/core/neighbour_list.hpp"
 #include "sim/core/particles.hpp"
 
@@ -38,6 +39,8 @@ struct WorldConfig {
   // Background viscous drag rate c [sqrt(g/d_g)]: v ← v·exp(−c dt) each step.
   // For bed preparation only; 0 (off) in every physical run.
   double viscous_damping = 0.0;
+  // Checks every health.every steps (health_check.hpp); a failure throws HealthError.
+  HealthLimits health;
 };
 
 class World {
@@ -61,6 +64,7 @@ class World {
 
   // Advances by one step (or n). The first step after a change of particles
   // or parameters validates the time step and builds the neighbour lists.
+  // Every config().health.every steps the state is checked (check_health).
   void step();
   void run(std::uint64_t n);
   // Validates and evaluates the forces of the current state without stepping
@@ -79,6 +83,10 @@ class World {
   void set_effects(const Effects& e);
   void set_gravity(double g);
   void set_viscous_damping(double rate) { config_.viscous_damping = rate; }
+  void set_health(const HealthLimits& limits) { config_.health = limits; }
+  // Throws HealthError (its report names the step, the particle, its
+  // neighbours and contacts) if the state breaks config().health's limits.
+  void check_health() const;
   // The force kernel the effects selected, by what it computes:
   // "friction+normal_damping+ledger", "frictionless+undamped", ...
   std::string kernel_name() const;

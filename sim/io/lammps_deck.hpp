@@ -34,7 +34,7 @@ namespace crater::sim {
 struct LammpsDeckOptions {
   std::uint64_t steps = 10000;      // the run's default length (-var steps N overrides)
   double sample_interval = 0.01;    // time between rows of the track file
-  double surface = 0.0;             // the unperturbed surface: the track's s = surface − (y_b − R)
+  double surface = 0.0;             // the reference of s = surface − (y_b − R): the ball's lowest point at release
   std::string source;               // what the scene came from, for the deck's header
 };
 

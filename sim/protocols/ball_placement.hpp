@@ -23,7 +23,13 @@ struct BallPlacement {
   double density = 0.0;        // areal density ρ_b [m_g/d_g²]
   double v0 = 0.0;             // downward speed [sqrt(g d_g)]
   double bed_density = 0.0;    // ρ_g [m_g/d_g²]
-  double surface = 0.0;        // unperturbed free surface, away from the ball: s = surface − (y − R) [d_g]
+  double surface = 0.0;        // unperturbed mean free surface, away from the ball (the crater's rims rise from it) [d_g]
+  // The one reference of s(t), d, H and E0: the ball's lowest point at
+  // release, where it touches the bed's local surface. s = release_level() −
+  // (y − R), so H = d + v0²/2g is exactly the ball's drop and E0 = m_b g H
+  // the energy the ledger sees released. (The mean surface lies a fraction
+  // of a grain lower: 0.23 d_g on the paper's bed.)
+  double release_level() const { return y - radius; }
 };
 
 // Height of the centre of a disk of radius R at horizontal position x that

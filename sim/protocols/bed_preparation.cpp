@@ -263,6 +263,7 @@ PreparedBed prepare_bed(const BedSpec& bed, const PreparationProtocol& prot,
   // taps), and its end is judged by the kinetic energy of every grain.
   cfg.effects.freeze_at_rest = false;
   cfg.dt = prot.dt;
+  cfg.health = prot.health;
   PreparedBed out{World(cfg), {}, {}, false};
   World& w = out.world;
   std::mt19937_64 rng(bed.seed);

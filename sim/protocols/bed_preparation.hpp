@@ -52,6 +52,7 @@ struct PreparationProtocol {
   double relax_drag_time = 3.0;  // [sqrt(d_g/g)]
   double ke_threshold = 1.0e-6;  // stop when kinetic energy per grain falls below [m_g g d_g]
   double max_relax_time = 20.0;  // give up (and say so) after [sqrt(d_g/g)]
+  HealthLimits health;           // checks during the preparation (health_check.hpp)
 };
 
 // How the compaction went against preparation.target_packing.

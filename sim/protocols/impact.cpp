@@ -168,6 +168,7 @@ WorldConfig impact_world_config(const Box& box, const Material& material, const 
   cfg.effects = effects;
   cfg.dt = control.dt;
   cfg.skin = control.skin;
+  cfg.health = control.health;
   return cfg;
 }
 
@@ -194,7 +195,8 @@ ImpactResult run_impact(World& w, const ImpactSpec& spec, const ImpactControl& c
   const BallPlacement ball = place_ball(w, spec);
   r.bed_density = ball.bed_density;
   r.surface0 = ball.surface;
-  const double R = ball.radius, x_ball = ball.x, y0 = ball.y;
+  r.release_level = ball.release_level();
+  const double R = ball.radius, x_ball = ball.x;
   const SurfaceProfile before = surface_profile(w.particles(), box);  // for the crater's rims
   const std::uint32_t ball_id = add_ball(w, ball);
   r.ball_mass = w.particles().mass[w.index_of(ball_id)];
@@ -212,7 +214,7 @@ ImpactResult run_impact(World& w, const ImpactSpec& spec, const ImpactControl& c
   auto record = [&] {
     const Particles& p = w.particles();
     const auto b = w.index_of(ball_id);
-    const double s = r.surface0 - (p.y[b] - R);
+    const double s = r.release_level - (p.y[b] - R);
     const double t = w.time() - t_release;
     r.track.push_back({t, s, -p.vy[b], -p.fy[b] / p.mass[b]});
     r.energy.push_back(energy_sample(t, w.energy(), elastic0, r.energy_ledger));
@@ -248,9 +250,9 @@ ImpactResult run_impact(World& w, const ImpactSpec& spec, const ImpactControl& c
   const double y_end = ball_y.back();
   r.duration = w.time() - t_release;
   r.steps = w.steps() - steps_release;
-  r.depth = r.surface0 - (y_end - R);
+  r.depth = r.release_level - (y_end - R);  // the ball's drop from release
   r.H = r.depth + spec.v0 * spec.v0 / (2.0 * g);
-  r.E0 = 0.5 * r.ball_mass * spec.v0 * spec.v0 + r.ball_mass * g * (y0 - y_end);
+  r.E0 = r.ball_mass * g * r.H;
   for (std::size_t k = 0; k < r.energy.size(); ++k)
     r.energy[k].ball_potential = r.ball_mass * g * (ball_y[k] - y_end);
 

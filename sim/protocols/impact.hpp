@@ -29,6 +29,7 @@ struct ImpactControl {
   double max_time = 60.0;       // give up (and say so) after [sqrt(d_g/g)]
   double sample_interval = 0.01;  // time between rows of track.csv / energy.csv
   double skin = WorldConfig{}.skin;  // Verlet neighbour skin of the impact's world [d_g]
+  HealthLimits health;               // checks during the run (health_check.hpp)
 };
 
 struct TrackSample {
@@ -64,11 +65,12 @@ struct CraterShape {
 struct ImpactResult {
   bool interrupted = false;
   bool at_rest = false;           // false: stopped at max_time
-  double surface0 = 0.0;          // unperturbed free surface, away from the ball [d_g]
+  double surface0 = 0.0;          // unperturbed mean free surface, away from the ball [d_g]
+  double release_level = 0.0;     // the ball's lowest point at release: the reference of s, d, H (BallPlacement) [d_g]
   double ball_mass = 0.0, bed_density = 0.0;  // m_b [m_g], ρ_g [m_g/d_g²]
-  double depth = 0.0;             // d: surface0 − lowest point of the ball at rest [d_g]
-  double H = 0.0;                 // d + v0²/2g [d_g]
-  double E0 = 0.0;                // ½ m_b v0² + m_b g (y_b(0) − y_b(end)) [m_g g d_g]
+  double depth = 0.0;             // d: release_level − lowest point of the ball at rest [d_g]
+  double H = 0.0;                 // d + v0²/2g: the ball's whole drop [d_g]
+  double E0 = 0.0;                // m_b g H = ½ m_b v0² + m_b g (y_b(0) − y_b(end)) [m_g g d_g]
   double stopping_time = 0.0;     // first time ṡ returns to zero after the ball moved
   double peak_deceleration = 0.0; // max of −s̈ before stopping [g]
   double penetration_deceleration = 0.0;  // slope of a line fitted to ṡ(t) over 20–80% of the stop
@@ -97,7 +99,7 @@ using SampleHook = std::function<void(const World& world, double t)>;
 // The configuration of the world an impact runs in, decided here and only
 // here: the bed's box, the impact's material and effects (the energy ledger
 // among them: on when energy.csv and the shares are wanted; E0, the depth and
-// the track need no ledger), control.dt and control.skin.
+// the track need no ledger), control.dt, control.skin and control.health.
 WorldConfig impact_world_config(const Box& box, const Material& material, const Effects& effects,
                                 const ImpactControl& control);
 

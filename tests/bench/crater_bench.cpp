@@ -76,8 +76,23 @@ void DenseBedFrozen(benchmark::State& state, double ball) {
   run_steps(state, world);
 }
 
+// What the health checks cost (sim/core/health_check.hpp): the same bed with
+// a check every `every` steps (0: off; 100 is the default every other
+// benchmark here runs with). Run the captures in one sitting and compare.
+void DenseBedHealth(benchmark::State& state, std::uint64_t every) {
+  crater::sim::World world = bed(static_cast<int>(state.range(0)), 0.0).world;
+  crater::sim::HealthLimits limits = world.config().health;
+  limits.every = every;
+  world.set_health(limits);
+  run_steps(state, world);
+}
+
 }  // namespace
 
+BENCHMARK_CAPTURE(DenseBedHealth, off, 0)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK_CAPTURE(DenseBedHealth, every_100, 100)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK_CAPTURE(DenseBedHealth, every_10, 10)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK_CAPTURE(DenseBedHealth, every_step, 1)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK_CAPTURE(DenseBedFrozen, bed, 0.0)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(DenseBedFrozen, with_ball, 50.0)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(DenseBed)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(3.0);

@@ -89,6 +89,9 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
       .add("depth", res.depth)
       .add("H", res.H)
       .add("E0", res.E0)
+      // d, H, s(t) and E0 = m_b g H share one reference (sim::BallPlacement::release_level).
+      .add("depth_reference", "the ball's lowest point at release (the local surface it touches)")
+      .add("release_level", res.release_level)
       .add("stopping_time", res.stopping_time)
       .add("peak_deceleration", res.peak_deceleration)
       .add("penetration_deceleration", res.penetration_deceleration)

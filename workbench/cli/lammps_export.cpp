@@ -83,7 +83,7 @@ sim::LammpsScene impact_scene(const sim::World& bed_world, const recipe::Recipe&
   sim::LammpsDeckOptions o;
   o.steps = steps_for(r.run.max_time, r.run.dt);
   o.sample_interval = r.run.sample_interval;
-  o.surface = ball.surface;
+  o.surface = ball.release_level();  // s, as crater's track.csv measures it
   o.source = source;
   sim::LammpsScene scene = sim::lammps_scene(w, o);
   scene.notes.push_back(fmt::format(

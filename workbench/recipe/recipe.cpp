@@ -476,6 +476,9 @@ Recipe load_recipe(const std::string& path, const std::vector<std::string>& over
     resolve_time_step(recipe);
   }
   derive_effects(collected, recipe);
+  // [health] is one table for every kind; the sim reads it where it runs.
+  recipe.run.health = recipe.health;
+  recipe.preparation.health = recipe.health;
   check_damping_without_effect(collected, recipe, diag);
   check_structure(collected, recipe, diag);
   check_bed_source(collected, recipe, diag);

@@ -99,6 +99,8 @@ struct Recipe {
   // (friction from the μ the scene uses, the dampings from γ_n and γ_t, the
   // ledger from output.energy); one it sets wins.
   sim::Effects effects;
+  // [health]: checks during the run; the loader copies it into run and preparation.
+  sim::HealthLimits health;
   double progress_interval = 5.0;  // wall-clock seconds between progress lines in a log
   // output.energy (impact, crosscheck): energy.csv, the Fig. 2 chart and the
   // energy shares; the ledger runs for them.

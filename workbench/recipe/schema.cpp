@@ -341,6 +341,28 @@ std::vector<KeySpec> effects_keys() {
   };
 }
 
+// Health checks during a run (sim/core/health_check.hpp): bed, impact and
+// cross-check recipes alike, copied into run and preparation by the loader.
+std::vector<KeySpec> health_keys() {
+  using H = sim::HealthLimits;
+  return {
+      key<&Recipe::health, &H::every>("health.every",
+                                      "steps between health checks (non-finite values, the deepest overlap, "
+                                      "particles out of the domain); 0: never")
+          .unit("steps")
+          .range(non_negative()),
+      key<&Recipe::health, &H::max_overlap>("health.max_overlap",
+                                            "stop the run when two particles overlap by more than this fraction of "
+                                            "the smaller one's diameter")
+          .range({Bound{0.0, false}, Bound{1.0, true}}),
+      key<&Recipe::health, &H::ceiling>("health.ceiling",
+                                        "stop the run when a free particle is higher than this above the floor "
+                                        "(below the floor always stops it)")
+          .unit(kLength)
+          .range(positive()),
+  };
+}
+
 std::vector<KeySpec> output_keys() {
   return {
       key<&Recipe::progress_interval>("output.progress_interval",
@@ -496,7 +518,8 @@ std::vector<KeySpec> lammps_keys() {
 std::vector<KeySpec> build_schema() {
   std::vector<KeySpec> all;
   for (auto part : {top_level_keys(), bed_keys(), impact_keys(), material_keys(), preparation_keys(),
-                    run_keys(), frames_keys(), model_keys(), lammps_keys(), effects_keys(), output_keys()})
+                    run_keys(), frames_keys(), model_keys(), lammps_keys(), effects_keys(), health_keys(),
+                    output_keys()})
     all.insert(all.end(), std::make_move_iterator(part.begin()), std::make_move_iterator(part.end()));
   return all;
 }
@@ -783,6 +806,7 @@ const std::vector<SectionSpec>& sections() {
       {"model", {Poncelet}, false},
       {"lammps", {Crosscheck}, false},
       {"effects", {Bed, Impact, Crosscheck}, false},
+      {"health", {Bed, Impact, Crosscheck}, false},
       {"output", {Bed, Impact, Poncelet, Crosscheck}, false},
   };
   return all;

@@ -1,0 +1,161 @@
+#include "sim/core/health_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+#include <string>
+
+namespace crater::sim {
+
+namespace {
+
+const char* kind_name(Kind k) {
+  switch (k) {
+    case Kind::Grain: return "grain";
+    case Kind::Fixed: return "floor grain";
+    case Kind::Projectile: return "ball";
+    case Kind::Wall: return "wall grain";
+  }
+  return "particle";
+}
+
+// Messages are assembled in a stream: GCC 12 warns (-Wrestrict, a known
+// false positive) on long chains of std::string operator+.
+struct Text {
+  std::ostringstream out;
+  Text() { out << std::setprecision(9); }
+  template <class T>
+  Text& operator<<(const T& x) {
+    out << x;
+    return *this;
+  }
+  std::string str() const { return out.str(); }
+};
+
+struct Who {
+  const Particles& p;
+  std::uint32_t i;
+};
+std::ostream& operator<<(std::ostream& o, const Who& w) {
+  return o << kind_name(w.p.kind[w.i]) << ' ' << w.i << " (id " << w.p.id[w.i] << ')';
+}
+
+struct Vec {
+  double a, b;
+};
+std::ostream& operator<<(std::ostream& o, const Vec& v) { return o << '(' << v.a << ", " << v.b << ')'; }
+
+bool finite_state(const Particles& p, std::size_t i) {
+  return std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.vx[i]) && std::isfinite(p.vy[i]) &&
+         std::isfinite(p.omega[i]) && std::isfinite(p.fx[i]) && std::isfinite(p.fy[i]) &&
+         std::isfinite(p.torque[i]);
+}
+
+// Every listed pair, including the dormant one (two frozen or immobile
+// particles keep their springs there).
+template <class F>
+void for_each_listed_pair(const NeighbourList& lists, F&& f) {
+  for (const PairList* list : {&lists.grains(), &lists.large(), &lists.dormant()})
+    for (std::size_t r = 0; r < list->rows(); ++r)
+      for (auto k = list->row_start[r]; k < list->row_start[r + 1]; ++k)
+        f(list->row_particle[r], list->partner[k], list->history.empty() ? 0.0 : list->history[k]);
+}
+
+}  // namespace
+
+const char* to_string(HealthFault fault) {
+  switch (fault) {
+    case HealthFault::NonFinite: return "non_finite";
+    case HealthFault::Overlap: return "overlap";
+    case HealthFault::BelowFloor: return "below_floor";
+    case HealthFault::AboveCeiling: return "above_ceiling";
+  }
+  return "unknown";
+}
+
+std::optional<HealthProblem> find_health_problem(const Particles& p, const NeighbourList& lists, const Box& box,
+                                                 const HealthLimits& limits) {
+  double floor = INFINITY;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!finite_state(p, i)) {
+      const auto u = static_cast<std::uint32_t>(i);
+      return HealthProblem{HealthFault::NonFinite, u, kNoParticle, 0.0,
+                           (Text() << Who{p, u} << " has a non-finite state: position " << Vec{p.x[i], p.y[i]}
+                                   << ", velocity " << Vec{p.vx[i], p.vy[i]} << ", spin " << p.omega[i] << ", force "
+                                   << Vec{p.fx[i], p.fy[i]}
+                                   << ". The step went unstable: lower run.dt (or preparation.dt) or stiffen the "
+                                      "contact (material.kn)")
+                               .str()};
+    }
+    if (p.kind[i] == Kind::Fixed) floor = std::min(floor, p.y[i]);
+  }
+  if (std::isfinite(floor)) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (is_immobile(p.kind[i])) continue;
+      const double height = p.y[i] - floor;
+      if (height >= 0.0 && height <= limits.ceiling) continue;
+      const auto u = static_cast<std::uint32_t>(i);
+      if (height < 0.0)
+        return HealthProblem{HealthFault::BelowFloor, u, kNoParticle, height,
+                             (Text() << Who{p, u} << " at " << Vec{p.x[i], p.y[i]}
+                                     << " has passed through the floor (its centre is " << -height
+                                     << " d_g below the floor grains' centres): a contact too soft for the load "
+                                        "(material.kn) or a step too large (run.dt)")
+                                 .str()};
+      return HealthProblem{HealthFault::AboveCeiling, u, kNoParticle, height,
+                           (Text() << Who{p, u} << " at " << Vec{p.x[i], p.y[i]} << " is " << height
+                                   << " d_g above the floor, past health.ceiling = " << limits.ceiling
+                                   << ": the run has blown up (or raise health.ceiling if such a splash is real)")
+                               .str()};
+    }
+  }
+  // The deepest overlap relative to the smaller diameter of its pair.
+  HealthProblem deepest{HealthFault::Overlap, kNoParticle, kNoParticle, 0.0, {}};
+  for_each_listed_pair(lists, [&](std::uint32_t i, std::uint32_t j, double) {
+    const double dx = box.wrap_dx(p.x[i] - p.x[j]), dy = p.y[i] - p.y[j];
+    const double contact = p.radius[i] + p.radius[j];
+    if (dx * dx + dy * dy >= contact * contact) return;
+    const double fraction = (contact - std::sqrt(dx * dx + dy * dy)) / (2.0 * std::min(p.radius[i], p.radius[j]));
+    if (fraction > deepest.value) deepest.index = i, deepest.other = j, deepest.value = fraction;
+  });
+  if (deepest.value <= limits.max_overlap) return std::nullopt;
+  deepest.what = (Text() << Who{p, deepest.index} << " and " << Who{p, deepest.other} << " overlap by "
+                          << deepest.value << " of the smaller diameter, past health.max_overlap = "
+                          << limits.max_overlap
+                          << ": the contact is too soft for the speeds of the run (raise material.kn) or the step "
+                             "too large (lower run.dt)")
+                     .str();
+  return deepest;
+}
+
+std::string health_report(const HealthProblem& problem, const Particles& p, const NeighbourList& lists,
+                          const Box& box, std::uint64_t step, double time) {
+  Text s;
+  s << "crater health check failed\nstep: " << step << "\ntime: " << time << "\nfault: " << to_string(problem.fault)
+    << "\nwhat: " << problem.what << "\n";
+  for (std::uint32_t i : {problem.index, problem.other}) {
+    if (i == kNoParticle || i >= p.size()) continue;
+    s << "\nparticle " << Who{p, i} << "\n  radius " << p.radius[i] << ", mass " << p.mass[i] << "\n  position "
+      << Vec{p.x[i], p.y[i]} << ", initial x " << p.x_initial[i] << "\n  velocity " << Vec{p.vx[i], p.vy[i]}
+      << ", spin " << p.omega[i] << "\n  force " << Vec{p.fx[i], p.fy[i]} << ", torque " << p.torque[i]
+      << "\n  neighbours (listed pairs): partner, position, distance, overlap, tangential spring xi\n";
+    for_each_listed_pair(lists, [&](std::uint32_t a, std::uint32_t b, double xi) {
+      if (a != i && b != i) return;
+      const std::uint32_t j = a == i ? b : a;
+      const double dx = box.wrap_dx(p.x[j] - p.x[i]), dy = p.y[j] - p.y[i];
+      const double distance = std::sqrt(dx * dx + dy * dy);
+      const double overlap = p.radius[i] + p.radius[j] - distance;
+      s << "    " << Who{p, j} << ", " << Vec{p.x[j], p.y[j]} << ", " << distance << ", ";
+      if (overlap > 0.0)
+        s << overlap << " (in contact)";
+      else
+        s << "-";
+      s << ", " << xi << "\n";
+    });
+  }
+  return s.str();
+}
+
+}  // namespace crater::sim
