@@ -53,16 +53,6 @@ bool finite_state(const Particles& p, std::size_t i) {
          std::isfinite(p.torque[i]);
 }
 
-// Every listed pair, including the dormant one (two frozen or immobile
-// particles keep their springs there).
-template <class F>
-void for_each_listed_pair(const NeighbourList& lists, F&& f) {
-  for (const PairList* list : {&lists.grains(), &lists.large(), &lists.dormant()})
-    for (std::size_t r = 0; r < list->rows(); ++r)
-      for (auto k = list->row_start[r]; k < list->row_start[r + 1]; ++k)
-        f(list->row_particle[r], list->partner[k], list->history.empty() ? 0.0 : list->history[k]);
-}
-
 }  // namespace
 
 const char* to_string(HealthFault fault) {
@@ -113,7 +103,7 @@ std::optional<HealthProblem> find_health_problem(const Particles& p, const Neigh
   }
   // The deepest overlap relative to the smaller diameter of its pair.
   HealthProblem deepest{HealthFault::Overlap, kNoParticle, kNoParticle, 0.0, {}};
-  for_each_listed_pair(lists, [&](std::uint32_t i, std::uint32_t j, double) {
+  lists.for_each_pair([&](std::uint32_t i, std::uint32_t j, double) {
     const double dx = box.wrap_dx(p.x[i] - p.x[j]), dy = p.y[i] - p.y[j];
     const double contact = p.radius[i] + p.radius[j];
     if (dx * dx + dy * dy >= contact * contact) return;
@@ -141,7 +131,7 @@ std::string health_report(const HealthProblem& problem, const Particles& p, cons
       << Vec{p.x[i], p.y[i]} << ", initial x " << p.x_initial[i] << "\n  velocity " << Vec{p.vx[i], p.vy[i]}
       << ", spin " << p.omega[i] << "\n  force " << Vec{p.fx[i], p.fy[i]} << ", torque " << p.torque[i]
       << "\n  neighbours (listed pairs): partner, position, distance, overlap, tangential spring xi\n";
-    for_each_listed_pair(lists, [&](std::uint32_t a, std::uint32_t b, double xi) {
+    lists.for_each_pair([&](std::uint32_t a, std::uint32_t b, double xi) {
       if (a != i && b != i) return;
       const std::uint32_t j = a == i ? b : a;
       const double dx = box.wrap_dx(p.x[j] - p.x[i]), dy = p.y[j] - p.y[i];

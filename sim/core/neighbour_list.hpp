@@ -74,6 +74,17 @@ class NeighbourList {
   PairList& dormant() { return dormant_; }
   const PairList& dormant() const { return dormant_; }
 
+  // Calls f(i, j, xi) for every listed pair of the three lists (i the row's
+  // particle, j its partner, xi their tangential spring), for inspection:
+  // the deepest overlap, health checks, a particle's contacts.
+  template <class F>
+  void for_each_pair(F&& f) const {
+    for (const PairList* list : {&grains_, &large_, &dormant_})
+      for (std::size_t r = 0; r < list->rows(); ++r)
+        for (auto k = list->row_start[r]; k < list->row_start[r + 1]; ++k)
+          f(list->row_particle[r], list->partner[k], list->history.empty() ? 0.0 : list->history[k]);
+  }
+
   // Positions at the last build; the integrator measures displacement against them.
   const std::vector<double>& x_at_build() const { return x_ref_; }
   const std::vector<double>& y_at_build() const { return y_ref_; }

@@ -64,18 +64,13 @@ PairOverlap max_pair_overlap(const World& w) {
   const Particles& p = w.particles();
   const Box& box = w.config().box;
   PairOverlap worst;
-  for (const PairList* list : {&w.neighbours().grains(), &w.neighbours().large()})
-    for (std::size_t r = 0; r < list->rows(); ++r) {
-      const std::uint32_t i = list->row_particle[r];
-      for (auto k = list->row_start[r]; k < list->row_start[r + 1]; ++k) {
-        const std::uint32_t j = list->partner[k];
-        const double dx = box.wrap_dx(p.x[i] - p.x[j]), dy = p.y[i] - p.y[j];
-        const double reach = p.radius[i] + p.radius[j] - worst.overlap;
-        if (reach <= 0.0 || dx * dx + dy * dy >= reach * reach) continue;  // not deeper than the worst so far
-        worst.overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy);
-        worst.cls = contact_class(p.kind[i], p.kind[j]);
-      }
-    }
+  w.neighbours().for_each_pair([&](std::uint32_t i, std::uint32_t j, double) {
+    const double dx = box.wrap_dx(p.x[i] - p.x[j]), dy = p.y[i] - p.y[j];
+    const double reach = p.radius[i] + p.radius[j] - worst.overlap;
+    if (reach <= 0.0 || dx * dx + dy * dy >= reach * reach) return;  // not deeper than the worst so far
+    worst.overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy);
+    worst.cls = contact_class(p.kind[i], p.kind[j]);
+  });
   return worst;
 }
 
