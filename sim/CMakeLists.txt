@@ -14,10 +14,12 @@ add_library(crater_sim
   io/lammps_deck.cpp
   protocols/bed_preparation.cpp
   protocols/surface.cpp
+  protocols/bed_structure.cpp
   protocols/ball_placement.cpp
   protocols/impact.cpp
   model/poncelet.cpp
 )
 target_include_directories(crater_sim PUBLIC ${PROJECT_SOURCE_DIR})  # every include is written from the root: "sim/core/world.hpp"
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-target_link_libraries(crater_sim PRIVATE crater_warnings Eigen3::Eigen)
+find_package(fmt REQUIRED)
+target_link_libraries(crater_sim PRIVATE crater_warnings Eigen3::Eigen fmt::fmt)
