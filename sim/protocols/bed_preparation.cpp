@@ -194,19 +194,25 @@ BedDiagnostics measure_bed(const World& world) {
   const int bins = std::max(1, static_cast<int>(std::ceil((d.surface_height - y_floor) / kBin)));
   std::vector<double> area(static_cast<std::size_t>(bins), 0.0);
   const double bulk_lo = y_floor + 10.0, bulk_hi = d.surface_height - 10.0;
-  double bulk_area = 0.0;
+  double bulk_area = 0.0, total_area = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::Grain) continue;
     const double a = std::numbers::pi * p.radius[i] * p.radius[i];
     const int b = static_cast<int>(std::floor((p.y[i] - y_floor) / kBin));
     if (b >= 0 && b < bins) area[static_cast<std::size_t>(b)] += a;
     if (p.y[i] >= bulk_lo && p.y[i] < bulk_hi) bulk_area += a;
+    total_area += a;
   }
   for (int b = 0; b < bins; ++b) {
     d.packing_height.push_back(y_floor + (b + 0.5) * kBin);
     d.packing_profile.push_back(area[static_cast<std::size_t>(b)] / (box.width * kBin));
   }
-  if (bulk_hi > bulk_lo) d.packing_bulk = bulk_area / (box.width * (bulk_hi - bulk_lo));
+  // A bed too thin for that slab has no bulk away from floor and surface: its
+  // packing is that of the whole bed, every grain over floor to surface.
+  if (bulk_hi > bulk_lo)
+    d.packing_bulk = bulk_area / (box.width * (bulk_hi - bulk_lo));
+  else if (d.surface_height > y_floor)
+    d.packing_bulk = total_area / (box.width * (d.surface_height - y_floor));
   // Contacts and overlaps from the neighbour lists (valid between steps).
   std::vector<int> contacts(p.size(), 0);
   const NeighbourList& nl = world.neighbours();

@@ -66,7 +66,9 @@ struct CompactionRecord {
 // What the preparation measured at the end.
 struct BedDiagnostics {
   int n_grains = 0;
-  double packing_bulk = 0.0;           // in the slab [floor + 10, surface − 10]
+  // In the slab [floor + 10, surface − 10]; a bed less than 20 deep has no
+  // such slab and gets the packing of all its grains between floor and surface.
+  double packing_bulk = 0.0;
   std::vector<double> packing_height;  // bin centres [d_g]
   std::vector<double> packing_profile; // packing fraction per bin
   double coordination = 0.0;           // mean contacts per free grain
