@@ -315,6 +315,7 @@ double World::kick_drift_over(const std::uint32_t* index, std::size_t count) {
     if (periodic) {
       xn = xn >= hi ? xn - width : xn;
       xn = xn < lo ? xn + width : xn;
+      xn = xn >= hi ? lo : xn;  // a hair left of lo: xn + width rounds to hi (as Box::wrap_x)
     }
     const double yn = y[i] + dt * vyn;
     vx[i] = vxn;
