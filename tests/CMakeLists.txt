@@ -32,6 +32,7 @@ add_dependencies(test_cli crater)
 target_compile_definitions(test_cli PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                             CRATER_EXE="$<TARGET_FILE:crater>")
 crater_test(test_impact)
+crater_test(test_hard_cases)
 crater_test(test_render)
 target_link_libraries(test_render PRIVATE crater_render)
 target_compile_definitions(test_render PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
