@@ -67,7 +67,9 @@ const char* to_string(HealthFault fault) {
 
 std::optional<HealthProblem> find_health_problem(const Particles& p, const NeighbourList& lists, const Box& box,
                                                  const HealthLimits& limits) {
-  double floor = INFINITY;
+  // The floor: the line of the fixed grains' centres (a free centre below it
+  // has tunnelled through them) and the lowest fixed top (heights count from it).
+  double floor_centre = INFINITY, floor_top = INFINITY;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!finite_state(p, i)) {
       const auto u = static_cast<std::uint32_t>(i);
@@ -79,18 +81,20 @@ std::optional<HealthProblem> find_health_problem(const Particles& p, const Neigh
                                       "contact (material.kn)")
                                .str()};
     }
-    if (p.kind[i] == Kind::Fixed) floor = std::min(floor, p.y[i]);
+    if (p.kind[i] != Kind::Fixed) continue;
+    floor_centre = std::min(floor_centre, p.y[i]);
+    floor_top = std::min(floor_top, p.y[i] + p.radius[i]);
   }
-  if (std::isfinite(floor)) {
+  if (std::isfinite(floor_top)) {
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (is_immobile(p.kind[i])) continue;
-      const double height = p.y[i] - floor;
-      if (height >= 0.0 && height <= limits.ceiling) continue;
+      const double height = p.y[i] - floor_top;
+      if (p.y[i] >= floor_centre && height <= limits.ceiling) continue;
       const auto u = static_cast<std::uint32_t>(i);
-      if (height < 0.0)
+      if (p.y[i] < floor_centre)
         return HealthProblem{HealthFault::BelowFloor, u, kNoParticle, height,
                              (Text() << Who{p, u} << " at " << Vec{p.x[i], p.y[i]}
-                                     << " has passed through the floor (its centre is " << -height
+                                     << " has passed through the floor (its centre is " << floor_centre - p.y[i]
                                      << " d_g below the floor grains' centres): a contact too soft for the load "
                                         "(material.kn) or a step too large (run.dt)")
                                  .str()};

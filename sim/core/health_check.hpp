@@ -33,8 +33,9 @@ struct HealthLimits {
   // a quarter of the smallest diameter (schema: check_impact_overlap); a
   // contact at 0.4 is well past anything a stable run reaches.
   double max_overlap = 0.4;
-  // Highest a free particle may be above the floor (the lowest fixed
-  // particle's centre) [d_g]. A grain splashed at v0 = 40 rises ~1600 d_g at
+  // Highest a free particle may be above the floor (the lowest top of a
+  // fixed particle) [d_g]. A free centre below the lowest fixed centre has
+  // tunnelled through the floor and always stops the run. A grain splashed at v0 = 40 rises ~1600 d_g at
   // most (v²/2g for twice the ball's speed); only a blown-up run goes higher.
   double ceiling = 1.0e4;
   bool operator==(const HealthLimits&) const = default;
