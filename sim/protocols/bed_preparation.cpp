@@ -14,22 +14,32 @@ namespace {
 constexpr int kObserveEvery = 500;  // steps between observer calls
 constexpr double kTargetCheck = 0.5;  // shear time between checks of the target packing [sqrt(d_g/g)]
 
-// Runs `duration` of simulated time, calling `each_step` before every step
-// and the observer every kObserveEvery steps. Returns false if interrupted.
+// What a phase reports to: the progress observer every kObserveEvery steps,
+// the sampler after every step.
+struct PhaseHooks {
+  const PreparationObserver& observer;
+  const PreparationSampler& sampler;
+  void end(const std::string& phase, const World& w) const {
+    if (sampler) sampler(phase, true, w);
+  }
+};
+
+// Runs `duration` of simulated time, calling `each_step` before every step.
+// Returns false if interrupted.
 template <class EachStep>
-bool run_phase(World& w, double duration, const std::string& phase,
-               const PreparationObserver& observer, EachStep&& each_step) {
+bool run_phase(World& w, double duration, const std::string& phase, const PhaseHooks& hooks,
+               EachStep&& each_step) {
   const auto steps = static_cast<std::uint64_t>(std::llround(duration / w.dt()));
   for (std::uint64_t s = 0; s < steps; ++s) {
     each_step();
     w.step();
-    if (observer && (s + 1) % kObserveEvery == 0 && !observer(phase, w)) return false;
+    if (hooks.sampler) hooks.sampler(phase, false, w);
+    if (hooks.observer && (s + 1) % kObserveEvery == 0 && !hooks.observer(phase, w)) return false;
   }
   return true;
 }
-bool run_phase(World& w, double duration, const std::string& phase,
-               const PreparationObserver& observer) {
-  return run_phase(w, duration, phase, observer, [] {});
+bool run_phase(World& w, double duration, const std::string& phase, const PhaseHooks& hooks) {
+  return run_phase(w, duration, phase, hooks, [] {});
 }
 
 double floor_top(const Particles& p) {
@@ -258,7 +268,8 @@ double planned_duration(const PreparationProtocol& prot) {
 
 PreparedBed prepare_bed(const BedSpec& bed, const PreparationProtocol& prot,
                         const Material& material, const Effects& effects,
-                        const PreparationObserver& observer) {
+                        const PreparationObserver& observer, const PreparationSampler& sampler) {
+  const PhaseHooks hooks{observer, sampler};
   WorldConfig cfg;
   cfg.box = Box{.periodic_x = true, .x_min = 0.0, .width = bed.width};
   cfg.material = material;
@@ -281,6 +292,7 @@ PreparedBed prepare_bed(const BedSpec& bed, const PreparationProtocol& prot,
   else
     insert_lattice(w, bed, y0, rng);
   w.sort_spatially();
+  hooks.end("insertion", w);
 
   auto interrupted = [&](bool ok) {
     out.interrupted = !ok;
@@ -290,7 +302,8 @@ PreparedBed prepare_bed(const BedSpec& bed, const PreparationProtocol& prot,
   Material pour_material = material;
   pour_material.grain.mu = prot.pour_mu;
   w.set_material(pour_material);
-  if (interrupted(run_phase(w, prot.pour_time, "pour", observer))) return out;
+  if (interrupted(run_phase(w, prot.pour_time, "pour", hooks))) return out;
+  hooks.end("pour", w);
   w.set_material(material);
 
   CompactionRecord& record = out.compaction;
@@ -309,25 +322,31 @@ PreparedBed prepare_bed(const BedSpec& bed, const PreparationProtocol& prot,
   if (compact) {
     RoughWall wall(w, bed, prot);
     const auto compaction = [&]() -> bool {  // false: interrupted; returns at the target
-      if (interrupted(run_phase(w, prot.press_time, "press", observer, [&] { wall.press(0.0); }))) return false;
+      if (interrupted(run_phase(w, prot.press_time, "press", hooks, [&] { wall.press(0.0); }))) return false;
+      hooks.end("press", w);
       if (at_target("press")) return true;
       for (double t = 0.0; t < prot.shear_time - 1e-9; t += kTargetCheck) {
         const double chunk = std::min(kTargetCheck, prot.shear_time - t);
-        if (interrupted(run_phase(w, chunk, "shear", observer, [&] { wall.press(prot.shear_velocity); })))
+        if (interrupted(run_phase(w, chunk, "shear", hooks, [&] { wall.press(prot.shear_velocity); })))
           return false;
-        if (at_target("shear")) return true;
+        if (at_target("shear")) {
+          hooks.end("shear", w);
+          return true;
+        }
       }
+      hooks.end("shear", w);
       // Each tap: lift by the amplitude in a quarter period, then the loaded
       // wall falls back and presses for the rest of the period.
       const double lift_time = 0.25 * prot.tap_period;
       for (int t = 0; t < prot.taps; ++t) {
         const std::string phase = "tap " + std::to_string(t + 1) + "/" + std::to_string(prot.taps);
-        if (interrupted(run_phase(w, lift_time, phase, observer,
+        if (interrupted(run_phase(w, lift_time, phase, hooks,
                                   [&] { wall.lift(prot.tap_amplitude / lift_time); })))
           return false;
-        if (interrupted(run_phase(w, prot.tap_period - lift_time, phase, observer,
+        if (interrupted(run_phase(w, prot.tap_period - lift_time, phase, hooks,
                                   [&] { wall.press(0.0); })))
           return false;
+        hooks.end(phase, w);
         if (at_target("tap " + std::to_string(t + 1))) return true;
       }
       if (!(prot.target_packing > 0.0)) record.at_stop = measure_bed(w).packing_bulk;
@@ -336,18 +355,21 @@ PreparedBed prepare_bed(const BedSpec& bed, const PreparationProtocol& prot,
     };
     if (!compaction()) return out;
     w.remove_kind(Kind::Wall);
+    hooks.end("wall removed", w);
   }
   record.reached = prot.target_packing > 0.0 && record.at_stop >= prot.target_packing;
 
   w.set_viscous_damping(prot.relax_drag);
-  if (interrupted(run_phase(w, prot.relax_drag_time, "relax (drag)", observer))) return out;
+  if (interrupted(run_phase(w, prot.relax_drag_time, "relax (drag)", hooks))) return out;
+  hooks.end("relax (drag)", w);
   w.set_viscous_damping(0.0);
   // Free relaxation until the kinetic energy per grain is below the threshold.
   const double chunk = 0.25;
   for (double t = 0.0; t < prot.max_relax_time; t += chunk) {
     if (kinetic_per_grain(w.particles()) < prot.ke_threshold) break;
-    if (interrupted(run_phase(w, chunk, "relax", observer))) return out;
+    if (interrupted(run_phase(w, chunk, "relax", hooks))) return out;
   }
+  hooks.end("relax", w);
   out.diagnostics = measure_bed(w);
   out.diagnostics.reached_rest = out.diagnostics.kinetic_per_grain < prot.ke_threshold;
   return out;

@@ -91,6 +91,15 @@ void add_fixed_row(World& world, double y, double diameter);
 // command line can draw a progress line or stop the run (return false).
 using PreparationObserver = std::function<bool(const std::string& phase, const World& world)>;
 
+// Called after every step of the preparation with its phase, and once more
+// with phase_end = true when a phase is over (the state it leaves), in
+// protocol order: "insertion" (before the first step), "pour", "press",
+// "shear", "tap k/n" for each tap, "wall removed" (the instant the rough wall
+// goes), "relax (drag)", "relax". Phases the protocol skips (no compaction,
+// or the target packing reached early) are not announced. For frames and
+// timelines of a preparation; it must not change the world.
+using PreparationSampler = std::function<void(const std::string& phase, bool phase_end, const World& world)>;
+
 struct PreparedBed {
   World world;
   BedDiagnostics diagnostics;
@@ -102,7 +111,7 @@ struct PreparedBed {
 // gravity is always on and the ledger off (nobody reads it here).
 PreparedBed prepare_bed(const BedSpec& bed, const PreparationProtocol& protocol,
                         const Material& material, const Effects& effects,
-                        const PreparationObserver& observer = {});
+                        const PreparationObserver& observer = {}, const PreparationSampler& sampler = {});
 
 // Simulated time the protocol will take before its final free relaxation
 // (which lasts until rest, at most max_relax_time): for progress and ETA.

@@ -149,7 +149,9 @@ GrainStructure grain_structure(const Particles& p, const Box& box) {
       }
       if (p.kind[j] == Kind::Projectile) return;  // the ball's curved face is no lattice neighbour
       partner.push_back(j);
-      psi[i] += std::polar(1.0, 6.0 * std::atan2(dy, dx));
+      // exp(6iθ) = ((dx + i dy)/d)^6, without the trigonometry.
+      const std::complex<double> z{dx / d, dy / d}, z2 = z * z;
+      psi[i] += z2 * z2 * z2;
     });
     g.local_packing[i] = phi;
     g.neighbours[i] = static_cast<int>(partner.size() - row_start[i]);
