@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "sim/protocols/bed_structure.hpp"
+
 namespace crater::render {
 
 namespace {
@@ -117,8 +119,46 @@ double auto_force_max(const sim::World& world) {
   return fmax > 0.0 ? fmax : 1.0;
 }
 
+const char* mode_name(ColourMode mode) {
+  switch (mode) {
+    case ColourMode::InitialX: return "initial_x";
+    case ColourMode::Speed: return "speed";
+    case ColourMode::Force: return "force";
+    case ColourMode::LocalPacking: return "packing";
+    case ColourMode::Coordination: return "coordination";
+    case ColourMode::Psi6: return "psi6";
+    case ColourMode::Overlap: return "overlap";
+  }
+  return "initial_x";
+}
+
+std::optional<ColourMode> parse_mode(const std::string& name) {
+  for (ColourMode m : {ColourMode::InitialX, ColourMode::Speed, ColourMode::Force, ColourMode::LocalPacking,
+                       ColourMode::Coordination, ColourMode::Psi6, ColourMode::Overlap})
+    if (name == mode_name(m)) return m;
+  return std::nullopt;
+}
+
+std::string mode_label(ColourMode mode) {
+  switch (mode) {
+    case ColourMode::InitialX: return "initial x";
+    case ColourMode::Speed: return "speed  [(g d_g)^1/2]";
+    case ColourMode::Force: return "normal force  [m_g g]";
+    case ColourMode::LocalPacking: return "local packing fraction";
+    case ColourMode::Coordination: return "contacts (magenta: rattler)";
+    case ColourMode::Psi6: return "|psi6|  bond order";
+    case ColourMode::Overlap: return "deepest overlap  [d_g]";
+  }
+  return "";
+}
+
+bool is_structure_mode(ColourMode mode) {
+  return mode == ColourMode::LocalPacking || mode == ColourMode::Coordination || mode == ColourMode::Psi6 ||
+         mode == ColourMode::Overlap;
+}
+
 ColourContext make_colour_context(const sim::World& world, ColourMode mode, double band_width,
-                                  double speed_max) {
+                                  double speed_max, double overlap_max) {
   const sim::Box& box = world.config().box;
   ColourContext c;
   c.mode = mode;
@@ -127,8 +167,51 @@ ColourContext make_colour_context(const sim::World& world, ColourMode mode, doub
   c.period = box.periodic_x && box.width > 0.0 ? box.width : 0.0;
   c.speed_max = 1.0;
   if (mode == ColourMode::Speed) c.speed_max = speed_max > 0.0 ? speed_max : auto_speed_max(world);
+  if (!is_structure_mode(mode)) return c;
+  const sim::GrainStructure g = sim::grain_structure(world.particles(), box);
+  switch (mode) {
+    case ColourMode::LocalPacking:
+      c.values = g.local_packing;
+      c.value_max = kPackingHigh;
+      break;
+    case ColourMode::Coordination:
+      c.values.assign(g.contacts.begin(), g.contacts.end());
+      c.value_max = kCoordinationTop;
+      break;
+    case ColourMode::Psi6:
+      c.values = g.psi6;
+      c.value_max = 1.0;
+      break;
+    default: {  // Overlap
+      c.values = g.overlap;
+      double top = 0.0;
+      for (std::size_t i = 0; i < c.values.size(); ++i)
+        if (world.particles().kind[i] == sim::Kind::Grain) top = std::max(top, c.values[i]);
+      c.value_max = overlap_max > 0.0 ? overlap_max : top > 0.0 ? top : 1.0;
+    }
+  }
   return c;
 }
+
+ColourRange colour_range(const ColourContext& c) {
+  switch (c.mode) {
+    case ColourMode::Speed: return {0.0, c.speed_max};
+    case ColourMode::LocalPacking: return {kPackingLow, kPackingHigh};
+    case ColourMode::Coordination: return {0.0, static_cast<double>(kCoordinationTop)};
+    case ColourMode::Psi6: return {0.0, 1.0};
+    case ColourMode::Overlap: return {0.0, c.value_max};
+    default: return {};
+  }
+}
+
+namespace {
+// Contacts 0..kCoordinationTop: rattlers apart, then one viridis colour per count from 2 up.
+Rgba coordination_colour(double contacts) {
+  if (contacts < sim::kRattlerContacts) return kRattlerColour;
+  const double span = kCoordinationTop - sim::kRattlerContacts;
+  return speed_colour(std::min(contacts, static_cast<double>(kCoordinationTop)) - sim::kRattlerContacts, span);
+}
+}  // namespace
 
 Rgba colour_of(const sim::Particles& p, std::size_t i, const ColourContext& c) {
   switch (p.kind[i]) {
@@ -137,10 +220,15 @@ Rgba colour_of(const sim::Particles& p, std::size_t i, const ColourContext& c) {
     case sim::Kind::Wall: return kWallColour;
     case sim::Kind::Grain: break;
   }
+  const double v = i < c.values.size() ? c.values[i] : 0.0;
   switch (c.mode) {
     case ColourMode::InitialX: return band_colour(p.x_initial[i], c.x_min, c.band_width, c.period);
     case ColourMode::Speed: return speed_colour(std::hypot(p.vx[i], p.vy[i]), c.speed_max);
     case ColourMode::Force: return kForceModeGrain;
+    case ColourMode::LocalPacking: return speed_colour(v - kPackingLow, kPackingHigh - kPackingLow);
+    case ColourMode::Coordination: return coordination_colour(v);
+    case ColourMode::Psi6: return force_colour(v, 1.0);
+    case ColourMode::Overlap: return force_colour(v, c.value_max);
   }
   return kBandLight;
 }
@@ -153,8 +241,12 @@ std::vector<Rgba> colour_bar(ColourMode mode, int steps) {
     const double t = steps == 1 ? 0.0 : static_cast<double>(s) / (steps - 1);
     switch (mode) {
       case ColourMode::InitialX: out.push_back(s % 2 == 0 ? kBandLight : kBandDark); break;
-      case ColourMode::Speed: out.push_back(speed_colour(t, 1.0)); break;
-      case ColourMode::Force: out.push_back(force_colour(t, 1.0)); break;
+      case ColourMode::Speed:
+      case ColourMode::LocalPacking: out.push_back(speed_colour(t, 1.0)); break;
+      case ColourMode::Force:
+      case ColourMode::Psi6:
+      case ColourMode::Overlap: out.push_back(force_colour(t, 1.0)); break;
+      case ColourMode::Coordination: out.push_back(coordination_colour(t * kCoordinationTop)); break;
     }
   }
   return out;

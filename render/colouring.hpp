@@ -9,9 +9,20 @@
 //  - Force: grains in one pale tone; the contact force network is drawn on
 //    top as lines (see disk_renderer.hpp), coloured by force_colour over
 //    [0, force_max].
+//  - The debugging modes of a preparation (sim/protocols/bed_structure.hpp),
+//    each with a fixed range so frames of a movie compare:
+//      LocalPacking: the coarse-grained packing on viridis over
+//        [kPackingLow, kPackingHigh] (a loose pocket is dark);
+//      Coordination: contacts per grain, one colour per count 2..6+ on
+//        viridis, rattlers (fewer than 2 contacts) in kRattlerColour;
+//      Psi6: |ψ6| on the force map over [0, 1] (crystalline patches dark);
+//      Overlap: the deepest contact of each grain on the force map over
+//        [0, overlap_max] (auto: the largest).
 // In every mode the floor (Fixed), the projectile and wall grains keep their
 // own distinct colours.
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "render/image.hpp"
@@ -19,7 +30,19 @@
 
 namespace crater::render {
 
-enum class ColourMode { InitialX, Speed, Force };
+enum class ColourMode { InitialX, Speed, Force, LocalPacking, Coordination, Psi6, Overlap };
+
+// The recipe's name of a mode ("initial_x", "speed", "force", "packing",
+// "coordination", "psi6", "overlap") and back (nullopt if unknown).
+const char* mode_name(ColourMode mode);
+std::optional<ColourMode> parse_mode(const std::string& name);
+// The legend of a mode: what its colour bar says, with units.
+std::string mode_label(ColourMode mode);
+// A mode that colours by the bed's structure (needs grain_structure).
+bool is_structure_mode(ColourMode mode);
+
+inline constexpr double kPackingLow = 0.70, kPackingHigh = 0.90;
+inline constexpr int kCoordinationTop = 6;  // 6 and more share the top colour
 
 // Shades and fixed colours.
 inline constexpr Rgba kBandLight{200, 200, 200, 255};
@@ -28,6 +51,7 @@ inline constexpr Rgba kFixedColour{40, 40, 40, 255};        // the floor
 inline constexpr Rgba kProjectileColour{225, 70, 25, 255};  // the ball
 inline constexpr Rgba kWallColour{55, 95, 165, 255};        // grains glued to a driven wall
 inline constexpr Rgba kForceModeGrain{232, 232, 232, 255};  // grains under a force network
+inline constexpr Rgba kRattlerColour{236, 0, 140, 255};     // magenta: no colour of viridis
 
 // Band k = floor((x_initial − x_min) / band_width) is light for even k, dark
 // for odd k (bands are half-open: [x_min + k w, x_min + (k+1) w)). Positions
@@ -78,12 +102,19 @@ struct ColourContext {
   double x_min = 0.0;
   double period = 0.0;     // box width when periodic in x, else 0
   double speed_max = 1.0;  // resolved (not 0)
+  // The structure modes: one value per particle (packing, contacts, |ψ6| or
+  // overlap) and the top of the map (overlap_max resolved, the others fixed).
+  std::vector<double> values;
+  double value_max = 1.0;
 };
 
 // The context for `world`: x_min and period from its box; for Speed, speed_max
-// (0: auto_speed_max).
+// (0: auto_speed_max); for a structure mode, the grains' values
+// (grain_structure) and, for Overlap, overlap_max (0: the largest).
 ColourContext make_colour_context(const sim::World& world, ColourMode mode, double band_width = 10.0,
-                                  double speed_max = 0.0);
+                                  double speed_max = 0.0, double overlap_max = 0.0);
+// The range a context colours over, for the legend ([0, 0] for InitialX and Force).
+ColourRange colour_range(const ColourContext& c);
 
 // Colour of particle i of `p`.
 Rgba colour_of(const sim::Particles& p, std::size_t i, const ColourContext& c);

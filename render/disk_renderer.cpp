@@ -375,10 +375,11 @@ void DiskRenderer::draw(const sim::World& world, const Camera& camera, const Ren
   }
 
   // Colours.
-  const ColourContext cc = make_colour_context(world, options.mode, options.band_width, options.speed_max);
+  const ColourContext cc = make_colour_context(world, options.mode, options.band_width, options.speed_max,
+                                                 options.overlap_max);
   info_ = FrameInfo{};
   info_.viewport = vp;
-  if (options.mode == ColourMode::Speed) info_.range = {0.0, cc.speed_max};
+  info_.range = colour_range(cc);
   const bool chains = options.force_chains || options.mode == ColourMode::Force;
 
   // Disk instances: projectiles last, so the ball is drawn over anything it overlaps.

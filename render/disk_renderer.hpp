@@ -64,6 +64,7 @@ struct RenderOptions {
   Rgba outline_colour{50, 50, 50, 255};
   bool force_chains = false;  // the force network on top (always on in mode Force)
   double speed_max = 0;       // Speed: top of the colour map; 0: auto_speed_max
+  double overlap_max = 0;     // Overlap: top of the colour map [d_g]; 0: the largest in the frame
   double force_max = 0;       // force lines: darkest and widest; 0: auto_force_max
   // Strongest force line, as a fraction of the smaller radius of the pair (the
   // weakest is 15% of that, lines under 1 px fade instead of thinning).
@@ -74,7 +75,7 @@ struct RenderOptions {
 // What the last frame drew.
 struct FrameInfo {
   Viewport viewport;
-  ColourRange range;       // of the mode's map: [0, speed_max] (Speed), [0, force_max] (Force), [0, 0]
+  ColourRange range;       // of the mode's map (colour_range; [0, force_max] for Force; [0, 0] for InitialX)
   double force_max = 0.0;  // scale of the force lines, when drawn
   std::size_t disks = 0;   // instances drawn, periodic images included
   std::size_t lines = 0;

@@ -198,7 +198,11 @@ TEST(Render, BandColourShades) {
   world.add(sim::Kind::Fixed, 1.0, 0.0, 0.5);
   world.add(sim::Kind::Projectile, 15.0, 9.0, 3.0);
   world.add(sim::Kind::Wall, 2.0, 9.0, 0.5);
-  ColourContext cc{.mode = ColourMode::InitialX, .band_width = 10.0, .x_min = 0.0, .period = 30.0};
+  ColourContext cc;
+  cc.mode = ColourMode::InitialX;
+  cc.band_width = 10.0;
+  cc.x_min = 0.0;
+  cc.period = 30.0;
   const sim::Particles& p = world.particles();
   EXPECT_EQ(colour_of(p, 0, cc), kBandDark);
   EXPECT_EQ(colour_of(p, 1, cc), kFixedColour);
@@ -254,6 +258,49 @@ TEST(Render, SpeedModeUsesTheAutomaticRange) {
   opt.speed_max = 6.0;
   const Image fixed = renderer.render(world, frame_region(10.0, 2.0, 20.0, 200, 100), opt);
   EXPECT_EQ(fixed.at(static_cast<int>(v.column(15.0)), static_cast<int>(v.row(2.0))), speed_colour(3.0, 6.0));
+}
+
+// The debugging modes of a bed (issue 14): a loose pocket cut into a
+// hexagonal packing shows in the local-packing colour beyond the golden-image
+// tolerance (8 per channel), and a grain touching nobody is a rattler.
+TEST(Render, LoosePocketShowsInLocalPackingAndARattlerInCoordination) {
+  OffscreenContext gl(400, 240);
+  DiskRenderer renderer(gl);
+  sim::World world(periodic_box(30.0 * 0.999));
+  const double pitch = 0.999;  // touching: every grain has its six contacts
+  const double cx = 15.0, cy = 7.0;
+  std::size_t loose = 0, dense = 0, lonely = 0;
+  for (int r = 0; r < 16; ++r)
+    for (int c = 0; c < 30; ++c) {
+      const double x = (c + 0.5 + 0.5 * (r % 2)) * pitch, y = 0.5 + r * pitch * std::sqrt(3.0) / 2.0;
+      const double d2 = (x - cx) * (x - cx) + (y - cy) * (y - cy);
+      if (d2 < 9.0 && (r + c) % 2 == 0) continue;  // every other grain gone inside radius 3
+      const std::size_t i = world.add(sim::Kind::Grain, x, y, 0.5);
+      if (d2 < 1.5) loose = i;
+      if (std::fabs(x - 4.0) < 0.5 && std::fabs(y - 7.0) < 0.5) dense = i;
+    }
+  lonely = world.add(sim::Kind::Grain, 25.0, 18.0, 0.5);  // above the packing, touching nobody
+  ASSERT_GT(loose, 0u);
+  ASSERT_GT(dense, 0u);
+  RenderOptions opt;
+  opt.width = 400;
+  opt.height = 240;
+  opt.mode = ColourMode::LocalPacking;
+  const Image img = renderer.render(world, frame_region(15.0, 9.0, 30.0, 400, 240), opt);
+  EXPECT_EQ(renderer.last_frame().range.min, kPackingLow);
+  const Viewport& v = renderer.last_frame().viewport;
+  const sim::Particles& p = world.particles();
+  const auto px = [&](const Image& im, std::size_t i) {
+    return im.at(static_cast<int>(v.column(p.x[i])), static_cast<int>(v.row(p.y[i])));
+  };
+  const Rgba a = px(img, loose), b = px(img, dense);
+  const int diff = std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
+  EXPECT_GT(diff, 8) << "loose and dense grains must differ beyond the golden tolerance";
+  EXPECT_LT(grey(a), grey(b)) << "viridis: the looser, the darker";
+  opt.mode = ColourMode::Coordination;
+  const Image coord = renderer.render(world, frame_region(15.0, 9.0, 30.0, 400, 240), opt);
+  EXPECT_EQ(px(coord, lonely), kRattlerColour);
+  EXPECT_NE(px(coord, dense), kRattlerColour);
 }
 
 // ---------------------------------------------------------------- geometry

@@ -14,12 +14,6 @@ namespace crater::cli {
 namespace fs = std::filesystem;
 
 namespace {
-render::ColourMode mode_of(const std::string& name) {
-  if (name == "speed") return render::ColourMode::Speed;
-  if (name == "force") return render::ColourMode::Force;
-  return render::ColourMode::InitialX;
-}
-
 std::size_t ball_index(const sim::World& w) {
   const auto& kind = w.particles().kind;
   return static_cast<std::size_t>(std::find(kind.begin(), kind.end(), sim::Kind::Projectile) - kind.begin());
@@ -31,7 +25,7 @@ FrameCapture::FrameCapture(const recipe::Recipe& r, const fs::path& run_dir)
   files::ensure_writable_dir(dir_);
   options_.width = r.frames.width;
   options_.height = r.frames.height;
-  options_.mode = mode_of(r.frames.colour);
+  options_.mode = render::parse_mode(r.frames.colour).value_or(render::ColourMode::InitialX);
   options_.band_width = r.frames.band_width;
   // Created once per run; a missing OSMesa is reported here, before the run.
   context_ = std::make_unique<render::OffscreenContext>(options_.width, options_.height);
@@ -67,8 +61,7 @@ void FrameCapture::on_sample(const sim::World& world, double t) {
   if (options_.mode != render::ColourMode::InitialX) {
     // Speed and force need a legend: a labelled colour bar in the top-right corner.
     const render::ColourRange range = renderer_->last_frame().range;
-    const std::string label = options_.mode == render::ColourMode::Speed ? "speed  [(g d_g)^1/2]"
-                                                                         : "normal force  [m_g g]";
+    const std::string label = render::mode_label(options_.mode);
     const int bar_w = std::max(160, options_.width / 4), bar_h = std::max(48, options_.height / 14);
     const render::Image bar = render::colour_bar(render::colour_bar(options_.mode, 64), range.min, range.max,
                                                  label, bar_w, bar_h);

@@ -24,7 +24,7 @@ namespace crater::recipe {
 struct FrameSettings {
   double every = 0.0;           // time between frames [sqrt(d_g/g)]; 0: no frames
   int width = 1920, height = 1080;
-  std::string colour = "initial_x";  // "initial_x" (Fig. 1 bands), "speed", "force"
+  std::string colour = "initial_x";  // render::parse_mode's names: "initial_x" (Fig. 1 bands), "speed", "packing", ...
   double band_width = 10.0;     // [d_g]
   std::string view = "bed";     // "bed" (whole bed) or "crater" (around the ball)
   bool movie = true;
