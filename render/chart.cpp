@@ -131,6 +131,31 @@ std::string linetypes_text() {
 // Title, labels, legend, grid and axes of one chart. `font` > 0 sets the
 // size of all its text (panels of a figure); `reset` undoes what an earlier
 // panel may have set (a log axis, its decade format).
+// Bands are objects and labels numbered from kFirstBand, so they never
+// collide with an inset's opaque object 1; band_reset_text clears them.
+constexpr int kFirstBand = 100;
+std::string bands_text(const LineChart& c) {
+  std::string g;
+  for (std::size_t k = 0; k < c.bands.size(); ++k) {
+    const Band& b = c.bands[k];
+    const std::string tag = std::to_string(kFirstBand + static_cast<int>(k));
+    g += "set object " + tag + " rectangle from " + num(b.x0) + ", graph 0 to " + num(b.x1) +
+         ", graph 1 behind fillcolor rgb " + gp_string(b.colour) + " fillstyle solid 1.0 noborder\n";
+    if (!b.label.empty())
+      g += "set label " + tag + " " + gp_string(b.label) + " at " + num(0.5 * (b.x0 + b.x1)) +
+           ", graph 0.97 center front noenhanced font \",9\"\n";
+  }
+  return g;
+}
+std::string band_reset_text(const LineChart& c) {
+  std::string g;
+  for (std::size_t k = 0; k < c.bands.size(); ++k) {
+    const std::string tag = std::to_string(kFirstBand + static_cast<int>(k));
+    g += "unset object " + tag + "\nunset label " + tag + "\n";
+  }
+  return g;
+}
+
 std::string axes_text(const LineChart& c, bool enhanced, int font, bool reset) {
   const std::string f = font > 0 ? " font \"," + std::to_string(font) + "\"" : "";
   const int title_size = (font > 0 ? font : c.font_size) + 4;
@@ -160,6 +185,7 @@ std::string axes_text(const LineChart& c, bool enhanced, int font, bool reset) {
   g += "set xrange " + range(c.xmin, c.xmax) + "\nset yrange " + range(c.ymin, c.ymax) + "\n";
   if (c.plot_right) g += "set rmargin at screen " + num(*c.plot_right) + "\n";
   else if (reset) g += "set rmargin -1\n";
+  g += bands_text(c);
   return g;
 }
 
@@ -209,6 +235,7 @@ std::string figure_panels_text(const Figure& f, const std::string& dat) {
     g += axes_text(p.chart, f.enhanced_text, p.chart.font_size, true);
     g += plot_text(p.chart, dat, first);
     if (p.opaque) g += "unset object 1\n";
+    g += band_reset_text(p.chart);
     first += p.chart.series.size();
   }
   return g + "unset multiplot\n";

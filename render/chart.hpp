@@ -34,8 +34,17 @@ struct FitLine {
   double line_width = 2.0;
 };
 
+// A shaded interval of x behind the data (a phase of a protocol), with its
+// label printed at the top of the plot.
+struct Band {
+  double x0 = 0.0, x1 = 0.0;
+  std::string colour = "#e8e8e8";
+  std::string label;  // literal text (no enhanced markup); empty: none
+};
+
 struct LineChart {
   std::string title, xlabel, ylabel;
+  std::vector<Band> bands;  // drawn behind the grid and the series
   std::vector<Series> series;
   std::vector<FitLine> fits;
   bool log_x = false, log_y = false;

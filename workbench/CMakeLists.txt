@@ -28,6 +28,7 @@ target_link_libraries(crater_files PUBLIC fmt::fmt PRIVATE crater_warnings)
 add_library(crater_figures
   figures/figure_style.cpp
   figures/energy_partition.cpp
+  figures/preparation_timeline.cpp
   figures/zero_velocity.cpp
   figures/depth_scaling.cpp
   figures/penetration.cpp
@@ -50,6 +51,8 @@ add_library(crater_cli
   cli/sweep_folder.cpp
   cli/sweep_children.cpp
   cli/frame_capture.cpp
+  cli/frame_painter.cpp
+  cli/preparation_film.cpp
   cli/poncelet_runner.cpp
   cli/recipe_list.cpp
 )

@@ -21,15 +21,8 @@ std::size_t ball_index(const sim::World& w) {
 }  // namespace
 
 FrameCapture::FrameCapture(const recipe::Recipe& r, const fs::path& run_dir)
-    : recipe_(r), dir_(run_dir / "frames") {
+    : recipe_(r), dir_(run_dir / "frames"), painter_(r.frames) {
   files::ensure_writable_dir(dir_);
-  options_.width = r.frames.width;
-  options_.height = r.frames.height;
-  options_.mode = render::parse_mode(r.frames.colour).value_or(render::ColourMode::InitialX);
-  options_.band_width = r.frames.band_width;
-  // Created once per run; a missing OSMesa is reported here, before the run.
-  context_ = std::make_unique<render::OffscreenContext>(options_.width, options_.height);
-  renderer_ = std::make_unique<render::DiskRenderer>(*context_);
 }
 
 render::Camera FrameCapture::camera(const sim::World& world) const {
@@ -39,10 +32,10 @@ render::Camera FrameCapture::camera(const sim::World& world) const {
     const double cx = b < world.particles().size() ? world.particles().x[b] : 0.5 * world.config().box.width;
     // Framed on the initial surface, wide enough for the rims, with the ball
     // in view from release (top at +D) to a depth of about one diameter.
-    return render::frame_region(cx, surface_y_ - 0.25 * D, 4.0 * D, options_.width, options_.height);
+    return render::frame_region(cx, surface_y_ - 0.25 * D, 4.0 * D, recipe_.frames.width, recipe_.frames.height);
   }
   // The whole bed, with room above the surface for the ball and its splash.
-  render::Camera cam = render::frame_world(world, options_.width, options_.height, 2.0);
+  render::Camera cam = render::frame_world(world, recipe_.frames.width, recipe_.frames.height, 2.0);
   cam.y1 = std::max(cam.y1, surface_y_ + 1.5 * recipe_.impact.diameter);
   return cam;
 }
@@ -57,16 +50,7 @@ void FrameCapture::on_sample(const sim::World& world, double t) {
   const bool early_due = early_t_ < 0.0 && recipe_.frames.snapshot_early >= 0.0 && t + 1e-9 >= recipe_.frames.snapshot_early;
   const bool late_due = late_t_ < 0.0 && recipe_.frames.snapshot_late >= 0.0 && t + 1e-9 >= recipe_.frames.snapshot_late;
   if (!frame_due && !early_due && !late_due) return;
-  render::Image image = renderer_->render(world, camera(world), options_);
-  if (options_.mode != render::ColourMode::InitialX) {
-    // Speed and force need a legend: a labelled colour bar in the top-right corner.
-    const render::ColourRange range = renderer_->last_frame().range;
-    const std::string label = render::mode_label(options_.mode);
-    const int bar_w = std::max(160, options_.width / 4), bar_h = std::max(48, options_.height / 14);
-    const render::Image bar = render::colour_bar(render::colour_bar(options_.mode, 64), range.min, range.max,
-                                                 label, bar_w, bar_h);
-    image.blit(bar, options_.width - bar_w - 12, 12);
-  }
+  const render::Image image = painter_.paint(world, camera(world));
   if (frame_due) {
     render::write_png((dir_ / fmt::format("frame_{:05d}.png", frames_)).string(), image,
                       render::PngOptions::fast());
@@ -91,7 +75,7 @@ std::string FrameCapture::finish(double depth) {
                          recipe_.material.grain.mu);
     };
     render::MontageOptions opt;
-    opt.panel_width = std::min(options_.width, 960);
+    opt.panel_width = std::min(recipe_.frames.width, 960);
     opt.title = fmt::format("{} (final depth d = {:.2f})", recipe_.name, depth);
     const render::Image m = render::montage({{early_, caption(early_t_)}, {late_, caption(late_t_)}}, 2, opt);
     render::write_png((dir_.parent_path() / "montage.png").string(), m);

@@ -10,6 +10,7 @@
 #include "render/disk_renderer.hpp"
 #include "render/image.hpp"
 #include "sim/core/world.hpp"
+#include "workbench/cli/frame_painter.hpp"
 #include "workbench/recipe/recipe.hpp"
 
 namespace crater::cli {
@@ -26,9 +27,7 @@ class FrameCapture {
   render::Camera camera(const sim::World& world) const;
   recipe::Recipe recipe_;
   std::filesystem::path dir_;
-  render::RenderOptions options_;
-  std::unique_ptr<render::OffscreenContext> context_;
-  std::unique_ptr<render::DiskRenderer> renderer_;
+  FramePainter painter_;
   double next_frame_ = 0.0;
   int frames_ = 0;
   render::Image early_, late_;

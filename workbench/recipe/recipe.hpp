@@ -105,6 +105,9 @@ struct Recipe {
   // output.energy (impact, crosscheck): energy.csv, the Fig. 2 chart and the
   // energy shares; the ledger runs for them.
   bool output_energy = true;
+  // Bed recipes: preparation time between rows of preparation.csv; 0: none.
+  // Each row costs about a force evaluation and a structure scan.
+  double timeline_every = 0.5;
   // An impact recipe: the bed it strikes (a bed recipe, or a bed file such
   // as an imported bed or an earlier run's final.bed: exactly one of the two,
   // found relative to this recipe's folder, else to the working folder), the

@@ -374,6 +374,13 @@ std::vector<KeySpec> output_keys() {
           "impact and cross-check: write energy.csv (crater_energy.csv), the Fig. 2 chart energy_partition and the "
           "energy shares of summary.json and result.csv, for which the energy ledger runs; false: none of them")
           .kinds({RecipeKind::Impact, RecipeKind::Crosscheck}),
+      key<&Recipe::timeline_every>(
+          "output.timeline_every",
+          "bed: preparation time between rows of preparation.csv (and its chart preparation.png); each phase's "
+          "end is a row too; 0: no timeline")
+          .unit(kTime)
+          .range(non_negative())
+          .kinds({RecipeKind::Bed}),
   };
 }
 
@@ -466,7 +473,9 @@ std::vector<KeySpec> run_keys() {
 std::vector<KeySpec> frames_keys() {
   using F = FrameSettings;
   return {
-      key<&Recipe::frames, &F::every>("frames.every", "time between captured frames; 0 captures none")
+      key<&Recipe::frames, &F::every>("frames.every",
+                                      "time between captured frames (of the impact, or of the whole preparation "
+                                      "in a bed recipe); 0 captures none")
           .unit(kTime)
           .range(non_negative()),
       key<&Recipe::frames, &F::width>("frames.width", "frame width").unit("px").range({Bound{16, true}, Bound{4096, true}}),
@@ -480,15 +489,18 @@ std::vector<KeySpec> frames_keys() {
           .unit(kLength)
           .range(positive()),
       key<&Recipe::frames, &F::view>("frames.view", "what a frame shows: the whole bed or the crater around the ball")
-          .choices({"bed", "crater"}),
+          .choices({"bed", "crater"})
+          .kinds({RecipeKind::Impact}),
       key<&Recipe::frames, &F::movie>("frames.movie", "assemble the frames into movie.mp4 (needs ffmpeg)"),
       key<&Recipe::frames, &F::fps>("frames.fps", "movie frame rate").unit("1/s").range(positive()),
       key<&Recipe::frames, &F::snapshot_early>(
           "frames.snapshot_early", "time of montage panel a (early penetration); negative: no montage")
-          .unit(kTime),
+          .unit(kTime)
+          .kinds({RecipeKind::Impact}),
       key<&Recipe::frames, &F::snapshot_late>("frames.snapshot_late",
                                               "time of montage panel b (late penetration); negative: none")
-          .unit(kTime),
+          .unit(kTime)
+          .kinds({RecipeKind::Impact}),
   };
 }
 
@@ -804,7 +816,7 @@ const std::vector<SectionSpec>& sections() {
       {"material", {Bed, Impact, Crosscheck}, false},
       {"preparation", {Bed}, false},
       {"run", {Impact, Crosscheck}, false},
-      {"frames", {Impact}, false},
+      {"frames", {Impact, Bed}, false},
       {"model", {Poncelet}, false},
       {"lammps", {Crosscheck}, false},
       {"effects", {Bed, Impact, Crosscheck}, false},

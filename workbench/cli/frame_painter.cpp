@@ -1,0 +1,39 @@
+#include "workbench/cli/frame_painter.hpp"
+
+#include <algorithm>
+
+#include "render/colouring.hpp"
+#include "render/montage.hpp"
+
+namespace crater::cli {
+
+FramePainter::FramePainter(const recipe::FrameSettings& frames) {
+  options_.width = frames.width;
+  options_.height = frames.height;
+  options_.mode = render::parse_mode(frames.colour).value_or(render::ColourMode::InitialX);
+  options_.band_width = frames.band_width;
+  context_ = std::make_unique<render::OffscreenContext>(options_.width, options_.height);
+  renderer_ = std::make_unique<render::DiskRenderer>(*context_);
+}
+
+render::Image FramePainter::paint(const sim::World& world, const render::Camera& camera, const std::string& caption) {
+  render::Image image = renderer_->render(world, camera, options_);
+  if (options_.mode != render::ColourMode::InitialX) {
+    const render::ColourRange range = renderer_->last_frame().range;
+    const int bar_w = std::max(160, options_.width / 4), bar_h = std::max(48, options_.height / 14);
+    const render::Image bar = render::colour_bar(render::colour_bar(options_.mode, 64), range.min, range.max,
+                                                 render::mode_label(options_.mode), bar_w, bar_h);
+    image.blit(bar, options_.width - bar_w - 12, 12);
+  }
+  if (!caption.empty()) {
+    if (!font_) font_ = std::make_unique<render::Font>(render::default_font_path(), std::max(12, options_.height / 36));
+    const int pad = std::max(4, options_.height / 120);
+    const int w = font_->text_width(caption) + 2 * pad, h = font_->line_height() + 2 * pad;
+    render::Image box(std::min(w, options_.width), std::min(h, options_.height), render::Rgba{255, 255, 255, 255});
+    font_->draw(box, pad, pad + font_->ascender(), caption, render::Rgba{0, 0, 0, 255});
+    image.blit(box, 12, 12);
+  }
+  return image;
+}
+
+}  // namespace crater::cli

@@ -1,0 +1,31 @@
+#pragma once
+// One frame as a run's films show it: the renderer's image of the world in
+// the recipe's colour mode, with the mode's labelled colour bar in the top
+// right corner (every mode but the initial-x bands) and an optional caption
+// in the top left. Shared by the impact's frames and the bed preparation's.
+#include <memory>
+#include <string>
+
+#include "render/disk_renderer.hpp"
+#include "render/image.hpp"
+#include "render/text.hpp"
+#include "sim/core/world.hpp"
+#include "workbench/recipe/recipe.hpp"
+
+namespace crater::cli {
+
+class FramePainter {
+ public:
+  // Creates the offscreen context (a missing OSMesa is reported here, before the run).
+  explicit FramePainter(const recipe::FrameSettings& frames);
+  render::Image paint(const sim::World& world, const render::Camera& camera, const std::string& caption = "");
+  const render::RenderOptions& options() const { return options_; }
+
+ private:
+  render::RenderOptions options_;
+  std::unique_ptr<render::OffscreenContext> context_;
+  std::unique_ptr<render::DiskRenderer> renderer_;
+  std::unique_ptr<render::Font> font_;
+};
+
+}  // namespace crater::cli

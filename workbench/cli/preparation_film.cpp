@@ -1,0 +1,81 @@
+#include "workbench/cli/preparation_film.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+
+#include "render/movie.hpp"
+#include "render/png_io.hpp"
+#include "sim/io/atomic_file.hpp"
+#include "sim/protocols/bed_preparation.hpp"
+#include "workbench/files/output_folder.hpp"
+
+namespace crater::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+constexpr int kPanelWidth = 480;  // montage panels: a dozen phases fit a page
+}
+
+PreparationFilm::PreparationFilm(const recipe::Recipe& r, const fs::path& run_dir)
+    : recipe_(r), run_dir_(run_dir), dir_(run_dir / "frames"), painter_(r.frames) {
+  files::ensure_writable_dir(dir_);
+}
+
+void PreparationFilm::capture(const std::string& phase, const sim::World& world, bool write_frame,
+                              bool keep_for_montage) {
+  if (!have_camera_) {
+    // Framed once, on the inserted grains (the tallest the bed ever is), so
+    // the film does not jump as the bed settles.
+    camera_ = render::frame_world(world, recipe_.frames.width, recipe_.frames.height, 2.0);
+    have_camera_ = true;
+  }
+  const double packing = sim::measure_bed(world).packing_bulk;
+  const std::string caption = fmt::format("{}   t = {:.2f}   packing {:.4f}", phase, world.time(), packing);
+  const render::Image image = painter_.paint(world, camera_, caption);
+  if (write_frame) {
+    const std::string file = fmt::format("frame_{:05d}.png", frames_);
+    render::write_png((dir_ / file).string(), image, render::PngOptions::fast());
+    csv_ += fmt::format("frames/{},{},{}\n", file, world.time(), phase);
+    ++frames_;
+    last_framed_phase_ = phase;
+  }
+  if (keep_for_montage)
+    panels_.push_back({render::downscale(image, kPanelWidth), fmt::format("{}, t = {:.1f}, packing {:.3f}", phase,
+                                                                          world.time(), packing)});
+}
+
+void PreparationFilm::on_step(const std::string& phase, bool phase_end, const sim::World& world) {
+  const bool filming = recipe_.frames.every > 0.0;
+  if (phase_end) {
+    // The state the phase leaves: a montage panel, and a frame if the phase has none yet.
+    capture(phase, world, filming && last_framed_phase_ != phase, true);
+    return;
+  }
+  if (filming && world.time() + 1e-9 >= next_frame_) {
+    capture(phase, world, true, false);
+    next_frame_ += recipe_.frames.every;
+  }
+}
+
+std::string PreparationFilm::finish() {
+  std::string log = fmt::format("frames: {} in {}", frames_, dir_.string());
+  sim::write_file_atomic(run_dir_ / "frames.csv", csv_);
+  if (recipe_.frames.movie && frames_ > 1) {
+    const render::MovieResult movie =
+        render::make_movie(dir_.string(), "frame_%05d.png", recipe_.frames.fps, (run_dir_ / "movie.mp4").string());
+    log += movie.made ? "; movie.mp4" : "; no movie: " + movie.message;
+  }
+  if (!panels_.empty()) {
+    render::MontageOptions opt;
+    opt.title = fmt::format("{}: the bed at the end of each phase", recipe_.name);
+    opt.font_size = 14;
+    const int columns = std::min<int>(4, static_cast<int>(panels_.size()));
+    render::write_png((run_dir_ / "montage.png").string(), render::montage(panels_, columns, opt));
+    log += "; montage.png";
+  }
+  return log;
+}
+
+}  // namespace crater::cli

@@ -1,0 +1,153 @@
+#include "workbench/figures/preparation_timeline.hpp"
+
+#include <fmt/core.h>
+
+#include <cmath>
+#include <limits>
+
+#include "render/render_error.hpp"
+#include "sim/protocols/bed_preparation.hpp"
+#include "sim/protocols/bed_structure.hpp"
+#include "workbench/files/csv_table.hpp"
+
+namespace crater::figures {
+
+namespace {
+constexpr const char* kColumns =
+    "t,phase,packing_bulk,coordination,kinetic_per_grain,max_overlap,wall_height,wall_force,crystalline_fraction";
+
+// Shades of the phase groups: pour, compaction (press, shear, taps
+// alternating so each tap shows), wall removal and relaxation.
+std::string phase_colour(const std::string& phase, int tap) {
+  if (phase == "pour") return "#dbe9f6";
+  if (phase == "press") return "#fde2c8";
+  if (phase == "shear") return "#fbd0a6";
+  if (phase.rfind("tap", 0) == 0) return tap % 2 == 0 ? "#e3f1dc" : "#cfe7c4";
+  if (phase == "relax (drag)") return "#ece3f3";
+  return "#f3f3f3";  // relax, and anything else
+}
+// The label a band carries: a tap as its number, so twenty taps fit.
+std::string phase_label(const std::string& phase) {
+  if (phase.rfind("tap ", 0) == 0) return phase.substr(4, phase.find('/') - 4);
+  if (phase == "relax (drag)") return "drag";
+  return phase;
+}
+}  // namespace
+
+TimelineRow timeline_row(const std::string& phase, const sim::World& world) {
+  const sim::BedDiagnostics d = sim::measure_bed(world);
+  const sim::Particles& p = world.particles();
+  TimelineRow r;
+  r.t = world.time();
+  r.phase = phase;
+  r.packing = d.packing_bulk;
+  r.coordination = d.coordination;
+  r.kinetic = d.kinetic_per_grain;
+  r.max_overlap = d.max_overlap;
+  double height = 0.0, force = 0.0;
+  int wall = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != sim::Kind::Wall) continue;
+    height += p.y[i];
+    force += p.fy[i];  // contact forces only: an immobile grain feels no gravity
+    ++wall;
+  }
+  r.wall_height = wall > 0 ? height / wall : std::numeric_limits<double>::quiet_NaN();
+  r.wall_force = wall > 0 ? force : std::numeric_limits<double>::quiet_NaN();
+  const sim::GrainStructure g = sim::grain_structure(p, world.config().box);
+  int grains = 0, crystalline = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == sim::Kind::Grain) ++grains, crystalline += g.crystalline[i];
+  r.crystalline = grains > 0 ? static_cast<double>(crystalline) / grains : 0.0;
+  return r;
+}
+
+std::string timeline_csv(const std::vector<TimelineRow>& rows) {
+  std::string s = std::string(kColumns) + "\n";
+  for (const TimelineRow& r : rows)
+    s += fmt::format("{},{},{},{},{},{},{},{},{}\n", r.t, r.phase, r.packing, r.coordination, r.kinetic,
+                     r.max_overlap, r.wall_height, r.wall_force, r.crystalline);
+  return s;
+}
+
+render::ChartFiles preparation_chart(const std::string& csv, const std::string& stem, const std::string& title) {
+  files::CsvTable table;
+  std::vector<double> t;
+  try {
+    table = files::read_csv_table(csv);
+    if (table.rows.empty()) throw files::CsvError(csv + ": no data rows");
+    for (std::size_t i = 0; i < table.rows.size(); ++i) t.push_back(table.number(i, "t"));
+  } catch (const files::CsvError& e) {
+    throw render::RenderError(e.what());
+  }
+  const auto col = [&](const char* name) {
+    std::vector<double> out;
+    try {
+      for (std::size_t i = 0; i < table.rows.size(); ++i) out.push_back(table.number(i, name));
+    } catch (const files::CsvError& e) {
+      throw render::RenderError(e.what());
+    }
+    return out;
+  };
+  // One band per run of rows in the same phase, from its first row's time to the next phase's.
+  std::vector<render::Band> bands;
+  int tap = 0;
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    const std::string& phase = table.text(i, "phase");
+    if (!bands.empty() && table.text(i - 1, "phase") == phase) {
+      bands.back().x1 = t[i];
+      continue;
+    }
+    if (!bands.empty()) bands.back().x1 = t[i];
+    if (phase.rfind("tap", 0) == 0) ++tap;
+    bands.push_back({t[i], t[i], phase_colour(phase, tap), phase_label(phase)});
+  }
+  const auto panel = [&](const char* ylabel, std::vector<std::pair<const char*, std::vector<double>>> series,
+                         bool log_y) {
+    render::LineChart c;
+    c.xlabel = "preparation time  [(d_g/g)^{1/2}]";
+    c.ylabel = ylabel;
+    c.bands = bands;
+    c.log_y = log_y;
+    c.font_size = 12;
+    c.legend_position = "bottom right";
+    for (std::size_t k = 0; k < series.size(); ++k) {
+      render::Series s;
+      s.label = series.size() > 1 ? series[k].first : "";
+      s.x = t;
+      s.y = std::move(series[k].second);
+      s.line_width = 1.5;
+      s.colour = render::palette_colour(k);
+      c.series.push_back(std::move(s));
+    }
+    return c;
+  };
+  std::vector<render::LineChart> charts;
+  charts.push_back(panel("bulk packing fraction", {{"", col("packing_bulk")}}, false));
+  charts.push_back(panel("mean coordination", {{"", col("coordination")}}, false));
+  std::vector<double> kinetic = col("kinetic_per_grain");
+  for (double& k : kinetic) k = k > 0.0 ? k : std::numeric_limits<double>::quiet_NaN();  // log axis
+  charts.push_back(panel("kinetic energy per grain  [m_g g d_g]", {{"", kinetic}}, true));
+  charts.push_back(panel("largest overlap  [d_g]", {{"", col("max_overlap")}}, false));
+  std::vector<double> force = col("wall_force");
+  for (double& f : force) f /= 100.0;  // on the wall's scale: hundreds of m_g g
+  charts.push_back(panel("rough wall", {{"height [d_g]", col("wall_height")}, {"force / 100 [m_g g]", force}}, false));
+  charts.push_back(panel("crystalline fraction", {{"", col("crystalline_fraction")}}, false));
+  render::Figure fig;
+  fig.title = title;
+  fig.width = 1500;
+  fig.height = 1200;
+  fig.font_size = 14;
+  for (std::size_t k = 0; k < charts.size(); ++k) {
+    render::ChartPanel p;
+    p.chart = std::move(charts[k]);
+    p.left = static_cast<double>(k % 2) * 0.5;
+    p.bottom = 0.62 - static_cast<double>(k / 2) * 0.31;
+    p.width = 0.5;
+    p.height = 0.31;
+    fig.panels.push_back(std::move(p));
+  }
+  return render::render_figure(fig, stem);
+}
+
+}  // namespace crater::figures
