@@ -43,6 +43,7 @@ World::World(WorldConfig config) : config_(config), neighbours_(config.skin) {
 
 std::size_t World::add(Kind kind, double x, double y, double r, double density) {
   dirty_ = true;
+  keep_stored_forces_ = false;
   const std::size_t index = p_.add(kind, config_.box.wrap_x(x), y, r, density);
   region_.append();  // it starts moving; frozen grains it touches thaw once it does
   // A new particle is findable by id at once (ids equal indices until a sort).
@@ -54,12 +55,14 @@ std::size_t World::add(Kind kind, double x, double y, double r, double density) 
 void World::set_time_step(double dt) {
   config_.dt = dt;
   dirty_ = true;
+  keep_stored_forces_ = false;
 }
 void World::set_material(const Material& m) {
   sim::validate(m.grain, "material.grain");
   sim::validate(m.projectile, "material.projectile");
   config_.material = m;
   dirty_ = true;
+  keep_stored_forces_ = false;
 }
 void World::set_effects(const Effects& e) {
   config_.effects = e;
@@ -118,8 +121,23 @@ void World::prepare() {
   const std::vector<double> grain_springs = neighbours_.grains().history;
   const std::vector<double> large_springs = neighbours_.large().history;
   const LedgerSums before = ledger_.sums();
+  // A resumed checkpoint keeps the forces it stored: they are what its run
+  // evaluated at the end of its last step, from the half-step velocities,
+  // which this evaluation (from the full-step ones) cannot reproduce.
+  std::vector<double> fx, fy, torque;
+  if (keep_stored_forces_) {
+    fx = p_.fx;
+    fy = p_.fy;
+    torque = p_.torque;
+  }
   compute_contact_forces(false);
   store_forces(0.0);
+  if (keep_stored_forces_) {
+    p_.fx = std::move(fx);
+    p_.fy = std::move(fy);
+    p_.torque = std::move(torque);
+    keep_stored_forces_ = false;
+  }
   neighbours_.grains().history = grain_springs;
   neighbours_.large().history = large_springs;
   const PerClass elastic = ledger_.sums().elastic;
@@ -154,6 +172,7 @@ std::size_t World::remove_kind(Kind kind) {
   neighbours_.build(p_, config_.box, kept);
   refresh_id_index();
   dirty_ = true;
+  keep_stored_forces_ = false;
   return removed;
 }
 
@@ -169,6 +188,12 @@ void World::restore(const WorldState& s) {
   neighbours_.build(p_, config_.box, s.springs);
   refresh_id_index();
   dirty_ = true;  // the next step validates dt and evaluates forces (springs kept)
+  keep_stored_forces_ = false;
+}
+
+void World::resume(const WorldState& s) {
+  restore(s);
+  keep_stored_forces_ = true;
 }
 
 void World::rebuild_neighbours() { build_lists(); }

@@ -84,8 +84,16 @@ class World {
   std::string kernel_name() const;
 
   // The evolving state, and its replacement (particles, springs, clock).
+  // restore() evaluates the forces of the restored state anew on the next
+  // step (this world's physics may differ from the one that saved it).
   WorldState state() const;
   void restore(const WorldState& s);
+  // restore() for a checkpoint of a run with this same configuration, to be
+  // continued: the state's forces (fx, fy, torque, as that run evaluated them
+  // from its half-step velocities) are kept as the current ones, so the
+  // continuation is the interrupted run bit for bit. A change before the
+  // next step (add, remove_kind, set_material, set_time_step) evaluates them anew.
+  void resume(const WorldState& s);
 
   // Collision time of the lightest grain–grain contact of the current particles.
   double collision_time() const;
@@ -146,6 +154,7 @@ class World {
   std::vector<KernelForce> force_;  // what it accumulates
   std::vector<double> driven_force_;   // contact force of the previous step, by id (x, y)
   bool dirty_ = true;
+  bool keep_stored_forces_ = false;  // resume(): prepare() keeps the state's forces
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
   std::uint64_t builds_since_sort_ = 0;
