@@ -81,6 +81,9 @@ void expect_same_state(const WorldState& a, const WorldState& b) {
   }
   EXPECT_TRUE(same_bits(a.time, b.time));
   EXPECT_EQ(a.steps, b.steps);
+  EXPECT_TRUE(same_bits(a.x_at_build, b.x_at_build));
+  EXPECT_TRUE(same_bits(a.y_at_build, b.y_at_build));
+  EXPECT_EQ(a.builds_since_sort, b.builds_since_sort);
 }
 
 // A fresh folder per test, removed afterwards.
@@ -141,10 +144,11 @@ void expect_refused(const std::string& p, const std::string& what) {
 }
 
 // Byte offsets of the blocks, from the layout in bed_file.hpp.
-constexpr std::size_t kHeader = 88;
+constexpr std::size_t kHeader = 96;
 std::size_t n_particles() { return sample_bed().state.particles.size(); }
 std::size_t n_springs() { return sample_bed().state.springs.size(); }
-std::size_t id_block() { return kHeader + 15 * 8 * n_particles(); }
+std::size_t clock_block() { return kHeader + 15 * 8 * n_particles(); }
+std::size_t id_block() { return clock_block() + 2 * 8 * n_particles(); }
 std::size_t kind_block() { return id_block() + 4 * n_particles(); }
 std::size_t spring_block() { return kind_block() + n_particles(); }
 std::size_t text_block() { return spring_block() + 16 * n_springs(); }
@@ -187,9 +191,39 @@ TEST_F(BedFile, RoundTripIsBitIdentical) {
 
 TEST_F(BedFile, RestoredWorldReproducesTheSavedStateBitForBit) {
   const sim::BedFile back = read_bed_file(written());
-  World fresh(scene_config());
-  fresh.restore(back.state);
-  expect_same_state(fresh.state(), sample_bed().state);
+  World resumed(scene_config());
+  resumed.resume(back.state);
+  expect_same_state(resumed.state(), sample_bed().state);  // the lists' clock too
+  // restore() keeps everything but the clock: its lists start anew, here.
+  World restored(scene_config());
+  restored.restore(back.state);
+  WorldState s = restored.state();
+  EXPECT_TRUE(same_bits(s.x_at_build, s.particles.x));
+  EXPECT_TRUE(same_bits(s.y_at_build, s.particles.y));
+  s.x_at_build = sample_bed().state.x_at_build;
+  s.y_at_build = sample_bed().state.y_at_build;
+  s.builds_since_sort = sample_bed().state.builds_since_sort;
+  expect_same_state(s, sample_bed().state);
+}
+
+// A version-1 file (no neighbour-list clock: an 88-byte header without the
+// sort count, no x_at_build/y_at_build blocks) still reads, as if its lists
+// had just been built.
+TEST_F(BedFile, VersionOneFileReadsWithoutItsClock) {
+  Bytes bytes = read_bytes(written());
+  bytes.erase(bytes.begin() + static_cast<long>(clock_block()), bytes.begin() + static_cast<long>(id_block()));
+  bytes.erase(bytes.begin() + 88, bytes.begin() + 96);
+  bytes[8] = 1;    // version
+  bytes[12] = 88;  // header size
+  rechecksum(bytes);
+  const std::string p = path("v1.bed");
+  write_bytes(p, bytes);
+  const WorldState back = read_bed_file(p).state;
+  WorldState expected = sample_bed().state;
+  expected.x_at_build = expected.particles.x;
+  expected.y_at_build = expected.particles.y;
+  expected.builds_since_sort = 0;
+  expect_same_state(back, expected);
 }
 
 TEST_F(BedFile, EmptyStateAndTextsRoundTrip) {
@@ -236,6 +270,8 @@ TEST_F(BedFile, FlippedByteIsRefused) {
       {64, "checksum"},
       {kHeader + 3, "checksum"},
       {kHeader + 9 * 8 * n_particles() + 17, "checksum"},
+      {clock_block() + 8 * n_particles() + 3, "checksum"},
+      {88, "checksum"},
       {id_block() + 2, "checksum"},
       {kind_block() + 7, "checksum"},
       {spring_block() + 12, "checksum"},
@@ -262,9 +298,9 @@ TEST_F(BedFile, WrongMagicIsRefused) {
 }
 
 TEST_F(BedFile, FutureVersionIsRefused) {
-  const std::string p = patched(path("v2.bed"), [](Bytes& b) { b[8] = 2; });
+  const std::string p = patched(path("v3.bed"), [](Bytes& b) { b[8] = 3; });
   expect_refused(p,
-                 "unsupported version: the file has format version 2, this build reads version 1");
+                 "unsupported version: the file has format version 3, this build reads versions 1 to 2");
 }
 
 TEST_F(BedFile, KindByteOutOfRangeIsRefused) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "sim/core/contact_kernel.hpp"
 
@@ -43,7 +44,7 @@ World::World(WorldConfig config) : config_(config), neighbours_(config.skin) {
 
 std::size_t World::add(Kind kind, double x, double y, double r, double density) {
   dirty_ = true;
-  keep_stored_forces_ = false;
+  resuming_ = false;
   const std::size_t index = p_.add(kind, config_.box.wrap_x(x), y, r, density);
   region_.append();  // it starts moving; frozen grains it touches thaw once it does
   // A new particle is findable by id at once (ids equal indices until a sort).
@@ -55,14 +56,14 @@ std::size_t World::add(Kind kind, double x, double y, double r, double density) 
 void World::set_time_step(double dt) {
   config_.dt = dt;
   dirty_ = true;
-  keep_stored_forces_ = false;
+  resuming_ = false;
 }
 void World::set_material(const Material& m) {
   sim::validate(m.grain, "material.grain");
   sim::validate(m.projectile, "material.projectile");
   config_.material = m;
   dirty_ = true;
-  keep_stored_forces_ = false;
+  resuming_ = false;
 }
 void World::set_effects(const Effects& e) {
   config_.effects = e;
@@ -115,7 +116,17 @@ void World::prepare() {
   validate();
   neighbours_.set_skin(config_.skin);
   pack_bodies();
-  build_lists();
+  if (resuming_) {
+    // The lists the interrupted run was using: built where it built them
+    // (the order of particles has not changed since, a sort being a build).
+    Particles at_build = p_;
+    at_build.x = resume_x_;
+    at_build.y = resume_y_;
+    neighbours_.build(at_build, config_.box, neighbours_.remember_springs(p_), region_.mask());
+    region_.dormant_elastic = {};  // restore() thawed everything
+  } else {
+    build_lists();
+  }
   // Forces of the current state. No step has been taken, so the evaluation
   // must not advance the springs or book dissipation: both are restored.
   const std::vector<double> grain_springs = neighbours_.grains().history;
@@ -125,18 +136,18 @@ void World::prepare() {
   // evaluated at the end of its last step, from the half-step velocities,
   // which this evaluation (from the full-step ones) cannot reproduce.
   std::vector<double> fx, fy, torque;
-  if (keep_stored_forces_) {
+  if (resuming_) {
     fx = p_.fx;
     fy = p_.fy;
     torque = p_.torque;
   }
   compute_contact_forces(false);
   store_forces(0.0);
-  if (keep_stored_forces_) {
+  if (resuming_) {
     p_.fx = std::move(fx);
     p_.fy = std::move(fy);
     p_.torque = std::move(torque);
-    keep_stored_forces_ = false;
+    resuming_ = false;
   }
   neighbours_.grains().history = grain_springs;
   neighbours_.large().history = large_springs;
@@ -172,12 +183,23 @@ std::size_t World::remove_kind(Kind kind) {
   neighbours_.build(p_, config_.box, kept);
   refresh_id_index();
   dirty_ = true;
-  keep_stored_forces_ = false;
+  resuming_ = false;
   return removed;
 }
 
 WorldState World::state() const {
-  return WorldState{p_, neighbours_.remember_springs(p_), time_, steps_};
+  WorldState s{p_, neighbours_.remember_springs(p_), time_, steps_, {}, {}, builds_since_sort_};
+  if (resuming_) {
+    s.x_at_build = resume_x_;
+    s.y_at_build = resume_y_;
+  } else if (!dirty_ && neighbours_.x_at_build().size() == p_.size()) {
+    s.x_at_build = neighbours_.x_at_build();
+    s.y_at_build = neighbours_.y_at_build();
+  } else {  // the next step builds the lists here
+    s.x_at_build = p_.x;
+    s.y_at_build = p_.y;
+  }
+  return s;
 }
 
 void World::restore(const WorldState& s) {
@@ -188,12 +210,19 @@ void World::restore(const WorldState& s) {
   neighbours_.build(p_, config_.box, s.springs);
   refresh_id_index();
   dirty_ = true;  // the next step validates dt and evaluates forces (springs kept)
-  keep_stored_forces_ = false;
+  resuming_ = false;
 }
 
 void World::resume(const WorldState& s) {
+  const bool clock = !s.x_at_build.empty() || !s.y_at_build.empty();
+  if (clock && (s.x_at_build.size() != s.particles.size() || s.y_at_build.size() != s.particles.size()))
+    throw std::invalid_argument("World::resume: the state's x_at_build/y_at_build do not match its " +
+                                std::to_string(s.particles.size()) + " particles");
   restore(s);
-  keep_stored_forces_ = true;
+  resuming_ = true;
+  resume_x_ = clock ? s.x_at_build : s.particles.x;  // no clock: as if just built
+  resume_y_ = clock ? s.y_at_build : s.particles.y;
+  builds_since_sort_ = s.builds_since_sort;
 }
 
 void World::rebuild_neighbours() { build_lists(); }

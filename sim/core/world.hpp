@@ -23,6 +23,15 @@ struct WorldState {
   std::vector<SpringMemory> springs;  // tangential springs by particle id, sorted
   double time = 0.0;
   std::uint64_t steps = 0;
+  // The neighbour lists' clock: the positions they were last built at (by
+  // index) and the list builds since the last spatial sort. When the lists
+  // are rebuilt (a particle moved skin/2 from there) and when particles are
+  // reordered (every sort_every_builds builds) depend on them, and a
+  // reordering changes the order forces are summed in, so without them a
+  // continued run is the same run only to rounding. resume() uses them;
+  // restore() starts a new clock.
+  std::vector<double> x_at_build, y_at_build;
+  std::uint64_t builds_since_sort = 0;
 };
 
 struct WorldConfig {
@@ -90,9 +99,11 @@ class World {
   void restore(const WorldState& s);
   // restore() for a checkpoint of a run with this same configuration, to be
   // continued: the state's forces (fx, fy, torque, as that run evaluated them
-  // from its half-step velocities) are kept as the current ones, so the
-  // continuation is the interrupted run bit for bit. A change before the
-  // next step (add, remove_kind, set_material, set_time_step) evaluates them anew.
+  // from its half-step velocities) are kept as the current ones, and the
+  // lists are built where that run built them, with its sort count, so the
+  // continuation is the interrupted run bit for bit (without freeze_at_rest,
+  // whose frozen set a state does not carry). A change before the next step
+  // (add, remove_kind, set_material, set_time_step) falls back to restore().
   void resume(const WorldState& s);
 
   // Collision time of the lightest grain–grain contact of the current particles.
@@ -154,7 +165,10 @@ class World {
   std::vector<KernelForce> force_;  // what it accumulates
   std::vector<double> driven_force_;   // contact force of the previous step, by id (x, y)
   bool dirty_ = true;
-  bool keep_stored_forces_ = false;  // resume(): prepare() keeps the state's forces
+  // resume(): the next prepare() keeps the state's forces and builds the
+  // lists at these positions (the interrupted run's last build).
+  bool resuming_ = false;
+  std::vector<double> resume_x_, resume_y_;
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
   std::uint64_t builds_since_sort_ = 0;

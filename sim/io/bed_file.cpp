@@ -33,9 +33,12 @@ namespace {
 using Bytes = std::vector<unsigned char>;
 
 constexpr char kMagic[8] = {'C', 'R', 'A', 'T', 'R', 'B', 'E', 'D'};
-constexpr std::uint64_t kHeaderSize = 88;
+constexpr std::uint32_t kOldestVersion = 1;  // version 1: no neighbour-list clock
 constexpr std::uint64_t kChecksumSize = 8;
 constexpr std::uint64_t kSpringSize = 16;
+constexpr std::uint64_t kPreambleSize = 16;  // magic, version, header size
+
+constexpr std::uint64_t header_size_of(std::uint32_t version) { return version >= 2 ? 96 : 88; }
 
 struct DoubleArray {
   const char* name;
@@ -58,7 +61,10 @@ constexpr std::array<DoubleArray, 15> kDoubleArrays{{
     {"inv_inertia", &Particles::inv_inertia},
     {"x_initial", &Particles::x_initial},
 }};
-constexpr std::uint64_t kParticleRecordSize = 8 * kDoubleArrays.size() + 4 + 1;
+// Version 2 adds the clock's two position blocks (x_at_build, y_at_build).
+constexpr std::uint64_t particle_record_size(std::uint32_t version) {
+  return 8 * (kDoubleArrays.size() + (version >= 2 ? 2 : 0)) + 4 + 1;
+}
 
 // FNV-1a 64. Each step h ← (h ^ byte) · prime is a bijection of h for a fixed
 // byte, so any change of a single byte always changes the final hash.
@@ -97,17 +103,18 @@ std::uint64_t sat_add(std::uint64_t a, std::uint64_t b) {
 
 struct Header {
   std::uint32_t version = kBedFileVersion;
-  std::uint32_t header_size = static_cast<std::uint32_t>(kHeaderSize);
+  std::uint32_t header_size = static_cast<std::uint32_t>(header_size_of(kBedFileVersion));
   std::uint64_t particles = 0, springs = 0;
   std::uint8_t periodic_x = 0;
   std::array<std::uint8_t, 7> padding{};
   double x_min = 0.0, width = 0.0, time = 0.0;
   std::uint64_t steps = 0;
   std::uint64_t preparation_size = 0, summary_size = 0;
+  std::uint64_t builds_since_sort = 0;  // version 2
 
   std::uint64_t file_size() const {
-    std::uint64_t size = kHeaderSize + kChecksumSize;
-    size = sat_add(size, sat_mul(particles, kParticleRecordSize));
+    std::uint64_t size = header_size_of(version) + kChecksumSize;
+    size = sat_add(size, sat_mul(particles, particle_record_size(version)));
     size = sat_add(size, sat_mul(springs, kSpringSize));
     size = sat_add(size, preparation_size);
     return sat_add(size, summary_size);
@@ -147,6 +154,21 @@ void check_writable(const std::string& path, const BedFile& bed) {
                      std::to_string((p.*a.member).size()) + " entries, x has " + std::to_string(n));
   if (p.kind.size() != n || p.id.size() != n)
     fail(path, "cannot write: particle arrays 'kind'/'id' do not match the particle count");
+  const WorldState& s = bed.state;
+  const bool clock = !s.x_at_build.empty() || !s.y_at_build.empty();
+  if (clock && (s.x_at_build.size() != n || s.y_at_build.size() != n))
+    fail(path, "cannot write: the neighbour-list clock (x_at_build/y_at_build) has " +
+                   std::to_string(s.x_at_build.size()) + "/" + std::to_string(s.y_at_build.size()) +
+                   " entries, x has " + std::to_string(n));
+}
+
+// The clock's positions: a state without one (built by hand) is written as
+// if its lists had just been built, at the particles' positions.
+const std::vector<double>& x_at_build(const WorldState& s) {
+  return s.x_at_build.empty() ? s.particles.x : s.x_at_build;
+}
+const std::vector<double>& y_at_build(const WorldState& s) {
+  return s.y_at_build.empty() ? s.particles.y : s.y_at_build;
 }
 
 Header header_of(const BedFile& bed) {
@@ -160,6 +182,7 @@ Header header_of(const BedFile& bed) {
   h.steps = bed.state.steps;
   h.preparation_size = bed.preparation.size();
   h.summary_size = bed.summary.size();
+  h.builds_since_sort = bed.state.builds_since_sort;
   return h;
 }
 
@@ -180,7 +203,10 @@ Bytes encode(const BedFile& bed) {
   w.put(h.steps);
   w.put(h.preparation_size);
   w.put(h.summary_size);
+  w.put(h.builds_since_sort);
   for (const DoubleArray& a : kDoubleArrays) w.put_array(p.*a.member);
+  w.put_array(x_at_build(bed.state));
+  w.put_array(y_at_build(bed.state));
   w.put_array(p.id);
   w.put_array(p.kind);
   for (const SpringMemory& s : bed.state.springs) {
@@ -260,21 +286,24 @@ std::string truncated(std::uint64_t expected, std::size_t actual) {
 // Magic, version and header size: what must hold before the rest of the
 // header can even be interpreted.
 void check_preamble(const std::string& path, const Bytes& bytes) {
-  if (bytes.size() < sizeof kMagic)
-    fail(path, truncated(kHeaderSize + kChecksumSize, bytes.size()));
+  const std::uint64_t smallest = header_size_of(kBedFileVersion) + kChecksumSize;
+  if (bytes.size() < sizeof kMagic) fail(path, truncated(smallest, bytes.size()));
   if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
     fail(path, "bad magic: not a crater bed file (expected \"CRATRBED\" at the start)");
-  if (bytes.size() < kHeaderSize + kChecksumSize)
-    fail(path, truncated(kHeaderSize + kChecksumSize, bytes.size()));
+  if (bytes.size() < kPreambleSize) fail(path, truncated(smallest, bytes.size()));
   Reader r(bytes, sizeof kMagic);
   const auto version = r.get<std::uint32_t>();
-  if (version != kBedFileVersion)
+  if (version < kOldestVersion || version > kBedFileVersion)
     fail(path, "unsupported version: the file has format version " + std::to_string(version) +
-                   ", this build reads version " + std::to_string(kBedFileVersion));
+                   ", this build reads versions " + std::to_string(kOldestVersion) + " to " +
+                   std::to_string(kBedFileVersion));
   const auto header_size = r.get<std::uint32_t>();
-  if (header_size != kHeaderSize)
+  if (header_size != header_size_of(version))
     fail(path, "inconsistent sizes: header size field is " + std::to_string(header_size) +
-                   ", format version 1 has " + std::to_string(kHeaderSize));
+                   ", format version " + std::to_string(version) + " has " +
+                   std::to_string(header_size_of(version)));
+  if (bytes.size() < header_size + kChecksumSize)
+    fail(path, truncated(header_size + kChecksumSize, bytes.size()));
 }
 
 Header parse_header(const Bytes& bytes) {
@@ -292,6 +321,7 @@ Header parse_header(const Bytes& bytes) {
   h.steps = r.get<std::uint64_t>();
   h.preparation_size = r.get<std::uint64_t>();
   h.summary_size = r.get<std::uint64_t>();
+  if (h.version >= 2) h.builds_since_sort = r.get<std::uint64_t>();
   return h;
 }
 
@@ -302,7 +332,7 @@ void check_size(const std::string& path, const Header& h, std::size_t actual) {
   if (expected == actual) return;
   const std::string counts =
       " (header: " + std::to_string(h.particles) + " particles x " +
-      std::to_string(kParticleRecordSize) + " bytes, " + std::to_string(h.springs) + " springs x " +
+      std::to_string(particle_record_size(h.version)) + " bytes, " + std::to_string(h.springs) + " springs x " +
       std::to_string(kSpringSize) + " bytes, text lengths " + std::to_string(h.preparation_size) +
       " and " + std::to_string(h.summary_size) + ")";
   if (actual < expected)
@@ -339,6 +369,14 @@ void check_header_values(const std::string& path, const Header& h) {
 
 std::string at_particle(const char* array, std::size_t i) {
   return std::string("particle ") + std::to_string(i) + " ('" + array + "')";
+}
+
+void check_clock(const std::string& path, const WorldState& s) {
+  for (const auto* v : {&s.x_at_build, &s.y_at_build})
+    for (std::size_t i = 0; i < v->size(); ++i)
+      if (!std::isfinite((*v)[i]))
+        fail(path, "invalid value: " + at_particle(v == &s.x_at_build ? "x_at_build" : "y_at_build", i) +
+                       " is not finite");
 }
 
 void check_particles(const std::string& path, const Particles& p) {
@@ -410,9 +448,17 @@ BedFile decode_payload(const std::string& path, const Bytes& bytes, const Header
   bed.box = Box{.periodic_x = h.periodic_x == 1, .x_min = h.x_min, .width = h.width};
   bed.state.time = h.time;
   bed.state.steps = h.steps;
-  Reader r(bytes, kHeaderSize);
+  bed.state.builds_since_sort = h.builds_since_sort;
+  Reader r(bytes, header_size_of(h.version));
   Particles& p = bed.state.particles;
   for (const DoubleArray& a : kDoubleArrays) r.get_array(p.*a.member, n);
+  if (h.version >= 2) {
+    r.get_array(bed.state.x_at_build, n);
+    r.get_array(bed.state.y_at_build, n);
+  } else {  // no clock stored: as if the lists had just been built
+    bed.state.x_at_build = p.x;
+    bed.state.y_at_build = p.y;
+  }
   r.get_array(p.id, n);
   p.kind = decode_kinds(path, r, n);
   bed.state.springs.resize(static_cast<std::size_t>(h.springs));
@@ -424,6 +470,7 @@ BedFile decode_payload(const std::string& path, const Bytes& bytes, const Header
   bed.preparation = r.get_string(static_cast<std::size_t>(h.preparation_size));
   bed.summary = r.get_string(static_cast<std::size_t>(h.summary_size));
   check_particles(path, p);
+  check_clock(path, bed.state);
   check_springs(path, bed.state.springs, n);
   return bed;
 }
@@ -438,6 +485,7 @@ void check_state(const std::string& path, const BedFile& bed) {
       if (static_cast<int>(p.kind[i]) >= kNumKinds)
         fail(path, "invalid value: " + at_particle("kind", i) + " is out of range");
     check_particles(path, p);
+    check_clock(path, bed.state);
     check_springs(path, bed.state.springs, p.size());
   } catch (const BedFileError& e) {
     throw BedFileError(std::string(e.what()) +

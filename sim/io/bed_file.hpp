@@ -3,14 +3,14 @@
 // recipe that prepared it and its diagnostics) stored in a versioned binary
 // file, so a bed prepared once can be reused bit for bit by many impacts.
 //
-// Layout, format version 1. All integers are little-endian, doubles are
+// Layout, format version 2. All integers are little-endian, doubles are
 // IEEE-754 binary64 stored as their raw bytes (a round trip is bit-exact).
 // n = particle count, m = spring count, P and S = lengths of the two texts.
 //
 //   offset  size  field
 //   0       8     magic "CRATRBED" (no terminator)
-//   8       4     u32 format version (= 1)
-//   12      4     u32 header size in bytes (= 88, the offset of the payload)
+//   8       4     u32 format version (= 2)
+//   12      4     u32 header size in bytes (= 96, the offset of the payload)
 //   16      8     u64 particle count n
 //   24      8     u64 spring count m
 //   32      1     u8  box.periodic_x (0 or 1)
@@ -21,10 +21,13 @@
 //   64      8     u64 steps
 //   72      8     u64 P, length of the preparation text
 //   80      8     u64 S, length of the summary text
-//   88            payload:
+//   88      8     u64 list builds since the last spatial sort
+//   96            payload:
 //                   15 blocks of n f64, in this order: x, y, vx, vy, theta,
 //                     omega, fx, fy, torque, radius, mass, inv_mass, inertia,
 //                     inv_inertia, x_initial
+//                   2 blocks of n f64: x_at_build, y_at_build (the positions
+//                     the neighbour lists were last built at)
 //                   n u32 id
 //                   n u8  kind
 //                   m springs of 16 bytes: u32 id_a, u32 id_b, f64 xi
@@ -32,7 +35,13 @@
 //                   S bytes summary text (UTF-8, no terminator)
 //   end-8   8     u64 FNV-1a 64 checksum of every preceding byte
 //
-// Total size = 88 + 125 n + 16 m + P + S + 8.
+// Total size = 96 + 141 n + 16 m + P + S + 8.
+//
+// Version 1 (still read) lacks the neighbour-list clock (WorldState's
+// x_at_build, y_at_build, builds_since_sort): its header is 88 bytes, ending
+// at S, and it has no position blocks of the lists (125 n). It reads as if
+// the lists had just been built, so World::resume continues it to rounding,
+// not bit for bit.
 //
 // The reader checks, in this order: the magic, the version, the header size,
 // that the file size equals the size the header implies, the checksum, and
@@ -48,7 +57,7 @@
 
 namespace crater::sim {
 
-inline constexpr std::uint32_t kBedFileVersion = 1;
+inline constexpr std::uint32_t kBedFileVersion = 2;
 
 struct BedFile {
   WorldState state;
