@@ -13,8 +13,9 @@
 //   normal:     D^n += γ_n m_eff v_n² dt           (work of the dashpot)
 //   tangential: D^t += F̄_t-work − Δ(½ k_t ξ²),   F̄_t = k_t (ξ_old+ξ_new)/2 + γ_t m_eff v_t
 // so a stuck, undamped spring dissipates exactly nothing, a sliding one
-// dissipates ½ k_t (ξ_old+ξ_new)·(slip), and a spring that opens gives up its
-// stored ½ k_t ξ² to D^t.
+// dissipates ½ k_t (ξ_old+ξ_new)·(slip), and a spring that opens (ξ_new = 0)
+// gives D^t its stored ½ k_t ξ_old² plus the trapezoid's ½ k_t ξ_old v_t dt:
+// the last force still acts over the first half of the step it opens in.
 #include <cmath>
 #include <cstdint>
 
@@ -74,8 +75,14 @@ void accumulate_contact_forces(PairList& list, const KernelBody* __restrict body
         if constexpr (Policy::friction) {
           if constexpr (Policy::ledger) {
             const double h = hist[k];
-            sums->tangential_dissipation[static_cast<int>(contact_class(kind[i], kind[j]))] +=
-                0.5 * kt * h * h;
+            if (h != 0.0) {
+              // The step's trapezoid with ξ_new = 0 (see the top of the file).
+              const double inv_d = 1.0 / std::sqrt(d2);
+              const double tx = -dy * inv_d, ty = dx * inv_d;
+              const double vt = (vxi - bj.vx) * tx + (vyi - bj.vy) * ty - (wi * ri + bj.omega * bj.radius);
+              sums->tangential_dissipation[static_cast<int>(contact_class(kind[i], kind[j]))] +=
+                  0.5 * kt * h * (vt * dt + h);
+            }
           }
           hist[k] = 0.0;  // the contact opened: its spring is forgotten
         }
