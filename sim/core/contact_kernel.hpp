@@ -10,12 +10,17 @@
 //
 // Ledger bookkeeping per contact and step (dt, half-step velocities, as the
 // forces see them):
-//   normal:     D^n += γ_n m_eff v_n² dt           (work of the dashpot)
+//   normal:     D^n += γ_n m_eff v_n² dt (1 − γ_n dt/2)   (work of the dashpot)
 //   tangential: D^t += F̄_t-work − Δ(½ k_t ξ²),   F̄_t = k_t (ξ_old+ξ_new)/2 + γ_t m_eff v_t
 // so a stuck, undamped spring dissipates exactly nothing, a sliding one
 // dissipates ½ k_t (ξ_old+ξ_new)·(slip), and a spring that opens (ξ_new = 0)
 // gives D^t its stored ½ k_t ξ_old² plus the trapezoid's ½ k_t ξ_old v_t dt:
 // the last force still acts over the first half of the step it opens in.
+// The dashpot's force −γ_n m_eff v_n acts in the two half kicks around the
+// step, so its work is that force times the full-step v_n, which its own half
+// kick has already cut to v_n (1 − γ_n dt/2) (1/m_i + 1/m_j = 1/m_eff); the
+// other forces' half kicks change v_n by ±, Σ δ Δδ → 0 over a contact. Without
+// the factor the channel is over-booked by γ_n dt/2 (10% at kMaxDampingStep).
 #include <cmath>
 #include <cstdint>
 
@@ -51,6 +56,7 @@ void accumulate_contact_forces(PairList& list, const KernelBody* __restrict body
   const double half_period = box.periodic_x ? 0.5 * box.width : HUGE_VAL;
   const double kn = law.kn, kt = law.kt, gn = law.gamma_n, gt = law.gamma_t, mu = law.mu;
   const double inv_kt = kt > 0.0 ? 1.0 / kt : 0.0;
+  const double dashpot_work = gn * dt * (1.0 - 0.5 * gn * dt);  // D^n per m_eff v_n²
 
   const std::size_t rows = list.rows();
   for (std::size_t r = 0; r < rows; ++r) {
@@ -130,7 +136,7 @@ void accumulate_contact_forces(PairList& list, const KernelBody* __restrict body
 
       if constexpr (Policy::ledger) {
         const int c = static_cast<int>(contact_class(kind[i], kind[j]));
-        if constexpr (Policy::normal_damping) sums->normal_dissipation[c] += gn * m_eff * vn * vn * dt;
+        if constexpr (Policy::normal_damping) sums->normal_dissipation[c] += dashpot_work * m_eff * vn * vn;
         sums->elastic[c] += 0.5 * kn * delta * delta;
         if constexpr (Policy::friction) {
           double work_force = 0.5 * kt * (xi_old + xi_new);

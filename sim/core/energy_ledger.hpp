@@ -37,7 +37,7 @@ using PerClass = std::array<double, kNumContactClasses>;
 
 // What the force kernel adds to on a ledger step.
 struct LedgerSums {
-  PerClass normal_dissipation{};      // work of the normal dashpot, Σ γ_n m_eff v_n² dt
+  PerClass normal_dissipation{};      // work of the normal dashpot, Σ γ_n m_eff v_n² dt (1 − γ_n dt/2)
   PerClass tangential_dissipation{};  // tangential work minus Δ(½ k_t ξ²): Coulomb sliding + γ_t
   PerClass elastic{};                 // ½ k_n δ² + ½ k_t ξ² of the last force evaluation
   double boundary_work = 0.0;         // work done on the grains by driven walls
