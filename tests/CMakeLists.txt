@@ -12,6 +12,7 @@ endfunction()
 
 crater_test(test_collision)
 crater_test(test_rolling)
+crater_test(test_contact_physics)
 crater_test(test_energy_conservation)
 crater_test(test_ledger_closure)
 crater_test(test_neighbours)
