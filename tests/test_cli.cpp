@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests/cli_helpers.hpp"
 
@@ -144,6 +145,56 @@ TEST(Cli, HealthFailureStopsTheRunWithADiagnosticAndNoResult) {
   EXPECT_FALSE(fs::exists(cache / "beds")) << "a failed preparation is not cached";
   for (const auto& e : fs::recursive_directory_iterator(out))
     EXPECT_NE(e.path().extension(), ".part") << e.path();
+}
+
+// A bed recipe with [frames] films its preparation (issue 14): at least one
+// frame in every phase, frames.csv naming the phases in protocol order, a
+// montage of one panel per phase, the movie, and always the timeline
+// preparation.csv with its chart; summary.json carries the structure.
+TEST(Cli, BedRecipeWithFramesFilmsEveryPhaseInOrder) {
+  const fs::path out = scratch("bed_film"), cache = scratch("cache_bed_film");
+  const Result r = run_crater("run recipes/small_bed.toml --out " + out.string() +
+                                  " --set bed.n_grains=300 --set bed.width=15 --set preparation.taps=2"
+                                  " --set preparation.pour_time=3 --set frames.every=1.0 --set frames.width=160"
+                                  " --set frames.height=200 --set frames.colour=packing",
+                              "CRATER_CACHE=" + cache.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"frames.csv", "montage.png", "movie.mp4", "preparation.csv", "preparation.png",
+                        "preparation.gp", "summary.json", "frames/frame_00000.png"})
+    EXPECT_TRUE(fs::exists(out / f)) << f << "\n" << r.output;
+  std::ifstream csv(out / "frames.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "file,time,phase");
+  std::vector<std::string> phases;  // in order of first appearance
+  double last_t = -1.0;
+  while (std::getline(csv, line)) {
+    const auto a = line.find(','), b = line.find(',', a + 1);
+    const double t = std::stod(line.substr(a + 1, b - a - 1));
+    EXPECT_GE(t, last_t) << line;
+    last_t = t;
+    EXPECT_TRUE(fs::exists(out / line.substr(0, a))) << line;
+    const std::string phase = line.substr(b + 1);
+    if (phases.empty() || phases.back() != phase) phases.push_back(phase);
+  }
+  const std::vector<std::string> expected = {"insertion", "pour",       "press", "shear", "tap 1/2",
+                                             "tap 2/2",   "wall removed", "relax (drag)", "relax"};
+  EXPECT_EQ(phases, expected) << "every phase filmed, once, in protocol order";
+  std::stringstream summary;
+  summary << std::ifstream(out / "summary.json").rdbuf();
+  for (const char* key : {"\"structure\"", "\"crystalline_fraction\"", "\"largest_void\"", "\"rattler_fraction\"",
+                          "\"packing_range\"", "\"warnings\""})
+    EXPECT_TRUE(contains(summary.str(), key)) << key;
+  // A second run without frames takes the bed from the cache and still has its timeline.
+  const fs::path again = scratch("bed_film_again");
+  const Result c = run_crater("run recipes/small_bed.toml --out " + again.string() +
+                                  " --set bed.n_grains=300 --set bed.width=15 --set preparation.taps=2"
+                                  " --set preparation.pour_time=3",
+                              "CRATER_CACHE=" + cache.string());
+  ASSERT_EQ(c.code, 0) << c.output;
+  EXPECT_TRUE(contains(c.output, "reusing")) << c.output;
+  EXPECT_TRUE(fs::exists(again / "preparation.png"));
+  EXPECT_FALSE(fs::exists(again / "frames.csv"));
 }
 
 TEST(Cli, ListShowsEveryRecipeWithItsDescription) {

@@ -14,9 +14,9 @@
 //  - what remains undissipated (kinetic + elastic change + potential change,
 //    the ball's measured from its rest height, so it starts at E0) never
 //    exceeds E0 plus the residual of that sample.
-// Every run takes dt from the default rule, kDefaultTimeStepFraction × the
-// world's collision_time() (what run.dt = "auto" does), unless the case is
-// the time step itself. Each case prints one line (overlap, closure,
+// Every run takes dt from the default rule, auto_time_step (what run.dt =
+// "auto" does: kDefaultTimeStepFraction × t_c, capped by the dashpots'
+// γ dt), unless the case is the time step itself. Each case prints one line (overlap, closure,
 // duration, steps, wall time) for the record.
 //
 // What the cases taught (issue 13):
@@ -29,7 +29,11 @@
 //    (GrainAHairLeftOfTheSeamStaysInTheBox pins it).
 //  - VerySoftContact did not come to rest in 30: the soft bed rings in its
 //    slowest vertical mode for ~50 more (physics, not a bug; see the case).
-//    Its bed likewise needs longer than the protocol's 20 to relax.
+//    Its bed likewise needs longer than the protocol's 20 to relax. Once the
+//    ledger booked the dashpot exactly (issue 13, item 5), its closure at
+//    t_c/20 was 1.4 % of E0, first order in dt (0.72 % at t_c/40, 0.36 % at
+//    t_c/80): γ_n dt = 0.11 there. run.dt = "auto" now also caps γ dt at
+//    kAutoDampingStep = 0.05 (the defaults' 0.011 is far below).
 //  - Bidisperse: a small grain rolling on the large ones at the surface
 //    keeps the bed above the rest threshold for ~30 after the pour.
 //  - FastImpact (v0 = 40), HeavySmallBall, Frictionless, VeryRough, the seam,
@@ -280,7 +284,7 @@ Outcome drop(const Drop& d) {
   control.max_time = d.max_time;
   World w = impact_world(bed.state(), bed.config().box, d.material, e, control);
   out.tc = w.collision_time();
-  control.dt = d.dt_fraction * out.tc;
+  control.dt = auto_time_step(d.material, lightest_grain_mass(w), d.dt_fraction);
   w.set_time_step(control.dt);
   out.dt = control.dt;
   out.m_min = lightest_grain_mass(w);
@@ -535,7 +539,10 @@ TEST(HardCases, VerySoftContact) {
   // Head-on on the heaviest grain: 0.098 d_g (the static loads, ~0.01 d_g
   // at the bed's bottom, are far smaller); bound twice that.
   expect_stable_and_honest("VerySoftContact", r, {2.0 * head_on(4.0, grain_mass(1.1), kSoftKn)});
-  EXPECT_NEAR(r.dt, kDefaultTimeStepFraction * collision_time(material(kSoftKn).grain, 0.5 * r.m_min), 1e-15);
+  // "auto" is capped by the dashpot here: γ_n dt = 0.05, t_c/47, not t_c/20
+  // (γ_n dt = 0.11 closed the ledger only to 1.4 % of E0; see kAutoDampingStep).
+  EXPECT_NEAR(r.dt, kAutoDampingStep / ContactLaw{}.gamma_n, 1e-15);
+  EXPECT_LT(r.dt, kDefaultTimeStepFraction * r.tc);
 }
 
 // dt exactly at the documented limit, kMaxTimeStepFraction × collision_time():

@@ -25,6 +25,15 @@ double restitution_coefficient(const ContactLaw& law, double m_eff) {
   return std::exp(-0.5 * law.gamma_n * collision_time(law, m_eff));
 }
 
+double auto_time_step(const Material& material, double lightest_mass, double fraction) {
+  const double m_eff = 0.5 * lightest_mass;
+  double dt = fraction * std::min(collision_time(material.grain, m_eff), collision_time(material.projectile, m_eff));
+  for (const ContactLaw* law : {&material.grain, &material.projectile})
+    for (double gamma : {law->gamma_n, law->gamma_t})
+      if (gamma > 0.0) dt = std::min(dt, kAutoDampingStep / gamma);
+  return dt;
+}
+
 void check_time_step(const Material& material, double lightest_mass, double dt) {
   const double m_eff = 0.5 * lightest_mass;
   const double tc = std::min(collision_time(material.grain, m_eff),

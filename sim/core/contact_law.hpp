@@ -52,6 +52,20 @@ inline constexpr double kMaxDampingStep = 0.2;
 inline constexpr double kDefaultTimeStepFraction = 0.05;
 static_assert(kDefaultTimeStepFraction > 0.0 && kDefaultTimeStepFraction <= kMaxTimeStepFraction);
 
+// run.dt = "auto" also keeps every dashpot's γ dt at or below this. The
+// ledger books a dashpot to first order in γ dt: on the soft bed of
+// HardCases.VerySoftContact (k_n = 2e3, γ_n = 50, γ_n dt = 0.11 at t_c/20)
+// the closure residual is 1.4 % of E0, 0.72 % at half that step and 0.36 %
+// at a quarter (tests/test_hard_cases.cpp). The defaults' γ_n dt at t_c/20
+// is 0.011, so the cap leaves them alone; it binds only for γ_n above
+// ~250 at the default k_n, or for contacts much softer than the dashpot.
+inline constexpr double kAutoDampingStep = 0.05;
+
+// The step of run.dt = "auto": `fraction` of the shortest collision time
+// (either law, m_eff = lightest_mass/2), lowered if need be so that no
+// dashpot's γ dt exceeds kAutoDampingStep.
+double auto_time_step(const Material& material, double lightest_mass, double fraction);
+
 struct TimeStepError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };

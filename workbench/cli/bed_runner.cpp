@@ -4,9 +4,17 @@
 
 #include <chrono>
 #include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "sim/io/atomic_file.hpp"
+#include "sim/protocols/bed_structure.hpp"
+#include "workbench/cli/preparation_film.hpp"
 #include "workbench/cli/progress.hpp"
+#include "workbench/figures/preparation_timeline.hpp"
 #include "workbench/files/json_writer.hpp"
 #include "workbench/files/output_folder.hpp"
 
@@ -86,12 +94,16 @@ fs::path bed_cache_path(const fs::path& cache_dir, const recipe::Recipe& r) {
   return cache_dir / "beds" / (bed_cache_key(r) + ".bed");
 }
 
+fs::path bed_timeline_path(const fs::path& cache_dir, const recipe::Recipe& r) {
+  return cache_dir / "beds" / (bed_cache_key(r) + ".preparation.csv");
+}
+
 sim::BedFile obtain_bed(const recipe::Recipe& r, const fs::path& cache_dir, bool* from_cache,
-                        bool* interrupted) {
+                        bool* interrupted, const sim::PreparationSampler& sampler, bool afresh) {
   *from_cache = false;
   *interrupted = false;
   const fs::path cached = bed_cache_path(cache_dir, r);
-  if (fs::exists(cached)) {
+  if (!afresh && fs::exists(cached)) {
     try {
       sim::BedFile bed = sim::read_bed_file(cached.string());
       *from_cache = true;
@@ -106,11 +118,22 @@ sim::BedFile obtain_bed(const recipe::Recipe& r, const fs::path& cache_dir, bool
                r.bed.width);
   Progress progress(sim::planned_duration(r.preparation), r.progress_interval);
   const auto start = std::chrono::steady_clock::now();
+  // The timeline: a row every timeline_every, and one at each phase's end.
+  std::vector<figures::TimelineRow> timeline;
+  double next_row = 0.0;
+  const auto record = [&](const std::string& phase, bool phase_end, const sim::World& w) {
+    if (r.timeline_every > 0.0 && (phase_end || w.time() + 1e-9 >= next_row)) {
+      timeline.push_back(figures::timeline_row(phase, w));
+      if (!phase_end) next_row += r.timeline_every;
+    }
+    if (sampler) sampler(phase, phase_end, w);
+  };
   sim::PreparedBed prepared = sim::prepare_bed(
       r.bed, r.preparation, r.material, r.effects,
       [&](const std::string& phase, const sim::World& w) {
         return progress.update(phase, w.time(), w.steps());
-      });
+      },
+      record);
   progress.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   sim::BedFile bed{prepared.world.state(), prepared.world.config().box, recipe::resolved_toml(r), ""};
@@ -125,6 +148,12 @@ sim::BedFile obtain_bed(const recipe::Recipe& r, const fs::path& cache_dir, bool
       .add("wall_seconds", wall);
   bed.summary = summary.str();
   files::ensure_writable_dir(cached.parent_path());
+  // The timeline first: a bed in the cache always has the timeline it was made with.
+  const fs::path timeline_file = bed_timeline_path(cache_dir, r);
+  if (!timeline.empty())
+    sim::write_file_atomic(timeline_file, figures::timeline_csv(timeline));
+  else
+    fs::remove(timeline_file);
   sim::write_bed_file(cached.string(), bed);
   return bed;
 }
@@ -146,13 +175,60 @@ sim::World world_from_bed(const sim::BedFile& bed, const sim::Material& material
   return world;
 }
 
+namespace {
+files::JsonObject structure_json(const sim::StructureDiagnostics& d) {
+  files::JsonObject v;
+  v.add("diameter", d.largest_void.diameter).add("x", d.largest_void.x).add("y", d.largest_void.y);
+  files::JsonObject o;
+  o.add("crystalline_fraction", d.crystalline_fraction)
+      .add("rattler_fraction", d.rattler_fraction)
+      .add("mean_psi6", d.mean_psi6)
+      .add("largest_void", v)
+      .add("packing_spread", d.packing_spread)
+      .add("packing_range", d.packing_range)
+      .add("packing_slabs", d.packing_slabs)
+      .add("warnings", d.warnings);
+  return o;
+}
+
+// preparation.csv and its chart in the run folder, from the cache's timeline.
+void write_timeline(const recipe::Recipe& r, const fs::path& run_dir, const fs::path& cache_dir) {
+  if (!(r.timeline_every > 0.0)) return;
+  const fs::path cached = bed_timeline_path(cache_dir, r);
+  if (!fs::exists(cached)) {
+    std::fprintf(stderr, "bed: no timeline: the cached bed %s was prepared without one (delete it to prepare "
+                         "afresh)\n", bed_cache_path(cache_dir, r).c_str());
+    return;
+  }
+  std::ifstream in(cached, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  sim::write_file_atomic(run_dir / "preparation.csv", text.str());
+  figures::preparation_chart((run_dir / "preparation.csv").string(), (run_dir / "preparation").string(),
+                             r.name + ": the preparation, phase by phase");
+}
+}  // namespace
+
 BedRunResult run_bed_recipe(const recipe::Recipe& r, const fs::path& run_dir,
                             const fs::path& cache_dir) {
   BedRunResult result;
   open_run_folder(run_dir, r);
   const auto start = std::chrono::steady_clock::now();
-  sim::BedFile bed = obtain_bed(r, cache_dir, &result.from_cache, &result.interrupted);
+  // Filming needs the preparation itself: a cached bed is made again (and the cache refreshed).
+  std::unique_ptr<PreparationFilm> film;
+  if (r.frames.every > 0.0) {
+    film = std::make_unique<PreparationFilm>(r, run_dir);
+    std::fprintf(stderr, "bed: [frames] films the preparation, so the bed is prepared afresh\n");
+  }
+  sim::BedFile bed = obtain_bed(
+      r, cache_dir, &result.from_cache, &result.interrupted,
+      film ? sim::PreparationSampler([&](const std::string& phase, bool end, const sim::World& w) {
+        film->on_step(phase, end, w);
+      })
+           : sim::PreparationSampler{},
+      film != nullptr);
   if (result.interrupted) return result;  // nothing half-made is left behind
+  if (film) std::fprintf(stderr, "%s\n", film->finish().c_str());
   result.bed_file = run_dir / "bed.bed";
   sim::write_bed_file(result.bed_file.string(), bed);
 
@@ -160,11 +236,16 @@ BedRunResult run_bed_recipe(const recipe::Recipe& r, const fs::path& run_dir,
   sim::World world = world_from_bed(bed, r.material, r.effects, r.preparation.dt);
   sim::BedDiagnostics d = sim::measure_bed(world);
   d.reached_rest = d.kinetic_per_grain < r.preparation.ke_threshold;
+  const sim::StructureDiagnostics structure =
+      sim::structure_diagnostics(world.particles(), world.config().box,
+                                 sim::grain_structure(world.particles(), world.config().box));
+  write_timeline(r, run_dir, cache_dir);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   files::JsonObject summary;
   summary.add("recipe", r.name).add("kind", to_string(r.kind)).add("status", "completed");
   summary.add("bed", diagnostics_json(d));
+  summary.add("structure", structure_json(structure));
   summary.add("from_cache", result.from_cache)
       .add("bed_cache_key", bed_cache_key(r))
       .add("simulated_time", bed.state.time)
@@ -178,6 +259,13 @@ BedRunResult run_bed_recipe(const recipe::Recipe& r, const fs::path& run_dir,
                "kinetic energy %.2e per grain%s\n",
                d.n_grains, d.packing_bulk, d.coordination, d.surface_height, d.surface_roughness,
                d.kinetic_per_grain, d.reached_rest ? "" : " (NOT at rest: max_relax_time reached)");
+  std::fprintf(stderr,
+               "bed: structure: %.1f %% crystalline, %.2f %% rattlers, mean |psi6| %.3f, largest void %.2f d_g at "
+               "(%.1f, %.1f), packing spread %.4f (range %.4f) over %d slabs\n",
+               100 * structure.crystalline_fraction, 100 * structure.rattler_fraction, structure.mean_psi6,
+               structure.largest_void.diameter, structure.largest_void.x, structure.largest_void.y,
+               structure.packing_spread, structure.packing_range, structure.packing_slabs);
+  for (const std::string& w : structure.warnings) std::fprintf(stderr, "bed: warning: %s\n", w.c_str());
   return result;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "sim/io/bed_file.hpp"
+#include "sim/protocols/bed_preparation.hpp"
 #include "workbench/recipe/recipe.hpp"
 
 namespace crater::cli {
@@ -20,11 +21,17 @@ struct BedRunResult {
 std::string bed_cache_key(const recipe::Recipe& r);
 std::filesystem::path bed_cache_path(const std::filesystem::path& cache_dir, const recipe::Recipe& r);
 
-// Returns the cached bed for `r` if a valid one exists; otherwise prepares it
-// (showing progress), stores it in the cache, and returns it. `interrupted`
+// Returns the cached bed for `r` if a valid one exists (and `afresh` is
+// false); otherwise prepares it (showing progress, calling `sampler` after
+// every step), stores it in the cache with its timeline
+// (bed_timeline_path, every r.timeline_every), and returns it. `interrupted`
 // is set if the user stopped the preparation.
 sim::BedFile obtain_bed(const recipe::Recipe& r, const std::filesystem::path& cache_dir,
-                        bool* from_cache, bool* interrupted);
+                        bool* from_cache, bool* interrupted, const sim::PreparationSampler& sampler = {},
+                        bool afresh = false);
+// The cached bed's preparation.csv, beside it (absent for a bed cached
+// before timelines, or with output.timeline_every = 0).
+std::filesystem::path bed_timeline_path(const std::filesystem::path& cache_dir, const recipe::Recipe& r);
 
 // Creates the run folder and writes the resolved recipe into it first, so
 // every run folder says what produced it.

@@ -16,24 +16,30 @@ FramePainter::FramePainter(const recipe::FrameSettings& frames) {
   renderer_ = std::make_unique<render::DiskRenderer>(*context_);
 }
 
-render::Image FramePainter::paint(const sim::World& world, const render::Camera& camera, const std::string& caption) {
+render::Image FramePainter::paint(const sim::World& world, const render::Camera& camera) {
   render::Image image = renderer_->render(world, camera, options_);
   if (options_.mode != render::ColourMode::InitialX) {
     const render::ColourRange range = renderer_->last_frame().range;
-    const int bar_w = std::max(160, options_.width / 4), bar_h = std::max(48, options_.height / 14);
+    bar_w_ = std::max(160, options_.width / 4);
+    bar_h_ = std::max(48, options_.height / 14);
     const render::Image bar = render::colour_bar(render::colour_bar(options_.mode, 64), range.min, range.max,
-                                                 render::mode_label(options_.mode), bar_w, bar_h);
-    image.blit(bar, options_.width - bar_w - 12, 12);
-  }
-  if (!caption.empty()) {
-    if (!font_) font_ = std::make_unique<render::Font>(render::default_font_path(), std::max(12, options_.height / 36));
-    const int pad = std::max(4, options_.height / 120);
-    const int w = font_->text_width(caption) + 2 * pad, h = font_->line_height() + 2 * pad;
-    render::Image box(std::min(w, options_.width), std::min(h, options_.height), render::Rgba{255, 255, 255, 255});
-    font_->draw(box, pad, pad + font_->ascender(), caption, render::Rgba{0, 0, 0, 255});
-    image.blit(box, 12, 12);
+                                                 render::mode_label(options_.mode), bar_w_, bar_h_);
+    image.blit(bar, options_.width - bar_w_ - 12, 12);
   }
   return image;
+}
+
+void FramePainter::add_caption(render::Image& image, const std::string& caption) {
+  if (caption.empty()) return;
+  if (!font_) font_ = std::make_unique<render::Font>(render::default_font_path(), std::max(11, options_.height / 40));
+  const int pad = std::max(3, options_.height / 150);
+  const int w = font_->text_width(caption) + 2 * pad, h = font_->line_height() + 2 * pad;
+  // Beside the colour bar if both fit across, else under it.
+  const bool beside = bar_w_ == 0 || 12 + w + 12 + bar_w_ + 12 <= image.width;
+  const int y = beside ? 12 : 12 + bar_h_ + 6;
+  render::Image box(std::min(w, image.width - 12), std::min(h, image.height), render::Rgba{255, 255, 255, 255});
+  font_->draw(box, pad, pad + font_->ascender(), caption, render::Rgba{0, 0, 0, 255});
+  image.blit(box, 12, y);
 }
 
 }  // namespace crater::cli

@@ -1,8 +1,9 @@
 #pragma once
 // One frame as a run's films show it: the renderer's image of the world in
 // the recipe's colour mode, with the mode's labelled colour bar in the top
-// right corner (every mode but the initial-x bands) and an optional caption
-// in the top left. Shared by the impact's frames and the bed preparation's.
+// right corner (every mode but the initial-x bands); a caption can be added
+// in the top left (under the bar when the frame is too narrow for both).
+// Shared by the impact's frames and the bed preparation's.
 #include <memory>
 #include <string>
 
@@ -18,7 +19,8 @@ class FramePainter {
  public:
   // Creates the offscreen context (a missing OSMesa is reported here, before the run).
   explicit FramePainter(const recipe::FrameSettings& frames);
-  render::Image paint(const sim::World& world, const render::Camera& camera, const std::string& caption = "");
+  render::Image paint(const sim::World& world, const render::Camera& camera);
+  void add_caption(render::Image& image, const std::string& caption);
   const render::RenderOptions& options() const { return options_; }
 
  private:
@@ -26,6 +28,7 @@ class FramePainter {
   std::unique_ptr<render::OffscreenContext> context_;
   std::unique_ptr<render::DiskRenderer> renderer_;
   std::unique_ptr<render::Font> font_;
+  int bar_w_ = 0, bar_h_ = 0;  // the colour bar's box (0 without one)
 };
 
 }  // namespace crater::cli

@@ -68,7 +68,12 @@ Made from_bed_file(const LammpsExportArgs& args) {
                        "and run.dt; export an impact recipe with impact.bed_file to choose them\n");
   sim::World world = world_from_bed(bed, defaults.material, defaults.effects, defaults.run.dt);
   // run.dt's default, "auto": its fraction of t_c of the bed's lightest contact.
-  if (defaults.dt_auto) world.set_time_step(defaults.dt_fraction * world.collision_time());
+  if (defaults.dt_auto) {
+    double m_min = HUGE_VAL;
+    for (std::size_t i = 0; i < world.particles().size(); ++i)
+      if (world.particles().kind[i] == sim::Kind::Grain) m_min = std::min(m_min, world.particles().mass[i]);
+    world.set_time_step(sim::auto_time_step(defaults.material, m_min, defaults.dt_fraction));
+  }
   return bed_scene(world, "the bed file " + args.input, fs::path(args.input).stem().string());
 }
 

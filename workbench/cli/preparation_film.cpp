@@ -33,17 +33,20 @@ void PreparationFilm::capture(const std::string& phase, const sim::World& world,
   }
   const double packing = sim::measure_bed(world).packing_bulk;
   const std::string caption = fmt::format("{}   t = {:.2f}   packing {:.4f}", phase, world.time(), packing);
-  const render::Image image = painter_.paint(world, camera_, caption);
+  render::Image image = painter_.paint(world, camera_);
+  // The montage's panels carry their caption underneath; the frames, on them.
+  if (keep_for_montage)
+    panels_.push_back({render::downscale(image, kPanelWidth), fmt::format("{}, t = {:.1f}, packing {:.3f}", phase,
+                                                                          world.time(), packing)});
   if (write_frame) {
+    painter_.add_caption(image, caption);
     const std::string file = fmt::format("frame_{:05d}.png", frames_);
     render::write_png((dir_ / file).string(), image, render::PngOptions::fast());
     csv_ += fmt::format("frames/{},{},{}\n", file, world.time(), phase);
     ++frames_;
     last_framed_phase_ = phase;
+    while (next_frame_ <= world.time() + 1e-9) next_frame_ += recipe_.frames.every;  // the schedule goes on from here
   }
-  if (keep_for_montage)
-    panels_.push_back({render::downscale(image, kPanelWidth), fmt::format("{}, t = {:.1f}, packing {:.3f}", phase,
-                                                                          world.time(), packing)});
 }
 
 void PreparationFilm::on_step(const std::string& phase, bool phase_end, const sim::World& world) {
@@ -53,10 +56,7 @@ void PreparationFilm::on_step(const std::string& phase, bool phase_end, const si
     capture(phase, world, filming && last_framed_phase_ != phase, true);
     return;
   }
-  if (filming && world.time() + 1e-9 >= next_frame_) {
-    capture(phase, world, true, false);
-    next_frame_ += recipe_.frames.every;
-  }
+  if (filming && world.time() + 1e-9 >= next_frame_) capture(phase, world, true, false);
 }
 
 std::string PreparationFilm::finish() {

@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -111,9 +112,15 @@ render::ChartFiles preparation_chart(const std::string& csv, const std::string& 
     c.log_y = log_y;
     c.font_size = 12;
     c.legend_position = "bottom right";
+    // gnuplot refuses a series with no finite point (the wall's, without compaction).
+    std::erase_if(series, [](const auto& s) {
+      return std::none_of(s.second.begin(), s.second.end(), [](double v) { return std::isfinite(v); });
+    });
+    const bool none = series.empty();
+    if (none) series.push_back({"none in this preparation", std::vector<double>(t.size(), 0.0)});
     for (std::size_t k = 0; k < series.size(); ++k) {
       render::Series s;
-      s.label = series.size() > 1 ? series[k].first : "";
+      s.label = series.size() > 1 || none ? series[k].first : "";
       s.x = t;
       s.y = std::move(series[k].second);
       s.line_width = 1.5;

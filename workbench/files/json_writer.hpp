@@ -1,6 +1,6 @@
 #pragma once
 // A small JSON object writer for summary.json: flat keys with numbers,
-// strings, booleans and arrays of numbers, plus nested objects. Numbers are
+// strings, booleans and arrays of numbers or strings, plus nested objects. Numbers are
 // written with shortest round-trip precision.
 #include <fmt/format.h>
 
@@ -22,6 +22,11 @@ class JsonObject {
   JsonObject& add(const std::string& key, const std::vector<double>& v) {
     std::string s = "[";
     for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + number(v[i]);
+    return raw(key, s + "]");
+  }
+  JsonObject& add(const std::string& key, const std::vector<std::string>& v) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + quote(v[i]);
     return raw(key, s + "]");
   }
   JsonObject& add(const std::string& key, const JsonObject& o) { return raw(key, o.str(indent_ + 2)); }

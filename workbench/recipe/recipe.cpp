@@ -386,7 +386,7 @@ void check_bed_source(const Collected& c, const Recipe& recipe, Diagnostics& dia
 void resolve_time_step(Recipe& r) {
   if (!r.dt_auto) return;
   try {
-    r.run.dt = r.dt_fraction * lightest_contact_time(r);
+    r.run.dt = sim::auto_time_step(r.material, lightest_grain_mass(r), r.dt_fraction);
   } catch (const std::exception&) {
   }
 }

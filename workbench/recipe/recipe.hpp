@@ -125,8 +125,9 @@ struct Recipe {
   sim::ImpactSpec impact;
   double ball_mu = 0.5;
   sim::ImpactControl run;
-  // run.dt = "auto" (the default): run.dt is dt_fraction × lightest_contact_time(),
-  // set when the recipe loads, so the runners read a number; false: as written.
+  // run.dt = "auto" (the default): run.dt is sim::auto_time_step (dt_fraction ×
+  // the lightest contact's t_c, capped by the dashpots' γ dt), set when the
+  // recipe loads, so the runners read a number; false: as written.
   bool dt_auto = true;
   double dt_fraction = sim::kDefaultTimeStepFraction;
   FrameSettings frames;

@@ -437,8 +437,9 @@ std::vector<KeySpec> run_keys() {
   using C = sim::ImpactControl;
   const std::string dt_text = fmt::format(
       "integration time step, or \"auto\": run.dt_fraction x t_c of the lightest grain-grain contact of the bed "
-      "struck (t_c with [material]'s k_n and gamma_n); at most {} t_c",
-      sim::kMaxTimeStepFraction);
+      "struck (t_c with [material]'s k_n and gamma_n), lowered if need be to keep gamma dt <= {} for every "
+      "dashpot; at most {} t_c",
+      sim::kAutoDampingStep, sim::kMaxTimeStepFraction);
   return {
       run_dt_key(dt_text),
       key<&Recipe::dt_fraction>("run.dt_fraction",
