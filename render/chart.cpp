@@ -1,5 +1,6 @@
 #include "render/chart.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -163,7 +164,13 @@ std::string axes_text(const LineChart& c, bool enhanced, int font, bool reset) {
   g += "set title " + gp_string(c.title) + " font \"," + std::to_string(title_size) + "\"\n";
   g += "set xlabel " + gp_string(c.xlabel) + f + "\nset ylabel " + gp_string(c.ylabel) + f + "\n";
   if (reset) g += "set key default\n";  // `set key` keeps what it is not told, such as `outside`
-  g += "set key " + c.legend_position + " opaque box spacing 1.2 samplen 3 width 1" + f + "\n";
+  // No labelled series or fit: no legend (an empty key would still draw its box).
+  const bool labelled = std::any_of(c.series.begin(), c.series.end(), [](const Series& s) { return !s.label.empty(); }) ||
+                        std::any_of(c.fits.begin(), c.fits.end(), [](const FitLine& l) { return !l.label.empty(); });
+  if (labelled)
+    g += "set key " + c.legend_position + " opaque box spacing 1.2 samplen 3 width 1" + f + "\n";
+  else
+    g += "unset key\n";
   if (font > 0) g += "set tics" + f + "\n";
   g += "set grid lc rgb \"#dddddd\" lw 1\nset border lw 1.5\n";
   // Decade labels as 10^n: gnuplot's default mixes "100000" with "1x10^6".

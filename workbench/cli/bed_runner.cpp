@@ -124,7 +124,7 @@ sim::BedFile obtain_bed(const recipe::Recipe& r, const fs::path& cache_dir, bool
   const auto record = [&](const std::string& phase, bool phase_end, const sim::World& w) {
     if (r.timeline_every > 0.0 && (phase_end || w.time() + 1e-9 >= next_row)) {
       timeline.push_back(figures::timeline_row(phase, w));
-      if (!phase_end) next_row += r.timeline_every;
+      while (next_row <= w.time() + 1e-9) next_row += r.timeline_every;  // the schedule goes on from here
     }
     if (sampler) sampler(phase, phase_end, w);
   };

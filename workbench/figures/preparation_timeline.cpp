@@ -90,18 +90,19 @@ render::ChartFiles preparation_chart(const std::string& csv, const std::string& 
     }
     return out;
   };
-  // One band per run of rows in the same phase, from its first row's time to the next phase's.
+  // One band per phase, from the end of the one before (its last row is its
+  // end, a row of its own) to its own end; the instants (insertion, wall
+  // removal) have no width and are left out.
   std::vector<render::Band> bands;
   int tap = 0;
+  double phase_start = t.front();
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     const std::string& phase = table.text(i, "phase");
-    if (!bands.empty() && table.text(i - 1, "phase") == phase) {
-      bands.back().x1 = t[i];
-      continue;
-    }
-    if (!bands.empty()) bands.back().x1 = t[i];
+    const bool last_row = i + 1 == table.rows.size() || table.text(i + 1, "phase") != phase;
+    if (!last_row) continue;
     if (phase.rfind("tap", 0) == 0) ++tap;
-    bands.push_back({t[i], t[i], phase_colour(phase, tap), phase_label(phase)});
+    if (t[i] > phase_start) bands.push_back({phase_start, t[i], phase_colour(phase, tap), phase_label(phase)});
+    phase_start = t[i];
   }
   const auto panel = [&](const char* ylabel, std::vector<std::pair<const char*, std::vector<double>>> series,
                          bool log_y) {
@@ -142,6 +143,7 @@ render::ChartFiles preparation_chart(const std::string& csv, const std::string& 
   charts.push_back(panel("crystalline fraction", {{"", col("crystalline_fraction")}}, false));
   render::Figure fig;
   fig.title = title;
+  std::replace(fig.title.begin(), fig.title.end(), '_', ' ');  // enhanced text would make a subscript of it
   fig.width = 1500;
   fig.height = 1200;
   fig.font_size = 14;
