@@ -35,24 +35,6 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
 }
 }  // namespace
 
-TEST(Determinism, TwoRunsAreBitIdentical) {
-  const World a = run_once();
-  const World b = run_once();
-  const Particles& p = a.particles();
-  const Particles& q = b.particles();
-  EXPECT_GT(a.neighbours().stats().builds, 3u);  // reordering really happened
-  EXPECT_TRUE(same_bits(p.id, q.id));
-  EXPECT_TRUE(same_bits(p.x, q.x));
-  EXPECT_TRUE(same_bits(p.y, q.y));
-  EXPECT_TRUE(same_bits(p.vx, q.vx));
-  EXPECT_TRUE(same_bits(p.vy, q.vy));
-  EXPECT_TRUE(same_bits(p.omega, q.omega));
-  EXPECT_TRUE(same_bits(p.theta, q.theta));
-  EXPECT_TRUE(same_bits(a.neighbours().grains().history, b.neighbours().grains().history));
-  const EnergyReport ea = a.energy(), eb = b.energy();
-  EXPECT_EQ(std::memcmp(&ea, &eb, sizeof ea), 0);
-}
-
 namespace {
 // A small damped, frictional pile settling onto a floor: contacts open and
 // close, springs are loaded and truncated, the lists are rebuilt and the
@@ -91,6 +73,17 @@ void expect_same_world(const World& a, const World& b) {
   EXPECT_EQ(s.steps, t.steps);
 }
 }  // namespace
+
+TEST(Determinism, TwoRunsAreBitIdentical) {
+  const World a = run_once();
+  const World b = run_once();
+  EXPECT_GT(a.neighbours().stats().builds, 3u);  // reordering really happened
+  expect_same_world(a, b);
+  EXPECT_TRUE(same_bits(a.neighbours().grains().history, b.neighbours().grains().history));
+  const EnergyReport ea = a.energy(), eb = b.energy();
+  EXPECT_EQ(std::memcmp(&ea, &eb, sizeof ea), 0);
+}
+
 
 // A checkpoint is only a checkpoint if continuing from it is the same run:
 // N steps, a bed file, a fresh World resumed from it and N more steps must

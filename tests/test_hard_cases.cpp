@@ -275,6 +275,15 @@ struct Drop {
   double dt_fraction = kDefaultTimeStepFraction;
 };
 
+// A ball of diameter D_b and density ratio rho released at v0 on `bed`.
+Drop ball_on(const World& bed, double D_b, double rho, double v0, const Material& m = material()) {
+  Drop d{&bed, m, {}};
+  d.spec.diameter = D_b;
+  d.spec.density_ratio = rho;
+  d.spec.v0 = v0;
+  return d;
+}
+
 Outcome drop(const Drop& d) {
   const World& bed = *d.bed;
   Outcome out;
@@ -401,10 +410,7 @@ void expect_stable_and_honest(const std::string& name, const Outcome& run, const
 // here d = 0.9, m = 0.81: 40 × sqrt(0.81/2e5) = 0.080 ≤ 0.225) accepts it at the
 // default k_n = 2e5, so it runs at the default contact and dt.
 TEST(HardCases, FastImpact) {
-  Drop d{&default_bed(), material(), {}};
-  d.spec.diameter = 8.0;
-  d.spec.density_ratio = 2.0;
-  d.spec.v0 = 40.0;
+  Drop d = ball_on(default_bed(), 8.0, 2.0, 40.0);
   EXPECT_TRUE(recipe_accepts(d.spec.v0, 0.9, 2.0e5));
   const Outcome r = drop(d);
   // A struck grain (the heaviest, d = 1.1) head-on at v0: 0.099 d_g; a grain
@@ -415,10 +421,7 @@ TEST(HardCases, FastImpact) {
 
 // A small, very dense ball: D_b = 10 at ρ_b/ρ_g = 7 (the paper's densest is 4).
 TEST(HardCases, HeavySmallBall) {
-  Drop d{&default_bed(), material(), {}};
-  d.spec.diameter = 10.0;
-  d.spec.density_ratio = 7.0;
-  d.spec.v0 = 4.0;
+  Drop d = ball_on(default_bed(), 10.0, 7.0, 4.0);
   const Outcome r = drop(d);
   // Head-on at v0 on the heaviest grain: 0.010 d_g. The heavy ball is
   // stopped through force chains, whose contacts carry its deceleration
@@ -428,10 +431,7 @@ TEST(HardCases, HeavySmallBall) {
 
 // A ball of 50 grain diameters (the paper's largest) on a bed 4 D_b wide.
 TEST(HardCases, LargeBall) {
-  Drop d{&wide_bed(), material(), {}};
-  d.spec.diameter = 50.0;
-  d.spec.density_ratio = 2.0;
-  d.spec.v0 = 2.0;
+  Drop d = ball_on(wide_bed(), 50.0, 2.0, 2.0);
   const Outcome r = drop(d);
   // The bed is 0.3 D_b deep: the ball stops on the floor through the last
   // layers, and bounces there (pinched(v0): 0.055 d_g); bound twice that.
@@ -440,10 +440,7 @@ TEST(HardCases, LargeBall) {
 
 // No friction anywhere: μ = 0 for grains and ball (the frictionless kernel).
 TEST(HardCases, Frictionless) {
-  Drop d{&frictionless_bed(), material(2.0e5, 0.0), {}};
-  d.spec.diameter = 8.0;
-  d.spec.density_ratio = 2.0;
-  d.spec.v0 = 4.0;
+  Drop d = ball_on(frictionless_bed(), 8.0, 2.0, 4.0, material(2.0e5, 0.0));
   const Outcome r = drop(d);
   // Head-on on the heaviest grain at v0: 0.010 d_g.
   expect_stable_and_honest("Frictionless", r, {0.05});
@@ -453,10 +450,7 @@ TEST(HardCases, Frictionless) {
 // μ = 1 for grains and ball. The default bed (prepared at μ = 0.5) is in
 // equilibrium at μ = 1 too: its tangential forces are within the larger cap.
 TEST(HardCases, VeryRough) {
-  Drop d{&default_bed(), material(2.0e5, 1.0), {}};
-  d.spec.diameter = 8.0;
-  d.spec.density_ratio = 2.0;
-  d.spec.v0 = 4.0;
+  Drop d = ball_on(default_bed(), 8.0, 2.0, 4.0, material(2.0e5, 1.0));
   const Outcome r = drop(d);
   expect_stable_and_honest("VeryRough", r, {0.05});
 }
@@ -464,10 +458,7 @@ TEST(HardCases, VeryRough) {
 // The ball's centre on the periodic seam (x_fraction = 0): it straddles the
 // boundary, half its contacts across it.
 TEST(HardCases, BallAcrossPeriodicSeam) {
-  Drop d{&default_bed(), material(), {}};
-  d.spec.diameter = 8.0;
-  d.spec.density_ratio = 2.0;
-  d.spec.v0 = 4.0;
+  Drop d = ball_on(default_bed(), 8.0, 2.0, 4.0);
   d.spec.x_fraction = 0.0;
   const Outcome r = drop(d);
   expect_stable_and_honest("BallAcrossPeriodicSeam", r, {0.05});
@@ -477,10 +468,7 @@ TEST(HardCases, BallAcrossPeriodicSeam) {
 
 // Two layers of grains: a dense ball strikes the fixed floor through them.
 TEST(HardCases, ShallowBedBallReachesFloor) {
-  Drop d{&shallow_bed(), material(), {}};
-  d.spec.diameter = 8.0;
-  d.spec.density_ratio = 4.0;
-  d.spec.v0 = 4.0;
+  Drop d = ball_on(shallow_bed(), 8.0, 4.0, 4.0);
   // The two layers on the rigid floor are an elastic pad: the ball bounces on
   // it a few times (up to ~4 d_g) and then rolls on it for ~20 time units.
   d.max_time = 60.0;
@@ -499,10 +487,7 @@ TEST(HardCases, ShallowBedBallReachesFloor) {
 
 // Diameters in [0.5, 1.5].
 TEST(HardCases, StrongPolydispersity) {
-  Drop d{&polydisperse_bed(), material(), {}};
-  d.spec.diameter = 8.0;
-  d.spec.density_ratio = 2.0;
-  d.spec.v0 = 4.0;
+  Drop d = ball_on(polydisperse_bed(), 8.0, 2.0, 4.0);
   const Outcome r = drop(d);
   // Head-on on the heaviest grain (d = 1.5): 0.013 d_g.
   expect_stable_and_honest("StrongPolydispersity", r, {0.05});
@@ -510,10 +495,7 @@ TEST(HardCases, StrongPolydispersity) {
 
 // Diameters 1 and 3.
 TEST(HardCases, Bidisperse) {
-  Drop d{&bidisperse_bed(), material(), {}};
-  d.spec.diameter = 10.0;
-  d.spec.density_ratio = 2.0;
-  d.spec.v0 = 4.0;
+  Drop d = ball_on(bidisperse_bed(), 10.0, 2.0, 4.0);
   const Outcome r = drop(d);
   // Head-on on a large grain (m = 9): 0.027 d_g; bound twice that.
   expect_stable_and_honest("Bidisperse", r, {2.0 * head_on(4.0, grain_mass(3.0), 2.0e5)});
@@ -523,7 +505,7 @@ TEST(HardCases, Bidisperse) {
 // gives it (t_c ten times longer). The recipe accepts v0 = 4 on it:
 // 4 × sqrt(0.81 / 2e3) = 0.080 ≤ 0.225.
 TEST(HardCases, VerySoftContact) {
-  Drop d{&soft_bed(), material(kSoftKn), {}};
+  Drop d = ball_on(soft_bed(), 8.0, 2.0, 4.0, material(kSoftKn));
   // The bed under the ball rings in its slowest vertical mode (period 3.3
   // measured; 4H/c ≈ 2.5 with c = sqrt(k_n/m) d_g ≈ 45 per time unit), damped only through
   // the contacts' relative velocities, at a rate that does not depend on
@@ -531,9 +513,6 @@ TEST(HardCases, VerySoftContact) {
   // sets it ringing ~10× faster, above rest_speed for ~50 time units
   // (the default contact's run rests after ~7). The run gets the time.
   d.max_time = 90.0;
-  d.spec.diameter = 8.0;
-  d.spec.density_ratio = 2.0;
-  d.spec.v0 = 4.0;
   EXPECT_TRUE(recipe_accepts(d.spec.v0, 0.9, kSoftKn));
   const Outcome r = drop(d);
   // Head-on on the heaviest grain: 0.098 d_g (the static loads, ~0.01 d_g
@@ -548,10 +527,7 @@ TEST(HardCases, VerySoftContact) {
 // dt exactly at the documented limit, kMaxTimeStepFraction × collision_time():
 // accepted (a step one ulp longer is refused), and still stable and honest.
 TEST(HardCases, TimeStepAtTheLimit) {
-  Drop d{&default_bed(), material(), {}};
-  d.spec.diameter = 8.0;
-  d.spec.density_ratio = 2.0;
-  d.spec.v0 = 4.0;
+  Drop d = ball_on(default_bed(), 8.0, 2.0, 4.0);
   d.dt_fraction = kMaxTimeStepFraction;
   const Outcome r = drop(d);
   EXPECT_NO_THROW(check_time_step(d.material, r.m_min, r.dt));
