@@ -38,4 +38,14 @@ void Image::blit(const Image& src, int x, int y) {
   }
 }
 
+Image Image::crop(int x, int y, int w, int h) const {
+  const int x0 = std::clamp(x, 0, width), y0 = std::clamp(y, 0, height);
+  const int x1 = std::clamp(x + w, x0, width), y1 = std::clamp(y + h, y0, height);
+  Image out(x1 - x0, y1 - y0);
+  for (int row = y0; row < y1; ++row)
+    std::memcpy(&out.rgba[static_cast<std::size_t>(row - y0) * out.width * 4],
+                &rgba[(static_cast<std::size_t>(row) * width + x0) * 4], static_cast<std::size_t>(x1 - x0) * 4);
+  return out;
+}
+
 }  // namespace crater::render

@@ -21,6 +21,8 @@ struct Image {
   void set(int x, int y, Rgba c);
   // Copies `src` with its top-left corner at (x, y), clipped.
   void blit(const Image& src, int x, int y);
+  // The w×h part with its top-left corner at (x, y), clipped to the image.
+  Image crop(int x, int y, int w, int h) const;
 };
 
 }  // namespace crater::render

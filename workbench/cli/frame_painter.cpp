@@ -16,15 +16,25 @@ FramePainter::FramePainter(const recipe::FrameSettings& frames) {
   renderer_ = std::make_unique<render::DiskRenderer>(*context_);
 }
 
+render::Image FramePainter::plain(const sim::World& world, const render::Camera& camera) {
+  return renderer_->render(world, camera, options_);
+}
+
+std::optional<render::Image> FramePainter::legend(int width, int height) const {
+  if (options_.mode == render::ColourMode::InitialX) return std::nullopt;
+  const render::ColourRange range = renderer_->last_frame().range;
+  return render::colour_bar(render::colour_bar(options_.mode, 64), range.min, range.max,
+                            render::mode_label(options_.mode), width, height);
+}
+
 render::Image FramePainter::paint(const sim::World& world, const render::Camera& camera) {
-  render::Image image = renderer_->render(world, camera, options_);
-  if (options_.mode != render::ColourMode::InitialX) {
-    const render::ColourRange range = renderer_->last_frame().range;
-    bar_w_ = std::max(160, options_.width / 4);
-    bar_h_ = std::max(48, options_.height / 14);
-    const render::Image bar = render::colour_bar(render::colour_bar(options_.mode, 64), range.min, range.max,
-                                                 render::mode_label(options_.mode), bar_w_, bar_h_);
-    image.blit(bar, options_.width - bar_w_ - 12, 12);
+  render::Image image = plain(world, camera);
+  bar_w_ = bar_h_ = 0;
+  const int w = std::max(160, options_.width / 4), h = std::max(48, options_.height / 14);
+  if (const std::optional<render::Image> bar = legend(w, h)) {
+    bar_w_ = w;
+    bar_h_ = h;
+    image.blit(*bar, options_.width - bar_w_ - 12, 12);
   }
   return image;
 }

@@ -5,6 +5,7 @@
 // in the top left (under the bar when the frame is too narrow for both).
 // Shared by the impact's frames and the bed preparation's.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "render/disk_renderer.hpp"
@@ -20,6 +21,11 @@ class FramePainter {
   // Creates the offscreen context (a missing OSMesa is reported here, before the run).
   explicit FramePainter(const recipe::FrameSettings& frames);
   render::Image paint(const sim::World& world, const render::Camera& camera);
+  // The image alone, no colour bar; viewport() maps it.
+  render::Image plain(const sim::World& world, const render::Camera& camera);
+  // The labelled colour bar of the last image (none for the initial-x bands).
+  std::optional<render::Image> legend(int width, int height) const;
+  const render::Viewport& viewport() const { return renderer_->last_frame().viewport; }
   void add_caption(render::Image& image, const std::string& caption);
   const render::RenderOptions& options() const { return options_; }
 

@@ -15,7 +15,7 @@ namespace crater::cli {
 namespace fs = std::filesystem;
 
 namespace {
-constexpr int kPanelWidth = 480;  // montage panels: a dozen phases fit a page
+constexpr int kPanelHeight = 560;  // montage panels [px]: a dozen phases fit a page
 }
 
 PreparationFilm::PreparationFilm(const recipe::Recipe& r, const fs::path& run_dir)
@@ -33,12 +33,22 @@ void PreparationFilm::capture(const std::string& phase, const sim::World& world,
   }
   const double packing = sim::measure_bed(world).packing_bulk;
   const std::string caption = fmt::format("{}   t = {:.2f}   packing {:.4f}", phase, world.time(), packing);
-  render::Image image = painter_.paint(world, camera_);
-  // The montage's panels carry their caption underneath; the frames, on them.
-  if (keep_for_montage)
-    panels_.push_back({render::downscale(image, kPanelWidth), fmt::format("{}, t = {:.1f}, packing {:.3f}", phase,
-                                                                          world.time(), packing)});
+  // The montage's panels: each phase's state framed on itself and cropped to
+  // the container, all as tall, the caption underneath.
+  if (keep_for_montage) {
+    const render::Camera tight = render::frame_world(world, recipe_.frames.width, recipe_.frames.height, 2.0);
+    const render::Image full = painter_.plain(world, tight);
+    const render::Viewport& v = painter_.viewport();
+    const sim::Box& box = world.config().box;
+    const int c0 = static_cast<int>(v.column(box.x_min - 2.0)), c1 = static_cast<int>(v.column(box.x_min + box.width + 2.0));
+    const render::Image bed = full.crop(c0, 0, c1 - c0, full.height);
+    const int width = std::max(1, static_cast<int>(static_cast<long>(bed.width) * kPanelHeight / std::max(1, bed.height)));
+    panels_.push_back({render::downscale(bed, width),
+                       fmt::format("{}, t = {:.1f}, packing {:.3f}", phase, world.time(), packing)});
+    if (!legend_) legend_ = painter_.legend(kPanelHeight / 2, 60);
+  }
   if (write_frame) {
+    render::Image image = painter_.paint(world, camera_);
     painter_.add_caption(image, caption);
     const std::string file = fmt::format("frame_{:05d}.png", frames_);
     render::write_png((dir_ / file).string(), image, render::PngOptions::fast());
@@ -71,8 +81,10 @@ std::string PreparationFilm::finish() {
     render::MontageOptions opt;
     opt.title = fmt::format("{}: the bed at the end of each phase", recipe_.name);
     opt.font_size = 14;
-    const int columns = std::min<int>(4, static_cast<int>(panels_.size()));
-    render::write_png((run_dir_ / "montage.png").string(), render::montage(panels_, columns, opt));
+    std::vector<render::Panel> panels = panels_;
+    if (legend_) panels.push_back({*legend_, "colour"});
+    const int columns = std::min<int>(6, static_cast<int>(panels.size()));
+    render::write_png((run_dir_ / "montage.png").string(), render::montage(panels, columns, opt));
     log += "; montage.png";
   }
   return log;

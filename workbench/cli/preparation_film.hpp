@@ -7,6 +7,7 @@
 // At the end: frames.csv (file, time, phase), movie.mp4, and montage.png with
 // one panel per phase, each the state the phase left.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,7 @@ class PreparationFilm {
   std::string csv_ = "file,time,phase\n";
   std::string last_framed_phase_;
   std::vector<render::Panel> panels_;
+  std::optional<render::Image> legend_;  // the montage's colour bar
 };
 
 }  // namespace crater::cli
