@@ -30,7 +30,8 @@ std::optional<render::Image> FramePainter::legend(int width, int height) const {
 render::Image FramePainter::paint(const sim::World& world, const render::Camera& camera) {
   render::Image image = plain(world, camera);
   bar_w_ = bar_h_ = 0;
-  const int w = std::max(160, options_.width / 4), h = std::max(48, options_.height / 14);
+  // Wide enough for the longest label ("contacts (magenta: rattler)") at its font, within the frame.
+  const int w = std::min(options_.width - 24, std::max(260, options_.width / 4)), h = std::max(48, options_.height / 14);
   if (const std::optional<render::Image> bar = legend(w, h)) {
     bar_w_ = w;
     bar_h_ = h;

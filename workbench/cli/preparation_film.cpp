@@ -40,8 +40,10 @@ void PreparationFilm::capture(const std::string& phase, const sim::World& world,
     const render::Image full = painter_.plain(world, tight);
     const render::Viewport& v = painter_.viewport();
     const sim::Box& box = world.config().box;
+    const auto [lo, hi] = std::minmax_element(world.particles().y.begin(), world.particles().y.end());
     const int c0 = static_cast<int>(v.column(box.x_min - 2.0)), c1 = static_cast<int>(v.column(box.x_min + box.width + 2.0));
-    const render::Image bed = full.crop(c0, 0, c1 - c0, full.height);
+    const int r0 = static_cast<int>(v.row(*hi + 3.0)), r1 = static_cast<int>(v.row(*lo - 2.0));
+    const render::Image bed = full.crop(c0, r0, c1 - c0, r1 - r0);
     const int width = std::max(1, static_cast<int>(static_cast<long>(bed.width) * kPanelHeight / std::max(1, bed.height)));
     panels_.push_back({render::downscale(bed, width),
                        fmt::format("{}, t = {:.1f}, packing {:.3f}", phase, world.time(), packing)});
