@@ -85,7 +85,8 @@ std::string PreparationFilm::finish() {
     opt.font_size = 14;
     std::vector<render::Panel> panels = panels_;
     if (legend_) panels.push_back({*legend_, "colour"});
-    const int columns = std::min<int>(6, static_cast<int>(panels.size()));
+    const int n = static_cast<int>(panels.size());
+    const int columns = n <= 8 ? n : 6;  // a short protocol in one row
     render::write_png((run_dir_ / "montage.png").string(), render::montage(panels, columns, opt));
     log += "; montage.png";
   }
