@@ -65,3 +65,21 @@ target_link_libraries(crater PRIVATE crater_cli CLI11::CLI11 crater_warnings)
 target_compile_definitions(crater PRIVATE CRATER_VERSION="${PROJECT_VERSION}")
 # The executable sits at build/crater, next to nothing else.
 set_target_properties(crater PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# gui: the interactive workbench (Dear ImGui over the offscreen renderer).
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+find_package(glfw3 REQUIRED)
+add_library(crater_gui
+  gui/imgui_osmesa_renderer.cpp
+  gui/live_run.cpp
+  gui/workbench_model.cpp
+  gui/recipe_catalogue.cpp
+  gui/panels.cpp
+  gui/script.cpp
+  gui/headless_app.cpp
+  gui/window_app.cpp
+)
+target_include_directories(crater_gui PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(crater_gui PUBLIC crater_cli crater_render PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS}
+                      PRIVATE crater_warnings)
+target_link_libraries(crater PRIVATE crater_gui)

@@ -24,6 +24,7 @@
 #include "workbench/cli/recipe_list.hpp"
 #include "workbench/cli/sweep_runner.hpp"
 #include "workbench/files/output_folder.hpp"
+#include "workbench/gui/workbench_app.hpp"
 #include "workbench/recipe/recipe.hpp"
 
 namespace fs = std::filesystem;
@@ -154,6 +155,17 @@ int main(int argc, char** argv) {
   std::string list_dir = "recipes";
   list_cmd->add_option("--dir", list_dir, "folder of recipes")->capture_default_str();
 
+  auto* gui_cmd = app.add_subcommand("workbench", "the interactive workbench (a window, or --headless with a script)");
+  gui::AppOptions gui_options;
+  gui_cmd->add_option("recipe", gui_options.recipe, "recipe to open");
+  gui_cmd->add_flag("--headless", gui_options.headless, "render offscreen (OSMesa), no display needed");
+  gui_cmd->add_option("--script", gui_options.script, "headless: UI actions to replay, one a line");
+  gui_cmd->add_option("--screenshot", gui_options.screenshot, "headless: PNG of the whole UI at the end");
+  gui_cmd->add_option("--frames", gui_options.frames, "window: exit after N frames")->check(CLI::NonNegativeNumber);
+  gui_cmd->add_option("--width", gui_options.width, "window width [px]")->check(CLI::Range(640, 4096));
+  gui_cmd->add_option("--height", gui_options.height, "window height [px]")->check(CLI::Range(480, 4096));
+  gui_cmd->add_option("--recipes", gui_options.recipes_dir, "folder the browser lists")->capture_default_str();
+
   auto* keys_cmd = app.add_subcommand("keys", "print the reference of every recipe key (Markdown)");
 
   auto* import_cmd = app.add_subcommand("import", "make a crater bed file from another engine's file");
@@ -203,6 +215,10 @@ int main(int argc, char** argv) {
       const recipe::Recipe r = recipe::load_recipe(check_path, check_sets);
       std::printf("%s: ok (%s recipe '%s')\n", check_path.c_str(), to_string(r.kind).c_str(), r.name.c_str());
       return kOk;
+    }
+    if (*gui_cmd) {
+      gui_options.cache_dir = cache_dir();
+      return gui_options.headless ? gui::run_headless(gui_options) : gui::run_window(gui_options);
     }
     if (*list_cmd) return cli::print_recipe_list(list_dir) ? kOk : kBadInput;
     if (*import_lammps) {

@@ -1,0 +1,233 @@
+#include "workbench/gui/live_run.hpp"
+
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <utility>
+
+#include "workbench/cli/impact_bed.hpp"
+
+namespace crater::gui {
+
+namespace {
+// A bed's structure is measured at most this often in simulated time: it
+// costs a neighbour search of its own.
+constexpr double kBedMeasureEvery = 0.25;
+constexpr int kOverlapBins = 20;
+constexpr double kOverlapBin = 0.0005;  // [d_g]
+constexpr std::uint64_t kUnlimited = std::numeric_limits<std::uint64_t>::max() / 2;
+}  // namespace
+
+LiveRun::LiveRun(const recipe::Recipe& recipe, std::filesystem::path cache_dir)
+    : recipe_(recipe), cache_dir_(std::move(cache_dir)) {
+  status_.overlap_bin = kOverlapBin;
+  thread_ = std::thread([this] { worker_main(); });
+}
+
+LiveRun::~LiveRun() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  thread_.join();
+}
+
+void LiveRun::grant(std::uint64_t steps) {
+  {
+    std::lock_guard lock(mutex_);
+    budget_ = steps;
+  }
+  cv_.notify_all();
+}
+
+bool LiveRun::idle() const {
+  std::lock_guard lock(mutex_);
+  return budget_ == 0 || status_.finished;
+}
+
+void LiveRun::wait_idle() const {
+  std::unique_lock lock(mutex_);
+  cv_.wait(lock, [this] { return budget_ == 0 || status_.finished; });
+}
+
+void LiveRun::run_to_end() {
+  grant(kUnlimited);
+  std::unique_lock lock(mutex_);
+  cv_.wait(lock, [this] { return status_.finished; });
+}
+
+std::shared_ptr<const sim::World> LiveRun::world() const {
+  std::lock_guard lock(mutex_);
+  return world_;
+}
+
+LiveStatus LiveRun::status() const {
+  std::lock_guard lock(mutex_);
+  return status_;
+}
+
+std::size_t LiveRun::particle_count() const {
+  std::lock_guard lock(mutex_);
+  return particles_;
+}
+
+void LiveRun::worker_main() {
+  try {
+    if (recipe_.kind == recipe::RecipeKind::Bed)
+      run_bed();
+    else if (recipe_.kind == recipe::RecipeKind::Impact)
+      run_impact_recipe();
+    else
+      throw std::invalid_argument("the workbench runs bed and impact recipes; this one is a " +
+                                  to_string(recipe_.kind) + " recipe (use crater run)");
+  } catch (const std::exception& e) {
+    std::lock_guard lock(mutex_);
+    status_.error = e.what();
+  }
+  {
+    std::lock_guard lock(mutex_);
+    status_.finished = true;
+    if (status_.error.empty()) status_.stage = "finished";
+  }
+  cv_.notify_all();
+}
+
+bool LiveRun::pace(const sim::World& world) {
+  std::unique_lock lock(mutex_);
+  if (stop_) return false;
+  const std::uint64_t now = world.steps();
+  const std::uint64_t taken = now >= last_steps_ ? now - last_steps_ : 0;
+  last_steps_ = now;
+  budget_ = taken >= budget_ ? 0 : budget_ - taken;
+  status_.sim_time = world.time();
+  status_.steps = now;
+  if (budget_ > 0) return true;
+  // The grant is used up: show this state, then wait for the next one.
+  lock.unlock();
+  publish(world);
+  lock.lock();
+  cv_.notify_all();
+  cv_.wait(lock, [this] { return stop_ || budget_ > 0; });
+  return !stop_;
+}
+
+void LiveRun::publish(const sim::World& world) {
+  auto copy = std::make_shared<const sim::World>(world);
+  if (recipe_.kind == recipe::RecipeKind::Bed && world.time() - last_bed_measure_ >= kBedMeasureEvery)
+    measure_bed_now(world);
+  std::lock_guard lock(mutex_);
+  world_ = std::move(copy);
+  particles_ = world.particles().size();
+}
+
+void LiveRun::measure_bed_now(const sim::World& world) {
+  last_bed_measure_ = world.time();
+  sim::BedDiagnostics d = sim::measure_bed(world);
+  const sim::Particles& p = world.particles();
+  BedSample s;
+  s.t = world.time();
+  s.packing_bulk = d.packing_bulk;
+  s.coordination = d.coordination;
+  s.kinetic_per_grain = d.kinetic_per_grain;
+  s.max_overlap = d.max_overlap;
+  double wall_y = 0.0, wall_f = 0.0;
+  int walls = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == sim::Kind::Wall) {
+      wall_y += p.y[i];
+      wall_f += p.fy[i];
+      ++walls;
+    }
+  s.wall_height = walls > 0 ? wall_y / walls : std::numeric_limits<double>::quiet_NaN();
+  s.wall_force = wall_f;
+  // Overlaps of touching pairs, the deepest in the last bin.
+  std::vector<double> histogram(kOverlapBins, 0.0);
+  const sim::Box& box = world.config().box;
+  world.neighbours().for_each_pair([&](std::uint32_t i, std::uint32_t j, double) {
+    const double dx = box.wrap_dx(p.x[j] - p.x[i]), dy = p.y[j] - p.y[i];
+    const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy);
+    if (overlap <= 0.0) return;
+    const int bin = std::min(kOverlapBins - 1, static_cast<int>(overlap / kOverlapBin));
+    histogram[static_cast<std::size_t>(bin)] += 1.0;
+  });
+  std::lock_guard lock(mutex_);
+  status_.bed = std::move(d);
+  status_.bed_samples.push_back(s);
+  status_.overlap_histogram = std::move(histogram);
+}
+
+void LiveRun::run_bed() {
+  {
+    std::lock_guard lock(mutex_);
+    status_.stage = "preparation";
+  }
+  const double planned = sim::planned_duration(recipe_.preparation);
+  sim::PreparedBed prepared = sim::prepare_bed(
+      recipe_.bed, recipe_.preparation, recipe_.material, recipe_.effects,
+      [this](const std::string&, const sim::World&) {
+        std::lock_guard lock(mutex_);
+        return !stop_;
+      },
+      [this, planned](const std::string& phase, bool, const sim::World& w) {
+        {
+          std::lock_guard lock(mutex_);
+          status_.phase = phase;
+          status_.progress = planned > 0.0 ? std::min(1.0, w.time() / planned) : 0.0;
+        }
+        pace(w);
+      });
+  last_bed_measure_ = -std::numeric_limits<double>::infinity();  // the finished bed is always measured
+  publish(prepared.world);
+}
+
+void LiveRun::run_impact_recipe() {
+  {
+    std::lock_guard lock(mutex_);
+    status_.stage = "obtaining the bed (cache, or prepared now)";
+  }
+  cli::ImpactBed bed = cli::impact_bed(recipe_, cache_dir_);
+  sim::World world = cli::impact_world_on(bed, recipe_);
+  {
+    std::lock_guard lock(mutex_);
+    status_.stage = "impact";
+    last_steps_ = world.steps();
+  }
+  publish(world);
+  const double max_time = recipe_.run.max_time;
+  sim::ImpactResult result = sim::run_impact(
+      world, recipe_.impact, recipe_.run,
+      [this](const sim::World&, double, double s, double v) {
+        impact_depth_ = s;
+        impact_speed_ = v;
+        std::lock_guard lock(mutex_);
+        return !stop_;
+      },
+      [this, max_time](const sim::World& w, double t) {
+        const sim::EnergyReport e = w.energy();
+        ImpactSample s;
+        s.t = t;
+        s.depth = impact_depth_;
+        s.speed = impact_speed_;
+        s.ball_kinetic = e.kinetic_projectile_translational + e.kinetic_projectile_rotational;
+        s.grain_kinetic = e.kinetic_grain_translational + e.kinetic_grain_rotational;
+        s.grain_potential = e.delta_potential_grain;
+        s.elastic = e.elastic_total();
+        for (int c = 0; c < sim::kNumContactClasses; ++c) {
+          s.normal_dissipation += e.normal_dissipation[static_cast<std::size_t>(c)];
+          s.tangential_dissipation += e.tangential_dissipation[static_cast<std::size_t>(c)];
+        }
+        s.residual = e.residual;
+        {
+          std::lock_guard lock(mutex_);
+          status_.impact_samples.push_back(s);
+          status_.progress = max_time > 0.0 ? std::min(1.0, t / max_time) : 0.0;
+        }
+        pace(w);
+      });
+  publish(world);
+  std::lock_guard lock(mutex_);
+  status_.impact = std::move(result);
+}
+
+}  // namespace crater::gui

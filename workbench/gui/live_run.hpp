@@ -1,0 +1,117 @@
+#pragma once
+// One experiment running live for the workbench: a bed recipe's preparation
+// protocol (sim::prepare_bed) or an impact recipe's run (its bed from the
+// cache or prepared, then sim::run_impact), on a worker thread so the UI
+// never waits for the physics.
+//
+// The UI paces it: grant(n) lets the worker advance about n more steps, then
+// it blocks in the protocol's own hook (the bed's per-step sampler, the
+// impact's per-sample hook) until the next grant. Each time a grant is used
+// up the worker publishes a copy of the world and the live measurements
+// under a mutex; the UI draws only those copies. The hooks read the world
+// and never change it, so a run watched here gives exactly what `crater
+// run` gives for the same recipe.
+#include <condition_variable>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "sim/core/world.hpp"
+#include "sim/protocols/bed_preparation.hpp"
+#include "sim/protocols/impact.hpp"
+#include "workbench/recipe/recipe.hpp"
+
+namespace crater::gui {
+
+// Bed-preparation measurements at one instant (the bed panel's plots).
+struct BedSample {
+  double t = 0.0;
+  double packing_bulk = 0.0;
+  double coordination = 0.0;
+  double kinetic_per_grain = 0.0;
+  double max_overlap = 0.0;
+  double wall_height = 0.0;  // mean height of the wall grains; NaN without a wall
+  double wall_force = 0.0;   // their total vertical contact force [m_g g]
+};
+
+// Impact measurements at one instant (the energy panel's plots), in units of
+// the energy released so far is not known until the end, so raw [m_g g d_g].
+struct ImpactSample {
+  double t = 0.0, depth = 0.0, speed = 0.0;
+  double ball_kinetic = 0.0, grain_kinetic = 0.0, grain_potential = 0.0;
+  double normal_dissipation = 0.0, tangential_dissipation = 0.0, elastic = 0.0, residual = 0.0;
+};
+
+// What the UI shows besides the world.
+struct LiveStatus {
+  std::string stage = "starting";  // "preparing bed", "impact", a preparation phase, "finished"
+  std::string phase;               // the preparation's phase
+  double sim_time = 0.0;
+  std::uint64_t steps = 0;
+  double progress = 0.0;        // 0..1 of the planned duration (the relaxation may end sooner)
+  bool finished = false;
+  std::string error;            // what stopped the run, if it failed
+  std::optional<sim::BedDiagnostics> bed;  // the last measured (profile etc.)
+  std::vector<double> overlap_histogram;   // grain contacts per overlap bin
+  double overlap_bin = 0.0;                // bin width [d_g]
+  std::vector<BedSample> bed_samples;
+  std::vector<ImpactSample> impact_samples;
+  std::optional<sim::ImpactResult> impact;  // at the end of an impact
+};
+
+class LiveRun {
+ public:
+  // Starts the worker, which waits for the first grant (an impact's bed is
+  // obtained at once: from the cache, or prepared, which takes a while).
+  LiveRun(const recipe::Recipe& recipe, std::filesystem::path cache_dir);
+  ~LiveRun();  // stops the run and joins the worker
+  LiveRun(const LiveRun&) = delete;
+  LiveRun& operator=(const LiveRun&) = delete;
+
+  // Lets the worker advance about `steps` more (replaces what is left of an
+  // earlier grant, so grants never pile up behind a slow physics step).
+  void grant(std::uint64_t steps);
+  // True when the last grant is used up (or the run is over).
+  bool idle() const;
+  // Blocks until idle() (scripts: "run N").
+  void wait_idle() const;
+  // Grants without limit and waits for the end (scripts: "finish").
+  void run_to_end();
+
+  // The last published world (null before the first publication).
+  std::shared_ptr<const sim::World> world() const;
+  LiveStatus status() const;
+  std::size_t particle_count() const;
+
+ private:
+  void worker_main();
+  void run_bed();
+  void run_impact_recipe();
+  // Called from the protocol's hooks: counts steps, publishes and waits.
+  // Returns false when the run is to stop.
+  bool pace(const sim::World& world);
+  void publish(const sim::World& world);
+  void measure_bed_now(const sim::World& world);
+
+  recipe::Recipe recipe_;
+  std::filesystem::path cache_dir_;
+  mutable std::mutex mutex_;
+  mutable std::condition_variable cv_;
+  std::uint64_t budget_ = 0;       // steps the worker may still take
+  std::uint64_t last_steps_ = 0;   // world.steps() at the last pace()
+  bool stop_ = false;
+  bool running_ = false;           // the worker is inside the protocol
+  LiveStatus status_;
+  std::shared_ptr<const sim::World> world_;
+  std::size_t particles_ = 0;
+  double last_bed_measure_ = -1.0;  // simulated time of the last measure_bed
+  double impact_depth_ = 0.0, impact_speed_ = 0.0;
+  std::thread thread_;
+};
+
+}  // namespace crater::gui

@@ -1,0 +1,46 @@
+#pragma once
+// The workbench's windows, drawn with Dear ImGui in a fixed layout (so a
+// script's clicks and a test's pixel checks know where things are):
+//   left:   "Experiments" (the recipe browser) above "Run" (play, pause,
+//           step, steps per frame, reset, the readout, snapshot)
+//   centre: "Scene" (the renderer's image; wheel zooms, drag pans, click
+//           selects a grain)
+//   right:  "Panels", tabs "Parameters", "Bed", "Energy", "Inspect".
+// draw_workbench() also returns every window's rectangle and the scene
+// image's, which the headless mode writes beside its screenshots.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "workbench/gui/recipe_catalogue.hpp"
+#include "workbench/gui/scene_canvas.hpp"
+#include "workbench/gui/workbench_model.hpp"
+
+namespace crater::gui {
+
+struct Rect {
+  float x = 0, y = 0, w = 0, h = 0;
+};
+
+struct UiLayout {
+  std::map<std::string, Rect> windows;  // by title
+  Rect scene_image;                     // where the scene's picture is
+};
+
+struct UiState {
+  std::vector<CatalogueEntry> catalogue;
+  std::string panel = "Parameters";  // the tab to show
+  bool select_panel = true;          // set the tab this frame (script "panel")
+  std::map<std::string, std::string> edit_text;  // the parameter fields being typed
+  std::string save_path = "out/workbench_recipe.toml";
+  std::string snapshot_path = "out/workbench_scene.png";
+  bool snapshot_scene = false;  // write the scene image after this frame
+  bool scene_dirty = true;
+};
+
+// The panel names "panel NAME" accepts (lower case): parameters, bed, energy, inspect.
+std::string panel_title(const std::string& name);
+
+UiLayout draw_workbench(Workbench& wb, UiState& ui, SceneCanvas& canvas, int width, int height);
+
+}  // namespace crater::gui

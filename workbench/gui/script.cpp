@@ -1,0 +1,115 @@
+#include "workbench/gui/script.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "render/png_io.hpp"
+
+namespace crater::gui {
+
+namespace {
+std::string last_refusal;
+}
+
+void run_script_line(const std::string& raw, ScriptHost& host) {
+  const std::string line = raw.substr(0, raw.find('#'));
+  std::istringstream in(line);
+  std::string action;
+  if (!(in >> action)) return;
+  Workbench& wb = host.workbench();
+  UiState& ui = host.ui();
+  const auto rest = [&] {
+    std::string r;
+    std::getline(in, r);
+    const auto b = r.find_first_not_of(" \t");
+    return b == std::string::npos ? std::string() : r.substr(b);
+  };
+  if (action == "open") {
+    wb.open(rest());
+    ui.edit_text.clear();
+    host.frame();
+  } else if (action == "set") {
+    std::string key;
+    in >> key;
+    last_refusal = wb.set(key, rest());
+    ui.edit_text.clear();
+    host.frame();
+  } else if (action == "expect-refused") {
+    const std::string text = rest();
+    if (last_refusal.empty() || last_refusal.find(text) == std::string::npos)
+      throw std::runtime_error("expected the last set to be refused with \"" + text + "\", got \"" +
+                               last_refusal + "\"");
+  } else if (action == "run") {
+    unsigned long long n = 0;
+    in >> n;
+    wb.run_steps(n);
+    host.frame();
+  } else if (action == "finish") {
+    wb.finish();
+    host.frame();
+  } else if (action == "step") {
+    wb.step_once();
+    if (wb.run()) wb.run()->wait_idle();
+    host.frame();
+  } else if (action == "play") {
+    wb.play();
+  } else if (action == "pause") {
+    wb.pause();
+  } else if (action == "frames") {
+    int n = 0;
+    in >> n;
+    for (int k = 0; k < n; ++k) {
+      host.frame();
+      if (wb.run() && wb.playing()) wb.run()->wait_idle();
+    }
+  } else if (action == "spf") {
+    in >> wb.steps_per_frame;
+  } else if (action == "colour" || action == "color") {
+    const auto mode = render::parse_mode(rest());
+    if (!mode) throw std::runtime_error("unknown colour mode in: " + raw);
+    wb.colour = *mode;
+    host.frame();
+  } else if (action == "click") {
+    float x = 0, y = 0;
+    in >> x >> y;
+    host.click(x, y);
+  } else if (action == "scroll") {
+    float x = 0, y = 0, w = 0;
+    in >> x >> y >> w;
+    host.scroll(x, y, w);
+  } else if (action == "panel") {
+    const std::string title = panel_title(rest());
+    if (title.empty()) throw std::runtime_error("unknown panel in: " + raw);
+    ui.panel = title;
+    ui.select_panel = true;
+    host.frame();
+  } else if (action == "save") {
+    wb.save_as(rest());
+  } else if (action == "snapshot") {
+    ui.snapshot_path = rest();
+    ui.snapshot_scene = true;
+    host.frame();
+  } else if (action == "screenshot") {
+    host.screenshot(rest());
+  } else {
+    throw std::runtime_error("unknown script action: " + raw);
+  }
+}
+
+void run_script_file(const std::string& path, ScriptHost& host) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read the script " + path);
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    try {
+      run_script_line(line, host);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(path + ":" + std::to_string(n) + ": " + e.what());
+    }
+  }
+}
+
+}  // namespace crater::gui

@@ -1,0 +1,40 @@
+#pragma once
+// The headless workbench's scripts: one action per line, '#' starts a comment.
+//   open PATH            open a recipe (starts its run, paused)
+//   set KEY VALUE        as typing VALUE into KEY's field in the parameter panel
+//   run N                grant N steps and wait for them, then draw a frame
+//   finish               run to the end (an impact: until the ball is at rest or max_time)
+//   step                 one step (a bed) or one sample (an impact)
+//   play | pause         and "frames N" draws N frames (each grants steps/frame when playing)
+//   spf N                steps per frame
+//   colour MODE          packing, coordination, speed, psi6, overlap, initial_x, force
+//   click X Y            a left click at window pixel (X, Y) (selects a grain in the scene)
+//   scroll X Y WHEEL     the mouse wheel at (X, Y): zoom the scene
+//   panel NAME           parameters, bed, energy or inspect
+//   save PATH            "save as recipe"
+//   snapshot PATH        the scene view's image alone
+//   screenshot PATH      the whole window (and PATH.layout.json: the windows' rectangles)
+//   expect-refused TEXT  the last "set" must have been refused with a message containing TEXT
+// An unknown action or a failed expectation throws std::runtime_error naming the line.
+#include <string>
+
+#include "workbench/gui/panels.hpp"
+
+namespace crater::gui {
+
+class ScriptHost {
+ public:
+  virtual ~ScriptHost() = default;
+  virtual Workbench& workbench() = 0;
+  virtual UiState& ui() = 0;
+  virtual void frame() = 0;
+  virtual void click(float x, float y) = 0;
+  virtual void scroll(float x, float y, float wheel) = 0;
+  virtual void screenshot(const std::string& path) = 0;
+};
+
+void run_script_file(const std::string& path, ScriptHost& host);
+void run_script_line(const std::string& line, ScriptHost& host);
+void write_layout(const UiLayout& layout, const std::string& path);
+
+}  // namespace crater::gui

@@ -1,0 +1,88 @@
+#include "workbench/gui/workbench_model.hpp"
+
+#include <fstream>
+#include <stdexcept>
+#include <utility>
+
+namespace crater::gui {
+
+Workbench::Workbench(std::filesystem::path cache_dir) : cache_dir_(std::move(cache_dir)) {}
+
+void Workbench::open(const std::string& path) {
+  auto loaded = std::make_unique<recipe::Recipe>(recipe::load_recipe(path));
+  path_ = path;
+  edits_.clear();
+  recipe_ = std::move(loaded);
+  // A bed recipe's own colour mode is what its films show; the debugging
+  // packing mode is the workbench's default for a bed, the speed map for an impact.
+  colour = recipe_->kind == recipe::RecipeKind::Impact ? render::ColourMode::Speed
+                                                        : render::ColourMode::LocalPacking;
+  message = "opened " + path;
+  reset();
+}
+
+std::string Workbench::set(const std::string& key, const std::string& value) {
+  if (!recipe_) return "no recipe is open";
+  std::vector<std::string> edits = edits_;
+  edits.push_back(key + "=" + value);
+  try {
+    auto loaded = std::make_unique<recipe::Recipe>(recipe::load_recipe(path_, edits));
+    edits_ = std::move(edits);
+    recipe_ = std::move(loaded);
+  } catch (const recipe::RecipeError& e) {
+    message = e.what();
+    return message;
+  }
+  message = "set " + key + " = " + value;
+  reset();
+  return "";
+}
+
+void Workbench::save_as(const std::string& path) const {
+  if (!recipe_) throw std::runtime_error("no recipe is open");
+  std::ofstream out(path);
+  out << recipe::resolved_toml(*recipe_);
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+void Workbench::reset() {
+  run_.reset();  // joins the old worker first
+  if (!recipe_) return;
+  run_ = std::make_unique<LiveRun>(*recipe_, cache_dir_);
+  playing_ = false;
+  selected_id = -1;
+  rate_start_ = std::chrono::steady_clock::now();
+  rate_steps_ = 0;
+}
+
+void Workbench::step_once() {
+  playing_ = false;
+  if (run_ && run_->idle()) run_->grant(1);
+}
+
+void Workbench::tick() {
+  if (!run_) return;
+  if (playing_ && run_->idle()) run_->grant(static_cast<std::uint64_t>(std::max(1, steps_per_frame)));
+  const auto now = std::chrono::steady_clock::now();
+  const double wall = std::chrono::duration<double>(now - rate_start_).count();
+  if (wall >= 1.0) {
+    const std::uint64_t steps = run_->status().steps;
+    const double rate = steps >= rate_steps_ ? static_cast<double>(steps - rate_steps_) / wall : 0.0;
+    steps_per_second_ = rate;
+    particle_steps_per_second_ = rate * static_cast<double>(run_->particle_count());
+    rate_steps_ = steps;
+    rate_start_ = now;
+  }
+}
+
+void Workbench::run_steps(std::uint64_t n) {
+  if (!run_) return;
+  run_->grant(n);
+  run_->wait_idle();
+}
+
+void Workbench::finish() {
+  if (run_) run_->run_to_end();
+}
+
+}  // namespace crater::gui

@@ -1,0 +1,82 @@
+#pragma once
+// The workbench's state, apart from any drawing: the loaded recipe and the
+// edits made to it, the live run, the pacing (play, pause, single step,
+// steps per frame), the throughput readout, the scene view's camera and
+// colour mode, and the selected grain. The window and the headless mode
+// drive the same model; the panels (panels.hpp) only read and poke it.
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/colouring.hpp"
+#include "workbench/gui/live_run.hpp"
+#include "workbench/recipe/recipe.hpp"
+
+namespace crater::gui {
+
+class Workbench {
+ public:
+  explicit Workbench(std::filesystem::path cache_dir);
+
+  // Loads a recipe (throws recipe::RecipeError with `crater check`'s text)
+  // and starts its live run, paused.
+  void open(const std::string& path);
+  bool has_recipe() const { return recipe_ != nullptr; }
+  const recipe::Recipe& recipe() const { return *recipe_; }
+  const std::string& recipe_path() const { return path_; }
+  const std::vector<std::string>& edits() const { return edits_; }
+
+  // Sets a key as `crater run --set key=value` would, validated by the same
+  // loader: on success the run restarts with the new recipe and "" is
+  // returned; otherwise nothing changes and the message is exactly what
+  // `crater check RECIPE --set key=value` prints.
+  std::string set(const std::string& key, const std::string& value);
+  // Writes the resolved recipe (every default filled in, the edits applied):
+  // `crater run FILE` reproduces this run.
+  void save_as(const std::string& path) const;
+
+  void reset();  // restart the run of the current recipe
+  void play() { playing_ = true; }
+  void pause() { playing_ = false; }
+  bool playing() const { return playing_; }
+  void step_once();  // one grant of one step (a bed: one step; an impact: one sample)
+  int steps_per_frame = 50;
+
+  // Once per UI frame: hands the next grant to the worker when playing and
+  // updates the throughput readout.
+  void tick();
+  // Scripts: advance n steps and wait for them; or run to the end.
+  void run_steps(std::uint64_t n);
+  void finish();
+
+  LiveRun* run() { return run_.get(); }
+  const LiveRun* run() const { return run_.get(); }
+  double steps_per_second() const { return steps_per_second_; }
+  double particle_steps_per_second() const { return particle_steps_per_second_; }
+
+  // The scene view.
+  render::ColourMode colour = render::ColourMode::LocalPacking;
+  double zoom = 1.0;              // 1: the whole bed
+  double pan_x = 0.0, pan_y = 0.0;  // offset of the view's centre [d_g]
+  long selected_id = -1;          // particle id (World::index_of), -1: none
+
+  // Messages for the status line (the last refusal, save, error).
+  std::string message;
+
+ private:
+  std::filesystem::path cache_dir_;
+  std::string path_;
+  std::vector<std::string> edits_;  // "key=value", in the order made
+  std::unique_ptr<recipe::Recipe> recipe_;
+  std::unique_ptr<LiveRun> run_;
+  bool playing_ = false;
+  // Throughput over the last second of wall time.
+  std::chrono::steady_clock::time_point rate_start_{};
+  std::uint64_t rate_steps_ = 0;
+  double steps_per_second_ = 0.0, particle_steps_per_second_ = 0.0;
+};
+
+}  // namespace crater::gui
