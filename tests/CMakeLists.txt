@@ -63,3 +63,9 @@ add_dependencies(test_accuracy crater)
 target_compile_definitions(test_accuracy PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                  CRATER_EXE="$<TARGET_FILE:crater>"
                                                  CRATER_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_output")
+
+crater_test(test_workbench)
+add_dependencies(test_workbench crater)
+target_link_libraries(test_workbench PRIVATE crater_render)
+target_compile_definitions(test_workbench PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                  CRATER_EXE="$<TARGET_FILE:crater>")

@@ -184,6 +184,12 @@ void LiveRun::run_bed() {
 void LiveRun::run_impact_recipe() {
   {
     std::lock_guard lock(mutex_);
+    status_.stage = "waiting for Play (then the bed: cache, or prepared now)";
+    // Nothing is prepared until asked: an edit right after opening restarts the run anyway.
+    std::unique_lock wait(mutex_, std::adopt_lock);
+    cv_.wait(wait, [this] { return stop_ || budget_ > 0; });
+    wait.release();
+    if (stop_) return;
     status_.stage = "obtaining the bed (cache, or prepared now)";
   }
   cli::ImpactBed bed = cli::impact_bed(recipe_, cache_dir_);

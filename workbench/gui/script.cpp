@@ -1,5 +1,6 @@
 #include "workbench/gui/script.hpp"
 
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -48,6 +49,9 @@ void run_script_line(const std::string& raw, ScriptHost& host) {
   } else if (action == "finish") {
     wb.finish();
     host.frame();
+    const LiveStatus st = wb.run() ? wb.run()->status() : LiveStatus{};
+    if (!st.error.empty()) throw std::runtime_error("the run failed: " + st.error);
+    if (st.impact) std::printf("workbench: finished, depth d = %.17g\n", st.impact->depth);
   } else if (action == "step") {
     wb.step_once();
     if (wb.run()) wb.run()->wait_idle();
