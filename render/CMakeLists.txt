@@ -9,6 +9,7 @@ add_library(crater_render
   png_io.cpp
   gl_context.cpp
   disk_renderer.cpp
+  gl_program.cpp
   colouring.cpp
   text.cpp
   montage.cpp

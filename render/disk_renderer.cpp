@@ -12,6 +12,8 @@
 #include <limits>
 #include <string>
 
+#include "render/gl_program.hpp"
+
 namespace crater::render {
 
 namespace {
@@ -105,47 +107,6 @@ struct LineInstance {
   std::uint8_t rgba[4];
 };
 static_assert(sizeof(LineInstance) == 24);
-
-GLuint compile(GLenum type, const char* source, const char* name) {
-  const GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = GL_FALSE;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    char log[2048] = {};
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    glDeleteShader(shader);
-    throw RenderError(std::string("disk renderer: cannot compile the ") + name + " shader: " + log);
-  }
-  return shader;
-}
-
-GLuint link(const char* vertex, const char* fragment, const char* name) {
-  const GLuint vs = compile(GL_VERTEX_SHADER, vertex, name);
-  GLuint fs = 0;
-  try {
-    fs = compile(GL_FRAGMENT_SHADER, fragment, name);
-  } catch (...) {
-    glDeleteShader(vs);
-    throw;
-  }
-  const GLuint program = glCreateProgram();
-  glAttachShader(program, vs);
-  glAttachShader(program, fs);
-  glLinkProgram(program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = GL_FALSE;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    char log[2048] = {};
-    glGetProgramInfoLog(program, sizeof log, nullptr, log);
-    glDeleteProgram(program);
-    throw RenderError(std::string("disk renderer: cannot link the ") + name + " program: " + log);
-  }
-  return program;
-}
 
 const void* offset(std::size_t bytes) { return reinterpret_cast<const void*>(bytes); }
 
@@ -268,8 +229,8 @@ DiskRenderer::DiskRenderer(OffscreenContext& context) : context_(context), gl_(n
   context_.make_current();
   Gl& g = *gl_;
   try {
-    g.disk_program = link(kDiskVertex, kDiskFragment, "disk");
-    g.line_program = link(kLineVertex, kLineFragment, "force line");
+    g.disk_program = link_program(kDiskVertex, kDiskFragment, "disk renderer: the disk program");
+    g.line_program = link_program(kLineVertex, kLineFragment, "disk renderer: the force line program");
   } catch (...) {
     if (g.disk_program) glDeleteProgram(g.disk_program);
     delete gl_;
@@ -498,3 +459,4 @@ void DiskRenderer::draw(const sim::World& world, const Camera& camera, const Ren
 }
 
 }  // namespace crater::render
+

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "imgui.h"
+#include "render/gl_program.hpp"
 
 namespace crater::gui {
 
@@ -36,32 +37,12 @@ out vec4 frag;
 void main() { frag = v_colour * texture(u_texture, v_uv); }
 )";
 
-GLuint compile(GLenum type, const char* source) {
-  const GLuint s = glCreateShader(type);
-  glShaderSource(s, 1, &source, nullptr);
-  glCompileShader(s);
-  GLint ok = GL_FALSE;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    char log[1024] = {};
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    throw std::runtime_error(std::string("workbench: ImGui shader: ") + log);
-  }
-  return s;
-}
-
 const void* byte_offset(std::size_t n) { return reinterpret_cast<const void*>(n); }
 
 }  // namespace
 
 OsmesaImguiRenderer::OsmesaImguiRenderer() {
-  const GLuint vs = compile(GL_VERTEX_SHADER, kVertex), fs = compile(GL_FRAGMENT_SHADER, kFragment);
-  program_ = glCreateProgram();
-  glAttachShader(program_, vs);
-  glAttachShader(program_, fs);
-  glLinkProgram(program_);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
+  program_ = render::link_program(kVertex, kFragment, "workbench: the ImGui program");
   u_projection_ = glGetUniformLocation(program_, "u_projection");
   u_texture_ = glGetUniformLocation(program_, "u_texture");
 
