@@ -72,6 +72,9 @@ find_package(glfw3 REQUIRED)
 add_library(crater_gui
   gui/imgui_osmesa_renderer.cpp
   gui/live_run.cpp
+  gui/edit_policy.cpp
+  gui/recorder.cpp
+  gui/readout_dump.cpp
   gui/workbench_model.cpp
   gui/recipe_catalogue.cpp
   gui/panels.cpp

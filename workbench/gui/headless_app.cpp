@@ -97,6 +97,7 @@ class HeadlessDriver : public ScriptHost {
     ImGui::GetIO().MouseWheel = wheel;
     frame();
   }
+  const UiLayout& layout() const override { return layout_; }
   void screenshot(const std::string& path) override {
     frame();
     render::write_png(path, gl_.read_back(options_.width, options_.height));

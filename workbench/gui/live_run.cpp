@@ -16,6 +16,8 @@ constexpr double kBedMeasureEvery = 0.25;
 constexpr int kOverlapBins = 20;
 constexpr double kOverlapBin = 0.0005;  // [d_g]
 constexpr std::uint64_t kUnlimited = std::numeric_limits<std::uint64_t>::max() / 2;
+// The throughput readout's window of stepping time [s].
+constexpr double kRateWindow = 1.0;
 }  // namespace
 
 LiveRun::LiveRun(const recipe::Recipe& recipe, std::filesystem::path cache_dir)
@@ -72,6 +74,28 @@ std::size_t LiveRun::particle_count() const {
   return particles_;
 }
 
+double LiveRun::steps_per_second() const {
+  std::lock_guard lock(mutex_);
+  if (rate_points_.size() < 2) return 0.0;
+  const RatePoint& last = rate_points_.back();
+  // The newest point at least a window before the last (or the oldest kept).
+  auto first = rate_points_.begin();
+  for (auto it = rate_points_.begin(); it != rate_points_.end(); ++it)
+    if (last.seconds - it->seconds >= kRateWindow) first = it;
+  const double dt = last.seconds - first->seconds;
+  return dt > 0.0 ? static_cast<double>(last.steps - first->steps) / dt : 0.0;
+}
+
+bool LiveRun::released() const {
+  std::lock_guard lock(mutex_);
+  return released_;
+}
+
+void LiveRun::mark_stepping_start() {
+  std::lock_guard lock(mutex_);
+  stepping_mark_ = std::chrono::steady_clock::now();
+}
+
 void LiveRun::worker_main() {
   try {
     if (recipe_.kind == recipe::RecipeKind::Bed)
@@ -102,6 +126,12 @@ bool LiveRun::pace(const sim::World& world) {
   budget_ = taken >= budget_ ? 0 : budget_ - taken;
   status_.sim_time = world.time();
   status_.steps = now;
+  const auto wall = std::chrono::steady_clock::now();
+  stepping_seconds_ += std::chrono::duration<double>(wall - stepping_mark_).count();
+  stepping_mark_ = wall;
+  rate_points_.push_back({stepping_seconds_, now});
+  while (rate_points_.size() > 2 && stepping_seconds_ - rate_points_[1].seconds > 2.0 * kRateWindow)
+    rate_points_.pop_front();
   if (budget_ > 0) return true;
   // The grant is used up: show this state, then wait for the next one.
   lock.unlock();
@@ -109,6 +139,7 @@ bool LiveRun::pace(const sim::World& world) {
   lock.lock();
   cv_.notify_all();
   cv_.wait(lock, [this] { return stop_ || budget_ > 0; });
+  stepping_mark_ = std::chrono::steady_clock::now();  // the wait is not stepping
   return !stop_;
 }
 
@@ -163,6 +194,7 @@ void LiveRun::run_bed() {
     status_.stage = "preparation";
   }
   const double planned = sim::planned_duration(recipe_.preparation);
+  mark_stepping_start();
   sim::PreparedBed prepared = sim::prepare_bed(
       recipe_.bed, recipe_.preparation, recipe_.material, recipe_.effects,
       [this](const std::string&, const sim::World&) {
@@ -191,6 +223,7 @@ void LiveRun::run_impact_recipe() {
     wait.release();
     if (stop_) return;
     status_.stage = "obtaining the bed (cache, or prepared now)";
+    released_ = true;
   }
   cli::ImpactBed bed = cli::impact_bed(recipe_, cache_dir_);
   sim::World world = cli::impact_world_on(bed, recipe_);
@@ -201,20 +234,38 @@ void LiveRun::run_impact_recipe() {
   }
   publish(world);
   const double max_time = recipe_.run.max_time;
+  // The ball's depth and speed at every sample, as run_impact measures them
+  // (s from the release level, speed -v_y); its observer only comes every few
+  // samples, which drew the plots as staircases. The first sample is the
+  // release itself (s = 0), which fixes the release level.
+  std::uint32_t ball_id = 0;
+  double release_y = 0.0;
+  bool have_ball = false;
+  mark_stepping_start();
   sim::ImpactResult result = sim::run_impact(
       world, recipe_.impact, recipe_.run,
-      [this](const sim::World&, double, double s, double v) {
-        impact_depth_ = s;
-        impact_speed_ = v;
+      [this](const sim::World&, double, double, double) {
         std::lock_guard lock(mutex_);
         return !stop_;
       },
-      [this, max_time](const sim::World& w, double t) {
+      [&, this, max_time](const sim::World& w, double t) {
+        const sim::Particles& p = w.particles();
+        if (!have_ball)
+          for (std::size_t i = 0; i < p.size(); ++i)
+            if (p.kind[i] == sim::Kind::Projectile) {
+              ball_id = p.id[i];
+              release_y = p.y[i];
+              have_ball = true;
+              break;
+            }
         const sim::EnergyReport e = w.energy();
         ImpactSample s;
         s.t = t;
-        s.depth = impact_depth_;
-        s.speed = impact_speed_;
+        if (have_ball) {
+          const std::uint32_t b = w.index_of(ball_id);
+          s.depth = release_y - p.y[b];
+          s.speed = -p.vy[b];
+        }
         s.ball_kinetic = e.kinetic_projectile_translational + e.kinetic_projectile_rotational;
         s.grain_kinetic = e.kinetic_grain_translational + e.kinetic_grain_rotational;
         s.grain_potential = e.delta_potential_grain;

@@ -11,8 +11,10 @@
 // under a mutex; the UI draws only those copies. The hooks read the world
 // and never change it, so a run watched here gives exactly what `crater
 // run` gives for the same recipe.
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <deque>
 #include <filesystem>
 #include <memory>
 #include <mutex>
@@ -87,6 +89,13 @@ class LiveRun {
   std::shared_ptr<const sim::World> world() const;
   LiveStatus status() const;
   std::size_t particle_count() const;
+  // Steps per second of wall time spent stepping, over about the last second
+  // of stepping: time spent waiting for a grant does not count, so a paused
+  // run keeps the rate it last had (0 before it first steps).
+  double steps_per_second() const;
+  // The impact has started (its bed is being obtained or the ball is
+  // stepping): the ball's keys are locked until a Reset.
+  bool released() const;
 
  private:
   void worker_main();
@@ -110,7 +119,16 @@ class LiveRun {
   std::shared_ptr<const sim::World> world_;
   std::size_t particles_ = 0;
   double last_bed_measure_ = -1.0;  // simulated time of the last measure_bed
-  double impact_depth_ = 0.0, impact_speed_ = 0.0;
+  bool released_ = false;
+  // Stepping time: accumulated between a grant's start and its end.
+  std::chrono::steady_clock::time_point stepping_mark_{};
+  double stepping_seconds_ = 0.0;
+  struct RatePoint {
+    double seconds;
+    std::uint64_t steps;
+  };
+  std::deque<RatePoint> rate_points_;  // the last ~2 s of stepping
+  void mark_stepping_start();
   std::thread thread_;
 };
 

@@ -11,6 +11,7 @@
 #include "imgui.h"
 #include "render/png_io.hpp"
 #include "sim/protocols/bed_structure.hpp"
+#include "workbench/gui/edit_policy.hpp"
 #include "workbench/recipe/schema.hpp"
 
 namespace crater::gui {
@@ -106,6 +107,17 @@ void draw_controls(Workbench& wb, UiState& ui) {
   }
   if (ImGui::Button("Snapshot scene")) ui.snapshot_scene = true;
   ImGui::SameLine();
+  if (ImGui::Button(ui.recorder.recording() ? "Stop" : "Record")) {
+    if (ui.recorder.recording())
+      wb.message = ui.recorder.stop().message;
+    else
+      ui.recorder.start(ui.record_dir);
+  }
+  if (ui.recorder.recording()) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "REC %d", ui.recorder.frames());
+  }
+  ImGui::SameLine();
   if (ImGui::Button("Fit view")) {
     wb.zoom = 1.0;
     wb.pan_x = wb.pan_y = 0.0;
@@ -138,28 +150,6 @@ long pick(const sim::World& world, double x, double y) {
   return best;
 }
 
-struct ContactRow {
-  std::uint32_t other;  // index
-  double overlap, fn, ft;
-};
-
-std::vector<ContactRow> contacts_of(const sim::World& world, std::uint32_t index) {
-  std::vector<ContactRow> rows;
-  const sim::Particles& p = world.particles();
-  const sim::Box& box = world.config().box;
-  world.neighbours().for_each_pair([&](std::uint32_t i, std::uint32_t j, double xi) {
-    if (i != index && j != index) return;
-    const std::uint32_t o = i == index ? j : i;
-    const double dx = box.wrap_dx(p.x[o] - p.x[index]), dy = p.y[o] - p.y[index];
-    const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy);
-    if (overlap <= 0.0) return;
-    const bool ball = p.kind[i] == sim::Kind::Projectile || p.kind[j] == sim::Kind::Projectile;
-    const sim::ContactLaw& law = ball ? world.config().material.projectile : world.config().material.grain;
-    rows.push_back({o, overlap, law.kn * overlap, law.kt * std::abs(xi)});
-  });
-  return rows;
-}
-
 void draw_scene(Workbench& wb, UiState& ui, SceneCanvas& canvas, UiLayout& layout) {
   const std::shared_ptr<const sim::World> world = wb.run() ? wb.run()->world() : nullptr;
   if (!world) {
@@ -179,8 +169,21 @@ void draw_scene(Workbench& wb, UiState& ui, SceneCanvas& canvas, UiLayout& layou
   const ImTextureID texture = canvas.paint(*world, camera, opt);
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   ImGui::Image(texture, ImVec2(static_cast<float>(w), static_cast<float>(h)));
+  // An Image is no interactive item (it never becomes active), so clicks and
+  // drags are taken by an invisible button over it.
+  ImGui::SetCursorScreenPos(origin);
+  ImGui::InvisibleButton("scene", ImVec2(static_cast<float>(w), static_cast<float>(h)));
   layout.scene_image = {origin.x, origin.y, static_cast<float>(w), static_cast<float>(h)};
   const render::Viewport& vp = canvas.frame().viewport;
+  layout.scene_origin_x = vp.origin_x;
+  layout.scene_origin_y = vp.origin_y;
+  layout.scene_scale = vp.scale;
+  try {
+    ui.recorder.add(canvas.image(), world->steps());
+  } catch (const std::exception& e) {
+    wb.message = std::string("recording stopped: ") + e.what();
+    ui.recorder.stop();
+  }
   const ImGuiIO& io = ImGui::GetIO();
   const auto to_world = [&](ImVec2 s) {
     return std::pair<double, double>{vp.origin_x + (s.x - origin.x) / vp.scale,
@@ -280,6 +283,18 @@ void draw_parameters(Workbench& wb, UiState& ui) {
     }
     if (!shown) continue;
     ImGui::PushID(key.path.c_str());
+    const EditRule rule = edit_rule(key.path, r.kind);
+    if (!edit_refusal(key.path, r.kind, wb.released()).empty()) {
+      // Locked: the value, unit and range, and why it cannot change here.
+      ImGui::TextDisabled("%-12s", recipe::format_value(key.get(r)).c_str());
+      ImGui::SameLine();
+      ImGui::TextDisabled("%s %s  [%s]", key.name().c_str(), recipe::unit_suffix(key).c_str(),
+                          recipe::valid_text(key).c_str());
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s\nlocked: %s", key.description.c_str(), rule.why_locked.c_str());
+      ImGui::PopID();
+      continue;
+    }
     auto it = ui.edit_text.find(key.path);
     if (it == ui.edit_text.end())
       it = ui.edit_text.emplace(key.path, recipe::format_value(key.get(r))).first;
@@ -405,6 +420,23 @@ void draw_inspect(Workbench& wb) {
 }
 
 }  // namespace
+
+std::vector<ContactRow> contacts_of(const sim::World& world, std::uint32_t index) {
+  std::vector<ContactRow> rows;
+  const sim::Particles& p = world.particles();
+  const sim::Box& box = world.config().box;
+  world.neighbours().for_each_pair([&](std::uint32_t i, std::uint32_t j, double xi) {
+    if (i != index && j != index) return;
+    const std::uint32_t o = i == index ? j : i;
+    const double dx = box.wrap_dx(p.x[o] - p.x[index]), dy = p.y[o] - p.y[index];
+    const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy);
+    if (overlap <= 0.0) return;
+    const bool ball = p.kind[i] == sim::Kind::Projectile || p.kind[j] == sim::Kind::Projectile;
+    const sim::ContactLaw& law = ball ? world.config().material.projectile : world.config().material.grain;
+    rows.push_back({o, overlap, law.kn * overlap, law.kt * std::abs(xi)});
+  });
+  return rows;
+}
 
 std::string panel_title(const std::string& name) {
   std::string t = name;

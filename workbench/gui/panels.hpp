@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "workbench/gui/recipe_catalogue.hpp"
+#include "workbench/gui/recorder.hpp"
 #include "workbench/gui/scene_canvas.hpp"
 #include "workbench/gui/workbench_model.hpp"
 
@@ -25,6 +26,9 @@ struct Rect {
 struct UiLayout {
   std::map<std::string, Rect> windows;  // by title
   Rect scene_image;                     // where the scene's picture is
+  // How that picture maps the world: world x = origin_x + (px - image x) / scale,
+  // world y = origin_y + (image h - (py - image y)) / scale.
+  double scene_origin_x = 0, scene_origin_y = 0, scene_scale = 0;
 };
 
 struct UiState {
@@ -36,7 +40,17 @@ struct UiState {
   std::string snapshot_path = "out/workbench_scene.png";
   bool snapshot_scene = false;  // write the scene image after this frame
   bool scene_dirty = true;
+  std::string record_dir = "out/workbench_movie";
+  Recorder recorder;  // "Record": the scene's frames and movie.mp4
 };
+
+// The contacts of the particle at `index` (touching pairs), with their
+// overlap and spring forces k_n delta, k_t |xi|: the Inspect panel's table.
+struct ContactRow {
+  std::uint32_t other;  // index
+  double overlap, fn, ft;
+};
+std::vector<ContactRow> contacts_of(const sim::World& world, std::uint32_t index);
 
 // The panel names "panel NAME" accepts (lower case): parameters, bed, energy, inspect.
 std::string panel_title(const std::string& name);

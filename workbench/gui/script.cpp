@@ -56,6 +56,9 @@ void run_script_line(const std::string& raw, ScriptHost& host) {
     wb.step_once();
     if (wb.run()) wb.run()->wait_idle();
     host.frame();
+  } else if (action == "reset") {
+    wb.reset();
+    host.frame();
   } else if (action == "play") {
     wb.play();
   } else if (action == "pause") {
@@ -94,6 +97,23 @@ void run_script_line(const std::string& raw, ScriptHost& host) {
     ui.snapshot_path = rest();
     ui.snapshot_scene = true;
     host.frame();
+  } else if (action == "record-start") {
+    ui.record_dir = rest();
+    ui.recorder.start(ui.record_dir);
+  } else if (action == "record-stop") {
+    const render::MovieResult movie = ui.recorder.stop();
+    std::printf("workbench: %d frames recorded; %s\n", ui.recorder.frames(), movie.message.c_str());
+  } else if (action == "dump-readout") {
+    write_readout(wb, ui, host.layout(), rest());
+  } else if (action == "dump-world") {
+    const auto world = wb.run() ? wb.run()->world() : nullptr;
+    if (!world) throw std::runtime_error("no state to dump yet: " + raw);
+    std::ofstream out(rest());
+    out << "id,x,y,radius\n";
+    out.precision(17);
+    const sim::Particles& p = world->particles();
+    for (std::size_t i = 0; i < p.size(); ++i) out << p.id[i] << ',' << p.x[i] << ',' << p.y[i] << ',' << p.radius[i] << '\n';
+    if (!out) throw std::runtime_error("cannot write: " + raw);
   } else if (action == "screenshot") {
     host.screenshot(rest());
   } else {

@@ -5,6 +5,7 @@
 //   run N                grant N steps and wait for them, then draw a frame
 //   finish               run to the end (an impact: until the ball is at rest or max_time)
 //   step                 one step (a bed) or one sample (an impact)
+//   reset                the Reset button: the run restarts, the edits applied
 //   play | pause         and "frames N" draws N frames (each grants steps/frame when playing)
 //   spf N                steps per frame
 //   colour MODE          packing, coordination, speed, psi6, overlap, initial_x, force
@@ -15,6 +16,11 @@
 //   snapshot PATH        the scene view's image alone
 //   screenshot PATH      the whole window (and PATH.layout.json: the windows' rectangles)
 //   expect-refused TEXT  the last "set" must have been refused with a message containing TEXT
+//   record-start DIR     "Record": the scene's frames (one per UI frame showing a new state) into DIR
+//   record-stop          "Stop": DIR/movie.mp4 from the frames (prints render::make_movie's message)
+//   dump-readout PATH    JSON: steps, t, steps/s, particle-steps/s, released, edits, the recording,
+//                        the scene's mapping, the selection and its contacts (tests read it)
+//   dump-world PATH      CSV id,x,y,radius of the state on screen
 // An unknown action or a failed expectation throws std::runtime_error naming the line.
 #include <string>
 
@@ -31,10 +37,12 @@ class ScriptHost {
   virtual void click(float x, float y) = 0;
   virtual void scroll(float x, float y, float wheel) = 0;
   virtual void screenshot(const std::string& path) = 0;
+  virtual const UiLayout& layout() const = 0;  // of the last frame
 };
 
 void run_script_file(const std::string& path, ScriptHost& host);
 void run_script_line(const std::string& line, ScriptHost& host);
 void write_layout(const UiLayout& layout, const std::string& path);
+void write_readout(Workbench& wb, const UiState& ui, const UiLayout& layout, const std::string& path);
 
 }  // namespace crater::gui

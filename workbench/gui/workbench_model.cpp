@@ -4,6 +4,9 @@
 #include <stdexcept>
 #include <utility>
 
+#include "workbench/gui/edit_policy.hpp"
+#include "workbench/recipe/schema.hpp"
+
 namespace crater::gui {
 
 Workbench::Workbench(std::filesystem::path cache_dir) : cache_dir_(std::move(cache_dir)) {}
@@ -23,6 +26,14 @@ void Workbench::open(const std::string& path) {
 
 std::string Workbench::set(const std::string& key, const std::string& value) {
   if (!recipe_) return "no recipe is open";
+  // A key of the schema that may not change now is refused before its value
+  // is looked at; an unknown key is left to the loader, which names it.
+  bool known = false;
+  for (const recipe::KeySpec& k : recipe::schema()) known = known || k.path == key;
+  if (known) {
+    const std::string refusal = edit_refusal(key, recipe_->kind, released());
+    if (!refusal.empty()) return message = refusal;
+  }
   std::vector<std::string> edits = edits_;
   edits.push_back(key + "=" + value);
   try {
@@ -34,7 +45,8 @@ std::string Workbench::set(const std::string& key, const std::string& value) {
     return message;
   }
   message = "set " + key + " = " + value;
-  reset();
+  // Capture keys shape films, not the physics: the run goes on.
+  if (edit_rule(key, recipe_->kind).when != EditWhen::Always) reset();
   return "";
 }
 
@@ -51,9 +63,9 @@ void Workbench::reset() {
   run_ = std::make_unique<LiveRun>(*recipe_, cache_dir_);
   playing_ = false;
   selected_id = -1;
-  rate_start_ = std::chrono::steady_clock::now();
-  rate_steps_ = 0;
 }
+
+bool Workbench::released() const { return run_ && run_->released(); }
 
 void Workbench::step_once() {
   playing_ = false;
@@ -63,16 +75,8 @@ void Workbench::step_once() {
 void Workbench::tick() {
   if (!run_) return;
   if (playing_ && run_->idle()) run_->grant(static_cast<std::uint64_t>(std::max(1, steps_per_frame)));
-  const auto now = std::chrono::steady_clock::now();
-  const double wall = std::chrono::duration<double>(now - rate_start_).count();
-  if (wall >= 1.0) {
-    const std::uint64_t steps = run_->status().steps;
-    const double rate = steps >= rate_steps_ ? static_cast<double>(steps - rate_steps_) / wall : 0.0;
-    steps_per_second_ = rate;
-    particle_steps_per_second_ = rate * static_cast<double>(run_->particle_count());
-    rate_steps_ = steps;
-    rate_start_ = now;
-  }
+  steps_per_second_ = run_->steps_per_second();
+  particle_steps_per_second_ = steps_per_second_ * static_cast<double>(run_->particle_count());
 }
 
 void Workbench::run_steps(std::uint64_t n) {

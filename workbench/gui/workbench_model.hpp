@@ -4,7 +4,6 @@
 // steps per frame), the throughput readout, the scene view's camera and
 // colour mode, and the selected grain. The window and the headless mode
 // drive the same model; the panels (panels.hpp) only read and poke it.
-#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -30,15 +29,17 @@ class Workbench {
   const std::vector<std::string>& edits() const { return edits_; }
 
   // Sets a key as `crater run --set key=value` would, validated by the same
-  // loader: on success the run restarts with the new recipe and "" is
-  // returned; otherwise nothing changes and the message is exactly what
-  // `crater check RECIPE --set key=value` prints.
+  // loader: on success the run restarts with the new recipe (a capture key,
+  // [frames], leaves it running) and "" is returned; otherwise nothing
+  // changes and the message is exactly what `crater check RECIPE --set
+  // key=value` prints, or, for a key locked now (edit_policy.hpp), why.
   std::string set(const std::string& key, const std::string& value);
   // Writes the resolved recipe (every default filled in, the edits applied):
   // `crater run FILE` reproduces this run.
   void save_as(const std::string& path) const;
 
-  void reset();  // restart the run of the current recipe
+  void reset();  // restart the run of the current recipe, its edits applied
+  bool released() const;  // the impact has started: the ball's keys are locked
   void play() { playing_ = true; }
   void pause() { playing_ = false; }
   bool playing() const { return playing_; }
@@ -73,9 +74,7 @@ class Workbench {
   std::unique_ptr<recipe::Recipe> recipe_;
   std::unique_ptr<LiveRun> run_;
   bool playing_ = false;
-  // Throughput over the last second of wall time.
-  std::chrono::steady_clock::time_point rate_start_{};
-  std::uint64_t rate_steps_ = 0;
+  // The live run's throughput (its last second of stepping), read each tick.
   double steps_per_second_ = 0.0, particle_steps_per_second_ = 0.0;
 };
 
