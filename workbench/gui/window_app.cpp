@@ -203,9 +203,12 @@ int run_window(const AppOptions& o) {
       }
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const std::uint64_t steps = wb.run() ? wb.run()->status().steps : 0;
-      std::printf("workbench: %d frames in %.2f s (%.1f frames/s), %llu steps (%.0f steps/s)\n", frames, wall,
-                  wall > 0 ? frames / wall : 0.0, static_cast<unsigned long long>(steps),
-                  wall > 0 ? static_cast<double>(steps) / wall : 0.0);
+      // The readout's rate is over the last second of stepping (not the bed's loading).
+      std::printf("workbench: %d frames in %.2f s (%.1f frames/s), %llu steps (%.0f steps/s); readout %.0f steps/s, "
+                  "%.3g particle-steps/s\n",
+                  frames, wall, wall > 0 ? frames / wall : 0.0, static_cast<unsigned long long>(steps),
+                  wall > 0 ? static_cast<double>(steps) / wall : 0.0, wb.steps_per_second(),
+                  wb.particle_steps_per_second());
     }
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
