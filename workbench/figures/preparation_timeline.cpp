@@ -35,6 +35,19 @@ std::string phase_label(const std::string& phase) {
 }
 }  // namespace
 
+WallReading rough_wall_reading(const sim::Particles& p) {
+  double height = 0.0, force = 0.0;
+  int wall = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != sim::Kind::Wall) continue;
+    height += p.y[i];
+    force += p.fy[i];  // contact forces only: an immobile grain feels no gravity
+    ++wall;
+  }
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  return wall > 0 ? WallReading{height / wall, force} : WallReading{kNone, kNone};
+}
+
 TimelineRow timeline_row(const std::string& phase, const sim::World& world) {
   const sim::BedDiagnostics d = sim::measure_bed(world);
   const sim::Particles& p = world.particles();
@@ -45,16 +58,9 @@ TimelineRow timeline_row(const std::string& phase, const sim::World& world) {
   r.coordination = d.coordination;
   r.kinetic = d.kinetic_per_grain;
   r.max_overlap = d.max_overlap;
-  double height = 0.0, force = 0.0;
-  int wall = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] != sim::Kind::Wall) continue;
-    height += p.y[i];
-    force += p.fy[i];  // contact forces only: an immobile grain feels no gravity
-    ++wall;
-  }
-  r.wall_height = wall > 0 ? height / wall : std::numeric_limits<double>::quiet_NaN();
-  r.wall_force = wall > 0 ? force : std::numeric_limits<double>::quiet_NaN();
+  const WallReading wall = rough_wall_reading(p);
+  r.wall_height = wall.height;
+  r.wall_force = wall.force;
   const sim::GrainStructure g = sim::grain_structure(p, world.config().box);
   int grains = 0, crystalline = 0;
   for (std::size_t i = 0; i < p.size(); ++i)

@@ -24,6 +24,14 @@ struct TimelineRow {
   double crystalline = 0.0;   // fraction of free grains in hexagonal patches (sim::GrainStructure)
 };
 
+// The rough wall of a preparation: the mean centre height of its grains and
+// the vertical contact force of the bed on them (an immobile grain feels no
+// gravity); both NaN when there is no wall.
+struct WallReading {
+  double height = 0.0, force = 0.0;
+};
+WallReading rough_wall_reading(const sim::Particles& p);
+
 // Measures the world between steps (its neighbour lists valid).
 TimelineRow timeline_row(const std::string& phase, const sim::World& world);
 

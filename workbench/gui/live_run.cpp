@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "workbench/cli/impact_bed.hpp"
+#include "workbench/figures/preparation_timeline.hpp"
 
 namespace crater::gui {
 
@@ -162,16 +163,9 @@ void LiveRun::measure_bed_now(const sim::World& world) {
   s.coordination = d.coordination;
   s.kinetic_per_grain = d.kinetic_per_grain;
   s.max_overlap = d.max_overlap;
-  double wall_y = 0.0, wall_f = 0.0;
-  int walls = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.kind[i] == sim::Kind::Wall) {
-      wall_y += p.y[i];
-      wall_f += p.fy[i];
-      ++walls;
-    }
-  s.wall_height = walls > 0 ? wall_y / walls : std::numeric_limits<double>::quiet_NaN();
-  s.wall_force = wall_f;
+  const figures::WallReading wall = figures::rough_wall_reading(p);
+  s.wall_height = wall.height;
+  s.wall_force = wall.force;
   // Overlaps of touching pairs, the deepest in the last bin.
   std::vector<double> histogram(kOverlapBins, 0.0);
   const sim::Box& box = world.config().box;
