@@ -59,7 +59,7 @@ fs::path tiny_impact_recipe(const fs::path& dir, double max_time) {
   fs::create_directories(dir);
   const fs::path p = dir / "tiny_impact.toml";
   std::ofstream(p) << "kind = \"impact\"\nname = \"tiny_impact\"\n[impact]\nbed_recipe = \""
-                   << fs::absolute("recipes/small_bed.toml").string() << "\"\nbed_set = \"" << kTinyBed
+                   << (fs::path(CRATER_SOURCE_DIR) / "recipes" / "small_bed.toml").string() << "\"\nbed_set = \"" << kTinyBed
                    << "\"\ndiameter = 10.0\ndensity_ratio = 2.0\nv0 = 5.0\n[run]\nmax_time = " << max_time << "\n";
   return p;
 }
