@@ -23,3 +23,4 @@ target_include_directories(crater_sim PUBLIC ${PROJECT_SOURCE_DIR})  # every inc
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 target_link_libraries(crater_sim PRIVATE crater_warnings Eigen3::Eigen fmt::fmt)
+add_subdirectory(crosscheck)
