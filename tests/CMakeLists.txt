@@ -69,3 +69,6 @@ add_dependencies(test_workbench crater)
 target_link_libraries(test_workbench PRIVATE crater_render)
 target_compile_definitions(test_workbench PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                   CRATER_EXE="$<TARGET_FILE:crater>")
+
+crater_test(test_box2d)
+target_link_libraries(test_box2d PRIVATE crater_box2d)

@@ -40,11 +40,14 @@
 namespace crater::sim::crosscheck {
 
 struct Box2dSettings {
-  // Box2D steps per time unit sqrt(d_g/g): 60 frames per unit of 10 sub-steps
-  // each (h = 1/600). Box2D's guidance for stacking is a small step and more
+  // Box2D steps per time unit sqrt(d_g/g): 512, h = 2^-9, about 8.5 sub-steps
+  // of a 60 Hz frame. Box2D's guidance for stacking is a small step and more
   // iterations: a dense pile ~100 grains deep carries its weight through
-  // long force chains that a few Gauss-Seidel sweeps resolve only partly.
-  double steps_per_time = 600.0;
+  // long force chains that a few Gauss-Seidel sweeps resolve only partly. A
+  // power of two makes the free fall exact in float32 (with g = 1 and v0 a
+  // multiple of 2^-9 every velocity is a multiple of 2^-9 and every position
+  // of 2^-18, within float's 24 bits for |s| < 32).
+  double steps_per_time = 512.0;
   int velocity_iterations = 10;  // Box2D's default 8
   int position_iterations = 4;   // Box2D's default 3
   // Sleeping islands skip bodies at rest: off, so every grain is integrated
