@@ -33,6 +33,7 @@ add_library(crater_figures
   figures/depth_scaling.cpp
   figures/penetration.cpp
   figures/crosscheck.cpp
+  figures/box2d_crosscheck.cpp
   figures/accuracy.cpp
 )
 target_include_directories(crater_figures PUBLIC ${PROJECT_SOURCE_DIR})
@@ -46,6 +47,7 @@ add_library(crater_cli
   cli/lammps_import.cpp
   cli/lammps_export.cpp
   cli/crosscheck_runner.cpp
+  cli/box2d_crosscheck_runner.cpp
   cli/result_row.cpp
   cli/sweep_runner.cpp
   cli/sweep_folder.cpp
@@ -57,7 +59,7 @@ add_library(crater_cli
   cli/recipe_list.cpp
 )
 target_include_directories(crater_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(crater_cli PUBLIC crater_recipe crater_figures crater_files crater_render fmt::fmt
+target_link_libraries(crater_cli PUBLIC crater_recipe crater_figures crater_files crater_render crater_box2d fmt::fmt
                       PRIVATE crater_warnings)
 
 add_executable(crater main.cpp)

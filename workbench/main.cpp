@@ -15,6 +15,7 @@
 #include "sim/io/bed_file.hpp"
 #include "sim/io/lammps_data.hpp"
 #include "workbench/cli/bed_runner.hpp"
+#include "workbench/cli/box2d_crosscheck_runner.hpp"
 #include "workbench/cli/crosscheck_runner.hpp"
 #include "workbench/cli/impact_runner.hpp"
 #include "workbench/cli/lammps_export.hpp"
@@ -97,6 +98,9 @@ int run(const std::string& path, const RunOptions& o) {
       break;
     case recipe::RecipeKind::Crosscheck:
       interrupted = cli::run_crosscheck_recipe(r, run_dir, cache_dir()).interrupted;
+      break;
+    case recipe::RecipeKind::Box2dCrosscheck:
+      interrupted = cli::run_box2d_crosscheck_recipe(r, run_dir, cache_dir()).interrupted;
       break;
   }
   } catch (const sim::HealthError& e) {

@@ -52,6 +52,7 @@ Made from_recipe(const LammpsExportArgs& args) {
                        r.name);
     }
     case recipe::RecipeKind::Poncelet:
+    case recipe::RecipeKind::Box2dCrosscheck:  // several balls: no one scene
       break;
   }
   throw recipe::RecipeError({args.input + ": a '" + to_string(r.kind) +

@@ -32,7 +32,7 @@ std::vector<CatalogueEntry> read_catalogue(const std::string& dir) {
         e.group = "beds";
       else if (r.kind == recipe::RecipeKind::Impact)
         e.group = "impacts";
-      else if (r.kind == recipe::RecipeKind::Crosscheck)
+      else if (r.kind == recipe::RecipeKind::Crosscheck || r.kind == recipe::RecipeKind::Box2dCrosscheck)
         e.group = "cross-checks";
       else
         e.group = "models";

@@ -6,6 +6,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -511,6 +512,32 @@ std::vector<double> parse_number_list(const std::string& text) {
       throw std::invalid_argument("'" + item + "' is not a number");
     out.push_back(v);
     start = end + 1;
+  }
+  return out;
+}
+
+std::vector<Box2dDropSpec> parse_box2d_drops(const std::string& text) {
+  std::vector<Box2dDropSpec> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = std::min(text.find(';', start), text.size());
+    std::string item = text.substr(start, end - start);
+    start = end + 1;
+    if (item.find_first_not_of(" \t") == std::string::npos) continue;  // blank (a trailing ';')
+    std::string commas = item;
+    for (char& c : commas)
+      if (c == ':') c = ',';
+      else if (c == ',') c = ';';  // a comma of its own is not a separator here
+    std::vector<double> v;
+    try {
+      v = parse_number_list(commas);
+    } catch (const std::invalid_argument&) {
+      throw std::invalid_argument("'" + item + "' is not three numbers D_b:rho_b/rho_g:v0");
+    }
+    if (v.size() != 3) throw std::invalid_argument("'" + item + "' is not three numbers D_b:rho_b/rho_g:v0");
+    if (!(v[0] > 0.0) || !(v[1] > 0.0) || !(v[2] >= 0.0) || !std::isfinite(v[0] + v[1] + v[2]))
+      throw std::invalid_argument("'" + item + "': D_b and rho_b/rho_g must be > 0 and v0 >= 0");
+    out.push_back({v[0], v[1], v[2]});
   }
   return out;
 }

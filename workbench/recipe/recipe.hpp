@@ -74,6 +74,26 @@ struct LammpsSettings {
   bool zero_springs = false;
 };
 
+// A Box2D cross-check recipe (kind = "box2d_crosscheck"): the drops, each run
+// on the bed in crater (run_impact, with [material], [run], [effects]) and in
+// Box2D (sim/crosscheck/box2d_settling.hpp, with these settings).
+struct Box2dSettings {
+  // "D_b:rho_b/rho_g:v0" triples separated by ';', e.g. "20:2:0; 20:2:2; 30:1:0".
+  std::string drops = "20:2:0; 20:2:2; 30:1:0; 30:2:0";
+  double steps_per_time = 512.0;
+  int velocity_iterations = 10;
+  int position_iterations = 4;
+  bool allow_sleep = false;
+  double edge_copy_width = 2.0;
+};
+
+// One drop of box2d.drops.
+struct Box2dDropSpec {
+  double diameter = 0.0, density_ratio = 0.0, v0 = 0.0;
+};
+// box2d.drops read; throws std::invalid_argument naming the bad item.
+std::vector<Box2dDropSpec> parse_box2d_drops(const std::string& text);
+
 struct Recipe;
 
 // The bed an impact recipe strikes, as load_recipe read it: its bed recipe
@@ -133,6 +153,7 @@ struct Recipe {
   FrameSettings frames;
   PonceletRecipe model;
   LammpsSettings lammps;
+  Box2dSettings box2d;
   Sweep sweep;
 };
 

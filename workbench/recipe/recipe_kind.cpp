@@ -4,7 +4,7 @@ namespace crater::recipe {
 
 const std::vector<RecipeKind>& recipe_kinds() {
   static const std::vector<RecipeKind> all = {RecipeKind::Bed, RecipeKind::Impact, RecipeKind::Poncelet,
-                                              RecipeKind::Crosscheck};
+                                              RecipeKind::Crosscheck, RecipeKind::Box2dCrosscheck};
   return all;
 }
 
@@ -18,6 +18,8 @@ std::string to_string(RecipeKind kind) {
       return "poncelet";
     case RecipeKind::Crosscheck:
       return "crosscheck";
+    case RecipeKind::Box2dCrosscheck:
+      return "box2d_crosscheck";
   }
   return "?";
 }

@@ -173,7 +173,8 @@ std::vector<KeySpec> top_level_keys() {
   return {
       key<&Recipe::kind>("kind",
                          "what the recipe makes: \"bed\" prepares a granular bed, \"impact\" drops a ball on one, "
-                         "\"poncelet\" draws the model's curves, \"crosscheck\" runs one impact in crater and LAMMPS")
+                         "\"poncelet\" draws the model's curves, \"crosscheck\" runs one impact in crater and LAMMPS, "
+                         "\"box2d_crosscheck\" drops several balls on one bed in crater and Box2D")
           .choices(kind_names()),
       key<&Recipe::name>("name", "short name of the recipe, used to name its outputs").required(),
       key<&Recipe::description>("description", "one line saying what the recipe is for"),
@@ -373,7 +374,7 @@ std::vector<KeySpec> output_keys() {
           "output.energy",
           "impact and cross-check: write energy.csv (crater_energy.csv), the Fig. 2 chart energy_partition and the "
           "energy shares of summary.json and result.csv, for which the energy ledger runs; false: none of them")
-          .kinds({RecipeKind::Impact, RecipeKind::Crosscheck}),
+          .kinds({RecipeKind::Impact, RecipeKind::Crosscheck, RecipeKind::Box2dCrosscheck}),
       key<&Recipe::timeline_every>(
           "output.timeline_every",
           "bed: preparation time between rows of preparation.csv (and its chart preparation.png); each phase's "
@@ -530,10 +531,39 @@ std::vector<KeySpec> lammps_keys() {
   };
 }
 
+std::vector<KeySpec> box2d_keys() {
+  using B = Box2dSettings;
+  return {
+      key<&Recipe::box2d, &B::drops>(
+          "box2d.drops",
+          "the drops, each run in crater and in Box2D: 'D_b:rho_b/rho_g:v0' triples (d_g, -, sqrt(g d_g)) separated "
+          "by ';', e.g. '20:2:0; 20:2:2'; [impact]'s diameter, density_ratio and v0 are not used"),
+      key<&Recipe::box2d, &B::steps_per_time>(
+          "box2d.steps_per_time",
+          "Box2D steps per time unit (512: h = 2^-9, ~8.5 sub-steps of a 60 Hz frame; a power of two keeps the free "
+          "fall exact in float32)")
+          .unit("1/sqrt(d_g/g)")
+          .range({Bound{1.0, true}, Bound{100000.0, true}}),
+      key<&Recipe::box2d, &B::velocity_iterations>("box2d.velocity_iterations",
+                                                   "velocity (impulse) iterations per Box2D step (Box2D's default 8)")
+          .range({Bound{1, true}, Bound{1000, true}}),
+      key<&Recipe::box2d, &B::position_iterations>(
+          "box2d.position_iterations", "position-correction iterations per Box2D step (Box2D's default 3)")
+          .range({Bound{0, true}, Bound{1000, true}}),
+      key<&Recipe::box2d, &B::allow_sleep>("box2d.allow_sleep",
+                                           "let Box2D put islands at rest to sleep (off: every grain is integrated)"),
+      key<&Recipe::box2d, &B::edge_copy_width>(
+          "box2d.edge_copy_width",
+          "Box2D has no periodic sides: the grains within this of either side are copied, static, beyond the other")
+          .unit(kLength)
+          .range(non_negative()),
+  };
+}
+
 std::vector<KeySpec> build_schema() {
   std::vector<KeySpec> all;
   for (auto part : {top_level_keys(), bed_keys(), impact_keys(), material_keys(), preparation_keys(),
-                    run_keys(), frames_keys(), model_keys(), lammps_keys(), effects_keys(), health_keys(),
+                    run_keys(), frames_keys(), model_keys(), lammps_keys(), box2d_keys(), effects_keys(), health_keys(),
                     output_keys()})
     all.insert(all.end(), std::make_move_iterator(part.begin()), std::make_move_iterator(part.end()));
   return all;
@@ -558,6 +588,18 @@ std::string check_stable_time_step(const Recipe& r) {
     sim::check_time_step(Material{r.material.grain, r.material.grain}, lightest_mass, r.preparation.dt);
   } catch (const sim::TimeStepError& e) {
     return fmt::format("preparation.dt = {}: {}", format_double(r.preparation.dt), e.what());
+  }
+  return {};
+}
+
+std::string check_box2d_drops(const Recipe& r) {
+  if (r.kind != RecipeKind::Box2dCrosscheck) return {};
+  try {
+    if (parse_box2d_drops(r.box2d.drops).empty()) throw std::invalid_argument("no drops");
+  } catch (const std::invalid_argument& e) {
+    return fmt::format("box2d.drops = {}: {}; write 'D_b:rho_b/rho_g:v0' triples separated by ';', D_b and "
+                       "rho_b/rho_g > 0, v0 >= 0, e.g. \"20:2:0; 20:2:2\"",
+                       quote_toml(r.box2d.drops), e.what());
   }
   return {};
 }
@@ -813,16 +855,17 @@ const std::vector<SectionSpec>& sections() {
   static const std::vector<SectionSpec> all = {
       // name, kinds that use it, required
       {"bed", {Bed}, true},
-      {"impact", {Impact, Crosscheck}, true},
-      {"material", {Bed, Impact, Crosscheck}, false},
+      {"impact", {Impact, Crosscheck, Box2dCrosscheck}, true},
+      {"material", {Bed, Impact, Crosscheck, Box2dCrosscheck}, false},
       {"preparation", {Bed}, false},
-      {"run", {Impact, Crosscheck}, false},
+      {"run", {Impact, Crosscheck, Box2dCrosscheck}, false},
       {"frames", {Impact, Bed}, false},
       {"model", {Poncelet}, false},
       {"lammps", {Crosscheck}, false},
-      {"effects", {Bed, Impact, Crosscheck}, false},
-      {"health", {Bed, Impact, Crosscheck}, false},
-      {"output", {Bed, Impact, Poncelet, Crosscheck}, false},
+      {"box2d", {Box2dCrosscheck}, false},
+      {"effects", {Bed, Impact, Crosscheck, Box2dCrosscheck}, false},
+      {"health", {Bed, Impact, Crosscheck, Box2dCrosscheck}, false},
+      {"output", {Bed, Impact, Poncelet, Crosscheck, Box2dCrosscheck}, false},
   };
   return all;
 }
@@ -833,6 +876,7 @@ const std::vector<CrossCheck>& cross_checks() {
       {{"preparation.dt", "bed.diameter_min", "material.kn", "material.gamma_n"}, &check_stable_time_step},
       {{"impact.bed_recipe", "impact.bed_set"}, &check_bed_recipe},
       {{"model.rho_g_over_rho_b"}, &check_density_list},
+      {{"box2d.drops"}, &check_box2d_drops},
       {{"impact.bed_file"}, &check_bed_file},
       {{"run.dt", "impact.bed_recipe", "impact.bed_file", "material.kn", "material.gamma_n"},
        &check_impact_time_step},
