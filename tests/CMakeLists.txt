@@ -72,3 +72,6 @@ target_compile_definitions(test_workbench PRIVATE CRATER_SOURCE_DIR="${PROJECT_S
 
 crater_test(test_box2d)
 target_link_libraries(test_box2d PRIVATE crater_box2d)
+add_dependencies(test_box2d crater)
+target_compile_definitions(test_box2d PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                              CRATER_EXE="$<TARGET_FILE:crater>")

@@ -8,10 +8,16 @@
 #include <bit>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "sim/crosscheck/box2d_settling.hpp"
 #include "sim/protocols/ball_placement.hpp"
 #include "sim/protocols/impact.hpp"
+#include "tests/cli_helpers.hpp"
 #include "tests/scenes.hpp"
 
 using namespace crater::sim;
@@ -168,4 +174,33 @@ TEST(Box2dSettling, TwoRunsAreBitIdentical) {
   }
   EXPECT_EQ(std::bit_cast<std::uint64_t>(a.final_angle), std::bit_cast<std::uint64_t>(b.final_angle));
   EXPECT_GT(a.track.back().s, 0.0);
+}
+
+// `crater run` of a box2d_crosscheck recipe writes the table, both tracks and a
+// chart per drop, and both engines' depths in the CSV.
+TEST(Box2dCli, CrosscheckRecipeWritesTheTableAndAChartPerDrop) {
+  namespace fs = std::filesystem;
+  const fs::path out = crater::test::scratch("crater_box2d_cli") / "run";
+  const std::string cache = "CRATER_CACHE=" + (fs::temp_directory_path() / "crater_box2d_cli_cache").string();
+  const crater::test::CommandResult r =
+      crater::test::run_crater("run tests/recipes/small_box2d_crosscheck.toml --out " + out.string(), cache);
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"box2d_crosscheck.csv", "box2d_crosscheck.md", "summary.json", "D6_r2_v0.png",
+                        "D6_r2_v1.png", "D6_r2_v0_crater_track.csv", "D6_r2_v0_box2d_track.csv"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  std::ifstream csv(out / "box2d_crosscheck.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  int rows = 0;
+  while (std::getline(csv, row)) {
+    std::vector<double> v;
+    std::stringstream cells(row);
+    std::string cell;
+    while (std::getline(cells, cell, ',')) v.push_back(std::stod(cell));
+    ASSERT_EQ(v.size(), 19u) << row;
+    EXPECT_GT(v[3], 0.0) << row;  // crater's depth
+    EXPECT_GT(v[9], 0.0) << row;  // Box2D's
+    ++rows;
+  }
+  EXPECT_EQ(rows, 2);
 }

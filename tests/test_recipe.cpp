@@ -570,3 +570,23 @@ TEST(Recipe, ImpactsThatWouldGoUnstableAreRefusedWithTheNumbers) {
       << ignored;
   EXPECT_NO_THROW(load_recipe(path, {"material.gamma_t=10.0"})) << "unset, the effect follows the rate";
 }
+
+// The Box2D cross-check: its drops are read as D_b:rho_b/rho_g:v0 triples,
+// and a malformed list is refused at its key, before anything runs.
+TEST(Recipe, Box2dCrosscheckDropsAreCheckedAndResolve) {
+  const Recipe r = load_recipe(shipped("box2d_settling_crosscheck.toml"));
+  EXPECT_EQ(r.kind, crater::recipe::RecipeKind::Box2dCrosscheck);
+  const std::vector<crater::recipe::Box2dDropSpec> drops = crater::recipe::parse_box2d_drops(r.box2d.drops);
+  ASSERT_GE(drops.size(), 4u);
+  EXPECT_EQ(drops[0].diameter, 20.0);
+  EXPECT_EQ(drops[0].v0, 0.0);
+  for (const char* bad : {"box2d.drops=\"20:2\"", "box2d.drops=\"20:-1:0\"", "box2d.drops=\"\"",
+                          "box2d.drops=\"a:b:c\""})
+    EXPECT_TRUE(Contains(error_of(shipped("box2d_settling_crosscheck.toml"), {bad}), "box2d.drops")) << bad;
+  EXPECT_TRUE(Contains(error_of(shipped("box2d_settling_crosscheck.toml"), {"box2d.velocity_iterations=0"}),
+                       "box2d.velocity_iterations"));
+  // A resolved Box2D cross-check reads back to the same drops and settings.
+  const std::string text = crater::recipe::resolved_toml(r);
+  EXPECT_TRUE(Contains(text, "[box2d]"));
+  EXPECT_TRUE(Contains(text, "steps_per_time = 512.0"));
+}
