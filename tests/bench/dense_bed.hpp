@@ -6,11 +6,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <utility>
 #include <vector>
 
+#include "sim/io/bed_file.hpp"
 #include "sim/protocols/bed_preparation.hpp"
 #include "sim/protocols/impact.hpp"
 #include "tests/scenes.hpp"
@@ -77,11 +80,47 @@ inline PreparedBed prepare_dense_bed(int n_grains, double ball_diameter = 0.0) {
   return {world, d.packing_bulk, d.surface_height, secs};
 }
 
-// Each prepared scene is built once per process (benchmarks copy it).
+// Where prepared benchmark beds are kept between processes: $CRATER_CACHE
+// (as `crater run`'s beds) or out/cache, under bench/. The name carries the
+// scene's parameters and kDenseBedVersion, which changes whenever
+// prepare_dense_bed does, so a stale bed is never measured.
+inline constexpr int kDenseBedVersion = 1;
+inline std::filesystem::path dense_bed_file(int n_grains, double ball_diameter) {
+  const char* env = std::getenv("CRATER_CACHE");
+  const std::filesystem::path root = env && *env ? std::filesystem::path(env) : std::filesystem::path("out/cache");
+  char name[96];
+  std::snprintf(name, sizeof name, "dense_bed_v%d_n%d_ball%g.bed", kDenseBedVersion, n_grains, ball_diameter);
+  return root / "bench" / name;
+}
+
+// Each prepared scene is built once (benchmarks copy it): read from the disk
+// cache when it is there (a second or so instead of minutes), else prepared
+// and stored. A damaged file is reported and prepared afresh.
 inline const PreparedBed& cached_dense_bed(int n_grains, double ball_diameter = 0.0) {
   static std::map<std::pair<int, double>, std::unique_ptr<PreparedBed>> cache;
   auto& slot = cache[{n_grains, ball_diameter}];
-  if (!slot) slot = std::make_unique<PreparedBed>(prepare_dense_bed(n_grains, ball_diameter));
+  if (slot) return *slot;
+  const std::filesystem::path file = dense_bed_file(n_grains, ball_diameter);
+  if (std::filesystem::exists(file)) {
+    try {
+      const auto start = std::chrono::steady_clock::now();
+      const sim::BedFile bed = sim::read_bed_file(file.string());
+      sim::World world(benchmark_config());
+      world.resume(bed.state);
+      const sim::BedDiagnostics d = sim::measure_bed(world);
+      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::fprintf(stderr, "bed from the cache %s: %zu particles, packing %.3f, %.1f s\n", file.c_str(),
+                   world.particles().size(), d.packing_bulk, secs);
+      slot = std::make_unique<PreparedBed>(PreparedBed{world, d.packing_bulk, d.surface_height, secs});
+      return *slot;
+    } catch (const sim::BedFileError& e) {
+      std::fprintf(stderr, "ignoring a damaged benchmark bed (%s)\n", e.what());
+    }
+  }
+  slot = std::make_unique<PreparedBed>(prepare_dense_bed(n_grains, ball_diameter));
+  std::filesystem::create_directories(file.parent_path());
+  sim::write_bed_file(file.string(), sim::BedFile{slot->world.state(), slot->world.config().box,
+                                                  "tests/bench/dense_bed.hpp prepare_dense_bed", ""});
   return *slot;
 }
 
