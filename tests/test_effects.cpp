@@ -161,7 +161,7 @@ TEST(Effects, LedgerOffWithEnergyOutputIsRefused) {
                    .effects.energy_ledger);
   // output.energy is an impact's (and a cross-check's) key, not a bed's.
   const std::string bed = test::error_of(kSourceDir + "/recipes/small_bed.toml", {"output.energy=false"});
-  EXPECT_TRUE(contains(bed, "output.energy: not part of a 'bed' recipe (only of 'impact', 'crosscheck')")) << bed;
+  EXPECT_TRUE(contains(bed, "output.energy: not part of a 'bed' recipe (only of 'impact', 'crosscheck', 'box2d_crosscheck')")) << bed;
 }
 
 // output.energy = false: no ledger, no energy.csv, no chart, no shares, and
