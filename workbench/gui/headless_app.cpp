@@ -77,6 +77,7 @@ class HeadlessDriver : public ScriptHost {
     io.MousePos = mouse_;
     io.MouseDown[0] = mouse_down_;
     wb_.tick();
+    wb_.wait_for_grant();  // a script's frames do not depend on the machine's load
     ImGui::NewFrame();
     layout_ = draw_workbench(wb_, ui_, canvas_, options_.width, options_.height);
     ImGui::Render();

@@ -79,6 +79,10 @@ void Workbench::tick() {
   particle_steps_per_second_ = steps_per_second_ * static_cast<double>(run_->particle_count());
 }
 
+void Workbench::wait_for_grant() {
+  if (run_ && playing_) run_->wait_idle();
+}
+
 void Workbench::run_steps(std::uint64_t n) {
   if (!run_) return;
   run_->grant(n);

@@ -49,6 +49,9 @@ class Workbench {
   // Once per UI frame: hands the next grant to the worker when playing and
   // updates the throughput readout.
   void tick();
+  // Headless frames: wait until the worker has used the grant tick() gave, so
+  // every played frame shows a new state whatever the machine's load.
+  void wait_for_grant();
   // Scripts: advance n steps and wait for them; or run to the end.
   void run_steps(std::uint64_t n);
   void finish();
