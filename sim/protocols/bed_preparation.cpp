@@ -42,13 +42,6 @@ bool run_phase(World& w, double duration, const std::string& phase, const PhaseH
   return run_phase(w, duration, phase, hooks, [] {});
 }
 
-double floor_top(const Particles& p) {
-  double top = -HUGE_VAL;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.kind[i] == Kind::Fixed) top = std::max(top, p.y[i] + p.radius[i]);
-  return std::isfinite(top) ? top : 0.0;
-}
-
 double highest_grain_top(const Particles& p) {
   double top = -HUGE_VAL;
   for (std::size_t i = 0; i < p.size(); ++i)

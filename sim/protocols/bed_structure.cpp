@@ -104,13 +104,6 @@ double largest_radius(const Particles& p) {
 
 bool is_free_grain(const Particles& p, std::size_t i) { return p.kind[i] == Kind::Grain; }
 
-double floor_top_of(const Particles& p) {
-  double top = -HUGE_VAL;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.kind[i] == Kind::Fixed) top = std::max(top, p.y[i] + p.radius[i]);
-  return std::isfinite(top) ? top : 0.0;
-}
-
 }  // namespace
 
 GrainStructure grain_structure(const Particles& p, const Box& box) {
@@ -214,7 +207,7 @@ StructureDiagnostics structure_diagnostics(const Particles& p, const Box& box, c
   d.rattler_fraction = static_cast<double>(rattlers) / d.grains;
   d.mean_psi6 = psi_sum / d.grains;
 
-  const double floor = floor_top_of(p);
+  const double floor = floor_top(p);
   const double surface = surface_stats(surface_profile(p, box), box).mean;
   d.largest_void = largest_void(p, box, floor + 2.0, surface - 2.0);
 

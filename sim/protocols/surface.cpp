@@ -23,6 +23,13 @@ SurfaceProfile surface_profile(const Particles& p, const Box& box, double column
   return s;
 }
 
+double floor_top(const Particles& p) {
+  double top = -HUGE_VAL;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::Fixed) top = std::max(top, p.y[i] + p.radius[i]);
+  return std::isfinite(top) ? top : 0.0;
+}
+
 SurfaceStats surface_stats(const SurfaceProfile& s, const Box& box) {
   return surface_stats(s, box, [](double) { return true; });
 }

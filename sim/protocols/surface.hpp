@@ -21,6 +21,9 @@ struct SurfaceProfile {
 SurfaceProfile surface_profile(const Particles& p, const Box& box, double column_width = 1.0,
                                double max_speed = HUGE_VAL);
 
+// The top of the fixed floor: the highest top of a fixed grain (0 without one).
+double floor_top(const Particles& p);
+
 struct SurfaceStats {
   double mean = 0.0, roughness = 0.0;  // mean top and its standard deviation
   int columns = 0;
