@@ -19,6 +19,7 @@ PACKAGES=(
   libtomlplusplus-dev      # recipes
   libcli11-dev             # command line
   libfmt-dev               # formatting
+  libhwy-dev               # Highway: the pair sweep on the best vector unit, chosen at run time
   ffmpeg                   # movies
   libfreetype-dev fonts-dejavu-core  # captions and labels in montages
   gnuplot-nox              # charts (a saved script per chart)

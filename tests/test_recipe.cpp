@@ -58,7 +58,9 @@ auto bed_fields(Bed& b) {
 }
 template <class Protocol>
 auto protocol_fields(Protocol& p) {
-  auto& [f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, f13, f14, f15, f16, health] = p;
+  // threads is the top-level key (Recipe::threads), copied in by the loader
+  // (RunThreadsReachEveryWorld), not a key of [preparation].
+  auto& [f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, f13, f14, f15, f16, health, threads] = p;
   return std::tie(f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, f13, f14, f15, f16, health);
 }
 template <class Law>
@@ -68,7 +70,7 @@ auto law_fields(Law& l) {
 }
 template <class Control>
 auto control_fields(Control& c) {
-  auto& [f0, f1, f2, f3, f4, f5, f6, health] = c;
+  auto& [f0, f1, f2, f3, f4, f5, f6, health, threads] = c;  // threads: as in protocol_fields
   return std::tie(f0, f1, f2, f3, f4, f5, f6, health);
 }
 template <class Health>
@@ -307,6 +309,19 @@ TEST(Recipe, ImpactRecipesLoadAndNameTheirBed) {
   // The resolved recipe reads back the same.
   const crater::recipe::Recipe again = crater::recipe::load_recipe(shipped("fig2_energy_partition.toml"));
   EXPECT_EQ(again.impact.v0, 13.85);
+}
+
+TEST(Recipe, RunThreadsReachEveryWorld) {
+  const Recipe every_core = load_recipe(shipped("small_impact.toml"));
+  EXPECT_EQ(every_core.threads, 0);  // the default: every core
+  EXPECT_EQ(every_core.run.threads, 0);
+  const Recipe three = load_recipe(shipped("small_impact.toml"), {"threads=3"});
+  EXPECT_EQ(three.run.threads, 3);
+  EXPECT_EQ(three.preparation.threads, 3);
+  const Recipe bed = load_recipe(shipped("small_bed.toml"), {"threads=2"});
+  EXPECT_EQ(bed.preparation.threads, 2);
+  const std::string bad = error_of(shipped("small_impact.toml"), {"threads=-1"});
+  EXPECT_TRUE(Contains(bad, "threads = -1: must be in [0, 4096]")) << bad;
 }
 
 TEST(Recipe, ImpactRunSettingsRoundTrip) {

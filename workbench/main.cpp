@@ -12,6 +12,7 @@
 
 #include "sim/io/atomic_file.hpp"
 #include "sim/core/health_check.hpp"
+#include "sim/core/threads.hpp"
 #include "sim/io/bed_file.hpp"
 #include "sim/io/lammps_data.hpp"
 #include "workbench/cli/bed_runner.hpp"
@@ -53,13 +54,22 @@ struct RunOptions {
   int jobs = 1;
   long point = -1;        // one point of a sweep (how a sweep starts its runs)
   std::string shard;      // "i/N"
+  int threads = -1;       // --threads (0: every core); -1: the recipe's threads
 };
+
+// --threads wins over the recipe's threads; the sim reads the count where it runs.
+void apply_threads(recipe::Recipe& r, int threads) {
+  if (threads >= 0) r.threads = threads;
+  r.run.threads = r.preparation.threads = r.threads;
+}
 
 int run_sweep(const recipe::Recipe& r, const std::string& path, const RunOptions& o) {
   cli::SweepOptions so;
   so.recipe_path = path;
   so.sets = o.sets;
   so.jobs = o.jobs;
+  // Each run of the sweep gets its share of the cores unless told otherwise.
+  so.threads = o.threads >= 0 ? o.threads : r.threads > 0 ? r.threads : sim::threads_per_job(o.jobs);
   so.cache_dir = cache_dir();
   if (!o.shard.empty()) std::tie(so.shard, so.shards) = cli::parse_shard(o.shard);
   // No timestamp: running the same command again resumes the same sweep.
@@ -80,6 +90,7 @@ int run(const std::string& path, const RunOptions& o) {
     throw recipe::RecipeError({path + ": --point: the recipe has no [sweep]"});
   if (!o.shard.empty()) throw recipe::RecipeError({path + ": --shard: the recipe has no [sweep]"});
   if (o.point >= 0) r = cli::load_sweep_point(r, o.sets, static_cast<std::size_t>(o.point));
+  apply_threads(r, o.threads);
   const fs::path run_dir = o.out.empty() ? fs::path("out") / fmt::format("{}-{}", r.name, timestamp())
                                          : fs::path(o.out);
   cli::install_interrupt_handler();
@@ -137,6 +148,9 @@ int main(int argc, char** argv) {
                       "run folder (default out/NAME-TIMESTAMP; a sweep: out/NAME, so rerunning resumes)");
   run_cmd->add_option("--set", run_options.sets, "override a key: --set bed.n_grains=500 (repeatable)");
   run_cmd->add_option("-j,--jobs", run_options.jobs, "sweep runs at a time")->check(CLI::PositiveNumber);
+  run_cmd->add_option("--threads", run_options.threads,
+                      "threads a run steps on, 0: every core (default: the recipe's threads; a sweep: cores / -j per run)")
+      ->check(CLI::NonNegativeNumber);
   run_cmd->add_option("--shard", run_options.shard, "run only share i of N of a sweep: --shard 2/8");
   run_cmd->add_option("--point", run_options.point, "run only point K of a sweep (0-based), as a single run")
       ->check(CLI::NonNegativeNumber);

@@ -326,6 +326,7 @@ void NeighbourList::build(const Particles& p, const Box& box,
   x_ref_ = p.x;
   y_ref_ = p.y;
   ++stats_.builds;
+  ++generation_;
   stats_.grain_pairs = grains_.pairs();
   stats_.large_pairs = large_.pairs();
   stats_.dormant_pairs = dormant_.pairs();
@@ -367,6 +368,7 @@ void NeighbourList::reroute(const Particles& p, const std::uint8_t* frozen) {
   }
   grains_ = std::move(grains);
   dormant_ = std::move(dormant);
+  ++generation_;
   stats_.grain_pairs = grains_.pairs();
   stats_.dormant_pairs = dormant_.pairs();
 }

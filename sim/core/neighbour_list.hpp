@@ -92,6 +92,9 @@ class NeighbourList {
   double rebuild_threshold_sq() const { return 0.25 * skin_ * skin_; }
 
   const NeighbourStats& stats() const { return stats_; }
+  // Changes whenever the lists' pairs or their order change (build, reroute):
+  // what ContactForces' per-build index follows.
+  std::uint64_t generation() const { return generation_; }
   const std::vector<std::uint32_t>& large_particles() const { return large_index_; }
 
   // Order of particles along the grid (row-major cells), for spatial sorting.
@@ -123,6 +126,7 @@ class NeighbourList {
   PairList grains_, large_, dormant_;
   std::vector<double> x_ref_, y_ref_;
   NeighbourStats stats_;
+  std::uint64_t generation_ = 0;
 };
 
 }  // namespace crater::sim

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "sim/core/contact_kernel.hpp"
+#include "sim/core/threads.hpp"
 
 namespace crater::sim {
 
@@ -36,6 +37,7 @@ constexpr auto kKernels = make_table(std::make_integer_sequence<int, 16>{});
 }  // namespace
 
 World::World(WorldConfig config) : config_(config), neighbours_(config.skin) {
+  set_threads(config_.threads);
   sim::validate(config_.material.grain, "material.grain");
   sim::validate(config_.material.projectile, "material.projectile");
   if (config_.box.periodic_x && !(config_.box.width > 0.0))
@@ -71,6 +73,22 @@ void World::set_effects(const Effects& e) {
   select_kernel();
 }
 void World::set_gravity(double g) { config_.gravity = g; }
+void World::set_threads(int threads) {
+  config_.threads = threads;
+  threads_ = resolve_threads(threads);
+}
+
+std::size_t World::bytes() const {
+  const auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  const Particles& p = p_;
+  std::size_t total = b(p.x) + b(p.y) + b(p.vx) + b(p.vy) + b(p.theta) + b(p.omega) + b(p.fx) + b(p.fy) +
+                      b(p.torque) + b(p.radius) + b(p.mass) + b(p.inv_mass) + b(p.inertia) + b(p.inv_inertia) +
+                      b(p.kind) + b(p.x_initial) + b(p.id);
+  for (const PairList* list : {&neighbours_.grains(), &neighbours_.large(), &neighbours_.dormant()})
+    total += b(list->row_particle) + b(list->row_start) + b(list->partner) + b(list->history);
+  total += b(neighbours_.x_at_build()) + b(neighbours_.y_at_build());
+  return total + b(body_) + b(force_) + b(index_of_id_) + b(region_.frozen) + contact_.bytes();
+}
 
 namespace {
 // The index into kKernels of the kernel `e` selects (tangential damping only with friction).
@@ -251,13 +269,11 @@ void World::pack_bodies() {
 
 void World::compute_contact_forces(bool count_work) {
   const std::size_t n = p_.size();
-  force_.assign(n, KernelForce{0.0, 0.0, 0.0, 0.0});
+  force_.resize(n);  // every entry is written
   LedgerSums* sums = config_.effects.energy_ledger ? &ledger_.sums() : nullptr;
   if (sums) sums->elastic.fill(0.0);
-  kernel_(neighbours_.grains(), body_.data(), force_.data(), p_.kind.data(), config_.box,
-          config_.material.grain, config_.dt, sums);
-  kernel_(neighbours_.large(), body_.data(), force_.data(), p_.kind.data(), config_.box,
-          config_.material.projectile, config_.dt, sums);
+  contact_.compute(kernel_bits(config_.effects), neighbours_, body_.data(), p_.kind.data(), n, config_.box,
+                   config_.material, config_.dt, threads_, sums, force_.data());
   if (sums && region_.any())  // frozen pairs store what they stored when last evaluated
     for (int c = 0; c < kNumContactClasses; ++c) sums->elastic[c] += region_.dormant_elastic[c];
   if (sums) {
@@ -302,7 +318,10 @@ void World::store_forces_over(const std::uint32_t* index, std::size_t count, dou
   const double* __restrict im = p_.inv_mass.data();
   const double* __restrict ii = p_.inv_inertia.data();
   const KernelForce* __restrict f = force_.data();
-  for (std::size_t k = 0; k < count; ++k) {
+  const long n = static_cast<long>(count);
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+  for (long kk = 0; kk < n; ++kk) {
+    const auto k = static_cast<std::size_t>(kk);
     const std::size_t i = Indexed ? index[k] : k;
     fx[i] = f[i].fx;
     fy[i] = f[i].fy + (im[i] > 0.0 ? -m[i] * g : 0.0);
@@ -360,8 +379,11 @@ double World::kick_drift_over(const std::uint32_t* index, std::size_t count) {
   KernelBody* __restrict b = body_.data();
   const double lo = box.x_min, hi = box.x_min + box.width, width = box.width;
   const bool periodic = box.periodic_x;
-  double worst = 0.0;
-  for (std::size_t k = 0; k < count; ++k) {
+  double worst = 0.0;  // a maximum: the same whatever the threads' split
+  const long n = static_cast<long>(count);
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1) reduction(max : worst)
+  for (long kk = 0; kk < n; ++kk) {
+    const auto k = static_cast<std::size_t>(kk);
     const std::size_t i = Indexed ? index[k] : k;
     const double vxn = vx[i] + h * fx[i] * im[i];
     const double vyn = vy[i] + h * fy[i] * im[i];

@@ -8,6 +8,7 @@
 
 #include "sim/core/active_region.hpp"
 #include "sim/core/box.hpp"
+#include "sim/core/contact_forces.hpp"
 #include "sim/core/contact_kernel.hpp"
 #include "sim/core/contact_law.hpp"
 #include "sim/core/effects.hpp"
@@ -48,6 +49,9 @@ struct WorldConfig {
   // Background viscous drag rate c [sqrt(g/d_g)]: v ← v·exp(−c dt) each step.
   // For bed preparation only; 0 (off) in every physical run.
   double viscous_damping = 0.0;
+  // Threads the step runs on (0: every core; threads.hpp). Any count gives
+  // the same run bit for bit (contact_forces.hpp).
+  int threads = 1;
   // Checks every health.every steps (health_check.hpp); a failure throws HealthError.
   HealthLimits health;
 };
@@ -93,6 +97,11 @@ class World {
   void set_gravity(double g);
   void set_viscous_damping(double rate) { config_.viscous_damping = rate; }
   void set_health(const HealthLimits& limits) { config_.health = limits; }
+  // 0: every core of the machine.
+  void set_threads(int threads);
+  int threads() const { return threads_; }
+  // Bytes the world holds for its particles, lists and force passes.
+  std::size_t bytes() const;
   // Throws HealthError (its report names the step, the particle, its
   // neighbours and contacts) if the state breaks config().health's limits.
   void check_health() const;
@@ -166,7 +175,9 @@ class World {
   NeighbourList neighbours_;
   EnergyLedger ledger_;
   ActiveRegion region_;
-  Kernel kernel_ = nullptr;
+  Kernel kernel_ = nullptr;  // the scalar kernel: the dormant pairs (once per build)
+  ContactForces contact_;    // the per-step pairs, threaded and vectorised
+  int threads_ = 1;
   std::vector<std::uint32_t> index_of_id_;
   std::vector<std::uint32_t> driven_;  // wall grains: their work enters the ledger
   std::vector<KernelBody> body_;    // packed copy of what the kernel reads

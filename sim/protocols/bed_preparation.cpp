@@ -274,6 +274,7 @@ PreparedBed prepare_bed(const BedSpec& bed, const PreparationProtocol& prot,
   cfg.effects.freeze_at_rest = false;
   cfg.dt = prot.dt;
   cfg.health = prot.health;
+  cfg.threads = prot.threads;
   PreparedBed out{World(cfg), {}, {}, false};
   World& w = out.world;
   std::mt19937_64 rng(bed.seed);

@@ -53,6 +53,7 @@ struct PreparationProtocol {
   double ke_threshold = 1.0e-6;  // stop when kinetic energy per grain falls below [m_g g d_g]
   double max_relax_time = 20.0;  // give up (and say so) after [sqrt(d_g/g)]
   HealthLimits health;           // checks during the preparation (health_check.hpp)
+  int threads = 1;               // threads the world steps on (0: every core; sim/core/threads.hpp)
 };
 
 // How the compaction went against preparation.target_packing.

@@ -164,6 +164,7 @@ WorldConfig impact_world_config(const Box& box, const Material& material, const 
   cfg.dt = control.dt;
   cfg.skin = control.skin;
   cfg.health = control.health;
+  cfg.threads = control.threads;
   return cfg;
 }
 

@@ -30,6 +30,7 @@ struct ImpactControl {
   double sample_interval = 0.01;  // time between rows of track.csv / energy.csv
   double skin = WorldConfig{}.skin;  // Verlet neighbour skin of the impact's world [d_g]
   HealthLimits health;               // checks during the run (health_check.hpp)
+  int threads = 1;                   // threads the world steps on (0: every core; sim/core/threads.hpp)
 };
 
 struct TrackSample {

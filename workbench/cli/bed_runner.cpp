@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/core/pair_sweep.hpp"
 #include "sim/io/atomic_file.hpp"
 #include "sim/protocols/bed_structure.hpp"
 #include "workbench/cli/preparation_film.hpp"
@@ -145,7 +146,12 @@ sim::BedFile obtain_bed(const recipe::Recipe& r, const fs::path& cache_dir, bool
   summary.add("compaction", compaction_json(prepared.compaction));
   summary.add("simulated_time", prepared.world.time())
       .add("steps", static_cast<unsigned long long>(prepared.world.steps()))
-      .add("wall_seconds", wall);
+      .add("wall_seconds", wall)
+      .add("steps_per_second", static_cast<double>(prepared.world.steps()) / wall)
+      .add("particle_steps_per_second", static_cast<double>(prepared.world.steps()) *
+                                            static_cast<double>(prepared.world.particles().size()) / wall)
+      .add("threads", prepared.world.threads())
+      .add("vector_unit", sim::pair_sweep_target());
   bed.summary = summary.str();
   files::ensure_writable_dir(cached.parent_path());
   // The timeline first: a bed in the cache always has the timeline it was made with.

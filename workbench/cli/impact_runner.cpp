@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "sim/core/pair_sweep.hpp"
 #include "sim/io/atomic_file.hpp"
 #include "workbench/cli/bed_runner.hpp"
 #include "workbench/cli/frame_capture.hpp"
@@ -136,7 +137,9 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
       .add("wall_seconds", wall)
       .add("steps_per_second", static_cast<double>(res.steps) / wall)
       .add("particle_steps_per_second",
-           static_cast<double>(res.steps) * static_cast<double>(world.particles().size()) / wall);
+           static_cast<double>(res.steps) * static_cast<double>(world.particles().size()) / wall)
+      .add("threads", world.threads())
+      .add("vector_unit", sim::pair_sweep_target());
   // The final state, so the crater can be measured or drawn again without a rerun.
   sim::write_bed_file((run_dir / "final.bed").string(),
                       sim::BedFile{world.state(), world.config().box, recipe::resolved_toml(r), ""});

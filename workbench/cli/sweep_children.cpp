@@ -35,7 +35,8 @@ namespace {
 // on once, so each run stops cleanly instead of being killed by a second one.
 pid_t spawn_point(const std::string& exe, const SweepOptions& o, std::size_t index, const fs::path& run) {
   fs::create_directories(run);
-  std::vector<std::string> args = {exe, "run", o.recipe_path, "--point", std::to_string(index), "--out", run.string()};
+  std::vector<std::string> args = {exe,   "run", o.recipe_path, "--point", std::to_string(index), "--out", run.string(),
+                                   "--threads", std::to_string(o.threads)};
   for (const auto& s : o.sets) args.insert(args.end(), {"--set", s});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());

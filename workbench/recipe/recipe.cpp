@@ -480,6 +480,8 @@ Recipe load_recipe(const std::string& path, const std::vector<std::string>& over
   // [health] is one table for every kind; the sim reads it where it runs.
   recipe.run.health = recipe.health;
   recipe.preparation.health = recipe.health;
+  recipe.run.threads = recipe.threads;
+  recipe.preparation.threads = recipe.threads;
   check_damping_without_effect(collected, recipe, diag);
   check_structure(collected, recipe, diag);
   check_bed_source(collected, recipe, diag);

@@ -122,6 +122,10 @@ struct Recipe {
   // [health]: checks during the run; the loader copies it into run and preparation.
   sim::HealthLimits health;
   double progress_interval = 5.0;  // wall-clock seconds between progress lines in a log
+  // threads (a top-level key, every kind): the threads a run steps on, 0 every core (a sweep of -j J
+  // runs gives each cores / J); the loader copies it into run and
+  // preparation. Any count gives the same run bit for bit.
+  int threads = 0;
   // output.energy (impact, crosscheck): energy.csv, the Fig. 2 chart and the
   // energy shares; the ledger runs for them.
   bool output_energy = true;

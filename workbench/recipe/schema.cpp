@@ -178,6 +178,11 @@ std::vector<KeySpec> top_level_keys() {
           .choices(kind_names()),
       key<&Recipe::name>("name", "short name of the recipe, used to name its outputs").required(),
       key<&Recipe::description>("description", "one line saying what the recipe is for"),
+      key<&Recipe::threads>("threads",
+                            "threads a run (or a bed's preparation) steps on; 0: every core, and each run of a sweep "
+                            "with -j J gets cores / J; any count gives the same results bit for bit; crater run "
+                            "--threads overrides it")
+          .range({Bound{0.0, true}, Bound{4096.0, true}}),
   };
 }
 

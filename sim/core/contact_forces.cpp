@@ -1,0 +1,138 @@
+#include "sim/core/contact_forces.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/core/pair_sweep.hpp"
+
+namespace crater::sim {
+
+void ContactForces::index(const NeighbourList& lists, const KernelBody* body, const Kind* kind, std::size_t n) {
+  const PairList& g = lists.grains();
+  const PairList& l = lists.large();
+  const std::size_t pg = g.pairs(), pl = l.pairs(), slots = pg + pl;
+  const auto owners = [](const PairList& list, std::vector<std::uint32_t>& owner) {
+    owner.resize(list.pairs());
+    for (std::size_t r = 0; r < list.rows(); ++r)
+      std::fill(owner.begin() + list.row_start[r], owner.begin() + list.row_start[r + 1], list.row_particle[r]);
+  };
+  owners(g, owner_grains_);
+  owners(l, owner_large_);
+  slot_class_.resize(slots);
+  m_eff_.resize(slots);
+  incidence_start_.assign(n + 1, 0);
+  const auto each_slot = [&](auto&& f) {
+    for (std::size_t k = 0; k < pg; ++k) f(k, owner_grains_[k], g.partner[k]);
+    for (std::size_t k = 0; k < pl; ++k) f(pg + k, owner_large_[k], l.partner[k]);
+  };
+  each_slot([&](std::size_t s, std::uint32_t i, std::uint32_t j) {
+    slot_class_[s] = static_cast<std::uint8_t>(contact_class(kind[i], kind[j]));
+    m_eff_[s] = 1.0 / (body[i].inv_mass + body[j].inv_mass);
+    ++incidence_start_[i + 1];
+    ++incidence_start_[j + 1];
+  });
+  for (std::size_t p = 0; p < n; ++p) incidence_start_[p + 1] += incidence_start_[p];
+  incidence_.resize(2 * slots);
+  std::vector<std::uint32_t> fill(incidence_start_.begin(), incidence_start_.end() - 1);
+  // Slots in ascending order, so each particle's entries are too: the order pass 2 sums them in.
+  each_slot([&](std::size_t s, std::uint32_t i, std::uint32_t j) {
+    incidence_[fill[i]++] = static_cast<std::uint32_t>(s << 1);
+    incidence_[fill[j]++] = static_cast<std::uint32_t>(s << 1 | 1u);
+  });
+  slot_force_.resize(4 * slots);
+  generation_ = lists.generation();
+  particles_ = n;
+}
+
+void ContactForces::compute(int kernel_bits, NeighbourList& lists, const KernelBody* body, const Kind* kind,
+                            std::size_t n, const Box& box, const Material& material, double dt, int threads,
+                            LedgerSums* sums, KernelForce* out) {
+  if (generation_ != lists.generation() || particles_ != n) index(lists, body, kind, n);
+  PairList& g = lists.grains();
+  PairList& l = lists.large();
+  const std::size_t pg = g.pairs(), pl = l.pairs();
+  const bool ledger = (kernel_bits & 1) != 0;
+  if (ledger)
+    for (auto* v : {&normal_work_, &tangential_work_, &elastic_}) v->resize(pg + pl);
+
+  const auto sweep_of = [&](PairList& list, const std::vector<std::uint32_t>& owner, const ContactLaw& law,
+                            std::size_t offset) {
+    PairSweep s;
+    s.owner = owner.data();
+    s.partner = list.partner.data();
+    s.history = list.history.data();
+    s.body = body;
+    s.period = box.periodic_x ? box.width : 0.0;
+    s.half_period = box.periodic_x ? 0.5 * box.width : HUGE_VAL;
+    s.kn = law.kn, s.kt = law.kt, s.gamma_n = law.gamma_n, s.gamma_t = law.gamma_t, s.mu = law.mu, s.dt = dt;
+    s.m_eff = m_eff_.data() + offset;
+    s.force = slot_force_.data() + 4 * offset;
+    if (ledger) {
+      s.normal_work = normal_work_.data() + offset;
+      s.tangential_work = tangential_work_.data() + offset;
+      s.elastic = elastic_.data() + offset;
+    }
+    return s;
+  };
+  const PairSweep sweeps[2] = {sweep_of(g, owner_grains_, material.grain, 0),
+                               sweep_of(l, owner_large_, material.projectile, pg)};
+  const std::size_t blocks_g = (pg + kPairBlock - 1) / kPairBlock;
+  const std::size_t blocks = blocks_g + (pl + kPairBlock - 1) / kPairBlock;
+  if (ledger) block_sums_.assign(blocks, BlockSums{});
+  const double* slot = slot_force_.data();
+  const std::uint32_t* start = incidence_start_.data();
+  const std::uint32_t* inc = incidence_.data();
+  const long block_count = static_cast<long>(blocks), particle_count = static_cast<long>(n);
+
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+#pragma omp for schedule(static)
+    for (long b = 0; b < block_count; ++b) {
+      const auto ub = static_cast<std::size_t>(b);
+      const bool large = ub >= blocks_g;
+      const std::size_t first = (large ? ub - blocks_g : ub) * kPairBlock;
+      const std::size_t last = std::min(first + kPairBlock, large ? pl : pg);
+      sweep_pairs(kernel_bits, sweeps[large ? 1 : 0], first, last);
+      if (ledger) {
+        BlockSums& bs = block_sums_[ub];
+        const std::size_t offset = large ? pg : 0;
+        for (std::size_t k = offset + first; k < offset + last; ++k) {
+          const int c = slot_class_[k];
+          bs.normal[c] += normal_work_[k];
+          bs.tangential[c] += tangential_work_[k];
+          bs.elastic[c] += elastic_[k];
+        }
+      }
+    }
+    // Pass 2: each particle's slots in ascending order (the force on the
+    // partner j is the opposite of the slot's; both torques are −r F_t).
+#pragma omp for schedule(static)
+    for (long pp = 0; pp < particle_count; ++pp) {
+      const auto p = static_cast<std::size_t>(pp);
+      double sx = 0.0, sy = 0.0, st = 0.0;
+      for (std::uint32_t e = start[p]; e < start[p + 1]; ++e) {
+        const double* f = slot + 4 * static_cast<std::size_t>(inc[e] >> 1);
+        const double sign = (inc[e] & 1u) ? -1.0 : 1.0;
+        sx += sign * f[0];
+        sy += sign * f[1];
+        st += f[2];
+      }
+      out[p] = KernelForce{sx, sy, -body[p].radius * st, 0.0};
+    }
+  }
+  if (ledger)
+    for (const BlockSums& bs : block_sums_)
+      for (int c = 0; c < kNumContactClasses; ++c) {
+        sums->normal_dissipation[c] += bs.normal[c];
+        sums->tangential_dissipation[c] += bs.tangential[c];
+        sums->elastic[c] += bs.elastic[c];
+      }
+}
+
+std::size_t ContactForces::bytes() const {
+  const auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  return b(owner_grains_) + b(owner_large_) + b(slot_class_) + b(incidence_start_) + b(incidence_) + b(m_eff_) +
+         b(slot_force_) + b(normal_work_) + b(tangential_work_) + b(elastic_) + b(block_sums_);
+}
+
+}  // namespace crater::sim

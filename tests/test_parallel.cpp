@@ -1,0 +1,183 @@
+// The threaded, vectorised contact forces (sim/core/contact_forces.hpp,
+// pair_sweep.hpp) against what they claim:
+//  - each pair's numbers (force, F_t, spring, ledger terms) are the scalar
+//    reference kernel's (contact_kernel.hpp), the per-particle sums agree
+//    with it to rounding (1e-12 of the largest force; the summation order
+//    differs), the springs bit for bit;
+//  - every vector unit Highway can dispatch to on this CPU gives the same bits;
+//  - a run gives the same bits on 1, 2 and 3 threads (positions, velocities,
+//    springs, ledger), through rebuilds, reordering and a ball's own list.
+#include <gtest/gtest.h>
+
+#include <hwy/targets.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "sim/core/contact_forces.hpp"
+#include "sim/core/pair_sweep.hpp"
+#include "sim/core/world.hpp"
+#include "tests/scenes.hpp"
+
+using namespace crater::sim;
+
+namespace {
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+// A pile of 1,500 grains collapsing from a triangular lattice onto a floor,
+// with a D = 12 ball thrown into it at 5 sqrt(g d_g): touching and open pairs, loaded, sliding and opening springs, grain,
+// floor and ball contacts, several blocks of pairs (kPairBlock) in the grain list.
+World settled_scene(int threads, std::uint64_t steps, bool ledger) {
+  WorldConfig cfg;
+  cfg.box = Box{.periodic_x = true, .x_min = 0.0, .width = 40.0};
+  cfg.effects.energy_ledger = ledger;
+  cfg.sort_every_builds = 3;
+  cfg.threads = threads;
+  World w(cfg);
+  crater::test::add_floor(w, 0.0);
+  crater::test::add_hex_grains(w, 1500, 0.9, 1.1, 0.5, 7u);
+  const auto ball = w.add(Kind::Projectile, 20.0, 48.5, 6.0, 2.0 * kGrainDensity);
+  w.particles().vy[ball] = -5.0;
+  if (ledger) w.reset_ledger();
+  w.run(steps);
+  return w;
+}
+
+std::vector<KernelBody> bodies_of(const Particles& p) {
+  std::vector<KernelBody> b(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    b[i] = KernelBody{p.x[i], p.y[i], p.vx[i], p.vy[i], p.omega[i], p.radius[i], p.inv_mass[i], 0.0};
+  return b;
+}
+
+struct Evaluation {
+  std::vector<KernelForce> force;
+  std::vector<double> grain_springs, large_springs;
+  LedgerSums sums;
+};
+
+// Both passes on a copy of the world's lists, with kernel bits `bits`.
+Evaluation two_pass(const World& w, int bits, int threads) {
+  NeighbourList lists = w.neighbours();
+  const Particles& p = w.particles();
+  const std::vector<KernelBody> body = bodies_of(p);
+  Evaluation e;
+  e.force.resize(p.size());
+  ContactForces forces;
+  forces.compute(bits, lists, body.data(), p.kind.data(), p.size(), w.config().box, w.config().material,
+                 w.dt(), threads, (bits & 1) ? &e.sums : nullptr, e.force.data());
+  e.grain_springs = lists.grains().history;
+  e.large_springs = lists.large().history;
+  return e;
+}
+
+template <int Bits>
+Evaluation reference(const World& w) {
+  using Policy = KernelPolicy<(Bits & 8) != 0, (Bits & 4) != 0, (Bits & 2) != 0, (Bits & 1) != 0>;
+  NeighbourList lists = w.neighbours();
+  const Particles& p = w.particles();
+  const std::vector<KernelBody> body = bodies_of(p);
+  Evaluation e;
+  e.force.assign(p.size(), KernelForce{0, 0, 0, 0});
+  const Material& m = w.config().material;
+  LedgerSums* sums = (Bits & 1) ? &e.sums : nullptr;
+  accumulate_contact_forces<Policy>(lists.grains(), body.data(), e.force.data(), p.kind.data(), w.config().box,
+                                    m.grain, w.dt(), sums);
+  accumulate_contact_forces<Policy>(lists.large(), body.data(), e.force.data(), p.kind.data(), w.config().box,
+                                    m.projectile, w.dt(), sums);
+  e.grain_springs = lists.grains().history;
+  e.large_springs = lists.large().history;
+  return e;
+}
+
+void expect_close(const Evaluation& a, const Evaluation& b, const char* what) {
+  double scale = 0.0;
+  for (const KernelForce& f : b.force) scale = std::max({scale, std::fabs(f.fx), std::fabs(f.fy), std::fabs(f.torque)});
+  ASSERT_GT(scale, 0.0);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.force.size(); ++i)
+    worst = std::max({worst, std::fabs(a.force[i].fx - b.force[i].fx), std::fabs(a.force[i].fy - b.force[i].fy),
+                      std::fabs(a.force[i].torque - b.force[i].torque)});
+  EXPECT_LT(worst, 1e-12 * scale) << what << ": the two passes' forces differ from the reference by " << worst;
+  EXPECT_TRUE(same_bits(a.grain_springs, b.grain_springs)) << what << ": grain springs";
+  EXPECT_TRUE(same_bits(a.large_springs, b.large_springs)) << what << ": ball springs";
+  const auto close_sums = [&](const PerClass& x, const PerClass& y, const char* channel) {
+    for (int c = 0; c < kNumContactClasses; ++c)
+      EXPECT_NEAR(x[c], y[c], 1e-12 * std::max(1.0, std::fabs(y[c]))) << what << ": " << channel << " class " << c;
+  };
+  close_sums(a.sums.normal_dissipation, b.sums.normal_dissipation, "normal dissipation");
+  close_sums(a.sums.tangential_dissipation, b.sums.tangential_dissipation, "tangential dissipation");
+  close_sums(a.sums.elastic, b.sums.elastic, "elastic");
+}
+
+}  // namespace
+
+TEST(ContactForces, TwoPassesAgreeWithTheScalarReferenceKernel) {
+  const World w = settled_scene(1, 12000, true);
+  ASSERT_GT(w.neighbours().grains().pairs(), 3 * ContactForces::kPairBlock) << "several blocks";
+  ASSERT_GT(w.neighbours().large().pairs(), 10u) << "the ball is in the bed";
+  std::size_t sliding_or_loaded = 0;
+  for (double xi : w.neighbours().grains().history) sliding_or_loaded += xi != 0.0;
+  ASSERT_GT(sliding_or_loaded, 50u) << "springs are loaded";
+  expect_close(two_pass(w, 15, 1), reference<15>(w), "friction+tangential damping+normal damping+ledger");
+  expect_close(two_pass(w, 11, 1), reference<11>(w), "friction+normal damping+ledger");
+  expect_close(two_pass(w, 9, 1), reference<9>(w), "friction+undamped+ledger");
+  expect_close(two_pass(w, 3, 1), reference<3>(w), "frictionless+normal damping+ledger");
+  expect_close(two_pass(w, 10, 1), reference<10>(w), "friction+normal damping");
+  expect_close(two_pass(w, 10, 3), reference<10>(w), "friction+normal damping, 3 threads");
+}
+
+TEST(ContactForces, EveryVectorUnitGivesTheSameBits) {
+  const World w = settled_scene(1, 12000, true);
+  const std::vector<std::int64_t> targets = hwy::SupportedAndGeneratedTargets();
+  ASSERT_FALSE(targets.empty());
+  std::vector<Evaluation> results;
+  std::vector<std::string> names;
+  for (const std::int64_t t : targets) {
+    hwy::SetSupportedTargetsForTest(t);
+    names.emplace_back(pair_sweep_target());
+    results.push_back(two_pass(w, 15, 2));
+  }
+  hwy::SetSupportedTargetsForTest(0);
+  std::string all;
+  for (const auto& n : names) all += n + " ";
+  std::printf("vector units compared: %s(dispatched normally: %s)\n", all.c_str(), pair_sweep_target());
+  if (targets.size() > 1) {
+    EXPECT_NE(names.front(), names.back()) << "the dispatch followed the target";
+  }
+  for (std::size_t k = 1; k < results.size(); ++k) {
+    const auto& a = results.front();
+    const auto& b = results[k];
+    EXPECT_EQ(std::memcmp(a.force.data(), b.force.data(), a.force.size() * sizeof(KernelForce)), 0)
+        << names[k] << " forces differ from " << names[0];
+    EXPECT_TRUE(same_bits(a.grain_springs, b.grain_springs)) << names[k];
+    EXPECT_EQ(std::memcmp(&a.sums, &b.sums, sizeof(LedgerSums)), 0) << names[k] << " ledger";
+  }
+}
+
+TEST(Threads, ARunIsBitIdenticalOnOneTwoAndThreeThreads) {
+  constexpr std::uint64_t kSteps = 8000;
+  const World one = settled_scene(1, kSteps, true);
+  EXPECT_GT(one.neighbours().stats().builds, 6u) << "rebuilt and reordered along the way";
+  for (const int threads : {2, 3}) {
+    const World many = settled_scene(threads, kSteps, true);
+    EXPECT_EQ(many.threads(), threads);
+    const WorldState a = one.state(), b = many.state();
+    EXPECT_TRUE(same_bits(a.particles.id, b.particles.id)) << threads << " threads";
+    EXPECT_TRUE(same_bits(a.particles.x, b.particles.x)) << threads << " threads";
+    EXPECT_TRUE(same_bits(a.particles.y, b.particles.y)) << threads << " threads";
+    EXPECT_TRUE(same_bits(a.particles.vx, b.particles.vx)) << threads << " threads";
+    EXPECT_TRUE(same_bits(a.particles.omega, b.particles.omega)) << threads << " threads";
+    ASSERT_EQ(a.springs.size(), b.springs.size());
+    for (std::size_t k = 0; k < a.springs.size(); ++k)
+      ASSERT_EQ(std::memcmp(&a.springs[k].xi, &b.springs[k].xi, sizeof(double)), 0) << "spring " << k;
+    const EnergyReport ea = one.energy(), eb = many.energy();
+    EXPECT_EQ(std::memcmp(&ea, &eb, sizeof ea), 0) << threads << " threads: the ledger";
+  }
+}
