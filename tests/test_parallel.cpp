@@ -33,17 +33,46 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
 // A pile of 1,500 grains collapsing from a triangular lattice onto a floor,
 // with a D = 12 ball thrown into it at 5 sqrt(g d_g): touching and open pairs, loaded, sliding and opening springs, grain,
 // floor and ball contacts, several blocks of pairs (kPairBlock) in the grain list.
-World settled_scene(int threads, std::uint64_t steps, bool ledger) {
+WorldConfig scene_config(int threads, bool ledger, bool freeze) {
   WorldConfig cfg;
+  cfg.effects.freeze_at_rest = freeze;
   cfg.box = Box{.periodic_x = true, .x_min = 0.0, .width = 40.0};
   cfg.effects.energy_ledger = ledger;
   cfg.sort_every_builds = 3;
   cfg.threads = threads;
-  World w(cfg);
+  return cfg;
+}
+
+void throw_ball(World& w, double y) {
+  const auto ball = w.add(Kind::Projectile, 20.0, y, 6.0, 2.0 * kGrainDensity);
+  w.particles().vy[ball] = -5.0;
+}
+
+World settled_scene(int threads, std::uint64_t steps, bool ledger, bool freeze = false) {
+  if (freeze) {
+    // The pile left to settle first (once: 2 time units, then 2 under a
+    // background drag), so that most of it is at rest and freezes while the
+    // ball strikes its middle.
+    static const WorldState settled = [] {
+      World w(scene_config(1, false, false));
+      crater::test::add_floor(w, 0.0);
+      crater::test::add_hex_grains(w, 1500, 0.9, 1.1, 0.5, 7u);
+      w.run(20000);
+      w.set_viscous_damping(5.0);
+      w.run(20000);
+      return w.state();
+    }();
+    World w(scene_config(threads, ledger, true));
+    w.restore(settled);
+    throw_ball(w, 47.0);
+    if (ledger) w.reset_ledger();
+    w.run(steps);
+    return w;
+  }
+  World w(scene_config(threads, ledger, freeze));
   crater::test::add_floor(w, 0.0);
   crater::test::add_hex_grains(w, 1500, 0.9, 1.1, 0.5, 7u);
-  const auto ball = w.add(Kind::Projectile, 20.0, 48.5, 6.0, 2.0 * kGrainDensity);
-  w.particles().vy[ball] = -5.0;
+  throw_ball(w, 48.5);
   if (ledger) w.reset_ledger();
   w.run(steps);
   return w;
@@ -161,12 +190,18 @@ TEST(ContactForces, EveryVectorUnitGivesTheSameBits) {
   }
 }
 
-TEST(Threads, ARunIsBitIdenticalOnOneTwoAndThreeThreads) {
+class Threads : public ::testing::TestWithParam<bool> {};
+
+TEST_P(Threads, ARunIsBitIdenticalOnOneTwoAndThreeThreads) {
   constexpr std::uint64_t kSteps = 8000;
-  const World one = settled_scene(1, kSteps, true);
+  const bool freeze = GetParam();
+  const World one = settled_scene(1, kSteps, true, freeze);
   EXPECT_GT(one.neighbours().stats().builds, 6u) << "rebuilt and reordered along the way";
+  if (freeze) {
+    EXPECT_GT(one.active_region().freezes, 20u) << "grains froze (the active region's paths ran)";
+  }
   for (const int threads : {2, 3}) {
-    const World many = settled_scene(threads, kSteps, true);
+    const World many = settled_scene(threads, kSteps, true, freeze);
     EXPECT_EQ(many.threads(), threads);
     const WorldState a = one.state(), b = many.state();
     EXPECT_TRUE(same_bits(a.particles.id, b.particles.id)) << threads << " threads";
@@ -180,4 +215,30 @@ TEST(Threads, ARunIsBitIdenticalOnOneTwoAndThreeThreads) {
     const EnergyReport ea = one.energy(), eb = many.energy();
     EXPECT_EQ(std::memcmp(&ea, &eb, sizeof ea), 0) << threads << " threads: the ledger";
   }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllGrainsAndActiveRegion, Threads, ::testing::Values(false, true),
+                         [](const auto& test) { return test.param ? "FreezeAtRest" : "AllGrainsMove"; });
+
+// A rebuild in the same particle order carries springs row by row by index
+// (in parallel); one after a reordering looks them up by id. Both must give
+// each listed pair the same spring.
+TEST(Neighbours, CarryingSpringsByIndexEqualsCarryingThemById) {
+  const World w = settled_scene(1, 12000, false);
+  const Particles& p = w.particles();
+  // Move the grains a little, as between two builds, so pairs come and go.
+  Particles moved = p;
+  for (std::size_t i = 0; i < moved.size(); ++i)
+    if (moved.inv_mass[i] > 0.0) moved.y[i] -= 0.05 * static_cast<double>(i % 7) / 7.0;
+  NeighbourList by_index = w.neighbours(), by_id = w.neighbours();
+  by_index.set_threads(2);
+  by_index.build(moved, w.config().box);
+  by_id.build(moved, w.config().box, w.neighbours().remember_springs(p));
+  ASSERT_NE(by_index.grains().pairs(), w.neighbours().grains().pairs()) << "the pairs changed";
+  EXPECT_TRUE(by_index.grains().partner == by_id.grains().partner);
+  EXPECT_TRUE(same_bits(by_index.grains().history, by_id.grains().history));
+  EXPECT_TRUE(same_bits(by_index.large().history, by_id.large().history));
+  std::size_t carried = 0;
+  for (double xi : by_index.grains().history) carried += xi != 0.0;
+  EXPECT_GT(carried, 50u) << "springs were carried";
 }

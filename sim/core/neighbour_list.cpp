@@ -150,72 +150,95 @@ std::vector<int> NeighbourList::neighbour_columns(int cx, const Box& box) const 
   return cols;
 }
 
+void NeighbourList::collect_row(const Particles& p, const Box& box, const std::uint8_t* frozen,
+                                const std::vector<std::vector<int>>& stencil, std::uint32_t i,
+                                std::vector<std::uint32_t>& partner, std::vector<std::uint32_t>& dormant) const {
+  const auto still = [&](std::uint32_t k) { return p.inv_mass[k] == 0.0 || frozen[k] != 0; };
+  const bool i_still = frozen && still(i);
+  if (!is_large_[i]) {
+    const std::size_t begin = partner.size();
+    const std::size_t begin_dormant = dormant.size();
+    const int cx = grid_.column(p.x[i]);
+    const int cy = grid_.row(p.y[i]);
+    for (int dy = -1; dy <= 1; ++dy) {
+      const int r = cy + dy;
+      if (r < 0 || r >= grid_.ny) continue;
+      for (int c : stencil[static_cast<std::size_t>(cx)]) {
+        const std::size_t cell =
+            static_cast<std::size_t>(r) * static_cast<std::size_t>(grid_.nx) + static_cast<std::size_t>(c);
+        for (std::uint32_t k = grid_.start[cell]; k < grid_.start[cell + 1]; ++k) {
+          const std::uint32_t j = grid_.items[k];
+          if (j <= i || both_immobile(p, i, j)) continue;
+          const double dx = box.wrap_dx(p.x[i] - p.x[j]);
+          const double dyy = p.y[i] - p.y[j];
+          if (dx * dx + dyy * dyy >= squared_gap_limit(p, i, j, skin_)) continue;
+          (i_still && still(j) ? dormant : partner).push_back(j);
+        }
+      }
+    }
+    sort_row(partner, begin);
+    sort_row(dormant, begin_dormant);
+  } else if (p.kind[i] != Kind::Projectile) {
+    // A large grain is a grain: its pairs are grain pairs, under the grain
+    // law, found by scanning the cells under its footprint (the small
+    // grains never see it, as it is not binned, so its row lists them all)
+    // and its large non-projectile neighbours after it. A projectile's
+    // pairs are build_large_rows'.
+    std::vector<std::uint32_t> near;
+    scan_footprint(p, box, i, near);
+    const auto a = static_cast<std::size_t>(std::lower_bound(large_index_.begin(), large_index_.end(), i) -
+                                            large_index_.begin());
+    large_pairs_of(p, box, large_index_, a, skin_,
+                   [&](std::size_t b, std::uint32_t M) { return p.kind[M] != Kind::Projectile && b > a; }, near);
+    std::sort(near.begin(), near.end());
+    for (const std::uint32_t j : near) (i_still && still(j) ? dormant : partner).push_back(j);
+  }
+}
+
 void NeighbourList::build_grain_rows(const Particles& p, const Box& box, const std::uint8_t* frozen) {
   const std::size_t n = p.size();
-  PairList& list = grains_;
-  list.clear();
-  dormant_.clear();
-  const auto still = [&](std::uint32_t k) { return p.inv_mass[k] == 0.0 || frozen[k] != 0; };
-  list.row_particle.reserve(n);
-  list.row_start.reserve(n + 1);
   // Column stencils are the same for every particle of a column: compute once.
   std::vector<std::vector<int>> stencil(static_cast<std::size_t>(grid_.nx));
   for (int c = 0; c < grid_.nx; ++c) stencil[static_cast<std::size_t>(c)] = neighbour_columns(c, box);
-
-  for (std::size_t ii = 0; ii < n; ++ii) {
-    const auto i = static_cast<std::uint32_t>(ii);
-    list.row_particle.push_back(i);
-    if (!is_large_[i]) {
-      const std::size_t begin = list.partner.size();
-      const std::size_t begin_dormant = dormant_.partner.size();
-      const bool i_still = frozen && still(i);
-      const int cx = grid_.column(p.x[i]);
-      const int cy = grid_.row(p.y[i]);
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int r = cy + dy;
-        if (r < 0 || r >= grid_.ny) continue;
-        for (int c : stencil[static_cast<std::size_t>(cx)]) {
-          const std::size_t cell = static_cast<std::size_t>(r) * static_cast<std::size_t>(grid_.nx) +
-                                   static_cast<std::size_t>(c);
-          for (std::uint32_t k = grid_.start[cell]; k < grid_.start[cell + 1]; ++k) {
-            const std::uint32_t j = grid_.items[k];
-            if (j <= i || both_immobile(p, i, j)) continue;
-            const double dx = box.wrap_dx(p.x[i] - p.x[j]);
-            const double dyy = p.y[i] - p.y[j];
-            if (dx * dx + dyy * dyy >= squared_gap_limit(p, i, j, skin_)) continue;
-            (i_still && still(j) ? dormant_ : list).partner.push_back(j);
-          }
-        }
-      }
-      sort_row(list.partner, begin);
-      if (dormant_.partner.size() > begin_dormant) {
-        sort_row(dormant_.partner, begin_dormant);
-        dormant_.row_particle.push_back(i);
-        dormant_.row_start.push_back(static_cast<std::uint32_t>(dormant_.partner.size()));
-      }
-    } else if (p.kind[i] != Kind::Projectile) {
-      // A large grain is a grain: its pairs are grain pairs, under the grain
-      // law, found by scanning the cells under its footprint (the small
-      // grains never see it, as it is not binned, so its row lists them all)
-      // and its large non-projectile neighbours after it. A projectile's
-      // pairs are build_large_rows'.
-      std::vector<std::uint32_t> near;
-      scan_footprint(p, box, i, near);
-      const auto a = static_cast<std::size_t>(
-          std::lower_bound(large_index_.begin(), large_index_.end(), i) - large_index_.begin());
-      large_pairs_of(p, box, large_index_, a, skin_,
-                        [&](std::size_t b, std::uint32_t M) { return p.kind[M] != Kind::Projectile && b > a; }, near);
-      std::sort(near.begin(), near.end());
-      const bool i_still = frozen && still(i);
-      for (const std::uint32_t j : near) (i_still && still(j) ? dormant_ : list).partner.push_back(j);
-      const std::size_t dormant_count = std::count_if(near.begin(), near.end(),
-                                                      [&](std::uint32_t j) { return i_still && still(j); });
-      if (dormant_count > 0) {
-        dormant_.row_particle.push_back(i);
-        dormant_.row_start.push_back(static_cast<std::uint32_t>(dormant_.partner.size()));
+  // Each thread collects the rows of a contiguous range of particles; the
+  // ranges are joined in order, so the lists are the same for any count.
+  struct Chunk {
+    std::vector<std::uint32_t> partner, row_end, dormant, dormant_row, dormant_end;
+  };
+  const int chunks = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads_), std::max<std::size_t>(n, 1)));
+  std::vector<Chunk> part(static_cast<std::size_t>(chunks));
+#pragma omp parallel for schedule(static, 1) num_threads(chunks) if (chunks > 1)
+  for (int t = 0; t < chunks; ++t) {
+    Chunk& c = part[static_cast<std::size_t>(t)];
+    const std::size_t begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(chunks);
+    const std::size_t end = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(chunks);
+    c.partner.reserve(4 * (end - begin));
+    c.row_end.reserve(end - begin);
+    for (std::size_t ii = begin; ii < end; ++ii) {
+      const auto i = static_cast<std::uint32_t>(ii);
+      const std::size_t dormant_before = c.dormant.size();
+      collect_row(p, box, frozen, stencil, i, c.partner, c.dormant);
+      c.row_end.push_back(static_cast<std::uint32_t>(c.partner.size()));
+      if (c.dormant.size() > dormant_before) {
+        c.dormant_row.push_back(i);
+        c.dormant_end.push_back(static_cast<std::uint32_t>(c.dormant.size()));
       }
     }
-    list.row_start.push_back(static_cast<std::uint32_t>(list.partner.size()));
+  }
+  PairList& list = grains_;
+  list.clear();
+  dormant_.clear();
+  list.row_particle.resize(n);
+  for (std::size_t i = 0; i < n; ++i) list.row_particle[i] = static_cast<std::uint32_t>(i);
+  list.row_start.reserve(n + 1);
+  for (const Chunk& c : part) {
+    const auto base = static_cast<std::uint32_t>(list.partner.size());
+    for (const std::uint32_t e : c.row_end) list.row_start.push_back(base + e);
+    list.partner.insert(list.partner.end(), c.partner.begin(), c.partner.end());
+    const auto dormant_base = static_cast<std::uint32_t>(dormant_.partner.size());
+    dormant_.row_particle.insert(dormant_.row_particle.end(), c.dormant_row.begin(), c.dormant_row.end());
+    for (const std::uint32_t e : c.dormant_end) dormant_.row_start.push_back(dormant_base + e);
+    dormant_.partner.insert(dormant_.partner.end(), c.dormant.begin(), c.dormant.end());
   }
   list.history.assign(list.partner.size(), 0.0);
   dormant_.history.assign(dormant_.partner.size(), 0.0);
@@ -301,7 +324,10 @@ std::vector<SpringMemory> NeighbourList::remember_springs(const Particles& p) co
 void NeighbourList::restore_springs(const Particles& p, PairList& list,
                                     const std::vector<SpringMemory>& memory) const {
   if (memory.empty()) return;
-  for (std::size_t r = 0; r < list.rows(); ++r) {
+  const long rows = static_cast<long>(list.rows());
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+  for (long rr = 0; rr < rows; ++rr) {
+    const auto r = static_cast<std::size_t>(rr);
     const std::uint32_t i = list.row_particle[r];
     for (std::uint32_t k = list.row_start[r]; k < list.row_start[r + 1]; ++k) {
       const std::uint32_t a0 = p.id[i], b0 = p.id[list.partner[k]];
@@ -312,24 +338,90 @@ void NeighbourList::restore_springs(const Particles& p, PairList& list,
   }
 }
 
-void NeighbourList::build(const Particles& p, const Box& box,
-                          const std::vector<SpringMemory>& memory, const std::uint8_t* frozen) {
-  // Springs are keyed by stable id, so a rebuild after spatial reordering
-  // finds them too.
+void NeighbourList::build_structure(const Particles& p, const Box& box, const std::uint8_t* frozen) {
   classify(p);
   bin(p, box);
   build_grain_rows(p, box, frozen);
   build_large_rows(p, box);
-  restore_springs(p, grains_, memory);
-  restore_springs(p, large_, memory);
-  restore_springs(p, dormant_, memory);
+}
+
+void NeighbourList::finish_build(const Particles& p) {
   x_ref_ = p.x;
   y_ref_ = p.y;
+  ids_at_build_ = p.id;
   ++stats_.builds;
   ++generation_;
   stats_.grain_pairs = grains_.pairs();
   stats_.large_pairs = large_.pairs();
   stats_.dormant_pairs = dormant_.pairs();
+}
+
+void NeighbourList::build(const Particles& p, const Box& box,
+                          const std::vector<SpringMemory>& memory, const std::uint8_t* frozen) {
+  // Springs are keyed by stable id, so a rebuild after spatial reordering
+  // finds them too.
+  build_structure(p, box, frozen);
+  restore_springs(p, grains_, memory);
+  restore_springs(p, large_, memory);
+  restore_springs(p, dormant_, memory);
+  finish_build(p);
+}
+
+void NeighbourList::build(const Particles& p, const Box& box, const std::uint8_t* frozen) {
+  const std::size_t before = ids_at_build_.size();
+  const bool same_order = before <= p.size() && grains_.rows() == before &&
+                          std::equal(ids_at_build_.begin(), ids_at_build_.end(), p.id.begin());
+  if (!same_order) return build(p, box, remember_springs(p), frozen);
+  PairList old_grains = std::move(grains_), old_dormant = std::move(dormant_), old_large = std::move(large_);
+  build_structure(p, box, frozen);
+  carry_springs(old_grains, old_dormant, old_large);
+  finish_build(p);
+}
+
+namespace {
+// ξ of the pair (row particle, j) in a sorted old row [k, end), advancing k past j; 0 if absent.
+double spring_in_row(const PairList& old, std::uint32_t& k, std::uint32_t end, std::uint32_t j) {
+  while (k < end && old.partner[k] < j) ++k;
+  return k < end && old.partner[k] == j ? old.history[k] : 0.0;
+}
+}  // namespace
+
+void NeighbourList::carry_springs(const PairList& old_grains, const PairList& old_dormant, const PairList& old_large) {
+  // Where particle i's rows were: grain rows are every particle in order;
+  // dormant and projectile rows only some.
+  std::vector<std::int64_t> dormant_row(old_grains.rows(), -1);
+  for (std::size_t r = 0; r < old_dormant.rows(); ++r) dormant_row[old_dormant.row_particle[r]] = static_cast<std::int64_t>(r);
+  const std::size_t old_rows = old_grains.rows();
+  // A pair is in one of the old per-step or dormant rows of its row particle.
+  const auto carry = [&](PairList& list, std::size_t r) {
+    const std::uint32_t i = list.row_particle[r];
+    if (i >= old_rows) return;  // added since: no springs yet
+    std::uint32_t a = old_grains.row_start[i], a_end = old_grains.row_start[i + 1];
+    std::uint32_t b = 0, b_end = 0;
+    if (dormant_row[i] >= 0) {
+      b = old_dormant.row_start[static_cast<std::size_t>(dormant_row[i])];
+      b_end = old_dormant.row_start[static_cast<std::size_t>(dormant_row[i]) + 1];
+    }
+    for (std::uint32_t k = list.row_start[r]; k < list.row_start[r + 1]; ++k) {
+      const std::uint32_t j = list.partner[k];
+      const double xi = spring_in_row(old_grains, a, a_end, j);
+      list.history[k] = xi != 0.0 ? xi : spring_in_row(old_dormant, b, b_end, j);
+    }
+  };
+  const long rows = static_cast<long>(grains_.rows());
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+  for (long r = 0; r < rows; ++r) carry(grains_, static_cast<std::size_t>(r));
+  for (std::size_t r = 0; r < dormant_.rows(); ++r) carry(dormant_, r);
+  // Projectile rows: a handful; find each one's old row.
+  for (std::size_t r = 0; r < large_.rows(); ++r) {
+    const std::uint32_t L = large_.row_particle[r];
+    for (std::size_t q = 0; q < old_large.rows(); ++q) {
+      if (old_large.row_particle[q] != L) continue;
+      std::uint32_t a = old_large.row_start[q];
+      for (std::uint32_t k = large_.row_start[r]; k < large_.row_start[r + 1]; ++k)
+        large_.history[k] = spring_in_row(old_large, a, old_large.row_start[q + 1], large_.partner[k]);
+    }
+  }
 }
 
 void NeighbourList::reroute(const Particles& p, const std::uint8_t* frozen) {

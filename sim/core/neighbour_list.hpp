@@ -46,14 +46,16 @@ class NeighbourList {
 
   double skin() const { return skin_; }
   void set_skin(double skin);
+  // Threads the build runs on; the lists are the same for any count.
+  void set_threads(int threads) { threads_ = threads > 0 ? threads : 1; }
 
   // Rebuilds both lists around the current positions, carrying every
   // tangential spring of a pair that is still listed over to its new slot.
   // `frozen` (by index, or null: none) routes pairs of two still particles to
-  // the dormant list.
-  void build(const Particles& p, const Box& box, const std::uint8_t* frozen = nullptr) {
-    build(p, box, remember_springs(p), frozen);
-  }
+  // the dormant list. If the particles are in the order of the last build
+  // (some may have been added after them), the springs are carried row by
+  // row by index, in parallel; else through remember_springs (by id).
+  void build(const Particles& p, const Box& box, const std::uint8_t* frozen = nullptr);
   // The same with springs remembered earlier (before the particles were permuted).
   void build(const Particles& p, const Box& box, const std::vector<SpringMemory>& springs,
              const std::uint8_t* frozen = nullptr);
@@ -111,6 +113,14 @@ class NeighbourList {
   void classify(const Particles& p);
   void bin(const Particles& p, const Box& box);
   void build_grain_rows(const Particles& p, const Box& box, const std::uint8_t* frozen);
+  // Row i's partners: those to list per step after `partner`, those of two still particles after `dormant`.
+  void collect_row(const Particles& p, const Box& box, const std::uint8_t* frozen,
+                   const std::vector<std::vector<int>>& stencil, std::uint32_t i, std::vector<std::uint32_t>& partner,
+                   std::vector<std::uint32_t>& dormant) const;
+  void build_structure(const Particles& p, const Box& box, const std::uint8_t* frozen);
+  void finish_build(const Particles& p);
+  // Springs of the lists before this build (same particle order) into the new slots.
+  void carry_springs(const PairList& old_grains, const PairList& old_dormant, const PairList& old_large);
   void build_large_rows(const Particles& p, const Box& box);
   // The grains near large particle L, from the cells under its footprint.
   void scan_footprint(const Particles& p, const Box& box, std::uint32_t L, std::vector<std::uint32_t>& out) const;
@@ -125,6 +135,8 @@ class NeighbourList {
   double r_max_small_ = 0.5;
   PairList grains_, large_, dormant_;
   std::vector<double> x_ref_, y_ref_;
+  std::vector<std::uint32_t> ids_at_build_;  // p.id at the last build: is the order still the same?
+  int threads_ = 1;
   NeighbourStats stats_;
   std::uint64_t generation_ = 0;
 };

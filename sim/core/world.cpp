@@ -76,6 +76,7 @@ void World::set_gravity(double g) { config_.gravity = g; }
 void World::set_threads(int threads) {
   config_.threads = threads;
   threads_ = resolve_threads(threads);
+  neighbours_.set_threads(threads_);
 }
 
 std::size_t World::bytes() const {

@@ -1,5 +1,8 @@
 // crater_bench: throughput of the DEM core on the issue-2 scenes, reported as
-// items_per_second = particle-steps per second (single thread).
+// items_per_second = particle-steps per second, on one thread unless the
+// name ends in the thread count (DenseBedThreaded/20000/2, the scaling and
+// impact cases). Every case reports bytes_per_particle (what the world
+// holds: particles, lists, the force passes' buffers).
 //
 //   ./build/tests/bench/crater_bench                       # all benchmarks
 //   ./build/tests/bench/crater_bench --benchmark_filter=DenseBed/
@@ -14,6 +17,7 @@
 #include <string>
 #include <utility>
 
+#include "sim/core/pair_sweep.hpp"
 #include "sim/io/lammps_bed.hpp"
 #include "tests/bench/dense_bed.hpp"
 
@@ -34,6 +38,49 @@ void run_steps(benchmark::State& state, crater::sim::World world) {
   state.counters["pairs"] = static_cast<double>(world.neighbours().stats().grain_pairs +
                                                 world.neighbours().stats().large_pairs);
   state.counters["rebuilds"] = static_cast<double>(world.neighbours().stats().builds - builds0);
+  state.counters["threads"] = world.threads();
+  state.counters["bytes_per_particle"] =
+      static_cast<double>(world.bytes()) / static_cast<double>(world.particles().size());
+  state.SetLabel(crater::sim::pair_sweep_target());
+}
+
+// The same bed on N threads (state.range(1)).
+void DenseBedThreaded(benchmark::State& state) {
+  crater::sim::World world = bed(static_cast<int>(state.range(0)), 0.0).world;
+  world.set_threads(static_cast<int>(state.range(1)));
+  run_steps(state, world);
+}
+
+// Cost per particle-step against size: 5,000 grains (a bed of the same
+// width, a quarter as deep), 20,000, and 80,000 and 320,000 (the 20,000 bed
+// repeated 4 and 16 times side by side), on state.range(1) threads.
+void DenseBedScaling(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  crater::sim::World world = n <= 20000 ? bed(n, 0.0).world : crater::bench::tiled_dense_bed(20000, n / 20000);
+  world.set_threads(static_cast<int>(state.range(1)));
+  run_steps(state, world);
+}
+
+// The impact phase: a D_b = 30 ball of twice the grains' density released
+// at v0 = 5 onto the 20,000 bed. 0.05 time units after the release (outside
+// the timed loop) it is ploughing into the bed, and it keeps moving through
+// it for the whole timed run (the counters ball_speed and ball_depth say
+// where it was when timing ended): throughput while grains are thrown about
+// and the lists rebuilt, to compare with DenseBedThreaded on as many threads.
+void DenseBedImpact(benchmark::State& state) {
+  const PreparedBed& b = bed(static_cast<int>(state.range(0)), 0.0);
+  crater::sim::World world = b.world;
+  world.set_threads(static_cast<int>(state.range(1)));
+  constexpr double kDiameter = 30.0, kV0 = 5.0;
+  const double R = 0.5 * kDiameter;
+  const double y0 = crater::sim::touching_height(world, 50.0, R);
+  const auto ball = world.add(crater::sim::Kind::Projectile, 50.0, y0, R, 2.0 * crater::sim::kGrainDensity);
+  world.particles().vy[ball] = -kV0;
+  world.run(static_cast<std::uint64_t>(0.05 / world.dt()));
+  run_steps(state, world);
+  const std::uint32_t i = world.index_of(world.particles().id[ball]);
+  state.counters["ball_speed"] = std::hypot(world.particles().vx[i], world.particles().vy[i]);
+  state.counters["ball_depth"] = y0 - world.particles().y[i];
 }
 
 void DenseBed(benchmark::State& state) {
@@ -56,8 +103,9 @@ void DenseBedEffects(benchmark::State& state, crater::sim::Effects effects) {
   crater::sim::World world = bed(static_cast<int>(state.range(0)), 0.0).world;
   world.set_effects(effects);
   if (effects.energy_ledger) world.reset_ledger();
-  state.SetLabel(world.kernel_name());
+  const std::string kernel = world.kernel_name();
   run_steps(state, world);
+  state.SetLabel(kernel + " " + crater::sim::pair_sweep_target());
 }
 
 // The active region (effects.freeze_at_rest, default thresholds) on the bed
@@ -96,6 +144,12 @@ BENCHMARK_CAPTURE(DenseBedHealth, every_step, 1)->Arg(20000)->Unit(benchmark::kM
 BENCHMARK_CAPTURE(DenseBedFrozen, bed, 0.0)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(DenseBedFrozen, with_ball, 50.0)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(DenseBed)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(DenseBedThreaded)->Args({20000, 1})->Args({20000, 2})->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(DenseBedScaling)
+    ->ArgsProduct({{5000, 20000, 80000, 320000}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0);
+BENCHMARK(DenseBedImpact)->Args({20000, 1})->Args({20000, 2})->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(DenseBedWithBall)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK_CAPTURE(DenseBedEffects, baseline, crater::sim::Effects{})
     ->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(2.0);

@@ -124,4 +124,58 @@ inline const PreparedBed& cached_dense_bed(int n_grains, double ball_diameter = 
   return *slot;
 }
 
+// The cached bed repeated `copies` times side by side in a box `copies`
+// times as wide: the same depth, packing and contacts (the bed is periodic
+// in x, so the copies join without a seam), for the scaling cases at 80,000
+// and 320,000 grains without preparing them (minutes each). Springs are
+// carried over, those across a seam to the neighbouring copy.
+inline sim::World tiled_dense_bed(int n_grains, int copies) {
+  const PreparedBed& b = cached_dense_bed(n_grains, 0.0);
+  const sim::WorldState one = b.world.state();
+  const sim::Particles& p = one.particles;
+  const double width = b.world.config().box.width;
+  const auto n = static_cast<std::uint32_t>(p.size());
+  sim::WorldState all;
+  all.time = one.time;
+  all.steps = one.steps;
+  sim::Particles& q = all.particles;
+  q.reserve(p.size() * static_cast<std::size_t>(copies));
+  for (int c = 0; c < copies; ++c) {
+    const auto append = [&](auto member) {
+      auto& to = q.*member;
+      const auto& from = p.*member;
+      to.insert(to.end(), from.begin(), from.end());
+    };
+    append(&sim::Particles::y), append(&sim::Particles::vx), append(&sim::Particles::vy);
+    append(&sim::Particles::theta), append(&sim::Particles::omega), append(&sim::Particles::fx);
+    append(&sim::Particles::fy), append(&sim::Particles::torque), append(&sim::Particles::radius);
+    append(&sim::Particles::mass), append(&sim::Particles::inv_mass), append(&sim::Particles::inertia);
+    append(&sim::Particles::inv_inertia), append(&sim::Particles::kind);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      q.x.push_back(p.x[i] + c * width);
+      q.x_initial.push_back(p.x_initial[i] + c * width);
+      q.id.push_back(p.id[i] + static_cast<std::uint32_t>(c) * n);
+    }
+  }
+  std::vector<std::uint32_t> index_of(p.size());
+  for (std::uint32_t i = 0; i < n; ++i) index_of[p.id[i]] = i;
+  for (int c = 0; c < copies; ++c)
+    for (const sim::SpringMemory& s : one.springs) {
+      const double xa = p.x[index_of[s.id_a]], xb = p.x[index_of[s.id_b]];
+      // A pair across the seam: the particle on the right edge belongs to the copy on the left.
+      int ca = c, cb = c;
+      if (xb - xa > 0.5 * width) cb = (c + copies - 1) % copies;
+      if (xa - xb > 0.5 * width) ca = (c + copies - 1) % copies;
+      const std::uint32_t a = s.id_a + static_cast<std::uint32_t>(ca) * n, bb = s.id_b + static_cast<std::uint32_t>(cb) * n;
+      all.springs.push_back({std::min(a, bb), std::max(a, bb), s.xi});
+    }
+  std::sort(all.springs.begin(), all.springs.end(), sim::spring_order);
+  sim::WorldConfig cfg = benchmark_config();
+  cfg.box.width = width * copies;
+  sim::World world(cfg);
+  world.restore(all);
+  world.sort_spatially();
+  return world;
+}
+
 }  // namespace crater::bench
