@@ -116,8 +116,11 @@ TEST(Freezing, RestingBedFreezesAndKeepsItsSpringsAndEnergy) {
   ASSERT_EQ(springs_later.size(), springs_frozen.size());
   for (std::size_t k = 0; k < springs_later.size(); ++k) EXPECT_EQ(springs_later[k].xi, springs_frozen[k].xi);
   EXPECT_NEAR(w.energy().elastic_total(), elastic_frozen, 1e-9 * elastic_frozen);
-  // The settling before it froze moved little: the stored energy is within 1 %.
-  EXPECT_NEAR(elastic_frozen, elastic0, 0.01 * elastic0);
+  std::printf("elastic energy frozen / before: %.5f\n", elastic_frozen / elastic0);
+  // The settling before it froze moved little: the stored energy is within
+  // 3 %. It is a chaotic observable: the same run with the contact forces
+  // summed in two orders (rounding apart) gave -0.64 % and +1.44 %.
+  EXPECT_NEAR(elastic_frozen, elastic0, 0.03 * elastic0);
   EXPECT_LT(std::fabs(w.energy().residual), 1e-6 * elastic0);
 }
 

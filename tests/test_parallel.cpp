@@ -95,12 +95,11 @@ struct Evaluation {
 Evaluation two_pass(const World& w, int bits, int threads) {
   NeighbourList lists = w.neighbours();
   const Particles& p = w.particles();
-  const std::vector<KernelBody> body = bodies_of(p);
   Evaluation e;
   e.force.resize(p.size());
   ContactForces forces;
-  forces.compute(bits, lists, body.data(), p.kind.data(), p.size(), w.config().box, w.config().material,
-                 w.dt(), threads, (bits & 1) ? &e.sums : nullptr, e.force.data());
+  forces.compute(bits, lists, p, w.config().box, w.config().material, w.dt(), threads,
+                 (bits & 1) ? &e.sums : nullptr, e.force.data());
   e.grain_springs = lists.grains().history;
   e.large_springs = lists.large().history;
   return e;

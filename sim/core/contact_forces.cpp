@@ -7,7 +7,10 @@
 
 namespace crater::sim {
 
-void ContactForces::index(const NeighbourList& lists, const KernelBody* body, const Kind* kind, std::size_t n) {
+void ContactForces::index(const NeighbourList& lists, const Particles& p) {
+  const std::size_t n = p.size();
+  const Kind* kind = p.kind.data();
+  const double* inv_mass = p.inv_mass.data();
   const PairList& g = lists.grains();
   const PairList& l = lists.large();
   const std::size_t pg = g.pairs(), pl = l.pairs(), slots = pg + pl;
@@ -20,34 +23,42 @@ void ContactForces::index(const NeighbourList& lists, const KernelBody* body, co
   owners(l, owner_large_);
   slot_class_.resize(slots);
   m_eff_.resize(slots);
+  for (std::size_t k = 0; k < pg; ++k) {
+    const std::uint32_t i = owner_grains_[k], j = g.partner[k];
+    slot_class_[k] = static_cast<std::uint8_t>(contact_class(kind[i], kind[j]));
+    m_eff_[k] = 1.0 / (inv_mass[i] + inv_mass[j]);
+  }
+  for (std::size_t k = 0; k < pl; ++k) {
+    const std::uint32_t i = owner_large_[k], j = l.partner[k];
+    slot_class_[pg + k] = static_cast<std::uint8_t>(contact_class(kind[i], kind[j]));
+    m_eff_[pg + k] = 1.0 / (inv_mass[i] + inv_mass[j]);
+  }
+  // Grain rows are every particle's, in order: its own slots are one range.
+  own_start_.assign(g.row_start.begin(), g.row_start.end());
+  own_start_.resize(n + 1, own_start_.empty() ? 0 : own_start_.back());
+  // The rest, in ascending slot order (the order pass 2 sums them in): the
+  // grain slots each particle is the partner of, then the projectile rows'.
   incidence_start_.assign(n + 1, 0);
-  const auto each_slot = [&](auto&& f) {
-    for (std::size_t k = 0; k < pg; ++k) f(k, owner_grains_[k], g.partner[k]);
-    for (std::size_t k = 0; k < pl; ++k) f(pg + k, owner_large_[k], l.partner[k]);
-  };
-  each_slot([&](std::size_t s, std::uint32_t i, std::uint32_t j) {
-    slot_class_[s] = static_cast<std::uint8_t>(contact_class(kind[i], kind[j]));
-    m_eff_[s] = 1.0 / (body[i].inv_mass + body[j].inv_mass);
-    ++incidence_start_[i + 1];
-    ++incidence_start_[j + 1];
-  });
-  for (std::size_t p = 0; p < n; ++p) incidence_start_[p + 1] += incidence_start_[p];
-  incidence_.resize(2 * slots);
+  for (std::size_t k = 0; k < pg; ++k) ++incidence_start_[g.partner[k] + 1];
+  for (std::size_t k = 0; k < pl; ++k) ++incidence_start_[owner_large_[k] + 1], ++incidence_start_[l.partner[k] + 1];
+  for (std::size_t q = 0; q < n; ++q) incidence_start_[q + 1] += incidence_start_[q];
+  incidence_.resize(incidence_start_[n]);
   std::vector<std::uint32_t> fill(incidence_start_.begin(), incidence_start_.end() - 1);
-  // Slots in ascending order, so each particle's entries are too: the order pass 2 sums them in.
-  each_slot([&](std::size_t s, std::uint32_t i, std::uint32_t j) {
-    incidence_[fill[i]++] = static_cast<std::uint32_t>(s << 1);
-    incidence_[fill[j]++] = static_cast<std::uint32_t>(s << 1 | 1u);
-  });
-  slot_force_.resize(4 * slots);
+  for (std::size_t k = 0; k < pg; ++k) incidence_[fill[g.partner[k]]++] = static_cast<std::uint32_t>(k << 1 | 1u);
+  for (std::size_t k = 0; k < pl; ++k) {
+    incidence_[fill[owner_large_[k]]++] = static_cast<std::uint32_t>((pg + k) << 1);
+    incidence_[fill[l.partner[k]]++] = static_cast<std::uint32_t>((pg + k) << 1 | 1u);
+  }
+  slot_force_.resize(3 * slots);
   generation_ = lists.generation();
   particles_ = n;
 }
 
-void ContactForces::compute(int kernel_bits, NeighbourList& lists, const KernelBody* body, const Kind* kind,
-                            std::size_t n, const Box& box, const Material& material, double dt, int threads,
-                            LedgerSums* sums, KernelForce* out) {
-  if (generation_ != lists.generation() || particles_ != n) index(lists, body, kind, n);
+void ContactForces::compute(int kernel_bits, NeighbourList& lists, const Particles& particles, const Box& box,
+                            const Material& material, double dt, int threads, LedgerSums* sums, KernelForce* out,
+                            const ClosingKick* closing) {
+  const std::size_t n = particles.size();
+  if (generation_ != lists.generation() || particles_ != n) index(lists, particles);
   PairList& g = lists.grains();
   PairList& l = lists.large();
   const std::size_t pg = g.pairs(), pl = l.pairs();
@@ -61,12 +72,17 @@ void ContactForces::compute(int kernel_bits, NeighbourList& lists, const KernelB
     s.owner = owner.data();
     s.partner = list.partner.data();
     s.history = list.history.data();
-    s.body = body;
+    s.x = particles.x.data();
+    s.y = particles.y.data();
+    s.vx = particles.vx.data();
+    s.vy = particles.vy.data();
+    s.omega = particles.omega.data();
+    s.radius = particles.radius.data();
     s.period = box.periodic_x ? box.width : 0.0;
     s.half_period = box.periodic_x ? 0.5 * box.width : HUGE_VAL;
     s.kn = law.kn, s.kt = law.kt, s.gamma_n = law.gamma_n, s.gamma_t = law.gamma_t, s.mu = law.mu, s.dt = dt;
     s.m_eff = m_eff_.data() + offset;
-    s.force = slot_force_.data() + 4 * offset;
+    s.force = slot_force_.data() + 3 * offset;
     if (ledger) {
       s.normal_work = normal_work_.data() + offset;
       s.tangential_work = tangential_work_.data() + offset;
@@ -80,6 +96,8 @@ void ContactForces::compute(int kernel_bits, NeighbourList& lists, const KernelB
   const std::size_t blocks = blocks_g + (pl + kPairBlock - 1) / kPairBlock;
   if (ledger) block_sums_.assign(blocks, BlockSums{});
   const double* slot = slot_force_.data();
+  const std::uint32_t* own = own_start_.data();
+  const double* radius = particles.radius.data();
   const std::uint32_t* start = incidence_start_.data();
   const std::uint32_t* inc = incidence_.data();
   const long block_count = static_cast<long>(blocks), particle_count = static_cast<long>(n);
@@ -110,14 +128,31 @@ void ContactForces::compute(int kernel_bits, NeighbourList& lists, const KernelB
     for (long pp = 0; pp < particle_count; ++pp) {
       const auto p = static_cast<std::size_t>(pp);
       double sx = 0.0, sy = 0.0, st = 0.0;
+      for (std::uint32_t k = own[p]; k < own[p + 1]; ++k) {
+        const double* f = slot + 3 * static_cast<std::size_t>(k);
+        sx += f[0];
+        sy += f[1];
+        st += f[2];
+      }
       for (std::uint32_t e = start[p]; e < start[p + 1]; ++e) {
-        const double* f = slot + 4 * static_cast<std::size_t>(inc[e] >> 1);
+        const double* f = slot + 3 * static_cast<std::size_t>(inc[e] >> 1);
         const double sign = (inc[e] & 1u) ? -1.0 : 1.0;
         sx += sign * f[0];
         sy += sign * f[1];
         st += f[2];
       }
-      out[p] = KernelForce{sx, sy, -body[p].radius * st, 0.0};
+      const double torque = -radius[p] * st;
+      out[p] = KernelForce{sx, sy, torque, 0.0};
+      if (closing) {  // as World::store_forces_over, operation for operation
+        const ClosingKick& c = *closing;
+        const double im = c.inv_mass[p];
+        c.fx[p] = sx;
+        c.fy[p] = sy + (im > 0.0 ? -c.mass[p] * c.gravity : 0.0);
+        c.torque[p] = torque;
+        c.vx[p] += c.kick * c.fx[p] * im;
+        c.vy[p] += c.kick * c.fy[p] * im;
+        c.omega[p] += c.kick * c.torque[p] * c.inv_inertia[p];
+      }
     }
   }
   if (ledger)
@@ -131,7 +166,7 @@ void ContactForces::compute(int kernel_bits, NeighbourList& lists, const KernelB
 
 std::size_t ContactForces::bytes() const {
   const auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return b(owner_grains_) + b(owner_large_) + b(slot_class_) + b(incidence_start_) + b(incidence_) + b(m_eff_) +
+  return b(owner_grains_) + b(owner_large_) + b(slot_class_) + b(own_start_) + b(incidence_start_) + b(incidence_) + b(m_eff_) +
          b(slot_force_) + b(normal_work_) + b(tangential_work_) + b(elastic_) + b(block_sums_);
 }
 

@@ -4,8 +4,10 @@
 //  1. sweep_pairs (pair_sweep.hpp) over the flat pair slots of the grain and
 //     projectile lists, cut into fixed blocks of kPairBlock slots that the
 //     threads share: each slot's force, F_t, spring and ledger terms;
-//  2. per particle, the sum of its slots' forces in ascending slot order,
-//     from an incidence list made once per neighbour-list build.
+//  2. per particle, the sum of its slots' forces in a fixed order: its own
+//     row of the grain list (contiguous slots, ascending), then the slots it
+//     is the partner of and its projectile rows' (ascending), from an
+//     incidence list made once per neighbour-list build.
 // No result depends on which thread did which block or particle: a run is
 // bit for bit the same on 1, 2 or 64 threads, and on every vector unit. The
 // ledger's sums are taken per block in slot order, then over blocks in order.
@@ -23,32 +25,50 @@
 
 namespace crater::sim {
 
+// The closing half kick of velocity Verlet, done in pass 2 while each
+// particle's force is at hand (World::store_forces does the same when it
+// cannot be: frozen grains): F = contact + gravity on mobile particles, then
+// v += kick F/m, ω += kick τ/I.
+struct ClosingKick {
+  double* fx;
+  double* fy;
+  double* torque;
+  double* vx;
+  double* vy;
+  double* omega;
+  const double* mass;
+  const double* inv_mass;
+  const double* inv_inertia;
+  double gravity, kick;
+};
+
 class ContactForces {
  public:
   static constexpr std::size_t kPairBlock = 1024;
 
-  // The contact force and torque on each of the n particles into out[0, n),
+  // The contact force and torque on each particle of p into out[0, p.size()),
   // the springs of `lists` advanced, and with `sums` the ledger's channels
-  // (dissipation added, elastic added to what is there). Follows the lists'
-  // structure by their generation, so it can be called every step.
-  void compute(int kernel_bits, NeighbourList& lists, const KernelBody* body, const Kind* kind,
-               std::size_t n, const Box& box, const Material& material, double dt, int threads,
-               LedgerSums* sums, KernelForce* out);
+  // (dissipation added, elastic added to what is there); with `closing`, the
+  // closing half kick too. Follows the lists' structure by their
+  // generation, so it can be called every step.
+  void compute(int kernel_bits, NeighbourList& lists, const Particles& p, const Box& box, const Material& material,
+               double dt, int threads, LedgerSums* sums, KernelForce* out, const ClosingKick* closing = nullptr);
 
   // Bytes held (for memory-per-grain reports).
   std::size_t bytes() const;
 
  private:
-  void index(const NeighbourList& lists, const KernelBody* body, const Kind* kind, std::size_t n);
+  void index(const NeighbourList& lists, const Particles& p);
 
   std::uint64_t generation_ = ~std::uint64_t{0};
   std::size_t particles_ = 0;
   std::vector<std::uint32_t> owner_grains_, owner_large_;  // row particle of each slot
   std::vector<std::uint8_t> slot_class_;                     // ContactClass of each slot (grains, then large)
-  std::vector<std::uint32_t> incidence_start_;                // particle p's entries: [start[p], start[p+1])
+  std::vector<std::uint32_t> own_start_;                      // particle p's own grain-list slots: [own[p], own[p+1])
+  std::vector<std::uint32_t> incidence_start_;                // its other entries: [start[p], start[p+1])
   std::vector<std::uint32_t> incidence_;                      // slot << 1 | (p is the partner j)
   std::vector<double> m_eff_;                                 // of each slot (masses change only with the lists)
-  std::vector<double> slot_force_;                            // fx, fy, F_t, 0 of each slot
+  std::vector<double> slot_force_;                            // fx, fy, F_t of each slot
   std::vector<double> normal_work_, tangential_work_, elastic_;
   struct BlockSums {
     PerClass normal{}, tangential{}, elastic{};

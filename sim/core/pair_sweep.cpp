@@ -18,13 +18,13 @@ HWY_BEFORE_NAMESPACE();
 namespace crater::sim::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// Four vectors' lanes as consecutive quadruples (x0 y0 z0 w0 x1 ...), w = 0.
+// Three vectors' lanes as consecutive triples (x0 y0 z0 x1 y1 z1 ...).
 template <class D, class V>
 HWY_INLINE void store_slots(D d, V x, V y, V z, double* out) {
   if constexpr (hn::MaxLanes(d) >= 2) {
-    hn::StoreInterleaved4(x, y, z, hn::Zero(d), d, out);
+    hn::StoreInterleaved3(x, y, z, d, out);
   } else {
-    out[0] = hn::GetLane(x), out[1] = hn::GetLane(y), out[2] = hn::GetLane(z), out[3] = 0.0;
+    out[0] = hn::GetLane(x), out[1] = hn::GetLane(y), out[2] = hn::GetLane(z);
   }
 }
 
@@ -35,8 +35,6 @@ HWY_INLINE void sweep_range(D d, const PairSweep& s, std::size_t begin, std::siz
   const hn::RebindToSigned<D> di;
   const hn::Rebind<std::int32_t, D> d32;
   const std::size_t lanes = hn::Lanes(d);
-  const double* base = reinterpret_cast<const double*>(s.body);
-  static_assert(sizeof(KernelBody) == 8 * sizeof(double), "a body is 8 doubles");
   const V period = hn::Set(d, s.period), half = hn::Set(d, s.half_period), neg_half = hn::Set(d, -s.half_period);
   const V kn = hn::Set(d, s.kn), neg_kt = hn::Set(d, -s.kt), gn = hn::Set(d, s.gamma_n), gt = hn::Set(d, s.gamma_t);
   const V mu = hn::Set(d, s.mu), dt = hn::Set(d, s.dt), one = hn::Set(d, 1.0);
@@ -46,13 +44,14 @@ HWY_INLINE void sweep_range(D d, const PairSweep& s, std::size_t begin, std::siz
   const V zero = hn::Zero(d);
 
   for (std::size_t k = begin; k + lanes <= end; k += lanes) {
-    const auto oi = hn::ShiftLeft<3>(hn::PromoteTo(di, hn::LoadU(d32, reinterpret_cast<const std::int32_t*>(s.owner + k))));
-    const auto oj = hn::ShiftLeft<3>(hn::PromoteTo(di, hn::LoadU(d32, reinterpret_cast<const std::int32_t*>(s.partner + k))));
-    const auto field = [&](const auto& offset, int f) { return hn::GatherIndex(d, base + f, offset); };
-    const V xi = field(oi, 0), yi = field(oi, 1), vxi = field(oi, 2), vyi = field(oi, 3), wi = field(oi, 4),
-            ri = field(oi, 5);
-    const V xj = field(oj, 0), yj = field(oj, 1), vxj = field(oj, 2), vyj = field(oj, 3), wj = field(oj, 4),
-            rj = field(oj, 5);
+    const auto oi = hn::PromoteTo(di, hn::LoadU(d32, reinterpret_cast<const std::int32_t*>(s.owner + k)));
+    const auto oj = hn::PromoteTo(di, hn::LoadU(d32, reinterpret_cast<const std::int32_t*>(s.partner + k)));
+    const V xi = hn::GatherIndex(d, s.x, oi), yi = hn::GatherIndex(d, s.y, oi);
+    const V vxi = hn::GatherIndex(d, s.vx, oi), vyi = hn::GatherIndex(d, s.vy, oi);
+    const V wi = hn::GatherIndex(d, s.omega, oi), ri = hn::GatherIndex(d, s.radius, oi);
+    const V xj = hn::GatherIndex(d, s.x, oj), yj = hn::GatherIndex(d, s.y, oj);
+    const V vxj = hn::GatherIndex(d, s.vx, oj), vyj = hn::GatherIndex(d, s.vy, oj);
+    const V wj = hn::GatherIndex(d, s.omega, oj), rj = hn::GatherIndex(d, s.radius, oj);
 
     V dx = hn::Sub(xi, xj);
     dx = hn::IfThenElse(hn::Gt(dx, half), hn::Sub(dx, period), dx);
@@ -101,7 +100,7 @@ HWY_INLINE void sweep_range(D d, const PairSweep& s, std::size_t begin, std::siz
         hn::StoreU(hn::IfThenElseZero(touching, hn::Mul(hn::Mul(half_kt, xi_new), xi_new)), d, s.elastic + k);
       }
     }
-    store_slots(d, hn::IfThenElseZero(touching, fxk), hn::IfThenElseZero(touching, fyk), ft, s.force + 4 * k);
+    store_slots(d, hn::IfThenElseZero(touching, fxk), hn::IfThenElseZero(touching, fyk), ft, s.force + 3 * k);
     if constexpr (Policy::ledger) {
       const V spring = hn::IfThenElseZero(touching, hn::Mul(hn::Mul(half_kn, delta), delta));
       if constexpr (Policy::friction) {

@@ -23,12 +23,18 @@ struct PairSweep {
   const std::uint32_t* owner = nullptr;    // i of slot k (the row particle)
   const std::uint32_t* partner = nullptr;  // j of slot k
   double* history = nullptr;               // ξ of slot k, advanced in place
-  const KernelBody* body = nullptr;
+  // The particles' state, by index (Particles' own arrays).
+  const double* x = nullptr;
+  const double* y = nullptr;
+  const double* vx = nullptr;
+  const double* vy = nullptr;
+  const double* omega = nullptr;
+  const double* radius = nullptr;
   const double* m_eff = nullptr;           // 1/(1/m_i + 1/m_j) of slot k, as the kernel computes it
   double period = 0.0, half_period = 0.0;  // minimum image in x (0 and +inf: open box)
   double kn = 0, kt = 0, gamma_n = 0, gamma_t = 0, mu = 0, dt = 0;
-  // Per slot, four doubles (one access in pass 2): the contact force on i
-  // (on j it is the opposite), F_t (the torques are −r F_t on both), 0. With
+  // Per slot, three doubles (one access in pass 2): the contact force on i
+  // (on j it is the opposite) and F_t (the torques are −r F_t on both). With
   // the ledger, the slot's dashpot work, tangential dissipation and stored energy.
   double* force = nullptr;
   double* normal_work = nullptr;

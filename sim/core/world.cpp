@@ -135,7 +135,6 @@ void World::prepare() {
   if (!dirty_) return;
   validate();
   neighbours_.set_skin(config_.skin);
-  pack_bodies();
   if (resuming_) {
     // The lists the interrupted run was using: built where it built them
     // (the order of particles has not changed since, a sort being a build).
@@ -161,8 +160,7 @@ void World::prepare() {
     fy = p_.fy;
     torque = p_.torque;
   }
-  compute_contact_forces(false);
-  store_forces(0.0);
+  compute_and_store_forces(false, 0.0);
   if (resuming_) {
     p_.fx = std::move(fx);
     p_.fy = std::move(fy);
@@ -252,7 +250,6 @@ void World::sort_spatially() {
   const std::vector<std::uint32_t> order = neighbours_.grid_order(p_, config_.box);
   p_.permute(order);
   region_.permute(order);
-  pack_bodies();  // the particles were permuted
   neighbours_.build(p_, config_.box, springs, region_.mask());
   refresh_id_index();
   if (region_.any()) refresh_region();
@@ -268,13 +265,27 @@ void World::pack_bodies() {
                       p_.omega[i], p_.radius[i], p_.inv_mass[i], 0.0};
 }
 
-void World::compute_contact_forces(bool count_work) {
+void World::compute_and_store_forces(bool count_work, double kick) {
+  if (region_.any()) {  // frozen grains are out of the kick: the indexed loop
+    compute_contact_forces(count_work, nullptr);
+    store_forces(kick);
+    return;
+  }
+  const ClosingKick closing{p_.fx.data(),   p_.fy.data(),       p_.torque.data(),
+                            p_.vx.data(),   p_.vy.data(),       p_.omega.data(),
+                            p_.mass.data(), p_.inv_mass.data(), p_.inv_inertia.data(),
+                            config_.effects.gravity ? config_.gravity : 0.0, kick};
+  compute_contact_forces(count_work, &closing);
+  if (config_.viscous_damping > 0.0 && kick > 0.0) apply_viscous_damping();
+}
+
+void World::compute_contact_forces(bool count_work, const ClosingKick* closing) {
   const std::size_t n = p_.size();
   force_.resize(n);  // every entry is written
   LedgerSums* sums = config_.effects.energy_ledger ? &ledger_.sums() : nullptr;
   if (sums) sums->elastic.fill(0.0);
-  contact_.compute(kernel_bits(config_.effects), neighbours_, body_.data(), p_.kind.data(), n, config_.box,
-                   config_.material, config_.dt, threads_, sums, force_.data());
+  contact_.compute(kernel_bits(config_.effects), neighbours_, p_, config_.box, config_.material, config_.dt,
+                   threads_, sums, force_.data(), closing);
   if (sums && region_.any())  // frozen pairs store what they stored when last evaluated
     for (int c = 0; c < kNumContactClasses; ++c) sums->elastic[c] += region_.dormant_elastic[c];
   if (sums) {
@@ -353,7 +364,6 @@ void World::apply_viscous_damping() {
 }
 
 double World::kick_drift() {
-  body_.resize(p_.size());
   if (region_.any()) return kick_drift_over<true>(region_.moving.data(), region_.moving.size());
   return kick_drift_over<false>(nullptr, p_.size());
 }
@@ -374,10 +384,8 @@ double World::kick_drift_over(const std::uint32_t* index, std::size_t count) {
   const double* __restrict tq = p_.torque.data();
   const double* __restrict im = p_.inv_mass.data();
   const double* __restrict ii = p_.inv_inertia.data();
-  const double* __restrict r = p_.radius.data();
   const double* __restrict xr = neighbours_.x_at_build().data();
   const double* __restrict yr = neighbours_.y_at_build().data();
-  KernelBody* __restrict b = body_.data();
   const double lo = box.x_min, hi = box.x_min + box.width, width = box.width;
   const bool periodic = box.periodic_x;
   double worst = 0.0;  // a maximum: the same whatever the threads' split
@@ -402,7 +410,6 @@ double World::kick_drift_over(const std::uint32_t* index, std::size_t count) {
     x[i] = xn;
     y[i] = yn;
     th[i] += dt * wn;
-    b[i] = KernelBody{xn, yn, vxn, vyn, wn, r[i], im[i], 0.0};
     const double ddx = box.wrap_dx(xn - xr[i]);
     const double ddy = yn - yr[i];
     worst = std::max(worst, ddx * ddx + ddy * ddy);
@@ -422,8 +429,7 @@ void World::step() {
       rebuild_neighbours();
     }
   }
-  compute_contact_forces(true);
-  store_forces(0.5 * config_.dt);
+  compute_and_store_forces(true, 0.5 * config_.dt);
   time_ += config_.dt;
   ++steps_;
   if (config_.effects.freeze_at_rest) update_active_region();

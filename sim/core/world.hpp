@@ -152,7 +152,10 @@ class World {
   double lightest_mobile_mass() const;
   void select_kernel();
   void pack_bodies();
-  void compute_contact_forces(bool count_work);
+  // Contact forces, then the total forces stored and the closing half kick
+  // (kick = dt/2, or 0): fused into the forces' second pass unless grains are frozen.
+  void compute_and_store_forces(bool count_work, double kick);
+  void compute_contact_forces(bool count_work, const ClosingKick* closing);
   void store_forces(double kick);
   template <bool Indexed>
   void store_forces_over(const std::uint32_t* index, std::size_t count, double kick);
@@ -180,7 +183,7 @@ class World {
   int threads_ = 1;
   std::vector<std::uint32_t> index_of_id_;
   std::vector<std::uint32_t> driven_;  // wall grains: their work enters the ledger
-  std::vector<KernelBody> body_;    // packed copy of what the kernel reads
+  std::vector<KernelBody> body_;    // packed copy for the scalar kernel (the dormant pairs)
   std::vector<KernelForce> force_;  // what it accumulates
   std::vector<double> driven_force_;   // contact force of the previous step, by id (x, y)
   bool dirty_ = true;

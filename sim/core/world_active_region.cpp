@@ -107,6 +107,7 @@ void World::refresh_region() {
   // the evaluation dissipates nothing and leaves the springs as they are
   // (save one that has opened or must slide, booked as in any step).
   a.dormant_force.assign(n, KernelForce{0.0, 0.0, 0.0, 0.0});
+  pack_bodies();  // the scalar kernel reads packed bodies
   LedgerSums local;
   const bool ledger = config_.effects.energy_ledger;
   kernel_(neighbours_.dormant(), body_.data(), a.dormant_force.data(), p_.kind.data(), config_.box,
@@ -202,7 +203,6 @@ bool World::freeze_quiet_grains() {
       ledger_.sums().frozen_kinetic += 0.5 * p_.mass[i] * (p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i]) +
                                        0.5 * p_.inertia[i] * p_.omega[i] * p_.omega[i];
     p_.vx[i] = p_.vy[i] = p_.omega[i] = 0.0;
-    body_[i].vx = body_[i].vy = body_[i].omega = 0.0;
     a.ref_fx[i] = force_[i].fx;  // every pair of a moving grain is per-step: this is its whole contact force
     a.ref_fy[i] = force_[i].fy;
     a.ref_scale[i] = std::max(carried[i], p_.mass[i] * g);

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# Times LAMMPS (gran/hooke/history, 1 MPI rank, 1 thread) on the beds written by
+# Times LAMMPS (gran/hooke/history, RANKS MPI ranks of 1 thread) on the beds written by
 #   ./build/tests/bench/crater_bench --lammps-out=out/lammps
 # and prints one line per scene:
 #   scene natoms steps loop_seconds particle_steps_per_second
 # plus '#' lines with LAMMPS's neighbour statistics for the timed run.
 #
 # Usage: tests/bench/lammps/run_lammps.sh [bed.data [bed_ball.data]]
-# Environment: LMP (executable, default lmp), N (timed steps, 5000),
+# Environment: LMP (executable, default lmp), RANKS (MPI ranks, default 1;
+#              more run through mpirun, one thread each), N (timed steps, 5000),
 #              WARM (warm-up steps, 200), NEIGH (bin|multi, default bin),
 #              LOGDIR (where the LAMMPS logs go, default a fresh temp dir).
 set -euo pipefail
@@ -17,6 +18,16 @@ LMP="${LMP:-lmp}"
 N="${N:-5000}"
 WARM="${WARM:-200}"
 NEIGH="${NEIGH:-bin}"
+RANKS="${RANKS:-1}"
+launch=()
+if [[ "$RANKS" -gt 1 ]]; then
+  if ! command -v mpirun >/dev/null 2>&1; then
+    echo "run_lammps.sh: RANKS=$RANKS needs mpirun (apt-get install -y openmpi-bin)" >&2
+    exit 2
+  fi
+  # root in a container needs the two --allow flags; --bind-to core keeps one rank per core.
+  launch=(mpirun --allow-run-as-root --oversubscribe --bind-to core -np "$RANKS")
+fi
 
 if ! command -v "$LMP" >/dev/null 2>&1; then
   echo "run_lammps.sh: LAMMPS executable '$LMP' not found." >&2
@@ -39,23 +50,23 @@ mkdir -p "$LOGDIR"
 export OMP_NUM_THREADS=1
 
 echo "# $("$LMP" -h 2>/dev/null | grep -m1 -E '^Large-scale|LAMMPS \(' || true)"
-echo "# neighbor 0.25 $NEIGH, warm-up $WARM steps, logs in $LOGDIR"
+echo "# neighbor 0.25 $NEIGH, $RANKS MPI rank(s), warm-up $WARM steps, logs in $LOGDIR"
 echo "scene natoms steps loop_seconds particle_steps_per_second"
 for f in "${beds[@]}"; do
   scene="$(basename "$f" .data)"
   log="$LOGDIR/$scene.log"
-  if ! "$LMP" -in "$here/dense_bed.in" -var data "$f" -var N "$N" -var warm "$WARM" \
+  if ! "${launch[@]}" "$LMP" -in "$here/dense_bed.in" -var data "$f" -var N "$N" -var warm "$WARM" \
        -var nstyle "$NEIGH" -log "$log" -screen none; then
     echo "run_lammps.sh: LAMMPS failed on $f (see $log)" >&2
     exit 4
   fi
   # The timed run is the last "Loop time" of the log.
-  line="$(grep -E '^Loop time of [0-9.eE+-]+ on 1 procs for [0-9]+ steps with [0-9]+ atoms' "$log" | tail -n 1)"
+  line="$(grep -E '^Loop time of [0-9.eE+-]+ on [0-9]+ procs for [0-9]+ steps with [0-9]+ atoms' "$log" | tail -n 1)"
   if [[ -z "$line" ]]; then
     echo "run_lammps.sh: no 'Loop time' line in $log" >&2
     exit 4
   fi
-  read -r secs steps natoms <<<"$(sed -E 's/^Loop time of ([^ ]+) on 1 procs for ([0-9]+) steps with ([0-9]+) atoms.*/\1 \2 \3/' <<<"$line")"
+  read -r secs steps natoms <<<"$(sed -E 's/^Loop time of ([^ ]+) on [0-9]+ procs for ([0-9]+) steps with ([0-9]+) atoms.*/\1 \2 \3/' <<<"$line")"
   pss="$(awk -v n="$natoms" -v s="$steps" -v t="$secs" 'BEGIN { printf "%.4g", n * s / t }')"
   echo "$scene $natoms $steps $secs $pss"
   builds="$(grep -E '^Neighbor list builds' "$log" | tail -n 1 | awk '{print $NF}')"
