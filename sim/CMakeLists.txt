@@ -8,6 +8,7 @@ add_library(crater_sim
   core/contact_forces.cpp
   core/pair_sweep.cpp
   core/threads.cpp
+  core/thread_pool.cpp
   core/health_check.cpp
   core/world_active_region.cpp
   io/atomic_file.cpp
@@ -25,9 +26,10 @@ add_library(crater_sim
 target_include_directories(crater_sim PUBLIC ${PROJECT_SOURCE_DIR})  # every include is written from the root: "sim/core/world.hpp"
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
-find_package(OpenMP REQUIRED)  # the step's loops on every core (sim/core/threads.hpp)
-find_package(hwy REQUIRED)     # Highway: the pair sweep on the CPU's best vector unit, chosen at run time
-target_link_libraries(crater_sim PRIVATE crater_warnings Eigen3::Eigen fmt::fmt hwy::hwy OpenMP::OpenMP_CXX)
+find_package(Threads REQUIRED)  # the step's loops on every core (sim/core/thread_pool.hpp)
+find_package(hwy REQUIRED)      # Highway: the pair sweep on the CPU's best vector unit, chosen at run time
+target_link_libraries(crater_sim PRIVATE crater_warnings Eigen3::Eigen fmt::fmt hwy::hwy)
+target_link_libraries(crater_sim PUBLIC Threads::Threads)
 # The sweep must give each pair the scalar kernel's bits on every vector unit
 # (pair_sweep.hpp): no fused multiply-add contraction, no -ffast-math.
 set_source_files_properties(core/pair_sweep.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

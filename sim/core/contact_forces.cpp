@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sim/core/pair_sweep.hpp"
+#include "sim/core/thread_pool.hpp"
 
 namespace crater::sim {
 
@@ -100,13 +101,8 @@ void ContactForces::compute(int kernel_bits, NeighbourList& lists, const Particl
   const double* radius = particles.radius.data();
   const std::uint32_t* start = incidence_start_.data();
   const std::uint32_t* inc = incidence_.data();
-  const long block_count = static_cast<long>(blocks), particle_count = static_cast<long>(n);
-
-#pragma omp parallel num_threads(threads) if (threads > 1)
-  {
-#pragma omp for schedule(static)
-    for (long b = 0; b < block_count; ++b) {
-      const auto ub = static_cast<std::size_t>(b);
+  parallel_for(threads, blocks, [&](std::size_t b_begin, std::size_t b_end, int) {
+    for (std::size_t ub = b_begin; ub < b_end; ++ub) {
       const bool large = ub >= blocks_g;
       const std::size_t first = (large ? ub - blocks_g : ub) * kPairBlock;
       const std::size_t last = std::min(first + kPairBlock, large ? pl : pg);
@@ -122,11 +118,11 @@ void ContactForces::compute(int kernel_bits, NeighbourList& lists, const Particl
         }
       }
     }
-    // Pass 2: each particle's slots in ascending order (the force on the
-    // partner j is the opposite of the slot's; both torques are −r F_t).
-#pragma omp for schedule(static)
-    for (long pp = 0; pp < particle_count; ++pp) {
-      const auto p = static_cast<std::size_t>(pp);
+  });
+  // Pass 2: each particle's slots in a fixed order (the force on the
+  // partner j is the opposite of the slot's; both torques are −r F_t).
+  parallel_for(threads, n, [&](std::size_t p_begin, std::size_t p_end, int) {
+    for (std::size_t p = p_begin; p < p_end; ++p) {
       double sx = 0.0, sy = 0.0, st = 0.0;
       for (std::uint32_t k = own[p]; k < own[p + 1]; ++k) {
         const double* f = slot + 3 * static_cast<std::size_t>(k);
@@ -154,7 +150,7 @@ void ContactForces::compute(int kernel_bits, NeighbourList& lists, const Particl
         c.omega[p] += c.kick * c.torque[p] * c.inv_inertia[p];
       }
     }
-  }
+  });
   if (ledger)
     for (const BlockSums& bs : block_sums_)
       for (int c = 0; c < kNumContactClasses; ++c) {

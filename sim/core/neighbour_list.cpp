@@ -1,5 +1,7 @@
 #include "sim/core/neighbour_list.hpp"
 
+#include "sim/core/thread_pool.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -207,8 +209,7 @@ void NeighbourList::build_grain_rows(const Particles& p, const Box& box, const s
   };
   const int chunks = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads_), std::max<std::size_t>(n, 1)));
   std::vector<Chunk> part(static_cast<std::size_t>(chunks));
-#pragma omp parallel for schedule(static, 1) num_threads(chunks) if (chunks > 1)
-  for (int t = 0; t < chunks; ++t) {
+  parallel_for(chunks, static_cast<std::size_t>(chunks), [&](std::size_t, std::size_t, int t) {
     Chunk& c = part[static_cast<std::size_t>(t)];
     const std::size_t begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(chunks);
     const std::size_t end = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(chunks);
@@ -224,7 +225,7 @@ void NeighbourList::build_grain_rows(const Particles& p, const Box& box, const s
         c.dormant_end.push_back(static_cast<std::uint32_t>(c.dormant.size()));
       }
     }
-  }
+  });
   PairList& list = grains_;
   list.clear();
   dormant_.clear();
@@ -324,10 +325,8 @@ std::vector<SpringMemory> NeighbourList::remember_springs(const Particles& p) co
 void NeighbourList::restore_springs(const Particles& p, PairList& list,
                                     const std::vector<SpringMemory>& memory) const {
   if (memory.empty()) return;
-  const long rows = static_cast<long>(list.rows());
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
-  for (long rr = 0; rr < rows; ++rr) {
-    const auto r = static_cast<std::size_t>(rr);
+  parallel_for(threads_, list.rows(), [&](std::size_t begin, std::size_t end, int) {
+  for (std::size_t r = begin; r < end; ++r) {
     const std::uint32_t i = list.row_particle[r];
     for (std::uint32_t k = list.row_start[r]; k < list.row_start[r + 1]; ++k) {
       const std::uint32_t a0 = p.id[i], b0 = p.id[list.partner[k]];
@@ -336,6 +335,7 @@ void NeighbourList::restore_springs(const Particles& p, PairList& list,
       if (it != memory.end() && it->id_a == key.id_a && it->id_b == key.id_b) list.history[k] = it->xi;
     }
   }
+  });
 }
 
 void NeighbourList::build_structure(const Particles& p, const Box& box, const std::uint8_t* frozen) {
@@ -408,9 +408,9 @@ void NeighbourList::carry_springs(const PairList& old_grains, const PairList& ol
       list.history[k] = xi != 0.0 ? xi : spring_in_row(old_dormant, b, b_end, j);
     }
   };
-  const long rows = static_cast<long>(grains_.rows());
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
-  for (long r = 0; r < rows; ++r) carry(grains_, static_cast<std::size_t>(r));
+  parallel_for(threads_, grains_.rows(), [&](std::size_t begin, std::size_t end, int) {
+    for (std::size_t r = begin; r < end; ++r) carry(grains_, r);
+  });
   for (std::size_t r = 0; r < dormant_.rows(); ++r) carry(dormant_, r);
   // Projectile rows: a handful; find each one's old row.
   for (std::size_t r = 0; r < large_.rows(); ++r) {

@@ -1,12 +1,17 @@
 #include "sim/core/threads.hpp"
 
-#include <omp.h>
+#include <sched.h>
 
 #include <algorithm>
+#include <thread>
 
 namespace crater::sim {
 
-int machine_cores() { return std::max(1, omp_get_num_procs()); }
+int machine_cores() {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
 
 int resolve_threads(int requested) { return requested > 0 ? requested : machine_cores(); }
 

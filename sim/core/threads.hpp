@@ -3,7 +3,7 @@
 // sweep of -j J runs gives each run its share (cores / J, at least one).
 namespace crater::sim {
 
-// The cores this process may use (sched affinity, as OpenMP sees them).
+// The cores this process may use (its scheduler affinity).
 int machine_cores();
 // requested > 0 as it is, 0 (or less) every core.
 int resolve_threads(int requested);

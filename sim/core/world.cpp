@@ -10,6 +10,7 @@
 #include <string>
 
 #include "sim/core/contact_kernel.hpp"
+#include "sim/core/thread_pool.hpp"
 #include "sim/core/threads.hpp"
 
 namespace crater::sim {
@@ -330,10 +331,8 @@ void World::store_forces_over(const std::uint32_t* index, std::size_t count, dou
   const double* __restrict im = p_.inv_mass.data();
   const double* __restrict ii = p_.inv_inertia.data();
   const KernelForce* __restrict f = force_.data();
-  const long n = static_cast<long>(count);
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
-  for (long kk = 0; kk < n; ++kk) {
-    const auto k = static_cast<std::size_t>(kk);
+  parallel_for(threads_, count, [&](std::size_t begin, std::size_t end, int) {
+  for (std::size_t k = begin; k < end; ++k) {
     const std::size_t i = Indexed ? index[k] : k;
     fx[i] = f[i].fx;
     fy[i] = f[i].fy + (im[i] > 0.0 ? -m[i] * g : 0.0);
@@ -342,6 +341,7 @@ void World::store_forces_over(const std::uint32_t* index, std::size_t count, dou
     vy[i] += kick * fy[i] * im[i];
     w[i] += kick * tq[i] * ii[i];
   }
+  });
 }
 
 void World::apply_viscous_damping() {
@@ -388,11 +388,11 @@ double World::kick_drift_over(const std::uint32_t* index, std::size_t count) {
   const double* __restrict yr = neighbours_.y_at_build().data();
   const double lo = box.x_min, hi = box.x_min + box.width, width = box.width;
   const bool periodic = box.periodic_x;
-  double worst = 0.0;  // a maximum: the same whatever the threads' split
-  const long n = static_cast<long>(count);
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1) reduction(max : worst)
-  for (long kk = 0; kk < n; ++kk) {
-    const auto k = static_cast<std::size_t>(kk);
+  // Each range's largest squared displacement; their maximum is the same whatever the cut.
+  std::vector<double> worst_of(static_cast<std::size_t>(std::max(threads_, 1)), 0.0);
+  parallel_for(threads_, count, [&](std::size_t begin, std::size_t end, int t) {
+  double worst = 0.0;
+  for (std::size_t k = begin; k < end; ++k) {
     const std::size_t i = Indexed ? index[k] : k;
     const double vxn = vx[i] + h * fx[i] * im[i];
     const double vyn = vy[i] + h * fy[i] * im[i];
@@ -414,7 +414,9 @@ double World::kick_drift_over(const std::uint32_t* index, std::size_t count) {
     const double ddy = yn - yr[i];
     worst = std::max(worst, ddx * ddx + ddy * ddy);
   }
-  return worst;
+  worst_of[static_cast<std::size_t>(t)] = worst;
+  });
+  return *std::max_element(worst_of.begin(), worst_of.end());
 }
 
 void World::step() {

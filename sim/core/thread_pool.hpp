@@ -1,0 +1,49 @@
+#pragma once
+// The step's loops on several threads: one pool of workers for the process,
+// woken for each loop and waiting between loops by spinning briefly, then
+// sleeping (C++20 atomic wait), so a step's three or four loops cost a few
+// microseconds to share out, and a pool that has nothing to do, or a
+// machine with more runs than cores, is not kept busy by spinning threads
+// (OpenMP's default spinning made a test suite run two at a time 3x slower).
+//
+// parallel_for cuts [0, n) into `threads` contiguous ranges, one per thread,
+// the caller's included. Callers make their results independent of the cut
+// (each item writes only its own outputs), so any thread count gives the
+// same bits. A loop started while the pool is busy (from another thread)
+// runs on its caller alone: the same result, only slower.
+#include <cstddef>
+#include <utility>
+
+namespace crater::sim {
+
+namespace detail {
+// Runs task(context, t) for t in [0, tasks) on the pool (t = 0 on the caller).
+void run_on_pool(int tasks, void (*task)(void*, int), void* context);
+}  // namespace detail
+
+// body(begin, end, t) for the t-th of `threads` contiguous ranges of [0, n).
+template <class Body>
+void parallel_for(int threads, std::size_t n, Body&& body) {
+  const int t_max = threads < 1 ? 1 : threads;
+  const int tasks = static_cast<int>(n < static_cast<std::size_t>(t_max) ? (n > 0 ? n : 1) : static_cast<std::size_t>(t_max));
+  if (tasks == 1) {
+    body(std::size_t{0}, n, 0);
+    return;
+  }
+  struct Context {
+    Body* body;
+    std::size_t n;
+    int tasks;
+  } context{&body, n, tasks};
+  detail::run_on_pool(
+      tasks,
+      [](void* c, int t) {
+        const Context& k = *static_cast<Context*>(c);
+        const std::size_t begin = k.n * static_cast<std::size_t>(t) / static_cast<std::size_t>(k.tasks);
+        const std::size_t end = k.n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(k.tasks);
+        (*k.body)(begin, end, t);
+      },
+      &context);
+}
+
+}  // namespace crater::sim
