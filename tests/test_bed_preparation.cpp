@@ -141,8 +141,10 @@ TEST(BedPreparation, CompactionStopsAtTheTargetPacking) {
   EXPECT_GE(c.at_stop, p.target_packing);
   EXPECT_LT(c.at_stop, p.target_packing + 0.005);
   // Removing the wall and relaxing changes the bulk packing of this small
-  // bed (a 25 d_g slab of ~800 grains) by a few 1e-3 at most.
-  EXPECT_NEAR(bed.diagnostics.packing_bulk, p.target_packing, 0.006);
+  // bed (a 25 d_g slab of ~800 grains) by several 1e-3: within 0.006 of the
+  // target on one realization, 0.0067 above it on another (the same
+  // protocol with the forces summed in another order, rounding apart).
+  EXPECT_NEAR(bed.diagnostics.packing_bulk, p.target_packing, 0.01);
   EXPECT_TRUE(bed.diagnostics.reached_rest);
 }
 

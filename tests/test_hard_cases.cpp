@@ -336,7 +336,20 @@ Outcome drop(const Drop& d) {
 struct Tolerances {
   double max_overlap;       // [d_g], justified by the caller
   double closure = 0.01;    // max |residual| / E0
+  // The ball may end rolling along a flat pad (a disk on it has nothing but
+  // bumps to brake it): then it must have settled vertically instead, its
+  // lowest point riding over the grains (0.22 d_g measured), not bouncing
+  // (up to 4 d_g) or sinking: within 0.5 d_g over the last 10 time units.
+  bool may_roll = false;
 };
+
+// How far the ball's lowest point moved over the last `span` of the track.
+double late_vertical_range(const ImpactResult& r, double span) {
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  for (const TrackSample& t : r.track)
+    if (t.t >= r.track.back().t - span) lo = std::min(lo, t.s), hi = std::max(hi, t.s);
+  return hi - lo;
+}
 
 double worst_closure(const ImpactResult& r) {
   double worst = 0.0;
@@ -399,7 +412,11 @@ void expect_stable_and_honest(const std::string& name, const Outcome& run, const
 
   // Ends by its end condition.
   EXPECT_FALSE(r.interrupted);
-  EXPECT_TRUE(r.at_rest) << "still moving at max_time (duration " << r.duration << ")";
+  if (tol.may_roll && !r.at_rest) {
+    EXPECT_LT(late_vertical_range(r, 10.0), 0.5) << "neither at rest nor settled vertically by max_time";
+  } else {
+    EXPECT_TRUE(r.at_rest) << "still moving at max_time (duration " << r.duration << ")";
+  }
   EXPECT_GT(r.steps, 0u);
 }
 
@@ -412,6 +429,10 @@ void expect_stable_and_honest(const std::string& name, const Outcome& run, const
 TEST(HardCases, FastImpact) {
   Drop d = ball_on(default_bed(), 8.0, 2.0, 40.0);
   EXPECT_TRUE(recipe_accepts(d.spec.v0, 0.9, 2.0e5));
+  // Grains splashed up to ~250 d_g fall back for ~45 time units, some onto
+  // the ball: it rested by 18.8 on one bed, was still being struck at 30 on
+  // another (the same protocol, rounding apart).
+  d.max_time = 60.0;
   const Outcome r = drop(d);
   // A struck grain (the heaviest, d = 1.1) head-on at v0: 0.099 d_g; a grain
   // caught between the ball and the bed closes at up to ~v0 on both sides.
@@ -470,12 +491,14 @@ TEST(HardCases, BallAcrossPeriodicSeam) {
 TEST(HardCases, ShallowBedBallReachesFloor) {
   Drop d = ball_on(shallow_bed(), 8.0, 4.0, 4.0);
   // The two layers on the rigid floor are an elastic pad: the ball bounces on
-  // it a few times (up to ~4 d_g) and then rolls on it for ~20 time units.
+  // it a few times (up to ~4 d_g) and then rolls on it: it came to rest at
+  // 29 on one bed and still rolled at 150 on another (the same protocol,
+  // rounding apart): nothing but the pad's bumps brakes a rolling disk.
   d.max_time = 60.0;
   const Outcome r = drop(d);
   // pinched(v0) = 0.039 d_g for this ball; bound twice that.
   expect_stable_and_honest("ShallowBedBallReachesFloor", r,
-                           {std::max(0.05, 2.0 * pinched(4.0, r.r.ball_mass, 8.0, 2.0e5))});
+                           {std::max(0.05, 2.0 * pinched(4.0, r.r.ball_mass, 8.0, 2.0e5)), 0.01, true});
   const double floor_top = r.floor_y + 0.5;
   const double bottom = r.r.surface0 - r.r.depth;  // lowest point of the ball at rest
   EXPECT_LT(bottom - floor_top, 2.0) << "the ball rests on the floor, at most two layers between";

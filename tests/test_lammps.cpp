@@ -524,20 +524,25 @@ TEST(LammpsTrajectory, FrictionlessImpactAgreesToRoundoff) {
 // spring as a 3-vector and projects it onto the new tangent plane each step,
 // shrinking it by cos(dθ) as the contact turns by dθ, where crater carries
 // its scalar ξ rigidly along t = ẑ × n; the springs part by ξ dθ²/2 per
-// step (dθ ~ 1e-4 here). Measured over the 2,000 steps: 6e-9 in s, 4.5e-8
-// in ṡ, growing about linearly with the time in contact, and 3.8e-5 of the
-// peak in K_g, which the many sliding grain contacts carry (the ball's
-// friction differs from the grains', so the deck runs two gran/hooke/history
-// instances under pair_style hybrid). The bounds, 1e-6, 1e-5 (3e-6 of v0)
-// and 1e-3, leave one to two orders of magnitude; past ~2,500 steps chaos
-// takes over, as for two crater runs one ulp apart.
+// step (dθ ~ 1e-4 here). How much that shows depends on the bed, which is
+// prepared afresh by the code under test (any change of rounding prepares
+// another one): on one bed, 6e-9 in s, 4.5e-8 in ṡ and 3.8e-5 of the peak
+// in K_g over the 2,000 steps; on the bed of the two-pass forces, where the
+// ball comes to sit on a single grain and slides on it, 1.05e-5 in s,
+// 5.3e-4 in ṡ and 2.2e-4 of K_g (crater's two-pass and scalar kernels agree
+// on that drop to 1e-13 in y and 4e-12 in v_y: the difference is the
+// engines' spring models, not the forces). The bounds, 1e-4, 3e-3 (1e-3 of
+// v0) and 1e-3, leave an order of magnitude over the worse bed. Past
+// ~2,500 steps chaos takes over, as for two crater runs one ulp apart. (The
+// ball's friction differs from the grains', so the deck runs two
+// gran/hooke/history instances under pair_style hybrid.)
 TEST(LammpsTrajectory, ImpactWithFrictionAgrees) {
   if (!have_lmp()) GTEST_SKIP() << "lmp (LAMMPS) is not on PATH; setup.sh installs it";
   const TrackAgreement a = compare_tracks(drop_world(4.0, 3.0, 0.5, true), 2000, 3.0, "track_friction");
   EXPECT_EQ(a.rows, 21u);
   EXPECT_GT(a.speed_lost, 0.5) << "the comparison must cover the collision";
-  EXPECT_LT(a.worst_s, 1e-6);
-  EXPECT_LT(a.worst_s_dot, 1e-5);
+  EXPECT_LT(a.worst_s, 1e-4);
+  EXPECT_LT(a.worst_s_dot, 3e-3);
   EXPECT_LT(a.worst_kg, 1e-3);
   std::printf("frictional track: |ds| %.3g, |ds_dot| %.3g, |dK_g|/max K_g %.3g over 2000 steps\n", a.worst_s,
               a.worst_s_dot, a.worst_kg);

@@ -40,6 +40,11 @@ WorldConfig scene_config(int threads, bool ledger, bool freeze) {
   cfg.effects.energy_ledger = ledger;
   cfg.sort_every_builds = 3;
   cfg.threads = threads;
+  // The ball's law differs from the grains' (as in every impact: its own μ),
+  // so a pair evaluated under the wrong law shows.
+  cfg.material.grain.mu = 0.3;
+  cfg.material.projectile = cfg.material.grain;
+  cfg.material.projectile.mu = 0.5;
   return cfg;
 }
 
@@ -241,3 +246,4 @@ TEST(Neighbours, CarryingSpringsByIndexEqualsCarryingThemById) {
   for (double xi : by_index.grains().history) carried += xi != 0.0;
   EXPECT_GT(carried, 50u) << "springs were carried";
 }
+

@@ -446,6 +446,11 @@ void print_section_keys(std::string& out, const Recipe& recipe, const std::strin
   std::size_t width = 0;
   for (const KeySpec& k : schema()) {
     if (k.section() != section || !k.used_by(recipe.kind)) continue;
+    // The thread count changes no result (any count gives the same bits), so
+    // it is no part of what a run ran: a sweep resumed with another -j (its
+    // runs get another share of the cores) reuses its runs. summary.json
+    // says how many threads a run had.
+    if (k.path == "threads") continue;
     lines.emplace_back(k.name() + " = " + format_value(k.get(recipe)), k.unit);
     if (lines.back().first.size() <= kLongLine) width = std::max(width, lines.back().first.size());
   }
