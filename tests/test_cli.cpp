@@ -233,6 +233,30 @@ TEST(Cli, ImpactRunWritesTrackEnergyChartAndAskedForFrames) {
   EXPECT_TRUE(fs::exists(plain / "energy_partition.png"));
 }
 
+// Any thread count gives the same run: --threads 1 and --threads 3 (more
+// than this machine's cores) write the same track, energy and final bed,
+// byte for byte, and each summary says how many threads it had.
+TEST(Cli, ThreadCountChangesNoResult) {
+  const fs::path one = scratch("threads1"), three = scratch("threads3"), cache = scratch("cache_threads");
+  const std::string env = "CRATER_CACHE=" + cache.string();
+  const std::string args = " --set frames.every=0 --set frames.snapshot_early=-1 --set frames.snapshot_late=-1"
+                           " --set run.max_time=1";
+  const Result a = run_crater("run recipes/default.toml --threads 1 --out " + one.string() + args, env);
+  ASSERT_EQ(a.code, 0) << a.output;
+  const Result b = run_crater("run recipes/default.toml --threads 3 --out " + three.string() + args, env);
+  ASSERT_EQ(b.code, 0) << b.output;
+  const auto text = [](const fs::path& f) {
+    std::stringstream ss;
+    ss << std::ifstream(f, std::ios::binary).rdbuf();
+    return ss.str();
+  };
+  for (const char* f : {"track.csv", "energy.csv", "final.bed", "recipe.resolved.toml"})
+    EXPECT_TRUE(text(one / f) == text(three / f)) << f << " differs between 1 and 3 threads";
+  EXPECT_TRUE(contains(text(one / "summary.json"), "\"threads\": 1")) << text(one / "summary.json");
+  EXPECT_TRUE(contains(text(three / "summary.json"), "\"threads\": 3"));
+  EXPECT_TRUE(contains(text(three / "summary.json"), "\"vector_unit\": "));
+}
+
 TEST(Cli, PonceletRecipeWritesCurvesAndCharts) {
   const fs::path out = scratch("fig3");
   const Result r = run_crater("run recipes/fig3_poncelet.toml --out " + out.string() + " --set model.points=8");
