@@ -238,7 +238,8 @@ TEST(Cli, ImpactRunWritesTrackEnergyChartAndAskedForFrames) {
 // byte for byte, and each summary says how many threads it had.
 TEST(Cli, ThreadCountChangesNoResult) {
   const fs::path one = scratch("threads1"), three = scratch("threads3"), cache = scratch("cache_threads");
-  const std::string env = "CRATER_CACHE=" + cache.string();
+  // Every loop shared out even on this 1,000-grain bed (64 items a thread at least).
+  const std::string env = "CRATER_CACHE=" + cache.string() + " CRATER_ITEMS_PER_THREAD=64";
   const std::string args = " --set frames.every=0 --set frames.snapshot_early=-1 --set frames.snapshot_late=-1"
                            " --set run.max_time=1";
   const Result a = run_crater("run recipes/default.toml --threads 1 --out " + one.string() + args, env);

@@ -18,12 +18,20 @@
 
 #include "sim/core/contact_forces.hpp"
 #include "sim/core/pair_sweep.hpp"
+#include "sim/core/thread_pool.hpp"
 #include "sim/core/world.hpp"
 #include "tests/scenes.hpp"
 
 using namespace crater::sim;
 
 namespace {
+
+// Share out even these small scenes (1,500 grains, a few thousand pairs):
+// 64 items per thread at least, instead of 2,048, so every loop is cut.
+const bool kSmallShares = [] {
+  set_items_per_thread(64);
+  return true;
+}();
 
 template <class T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {

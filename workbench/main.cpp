@@ -2,8 +2,10 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <string>
@@ -12,6 +14,7 @@
 
 #include "sim/io/atomic_file.hpp"
 #include "sim/core/health_check.hpp"
+#include "sim/core/thread_pool.hpp"
 #include "sim/core/threads.hpp"
 #include "sim/io/bed_file.hpp"
 #include "sim/io/lammps_data.hpp"
@@ -136,6 +139,10 @@ int run(const std::string& path, const RunOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The smallest share of a loop worth a thread (sim/core/thread_pool.hpp):
+  // CRATER_ITEMS_PER_THREAD lowers it to share out small scenes too (tests).
+  if (const char* items = std::getenv("CRATER_ITEMS_PER_THREAD"))
+    sim::set_items_per_thread(static_cast<std::size_t>(std::max(1L, std::strtol(items, nullptr, 10))));
   CLI::App app{"crater: 2D DEM of low-speed impact cratering in granular media"};
   app.set_version_flag("--version", std::string("crater ") + CRATER_VERSION);
   app.require_subcommand(1);

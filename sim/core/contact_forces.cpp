@@ -101,7 +101,7 @@ void ContactForces::compute(int kernel_bits, NeighbourList& lists, const Particl
   const double* radius = particles.radius.data();
   const std::uint32_t* start = incidence_start_.data();
   const std::uint32_t* inc = incidence_.data();
-  parallel_for(threads, blocks, [&](std::size_t b_begin, std::size_t b_end, int) {
+  parallel_for(threads, blocks, std::max<std::size_t>(1, items_per_thread() / kPairBlock), [&](std::size_t b_begin, std::size_t b_end, int) {
     for (std::size_t ub = b_begin; ub < b_end; ++ub) {
       const bool large = ub >= blocks_g;
       const std::size_t first = (large ? ub - blocks_g : ub) * kPairBlock;
@@ -121,7 +121,7 @@ void ContactForces::compute(int kernel_bits, NeighbourList& lists, const Particl
   });
   // Pass 2: each particle's slots in a fixed order (the force on the
   // partner j is the opposite of the slot's; both torques are −r F_t).
-  parallel_for(threads, n, [&](std::size_t p_begin, std::size_t p_end, int) {
+  parallel_for(threads, n, items_per_thread(), [&](std::size_t p_begin, std::size_t p_end, int) {
     for (std::size_t p = p_begin; p < p_end; ++p) {
       double sx = 0.0, sy = 0.0, st = 0.0;
       for (std::uint32_t k = own[p]; k < own[p + 1]; ++k) {

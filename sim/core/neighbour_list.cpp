@@ -207,9 +207,10 @@ void NeighbourList::build_grain_rows(const Particles& p, const Box& box, const s
   struct Chunk {
     std::vector<std::uint32_t> partner, row_end, dormant, dormant_row, dormant_end;
   };
-  const int chunks = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads_), std::max<std::size_t>(n, 1)));
+  const int chunks = static_cast<int>(
+      std::clamp<std::size_t>(n / items_per_thread(), 1, static_cast<std::size_t>(std::max(threads_, 1))));
   std::vector<Chunk> part(static_cast<std::size_t>(chunks));
-  parallel_for(chunks, static_cast<std::size_t>(chunks), [&](std::size_t, std::size_t, int t) {
+  parallel_for(chunks, static_cast<std::size_t>(chunks), 1, [&](std::size_t, std::size_t, int t) {
     Chunk& c = part[static_cast<std::size_t>(t)];
     const std::size_t begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(chunks);
     const std::size_t end = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(chunks);
@@ -325,7 +326,7 @@ std::vector<SpringMemory> NeighbourList::remember_springs(const Particles& p) co
 void NeighbourList::restore_springs(const Particles& p, PairList& list,
                                     const std::vector<SpringMemory>& memory) const {
   if (memory.empty()) return;
-  parallel_for(threads_, list.rows(), [&](std::size_t begin, std::size_t end, int) {
+  parallel_for(threads_, list.rows(), items_per_thread(), [&](std::size_t begin, std::size_t end, int) {
   for (std::size_t r = begin; r < end; ++r) {
     const std::uint32_t i = list.row_particle[r];
     for (std::uint32_t k = list.row_start[r]; k < list.row_start[r + 1]; ++k) {
@@ -408,7 +409,7 @@ void NeighbourList::carry_springs(const PairList& old_grains, const PairList& ol
       list.history[k] = xi != 0.0 ? xi : spring_in_row(old_dormant, b, b_end, j);
     }
   };
-  parallel_for(threads_, grains_.rows(), [&](std::size_t begin, std::size_t end, int) {
+  parallel_for(threads_, grains_.rows(), items_per_thread(), [&](std::size_t begin, std::size_t end, int) {
     for (std::size_t r = begin; r < end; ++r) carry(grains_, r);
   });
   for (std::size_t r = 0; r < dormant_.rows(); ++r) carry(dormant_, r);

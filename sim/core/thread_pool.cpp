@@ -99,3 +99,11 @@ Pool& pool() {
 void run_on_pool(int tasks, void (*task)(void*, int), void* context) { pool().run(tasks, task, context); }
 
 }  // namespace crater::sim::detail
+
+namespace crater::sim {
+namespace {
+std::atomic<std::size_t> g_items_per_thread{2048};
+}
+std::size_t items_per_thread() { return g_items_per_thread.load(std::memory_order_relaxed); }
+void set_items_per_thread(std::size_t items) { g_items_per_thread.store(items > 0 ? items : 1); }
+}  // namespace crater::sim

@@ -11,6 +11,7 @@
 // (each item writes only its own outputs), so any thread count gives the
 // same bits. A loop started while the pool is busy (from another thread)
 // runs on its caller alone: the same result, only slower.
+#include <algorithm>
 #include <cstddef>
 #include <utility>
 
@@ -21,11 +22,20 @@ namespace detail {
 void run_on_pool(int tasks, void (*task)(void*, int), void* context);
 }  // namespace detail
 
-// body(begin, end, t) for the t-th of `threads` contiguous ranges of [0, n).
+// Below this many particles (or rows) per thread a loop is not shared out:
+// waking a thread costs more than the work (a 1,000-grain bed ran its CLI
+// tests 2-3x slower on 2 threads than on one). 2,048 by default; tests
+// lower it to share out small scenes (the results do not depend on it).
+std::size_t items_per_thread();
+void set_items_per_thread(std::size_t items);
+
+// body(begin, end, t) for the t-th of at most `threads` contiguous ranges of
+// [0, n), each at least `min_items` long (but one range at least).
 template <class Body>
-void parallel_for(int threads, std::size_t n, Body&& body) {
-  const int t_max = threads < 1 ? 1 : threads;
-  const int tasks = static_cast<int>(n < static_cast<std::size_t>(t_max) ? (n > 0 ? n : 1) : static_cast<std::size_t>(t_max));
+void parallel_for(int threads, std::size_t n, std::size_t min_items, Body&& body) {
+  const std::size_t by_size = min_items > 0 ? n / min_items : n;
+  const std::size_t t_max = static_cast<std::size_t>(threads < 1 ? 1 : threads);
+  const int tasks = static_cast<int>(std::max<std::size_t>(1, std::min(t_max, by_size)));
   if (tasks == 1) {
     body(std::size_t{0}, n, 0);
     return;

@@ -331,7 +331,7 @@ void World::store_forces_over(const std::uint32_t* index, std::size_t count, dou
   const double* __restrict im = p_.inv_mass.data();
   const double* __restrict ii = p_.inv_inertia.data();
   const KernelForce* __restrict f = force_.data();
-  parallel_for(threads_, count, [&](std::size_t begin, std::size_t end, int) {
+  parallel_for(threads_, count, items_per_thread(), [&](std::size_t begin, std::size_t end, int) {
   for (std::size_t k = begin; k < end; ++k) {
     const std::size_t i = Indexed ? index[k] : k;
     fx[i] = f[i].fx;
@@ -390,7 +390,7 @@ double World::kick_drift_over(const std::uint32_t* index, std::size_t count) {
   const bool periodic = box.periodic_x;
   // Each range's largest squared displacement; their maximum is the same whatever the cut.
   std::vector<double> worst_of(static_cast<std::size_t>(std::max(threads_, 1)), 0.0);
-  parallel_for(threads_, count, [&](std::size_t begin, std::size_t end, int t) {
+  parallel_for(threads_, count, items_per_thread(), [&](std::size_t begin, std::size_t end, int t) {
   double worst = 0.0;
   for (std::size_t k = begin; k < end; ++k) {
     const std::size_t i = Indexed ? index[k] : k;
