@@ -10,6 +10,15 @@ function(crater_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+# A suite that runs the `crater` executable as a user would
+# (tests/cli_helpers.hpp): built after it, told where it and the sources are.
+function(crater_cli_test name)
+  crater_test(${name})
+  add_dependencies(${name} crater)
+  target_compile_definitions(${name} PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             CRATER_EXE="$<TARGET_FILE:crater>")
+endfunction()
+
 crater_test(test_collision)
 crater_test(test_rolling)
 crater_test(test_contact_physics)
@@ -28,15 +37,9 @@ crater_test(test_bed_file)
 crater_test(test_recipe)
 target_link_libraries(test_recipe PRIVATE crater_recipe)
 target_compile_definitions(test_recipe PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-crater_test(test_lammps)
-add_dependencies(test_lammps crater)
-target_compile_definitions(test_lammps PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                               CRATER_EXE="$<TARGET_FILE:crater>")
+crater_cli_test(test_lammps)
 crater_test(test_bed_preparation)
-crater_test(test_cli)
-add_dependencies(test_cli crater)
-target_compile_definitions(test_cli PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                            CRATER_EXE="$<TARGET_FILE:crater>")
+crater_cli_test(test_cli)
 crater_test(test_impact)
 crater_test(test_hard_cases)
 crater_test(test_render)
@@ -51,30 +54,15 @@ target_link_libraries(test_sweep_recipe PRIVATE crater_cli)
 target_compile_definitions(test_sweep_recipe PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 crater_test(test_sweep_charts)
 target_link_libraries(test_sweep_charts PRIVATE crater_cli)
-crater_test(test_sweep_cli)
-add_dependencies(test_sweep_cli crater)
-target_compile_definitions(test_sweep_cli PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                  CRATER_EXE="$<TARGET_FILE:crater>")
-crater_test(test_effects)
+crater_cli_test(test_sweep_cli)
+crater_cli_test(test_effects)
 target_link_libraries(test_effects PRIVATE crater_cli)
-add_dependencies(test_effects crater)
-target_compile_definitions(test_effects PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                CRATER_EXE="$<TARGET_FILE:crater>")
-crater_test(test_accuracy)
+crater_cli_test(test_accuracy)
 target_link_libraries(test_accuracy PRIVATE crater_cli)
-add_dependencies(test_accuracy crater)
-target_compile_definitions(test_accuracy PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                 CRATER_EXE="$<TARGET_FILE:crater>"
-                                                 CRATER_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_output")
+target_compile_definitions(test_accuracy PRIVATE CRATER_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_output")
 
-crater_test(test_workbench)
-add_dependencies(test_workbench crater)
+crater_cli_test(test_workbench)
 target_link_libraries(test_workbench PRIVATE crater_render)
-target_compile_definitions(test_workbench PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                  CRATER_EXE="$<TARGET_FILE:crater>")
 
-crater_test(test_box2d)
+crater_cli_test(test_box2d)
 target_link_libraries(test_box2d PRIVATE crater_box2d)
-add_dependencies(test_box2d crater)
-target_compile_definitions(test_box2d PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                              CRATER_EXE="$<TARGET_FILE:crater>")

@@ -60,11 +60,7 @@ struct RunOptions {
   int threads = -1;       // --threads (0: every core); -1: the recipe's threads
 };
 
-// --threads wins over the recipe's threads; the sim reads the count where it runs.
-void apply_threads(recipe::Recipe& r, int threads) {
-  if (threads >= 0) r.threads = threads;
-  r.run.threads = r.preparation.threads = r.threads;
-}
+
 
 int run_sweep(const recipe::Recipe& r, const std::string& path, const RunOptions& o) {
   cli::SweepOptions so;
@@ -93,7 +89,7 @@ int run(const std::string& path, const RunOptions& o) {
     throw recipe::RecipeError({path + ": --point: the recipe has no [sweep]"});
   if (!o.shard.empty()) throw recipe::RecipeError({path + ": --shard: the recipe has no [sweep]"});
   if (o.point >= 0) r = cli::load_sweep_point(r, o.sets, static_cast<std::size_t>(o.point));
-  apply_threads(r, o.threads);
+  if (o.threads >= 0) recipe::set_threads(r, o.threads);  // --threads wins over the recipe's
   const fs::path run_dir = o.out.empty() ? fs::path("out") / fmt::format("{}-{}", r.name, timestamp())
                                          : fs::path(o.out);
   cli::install_interrupt_handler();

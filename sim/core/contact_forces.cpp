@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "sim/core/pair_sweep.hpp"
 #include "sim/core/thread_pool.hpp"
@@ -34,9 +36,11 @@ void ContactForces::index(const NeighbourList& lists, const Particles& p) {
     slot_class_[pg + k] = static_cast<std::uint8_t>(contact_class(kind[i], kind[j]));
     m_eff_[pg + k] = 1.0 / (inv_mass[i] + inv_mass[j]);
   }
-  // Grain rows are every particle's, in order: its own slots are one range.
-  own_start_.assign(g.row_start.begin(), g.row_start.end());
-  own_start_.resize(n + 1, own_start_.empty() ? 0 : own_start_.back());
+  // Grain rows are every particle's, in order (NeighbourList::build), so a
+  // particle's own slots are its row: pass 2 reads them from row_start.
+  if (g.rows() != n)
+    throw std::logic_error("ContactForces: the grain list has " + std::to_string(g.rows()) + " rows for " +
+                           std::to_string(n) + " particles (lists not rebuilt after a change of particles)");
   // The rest, in ascending slot order (the order pass 2 sums them in): the
   // grain slots each particle is the partner of, then the projectile rows'.
   incidence_start_.assign(n + 1, 0);
@@ -97,7 +101,7 @@ void ContactForces::compute(int kernel_bits, NeighbourList& lists, const Particl
   const std::size_t blocks = blocks_g + (pl + kPairBlock - 1) / kPairBlock;
   if (ledger) block_sums_.assign(blocks, BlockSums{});
   const double* slot = slot_force_.data();
-  const std::uint32_t* own = own_start_.data();
+  const std::uint32_t* own = g.row_start.data();
   const double* radius = particles.radius.data();
   const std::uint32_t* start = incidence_start_.data();
   const std::uint32_t* inc = incidence_.data();
@@ -137,18 +141,8 @@ void ContactForces::compute(int kernel_bits, NeighbourList& lists, const Particl
         sy += sign * f[1];
         st += f[2];
       }
-      const double torque = -radius[p] * st;
-      out[p] = KernelForce{sx, sy, torque, 0.0};
-      if (closing) {  // as World::store_forces_over, operation for operation
-        const ClosingKick& c = *closing;
-        const double im = c.inv_mass[p];
-        c.fx[p] = sx;
-        c.fy[p] = sy + (im > 0.0 ? -c.mass[p] * c.gravity : 0.0);
-        c.torque[p] = torque;
-        c.vx[p] += c.kick * c.fx[p] * im;
-        c.vy[p] += c.kick * c.fy[p] * im;
-        c.omega[p] += c.kick * c.torque[p] * c.inv_inertia[p];
-      }
+      out[p] = KernelForce{sx, sy, -radius[p] * st, 0.0};
+      if (closing) closing->apply(p, out[p]);
     }
   });
   if (ledger)
@@ -162,7 +156,7 @@ void ContactForces::compute(int kernel_bits, NeighbourList& lists, const Particl
 
 std::size_t ContactForces::bytes() const {
   const auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return b(owner_grains_) + b(owner_large_) + b(slot_class_) + b(own_start_) + b(incidence_start_) + b(incidence_) + b(m_eff_) +
+  return b(owner_grains_) + b(owner_large_) + b(slot_class_) + b(incidence_start_) + b(incidence_) + b(m_eff_) +
          b(slot_force_) + b(normal_work_) + b(tangential_work_) + b(elastic_) + b(block_sums_);
 }
 

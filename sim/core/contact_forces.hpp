@@ -26,8 +26,8 @@
 namespace crater::sim {
 
 // The closing half kick of velocity Verlet, done in pass 2 while each
-// particle's force is at hand (World::store_forces does the same when it
-// cannot be: frozen grains): F = contact + gravity on mobile particles, then
+// particle's force is at hand (World does it over the moving grains alone
+// when some are frozen): F = contact + gravity on mobile particles, then
 // v += kick F/m, ω += kick τ/I.
 struct ClosingKick {
   double* fx;
@@ -40,6 +40,17 @@ struct ClosingKick {
   const double* inv_mass;
   const double* inv_inertia;
   double gravity, kick;
+
+  // Particle p, whose contact force and torque are f.
+  void apply(std::size_t p, const KernelForce& f) const {
+    const double im = inv_mass[p];
+    fx[p] = f.fx;
+    fy[p] = f.fy + (im > 0.0 ? -mass[p] * gravity : 0.0);
+    torque[p] = f.torque;
+    vx[p] += kick * fx[p] * im;
+    vy[p] += kick * fy[p] * im;
+    omega[p] += kick * torque[p] * inv_inertia[p];
+  }
 };
 
 class ContactForces {
@@ -64,7 +75,6 @@ class ContactForces {
   std::size_t particles_ = 0;
   std::vector<std::uint32_t> owner_grains_, owner_large_;  // row particle of each slot
   std::vector<std::uint8_t> slot_class_;                     // ContactClass of each slot (grains, then large)
-  std::vector<std::uint32_t> own_start_;                      // particle p's own grain-list slots: [own[p], own[p+1])
   std::vector<std::uint32_t> incidence_start_;                // its other entries: [start[p], start[p+1])
   std::vector<std::uint32_t> incidence_;                      // slot << 1 | (p is the partner j)
   std::vector<double> m_eff_;                                 // of each slot (masses change only with the lists)

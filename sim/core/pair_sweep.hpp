@@ -14,7 +14,6 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "sim/core/contact_kernel.hpp"
 #include "sim/core/effects.hpp"
 
 namespace crater::sim {

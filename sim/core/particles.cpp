@@ -61,4 +61,10 @@ void Particles::reserve(std::size_t n) {
   id.reserve(n);
 }
 
+std::size_t Particles::bytes() const {
+  const auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  return b(x) + b(y) + b(vx) + b(vy) + b(theta) + b(omega) + b(fx) + b(fy) + b(torque) + b(radius) + b(mass) +
+         b(inv_mass) + b(inertia) + b(inv_inertia) + b(kind) + b(x_initial) + b(id);
+}
+
 }  // namespace crater::sim

@@ -49,6 +49,8 @@ struct Particles {
   void select(const std::vector<std::uint32_t>& order);
 
   void reserve(std::size_t n);
+  // Bytes its arrays hold (their capacity).
+  std::size_t bytes() const;
 };
 
 }  // namespace crater::sim

@@ -82,10 +82,7 @@ void World::set_threads(int threads) {
 
 std::size_t World::bytes() const {
   const auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  const Particles& p = p_;
-  std::size_t total = b(p.x) + b(p.y) + b(p.vx) + b(p.vy) + b(p.theta) + b(p.omega) + b(p.fx) + b(p.fy) +
-                      b(p.torque) + b(p.radius) + b(p.mass) + b(p.inv_mass) + b(p.inertia) + b(p.inv_inertia) +
-                      b(p.kind) + b(p.x_initial) + b(p.id);
+  std::size_t total = p_.bytes();
   for (const PairList* list : {&neighbours_.grains(), &neighbours_.large(), &neighbours_.dormant()})
     total += b(list->row_particle) + b(list->row_start) + b(list->partner) + b(list->history);
   total += b(neighbours_.x_at_build()) + b(neighbours_.y_at_build());
@@ -267,16 +264,21 @@ void World::pack_bodies() {
 }
 
 void World::compute_and_store_forces(bool count_work, double kick) {
-  if (region_.any()) {  // frozen grains are out of the kick: the indexed loop
-    compute_contact_forces(count_work, nullptr);
-    store_forces(kick);
-    return;
-  }
   const ClosingKick closing{p_.fx.data(),   p_.fy.data(),       p_.torque.data(),
                             p_.vx.data(),   p_.vy.data(),       p_.omega.data(),
                             p_.mass.data(), p_.inv_mass.data(), p_.inv_inertia.data(),
                             config_.effects.gravity ? config_.gravity : 0.0, kick};
-  compute_contact_forces(count_work, &closing);
+  if (region_.any()) {
+    // Frozen grains are out of the kick (their force is taken when they
+    // thaw): the kick goes over the moving grains after the forces.
+    compute_contact_forces(count_work, nullptr);
+    const std::vector<std::uint32_t>& moving = region_.moving;
+    parallel_for(threads_, moving.size(), items_per_thread(), [&](std::size_t begin, std::size_t end, int) {
+      for (std::size_t k = begin; k < end; ++k) closing.apply(moving[k], force_[moving[k]]);
+    });
+  } else {
+    compute_contact_forces(count_work, &closing);
+  }
   if (config_.viscous_damping > 0.0 && kick > 0.0) apply_viscous_damping();
 }
 
@@ -305,43 +307,6 @@ void World::compute_contact_forces(bool count_work, const ClosingKick* closing) 
       previous[1] = f.fy;
     }
   }
-}
-
-void World::store_forces(double kick) {
-  // Frozen grains are out of the loop: their force is taken when they thaw.
-  if (region_.any())
-    store_forces_over<true>(region_.moving.data(), region_.moving.size(), kick);
-  else
-    store_forces_over<false>(nullptr, p_.size(), kick);
-  if (config_.viscous_damping > 0.0 && kick > 0.0) apply_viscous_damping();
-}
-
-template <bool Indexed>
-void World::store_forces_over(const std::uint32_t* index, std::size_t count, double kick) {
-  // Total force = contacts + gravity (immobile particles feel only contacts),
-  // then the closing half kick of velocity Verlet (kick = dt/2, or 0).
-  const double g = config_.effects.gravity ? config_.gravity : 0.0;
-  double* __restrict fx = p_.fx.data();
-  double* __restrict fy = p_.fy.data();
-  double* __restrict tq = p_.torque.data();
-  double* __restrict vx = p_.vx.data();
-  double* __restrict vy = p_.vy.data();
-  double* __restrict w = p_.omega.data();
-  const double* __restrict m = p_.mass.data();
-  const double* __restrict im = p_.inv_mass.data();
-  const double* __restrict ii = p_.inv_inertia.data();
-  const KernelForce* __restrict f = force_.data();
-  parallel_for(threads_, count, items_per_thread(), [&](std::size_t begin, std::size_t end, int) {
-  for (std::size_t k = begin; k < end; ++k) {
-    const std::size_t i = Indexed ? index[k] : k;
-    fx[i] = f[i].fx;
-    fy[i] = f[i].fy + (im[i] > 0.0 ? -m[i] * g : 0.0);
-    tq[i] = f[i].torque;
-    vx[i] += kick * fx[i] * im[i];
-    vy[i] += kick * fy[i] * im[i];
-    w[i] += kick * tq[i] * ii[i];
-  }
-  });
 }
 
 void World::apply_viscous_damping() {
@@ -389,7 +354,7 @@ double World::kick_drift_over(const std::uint32_t* index, std::size_t count) {
   const double lo = box.x_min, hi = box.x_min + box.width, width = box.width;
   const bool periodic = box.periodic_x;
   // Each range's largest squared displacement; their maximum is the same whatever the cut.
-  std::vector<double> worst_of(static_cast<std::size_t>(std::max(threads_, 1)), 0.0);
+  worst_of_.assign(static_cast<std::size_t>(std::max(threads_, 1)), 0.0);
   parallel_for(threads_, count, items_per_thread(), [&](std::size_t begin, std::size_t end, int t) {
   double worst = 0.0;
   for (std::size_t k = begin; k < end; ++k) {
@@ -414,9 +379,9 @@ double World::kick_drift_over(const std::uint32_t* index, std::size_t count) {
     const double ddy = yn - yr[i];
     worst = std::max(worst, ddx * ddx + ddy * ddy);
   }
-  worst_of[static_cast<std::size_t>(t)] = worst;
+  worst_of_[static_cast<std::size_t>(t)] = worst;
   });
-  return *std::max_element(worst_of.begin(), worst_of.end());
+  return *std::max_element(worst_of_.begin(), worst_of_.end());
 }
 
 void World::step() {

@@ -156,10 +156,7 @@ class World {
   // (kick = dt/2, or 0): fused into the forces' second pass unless grains are frozen.
   void compute_and_store_forces(bool count_work, double kick);
   void compute_contact_forces(bool count_work, const ClosingKick* closing);
-  void store_forces(double kick);
-  template <bool Indexed>
-  void store_forces_over(const std::uint32_t* index, std::size_t count, double kick);
-  double kick_drift();
+  double kick_drift();  // returns the largest squared displacement since the last build
   template <bool Indexed>
   double kick_drift_over(const std::uint32_t* index, std::size_t count);
   // The active region (world_active_region.cpp).
@@ -170,7 +167,7 @@ class World {
   bool thaw_where_disturbed();
   bool freeze_quiet_grains();
   void thaw_all();
-  void apply_viscous_damping();  // returns the largest squared displacement since the last build
+  void apply_viscous_damping();
   void refresh_id_index();
 
   WorldConfig config_;
@@ -181,6 +178,7 @@ class World {
   Kernel kernel_ = nullptr;  // the scalar kernel: the dormant pairs (once per build)
   ContactForces contact_;    // the per-step pairs, threaded and vectorised
   int threads_ = 1;
+  std::vector<double> worst_of_;  // kick_drift: each thread's largest displacement (kept: no allocation per step)
   std::vector<std::uint32_t> index_of_id_;
   std::vector<std::uint32_t> driven_;  // wall grains: their work enters the ledger
   std::vector<KernelBody> body_;    // packed copy for the scalar kernel (the dormant pairs)

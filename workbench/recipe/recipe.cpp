@@ -445,12 +445,9 @@ void print_section_keys(std::string& out, const Recipe& recipe, const std::strin
   std::vector<std::pair<std::string, std::string>> lines;  // assignment, unit
   std::size_t width = 0;
   for (const KeySpec& k : schema()) {
-    if (k.section() != section || !k.used_by(recipe.kind)) continue;
-    // The thread count changes no result (any count gives the same bits), so
-    // it is no part of what a run ran: a sweep resumed with another -j (its
-    // runs get another share of the cores) reuses its runs. summary.json
-    // says how many threads a run had.
-    if (k.path == "threads") continue;
+    // A key that changes no result (the thread count) is no part of what a
+    // run ran (KeySpec::changes_results); summary.json says what a run had.
+    if (k.section() != section || !k.used_by(recipe.kind) || !k.changes_results) continue;
     lines.emplace_back(k.name() + " = " + format_value(k.get(recipe)), k.unit);
     if (lines.back().first.size() <= kLongLine) width = std::max(width, lines.back().first.size());
   }
@@ -461,6 +458,11 @@ void print_section_keys(std::string& out, const Recipe& recipe, const std::strin
 
 RecipeError::RecipeError(std::vector<std::string> messages)
     : std::runtime_error(join_lines(messages)), messages_(std::move(messages)) {}
+
+void set_threads(Recipe& recipe, int threads) {
+  recipe.threads = threads;
+  recipe.run.threads = recipe.preparation.threads = threads;
+}
 
 Recipe load_recipe(const std::string& path, const std::vector<std::string>& overrides, const Recipe* known) {
   const toml::table doc = read_document(path);
@@ -485,8 +487,7 @@ Recipe load_recipe(const std::string& path, const std::vector<std::string>& over
   // [health] is one table for every kind; the sim reads it where it runs.
   recipe.run.health = recipe.health;
   recipe.preparation.health = recipe.health;
-  recipe.run.threads = recipe.threads;
-  recipe.preparation.threads = recipe.threads;
+  set_threads(recipe, recipe.threads);
   check_damping_without_effect(collected, recipe, diag);
   check_structure(collected, recipe, diag);
   check_bed_source(collected, recipe, diag);

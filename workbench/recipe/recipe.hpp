@@ -206,6 +206,10 @@ class RecipeError : public std::runtime_error {
 // `known`: an impact recipe loaded before (a sweep's, when loading one of its
 // points); if this recipe strikes the same bed (the same bed_recipe and
 // bed_set), it shares that recipe's loaded bed instead of reading it again.
+// Sets the recipe's thread count (threads) and copies it where the sim
+// reads it (run, preparation): the loader, and crater run --threads.
+void set_threads(Recipe& recipe, int threads);
+
 Recipe load_recipe(const std::string& path, const std::vector<std::string>& overrides = {},
                    const Recipe* known = nullptr);
 

@@ -115,6 +115,10 @@ class KeyBuilder {
     spec_.kinds = std::move(kinds);
     return *this;
   }
+  KeyBuilder& changes_no_result() {
+    spec_.changes_results = false;
+    return *this;
+  }
 
   operator KeySpec() const {  // NOLINT(google-explicit-constructor): reads as a table
     KeySpec spec = spec_;
@@ -182,7 +186,8 @@ std::vector<KeySpec> top_level_keys() {
                             "threads a run (or a bed's preparation) steps on; 0: every core, and each run of a sweep "
                             "with -j J gets cores / J; any count gives the same results bit for bit; crater run "
                             "--threads overrides it")
-          .range({Bound{0.0, true}, Bound{4096.0, true}}),
+          .range({Bound{0.0, true}, Bound{4096.0, true}})
+          .changes_no_result(),
   };
 }
 

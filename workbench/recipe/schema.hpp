@@ -48,6 +48,11 @@ struct KeySpec {
   std::vector<std::string> words;
   // The recipe kinds that use the key; empty: every kind that uses its section.
   std::vector<RecipeKind> kinds;
+  // false for a key that says how a run runs, not what it computes (the
+  // thread count: any gives the same bits). It is left out of
+  // recipe.resolved.toml, so it is no part of what a run ran: a sweep
+  // resumed with another -j reuses its runs.
+  bool changes_results = true;
   // Read and write the Recipe field the key stands for. `set` expects a value
   // that has passed check_value.
   Value (*get)(const Recipe&) = nullptr;
