@@ -12,18 +12,25 @@ namespace crater::render {
 
 namespace {
 
+// Throws `failure` + GL's log if `object` (a shader or a program, with its
+// query, log and delete calls) did not reach `status`, deleting it first.
+template <class Query, class Log, class Delete>
+void require(GLuint object, GLenum status, Query query, Log log_of, Delete remove, const std::string& failure) {
+  GLint ok = GL_FALSE;
+  query(object, status, &ok);
+  if (ok == GL_TRUE) return;
+  char log[2048] = {};
+  log_of(object, sizeof log, nullptr, log);
+  remove(object);
+  throw RenderError(failure + log);
+}
+
 GLuint compile(GLenum type, const char* source, const std::string& what) {
   const GLuint shader = glCreateShader(type);
   glShaderSource(shader, 1, &source, nullptr);
   glCompileShader(shader);
-  GLint ok = GL_FALSE;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    char log[2048] = {};
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    glDeleteShader(shader);
-    throw RenderError(what + ": cannot compile its " + (type == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader: " + log);
-  }
+  require(shader, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, glDeleteShader,
+          what + ": cannot compile its " + (type == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader: ");
   return shader;
 }
 
@@ -44,16 +51,8 @@ unsigned link_program(const char* vertex, const char* fragment, const std::strin
   glLinkProgram(program);
   glDeleteShader(vs);
   glDeleteShader(fs);
-  GLint ok = GL_FALSE;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    char log[2048] = {};
-    glGetProgramInfoLog(program, sizeof log, nullptr, log);
-    glDeleteProgram(program);
-    throw RenderError(what + ": cannot link: " + log);
-  }
+  require(program, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, glDeleteProgram, what + ": cannot link: ");
   return program;
 }
-
 
 }  // namespace crater::render
