@@ -7,6 +7,8 @@ add_library(crater_sim
   core/world.cpp
   core/contact_forces.cpp
   core/pair_sweep.cpp
+  core/particle_sums.cpp
+  core/kick_drift.cpp
   core/threads.cpp
   core/thread_pool.cpp
   core/health_check.cpp
@@ -30,7 +32,7 @@ find_package(Threads REQUIRED)  # the step's loops on every core (sim/core/threa
 find_package(hwy REQUIRED)      # Highway: the pair sweep on the CPU's best vector unit, chosen at run time
 target_link_libraries(crater_sim PRIVATE crater_warnings Eigen3::Eigen fmt::fmt hwy::hwy)
 target_link_libraries(crater_sim PUBLIC Threads::Threads)
-# The sweep must give each pair the scalar kernel's bits on every vector unit
-# (pair_sweep.hpp): no fused multiply-add contraction, no -ffast-math.
-set_source_files_properties(core/pair_sweep.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# The vectorised loops must give the scalar loops' bits on every vector unit
+# (pair_sweep.hpp, particle_sums.hpp, kick_drift.hpp): no fused multiply-add contraction, no -ffast-math.
+set_source_files_properties(core/pair_sweep.cpp core/particle_sums.cpp core/kick_drift.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 add_subdirectory(crosscheck)

@@ -1,9 +1,11 @@
 // The threaded, vectorised contact forces (sim/core/contact_forces.hpp,
-// pair_sweep.hpp) against what they claim:
+// pair_sweep.hpp, particle_sums.hpp) against what they claim:
 //  - each pair's numbers (force, F_t, spring, ledger terms) are the scalar
 //    reference kernel's (contact_kernel.hpp), the per-particle sums agree
 //    with it to rounding (1e-12 of the largest force; the summation order
 //    differs), the springs bit for bit;
+//  - the closing half kick done in pass 2 is the scalar ClosingKick::apply, and
+//    the vectorised kick and drift the scalar loop, bit for bit;
 //  - every vector unit Highway can dispatch to on this CPU gives the same bits;
 //  - a run gives the same bits on 1, 2 and 3 threads (positions, velocities,
 //    springs, ledger), through rebuilds, reordering and a ball's own list.
@@ -17,6 +19,7 @@
 #include <vector>
 
 #include "sim/core/contact_forces.hpp"
+#include "sim/core/kick_drift.hpp"
 #include "sim/core/pair_sweep.hpp"
 #include "sim/core/thread_pool.hpp"
 #include "sim/core/world.hpp"
@@ -102,19 +105,41 @@ struct Evaluation {
   std::vector<KernelForce> force;
   std::vector<double> grain_springs, large_springs;
   LedgerSums sums;
+  // After the closing half kick: done in pass 2, and done by the scalar
+  // ClosingKick::apply from the forces pass 2 returned (fx, fy, τ, vx, vy, ω).
+  std::vector<double> kicked, kicked_by_scalar;
 };
 
-// Both passes on a copy of the world's lists, with kernel bits `bits`.
+ClosingKick closing_kick_of(Particles& q, const World& w) {
+  return ClosingKick{q.fx.data(),   q.fy.data(),       q.torque.data(),      q.vx.data(),
+                     q.vy.data(),   q.omega.data(),    q.mass.data(),        q.inv_mass.data(),
+                     q.inv_inertia.data(), w.config().gravity, 0.5 * w.dt()};
+}
+
+std::vector<double> kicked_state(const Particles& q) {
+  std::vector<double> all;
+  for (const auto* v : {&q.fx, &q.fy, &q.torque, &q.vx, &q.vy, &q.omega}) all.insert(all.end(), v->begin(), v->end());
+  return all;
+}
+
+// Both passes on a copy of the world's lists, with kernel bits `bits`, and
+// the closing kick on a copy of its particles.
 Evaluation two_pass(const World& w, int bits, int threads) {
   NeighbourList lists = w.neighbours();
   const Particles& p = w.particles();
   Evaluation e;
   e.force.resize(p.size());
+  Particles fused = p, scalar = p;
+  const ClosingKick kick = closing_kick_of(fused, w);
   ContactForces forces;
   forces.compute(bits, lists, p, w.config().box, w.config().material, w.dt(), threads,
-                 (bits & 1) ? &e.sums : nullptr, e.force.data());
+                 (bits & 1) ? &e.sums : nullptr, e.force.data(), &kick);
   e.grain_springs = lists.grains().history;
   e.large_springs = lists.large().history;
+  const ClosingKick by_scalar = closing_kick_of(scalar, w);
+  for (std::size_t q = 0; q < p.size(); ++q) by_scalar.apply(q, e.force[q]);
+  e.kicked = kicked_state(fused);
+  e.kicked_by_scalar = kicked_state(scalar);
   return e;
 }
 
@@ -146,6 +171,7 @@ void expect_close(const Evaluation& a, const Evaluation& b, const char* what) {
     worst = std::max({worst, std::fabs(a.force[i].fx - b.force[i].fx), std::fabs(a.force[i].fy - b.force[i].fy),
                       std::fabs(a.force[i].torque - b.force[i].torque)});
   EXPECT_LT(worst, 1e-12 * scale) << what << ": the two passes' forces differ from the reference by " << worst;
+  EXPECT_TRUE(same_bits(a.kicked, a.kicked_by_scalar)) << what << ": the closing kick of pass 2 is not the scalar one";
   EXPECT_TRUE(same_bits(a.grain_springs, b.grain_springs)) << what << ": grain springs";
   EXPECT_TRUE(same_bits(a.large_springs, b.large_springs)) << what << ": ball springs";
   const auto close_sums = [&](const PerClass& x, const PerClass& y, const char* channel) {
@@ -198,8 +224,51 @@ TEST(ContactForces, EveryVectorUnitGivesTheSameBits) {
     EXPECT_EQ(std::memcmp(a.force.data(), b.force.data(), a.force.size() * sizeof(KernelForce)), 0)
         << names[k] << " forces differ from " << names[0];
     EXPECT_TRUE(same_bits(a.grain_springs, b.grain_springs)) << names[k];
+    EXPECT_TRUE(same_bits(a.kicked, b.kicked)) << names[k] << " closing kick";
+    EXPECT_TRUE(same_bits(b.kicked, b.kicked_by_scalar)) << names[k] << " closing kick against the scalar one";
     EXPECT_EQ(std::memcmp(&a.sums, &b.sums, sizeof(LedgerSums)), 0) << names[k] << " ledger";
   }
+}
+
+// The vectorised kick and drift against the scalar loop that serves the
+// frozen region, on every vector unit: all six arrays and the largest
+// displacement bit for bit, with grains placed to cross the periodic seam
+// both ways and one a hair left of it (whose wrap rounds to the right edge).
+TEST(KickDrift, EveryVectorUnitGivesTheScalarLoopsBits) {
+  const World w = settled_scene(1, 3000, false);
+  const Box& box = w.config().box;
+  const double dt = w.dt();
+  Particles start = w.particles();
+  ASSERT_GT(start.size(), 20u);
+  const double hi = box.x_min + box.width;
+  start.x[3] = std::nextafter(hi, 0.0), start.vx[3] = 2.0;             // crosses to the left edge
+  start.x[7] = box.x_min, start.vx[7] = -3.0;                           // crosses to the right edge
+  start.x[11] = box.x_min, start.vx[11] = -1e-17 / dt, start.fx[11] = 0;  // a hair left: rounds onto hi
+  const auto run = [&](Particles q, bool vector) {
+    KickDrift s;
+    s.x = q.x.data(), s.y = q.y.data(), s.theta = q.theta.data();
+    s.vx = q.vx.data(), s.vy = q.vy.data(), s.omega = q.omega.data();
+    s.fx = q.fx.data(), s.fy = q.fy.data(), s.torque = q.torque.data();
+    s.inv_mass = q.inv_mass.data(), s.inv_inertia = q.inv_inertia.data();
+    s.x_at_build = w.neighbours().x_at_build().data(), s.y_at_build = w.neighbours().y_at_build().data();
+    s.dt = dt, s.periodic = box.periodic_x, s.x_min = box.x_min, s.width = box.width;
+    std::vector<std::uint32_t> all(q.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<std::uint32_t>(i);
+    const double worst = vector ? kick_drift(s, 0, q.size()) : kick_drift_indexed(s, all.data(), all.size());
+    std::vector<double> state{worst};
+    for (const auto* v : {&q.x, &q.y, &q.theta, &q.vx, &q.vy, &q.omega}) state.insert(state.end(), v->begin(), v->end());
+    return state;
+  };
+  const std::vector<double> scalar = run(start, false);
+  ASSERT_GT(scalar[0], 0.0) << "grains moved since the build";
+  EXPECT_LT(scalar[1 + 3], box.x_min + 1.0) << "grain 3 wrapped to the left edge";
+  EXPECT_GT(scalar[1 + 7], hi - 1.0) << "grain 7 wrapped to the right edge";
+  EXPECT_EQ(scalar[1 + 11], box.x_min) << "grain 11 stays in the box";
+  for (const std::int64_t t : hwy::SupportedAndGeneratedTargets()) {
+    hwy::SetSupportedTargetsForTest(t);
+    EXPECT_TRUE(same_bits(run(start, true), scalar)) << "vector unit " << hwy::TargetName(t);
+  }
+  hwy::SetSupportedTargetsForTest(0);
 }
 
 class Threads : public ::testing::TestWithParam<bool> {};

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sim/core/pair_sweep.hpp"
+#include "sim/core/particle_sums.hpp"
 #include "sim/core/thread_pool.hpp"
 
 namespace crater::sim {
@@ -37,24 +38,34 @@ void ContactForces::index(const NeighbourList& lists, const Particles& p) {
     m_eff_[pg + k] = 1.0 / (inv_mass[i] + inv_mass[j]);
   }
   // Grain rows are every particle's, in order (NeighbourList::build), so a
-  // particle's own slots are its row: pass 2 reads them from row_start.
+  // particle's own slots are its row.
   if (g.rows() != n)
     throw std::logic_error("ContactForces: the grain list has " + std::to_string(g.rows()) + " rows for " +
                            std::to_string(n) + " particles (lists not rebuilt after a change of particles)");
-  // The rest, in ascending slot order (the order pass 2 sums them in): the
-  // grain slots each particle is the partner of, then the projectile rows'.
-  incidence_start_.assign(n + 1, 0);
-  for (std::size_t k = 0; k < pg; ++k) ++incidence_start_[g.partner[k] + 1];
-  for (std::size_t k = 0; k < pl; ++k) ++incidence_start_[owner_large_[k] + 1], ++incidence_start_[l.partner[k] + 1];
-  for (std::size_t q = 0; q < n; ++q) incidence_start_[q + 1] += incidence_start_[q];
-  incidence_.resize(incidence_start_[n]);
-  std::vector<std::uint32_t> fill(incidence_start_.begin(), incidence_start_.end() - 1);
-  for (std::size_t k = 0; k < pg; ++k) incidence_[fill[g.partner[k]]++] = static_cast<std::uint32_t>(k << 1 | 1u);
-  for (std::size_t k = 0; k < pl; ++k) {
-    incidence_[fill[owner_large_[k]]++] = static_cast<std::uint32_t>((pg + k) << 1);
-    incidence_[fill[l.partner[k]]++] = static_cast<std::uint32_t>((pg + k) << 1 | 1u);
+  // Each particle's entries, in the order pass 2 sums them: its own row, the
+  // grain slots it is the partner of, then the projectile rows' (ascending),
+  // laid out by group and round (ParticleSums), padded with the zero slot.
+  constexpr std::size_t G = ParticleSums::kGroup;
+  std::vector<std::uint32_t> count(n, 0);
+  for (std::size_t q = 0; q < n; ++q) count[q] = g.row_start[q + 1] - g.row_start[q];
+  for (std::size_t k = 0; k < pg; ++k) ++count[g.partner[k]];
+  for (std::size_t k = 0; k < pl; ++k) ++count[owner_large_[k]], ++count[l.partner[k]];
+  const std::size_t groups = (n + G - 1) / G;
+  group_start_.assign(groups + 1, 0);
+  for (std::size_t q = 0; q < groups; ++q) {
+    const auto most = *std::max_element(count.begin() + q * G, count.begin() + std::min(n, q * G + G));
+    group_start_[q + 1] = group_start_[q] + static_cast<std::uint32_t>(G * most);
   }
-  slot_force_.resize(3 * slots);
+  entry_.assign(group_start_[groups], static_cast<std::uint32_t>(slots << 1));  // the zero slot
+  std::fill(count.begin(), count.end(), 0);
+  const auto add = [&](std::size_t q, std::size_t k, std::uint32_t partner) {
+    entry_[group_start_[q / G] + G * count[q]++ + q % G] = static_cast<std::uint32_t>(k << 1) | partner;
+  };
+  for (std::size_t k = 0; k < pg; ++k) add(owner_grains_[k], k, 0u);
+  for (std::size_t k = 0; k < pg; ++k) add(g.partner[k], k, 1u);
+  for (std::size_t k = 0; k < pl; ++k) add(owner_large_[k], pg + k, 0u), add(l.partner[k], pg + k, 1u);
+  slot_force_.resize(3 * (slots + 1));
+  std::fill(slot_force_.end() - 3, slot_force_.end(), 0.0);  // the zero slot
   generation_ = lists.generation();
   particles_ = n;
 }
@@ -100,11 +111,6 @@ void ContactForces::compute(int kernel_bits, NeighbourList& lists, const Particl
   const std::size_t blocks_g = (pg + kPairBlock - 1) / kPairBlock;
   const std::size_t blocks = blocks_g + (pl + kPairBlock - 1) / kPairBlock;
   if (ledger) block_sums_.assign(blocks, BlockSums{});
-  const double* slot = slot_force_.data();
-  const std::uint32_t* own = g.row_start.data();
-  const double* radius = particles.radius.data();
-  const std::uint32_t* start = incidence_start_.data();
-  const std::uint32_t* inc = incidence_.data();
   parallel_for(threads, blocks, std::max<std::size_t>(1, items_per_thread() / kPairBlock), [&](std::size_t b_begin, std::size_t b_end, int) {
     for (std::size_t ub = b_begin; ub < b_end; ++ub) {
       const bool large = ub >= blocks_g;
@@ -123,28 +129,18 @@ void ContactForces::compute(int kernel_bits, NeighbourList& lists, const Particl
       }
     }
   });
-  // Pass 2: each particle's slots in a fixed order (the force on the
-  // partner j is the opposite of the slot's; both torques are −r F_t).
-  parallel_for(threads, n, items_per_thread(), [&](std::size_t p_begin, std::size_t p_end, int) {
-    for (std::size_t p = p_begin; p < p_end; ++p) {
-      double sx = 0.0, sy = 0.0, st = 0.0;
-      for (std::uint32_t k = own[p]; k < own[p + 1]; ++k) {
-        const double* f = slot + 3 * static_cast<std::size_t>(k);
-        sx += f[0];
-        sy += f[1];
-        st += f[2];
-      }
-      for (std::uint32_t e = start[p]; e < start[p + 1]; ++e) {
-        const double* f = slot + 3 * static_cast<std::size_t>(inc[e] >> 1);
-        const double sign = (inc[e] & 1u) ? -1.0 : 1.0;
-        sx += sign * f[0];
-        sy += sign * f[1];
-        st += f[2];
-      }
-      out[p] = KernelForce{sx, sy, -radius[p] * st, 0.0};
-      if (closing) closing->apply(p, out[p]);
-    }
-  });
+  // Pass 2: each particle's slots in a fixed order, then the closing kick.
+  ParticleSums sum;
+  sum.group_start = group_start_.data();
+  sum.entry = entry_.data();
+  sum.slot_force = slot_force_.data();
+  sum.radius = particles.radius.data();
+  sum.out = out;
+  sum.closing = closing;
+  sum.particles = n;
+  const std::size_t groups = group_start_.size() - 1;
+  parallel_for(threads, groups, std::max<std::size_t>(1, items_per_thread() / ParticleSums::kGroup),
+               [&](std::size_t g_begin, std::size_t g_end, int) { sum_particles(sum, g_begin, g_end); });
   if (ledger)
     for (const BlockSums& bs : block_sums_)
       for (int c = 0; c < kNumContactClasses; ++c) {
@@ -156,7 +152,7 @@ void ContactForces::compute(int kernel_bits, NeighbourList& lists, const Particl
 
 std::size_t ContactForces::bytes() const {
   const auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return b(owner_grains_) + b(owner_large_) + b(slot_class_) + b(incidence_start_) + b(incidence_) + b(m_eff_) +
+  return b(owner_grains_) + b(owner_large_) + b(slot_class_) + b(group_start_) + b(entry_) + b(m_eff_) +
          b(slot_force_) + b(normal_work_) + b(tangential_work_) + b(elastic_) + b(block_sums_);
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "sim/core/contact_kernel.hpp"
+#include "sim/core/kick_drift.hpp"
 #include "sim/core/thread_pool.hpp"
 #include "sim/core/threads.hpp"
 
@@ -284,11 +285,15 @@ void World::compute_and_store_forces(bool count_work, double kick) {
 
 void World::compute_contact_forces(bool count_work, const ClosingKick* closing) {
   const std::size_t n = p_.size();
-  force_.resize(n);  // every entry is written
   LedgerSums* sums = config_.effects.energy_ledger ? &ledger_.sums() : nullptr;
+  // The contact forces are kept apart from gravity only for those who read
+  // them: the frozen-region kick, freezing and thawing, the driven walls'
+  // work. Otherwise the closing kick alone takes them (32 bytes a grain saved).
+  const bool keep = !closing || config_.effects.freeze_at_rest || (sums && !driven_.empty());
+  if (keep) force_.resize(n);  // every entry is written
   if (sums) sums->elastic.fill(0.0);
   contact_.compute(kernel_bits(config_.effects), neighbours_, p_, config_.box, config_.material, config_.dt,
-                   threads_, sums, force_.data(), closing);
+                   threads_, sums, keep ? force_.data() : nullptr, closing);
   if (sums && region_.any())  // frozen pairs store what they stored when last evaluated
     for (int c = 0; c < kNumContactClasses; ++c) sums->elastic[c] += region_.dormant_elastic[c];
   if (sums) {
@@ -329,58 +334,24 @@ void World::apply_viscous_damping() {
 }
 
 double World::kick_drift() {
-  if (region_.any()) return kick_drift_over<true>(region_.moving.data(), region_.moving.size());
-  return kick_drift_over<false>(nullptr, p_.size());
-}
-
-template <bool Indexed>
-double World::kick_drift_over(const std::uint32_t* index, std::size_t count) {
-  // Opening half kick, drift, and the packed copy the force kernel reads.
-  const double dt = config_.dt, h = 0.5 * dt;
-  const Box& box = config_.box;
-  double* __restrict x = p_.x.data();
-  double* __restrict y = p_.y.data();
-  double* __restrict th = p_.theta.data();
-  double* __restrict vx = p_.vx.data();
-  double* __restrict vy = p_.vy.data();
-  double* __restrict w = p_.omega.data();
-  const double* __restrict fx = p_.fx.data();
-  const double* __restrict fy = p_.fy.data();
-  const double* __restrict tq = p_.torque.data();
-  const double* __restrict im = p_.inv_mass.data();
-  const double* __restrict ii = p_.inv_inertia.data();
-  const double* __restrict xr = neighbours_.x_at_build().data();
-  const double* __restrict yr = neighbours_.y_at_build().data();
-  const double lo = box.x_min, hi = box.x_min + box.width, width = box.width;
-  const bool periodic = box.periodic_x;
+  KickDrift s;
+  s.x = p_.x.data(), s.y = p_.y.data(), s.theta = p_.theta.data();
+  s.vx = p_.vx.data(), s.vy = p_.vy.data(), s.omega = p_.omega.data();
+  s.fx = p_.fx.data(), s.fy = p_.fy.data(), s.torque = p_.torque.data();
+  s.inv_mass = p_.inv_mass.data(), s.inv_inertia = p_.inv_inertia.data();
+  s.x_at_build = neighbours_.x_at_build().data(), s.y_at_build = neighbours_.y_at_build().data();
+  s.dt = config_.dt;
+  s.periodic = config_.box.periodic_x, s.x_min = config_.box.x_min, s.width = config_.box.width;
   // Each range's largest squared displacement; their maximum is the same whatever the cut.
   worst_of_.assign(static_cast<std::size_t>(std::max(threads_, 1)), 0.0);
-  parallel_for(threads_, count, items_per_thread(), [&](std::size_t begin, std::size_t end, int t) {
-  double worst = 0.0;
-  for (std::size_t k = begin; k < end; ++k) {
-    const std::size_t i = Indexed ? index[k] : k;
-    const double vxn = vx[i] + h * fx[i] * im[i];
-    const double vyn = vy[i] + h * fy[i] * im[i];
-    const double wn = w[i] + h * tq[i] * ii[i];
-    double xn = x[i] + dt * vxn;
-    if (periodic) {
-      xn = xn >= hi ? xn - width : xn;
-      xn = xn < lo ? xn + width : xn;
-      xn = xn >= hi ? lo : xn;  // a hair left of lo: xn + width rounds to hi (as Box::wrap_x)
-    }
-    const double yn = y[i] + dt * vyn;
-    vx[i] = vxn;
-    vy[i] = vyn;
-    w[i] = wn;
-    x[i] = xn;
-    y[i] = yn;
-    th[i] += dt * wn;
-    const double ddx = box.wrap_dx(xn - xr[i]);
-    const double ddy = yn - yr[i];
-    worst = std::max(worst, ddx * ddx + ddy * ddy);
-  }
-  worst_of_[static_cast<std::size_t>(t)] = worst;
-  });
+  const bool some_frozen = region_.any();  // then only the moving grains, by index
+  const std::uint32_t* moving = region_.moving.data();
+  parallel_for(threads_, some_frozen ? region_.moving.size() : p_.size(), items_per_thread(),
+               [&](std::size_t begin, std::size_t end, int t) {
+                 worst_of_[static_cast<std::size_t>(t)] = some_frozen
+                                                              ? kick_drift_indexed(s, moving + begin, end - begin)
+                                                              : sim::kick_drift(s, begin, end);
+               });
   return *std::max_element(worst_of_.begin(), worst_of_.end());
 }
 

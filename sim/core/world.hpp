@@ -157,8 +157,6 @@ class World {
   void compute_and_store_forces(bool count_work, double kick);
   void compute_contact_forces(bool count_work, const ClosingKick* closing);
   double kick_drift();  // returns the largest squared displacement since the last build
-  template <bool Indexed>
-  double kick_drift_over(const std::uint32_t* index, std::size_t count);
   // The active region (world_active_region.cpp).
   void build_lists();                 // neighbour lists with the frozen mask, then the region's own lists
   void refresh_region();              // moving, frontier and dormant forces after a build

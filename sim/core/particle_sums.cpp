@@ -1,0 +1,84 @@
+// The vectorised pass 2 (particle_sums.hpp). Highway compiles this file once
+// per x86 target, as pair_sweep.cpp; it is compiled without floating-point
+// contraction so that every target gives the scalar operations' bits.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "sim/core/particle_sums.cpp"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+
+#include "hwy/highway.h"
+#include "sim/core/particle_sums.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace crater::sim::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+// Lanes [lane, lane + Lanes(d)) of group g, whose first particle is p0.
+template <class D>
+HWY_INLINE void sum_lanes(D d, const ParticleSums& s, std::size_t g, std::size_t lane) {
+  using V = hn::Vec<D>;
+  const hn::RebindToSigned<D> di;
+  const hn::Rebind<std::int32_t, D> d32;
+  constexpr std::size_t G = ParticleSums::kGroup;
+  const std::size_t p = g * G + lane;
+  const std::uint32_t first = s.group_start[g], rounds = (s.group_start[g + 1] - first) / G;
+  const auto one = hn::Set(di, 1);
+  V sx = hn::Zero(d), sy = hn::Zero(d), st = hn::Zero(d);
+  for (std::uint32_t r = 0; r < rounds; ++r) {
+    const auto e = hn::PromoteTo(di, hn::LoadU(d32, reinterpret_cast<const std::int32_t*>(s.entry + first + r * G + lane)));
+    const auto slot = hn::ShiftRight<1>(e);
+    const auto at = hn::Add(hn::ShiftLeft<1>(slot), slot);  // 3 slot
+    const V flip = hn::BitCast(d, hn::ShiftLeft<63>(hn::And(e, one)));
+    sx = hn::Add(sx, hn::Xor(hn::GatherIndex(d, s.slot_force, at), flip));
+    sy = hn::Add(sy, hn::Xor(hn::GatherIndex(d, s.slot_force + 1, at), flip));
+    st = hn::Add(st, hn::GatherIndex(d, s.slot_force + 2, at));
+  }
+  const V torque = hn::Mul(hn::Neg(hn::LoadU(d, s.radius + p)), st);
+  if (s.out) {
+    double* out = reinterpret_cast<double*>(s.out + p);
+    if constexpr (hn::MaxLanes(d) >= 2) {
+      hn::StoreInterleaved4(sx, sy, torque, hn::Zero(d), d, out);
+    } else {
+      out[0] = hn::GetLane(sx), out[1] = hn::GetLane(sy), out[2] = hn::GetLane(torque), out[3] = 0.0;
+    }
+  }
+  if (const ClosingKick* k = s.closing) {
+    // As ClosingKick::apply, operation for operation.
+    const V im = hn::LoadU(d, k->inv_mass + p);
+    const V weight = hn::Mul(hn::Neg(hn::LoadU(d, k->mass + p)), hn::Set(d, k->gravity));
+    const V fy = hn::Add(sy, hn::IfThenElseZero(hn::Gt(im, hn::Zero(d)), weight));
+    const V kick = hn::Set(d, k->kick);
+    hn::StoreU(sx, d, k->fx + p);
+    hn::StoreU(fy, d, k->fy + p);
+    hn::StoreU(torque, d, k->torque + p);
+    hn::StoreU(hn::Add(hn::LoadU(d, k->vx + p), hn::Mul(hn::Mul(kick, sx), im)), d, k->vx + p);
+    hn::StoreU(hn::Add(hn::LoadU(d, k->vy + p), hn::Mul(hn::Mul(kick, fy), im)), d, k->vy + p);
+    hn::StoreU(hn::Add(hn::LoadU(d, k->omega + p), hn::Mul(hn::Mul(kick, torque), hn::LoadU(d, k->inv_inertia + p))),
+               d, k->omega + p);
+  }
+}
+
+void SumParticles(const ParticleSums& s, std::size_t g_begin, std::size_t g_end) {
+  constexpr std::size_t G = ParticleSums::kGroup;
+  const hn::ScalableTag<double> d;
+  const std::size_t lanes = hn::Lanes(d);
+  for (std::size_t g = g_begin; g < g_end; ++g) {
+    const std::size_t here = std::min(G, s.particles - g * G);
+    std::size_t lane = 0;
+    if (G % lanes == 0)
+      for (; lane + lanes <= here; lane += lanes) sum_lanes(d, s, g, lane);
+    for (; lane < here; ++lane) sum_lanes(hn::CappedTag<double, 1>(), s, g, lane);  // a short last group
+  }
+}
+
+}  // namespace crater::sim::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace crater::sim {
+HWY_EXPORT(SumParticles);
+
+void sum_particles(const ParticleSums& s, std::size_t g_begin, std::size_t g_end) {
+  if (g_end > g_begin) HWY_DYNAMIC_DISPATCH(SumParticles)(s, g_begin, g_end);
+}
+}  // namespace crater::sim
+#endif
