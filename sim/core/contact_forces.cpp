@@ -37,6 +37,10 @@ void ContactForces::index(const NeighbourList& lists, const Particles& p) {
     slot_class_[pg + k] = static_cast<std::uint8_t>(contact_class(kind[i], kind[j]));
     m_eff_[pg + k] = 1.0 / (inv_mass[i] + inv_mass[j]);
   }
+  other_class_.clear();
+  for (std::size_t k = 0; k < slots; ++k)
+    if (slot_class_[k] != static_cast<std::uint8_t>(ContactClass::GrainGrain))
+      other_class_.push_back(static_cast<std::uint32_t>(k));
   // Grain rows are every particle's, in order (NeighbourList::build), so a
   // particle's own slots are its row.
   if (g.rows() != n)
@@ -68,6 +72,50 @@ void ContactForces::index(const NeighbourList& lists, const Particles& p) {
   std::fill(slot_force_.end() - 3, slot_force_.end(), 0.0);  // the zero slot
   generation_ = lists.generation();
   particles_ = n;
+}
+
+void ContactForces::book_block(std::size_t begin, std::size_t end, BlockSums& sums) const {
+  // Grain-grain slots (nearly all) into eight partial sums per channel, slot
+  // begin + 8m + l into partial l, then the eight in order; the other
+  // classes' slots (floor, walls, projectile) one by one in slot order. The
+  // same bits on any machine, and no chain of additions through one memory
+  // cell (summing slot by slot into sums[class] cost a sixth of a ledger
+  // step). A slot of another class adds +0 to a partial, which changes no
+  // bit of a sum that starts at +0.
+  constexpr std::size_t L = 8;
+  constexpr auto grain = static_cast<std::uint8_t>(ContactClass::GrainGrain);
+  double normal[L] = {}, tangential[L] = {}, elastic[L] = {};
+  const std::uint8_t* cls = slot_class_.data();
+  const double* nw = normal_work_.data();
+  const double* tw = tangential_work_.data();
+  const double* el = elastic_.data();
+  std::size_t k = begin;
+  for (; k + L <= end; k += L)
+    for (std::size_t l = 0; l < L; ++l) {
+      const bool mine = cls[k + l] == grain;
+      normal[l] += mine ? nw[k + l] : 0.0;
+      tangential[l] += mine ? tw[k + l] : 0.0;
+      elastic[l] += mine ? el[k + l] : 0.0;
+    }
+  for (std::size_t l = 0; k < end; ++k, ++l) {
+    const bool mine = cls[k] == grain;
+    normal[l] += mine ? nw[k] : 0.0;
+    tangential[l] += mine ? tw[k] : 0.0;
+    elastic[l] += mine ? el[k] : 0.0;
+  }
+  constexpr int g = static_cast<int>(ContactClass::GrainGrain);
+  for (std::size_t l = 0; l < L; ++l) {
+    sums.normal[g] += normal[l];
+    sums.tangential[g] += tangential[l];
+    sums.elastic[g] += elastic[l];
+  }
+  const auto first = std::lower_bound(other_class_.begin(), other_class_.end(), begin);
+  for (auto it = first; it != other_class_.end() && *it < end; ++it) {
+    const int c = cls[*it];
+    sums.normal[c] += nw[*it];
+    sums.tangential[c] += tw[*it];
+    sums.elastic[c] += el[*it];
+  }
 }
 
 void ContactForces::compute(int kernel_bits, NeighbourList& lists, const Particles& particles, const Box& box,
@@ -118,14 +166,8 @@ void ContactForces::compute(int kernel_bits, NeighbourList& lists, const Particl
       const std::size_t last = std::min(first + kPairBlock, large ? pl : pg);
       sweep_pairs(kernel_bits, sweeps[large ? 1 : 0], first, last);
       if (ledger) {
-        BlockSums& bs = block_sums_[ub];
         const std::size_t offset = large ? pg : 0;
-        for (std::size_t k = offset + first; k < offset + last; ++k) {
-          const int c = slot_class_[k];
-          bs.normal[c] += normal_work_[k];
-          bs.tangential[c] += tangential_work_[k];
-          bs.elastic[c] += elastic_[k];
-        }
+        book_block(offset + first, offset + last, block_sums_[ub]);
       }
     }
   });
@@ -152,7 +194,7 @@ void ContactForces::compute(int kernel_bits, NeighbourList& lists, const Particl
 
 std::size_t ContactForces::bytes() const {
   const auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return b(owner_grains_) + b(owner_large_) + b(slot_class_) + b(group_start_) + b(entry_) + b(m_eff_) +
+  return b(owner_grains_) + b(owner_large_) + b(slot_class_) + b(other_class_) + b(group_start_) + b(entry_) + b(m_eff_) +
          b(slot_force_) + b(normal_work_) + b(tangential_work_) + b(elastic_) + b(block_sums_);
 }
 

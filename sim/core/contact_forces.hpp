@@ -11,7 +11,7 @@
 //     and followed there by the closing half kick.
 // No result depends on which thread did which block or particle: a run is
 // bit for bit the same on 1, 2 or 64 threads, and on every vector unit. The
-// ledger's sums are taken per block in slot order, then over blocks in order.
+// ledger's sums are taken per block (book_block), then over blocks in order.
 // (The scalar accumulate_contact_forces of contact_kernel.hpp is the
 // reference it is tested against, and still evaluates the dormant pairs.)
 #include <cstddef>
@@ -50,6 +50,7 @@ class ContactForces {
   std::size_t particles_ = 0;
   std::vector<std::uint32_t> owner_grains_, owner_large_;  // row particle of each slot
   std::vector<std::uint8_t> slot_class_;                     // ContactClass of each slot (grains, then large)
+  std::vector<std::uint32_t> other_class_;                    // the slots not grain-grain, ascending
   std::vector<std::uint32_t> group_start_;                    // pass 2's entries, by group (ParticleSums)
   std::vector<std::uint32_t> entry_;
   std::vector<double> m_eff_;                                 // of each slot (masses change only with the lists)
@@ -59,6 +60,7 @@ class ContactForces {
     PerClass normal{}, tangential{}, elastic{};
   };
   std::vector<BlockSums> block_sums_;
+  void book_block(std::size_t begin, std::size_t end, BlockSums& sums) const;  // the ledger terms of slots [begin, end)
 };
 
 }  // namespace crater::sim
