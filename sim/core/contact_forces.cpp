@@ -27,15 +27,18 @@ void ContactForces::index(const NeighbourList& lists, const Particles& p) {
   owners(l, owner_large_);
   slot_class_.resize(slots);
   m_eff_.resize(slots);
+  rsum_.resize(slots);
   for (std::size_t k = 0; k < pg; ++k) {
     const std::uint32_t i = owner_grains_[k], j = g.partner[k];
     slot_class_[k] = static_cast<std::uint8_t>(contact_class(kind[i], kind[j]));
     m_eff_[k] = 1.0 / (inv_mass[i] + inv_mass[j]);
+    rsum_[k] = p.radius[i] + p.radius[j];
   }
   for (std::size_t k = 0; k < pl; ++k) {
     const std::uint32_t i = owner_large_[k], j = l.partner[k];
     slot_class_[pg + k] = static_cast<std::uint8_t>(contact_class(kind[i], kind[j]));
     m_eff_[pg + k] = 1.0 / (inv_mass[i] + inv_mass[j]);
+    rsum_[pg + k] = p.radius[i] + p.radius[j];
   }
   other_class_.clear();
   for (std::size_t k = 0; k < slots; ++k)
@@ -140,8 +143,8 @@ void ContactForces::compute(int kernel_bits, NeighbourList& lists, const Particl
     s.y = particles.y.data();
     s.vx = particles.vx.data();
     s.vy = particles.vy.data();
-    s.omega = particles.omega.data();
-    s.radius = particles.radius.data();
+    s.spin = spin_.data();
+    s.rsum = rsum_.data() + offset;
     s.period = box.periodic_x ? box.width : 0.0;
     s.half_period = box.periodic_x ? 0.5 * box.width : HUGE_VAL;
     s.kn = law.kn, s.kt = law.kt, s.gamma_n = law.gamma_n, s.gamma_t = law.gamma_t, s.mu = law.mu, s.dt = dt;
@@ -154,6 +157,14 @@ void ContactForces::compute(int kernel_bits, NeighbourList& lists, const Particl
     }
     return s;
   };
+  // Each particle's rim speed ω r, once, instead of both factors gathered per pair.
+  spin_.resize(n);
+  const double* omega = particles.omega.data();
+  const double* radius = particles.radius.data();
+  double* spin = spin_.data();
+  parallel_for(threads, n, items_per_thread(), [&](std::size_t begin, std::size_t end, int) {
+    for (std::size_t i = begin; i < end; ++i) spin[i] = omega[i] * radius[i];
+  });
   const PairSweep sweeps[2] = {sweep_of(g, owner_grains_, material.grain, 0),
                                sweep_of(l, owner_large_, material.projectile, pg)};
   const std::size_t blocks_g = (pg + kPairBlock - 1) / kPairBlock;
@@ -194,7 +205,7 @@ void ContactForces::compute(int kernel_bits, NeighbourList& lists, const Particl
 
 std::size_t ContactForces::bytes() const {
   const auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return b(owner_grains_) + b(owner_large_) + b(slot_class_) + b(other_class_) + b(group_start_) + b(entry_) + b(m_eff_) +
+  return b(owner_grains_) + b(owner_large_) + b(slot_class_) + b(other_class_) + b(group_start_) + b(entry_) + b(m_eff_) + b(rsum_) + b(spin_) +
          b(slot_force_) + b(normal_work_) + b(tangential_work_) + b(elastic_) + b(block_sums_);
 }
 

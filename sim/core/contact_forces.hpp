@@ -54,6 +54,8 @@ class ContactForces {
   std::vector<std::uint32_t> group_start_;                    // pass 2's entries, by group (ParticleSums)
   std::vector<std::uint32_t> entry_;
   std::vector<double> m_eff_;                                 // of each slot (masses change only with the lists)
+  std::vector<double> rsum_;                                  // r_i + r_j of each slot (radii too)
+  std::vector<double> spin_;                                  // ω r of each particle, this step
   std::vector<double> slot_force_;                            // fx, fy, F_t of each slot, then a zero slot
   std::vector<double> normal_work_, tangential_work_, elastic_;
   struct BlockSums {

@@ -48,16 +48,16 @@ HWY_INLINE void sweep_range(D d, const PairSweep& s, std::size_t begin, std::siz
     const auto oj = hn::PromoteTo(di, hn::LoadU(d32, reinterpret_cast<const std::int32_t*>(s.partner + k)));
     const V xi = hn::GatherIndex(d, s.x, oi), yi = hn::GatherIndex(d, s.y, oi);
     const V vxi = hn::GatherIndex(d, s.vx, oi), vyi = hn::GatherIndex(d, s.vy, oi);
-    const V wi = hn::GatherIndex(d, s.omega, oi), ri = hn::GatherIndex(d, s.radius, oi);
+    const V si = hn::GatherIndex(d, s.spin, oi);
     const V xj = hn::GatherIndex(d, s.x, oj), yj = hn::GatherIndex(d, s.y, oj);
     const V vxj = hn::GatherIndex(d, s.vx, oj), vyj = hn::GatherIndex(d, s.vy, oj);
-    const V wj = hn::GatherIndex(d, s.omega, oj), rj = hn::GatherIndex(d, s.radius, oj);
+    const V sj = hn::GatherIndex(d, s.spin, oj);
 
     V dx = hn::Sub(xi, xj);
     dx = hn::IfThenElse(hn::Gt(dx, half), hn::Sub(dx, period), dx);
     dx = hn::IfThenElse(hn::Lt(dx, neg_half), hn::Add(dx, period), dx);
     const V dy = hn::Sub(yi, yj);
-    const V rsum = hn::Add(ri, rj);
+    const V rsum = hn::LoadU(d, s.rsum + k);
     const V d2 = hn::Add(hn::Mul(dx, dx), hn::Mul(dy, dy));
     const auto touching = hn::Lt(d2, hn::Mul(rsum, rsum));
     const V dist = hn::Sqrt(d2);
@@ -75,7 +75,7 @@ HWY_INLINE void sweep_range(D d, const PairSweep& s, std::size_t begin, std::siz
     V ft = zero;
     if constexpr (Policy::friction) {
       const V tx = hn::Neg(ny), ty = nx;
-      const V vt = hn::Sub(hn::Add(hn::Mul(rvx, tx), hn::Mul(rvy, ty)), hn::Add(hn::Mul(wi, ri), hn::Mul(wj, rj)));
+      const V vt = hn::Sub(hn::Add(hn::Mul(rvx, tx), hn::Mul(rvy, ty)), hn::Add(si, sj));
       const V xi_old = hn::LoadU(d, s.history + k);
       V xi_new = hn::Add(xi_old, hn::Mul(vt, dt));
       V damp = zero;

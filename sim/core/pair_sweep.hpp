@@ -27,8 +27,8 @@ struct PairSweep {
   const double* y = nullptr;
   const double* vx = nullptr;
   const double* vy = nullptr;
-  const double* omega = nullptr;
-  const double* radius = nullptr;
+  const double* spin = nullptr;            // ω r of each particle, its rim speed (the kernel's ω_i r_i)
+  const double* rsum = nullptr;            // r_i + r_j of slot k (radii change only with the lists)
   const double* m_eff = nullptr;           // 1/(1/m_i + 1/m_j) of slot k, as the kernel computes it
   double period = 0.0, half_period = 0.0;  // minimum image in x (0 and +inf: open box)
   double kn = 0, kt = 0, gamma_n = 0, gamma_t = 0, mu = 0, dt = 0;
