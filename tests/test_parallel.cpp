@@ -245,13 +245,8 @@ TEST(KickDrift, EveryVectorUnitGivesTheScalarLoopsBits) {
   start.x[7] = box.x_min, start.vx[7] = -3.0;                           // crosses to the right edge
   start.x[11] = box.x_min, start.vx[11] = -1e-17 / dt, start.fx[11] = 0;  // a hair left: rounds onto hi
   const auto run = [&](Particles q, bool vector) {
-    KickDrift s;
-    s.x = q.x.data(), s.y = q.y.data(), s.theta = q.theta.data();
-    s.vx = q.vx.data(), s.vy = q.vy.data(), s.omega = q.omega.data();
-    s.fx = q.fx.data(), s.fy = q.fy.data(), s.torque = q.torque.data();
-    s.inv_mass = q.inv_mass.data(), s.inv_inertia = q.inv_inertia.data();
-    s.x_at_build = w.neighbours().x_at_build().data(), s.y_at_build = w.neighbours().y_at_build().data();
-    s.dt = dt, s.periodic = box.periodic_x, s.x_min = box.x_min, s.width = box.width;
+    const KickDrift s =
+        kick_drift_of(q, w.neighbours().x_at_build().data(), w.neighbours().y_at_build().data(), box, dt);
     std::vector<std::uint32_t> all(q.size());
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<std::uint32_t>(i);
     const double worst = vector ? kick_drift(s, 0, q.size()) : kick_drift_indexed(s, all.data(), all.size());

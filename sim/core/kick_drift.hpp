@@ -10,6 +10,9 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "sim/core/box.hpp"
+#include "sim/core/particles.hpp"
+
 namespace crater::sim {
 
 struct KickDrift {
@@ -20,6 +23,20 @@ struct KickDrift {
   bool periodic = false;
   double x_min = 0.0, width = 0.0;
 };
+
+// The loop over p's own arrays, with the positions at the last list build.
+inline KickDrift kick_drift_of(Particles& p, const double* x_at_build, const double* y_at_build, const Box& box,
+                               double dt) {
+  KickDrift s;
+  s.x = p.x.data(), s.y = p.y.data(), s.theta = p.theta.data();
+  s.vx = p.vx.data(), s.vy = p.vy.data(), s.omega = p.omega.data();
+  s.fx = p.fx.data(), s.fy = p.fy.data(), s.torque = p.torque.data();
+  s.inv_mass = p.inv_mass.data(), s.inv_inertia = p.inv_inertia.data();
+  s.x_at_build = x_at_build, s.y_at_build = y_at_build;
+  s.dt = dt;
+  s.periodic = box.periodic_x, s.x_min = box.x_min, s.width = box.width;
+  return s;
+}
 
 // Particles [begin, end); returns their largest squared displacement since the build.
 double kick_drift(const KickDrift& s, std::size_t begin, std::size_t end);

@@ -334,14 +334,8 @@ void World::apply_viscous_damping() {
 }
 
 double World::kick_drift() {
-  KickDrift s;
-  s.x = p_.x.data(), s.y = p_.y.data(), s.theta = p_.theta.data();
-  s.vx = p_.vx.data(), s.vy = p_.vy.data(), s.omega = p_.omega.data();
-  s.fx = p_.fx.data(), s.fy = p_.fy.data(), s.torque = p_.torque.data();
-  s.inv_mass = p_.inv_mass.data(), s.inv_inertia = p_.inv_inertia.data();
-  s.x_at_build = neighbours_.x_at_build().data(), s.y_at_build = neighbours_.y_at_build().data();
-  s.dt = config_.dt;
-  s.periodic = config_.box.periodic_x, s.x_min = config_.box.x_min, s.width = config_.box.width;
+  const KickDrift s = kick_drift_of(p_, neighbours_.x_at_build().data(), neighbours_.y_at_build().data(),
+                                    config_.box, config_.dt);
   // Each range's largest squared displacement; their maximum is the same whatever the cut.
   worst_of_.assign(static_cast<std::size_t>(std::max(threads_, 1)), 0.0);
   const bool some_frozen = region_.any();  // then only the moving grains, by index
