@@ -28,18 +28,18 @@ void ContactForces::index(const NeighbourList& lists, const Particles& p) {
   slot_class_.resize(slots);
   m_eff_.resize(slots);
   rsum_.resize(slots);
-  for (std::size_t k = 0; k < pg; ++k) {
-    const std::uint32_t i = owner_grains_[k], j = g.partner[k];
-    slot_class_[k] = static_cast<std::uint8_t>(contact_class(kind[i], kind[j]));
-    m_eff_[k] = 1.0 / (inv_mass[i] + inv_mass[j]);
-    rsum_[k] = p.radius[i] + p.radius[j];
-  }
-  for (std::size_t k = 0; k < pl; ++k) {
-    const std::uint32_t i = owner_large_[k], j = l.partner[k];
-    slot_class_[pg + k] = static_cast<std::uint8_t>(contact_class(kind[i], kind[j]));
-    m_eff_[pg + k] = 1.0 / (inv_mass[i] + inv_mass[j]);
-    rsum_[pg + k] = p.radius[i] + p.radius[j];
-  }
+  // What a slot's pair is made of, fixed until the next build: its class,
+  // effective mass and contact distance (the grain list's slots, then the large).
+  const auto describe = [&](const PairList& list, const std::vector<std::uint32_t>& owner, std::size_t offset) {
+    for (std::size_t k = 0; k < list.pairs(); ++k) {
+      const std::uint32_t i = owner[k], j = list.partner[k];
+      slot_class_[offset + k] = static_cast<std::uint8_t>(contact_class(kind[i], kind[j]));
+      m_eff_[offset + k] = 1.0 / (inv_mass[i] + inv_mass[j]);
+      rsum_[offset + k] = p.radius[i] + p.radius[j];
+    }
+  };
+  describe(g, owner_grains_, 0);
+  describe(l, owner_large_, pg);
   other_class_.clear();
   for (std::size_t k = 0; k < slots; ++k)
     if (slot_class_[k] != static_cast<std::uint8_t>(ContactClass::GrainGrain))
@@ -92,20 +92,16 @@ void ContactForces::book_block(std::size_t begin, std::size_t end, BlockSums& su
   const double* nw = normal_work_.data();
   const double* tw = tangential_work_.data();
   const double* el = elastic_.data();
+  const auto add = [&](std::size_t at, std::size_t l) {
+    const bool mine = cls[at] == grain;
+    normal[l] += mine ? nw[at] : 0.0;
+    tangential[l] += mine ? tw[at] : 0.0;
+    elastic[l] += mine ? el[at] : 0.0;
+  };
   std::size_t k = begin;
   for (; k + L <= end; k += L)
-    for (std::size_t l = 0; l < L; ++l) {
-      const bool mine = cls[k + l] == grain;
-      normal[l] += mine ? nw[k + l] : 0.0;
-      tangential[l] += mine ? tw[k + l] : 0.0;
-      elastic[l] += mine ? el[k + l] : 0.0;
-    }
-  for (std::size_t l = 0; k < end; ++k, ++l) {
-    const bool mine = cls[k] == grain;
-    normal[l] += mine ? nw[k] : 0.0;
-    tangential[l] += mine ? tw[k] : 0.0;
-    elastic[l] += mine ? el[k] : 0.0;
-  }
+    for (std::size_t l = 0; l < L; ++l) add(k + l, l);
+  for (std::size_t l = 0; k < end; ++k, ++l) add(k, l);  // the block's last, short run
   constexpr int g = static_cast<int>(ContactClass::GrainGrain);
   for (std::size_t l = 0; l < L; ++l) {
     sums.normal[g] += normal[l];

@@ -19,10 +19,10 @@
 #include <vector>
 
 #include "sim/core/box.hpp"
+#include "sim/core/closing_kick.hpp"
 #include "sim/core/contact_kernel.hpp"
 #include "sim/core/contact_law.hpp"
 #include "sim/core/energy_ledger.hpp"
-#include "sim/core/closing_kick.hpp"
 #include "sim/core/neighbour_list.hpp"
 
 namespace crater::sim {

@@ -327,15 +327,15 @@ void NeighbourList::restore_springs(const Particles& p, PairList& list,
                                     const std::vector<SpringMemory>& memory) const {
   if (memory.empty()) return;
   parallel_for(threads_, list.rows(), items_per_thread(), [&](std::size_t begin, std::size_t end, int) {
-  for (std::size_t r = begin; r < end; ++r) {
-    const std::uint32_t i = list.row_particle[r];
-    for (std::uint32_t k = list.row_start[r]; k < list.row_start[r + 1]; ++k) {
-      const std::uint32_t a0 = p.id[i], b0 = p.id[list.partner[k]];
-      const SpringMemory key{std::min(a0, b0), std::max(a0, b0), 0.0};
-      auto it = std::lower_bound(memory.begin(), memory.end(), key, spring_order);
-      if (it != memory.end() && it->id_a == key.id_a && it->id_b == key.id_b) list.history[k] = it->xi;
+    for (std::size_t r = begin; r < end; ++r) {
+      const std::uint32_t i = list.row_particle[r];
+      for (std::uint32_t k = list.row_start[r]; k < list.row_start[r + 1]; ++k) {
+        const std::uint32_t a0 = p.id[i], b0 = p.id[list.partner[k]];
+        const SpringMemory key{std::min(a0, b0), std::max(a0, b0), 0.0};
+        auto it = std::lower_bound(memory.begin(), memory.end(), key, spring_order);
+        if (it != memory.end() && it->id_a == key.id_a && it->id_b == key.id_b) list.history[k] = it->xi;
+      }
     }
-  }
   });
 }
 
