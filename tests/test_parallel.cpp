@@ -8,7 +8,9 @@
 //    the vectorised kick and drift the scalar loop, bit for bit;
 //  - every vector unit Highway can dispatch to on this CPU gives the same bits;
 //  - a run gives the same bits on 1, 2 and 3 threads (positions, velocities,
-//    springs, ledger), through rebuilds, reordering and a ball's own list.
+//    springs, ledger), through rebuilds, reordering and a ball's own list;
+//  - run(n), which fuses each step's kick-drift into the step before's pass
+//    2, gives the bits of n calls of step().
 #include <gtest/gtest.h>
 
 #include <hwy/targets.h>
@@ -264,6 +266,68 @@ TEST(KickDrift, EveryVectorUnitGivesTheScalarLoopsBits) {
     EXPECT_TRUE(same_bits(run(start, true), scalar)) << "vector unit " << hwy::TargetName(t);
   }
   hwy::SetSupportedTargetsForTest(0);
+}
+
+// run(n) lets each step but the last do the next one's kick-drift in its
+// pass 2 (World::step). That must change no bit against n calls of step(),
+// on one thread and two, through rebuilds, reorderings (sort_every_builds =
+// 3, whose reordering the fused rim speeds must follow), the ball's own list
+// and the health checks (every 100 steps by default: those steps are not
+// fused), with the ledger on.
+TEST(FusedKickDrift, RunGivesTheBitsOfOneStepAtATime) {
+  constexpr std::uint64_t kSteps = 6000;
+  for (const int threads : {1, 2}) {
+    World whole = settled_scene(threads, 0, true), single = settled_scene(threads, 0, true);
+    whole.run(kSteps);
+    for (std::uint64_t s = 0; s < kSteps; ++s) single.step();
+    EXPECT_GT(whole.neighbours().stats().builds, 6u) << "rebuilt and reordered along the way";
+    EXPECT_GT(whole.fused_kick_drifts(), kSteps * 9 / 10) << "most steps fused";
+    EXPECT_EQ(single.fused_kick_drifts(), 0u) << "step() alone never fuses";
+    const WorldState a = whole.state(), b = single.state();
+    for (const auto member : {&Particles::x, &Particles::y, &Particles::theta, &Particles::vx, &Particles::vy,
+                              &Particles::omega, &Particles::fx, &Particles::fy, &Particles::torque})
+      EXPECT_TRUE(same_bits(a.particles.*member, b.particles.*member)) << threads << " threads";
+    EXPECT_TRUE(same_bits(a.particles.id, b.particles.id)) << threads << " threads";
+    ASSERT_EQ(a.springs.size(), b.springs.size());
+    for (std::size_t k = 0; k < a.springs.size(); ++k)
+      ASSERT_EQ(std::memcmp(&a.springs[k].xi, &b.springs[k].xi, sizeof(double)), 0) << "spring " << k;
+    const EnergyReport ea = whole.energy(), eb = single.energy();
+    EXPECT_EQ(std::memcmp(&ea, &eb, sizeof ea), 0) << threads << " threads: the ledger";
+  }
+}
+
+// The rim speeds the pair sweep reads are made by the kick-drift, before the
+// step decides to rebuild; a rebuild that reorders the particles must not
+// leave them in the old order. Reordering at every build (sort_every_builds
+// = 1), in runs of two steps (the first fuses the second's kick-drift): after
+// each, the sweep's ω r must be the last step's half-step ω (ω minus its
+// closing kick, to rounding) times r, particle by particle.
+TEST(FusedKickDrift, ReorderingRemakesTheRimSpeeds) {
+  WorldConfig cfg = scene_config(1, false, false);
+  cfg.sort_every_builds = 1;
+  World w(cfg);
+  crater::test::add_floor(w, 0.0);
+  crater::test::add_hex_grains(w, 1500, 0.9, 1.1, 0.5, 7u);
+  throw_ball(w, 48.5);
+  int reordered_last = 0;
+  for (int chunk = 0; chunk < 1500; ++chunk) {
+    const std::vector<std::uint32_t> ids = w.particles().id;
+    w.run(2);
+    const Particles& p = w.particles();
+    const std::vector<double>& spin = w.rim_speeds();
+    ASSERT_EQ(spin.size(), p.size());
+    // Built in the last step: the lists' positions are the final ones (the closing kick moves nothing).
+    const bool built_last = same_bits(w.neighbours().x_at_build(), p.x) && ids != p.id;
+    reordered_last += built_last;
+    double worst = 0.0, scale = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double half_step = p.omega[i] - 0.5 * w.dt() * p.torque[i] * p.inv_inertia[i];
+      worst = std::max(worst, std::fabs(spin[i] - half_step * p.radius[i]));
+      scale = std::max(scale, std::fabs(half_step * p.radius[i]));
+    }
+    ASSERT_LE(worst, 1e-12 * scale + 1e-300) << "chunk " << chunk << (built_last ? " (reordered)" : "");
+  }
+  EXPECT_GT(reordered_last, 5) << "runs that ended on a reordering step";
 }
 
 class Threads : public ::testing::TestWithParam<bool> {};

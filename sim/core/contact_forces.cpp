@@ -117,9 +117,10 @@ void ContactForces::book_block(std::size_t begin, std::size_t end, BlockSums& su
   }
 }
 
-void ContactForces::compute(int kernel_bits, NeighbourList& lists, const Particles& particles, const Box& box,
-                            const Material& material, double dt, int threads, LedgerSums* sums, KernelForce* out,
-                            const ClosingKick* closing) {
+double ContactForces::compute(int kernel_bits, NeighbourList& lists, const Particles& particles, const Box& box,
+                              const Material& material, double dt, int threads, LedgerSums* sums, KernelForce* out,
+                              const ClosingKick* closing, const KickDrift* next, bool spin_fresh) {
+  if (next && !closing) throw std::logic_error("ContactForces: the fused kick-drift needs the closing kick");
   const std::size_t n = particles.size();
   if (generation_ != lists.generation() || particles_ != n) index(lists, particles);
   PairList& g = lists.grains();
@@ -153,14 +154,17 @@ void ContactForces::compute(int kernel_bits, NeighbourList& lists, const Particl
     }
     return s;
   };
-  // Each particle's rim speed ω r, once, instead of both factors gathered per pair.
-  spin_.resize(n);
-  const double* omega = particles.omega.data();
-  const double* radius = particles.radius.data();
-  double* spin = spin_.data();
-  parallel_for(threads, n, items_per_thread(), [&](std::size_t begin, std::size_t end, int) {
-    for (std::size_t i = begin; i < end; ++i) spin[i] = omega[i] * radius[i];
-  });
+  // Each particle's rim speed ω r, once, instead of both factors gathered per
+  // pair (the same product the kick-drift stores when it is fresh).
+  if (!spin_fresh || spin_.size() != n) {
+    spin_.resize(n);
+    const double* omega = particles.omega.data();
+    const double* radius = particles.radius.data();
+    double* spin = spin_.data();
+    parallel_for(threads, n, items_per_thread(), [&](std::size_t begin, std::size_t end, int) {
+      for (std::size_t i = begin; i < end; ++i) spin[i] = omega[i] * radius[i];
+    });
+  }
   const PairSweep sweeps[2] = {sweep_of(g, owner_grains_, material.grain, 0),
                                sweep_of(l, owner_large_, material.projectile, pg)};
   const std::size_t blocks_g = (pg + kPairBlock - 1) / kPairBlock;
@@ -186,10 +190,14 @@ void ContactForces::compute(int kernel_bits, NeighbourList& lists, const Particl
   sum.radius = particles.radius.data();
   sum.out = out;
   sum.closing = closing;
+  sum.next = next;
   sum.particles = n;
   const std::size_t groups = group_start_.size() - 1;
+  worst_of_.assign(static_cast<std::size_t>(std::max(threads, 1)), 0.0);
   parallel_for(threads, groups, std::max<std::size_t>(1, items_per_thread() / ParticleSums::kGroup),
-               [&](std::size_t g_begin, std::size_t g_end, int) { sum_particles(sum, g_begin, g_end); });
+               [&](std::size_t g_begin, std::size_t g_end, int t) {
+                 worst_of_[static_cast<std::size_t>(t)] = sum_particles(sum, g_begin, g_end);
+               });
   if (ledger)
     for (const BlockSums& bs : block_sums_)
       for (int c = 0; c < kNumContactClasses; ++c) {
@@ -197,12 +205,13 @@ void ContactForces::compute(int kernel_bits, NeighbourList& lists, const Particl
         sums->tangential_dissipation[c] += bs.tangential[c];
         sums->elastic[c] += bs.elastic[c];
       }
+  return *std::max_element(worst_of_.begin(), worst_of_.end());  // the same whatever the cut
 }
 
 std::size_t ContactForces::bytes() const {
   const auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return b(owner_grains_) + b(owner_large_) + b(slot_class_) + b(other_class_) + b(group_start_) + b(entry_) + b(m_eff_) + b(rsum_) + b(spin_) +
-         b(slot_force_) + b(normal_work_) + b(tangential_work_) + b(elastic_) + b(block_sums_);
+         b(slot_force_) + b(normal_work_) + b(tangential_work_) + b(elastic_) + b(block_sums_) + b(worst_of_);
 }
 
 }  // namespace crater::sim

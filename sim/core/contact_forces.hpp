@@ -8,7 +8,8 @@
 //     row of the grain list, then the slots it is the partner of, then its
 //     projectile rows' (each ascending), from an entry list made once per
 //     neighbour-list build; vectorised across particles (particle_sums.hpp)
-//     and followed there by the closing half kick.
+//     and followed there by the closing half kick and, within World::run,
+//     the next step's kick-drift.
 // No result depends on which thread did which block or particle: a run is
 // bit for bit the same on 1, 2 or 64 threads, and on every vector unit. The
 // ledger's sums are taken per block (book_block), then over blocks in order.
@@ -23,6 +24,7 @@
 #include "sim/core/contact_kernel.hpp"
 #include "sim/core/contact_law.hpp"
 #include "sim/core/energy_ledger.hpp"
+#include "sim/core/kick_drift.hpp"
 #include "sim/core/neighbour_list.hpp"
 
 namespace crater::sim {
@@ -35,10 +37,23 @@ class ContactForces {
   // (out may be null when the closing kick is all that needs them),
   // the springs of `lists` advanced, and with `sums` the ledger's channels
   // (dissipation added, elastic added to what is there); with `closing`, the
-  // closing half kick too. Follows the lists' structure by their
-  // generation, so it can be called every step.
-  void compute(int kernel_bits, NeighbourList& lists, const Particles& p, const Box& box, const Material& material,
-               double dt, int threads, LedgerSums* sums, KernelForce* out, const ClosingKick* closing = nullptr);
+  // closing half kick too, and with `next` (which needs `closing`) the next
+  // step's kick-drift behind it, returning its largest squared displacement
+  // since the build (else 0). `spin_fresh`: spin_buffer already holds each
+  // particle's ω r (the kick-drift wrote it), else it is made here. Follows
+  // the lists' structure by their generation, so it can be called every step.
+  double compute(int kernel_bits, NeighbourList& lists, const Particles& p, const Box& box, const Material& material,
+                 double dt, int threads, LedgerSums* sums, KernelForce* out, const ClosingKick* closing = nullptr,
+                 const KickDrift* next = nullptr, bool spin_fresh = false);
+
+  // Where the kick-drift stores the rim speeds ω r the sweep reads (n particles).
+  double* spin_buffer(std::size_t n) {
+    spin_.resize(n);
+    return spin_.data();
+  }
+
+  // The rim speeds ω r the last compute's sweep read, by particle.
+  const std::vector<double>& rim_speeds() const { return spin_; }
 
   // Bytes held (for memory-per-grain reports).
   std::size_t bytes() const;
@@ -62,6 +77,7 @@ class ContactForces {
     PerClass normal{}, tangential{}, elastic{};
   };
   std::vector<BlockSums> block_sums_;
+  std::vector<double> worst_of_;  // each thread's largest displacement in the fused kick-drift
   void book_block(std::size_t begin, std::size_t end, BlockSums& sums) const;  // the ledger terms of slots [begin, end)
 };
 

@@ -5,44 +5,12 @@
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
 
 #include "hwy/highway.h"
+#include "sim/core/kick_drift-inl.h"
 #include "sim/core/kick_drift.hpp"
 
 HWY_BEFORE_NAMESPACE();
 namespace crater::sim::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
-
-template <class D>
-HWY_INLINE hn::Vec<D> kick_drift_lanes(D d, const KickDrift& s, std::size_t i, hn::Vec<D> worst) {
-  using V = hn::Vec<D>;
-  const V dt = hn::Set(d, s.dt), h = hn::Set(d, 0.5 * s.dt);
-  const V vxn = hn::Add(hn::LoadU(d, s.vx + i), hn::Mul(hn::Mul(h, hn::LoadU(d, s.fx + i)), hn::LoadU(d, s.inv_mass + i)));
-  const V vyn = hn::Add(hn::LoadU(d, s.vy + i), hn::Mul(hn::Mul(h, hn::LoadU(d, s.fy + i)), hn::LoadU(d, s.inv_mass + i)));
-  const V wn = hn::Add(hn::LoadU(d, s.omega + i),
-                       hn::Mul(hn::Mul(h, hn::LoadU(d, s.torque + i)), hn::LoadU(d, s.inv_inertia + i)));
-  V xn = hn::Add(hn::LoadU(d, s.x + i), hn::Mul(dt, vxn));
-  V ddx;
-  if (s.periodic) {
-    const V lo = hn::Set(d, s.x_min), hi = hn::Set(d, s.x_min + s.width), width = hn::Set(d, s.width);
-    xn = hn::IfThenElse(hn::Ge(xn, hi), hn::Sub(xn, width), xn);
-    xn = hn::IfThenElse(hn::Lt(xn, lo), hn::Add(xn, width), xn);
-    xn = hn::IfThenElse(hn::Ge(xn, hi), lo, xn);  // a hair left of lo: xn + width rounds to hi (as Box::wrap_x)
-    ddx = hn::Sub(xn, hn::LoadU(d, s.x_at_build + i));
-    const V half = hn::Set(d, 0.5 * s.width);  // the minimum image, as Box::wrap_dx
-    ddx = hn::IfThenElse(hn::Gt(ddx, half), hn::Sub(ddx, width), ddx);
-    ddx = hn::IfThenElse(hn::Lt(ddx, hn::Neg(half)), hn::Add(ddx, width), ddx);
-  } else {
-    ddx = hn::Sub(xn, hn::LoadU(d, s.x_at_build + i));
-  }
-  const V yn = hn::Add(hn::LoadU(d, s.y + i), hn::Mul(dt, vyn));
-  hn::StoreU(vxn, d, s.vx + i);
-  hn::StoreU(vyn, d, s.vy + i);
-  hn::StoreU(wn, d, s.omega + i);
-  hn::StoreU(xn, d, s.x + i);
-  hn::StoreU(yn, d, s.y + i);
-  hn::StoreU(hn::Add(hn::LoadU(d, s.theta + i), hn::Mul(dt, wn)), d, s.theta + i);
-  const V ddy = hn::Sub(yn, hn::LoadU(d, s.y_at_build + i));
-  return hn::Max(worst, hn::Add(hn::Mul(ddx, ddx), hn::Mul(ddy, ddy)));
-}
 
 double KickDriftRange(const KickDrift& s, std::size_t begin, std::size_t end) {
   const hn::ScalableTag<double> d;
@@ -93,6 +61,7 @@ double kick_drift_indexed(const KickDrift& s, const std::uint32_t* index, std::s
     s.x[i] = xn;
     s.y[i] = yn;
     s.theta[i] += dt * wn;
+    if (s.spin) s.spin[i] = wn * s.radius[i];
     const double ddy = yn - s.y_at_build[i];
     worst = std::max(worst, ddx * ddx + ddy * ddy);
   }

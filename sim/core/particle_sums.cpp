@@ -1,20 +1,24 @@
 // The vectorised pass 2 (particle_sums.hpp). Highway compiles this file once
 // per x86 target, as pair_sweep.cpp; it is compiled without floating-point
 // contraction so that every target gives the scalar operations' bits.
+#include <algorithm>
+
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "sim/core/particle_sums.cpp"
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
 
 #include "hwy/highway.h"
+#include "sim/core/kick_drift-inl.h"
 #include "sim/core/particle_sums.hpp"
 
 HWY_BEFORE_NAMESPACE();
 namespace crater::sim::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// Lanes [lane, lane + Lanes(d)) of group g, whose first particle is p0.
+// Lanes [lane, lane + Lanes(d)) of group g; returns `worst` raised by their
+// squared displacements if the next kick-drift is fused.
 template <class D>
-HWY_INLINE void sum_lanes(D d, const ParticleSums& s, std::size_t g, std::size_t lane) {
+HWY_INLINE hn::Vec<D> sum_lanes(D d, const ParticleSums& s, std::size_t g, std::size_t lane, hn::Vec<D> worst) {
   using V = hn::Vec<D>;
   const hn::RebindToSigned<D> di;
   const hn::Rebind<std::int32_t, D> d32;
@@ -54,20 +58,28 @@ HWY_INLINE void sum_lanes(D d, const ParticleSums& s, std::size_t g, std::size_t
     hn::StoreU(hn::Add(hn::LoadU(d, k->vy + p), hn::Mul(hn::Mul(kick, fy), im)), d, k->vy + p);
     hn::StoreU(hn::Add(hn::LoadU(d, k->omega + p), hn::Mul(hn::Mul(kick, torque), hn::LoadU(d, k->inv_inertia + p))),
                d, k->omega + p);
+    // The next step's kick-drift reads back what was just stored (from L1),
+    // so it is kick_drift's own code on the same inputs: the same bits.
+    if (s.next) worst = kick_drift_lanes(d, *s.next, p, worst);
   }
+  return worst;
 }
 
-void SumParticles(const ParticleSums& s, std::size_t g_begin, std::size_t g_end) {
+double SumParticles(const ParticleSums& s, std::size_t g_begin, std::size_t g_end) {
   constexpr std::size_t G = ParticleSums::kGroup;
   const hn::ScalableTag<double> d;
+  const hn::CappedTag<double, 1> d1;
   const std::size_t lanes = hn::Lanes(d);
+  auto worst = hn::Zero(d);
+  auto tail = hn::Zero(d1);
   for (std::size_t g = g_begin; g < g_end; ++g) {
     const std::size_t here = std::min(G, s.particles - g * G);
     std::size_t lane = 0;
     if (G % lanes == 0)
-      for (; lane + lanes <= here; lane += lanes) sum_lanes(d, s, g, lane);
-    for (; lane < here; ++lane) sum_lanes(hn::CappedTag<double, 1>(), s, g, lane);  // a short last group
+      for (; lane + lanes <= here; lane += lanes) worst = sum_lanes(d, s, g, lane, worst);
+    for (; lane < here; ++lane) tail = sum_lanes(d1, s, g, lane, tail);  // a short last group
   }
+  return std::max(hn::GetLane(hn::MaxOfLanes(d, worst)), hn::GetLane(tail));
 }
 
 }  // namespace crater::sim::HWY_NAMESPACE
@@ -77,8 +89,8 @@ HWY_AFTER_NAMESPACE();
 namespace crater::sim {
 HWY_EXPORT(SumParticles);
 
-void sum_particles(const ParticleSums& s, std::size_t g_begin, std::size_t g_end) {
-  if (g_end > g_begin) HWY_DYNAMIC_DISPATCH(SumParticles)(s, g_begin, g_end);
+double sum_particles(const ParticleSums& s, std::size_t g_begin, std::size_t g_end) {
+  return g_end > g_begin ? HWY_DYNAMIC_DISPATCH(SumParticles)(s, g_begin, g_end) : 0.0;
 }
 }  // namespace crater::sim
 #endif

@@ -16,6 +16,7 @@
 
 #include "sim/core/closing_kick.hpp"
 #include "sim/core/contact_kernel.hpp"
+#include "sim/core/kick_drift.hpp"
 
 namespace crater::sim {
 
@@ -29,10 +30,15 @@ struct ParticleSums {
   const double* radius = nullptr;         // torque = −r ΣF_t
   KernelForce* out = nullptr;             // the contact forces, if wanted
   const ClosingKick* closing = nullptr;   // the closing half kick, if wanted
+  // With the closing kick, the next step's opening kick and drift right
+  // behind it, while the particle's state is in cache (World::run); this
+  // step's forces are then the next step's F in v += ½dt F/m.
+  const KickDrift* next = nullptr;
   std::size_t particles = 0;
 };
 
-// Groups [g_begin, g_end).
-void sum_particles(const ParticleSums& s, std::size_t g_begin, std::size_t g_end);
+// Groups [g_begin, g_end); with `next`, returns their largest squared
+// displacement since the build (as kick_drift), else 0.
+double sum_particles(const ParticleSums& s, std::size_t g_begin, std::size_t g_end);
 
 }  // namespace crater::sim

@@ -264,7 +264,7 @@ void World::pack_bodies() {
                       p_.omega[i], p_.radius[i], p_.inv_mass[i], 0.0};
 }
 
-void World::compute_and_store_forces(bool count_work, double kick) {
+double World::compute_and_store_forces(bool count_work, double kick, bool spin_fresh, bool next) {
   const ClosingKick closing{p_.fx.data(),   p_.fy.data(),       p_.torque.data(),
                             p_.vx.data(),   p_.vy.data(),       p_.omega.data(),
                             p_.mass.data(), p_.inv_mass.data(), p_.inv_inertia.data(),
@@ -272,18 +272,30 @@ void World::compute_and_store_forces(bool count_work, double kick) {
   if (region_.any()) {
     // Frozen grains are out of the kick (their force is taken when they
     // thaw): the kick goes over the moving grains after the forces.
-    compute_contact_forces(count_work, nullptr);
+    compute_contact_forces(count_work, nullptr, spin_fresh, false);
     const std::vector<std::uint32_t>& moving = region_.moving;
     parallel_for(threads_, moving.size(), items_per_thread(), [&](std::size_t begin, std::size_t end, int) {
       for (std::size_t k = begin; k < end; ++k) closing.apply(moving[k], force_[moving[k]]);
     });
-  } else {
-    compute_contact_forces(count_work, &closing);
+    if (config_.viscous_damping > 0.0 && kick > 0.0) apply_viscous_damping();
+    return 0.0;
   }
+  const double moved_next = compute_contact_forces(count_work, &closing, spin_fresh, next);
   if (config_.viscous_damping > 0.0 && kick > 0.0) apply_viscous_damping();
+  return moved_next;
 }
 
-void World::compute_contact_forces(bool count_work, const ClosingKick* closing) {
+bool World::can_chain() const {
+  // Each of these acts between the closing kick and the next opening kick:
+  // viscous damping, the active region's update (and a frozen region's own
+  // kick), the health check (of the state at the end of the step), the
+  // driven walls' work (which reads the contact forces kept apart).
+  const bool health_due = config_.health.every > 0 && (steps_ + 1) % config_.health.every == 0;
+  return !region_.any() && !config_.effects.freeze_at_rest && !(config_.viscous_damping > 0.0) && !health_due &&
+         !(config_.effects.energy_ledger && !driven_.empty());
+}
+
+double World::compute_contact_forces(bool count_work, const ClosingKick* closing, bool spin_fresh, bool next) {
   const std::size_t n = p_.size();
   LedgerSums* sums = config_.effects.energy_ledger ? &ledger_.sums() : nullptr;
   // The contact forces are kept apart from gravity only for those who read
@@ -292,8 +304,16 @@ void World::compute_contact_forces(bool count_work, const ClosingKick* closing) 
   const bool keep = !closing || config_.effects.freeze_at_rest || (sums && !driven_.empty());
   if (keep) force_.resize(n);  // every entry is written
   if (sums) sums->elastic.fill(0.0);
-  contact_.compute(kernel_bits(config_.effects), neighbours_, p_, config_.box, config_.material, config_.dt,
-                   threads_, sums, keep ? force_.data() : nullptr, closing);
+  KickDrift next_kick_drift;
+  if (next) {
+    next_kick_drift = kick_drift_of(p_, neighbours_.x_at_build().data(), neighbours_.y_at_build().data(),
+                                    config_.box, config_.dt);
+    next_kick_drift.spin = contact_.spin_buffer(n);
+  }
+  const double moved_next =
+      contact_.compute(kernel_bits(config_.effects), neighbours_, p_, config_.box, config_.material, config_.dt,
+                       threads_, sums, keep ? force_.data() : nullptr, closing, next ? &next_kick_drift : nullptr,
+                       spin_fresh);
   if (sums && region_.any())  // frozen pairs store what they stored when last evaluated
     for (int c = 0; c < kNumContactClasses; ++c) sums->elastic[c] += region_.dormant_elastic[c];
   if (sums) {
@@ -312,6 +332,7 @@ void World::compute_contact_forces(bool count_work, const ClosingKick* closing) 
       previous[1] = f.fy;
     }
   }
+  return moved_next;
 }
 
 void World::apply_viscous_damping() {
@@ -333,13 +354,15 @@ void World::apply_viscous_damping() {
   if (config_.effects.energy_ledger) ledger_.sums().drag_dissipation += removed;
 }
 
-double World::kick_drift() {
-  const KickDrift s = kick_drift_of(p_, neighbours_.x_at_build().data(), neighbours_.y_at_build().data(),
-                                    config_.box, config_.dt);
+double World::kick_drift(bool& spin_fresh) {
+  KickDrift s = kick_drift_of(p_, neighbours_.x_at_build().data(), neighbours_.y_at_build().data(), config_.box,
+                              config_.dt);
   // Each range's largest squared displacement; their maximum is the same whatever the cut.
   worst_of_.assign(static_cast<std::size_t>(std::max(threads_, 1)), 0.0);
   const bool some_frozen = region_.any();  // then only the moving grains, by index
   const std::uint32_t* moving = region_.moving.data();
+  spin_fresh = !some_frozen;  // frozen grains' ω is zeroed outside the kick-drift: ContactForces makes ω r
+  if (spin_fresh) s.spin = contact_.spin_buffer(p_.size());
   parallel_for(threads_, some_frozen ? region_.moving.size() : p_.size(), items_per_thread(),
                [&](std::size_t begin, std::size_t end, int t) {
                  worst_of_[static_cast<std::size_t>(t)] = some_frozen
@@ -351,17 +374,28 @@ double World::kick_drift() {
 
 void World::step() {
   prepare();
-  const double moved_sq = kick_drift();
+  bool spin_fresh = true;
+  if (drifted_) ++fused_kick_drifts_;
+  const double moved_sq = drifted_ ? drifted_moved_ : kick_drift(spin_fresh);
+  drifted_ = false;
   if (moved_sq > neighbours_.rebuild_threshold_sq()) {
     ++builds_since_sort_;
     if (config_.sort_every_builds > 0 &&
         builds_since_sort_ >= static_cast<std::uint64_t>(config_.sort_every_builds)) {
       sort_spatially();
+      spin_fresh = false;  // the particles were reordered, their ω r was not
     } else {
       rebuild_neighbours();
     }
   }
-  compute_and_store_forces(true, 0.5 * config_.dt);
+  // Within run(), this step's pass 2 may also do the next step's kick-drift
+  // (velocity Verlet's closing and opening half kicks back to back, the
+  // drift behind them) while each particle's state is in cache: one sweep
+  // over the particles a step instead of two. The same operations on the
+  // same numbers, so the same bits as step() after step().
+  const bool next = chain_next_ && can_chain();
+  const double moved_next = compute_and_store_forces(true, 0.5 * config_.dt, spin_fresh, next);
+  if (next) drifted_ = true, drifted_moved_ = moved_next;
   time_ += config_.dt;
   ++steps_;
   if (config_.effects.freeze_at_rest) update_active_region();
@@ -377,7 +411,14 @@ void World::check_health() const {
 }
 
 void World::run(std::uint64_t n) {
-  for (std::uint64_t s = 0; s < n; ++s) step();
+  struct Unchain {  // however run ends, a step() called later is on its own
+    bool& chain;
+    ~Unchain() { chain = false; }
+  } unchain{chain_next_};
+  for (std::uint64_t s = 0; s < n; ++s) {
+    chain_next_ = s + 1 < n;
+    step();
+  }
 }
 
 void World::reset_ledger() {

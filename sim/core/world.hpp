@@ -79,7 +79,15 @@ class World {
   // or parameters validates the time step and builds the neighbour lists.
   // Every config().health.every steps the state is checked (check_health).
   void step();
+  // n steps; all but the last may do the next step's kick-drift in their
+  // force pass (can_chain), which gives step()'s bits in less time.
   void run(std::uint64_t n);
+  // How many steps so far had their kick-drift done by the step before.
+  std::uint64_t fused_kick_drifts() const { return fused_kick_drifts_; }
+  // The rim speeds ω r of the half-step velocities the last step's pair
+  // sweep read, by current index (made by the kick-drift, so a reordering
+  // after it must remake them: tested).
+  const std::vector<double>& rim_speeds() const { return contact_.rim_speeds(); }
   // Validates and evaluates the forces of the current state without stepping
   // (what the next step starts from; nothing if they are current). The
   // springs are left as stored, though the force includes the step's
@@ -153,10 +161,17 @@ class World {
   void select_kernel();
   void pack_bodies();
   // Contact forces, then the total forces stored and the closing half kick
-  // (kick = dt/2, or 0): fused into the forces' second pass unless grains are frozen.
-  void compute_and_store_forces(bool count_work, double kick);
-  void compute_contact_forces(bool count_work, const ClosingKick* closing);
-  double kick_drift();  // returns the largest squared displacement since the last build
+  // (kick = dt/2, or 0): fused into the forces' second pass unless grains are
+  // frozen. `spin_fresh`: the kick-drift stored ω r (ContactForces::spin_buffer).
+  // With `next` (only when can_chain()), the next step's kick-drift too,
+  // whose largest squared displacement since the build it returns.
+  double compute_and_store_forces(bool count_work, double kick, bool spin_fresh = false, bool next = false);
+  double compute_contact_forces(bool count_work, const ClosingKick* closing, bool spin_fresh, bool next);
+  double kick_drift(bool& spin_fresh);  // returns the largest squared displacement since the last build
+  // Whether this step's pass 2 may run the next step's kick-drift: nothing
+  // between the two steps may read or change the state (run() asks for it
+  // on all but its last step).
+  bool can_chain() const;
   // The active region (world_active_region.cpp).
   void build_lists();                 // neighbour lists with the frozen mask, then the region's own lists
   void refresh_region();              // moving, frontier and dormant forces after a build
@@ -177,6 +192,12 @@ class World {
   ContactForces contact_;    // the per-step pairs, threaded and vectorised
   int threads_ = 1;
   std::vector<double> worst_of_;  // kick_drift: each thread's largest displacement (kept: no allocation per step)
+  // run(): the next step follows at once (chain_next_); the previous step's
+  // pass 2 did this step's kick-drift (drifted_), which moved the particles
+  // by at most sqrt(drifted_moved_) since the build.
+  bool chain_next_ = false, drifted_ = false;
+  double drifted_moved_ = 0.0;
+  std::uint64_t fused_kick_drifts_ = 0;
   std::vector<std::uint32_t> index_of_id_;
   std::vector<std::uint32_t> driven_;  // wall grains: their work enters the ledger
   std::vector<KernelBody> body_;    // packed copy for the scalar kernel (the dormant pairs)

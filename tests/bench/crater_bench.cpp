@@ -29,11 +29,16 @@ using crater::bench::PreparedBed;
 // (the cache is shared with render_bench.cpp).
 const PreparedBed& bed(int n, double ball) { return crater::bench::cached_dense_bed(n, ball); }
 
+// An iteration is World::run(kStepsPerIteration), as a run takes its steps
+// between samples (run() lets a step's pass 2 do the next one's kick-drift):
+// the times printed are per 10 steps, items_per_second per particle-step.
+constexpr int kStepsPerIteration = 10;
+
 void run_steps(benchmark::State& state, crater::sim::World world) {
   world.step();  // validation and first build outside the timed loop
   const auto builds0 = world.neighbours().stats().builds;
-  for (auto _ : state) world.step();
-  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(world.particles().size()));
+  for (auto _ : state) world.run(kStepsPerIteration);
+  state.SetItemsProcessed(state.iterations() * kStepsPerIteration * static_cast<int64_t>(world.particles().size()));
   state.counters["particles"] = static_cast<double>(world.particles().size());
   state.counters["pairs"] = static_cast<double>(world.neighbours().stats().grain_pairs +
                                                 world.neighbours().stats().large_pairs);
