@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "sim/core/contact_forces.hpp"
@@ -41,6 +42,21 @@ const bool kSmallShares = [] {
 template <class T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+// Two worlds' states bit for bit: order, positions, angles, velocities,
+// forces, springs and the ledger.
+void expect_same_bits(const World& one, const World& other, const std::string& what) {
+  const WorldState a = one.state(), b = other.state();
+  EXPECT_TRUE(same_bits(a.particles.id, b.particles.id)) << what << ": the order";
+  for (const auto member : {&Particles::x, &Particles::y, &Particles::theta, &Particles::vx, &Particles::vy,
+                            &Particles::omega, &Particles::fx, &Particles::fy, &Particles::torque})
+    EXPECT_TRUE(same_bits(a.particles.*member, b.particles.*member)) << what;
+  ASSERT_EQ(a.springs.size(), b.springs.size()) << what;
+  for (std::size_t k = 0; k < a.springs.size(); ++k)
+    ASSERT_EQ(std::memcmp(&a.springs[k].xi, &b.springs[k].xi, sizeof(double)), 0) << what << ": spring " << k;
+  const EnergyReport ea = one.energy(), eb = other.energy();
+  EXPECT_EQ(std::memcmp(&ea, &eb, sizeof ea), 0) << what << ": the ledger";
 }
 
 // A pile of 1,500 grains collapsing from a triangular lattice onto a floor,
@@ -283,16 +299,7 @@ TEST(FusedKickDrift, RunGivesTheBitsOfOneStepAtATime) {
     EXPECT_GT(whole.neighbours().stats().builds, 6u) << "rebuilt and reordered along the way";
     EXPECT_GT(whole.fused_kick_drifts(), kSteps * 9 / 10) << "most steps fused";
     EXPECT_EQ(single.fused_kick_drifts(), 0u) << "step() alone never fuses";
-    const WorldState a = whole.state(), b = single.state();
-    for (const auto member : {&Particles::x, &Particles::y, &Particles::theta, &Particles::vx, &Particles::vy,
-                              &Particles::omega, &Particles::fx, &Particles::fy, &Particles::torque})
-      EXPECT_TRUE(same_bits(a.particles.*member, b.particles.*member)) << threads << " threads";
-    EXPECT_TRUE(same_bits(a.particles.id, b.particles.id)) << threads << " threads";
-    ASSERT_EQ(a.springs.size(), b.springs.size());
-    for (std::size_t k = 0; k < a.springs.size(); ++k)
-      ASSERT_EQ(std::memcmp(&a.springs[k].xi, &b.springs[k].xi, sizeof(double)), 0) << "spring " << k;
-    const EnergyReport ea = whole.energy(), eb = single.energy();
-    EXPECT_EQ(std::memcmp(&ea, &eb, sizeof ea), 0) << threads << " threads: the ledger";
+    expect_same_bits(whole, single, std::to_string(threads) + " threads");
   }
 }
 
@@ -343,17 +350,7 @@ TEST_P(Threads, ARunIsBitIdenticalOnOneTwoAndThreeThreads) {
   for (const int threads : {2, 3}) {
     const World many = settled_scene(threads, kSteps, true, freeze);
     EXPECT_EQ(many.threads(), threads);
-    const WorldState a = one.state(), b = many.state();
-    EXPECT_TRUE(same_bits(a.particles.id, b.particles.id)) << threads << " threads";
-    EXPECT_TRUE(same_bits(a.particles.x, b.particles.x)) << threads << " threads";
-    EXPECT_TRUE(same_bits(a.particles.y, b.particles.y)) << threads << " threads";
-    EXPECT_TRUE(same_bits(a.particles.vx, b.particles.vx)) << threads << " threads";
-    EXPECT_TRUE(same_bits(a.particles.omega, b.particles.omega)) << threads << " threads";
-    ASSERT_EQ(a.springs.size(), b.springs.size());
-    for (std::size_t k = 0; k < a.springs.size(); ++k)
-      ASSERT_EQ(std::memcmp(&a.springs[k].xi, &b.springs[k].xi, sizeof(double)), 0) << "spring " << k;
-    const EnergyReport ea = one.energy(), eb = many.energy();
-    EXPECT_EQ(std::memcmp(&ea, &eb, sizeof ea), 0) << threads << " threads: the ledger";
+    expect_same_bits(one, many, std::to_string(threads) + " threads");
   }
 }
 
