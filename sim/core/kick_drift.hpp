@@ -22,7 +22,7 @@ struct KickDrift {
   const double *fx = nullptr, *fy = nullptr, *torque = nullptr, *inv_mass = nullptr, *inv_inertia = nullptr;
   const double *x_at_build = nullptr, *y_at_build = nullptr;
   // If set, each particle's new rim speed ω r, which the pair sweep reads
-  // (ContactForces::spin), made here where ω changes.
+  // (ContactForces::spin_buffer), made here where ω changes.
   double* spin = nullptr;
   const double* radius = nullptr;
   double dt = 0.0;
