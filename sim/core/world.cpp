@@ -269,6 +269,7 @@ double World::compute_and_store_forces(bool count_work, double kick, bool spin_f
                             p_.vx.data(),   p_.vy.data(),       p_.omega.data(),
                             p_.mass.data(), p_.inv_mass.data(), p_.inv_inertia.data(),
                             config_.effects.gravity ? config_.gravity : 0.0, kick};
+  double moved_next = 0.0;
   if (region_.any()) {
     // Frozen grains are out of the kick (their force is taken when they
     // thaw): the kick goes over the moving grains after the forces.
@@ -277,31 +278,33 @@ double World::compute_and_store_forces(bool count_work, double kick, bool spin_f
     parallel_for(threads_, moving.size(), items_per_thread(), [&](std::size_t begin, std::size_t end, int) {
       for (std::size_t k = begin; k < end; ++k) closing.apply(moving[k], force_[moving[k]]);
     });
-    if (config_.viscous_damping > 0.0 && kick > 0.0) apply_viscous_damping();
-    return 0.0;
+  } else {
+    moved_next = compute_contact_forces(count_work, &closing, spin_fresh, next);
   }
-  const double moved_next = compute_contact_forces(count_work, &closing, spin_fresh, next);
   if (config_.viscous_damping > 0.0 && kick > 0.0) apply_viscous_damping();
   return moved_next;
 }
 
+bool World::keeps_contact_forces(bool closing) const {
+  // The contact forces are kept apart from gravity only for those who read
+  // them: the frozen-region kick, freezing and thawing, the driven walls'
+  // work. Otherwise the closing kick alone takes them (32 bytes a grain saved).
+  return !closing || config_.effects.freeze_at_rest || (config_.effects.energy_ledger && !driven_.empty());
+}
+
 bool World::can_chain() const {
   // Each of these acts between the closing kick and the next opening kick:
-  // viscous damping, the active region's update (and a frozen region's own
-  // kick), the health check (of the state at the end of the step), the
-  // driven walls' work (which reads the contact forces kept apart).
+  // viscous damping, the active region (its update, a frozen region's own
+  // kick), the health check (of the state at the end of the step), and
+  // whoever reads the contact forces kept apart after the pass.
   const bool health_due = config_.health.every > 0 && (steps_ + 1) % config_.health.every == 0;
-  return !region_.any() && !config_.effects.freeze_at_rest && !(config_.viscous_damping > 0.0) && !health_due &&
-         !(config_.effects.energy_ledger && !driven_.empty());
+  return !region_.any() && !keeps_contact_forces(true) && !(config_.viscous_damping > 0.0) && !health_due;
 }
 
 double World::compute_contact_forces(bool count_work, const ClosingKick* closing, bool spin_fresh, bool next) {
   const std::size_t n = p_.size();
   LedgerSums* sums = config_.effects.energy_ledger ? &ledger_.sums() : nullptr;
-  // The contact forces are kept apart from gravity only for those who read
-  // them: the frozen-region kick, freezing and thawing, the driven walls'
-  // work. Otherwise the closing kick alone takes them (32 bytes a grain saved).
-  const bool keep = !closing || config_.effects.freeze_at_rest || (sums && !driven_.empty());
+  const bool keep = keeps_contact_forces(closing != nullptr);
   if (keep) force_.resize(n);  // every entry is written
   if (sums) sums->elastic.fill(0.0);
   KickDrift next_kick_drift;

@@ -172,6 +172,9 @@ class World {
   // between the two steps may read or change the state (run() asks for it
   // on all but its last step).
   bool can_chain() const;
+  // Whether the contact forces are kept apart in force_ (someone reads them
+  // after the force pass), given whether the pass does the closing kick.
+  bool keeps_contact_forces(bool closing) const;
   // The active region (world_active_region.cpp).
   void build_lists();                 // neighbour lists with the frozen mask, then the region's own lists
   void refresh_region();              // moving, frontier and dormant forces after a build
