@@ -17,17 +17,17 @@ HWY_BEFORE_NAMESPACE();
 namespace crater::sim::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// Particles [i, i + Lanes(d)): kicked, drifted, their rim speed ω r stored
-// if s.spin is set; returns the running maximum `worst` of their squared
+// Particles [i, i + Lanes(d)) with force (fx, fy, torque) and velocity
+// (vx, vy, omega) given: kicked, drifted, their rim speed ω r stored if
+// s.spin is set; returns the running maximum `worst` of their squared
 // displacements since the build. Operation for operation kick_drift_indexed.
-template <class D>
-HWY_INLINE hn::Vec<D> kick_drift_lanes(D d, const KickDrift& s, std::size_t i, hn::Vec<D> worst) {
-  using V = hn::Vec<D>;
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE V kick_drift_values(D d, const KickDrift& s, std::size_t i, V worst, V fx, V fy, V torque, V vx, V vy,
+                               V omega) {
   const V dt = hn::Set(d, s.dt), h = hn::Set(d, 0.5 * s.dt);
-  const V vxn = hn::Add(hn::LoadU(d, s.vx + i), hn::Mul(hn::Mul(h, hn::LoadU(d, s.fx + i)), hn::LoadU(d, s.inv_mass + i)));
-  const V vyn = hn::Add(hn::LoadU(d, s.vy + i), hn::Mul(hn::Mul(h, hn::LoadU(d, s.fy + i)), hn::LoadU(d, s.inv_mass + i)));
-  const V wn = hn::Add(hn::LoadU(d, s.omega + i),
-                       hn::Mul(hn::Mul(h, hn::LoadU(d, s.torque + i)), hn::LoadU(d, s.inv_inertia + i)));
+  const V vxn = hn::Add(vx, hn::Mul(hn::Mul(h, fx), hn::LoadU(d, s.inv_mass + i)));
+  const V vyn = hn::Add(vy, hn::Mul(hn::Mul(h, fy), hn::LoadU(d, s.inv_mass + i)));
+  const V wn = hn::Add(omega, hn::Mul(hn::Mul(h, torque), hn::LoadU(d, s.inv_inertia + i)));
   V xn = hn::Add(hn::LoadU(d, s.x + i), hn::Mul(dt, vxn));
   V ddx;
   if (s.periodic) {
@@ -52,6 +52,13 @@ HWY_INLINE hn::Vec<D> kick_drift_lanes(D d, const KickDrift& s, std::size_t i, h
   if (s.spin) hn::StoreU(hn::Mul(wn, hn::LoadU(d, s.radius + i)), d, s.spin + i);
   const V ddy = hn::Sub(yn, hn::LoadU(d, s.y_at_build + i));
   return hn::Max(worst, hn::Add(hn::Mul(ddx, ddx), hn::Mul(ddy, ddy)));
+}
+
+// The same with the force and velocity read from s (kick_drift's loop).
+template <class D>
+HWY_INLINE hn::Vec<D> kick_drift_lanes(D d, const KickDrift& s, std::size_t i, hn::Vec<D> worst) {
+  return kick_drift_values(d, s, i, worst, hn::LoadU(d, s.fx + i), hn::LoadU(d, s.fy + i), hn::LoadU(d, s.torque + i),
+                           hn::LoadU(d, s.vx + i), hn::LoadU(d, s.vy + i), hn::LoadU(d, s.omega + i));
 }
 
 }  // namespace crater::sim::HWY_NAMESPACE

@@ -51,16 +51,25 @@ HWY_INLINE hn::Vec<D> sum_lanes(D d, const ParticleSums& s, std::size_t g, std::
     const V weight = hn::Mul(hn::Neg(hn::LoadU(d, k->mass + p)), hn::Set(d, k->gravity));
     const V fy = hn::Add(sy, hn::IfThenElseZero(hn::Gt(im, hn::Zero(d)), weight));
     const V kick = hn::Set(d, k->kick);
-    hn::StoreU(sx, d, k->fx + p);
-    hn::StoreU(fy, d, k->fy + p);
-    hn::StoreU(torque, d, k->torque + p);
-    hn::StoreU(hn::Add(hn::LoadU(d, k->vx + p), hn::Mul(hn::Mul(kick, sx), im)), d, k->vx + p);
-    hn::StoreU(hn::Add(hn::LoadU(d, k->vy + p), hn::Mul(hn::Mul(kick, fy), im)), d, k->vy + p);
-    hn::StoreU(hn::Add(hn::LoadU(d, k->omega + p), hn::Mul(hn::Mul(kick, torque), hn::LoadU(d, k->inv_inertia + p))),
-               d, k->omega + p);
-    // The next step's kick-drift reads back what was just stored (from L1),
-    // so it is kick_drift's own code on the same inputs: the same bits.
-    if (s.next) worst = kick_drift_lanes(d, *s.next, p, worst);
+    const V vx = hn::Add(hn::LoadU(d, k->vx + p), hn::Mul(hn::Mul(kick, sx), im));
+    const V vy = hn::Add(hn::LoadU(d, k->vy + p), hn::Mul(hn::Mul(kick, fy), im));
+    const V omega =
+        hn::Add(hn::LoadU(d, k->omega + p), hn::Mul(hn::Mul(kick, torque), hn::LoadU(d, k->inv_inertia + p)));
+    if (s.next) {
+      // The next step's kick-drift takes this step's force and half-kicked
+      // velocity as they are, kick_drift's own code on the same inputs: the
+      // same bits. Nobody reads F between the two kicks (World::can_chain)
+      // and the next step's pass 2 writes it afresh, so it is not stored:
+      // 24 bytes a particle written, and as many read for ownership, saved.
+      worst = kick_drift_values(d, *s.next, p, worst, sx, fy, torque, vx, vy, omega);
+    } else {
+      hn::StoreU(sx, d, k->fx + p);
+      hn::StoreU(fy, d, k->fy + p);
+      hn::StoreU(torque, d, k->torque + p);
+      hn::StoreU(vx, d, k->vx + p);
+      hn::StoreU(vy, d, k->vy + p);
+      hn::StoreU(omega, d, k->omega + p);
+    }
   }
   return worst;
 }

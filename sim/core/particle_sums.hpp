@@ -32,7 +32,9 @@ struct ParticleSums {
   const ClosingKick* closing = nullptr;   // the closing half kick, if wanted
   // With the closing kick, the next step's opening kick and drift right
   // behind it, while the particle's state is in cache (World::run); this
-  // step's forces are then the next step's F in v += ½dt F/m.
+  // step's forces are then the next step's F in v += ½dt F/m, taken from
+  // registers: the particles' fx, fy, torque are left as they were (the
+  // next step's pass 2 writes them before anyone reads them).
   const KickDrift* next = nullptr;
   std::size_t particles = 0;
 };
