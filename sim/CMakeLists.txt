@@ -6,6 +6,7 @@ add_library(crater_sim
   core/energy_ledger.cpp
   core/world.cpp
   core/contact_forces.cpp
+  core/sweep_schedule.cpp
   core/pair_sweep.cpp
   core/particle_sums.cpp
   core/kick_drift.cpp

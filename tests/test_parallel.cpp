@@ -18,12 +18,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <numeric>
+#include <random>
 #include <string>
 #include <vector>
 
 #include "sim/core/contact_forces.hpp"
 #include "sim/core/kick_drift.hpp"
 #include "sim/core/pair_sweep.hpp"
+#include "sim/core/sweep_schedule.hpp"
 #include "sim/core/thread_pool.hpp"
 #include "sim/core/world.hpp"
 #include "tests/scenes.hpp"
@@ -142,16 +145,19 @@ std::vector<double> kicked_state(const Particles& q) {
 
 // Both passes on a copy of the world's lists, with kernel bits `bits`, and
 // the closing kick on a copy of its particles.
-Evaluation two_pass(const World& w, int bits, int threads) {
+// Waves of `wave_rows` particles (sweep_schedule.hpp); their plan into *plan.
+Evaluation two_pass(const World& w, int bits, int threads, std::size_t wave_rows = ContactForces::kWaveRows,
+                    SweepSchedule* plan = nullptr) {
   NeighbourList lists = w.neighbours();
   const Particles& p = w.particles();
   Evaluation e;
   e.force.resize(p.size());
   Particles fused = p, scalar = p;
   const ClosingKick kick = closing_kick_of(fused, w);
-  ContactForces forces;
+  ContactForces forces(wave_rows);
   forces.compute(bits, lists, p, w.config().box, w.config().material, w.dt(), threads,
                  (bits & 1) ? &e.sums : nullptr, e.force.data(), &kick);
+  if (plan) *plan = forces.schedule();
   e.grain_springs = lists.grains().history;
   e.large_springs = lists.large().history;
   const ClosingKick by_scalar = closing_kick_of(scalar, w);
@@ -216,6 +222,75 @@ TEST(ContactForces, TwoPassesAgreeWithTheScalarReferenceKernel) {
   expect_close(two_pass(w, 3, 1), reference<3>(w), "frictionless+normal damping+ledger");
   expect_close(two_pass(w, 10, 1), reference<10>(w), "friction+normal damping");
   expect_close(two_pass(w, 10, 3), reference<10>(w), "friction+normal damping, 3 threads");
+}
+
+// Two evaluations bit for bit: forces, springs, the kicked state, the ledger's sums.
+void expect_same_evaluation(const Evaluation& a, const Evaluation& b, const std::string& what) {
+  EXPECT_EQ(std::memcmp(a.force.data(), b.force.data(), a.force.size() * sizeof(KernelForce)), 0) << what;
+  EXPECT_TRUE(same_bits(a.grain_springs, b.grain_springs)) << what << ": grain springs";
+  EXPECT_TRUE(same_bits(a.large_springs, b.large_springs)) << what << ": ball springs";
+  EXPECT_TRUE(same_bits(a.kicked, b.kicked)) << what << ": the kicked state";
+  EXPECT_EQ(std::memcmp(&a.sums, &b.sums, sizeof a.sums), 0) << what << ": the ledger's sums";
+}
+
+std::size_t steps_of(const std::vector<std::vector<SweepStep>>& side, SweepStep::Kind kind) {
+  std::size_t count = 0;
+  for (const auto& steps : side)
+    for (const SweepStep& s : steps) count += s.kind == kind;
+  return count;
+}
+
+TEST(SweepSchedule, ShortWavesKeepTheForcesInASmallRingAndChangeNoBit) {
+  const World w = settled_scene(1, 12000, true);
+  const std::size_t n = w.particles().size(), pairs = w.neighbours().grains().pairs();
+  const Evaluation one_wave = two_pass(w, 15, 1, n);
+  expect_close(one_wave, reference<15>(w), "one wave");
+  for (const int threads : {1, 3}) {
+    SweepSchedule plan;
+    const Evaluation waves = two_pass(w, 15, threads, 16, &plan);
+    const std::string what = std::to_string(threads) + " threads, waves of 16 grains";
+    ASSERT_EQ(plan.threads(), static_cast<std::size_t>(threads)) << what;
+    EXPECT_GT(steps_of(plan.waves, SweepStep::SumGroups), 20u * static_cast<std::size_t>(threads)) << what;
+    // The point of the waves: the forces wait in rings holding a small part
+    // of the slots (so each ring is overwritten many times in a step).
+    EXPECT_LT(plan.ring_slots, pairs / 4) << what;
+    expect_same_evaluation(waves, one_wave, what);
+  }
+}
+
+TEST(SweepSchedule, ParticlesInAnyOrderAndALargeGrainGiveTheReferenceForces) {
+  // A pile with a large grain (in the grain list: its row lists partners
+  // before it) landed on it, its particles then shuffled (no spatial order:
+  // a row's partners are anywhere, a ring can hold no less than everything).
+  World w(scene_config(1, true, false));
+  crater::test::add_floor(w, 0.0);
+  crater::test::add_hex_grains(w, 1500, 0.9, 1.1, 0.5, 7u);
+  const auto big = w.add(Kind::Grain, 20.0, 48.5, 6.0, 2.0 * kGrainDensity);
+  w.particles().vy[big] = -5.0;
+  w.run(12000);
+  WorldState state = w.state();
+  std::vector<std::uint32_t> order(state.particles.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::shuffle(order.begin(), order.end(), std::mt19937(11u));
+  state.particles.permute(order);
+  WorldConfig cfg = scene_config(1, true, false);
+  cfg.sort_every_builds = 0;
+  World shuffled(cfg);
+  shuffled.restore(state);
+  ASSERT_EQ(shuffled.neighbours().large_particles().size(), 1u) << "the large grain";
+  const std::uint32_t at = shuffled.neighbours().large_particles()[0];
+  const PairList& g = shuffled.neighbours().grains();
+  std::size_t before_it = 0;
+  for (std::size_t k = g.row_start[at]; k < g.row_start[at + 1]; ++k) before_it += g.partner[k] < at;
+  ASSERT_GT(g.row_start[at + 1] - g.row_start[at], 8u) << "the large grain is on the pile";
+  ASSERT_GT(before_it, 0u) << "its row lists partners before it";
+  for (const int threads : {1, 2, 3}) {
+    SweepSchedule plan;
+    const Evaluation waves = two_pass(shuffled, 15, threads, 16, &plan);
+    const std::string what = std::to_string(threads) + " threads, shuffled";
+    EXPECT_GT(steps_of(plan.before, SweepStep::GrainSlots), 0u) << what << ": rows swept before the waves";
+    expect_close(waves, reference<15>(shuffled), what.c_str());
+  }
 }
 
 TEST(ContactForces, EveryVectorUnitGivesTheSameBits) {

@@ -11,7 +11,7 @@
 
 namespace crater::sim {
 
-void ContactForces::index(const NeighbourList& lists, const Particles& p) {
+void ContactForces::index(const NeighbourList& lists, const Particles& p, int tasks) {
   const std::size_t n = p.size();
   const Kind* kind = p.kind.data();
   const double* inv_mass = p.inv_mass.data();
@@ -49,10 +49,15 @@ void ContactForces::index(const NeighbourList& lists, const Particles& p) {
   if (g.rows() != n)
     throw std::logic_error("ContactForces: the grain list has " + std::to_string(g.rows()) + " rows for " +
                            std::to_string(n) + " particles (lists not rebuilt after a change of particles)");
+  constexpr std::size_t G = ParticleSums::kGroup;
+  std::vector<std::uint8_t> large(n, 0);
+  for (const std::uint32_t i : lists.large_particles()) large[i] = 1;
+  schedule_ = plan_sweeps(g, pl, large, n, G, tasks, wave_rows_);
+  const std::vector<std::uint32_t>& place = schedule_.place;
   // Each particle's entries, in the order pass 2 sums them: its own row, the
   // grain slots it is the partner of, then the projectile rows' (ascending),
-  // laid out by group and round (ParticleSums), padded with the zero slot.
-  constexpr std::size_t G = ParticleSums::kGroup;
+  // laid out by group and round (ParticleSums), padded with the zero slot;
+  // each names where its slot's force waits.
   std::vector<std::uint32_t> count(n, 0);
   for (std::size_t q = 0; q < n; ++q) count[q] = g.row_start[q + 1] - g.row_start[q];
   for (std::size_t k = 0; k < pg; ++k) ++count[g.partner[k]];
@@ -63,16 +68,15 @@ void ContactForces::index(const NeighbourList& lists, const Particles& p) {
     const auto most = *std::max_element(count.begin() + q * G, count.begin() + std::min(n, q * G + G));
     group_start_[q + 1] = group_start_[q] + static_cast<std::uint32_t>(G * most);
   }
-  entry_.assign(group_start_[groups], static_cast<std::uint32_t>(slots << 1));  // the zero slot
+  entry_.assign(group_start_[groups], place[slots] << 1);  // the zero slot
   std::fill(count.begin(), count.end(), 0);
   const auto add = [&](std::size_t q, std::size_t k, std::uint32_t partner) {
-    entry_[group_start_[q / G] + G * count[q]++ + q % G] = static_cast<std::uint32_t>(k << 1) | partner;
+    entry_[group_start_[q / G] + G * count[q]++ + q % G] = place[k] << 1 | partner;
   };
   for (std::size_t k = 0; k < pg; ++k) add(owner_grains_[k], k, 0u);
   for (std::size_t k = 0; k < pg; ++k) add(g.partner[k], k, 1u);
   for (std::size_t k = 0; k < pl; ++k) add(owner_large_[k], pg + k, 0u), add(l.partner[k], pg + k, 1u);
-  slot_force_.resize(3 * (slots + 1));
-  std::fill(slot_force_.end() - 3, slot_force_.end(), 0.0);  // the zero slot
+  slot_force_.assign(3 * schedule_.buffer_slots, 0.0);  // the zero slot stays zero
   generation_ = lists.generation();
   particles_ = n;
 }
@@ -122,7 +126,11 @@ double ContactForces::compute(int kernel_bits, NeighbourList& lists, const Parti
                               const ClosingKick* closing, const KickDrift* next, bool spin_fresh) {
   if (next && !closing) throw std::logic_error("ContactForces: the fused kick-drift needs the closing kick");
   const std::size_t n = particles.size();
-  if (generation_ != lists.generation() || particles_ != n) index(lists, particles);
+  // As parallel_for would share out the particles (at least items_per_thread() each).
+  const int tasks = static_cast<int>(std::max<std::size_t>(
+      1, std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), n / std::max<std::size_t>(1, items_per_thread()))));
+  if (generation_ != lists.generation() || particles_ != n || static_cast<int>(schedule_.threads()) != tasks)
+    index(lists, particles, tasks);
   PairList& g = lists.grains();
   PairList& l = lists.large();
   const std::size_t pg = g.pairs(), pl = l.pairs();
@@ -146,7 +154,6 @@ double ContactForces::compute(int kernel_bits, NeighbourList& lists, const Parti
     s.half_period = box.periodic_x ? 0.5 * box.width : HUGE_VAL;
     s.kn = law.kn, s.kt = law.kt, s.gamma_n = law.gamma_n, s.gamma_t = law.gamma_t, s.mu = law.mu, s.dt = dt;
     s.m_eff = m_eff_.data() + offset;
-    s.force = slot_force_.data() + 3 * offset;
     if (ledger) {
       s.normal_work = normal_work_.data() + offset;
       s.tangential_work = tangential_work_.data() + offset;
@@ -167,23 +174,7 @@ double ContactForces::compute(int kernel_bits, NeighbourList& lists, const Parti
   }
   const PairSweep sweeps[2] = {sweep_of(g, owner_grains_, material.grain, 0),
                                sweep_of(l, owner_large_, material.projectile, pg)};
-  const std::size_t blocks_g = (pg + kPairBlock - 1) / kPairBlock;
-  const std::size_t blocks = blocks_g + (pl + kPairBlock - 1) / kPairBlock;
-  if (ledger) block_sums_.assign(blocks, BlockSums{});
-  parallel_for(threads, blocks, std::max<std::size_t>(1, items_per_thread() / kPairBlock), [&](std::size_t b_begin, std::size_t b_end, int) {
-    for (std::size_t ub = b_begin; ub < b_end; ++ub) {
-      const bool large = ub >= blocks_g;
-      const std::size_t first = (large ? ub - blocks_g : ub) * kPairBlock;
-      const std::size_t last = std::min(first + kPairBlock, large ? pl : pg);
-      sweep_pairs(kernel_bits, sweeps[large ? 1 : 0], first, last);
-      if (ledger) {
-        const std::size_t offset = large ? pg : 0;
-        book_block(offset + first, offset + last, block_sums_[ub]);
-      }
-    }
-  });
-  // Pass 2: each particle's slots in a fixed order, then the closing kick.
-  ParticleSums sum;
+  ParticleSums sum;  // pass 2: each particle's slots in a fixed order, then the closing kick
   sum.group_start = group_start_.data();
   sum.entry = entry_.data();
   sum.slot_force = slot_force_.data();
@@ -192,12 +183,45 @@ double ContactForces::compute(int kernel_bits, NeighbourList& lists, const Parti
   sum.closing = closing;
   sum.next = next;
   sum.particles = n;
-  const std::size_t groups = group_start_.size() - 1;
-  worst_of_.assign(static_cast<std::size_t>(std::max(threads, 1)), 0.0);
-  parallel_for(threads, groups, std::max<std::size_t>(1, items_per_thread() / ParticleSums::kGroup),
-               [&](std::size_t g_begin, std::size_t g_end, int t) {
-                 worst_of_[static_cast<std::size_t>(t)] = sum_particles(sum, g_begin, g_end);
-               });
+  const auto run = [&](const std::vector<SweepStep>& steps) {
+    double worst = 0.0;
+    for (const SweepStep& step : steps) {
+      if (step.kind == SweepStep::SumGroups) {
+        worst = std::max(worst, sum_particles(sum, step.begin, step.end));
+        continue;
+      }
+      PairSweep s = sweeps[step.kind == SweepStep::LargeSlots ? 1 : 0];
+      s.force = slot_force_.data() + 3 * std::size_t{step.at};
+      s.force_first = step.begin;
+      sweep_pairs(kernel_bits, s, step.begin, step.end);
+    }
+    return worst;
+  };
+  const auto T = static_cast<int>(schedule_.threads());
+  worst_of_.assign(schedule_.threads(), 0.0);
+  // Every thread's shared rows and projectile slots before any particle
+  // moves, then each thread's waves (the end of a parallel_for is the barrier).
+  parallel_for(T, schedule_.threads(), 1, [&](std::size_t begin, std::size_t end, int) {
+    for (std::size_t t = begin; t < end; ++t) run(schedule_.before[t]);
+  });
+  parallel_for(T, schedule_.threads(), 1, [&](std::size_t begin, std::size_t end, int) {
+    for (std::size_t t = begin; t < end; ++t) worst_of_[t] = run(schedule_.waves[t]);
+  });
+  const std::size_t blocks_g = (pg + kPairBlock - 1) / kPairBlock;
+  const std::size_t blocks = blocks_g + (pl + kPairBlock - 1) / kPairBlock;
+  if (ledger) {
+    block_sums_.assign(blocks, BlockSums{});
+    parallel_for(threads, blocks, std::max<std::size_t>(1, items_per_thread() / kPairBlock),
+                 [&](std::size_t b_begin, std::size_t b_end, int) {
+                   for (std::size_t ub = b_begin; ub < b_end; ++ub) {
+                     const bool large = ub >= blocks_g;
+                     const std::size_t first = (large ? ub - blocks_g : ub) * kPairBlock;
+                     const std::size_t last = std::min(first + kPairBlock, large ? pl : pg);
+                     const std::size_t offset = large ? pg : 0;
+                     book_block(offset + first, offset + last, block_sums_[ub]);
+                   }
+                 });
+  }
   if (ledger)
     for (const BlockSums& bs : block_sums_)
       for (int c = 0; c < kNumContactClasses; ++c) {
@@ -210,8 +234,11 @@ double ContactForces::compute(int kernel_bits, NeighbourList& lists, const Parti
 
 std::size_t ContactForces::bytes() const {
   const auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  std::size_t plan = b(schedule_.place);
+  for (const auto* side : {&schedule_.before, &schedule_.waves})
+    for (const auto& steps : *side) plan += b(steps);
   return b(owner_grains_) + b(owner_large_) + b(slot_class_) + b(other_class_) + b(group_start_) + b(entry_) + b(m_eff_) + b(rsum_) + b(spin_) +
-         b(slot_force_) + b(normal_work_) + b(tangential_work_) + b(elastic_) + b(block_sums_) + b(worst_of_);
+         b(slot_force_) + b(normal_work_) + b(tangential_work_) + b(elastic_) + b(block_sums_) + b(worst_of_) + plan;
 }
 
 }  // namespace crater::sim

@@ -2,17 +2,19 @@
 // World's per-step contact forces, in two passes that are fast and give the
 // same bits on any number of threads:
 //  1. sweep_pairs (pair_sweep.hpp) over the flat pair slots of the grain and
-//     projectile lists, cut into fixed blocks of kPairBlock slots that the
-//     threads share: each slot's force, F_t, spring and ledger terms;
+//     projectile lists: each slot's force, F_t, spring and ledger terms;
 //  2. per particle, the sum of its slots' forces in a fixed order: its own
 //     row of the grain list, then the slots it is the partner of, then its
 //     projectile rows' (each ascending), from an entry list made once per
 //     neighbour-list build; vectorised across particles (particle_sums.hpp)
 //     and followed there by the closing half kick and, within World::run,
 //     the next step's kick-drift.
-// No result depends on which thread did which block or particle: a run is
-// bit for bit the same on 1, 2 or 64 threads, and on every vector unit. The
-// ledger's sums are taken per block (book_block), then over blocks in order.
+// Each thread takes a contiguous range of particles and interleaves the two
+// passes in waves (sweep_schedule.hpp), so that the slot forces wait in
+// cache rather than in memory. No result depends on which thread did which
+// slot or particle: a run is bit for bit the same on 1, 2 or 64 threads, and
+// on every vector unit. The ledger's sums are taken per block of kPairBlock
+// slots (book_block), then over blocks in order.
 // (The scalar accumulate_contact_forces of contact_kernel.hpp is the
 // reference it is tested against, and still evaluates the dormant pairs.)
 #include <cstddef>
@@ -26,12 +28,16 @@
 #include "sim/core/energy_ledger.hpp"
 #include "sim/core/kick_drift.hpp"
 #include "sim/core/neighbour_list.hpp"
+#include "sim/core/sweep_schedule.hpp"
 
 namespace crater::sim {
 
 class ContactForces {
  public:
   static constexpr std::size_t kPairBlock = 1024;
+  static constexpr std::size_t kWaveRows = 512;  // particles a wave (sweep_schedule.hpp)
+
+  explicit ContactForces(std::size_t wave_rows = kWaveRows) : wave_rows_(wave_rows) {}
 
   // The contact force and torque on each particle of p into out[0, p.size())
   // (out may be null when the closing kick is all that needs them),
@@ -55,14 +61,19 @@ class ContactForces {
   // The rim speeds ω r the last compute's sweep read, by particle.
   const std::vector<double>& rim_speeds() const { return spin_; }
 
+  // The waves of the last compute: who swept and summed what, where the forces waited.
+  const SweepSchedule& schedule() const { return schedule_; }
+
   // Bytes held (for memory-per-grain reports).
   std::size_t bytes() const;
 
  private:
-  void index(const NeighbourList& lists, const Particles& p);
+  void index(const NeighbourList& lists, const Particles& p, int tasks);
 
+  std::size_t wave_rows_;
   std::uint64_t generation_ = ~std::uint64_t{0};
   std::size_t particles_ = 0;
+  SweepSchedule schedule_;                                    // who sweeps and sums what, and where forces wait
   std::vector<std::uint32_t> owner_grains_, owner_large_;  // row particle of each slot
   std::vector<std::uint8_t> slot_class_;                     // ContactClass of each slot (grains, then large)
   std::vector<std::uint32_t> other_class_;                    // the slots not grain-grain, ascending
@@ -71,7 +82,7 @@ class ContactForces {
   std::vector<double> m_eff_;                                 // of each slot (masses change only with the lists)
   std::vector<double> rsum_;                                  // r_i + r_j of each slot (radii too)
   std::vector<double> spin_;                                  // ω r of each particle, this step
-  std::vector<double> slot_force_;                            // fx, fy, F_t of each slot, then a zero slot
+  std::vector<double> slot_force_;                            // fx, fy, F_t of each slot, at schedule_.place
   std::vector<double> normal_work_, tangential_work_, elastic_;
   struct BlockSums {
     PerClass normal{}, tangential{}, elastic{};

@@ -100,7 +100,7 @@ HWY_INLINE void sweep_range(D d, const PairSweep& s, std::size_t begin, std::siz
         hn::StoreU(hn::IfThenElseZero(touching, hn::Mul(hn::Mul(half_kt, xi_new), xi_new)), d, s.elastic + k);
       }
     }
-    store_slots(d, hn::IfThenElseZero(touching, fxk), hn::IfThenElseZero(touching, fyk), ft, s.force + 3 * k);
+    store_slots(d, hn::IfThenElseZero(touching, fxk), hn::IfThenElseZero(touching, fyk), ft, s.force + 3 * (k - s.force_first));
     if constexpr (Policy::ledger) {
       const V spring = hn::IfThenElseZero(touching, hn::Mul(hn::Mul(half_kn, delta), delta));
       if constexpr (Policy::friction) {

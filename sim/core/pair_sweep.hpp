@@ -36,6 +36,7 @@ struct PairSweep {
   // (on j it is the opposite) and F_t (the torques are −r F_t on both). With
   // the ledger, the slot's dashpot work, tangential dissipation and stored energy.
   double* force = nullptr;
+  std::size_t force_first = 0;  // slot k's force is at force[3 (k - force_first)] (where it waits: sweep_schedule.hpp)
   double* normal_work = nullptr;
   double* tangential_work = nullptr;
   double* elastic = nullptr;
