@@ -151,9 +151,15 @@ SweepSchedule plan_sweeps(const PairList& g, std::size_t large_slots, const std:
     for (std::size_t q = P; q < Q; ++q)
       if (!before[q])
         for (std::size_t k = g.row_start[q]; k < g.row_start[q + 1]; ++k) s.place[k] = u32(base + seq[k] % R);
+    // Sweeps only read the particles, so the first wave's (all up to the
+    // first sum) go before too: this thread has work while another sweeps
+    // its rows that read across, which are few but slow (their particles
+    // were just written on the other core).
+    bool summed = false;
     for (const SweepStep& step : steps) {
       if (step.kind == SweepStep::SumGroups) {
         s.waves[t].push_back(step);
+        summed = true;
         continue;
       }
       const RingRun& run = runs[step.begin];
@@ -161,7 +167,7 @@ SweepSchedule plan_sweeps(const PairList& g, std::size_t large_slots, const std:
       for (std::uint32_t b = run.begin; b < run.end;) {
         const std::size_t at = (run.seq + (b - run.begin)) % R;
         const std::uint32_t e = u32(std::min<std::size_t>(run.end, b + (R - at)));
-        s.waves[t].push_back({SweepStep::GrainSlots, b, e, u32(base + at)});
+        (summed ? s.waves[t] : s.before[t]).push_back({SweepStep::GrainSlots, b, e, u32(base + at)});
         b = e;
       }
     }
