@@ -199,8 +199,9 @@ double ContactForces::compute(int kernel_bits, NeighbourList& lists, const Parti
   };
   const auto T = static_cast<int>(schedule_.threads());
   worst_of_.assign(schedule_.threads(), 0.0);
-  // Every thread's shared rows and projectile slots before any particle
-  // moves, then each thread's waves (the end of a parallel_for is the barrier).
+  // Before any particle moves: every thread's rows read across threads, its
+  // share of the projectile slots and its first wave's sweeps; then each
+  // thread's waves (the end of a parallel_for is the barrier).
   parallel_for(T, schedule_.threads(), 1, [&](std::size_t begin, std::size_t end, int) {
     for (std::size_t t = begin; t < end; ++t) run(schedule_.before[t]);
   });
@@ -221,14 +222,13 @@ double ContactForces::compute(int kernel_bits, NeighbourList& lists, const Parti
                      book_block(offset + first, offset + last, block_sums_[ub]);
                    }
                  });
-  }
-  if (ledger)
-    for (const BlockSums& bs : block_sums_)
+    for (const BlockSums& bs : block_sums_)  // over the blocks in order: the same bits on any threads
       for (int c = 0; c < kNumContactClasses; ++c) {
         sums->normal_dissipation[c] += bs.normal[c];
         sums->tangential_dissipation[c] += bs.tangential[c];
         sums->elastic[c] += bs.elastic[c];
       }
+  }
   return *std::max_element(worst_of_.begin(), worst_of_.end());  // the same whatever the cut
 }
 

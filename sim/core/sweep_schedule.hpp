@@ -15,7 +15,8 @@
 // and no later row reads i's state, which its sum then changes. Rows that
 // read another thread's particles, a large grain's row (its partners are
 // anywhere) and the projectile rows are swept first, by all threads, before
-// any particle moves ("before"), and their forces are kept in place. The
+// any particle moves ("before"), and their forces are kept in place; each
+// thread's first wave is swept then too (sweeps only read particles). The
 // schedule only moves where forces wait, not what is computed or in which
 // order it is summed: the same bits for any number of threads.
 #include <cstddef>
@@ -35,7 +36,7 @@ struct SweepStep {
 };
 
 struct SweepSchedule {
-  std::vector<std::vector<SweepStep>> before;  // per thread: the slots swept before any particle moves
+  std::vector<std::vector<SweepStep>> before;  // per thread: what it sweeps before any particle moves
   std::vector<std::vector<SweepStep>> waves;   // per thread: its waves, after every thread's `before`
   // Buffer slot of each grain slot, then of each large slot, then of the
   // zero slot (which pads pass 2's rounds).
