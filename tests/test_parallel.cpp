@@ -39,6 +39,7 @@ namespace {
 // 64 items per thread at least, instead of 2,048, so every loop is cut.
 const bool kSmallShares = [] {
   set_items_per_thread(64);
+  set_slots_for_waves(0);  // and in waves (sweep_schedule.hpp), as a large bed
   return true;
 }();
 
@@ -245,6 +246,7 @@ TEST(SweepSchedule, ShortWavesKeepTheForcesInASmallRingAndChangeNoBit) {
   const std::size_t n = w.particles().size(), pairs = w.neighbours().grains().pairs();
   const Evaluation one_wave = two_pass(w, 15, 1, n);
   expect_close(one_wave, reference<15>(w), "one wave");
+  expect_same_evaluation(two_pass(w, 15, 3, 0), one_wave, "3 threads, no waves");
   for (const int threads : {1, 3}) {
     SweepSchedule plan;
     const Evaluation waves = two_pass(w, 15, threads, 16, &plan);

@@ -52,7 +52,7 @@ void ContactForces::index(const NeighbourList& lists, const Particles& p, int ta
   constexpr std::size_t G = ParticleSums::kGroup;
   std::vector<std::uint8_t> large(n, 0);
   for (const std::uint32_t i : lists.large_particles()) large[i] = 1;
-  schedule_ = plan_sweeps(g, pl, large, n, G, tasks, wave_rows_);
+  schedule_ = plan_sweeps(g, pl, large, n, G, tasks, slots >= slots_for_waves() ? wave_rows_ : 0);
   const std::vector<std::uint32_t>& place = schedule_.place;
   // Each particle's entries, in the order pass 2 sums them: its own row, the
   // grain slots it is the partner of, then the projectile rows' (ascending),
@@ -200,8 +200,9 @@ double ContactForces::compute(int kernel_bits, NeighbourList& lists, const Parti
   const auto T = static_cast<int>(schedule_.threads());
   worst_of_.assign(schedule_.threads(), 0.0);
   // Before any particle moves: every thread's rows read across threads, its
-  // share of the projectile slots and its first wave's sweeps; then each
-  // thread's waves (the end of a parallel_for is the barrier).
+  // share of the projectile slots and its first wave's sweeps (without
+  // waves: all its sweeps); then each thread's waves (the end of a
+  // parallel_for is the barrier).
   parallel_for(T, schedule_.threads(), 1, [&](std::size_t begin, std::size_t end, int) {
     for (std::size_t t = begin; t < end; ++t) run(schedule_.before[t]);
   });

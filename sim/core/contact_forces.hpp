@@ -37,6 +37,8 @@ class ContactForces {
   static constexpr std::size_t kPairBlock = 1024;
   static constexpr std::size_t kWaveRows = 512;  // particles a wave (sweep_schedule.hpp)
 
+  // Waves of `wave_rows` particles (0: none, the two passes one after the
+  // other), on lists of at least slots_for_waves() slots.
   explicit ContactForces(std::size_t wave_rows = kWaveRows) : wave_rows_(wave_rows) {}
 
   // The contact force and torque on each particle of p into out[0, p.size())

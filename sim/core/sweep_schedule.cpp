@@ -1,6 +1,7 @@
 #include "sim/core/sweep_schedule.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -16,7 +17,34 @@ struct RingRun {
   std::uint32_t begin, end, seq;
 };
 
+std::atomic<std::size_t> g_slots_for_waves{32768};
+
+// No waves: thread t sweeps the t-th share of each list's slots before the
+// barrier and sums the t-th share of the groups after it; every force in place.
+SweepSchedule two_passes(std::size_t pg, std::size_t pl, std::size_t groups, std::size_t T) {
+  const auto u32 = [](std::size_t v) { return static_cast<std::uint32_t>(v); };
+  SweepSchedule s;
+  s.before.resize(T);
+  s.waves.resize(T);
+  s.place.resize(pg + pl + 1);
+  for (std::size_t k = 0; k < pl; ++k) s.place[pg + k] = u32(k);
+  s.place[pg + pl] = u32(pl);
+  for (std::size_t k = 0; k < pg; ++k) s.place[k] = u32(pl + 1 + k);
+  for (std::size_t t = 0; t < T; ++t) {
+    const std::size_t gb = pg * t / T, ge = pg * (t + 1) / T, lb = pl * t / T, le = pl * (t + 1) / T;
+    if (ge > gb) s.before[t].push_back({SweepStep::GrainSlots, u32(gb), u32(ge), u32(pl + 1 + gb)});
+    if (le > lb) s.before[t].push_back({SweepStep::LargeSlots, u32(lb), u32(le), u32(lb)});
+    const std::size_t b = groups * t / T, e = groups * (t + 1) / T;
+    if (e > b) s.waves[t].push_back({SweepStep::SumGroups, u32(b), u32(e), 0});
+  }
+  s.buffer_slots = pg + pl + 1;
+  return s;
+}
+
 }  // namespace
+
+std::size_t slots_for_waves() { return g_slots_for_waves.load(std::memory_order_relaxed); }
+void set_slots_for_waves(std::size_t slots) { g_slots_for_waves.store(slots); }
 
 SweepSchedule plan_sweeps(const PairList& g, std::size_t large_slots, const std::vector<std::uint8_t>& large,
                           std::size_t n, std::size_t group, int threads, std::size_t rows_per_wave) {
@@ -26,6 +54,7 @@ SweepSchedule plan_sweeps(const PairList& g, std::size_t large_slots, const std:
   const std::size_t pg = g.pairs(), pl = large_slots;
   const std::size_t groups = (n + group - 1) / group;
   const std::size_t T = std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), groups));
+  if (rows_per_wave == 0) return two_passes(pg, pl, groups, T);
   const auto group_of_thread = [&](std::size_t t) { return groups * t / T; };
   const auto first_of_thread = [&](std::size_t t) { return std::min(n, group_of_thread(t) * group); };
   const auto u32 = [](std::size_t v) { return static_cast<std::uint32_t>(v); };

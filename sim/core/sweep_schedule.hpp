@@ -46,7 +46,16 @@ struct SweepSchedule {
   std::size_t threads() const { return waves.size(); }
 };
 
-// `rows_per_wave` particles a wave; the particles are cut into `threads`
+// Below this many pair slots (default 32,768: 0.75 MB of forces, which
+// wait in L2 anyway) ContactForces runs the two passes one after the other
+// instead, each shared out evenly among the threads: 10–15 % faster on two
+// threads at 5,000 grains, where a wave's cross-thread rows cost more than
+// the ring saves. The tests lower it to 0 to run waves on small scenes.
+std::size_t slots_for_waves();
+void set_slots_for_waves(std::size_t slots);
+
+// `rows_per_wave` particles a wave (0: no waves, the two passes one after
+// the other: every slot swept before, every sum after); the particles are cut into `threads`
 // contiguous ranges of whole groups of `group` (ParticleSums::kGroup);
 // large[i] marks the large particles. Throws std::logic_error if a small
 // grain's row lists a partner before it.
