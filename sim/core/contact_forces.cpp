@@ -52,7 +52,7 @@ void ContactForces::index(const NeighbourList& lists, const Particles& p, int ta
   constexpr std::size_t G = ParticleSums::kGroup;
   std::vector<std::uint8_t> large(n, 0);
   for (const std::uint32_t i : lists.large_particles()) large[i] = 1;
-  schedule_ = plan_sweeps(g, pl, large, n, G, tasks, slots >= slots_for_waves() ? wave_rows_ : 0);
+  schedule_ = plan_sweeps(g, pl, large, n, G, tasks, slots >= slots_for_waves() * static_cast<std::size_t>(tasks) ? wave_rows_ : 0);
   const std::vector<std::uint32_t>& place = schedule_.place;
   // Each particle's entries, in the order pass 2 sums them: its own row, the
   // grain slots it is the partner of, then the projectile rows' (ascending),

@@ -46,11 +46,12 @@ struct SweepSchedule {
   std::size_t threads() const { return waves.size(); }
 };
 
-// Below this many pair slots (default 32,768: 0.75 MB of forces, which
-// wait in L2 anyway) ContactForces runs the two passes one after the other
-// instead, each shared out evenly among the threads: 10–15 % faster on two
-// threads at 5,000 grains, where a wave's cross-thread rows cost more than
-// the ring saves. The tests lower it to 0 to run waves on small scenes.
+// Below this many pair slots a thread (default 32,768: 0.75 MB of forces,
+// which wait in its L2 anyway) ContactForces runs the two passes one after
+// the other instead, each shared out evenly among the threads: on two
+// threads 10–15 % faster at 5,000 grains and 2–4 % at 20,000, where a
+// wave's cross-thread rows cost more than the ring saves. The tests lower
+// it to 0 to run waves on small scenes.
 std::size_t slots_for_waves();
 void set_slots_for_waves(std::size_t slots);
 
