@@ -50,9 +50,7 @@ void ContactForces::index(const NeighbourList& lists, const Particles& p, int ta
     throw std::logic_error("ContactForces: the grain list has " + std::to_string(g.rows()) + " rows for " +
                            std::to_string(n) + " particles (lists not rebuilt after a change of particles)");
   constexpr std::size_t G = ParticleSums::kGroup;
-  std::vector<std::uint8_t> large(n, 0);
-  for (const std::uint32_t i : lists.large_particles()) large[i] = 1;
-  schedule_ = plan_sweeps(g, pl, large, n, G, tasks, slots >= slots_for_waves() * static_cast<std::size_t>(tasks) ? wave_rows_ : 0);
+  schedule_ = plan_sweeps(g, pl, lists.large_marks(), n, G, tasks, slots >= slots_for_waves() * static_cast<std::size_t>(tasks) ? wave_rows_ : 0);
   const std::vector<std::uint32_t>& place = schedule_.place;
   // Each particle's entries, in the order pass 2 sums them: its own row, the
   // grain slots it is the partner of, then the projectile rows' (ascending),
@@ -126,9 +124,7 @@ double ContactForces::compute(int kernel_bits, NeighbourList& lists, const Parti
                               const ClosingKick* closing, const KickDrift* next, bool spin_fresh) {
   if (next && !closing) throw std::logic_error("ContactForces: the fused kick-drift needs the closing kick");
   const std::size_t n = particles.size();
-  // As parallel_for would share out the particles (at least items_per_thread() each).
-  const int tasks = static_cast<int>(std::max<std::size_t>(
-      1, std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), n / std::max<std::size_t>(1, items_per_thread()))));
+  const int tasks = parallel_tasks(threads, n, items_per_thread());  // as parallel_for shares out the particles
   if (generation_ != lists.generation() || particles_ != n || static_cast<int>(schedule_.threads()) != tasks)
     index(lists, particles, tasks);
   PairList& g = lists.grains();

@@ -98,6 +98,7 @@ class NeighbourList {
   // what ContactForces' per-build index follows.
   std::uint64_t generation() const { return generation_; }
   const std::vector<std::uint32_t>& large_particles() const { return large_index_; }
+  const std::vector<std::uint8_t>& large_marks() const { return is_large_; }  // by particle: 1 if large
 
   // Order of particles along the grid (row-major cells), for spatial sorting.
   std::vector<std::uint32_t> grid_order(const Particles& p, const Box& box);

@@ -19,21 +19,48 @@ struct RingRun {
 
 std::atomic<std::size_t> g_slots_for_waves{32768};
 
+std::uint32_t u32(std::size_t v) { return static_cast<std::uint32_t>(v); }
+
+// The places both layouts share: the large slots first, [0, pl), then the
+// zero slot; and thread t's share of the large slots, swept before.
+void place_large(SweepSchedule& s, std::size_t pg, std::size_t pl) {
+  s.place.assign(pg + pl + 1, 0);
+  for (std::size_t k = 0; k < pl; ++k) s.place[pg + k] = u32(k);
+  s.place[pg + pl] = u32(pl);
+}
+void sweep_large_share(SweepSchedule& s, std::size_t pl, std::size_t t, std::size_t T) {
+  const std::size_t lb = pl * t / T, le = pl * (t + 1) / T;
+  if (le > lb) s.before[t].push_back({SweepStep::LargeSlots, u32(lb), u32(le), u32(lb)});
+}
+
+// fn(q, r) for each maximal run [q, r) of rows in [begin, end) whose `before` mark is `mark`.
+template <class Fn>
+void for_each_run(const std::vector<std::uint8_t>& before, std::size_t begin, std::size_t end, std::uint8_t mark,
+                  Fn&& fn) {
+  for (std::size_t q = begin; q < end;) {
+    if (before[q] != mark) {
+      ++q;
+      continue;
+    }
+    std::size_t r = q;
+    while (r < end && before[r] == mark) ++r;
+    fn(q, r);
+    q = r;
+  }
+}
+
 // No waves: thread t sweeps the t-th share of each list's slots before the
 // barrier and sums the t-th share of the groups after it; every force in place.
 SweepSchedule two_passes(std::size_t pg, std::size_t pl, std::size_t groups, std::size_t T) {
-  const auto u32 = [](std::size_t v) { return static_cast<std::uint32_t>(v); };
   SweepSchedule s;
   s.before.resize(T);
   s.waves.resize(T);
-  s.place.resize(pg + pl + 1);
-  for (std::size_t k = 0; k < pl; ++k) s.place[pg + k] = u32(k);
-  s.place[pg + pl] = u32(pl);
+  place_large(s, pg, pl);
   for (std::size_t k = 0; k < pg; ++k) s.place[k] = u32(pl + 1 + k);
   for (std::size_t t = 0; t < T; ++t) {
-    const std::size_t gb = pg * t / T, ge = pg * (t + 1) / T, lb = pl * t / T, le = pl * (t + 1) / T;
+    const std::size_t gb = pg * t / T, ge = pg * (t + 1) / T;
     if (ge > gb) s.before[t].push_back({SweepStep::GrainSlots, u32(gb), u32(ge), u32(pl + 1 + gb)});
-    if (le > lb) s.before[t].push_back({SweepStep::LargeSlots, u32(lb), u32(le), u32(lb)});
+    sweep_large_share(s, pl, t, T);
     const std::size_t b = groups * t / T, e = groups * (t + 1) / T;
     if (e > b) s.waves[t].push_back({SweepStep::SumGroups, u32(b), u32(e), 0});
   }
@@ -57,16 +84,13 @@ SweepSchedule plan_sweeps(const PairList& g, std::size_t large_slots, const std:
   if (rows_per_wave == 0) return two_passes(pg, pl, groups, T);
   const auto group_of_thread = [&](std::size_t t) { return groups * t / T; };
   const auto first_of_thread = [&](std::size_t t) { return std::min(n, group_of_thread(t) * group); };
-  const auto u32 = [](std::size_t v) { return static_cast<std::uint32_t>(v); };
 
   SweepSchedule s;
   s.before.resize(T);
   s.waves.resize(T);
-  s.place.assign(pg + pl + 1, 0);
-  // The buffer: the large slots [0, pl), the zero slot, the grain slots swept
+  // The buffer: the large slots, the zero slot, the grain slots swept
   // before, then each thread's ring.
-  for (std::size_t k = 0; k < pl; ++k) s.place[pg + k] = u32(k);
-  s.place[pg + pl] = u32(pl);
+  place_large(s, pg, pl);
   std::size_t next_free = pl + 1;
 
   // A row is swept before if it reads another thread's particle or is a large grain's.
@@ -103,24 +127,14 @@ SweepSchedule plan_sweeps(const PairList& g, std::size_t large_slots, const std:
 
   // Before: each thread's runs of shared rows, packed, and its share of the large slots.
   for (std::size_t t = 0; t < T; ++t) {
-    const std::size_t P = first_of_thread(t), Q = first_of_thread(t + 1);
-    for (std::size_t q = P; q < Q;) {
-      if (!before[q]) {
-        ++q;
-        continue;
-      }
-      std::size_t r = q;
-      while (r < Q && before[r]) ++r;
+    for_each_run(before, first_of_thread(t), first_of_thread(t + 1), 1, [&](std::size_t q, std::size_t r) {
       const std::uint32_t b = g.row_start[q], e = g.row_start[r];
-      if (e > b) {
-        s.before[t].push_back({SweepStep::GrainSlots, b, e, u32(next_free)});
-        for (std::uint32_t k = b; k < e; ++k) s.place[k] = u32(next_free + (k - b));
-        next_free += e - b;
-      }
-      q = r;
-    }
-    const std::size_t lb = pl * t / T, le = pl * (t + 1) / T;
-    if (le > lb) s.before[t].push_back({SweepStep::LargeSlots, u32(lb), u32(le), u32(lb)});
+      if (e == b) return;
+      s.before[t].push_back({SweepStep::GrainSlots, b, e, u32(next_free)});
+      for (std::uint32_t k = b; k < e; ++k) s.place[k] = u32(next_free + (k - b));
+      next_free += e - b;
+    });
+    sweep_large_share(s, pl, t, T);
   }
 
   // The waves: sweep a wave's rows, then sum every group from the last one
@@ -152,21 +166,13 @@ SweepSchedule plan_sweeps(const PairList& g, std::size_t large_slots, const std:
     };
     for (std::size_t c = P; c < Q;) {
       const std::size_t wave_end = std::min(Q, c + rows_per_wave);
-      for (std::size_t q = c; q < wave_end;) {
-        if (before[q]) {
-          ++q;
-          continue;
-        }
-        std::size_t r = q;
-        while (r < wave_end && !before[r]) ++r;
+      for_each_run(before, c, wave_end, 0, [&](std::size_t q, std::size_t r) {
         const std::uint32_t b = g.row_start[q], e = g.row_start[r];
-        if (e > b) {
-          steps.push_back({SweepStep::GrainSlots, u32(runs.size()), 0, 0});
-          runs.push_back({b, e, swept});
-          swept += e - b;
-        }
-        q = r;
-      }
+        if (e == b) return;
+        steps.push_back({SweepStep::GrainSlots, u32(runs.size()), 0, 0});
+        runs.push_back({b, e, swept});
+        swept += e - b;
+      });
       sum_ready(wave_end);
       c = wave_end;
     }

@@ -29,13 +29,19 @@ void run_on_pool(int tasks, void (*task)(void*, int), void* context);
 std::size_t items_per_thread();
 void set_items_per_thread(std::size_t items);
 
-// body(begin, end, t) for the t-th of at most `threads` contiguous ranges of
-// [0, n), each at least `min_items` long (but one range at least).
-template <class Body>
-void parallel_for(int threads, std::size_t n, std::size_t min_items, Body&& body) {
+// How many ranges parallel_for cuts [0, n) into: at most `threads`, each at
+// least `min_items` long (but one range at least).
+inline int parallel_tasks(int threads, std::size_t n, std::size_t min_items) {
   const std::size_t by_size = min_items > 0 ? n / min_items : n;
   const std::size_t t_max = static_cast<std::size_t>(threads < 1 ? 1 : threads);
-  const int tasks = static_cast<int>(std::max<std::size_t>(1, std::min(t_max, by_size)));
+  return static_cast<int>(std::max<std::size_t>(1, std::min(t_max, by_size)));
+}
+
+// body(begin, end, t) for the t-th of parallel_tasks(threads, n, min_items)
+// contiguous ranges of [0, n).
+template <class Body>
+void parallel_for(int threads, std::size_t n, std::size_t min_items, Body&& body) {
+  const int tasks = parallel_tasks(threads, n, min_items);
   if (tasks == 1) {
     body(std::size_t{0}, n, 0);
     return;
