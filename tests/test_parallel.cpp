@@ -10,17 +10,22 @@
 //  - a run gives the same bits on 1, 2 and 3 threads (positions, velocities,
 //    springs, ledger), through rebuilds, reordering and a ball's own list;
 //  - run(n), which fuses each step's kick-drift into the step before's pass
-//    2, gives the bits of n calls of step().
+//    2, gives the bits of n calls of step();
+//  - parallel_steal runs each item once, and the others take the list of a
+//    thread that is held up.
 #include <gtest/gtest.h>
 
 #include <hwy/targets.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <numeric>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "sim/core/contact_forces.hpp"
@@ -457,3 +462,40 @@ TEST(Neighbours, CarryingSpringsByIndexEqualsCarryingThemById) {
   EXPECT_GT(carried, 50u) << "springs were carried";
 }
 
+
+// parallel_steal (thread_pool.hpp), which the two passes run on: each item
+// of each list exactly once, and a thread held up (as when the host takes
+// its core) has the rest of its list done by the others.
+TEST(ParallelSteal, EachItemRunsOnceAndAThreadHeldUpHasItsListTakenByTheOthers) {
+  const std::vector<std::size_t> sizes = {60, 0, 7};
+  std::vector<std::vector<std::atomic<int>>> runs(sizes.size());
+  std::vector<std::vector<int>> ran_on(sizes.size());
+  for (std::size_t v = 0; v < sizes.size(); ++v) {
+    runs[v] = std::vector<std::atomic<int>>(sizes[v]);
+    ran_on[v].assign(sizes[v], -1);
+  }
+  bool slept = false;  // thread 0's alone
+  parallel_steal(
+      3, [&](std::size_t v) { return sizes[v]; },
+      [&](int t, std::size_t v, std::size_t k) {
+        if (t == 0 && !slept) {  // thread 0 is held up on the first item it takes
+          slept = true;
+          std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        }
+        runs[v][k].fetch_add(1);
+        ran_on[v][k] = t;  // each item is written by the one thread that runs it
+      });
+  std::size_t on_thread_0 = 0;
+  for (std::size_t v = 0; v < sizes.size(); ++v)
+    for (std::size_t k = 0; k < sizes[v]; ++k) {
+      EXPECT_EQ(runs[v][k].load(), 1) << "list " << v << " item " << k;
+      on_thread_0 += ran_on[v][k] == 0;
+    }
+  // Thread 0 starts on list 0, the longest; while it sleeps the other two
+  // finish their 7 items and take the rest of its list (within 300 ms: a
+  // few microseconds of work), leaving it the item it slept on.
+  EXPECT_TRUE(slept);
+  EXPECT_LE(on_thread_0, 3u) << "thread 0 ran " << on_thread_0 << " of the 67 items";
+  const auto taken = std::count_if(ran_on[0].begin(), ran_on[0].end(), [](int t) { return t != 0; });
+  EXPECT_GE(taken, 57) << "the others took " << taken << " of the 60 items of thread 0's list";
+}

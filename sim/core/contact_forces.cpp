@@ -179,53 +179,81 @@ double ContactForces::compute(int kernel_bits, NeighbourList& lists, const Parti
   sum.closing = closing;
   sum.next = next;
   sum.particles = n;
+  const auto sweep = [&](const SweepStep& step) {
+    PairSweep s = sweeps[step.kind == SweepStep::LargeSlots ? 1 : 0];
+    s.force = slot_force_.data() + 3 * std::size_t{step.at};
+    s.force_first = step.begin;
+    sweep_pairs(kernel_bits, s, step.begin, step.end);
+  };
   const auto run = [&](const std::vector<SweepStep>& steps) {
     double worst = 0.0;
     for (const SweepStep& step : steps) {
-      if (step.kind == SweepStep::SumGroups) {
+      if (step.kind == SweepStep::SumGroups)
         worst = std::max(worst, sum_particles(sum, step.begin, step.end));
-        continue;
-      }
-      PairSweep s = sweeps[step.kind == SweepStep::LargeSlots ? 1 : 0];
-      s.force = slot_force_.data() + 3 * std::size_t{step.at};
-      s.force_first = step.begin;
-      sweep_pairs(kernel_bits, s, step.begin, step.end);
+      else
+        sweep(step);
     }
     return worst;
   };
-  const auto T = static_cast<int>(schedule_.threads());
-  worst_of_.assign(schedule_.threads(), 0.0);
-  // Before any particle moves: every thread's rows read across threads, its
-  // share of the projectile slots and its first wave's sweeps (without
-  // waves: all its sweeps); then each thread's waves (the end of a
-  // parallel_for is the barrier).
-  parallel_for(T, schedule_.threads(), 1, [&](std::size_t begin, std::size_t end, int) {
-    for (std::size_t t = begin; t < end; ++t) run(schedule_.before[t]);
-  });
-  parallel_for(T, schedule_.threads(), 1, [&](std::size_t begin, std::size_t end, int) {
-    for (std::size_t t = begin; t < end; ++t) worst_of_[t] = run(schedule_.waves[t]);
-  });
+  // The ledger's blocks: the grain list's, then the large list's.
   const std::size_t blocks_g = (pg + kPairBlock - 1) / kPairBlock;
   const std::size_t blocks = blocks_g + (pl + kPairBlock - 1) / kPairBlock;
-  if (ledger) {
-    block_sums_.assign(blocks, BlockSums{});
-    parallel_for(threads, blocks, std::max<std::size_t>(1, items_per_thread() / kPairBlock),
-                 [&](std::size_t b_begin, std::size_t b_end, int) {
-                   for (std::size_t ub = b_begin; ub < b_end; ++ub) {
-                     const bool large = ub >= blocks_g;
-                     const std::size_t first = (large ? ub - blocks_g : ub) * kPairBlock;
-                     const std::size_t last = std::min(first + kPairBlock, large ? pl : pg);
-                     const std::size_t offset = large ? pg : 0;
-                     book_block(offset + first, offset + last, block_sums_[ub]);
-                   }
-                 });
+  const auto book = [&](std::size_t ub) {
+    const bool large = ub >= blocks_g;
+    const std::size_t first = (large ? ub - blocks_g : ub) * kPairBlock;
+    const std::size_t last = std::min(first + kPairBlock, large ? pl : pg);
+    const std::size_t offset = large ? pg : 0;
+    book_block(offset + first, offset + last, block_sums_[ub]);
+  };
+  if (ledger) block_sums_.assign(blocks, BlockSums{});
+  const auto T = static_cast<int>(schedule_.threads());
+  worst_of_.assign(schedule_.threads(), 0.0);
+  if (schedule_.any_thread) {
+    // Two passes, every force in place: a thread that is done with its own
+    // pieces takes the others' (parallel_steal). A sweep piece is whole
+    // ledger blocks, booked while its work terms are still in cache.
+    static_assert(kPieceBlock == kPairBlock);
+    const auto& before = schedule_.before;
+    const auto& after = schedule_.waves;
+    parallel_steal(
+        T, [&](std::size_t v) { return before[v].size(); },
+        [&](int, std::size_t v, std::size_t k) {
+          const SweepStep& step = before[v][k];
+          sweep(step);
+          if (!ledger) return;
+          const std::size_t first = step.kind == SweepStep::LargeSlots ? blocks_g : 0;
+          for (std::size_t b = step.begin / kPairBlock; b * kPairBlock < step.end; ++b) book(first + b);
+        });
+    parallel_steal(
+        T, [&](std::size_t v) { return after[v].size(); },
+        [&](int t, std::size_t v, std::size_t k) {
+          const SweepStep& step = after[v][k];
+          double& worst = worst_of_[static_cast<std::size_t>(t)];
+          worst = std::max(worst, sum_particles(sum, step.begin, step.end));
+        });
+  } else {
+    // Before any particle moves: every thread's rows read across threads,
+    // its share of the projectile slots and its first wave's sweeps; then
+    // each thread's waves (the end of a parallel_for is the barrier).
+    parallel_for(T, schedule_.threads(), 1, [&](std::size_t begin, std::size_t end, int) {
+      for (std::size_t t = begin; t < end; ++t) run(schedule_.before[t]);
+    });
+    parallel_for(T, schedule_.threads(), 1, [&](std::size_t begin, std::size_t end, int) {
+      for (std::size_t t = begin; t < end; ++t) worst_of_[t] = run(schedule_.waves[t]);
+    });
+    if (ledger)
+      parallel_for(threads, blocks, std::max<std::size_t>(1, items_per_thread() / kPairBlock),
+                   [&](std::size_t b_begin, std::size_t b_end, int) {
+                     for (std::size_t ub = b_begin; ub < b_end; ++ub) book(ub);
+                   });
+  }
+  if (ledger)
     for (const BlockSums& bs : block_sums_)  // over the blocks in order: the same bits on any threads
       for (int c = 0; c < kNumContactClasses; ++c) {
         sums->normal_dissipation[c] += bs.normal[c];
         sums->tangential_dissipation[c] += bs.tangential[c];
         sums->elastic[c] += bs.elastic[c];
       }
-  }
   return *std::max_element(worst_of_.begin(), worst_of_.end());  // the same whatever the cut
 }
 

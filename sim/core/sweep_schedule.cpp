@@ -49,21 +49,36 @@ void for_each_run(const std::vector<std::uint8_t>& before, std::size_t begin, st
   }
 }
 
-// No waves: thread t sweeps the t-th share of each list's slots before the
-// barrier and sums the t-th share of the groups after it; every force in place.
+// Items [0, n) cut into pieces of `piece`, thread t starting on the t-th
+// share of the pieces: push(t, begin, end) for each, in order.
+template <class Push>
+void share_pieces(std::size_t n, std::size_t piece, std::size_t T, Push&& push) {
+  const std::size_t pieces = (n + piece - 1) / piece;
+  for (std::size_t t = 0; t < T; ++t)
+    for (std::size_t q = pieces * t / T; q < pieces * (t + 1) / T; ++q)
+      push(t, q * piece, std::min(n, (q + 1) * piece));
+}
+
+// No waves: every slot swept before the barrier and every group summed
+// after it, in pieces any thread may take; every force in place.
 SweepSchedule two_passes(std::size_t pg, std::size_t pl, std::size_t groups, std::size_t T) {
   SweepSchedule s;
   s.before.resize(T);
   s.waves.resize(T);
+  s.any_thread = true;
   place_large(s, pg, pl);
   for (std::size_t k = 0; k < pg; ++k) s.place[k] = u32(pl + 1 + k);
-  for (std::size_t t = 0; t < T; ++t) {
-    const std::size_t gb = pg * t / T, ge = pg * (t + 1) / T;
-    if (ge > gb) s.before[t].push_back({SweepStep::GrainSlots, u32(gb), u32(ge), u32(pl + 1 + gb)});
-    sweep_large_share(s, pl, t, T);
-    const std::size_t b = groups * t / T, e = groups * (t + 1) / T;
-    if (e > b) s.waves[t].push_back({SweepStep::SumGroups, u32(b), u32(e), 0});
-  }
+  const std::size_t pieces = kPiecesPerThread * T;
+  const std::size_t blocks = std::clamp<std::size_t>(pg / (pieces * kPieceBlock), 1, 4);
+  share_pieces(pg, blocks * kPieceBlock, T, [&](std::size_t t, std::size_t b, std::size_t e) {
+    s.before[t].push_back({SweepStep::GrainSlots, u32(b), u32(e), u32(pl + 1 + b)});
+  });
+  share_pieces(pl, kPieceBlock, T, [&](std::size_t t, std::size_t b, std::size_t e) {
+    s.before[t].push_back({SweepStep::LargeSlots, u32(b), u32(e), u32(b)});
+  });
+  share_pieces(groups, std::max<std::size_t>(1, groups / pieces), T, [&](std::size_t t, std::size_t b, std::size_t e) {
+    s.waves[t].push_back({SweepStep::SumGroups, u32(b), u32(e), 0});
+  });
   s.buffer_slots = pg + pl + 1;
   return s;
 }

@@ -43,8 +43,22 @@ struct SweepSchedule {
   std::vector<std::uint32_t> place;
   std::size_t buffer_slots = 0;  // slots the force buffer must hold
   std::size_t ring_slots = 0;    // of which in the threads' rings
+  // Without waves every force stays in place, so any thread may run any
+  // step of a phase (parallel_steal): thread t's lists are only where it
+  // starts. Each sweep step is then whole ledger blocks of its list
+  // (kPieceSlots), which the thread books as soon as it has swept them.
+  bool any_thread = false;
   std::size_t threads() const { return waves.size(); }
 };
+
+// The two passes' steps: grain slots in pieces of a multiple of
+// kPieceBlock slots (from slot 0 of their list; ContactForces::kPairBlock,
+// the ledger's block), large slots a block a step, particle groups in
+// pieces too. About kPiecesPerThread pieces a thread, so that a thread
+// that finishes early finds pieces left to take, and at most 4 blocks
+// (about 60 us of sweeping), so that taking one costs nothing.
+inline constexpr std::size_t kPieceBlock = 1024;
+inline constexpr std::size_t kPiecesPerThread = 8;
 
 // Below this many pair slots a thread (default 32,768: 0.75 MB of forces,
 // which wait in its L2 anyway) ContactForces runs the two passes one after
@@ -56,7 +70,8 @@ std::size_t slots_for_waves();
 void set_slots_for_waves(std::size_t slots);
 
 // `rows_per_wave` particles a wave (0: no waves, the two passes one after
-// the other: every slot swept before, every sum after); the particles are cut into `threads`
+// the other: every slot swept before, every sum after, in pieces any
+// thread may take); the particles are cut into `threads`
 // contiguous ranges of whole groups of `group` (ParticleSums::kGroup);
 // large[i] marks the large particles. Throws std::logic_error if a small
 // grain's row lists a partner before it.

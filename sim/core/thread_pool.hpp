@@ -12,8 +12,10 @@
 // same bits. A loop started while the pool is busy (from another thread)
 // runs on its caller alone: the same result, only slower.
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <utility>
+#include <vector>
 
 namespace crater::sim {
 
@@ -60,6 +62,38 @@ void parallel_for(int threads, std::size_t n, std::size_t min_items, Body&& body
         (*k.body)(begin, end, t);
       },
       &context);
+}
+
+// body(t, v, k) for item k of each list v in [0, tasks), list v holding
+// size_of(v) items, on `tasks` threads (t: the one running the item).
+// Thread t goes through its own list v = t in order, then takes the next
+// items left in lists t+1, t+2, ... (wrapping round), so a thread held up,
+// by the host taking its core for a while or by dearer items, no longer
+// holds the others up at the end of the loop: they finish its list. Each
+// item runs once. Which thread runs an item changes from run to run, so
+// items must not depend on it (each writes only its own outputs; t is for
+// per-thread partial results such as a maximum).
+template <class SizeOf, class Body>
+void parallel_steal(int tasks, SizeOf&& size_of, Body&& body) {
+  struct alignas(64) Next {  // a cache line each: the owner's counter is not shared with a neighbour's
+    std::atomic<std::size_t> item{0};
+  };
+  const auto T = static_cast<std::size_t>(std::max(tasks, 1));
+  std::vector<Next> next(T);
+  const auto work = [&](std::size_t t) {
+    for (std::size_t d = 0; d < T; ++d) {
+      const std::size_t v = (t + d) % T;
+      const std::size_t n = size_of(v);
+      for (std::size_t k = next[v].item.fetch_add(1, std::memory_order_relaxed); k < n;
+           k = next[v].item.fetch_add(1, std::memory_order_relaxed))
+        body(static_cast<int>(t), v, k);
+    }
+  };
+  if (T == 1) return work(0);
+  // The pool's end of the loop orders every item's writes before the caller goes on.
+  detail::run_on_pool(
+      tasks, [](void* c, int t) { (*static_cast<decltype(work)*>(c))(static_cast<std::size_t>(t)); },
+      const_cast<void*>(static_cast<const void*>(&work)));
 }
 
 }  // namespace crater::sim
