@@ -46,7 +46,7 @@ struct SweepSchedule {
   // Without waves every force stays in place, so any thread may run any
   // step of a phase (parallel_steal): thread t's lists are only where it
   // starts. Each sweep step is then whole ledger blocks of its list
-  // (kPieceSlots), which the thread books as soon as it has swept them.
+  // (kPieceBlock), which the thread books as soon as it has swept them.
   bool any_thread = false;
   std::size_t threads() const { return waves.size(); }
 };
@@ -56,13 +56,13 @@ struct SweepSchedule {
 // the ledger's block), large slots a block a step, particle groups in
 // pieces too. About kPiecesPerThread pieces a thread, so that a thread
 // that finishes early finds pieces left to take, and at most 4 blocks
-// (about 60 us of sweeping), so that taking one costs nothing.
+// (about 20 us of sweeping), so that taking one costs nothing beside it.
 inline constexpr std::size_t kPieceBlock = 1024;
 inline constexpr std::size_t kPiecesPerThread = 8;
 
 // Below this many pair slots a thread (default 32,768: 0.75 MB of forces,
 // which wait in its L2 anyway) ContactForces runs the two passes one after
-// the other instead, each shared out evenly among the threads: on two
+// the other instead, each in pieces shared among the threads: on two
 // threads 10–15 % faster at 5,000 grains and 2–4 % at 20,000, where a
 // wave's cross-thread rows cost more than the ring saves. The tests lower
 // it to 0 to run waves on small scenes.
