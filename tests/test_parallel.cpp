@@ -434,6 +434,14 @@ TEST_P(Threads, ARunIsBitIdenticalOnOneTwoAndThreeThreads) {
     EXPECT_EQ(many.threads(), threads);
     expect_same_bits(one, many, std::to_string(threads) + " threads");
   }
+  // And without waves, as a bed of this size runs by default: the two
+  // passes in pieces that any thread may take (parallel_steal).
+  struct TwoPasses {
+    TwoPasses() { set_slots_for_waves(std::size_t{1} << 40); }  // more slots than any scene has
+    ~TwoPasses() { set_slots_for_waves(0); }
+  } two_passes;
+  for (const int threads : {2, 3})
+    expect_same_bits(one, settled_scene(threads, kSteps, true, freeze), std::to_string(threads) + " threads, two passes");
 }
 
 INSTANTIATE_TEST_SUITE_P(AllGrainsAndActiveRegion, Threads, ::testing::Values(false, true),
