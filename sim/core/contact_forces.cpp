@@ -212,7 +212,6 @@ double ContactForces::compute(int kernel_bits, NeighbourList& lists, const Parti
     // Two passes, every force in place: a thread that is done with its own
     // pieces takes the others' (parallel_steal). A sweep piece is whole
     // ledger blocks, booked while its work terms are still in cache.
-    static_assert(kPieceBlock == kPairBlock);
     const auto& before = schedule_.before;
     const auto& after = schedule_.waves;
     parallel_steal(

@@ -34,7 +34,7 @@ namespace crater::sim {
 
 class ContactForces {
  public:
-  static constexpr std::size_t kPairBlock = 1024;
+  static constexpr std::size_t kPairBlock = kLedgerBlock;  // sweep_schedule.hpp: its pieces are whole blocks
   static constexpr std::size_t kWaveRows = 512;  // particles a wave (sweep_schedule.hpp)
 
   // Waves of `wave_rows` particles (0: none, the two passes one after the

@@ -69,11 +69,11 @@ SweepSchedule two_passes(std::size_t pg, std::size_t pl, std::size_t groups, std
   place_large(s, pg, pl);
   for (std::size_t k = 0; k < pg; ++k) s.place[k] = u32(pl + 1 + k);
   const std::size_t pieces = kPiecesPerThread * T;
-  const std::size_t blocks = std::clamp<std::size_t>(pg / (pieces * kPieceBlock), 1, 4);
-  share_pieces(pg, blocks * kPieceBlock, T, [&](std::size_t t, std::size_t b, std::size_t e) {
+  const std::size_t blocks = std::clamp<std::size_t>(pg / (pieces * kLedgerBlock), 1, 4);
+  share_pieces(pg, blocks * kLedgerBlock, T, [&](std::size_t t, std::size_t b, std::size_t e) {
     s.before[t].push_back({SweepStep::GrainSlots, u32(b), u32(e), u32(pl + 1 + b)});
   });
-  share_pieces(pl, kPieceBlock, T, [&](std::size_t t, std::size_t b, std::size_t e) {
+  share_pieces(pl, kLedgerBlock, T, [&](std::size_t t, std::size_t b, std::size_t e) {
     s.before[t].push_back({SweepStep::LargeSlots, u32(b), u32(e), u32(b)});
   });
   share_pieces(groups, std::max<std::size_t>(1, groups / pieces), T, [&](std::size_t t, std::size_t b, std::size_t e) {

@@ -46,18 +46,18 @@ struct SweepSchedule {
   // Without waves every force stays in place, so any thread may run any
   // step of a phase (parallel_steal): thread t's lists are only where it
   // starts. Each sweep step is then whole ledger blocks of its list
-  // (kPieceBlock), which the thread books as soon as it has swept them.
+  // (kLedgerBlock), which the thread books as soon as it has swept them.
   bool any_thread = false;
   std::size_t threads() const { return waves.size(); }
 };
 
-// The two passes' steps: grain slots in pieces of a multiple of
-// kPieceBlock slots (from slot 0 of their list; ContactForces::kPairBlock,
-// the ledger's block), large slots a block a step, particle groups in
-// pieces too. About kPiecesPerThread pieces a thread, so that a thread
+// The ledger's sums are taken per block of this many slots of a list
+// (ContactForces::kPairBlock is this one constant). The two passes' steps:
+// grain slots in pieces of one or more blocks (from slot 0 of their list),
+// large slots a block a step, particle groups in pieces too. About kPiecesPerThread pieces a thread, so that a thread
 // that finishes early finds pieces left to take, and at most 4 blocks
 // (about 20 us of sweeping), so that taking one costs nothing beside it.
-inline constexpr std::size_t kPieceBlock = 1024;
+inline constexpr std::size_t kLedgerBlock = 1024;
 inline constexpr std::size_t kPiecesPerThread = 8;
 
 // Below this many pair slots a thread (default 32,768: 0.75 MB of forces,

@@ -80,7 +80,9 @@ void parallel_steal(int tasks, SizeOf&& size_of, Body&& body) {
   };
   const auto T = static_cast<std::size_t>(std::max(tasks, 1));
   std::vector<Next> next(T);
-  const auto work = [&](std::size_t t) {
+  // One range per thread (parallel_for's end of the loop orders every
+  // item's writes before the caller goes on).
+  parallel_for(static_cast<int>(T), T, 1, [&](std::size_t t, std::size_t, int) {
     for (std::size_t d = 0; d < T; ++d) {
       const std::size_t v = (t + d) % T;
       const std::size_t n = size_of(v);
@@ -88,12 +90,7 @@ void parallel_steal(int tasks, SizeOf&& size_of, Body&& body) {
            k = next[v].item.fetch_add(1, std::memory_order_relaxed))
         body(static_cast<int>(t), v, k);
     }
-  };
-  if (T == 1) return work(0);
-  // The pool's end of the loop orders every item's writes before the caller goes on.
-  detail::run_on_pool(
-      tasks, [](void* c, int t) { (*static_cast<decltype(work)*>(c))(static_cast<std::size_t>(t)); },
-      const_cast<void*>(static_cast<const void*>(&work)));
+  });
 }
 
 }  // namespace crater::sim
