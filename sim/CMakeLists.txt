@@ -24,6 +24,8 @@ add_library(crater_sim
   protocols/bed_structure.cpp
   protocols/ball_placement.cpp
   protocols/impact.cpp
+  protocols/bed_settling.cpp
+  protocols/bed_control.cpp
   model/poncelet.cpp
 )
 target_include_directories(crater_sim PUBLIC ${PROJECT_SOURCE_DIR})  # every include is written from the root: "sim/core/world.hpp"

@@ -28,6 +28,7 @@ target_link_libraries(crater_files PUBLIC fmt::fmt PRIVATE crater_warnings)
 add_library(crater_figures
   figures/figure_style.cpp
   figures/energy_partition.cpp
+  figures/bed_control.cpp
   figures/preparation_timeline.cpp
   figures/zero_velocity.cpp
   figures/depth_scaling.cpp
@@ -43,6 +44,8 @@ add_library(crater_cli
   cli/progress.cpp
   cli/bed_runner.cpp
   cli/impact_bed.cpp
+  cli/settled_bed.cpp
+  cli/control_runner.cpp
   cli/impact_runner.cpp
   cli/lammps_import.cpp
   cli/lammps_export.cpp

@@ -21,6 +21,7 @@
 #include "workbench/cli/bed_runner.hpp"
 #include "workbench/cli/box2d_crosscheck_runner.hpp"
 #include "workbench/cli/crosscheck_runner.hpp"
+#include "workbench/cli/settled_bed.hpp"
 #include "workbench/cli/impact_runner.hpp"
 #include "workbench/cli/lammps_export.hpp"
 #include "workbench/cli/lammps_import.hpp"
@@ -235,6 +236,7 @@ int main(int argc, char** argv) {
     if (*check_cmd) {
       const recipe::Recipe r = recipe::load_recipe(check_path, check_sets);
       std::printf("%s: ok (%s recipe '%s')\n", check_path.c_str(), to_string(r.kind).c_str(), r.name.c_str());
+      if (recipe::strikes_a_bed(r.kind)) std::printf("bed: %s\n", cli::settle_check_line(r, cache_dir()).c_str());
       return kOk;
     }
     if (*gui_cmd) {

@@ -146,28 +146,35 @@ void World::prepare() {
     build_lists();
   }
   // Forces of the current state. No step has been taken, so the evaluation
-  // must not advance the springs or book dissipation: both are restored.
-  const std::vector<double> grain_springs = neighbours_.grains().history;
-  const std::vector<double> large_springs = neighbours_.large().history;
+  // advances no spring (it runs with a zero spring step) and books no
+  // dissipation (the sums are restored). It does apply the law: a spring
+  // beyond this material's Coulomb cap (a bed prepared with more friction
+  // than it is now struck with) is truncated here, once, and kept so, and
+  // the elastic energy the ledger starts from is that of the capped springs.
+  // Restoring the uncapped springs would let the first step cap them again
+  // and book ½ k_t (ξ² − ξ_cap²) as friction that was never in the reference.
   const LedgerSums before = ledger_.sums();
-  // A resumed checkpoint keeps the forces it stored: they are what its run
-  // evaluated at the end of its last step, from the half-step velocities,
-  // which this evaluation (from the full-step ones) cannot reproduce.
-  std::vector<double> fx, fy, torque;
+  // A resumed checkpoint keeps the forces and springs it stored: they are
+  // what its run evaluated at the end of its last step, from the half-step
+  // velocities, which this evaluation (from the full-step ones) cannot
+  // reproduce, and its springs were capped by that run's own law.
+  std::vector<double> fx, fy, torque, grain_springs, large_springs;
   if (resuming_) {
     fx = p_.fx;
     fy = p_.fy;
     torque = p_.torque;
+    grain_springs = neighbours_.grains().history;
+    large_springs = neighbours_.large().history;
   }
   compute_and_store_forces(false, 0.0);
   if (resuming_) {
     p_.fx = std::move(fx);
     p_.fy = std::move(fy);
     p_.torque = std::move(torque);
+    neighbours_.grains().history = std::move(grain_springs);
+    neighbours_.large().history = std::move(large_springs);
     resuming_ = false;
   }
-  neighbours_.grains().history = grain_springs;
-  neighbours_.large().history = large_springs;
   const PerClass elastic = ledger_.sums().elastic;
   ledger_.sums() = before;
   ledger_.sums().elastic = elastic;
@@ -313,8 +320,11 @@ double World::compute_contact_forces(bool count_work, const ClosingKick* closing
                                     config_.box, config_.dt);
     next_kick_drift.spin = contact_.spin_buffer(n);
   }
+  // Without a step (count_work false: the state's own forces) the springs do
+  // not advance: ξ at this instant, not ξ + v_t dt.
+  const double spring_dt = count_work ? config_.dt : 0.0;
   const double moved_next =
-      contact_.compute(kernel_bits(config_.effects), neighbours_, p_, config_.box, config_.material, config_.dt,
+      contact_.compute(kernel_bits(config_.effects), neighbours_, p_, config_.box, config_.material, spring_dt,
                        threads_, sums, keep ? force_.data() : nullptr, closing, next ? &next_kick_drift : nullptr,
                        spin_fresh);
   if (sums && region_.any())  // frozen pairs store what they stored when last evaluated

@@ -89,9 +89,10 @@ class World {
   // after it must remake them: tested).
   const std::vector<double>& rim_speeds() const { return contact_.rim_speeds(); }
   // Validates and evaluates the forces of the current state without stepping
-  // (what the next step starts from; nothing if they are current). The
-  // springs are left as stored, though the force includes the step's
-  // increment v_t dt of each (the kernel's ξ_old + v_t dt).
+  // (what the next step starts from; nothing if they are current): the
+  // springs as stored, except that one beyond the material's Coulomb cap is
+  // truncated to it, once, and stays so (the state is made consistent with
+  // the law before anything is booked; a resumed checkpoint keeps its own).
   void evaluate_forces() { prepare(); }
 
   double time() const { return time_; }

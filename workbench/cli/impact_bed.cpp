@@ -6,13 +6,24 @@
 
 #include "sim/protocols/impact.hpp"
 #include "workbench/cli/bed_runner.hpp"
+#include "workbench/cli/settled_bed.hpp"
 
 namespace crater::cli {
 
-ImpactBed impact_bed(const recipe::Recipe& r, const std::filesystem::path& cache_dir) {
+namespace {
+
+void report_removed_balls(std::size_t removed, files::JsonObject& info) {
+  if (removed == 0) return;
+  std::fprintf(stderr, "bed: removed the ball%s of an earlier run from the bed; the new ball strikes its crater\n",
+               removed > 1 ? "s" : "");
+  info.add("removed_projectiles", static_cast<unsigned long long>(removed));
+}
+
+// The bed as stored: its file (read and checksummed when the recipe loaded)
+// or its recipe's, from the cache or prepared now.
+ImpactBed stored_bed(const recipe::Recipe& r, const std::filesystem::path& cache_dir) {
   ImpactBed out;
   if (!r.bed_file.empty()) {
-    // Read and checksummed when the recipe loaded; a corrupt file was refused then.
     recipe::bed_file_of(r);  // rethrows what stopped it from loading
     out.bed = r.loaded_bed.file;
     std::fprintf(stderr, "bed: the bed file %s (%zu particles)\n", r.bed_file.c_str(),
@@ -26,14 +37,40 @@ ImpactBed impact_bed(const recipe::Recipe& r, const std::filesystem::path& cache
   return out;
 }
 
+}  // namespace
+
+ImpactBed impact_bed(const recipe::Recipe& r, const std::filesystem::path& cache_dir) {
+  ImpactBed out = stored_bed(r, cache_dir);
+  if (out.interrupted || !r.settle_enabled) {
+    if (!out.interrupted)
+      std::fprintf(stderr, "bed: settle.enabled = false: struck as stored (it creeps if it was made with more "
+                           "friction than the strike's)\n");
+    out.info.add("settled", false);
+    return out;
+  }
+  const SettledBed settled = settle_for_strike(r, out.bed, struck_bed_key(r), cache_dir);
+  if (settled.interrupted) {
+    out.interrupted = true;
+    return out;
+  }
+  out.bed = settled.bed;
+  out.settled = true;
+  report_removed_balls(settled.removed_projectiles, out.info);
+  out.settling = settled.record;
+  const CreepVerdict v = creep_verdict(r, settled.record, settled.record.bed_density);
+  std::fprintf(stderr, "bed: %s%s\n", v.creeps ? "warning: " : "", v.text.c_str());
+  files::JsonObject settling = settle_json(settled.record);
+  settling.add("from_cache", settled.from_cache)
+      .add("creep_estimate", v.estimate)
+      .add("creep_limit_before_run", v.limit)
+      .add("creeps_before_run", v.creeps);
+  out.info.add("settled", true).add("settling", settling);
+  return out;
+}
+
 sim::World impact_world_on(ImpactBed& bed, const recipe::Recipe& r) {
   sim::World world = sim::impact_world(bed.bed->state, bed.bed->box, r.material, r.effects, r.run);
-  const std::size_t removed = world.remove_kind(sim::Kind::Projectile);
-  if (removed > 0) {
-    std::fprintf(stderr, "bed: removed the ball%s of an earlier run from the bed; the new ball strikes its crater\n",
-                 removed > 1 ? "s" : "");
-    bed.info.add("removed_projectiles", static_cast<unsigned long long>(removed));
-  }
+  report_removed_balls(world.remove_kind(sim::Kind::Projectile), bed.info);  // none left if it was settled
   return world;
 }
 

@@ -10,6 +10,7 @@
 
 #include "sim/core/world.hpp"
 #include "sim/io/bed_file.hpp"
+#include "sim/protocols/bed_settling.hpp"
 #include "workbench/files/json_writer.hpp"
 #include "workbench/recipe/recipe.hpp"
 
@@ -18,10 +19,14 @@ namespace crater::cli {
 struct ImpactBed {
   std::shared_ptr<const sim::BedFile> bed;
   bool from_cache = false;
-  bool interrupted = false;  // the user stopped the bed's preparation
-  files::JsonObject info;    // summary.json's "bed": where it came from
+  bool interrupted = false;  // the user stopped the bed's preparation or settling
+  files::JsonObject info;    // summary.json's "bed": where it came from, and its settling
+  bool settled = false;      // settle.enabled: `bed` is the settled bed and `settling` its record
+  sim::SettleRecord settling;
 };
 
+// The bed as prepared (or read) and then, unless settle.enabled is false,
+// settled under the strike's law (settled_bed.hpp), both cached.
 ImpactBed impact_bed(const recipe::Recipe& r, const std::filesystem::path& cache_dir);
 
 // The impact's world on that bed (sim::impact_world), without the ball of an earlier run that a final.bed holds:

@@ -11,9 +11,11 @@
 #include "sim/core/pair_sweep.hpp"
 #include "sim/io/atomic_file.hpp"
 #include "workbench/cli/bed_runner.hpp"
+#include "workbench/cli/control_runner.hpp"
 #include "workbench/cli/frame_capture.hpp"
 #include "workbench/cli/impact_bed.hpp"
 #include "workbench/cli/progress.hpp"
+#include "workbench/cli/settled_bed.hpp"
 #include "workbench/cli/result_row.hpp"
 #include "workbench/figures/energy_partition.hpp"
 #include "workbench/files/json_writer.hpp"
@@ -28,9 +30,23 @@ std::string track_csv(const sim::ImpactResult& r) {
   return s;
 }
 
+namespace {
+// The energy sample at time t (the first at or after it): the shares when the
+// ball stops, which the paper's chart shows, beside those at rest.
+const sim::EnergySample& sample_at(const std::vector<sim::EnergySample>& samples, double t) {
+  for (const sim::EnergySample& e : samples)
+    if (e.t >= t) return e;
+  return samples.back();
+}
+}  // namespace
+
 ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_dir,
                                   const fs::path& cache_dir) {
   ImpactRunResult out;
+  if (r.impact_control) {  // the ball-free control of this strike
+    out.interrupted = run_control_recipe(r, run_dir, cache_dir).interrupted;
+    return out;
+  }
   open_run_folder(run_dir, r);
   const auto start = std::chrono::steady_clock::now();
 
@@ -124,11 +140,20 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
     peak.add("value", kg_peak / res.E0).add("time", kg_peak_t);
     summary.add("initial_split", split)
         .add("grain_kinetic_peak", peak)
+        .add("shares_at_stop", figures::energy_shares_json(sample_at(res.energy, res.stopping_time), res.E0))
         .add("final_shares", figures::energy_shares_json(last, res.E0))
         .add("closure_residual_over_E0", last.residual / res.E0)
         .add("max_abs_residual_over_E0", worst_residual / res.E0);
   }
   add_run_physics(summary, physics);
+  if (bed.settled) {
+    // Whether the bed alone would have moved by more than 1 % of this strike's E0.
+    const CreepVerdict v = creep_verdict(r, bed.settling, bed.settling.bed_density, res.E0);
+    files::JsonObject creep;
+    creep.add("estimate", v.estimate).add("limit", v.limit).add("creeps", v.creeps);
+    summary.add("bed_creep", creep);
+    if (v.creeps) std::fprintf(stderr, "bed: warning: %s\n", v.text.c_str());
+  }
   summary.add("bed", bed_info)
       .add("active_region", active)
       .add("simulated_time", res.duration)

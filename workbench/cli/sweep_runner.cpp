@@ -13,6 +13,8 @@
 
 #include "sim/io/atomic_file.hpp"
 #include "workbench/cli/bed_runner.hpp"
+#include "workbench/cli/impact_bed.hpp"
+#include "workbench/cli/settled_bed.hpp"
 #include "workbench/cli/result_row.hpp"
 #include "workbench/cli/sweep_children.hpp"
 #include "workbench/cli/sweep_clock.hpp"
@@ -223,12 +225,12 @@ bool prepare_beds(const std::vector<recipe::Recipe>& points, const std::deque<st
                   const fs::path& cache_dir) {
   std::set<std::string> beds;
   for (std::size_t i : queue) {
-    if (!points[i].bed_file.empty()) continue;  // a bed file needs no preparing
-    const recipe::Recipe& bed = recipe::bed_of(points[i]);
-    if (!beds.insert(bed_cache_key(bed)).second) continue;
-    bool from_cache = false, interrupted = false;
-    obtain_bed(bed, cache_dir, &from_cache, &interrupted);
-    if (interrupted) return false;
+    // Each bed once, and each settled bed once per law (settled_bed.hpp).
+    const recipe::Recipe& r = points[i];
+    const std::string key = struck_bed_key(r);
+    const std::string settled = r.settle_enabled ? settled_bed_path(cache_dir, r, key).string() : std::string();
+    if (!beds.insert(key + "|" + settled).second) continue;
+    if (impact_bed(r, cache_dir).interrupted) return false;
   }
   return true;
 }

@@ -13,6 +13,7 @@
 #include "sim/core/effects.hpp"
 #include "sim/io/bed_file.hpp"
 #include "sim/protocols/bed_preparation.hpp"
+#include "sim/protocols/bed_settling.hpp"
 #include "sim/protocols/impact.hpp"
 #include "workbench/recipe/recipe_kind.hpp"
 #include "workbench/recipe/schema.hpp"
@@ -148,6 +149,18 @@ struct Recipe {
   LoadedBed loaded_bed;
   sim::ImpactSpec impact;
   double ball_mu = 0.5;
+  // impact.control: the ball-free control of this strike (its bed and law,
+  // no ball, run.max_time long): what the bed does by itself.
+  bool impact_control = false;
+  // [settle]: before the release the bed comes to rest under the strike's
+  // material (cached per bed and law; sim/protocols/bed_settling.hpp), and
+  // its probe measures what it still does alone. creep_limit: the bed's own
+  // |ΔU_g| over the strike's duration above which check and run warn that the
+  // bed would creep [m_g g d_g]; 0: 1 % of the strike's E0 (its lower bound
+  // ½ m_b v0² + m_b g D_b/10 before the run).
+  bool settle_enabled = true;
+  sim::SettleProtocol settle;
+  double creep_limit = 0.0;
   sim::ImpactControl run;
   // run.dt = "auto" (the default): run.dt is sim::auto_time_step (dt_fraction ×
   // the lightest contact's t_c, capped by the dashpots' γ dt), set when the

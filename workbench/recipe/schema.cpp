@@ -418,6 +418,55 @@ std::vector<KeySpec> impact_keys() {
           .unit(kSpeed)
           .range(non_negative()),
       key<&Recipe::ball_mu>("impact.ball_mu", "ball-grain Coulomb friction coefficient").range(non_negative()),
+      key<&Recipe::impact_control>(
+          "impact.control",
+          "the ball-free control: the strike's settled bed and law, no ball, for run.max_time; writes control.csv "
+          "(Delta U_g, dissipation, K_g, fastest grain over time) and says whether the bed creeps")
+          .kinds({RecipeKind::Impact}),
+  };
+}
+
+std::vector<KeySpec> settle_keys() {
+  using S = sim::SettleProtocol;
+  const std::vector<RecipeKind> striking{RecipeKind::Impact, RecipeKind::Crosscheck, RecipeKind::Box2dCrosscheck};
+  return {
+      key<&Recipe::settle_enabled>(
+          "settle.enabled",
+          "before the release, let the bed come to rest under the strike's [material] (free, no ball, no drag; "
+          "cached per bed and law); false strikes the bed as stored, which creeps if it was made with more friction")
+          .kinds(striking),
+      key<&Recipe::settle, &S::min_time>("settle.min_time",
+                                         "settle at least this long (a bed at rest at once may still give way)")
+          .unit(kTime)
+          .range(non_negative())
+          .kinds(striking),
+      key<&Recipe::settle, &S::rest_speed>(
+          "settle.rest_speed", "at rest: no free grain moved faster than this (|v| + |omega| r) for settle.rest_time")
+          .unit(kSpeed)
+          .range(positive())
+          .kinds(striking),
+      key<&Recipe::settle, &S::rest_time>("settle.rest_time", "how long every grain must stay that slow")
+          .unit(kTime)
+          .range(positive())
+          .kinds(striking),
+      key<&Recipe::settle, &S::max_time>("settle.max_time", "give up settling (and say so) after")
+          .unit(kTime)
+          .range(positive())
+          .kinds(striking),
+      key<&Recipe::settle, &S::probe_time>(
+          "settle.probe_time",
+          "after rest, the free run that measures the bed's own creep (its Delta U_g, scaled to run.max_time, is "
+          "compared with settle.creep_limit)")
+          .unit(kTime)
+          .range(positive())
+          .kinds(striking),
+      key<&Recipe::creep_limit>(
+          "settle.creep_limit",
+          "the bed's own |Delta U_g| over a strike above which check and run warn that it creeps; 0: 1 % of the "
+          "strike's E0 (before the run its lower bound m_b v0^2/2 + m_b g D_b/10)")
+          .unit("m_g g d_g")
+          .range(non_negative())
+          .kinds(striking),
   };
 }
 
@@ -573,7 +622,7 @@ std::vector<KeySpec> box2d_keys() {
 std::vector<KeySpec> build_schema() {
   std::vector<KeySpec> all;
   for (auto part : {top_level_keys(), bed_keys(), impact_keys(), material_keys(), preparation_keys(),
-                    run_keys(), frames_keys(), model_keys(), lammps_keys(), box2d_keys(), effects_keys(), health_keys(),
+                    run_keys(), settle_keys(), frames_keys(), model_keys(), lammps_keys(), box2d_keys(), effects_keys(), health_keys(),
                     output_keys()})
     all.insert(all.end(), std::make_move_iterator(part.begin()), std::make_move_iterator(part.end()));
   return all;
@@ -869,6 +918,7 @@ const std::vector<SectionSpec>& sections() {
       {"material", {Bed, Impact, Crosscheck, Box2dCrosscheck}, false},
       {"preparation", {Bed}, false},
       {"run", {Impact, Crosscheck, Box2dCrosscheck}, false},
+      {"settle", {Impact, Crosscheck, Box2dCrosscheck}, false},
       {"frames", {Impact, Bed}, false},
       {"model", {Poncelet}, false},
       {"lammps", {Crosscheck}, false},

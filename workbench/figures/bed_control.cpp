@@ -1,0 +1,77 @@
+#include "workbench/figures/bed_control.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/render_error.hpp"
+#include "workbench/files/csv_table.hpp"
+
+namespace crater::figures {
+
+std::string control_csv(const sim::ControlResult& c) {
+  std::string s = "t,dU_g,K_g,dissipated,dE_elastic,residual,max_speed\n";
+  for (const sim::ControlSample& k : c.samples)
+    s += fmt::format("{},{},{},{},{},{},{}\n", k.t, k.delta_potential, k.grain_kinetic, k.dissipated,
+                     k.elastic_change, k.residual, k.max_speed);
+  return s;
+}
+
+render::ChartFiles bed_control_chart(const std::string& control_csv, const std::string& stem,
+                                     const std::string& title, double creep_limit, double rest_speed) {
+  files::CsvTable table;
+  try {
+    table = files::read_csv_table(control_csv);
+    if (table.rows.empty()) throw files::CsvError(control_csv + ": no data rows");
+  } catch (const files::CsvError& e) {
+    throw render::RenderError(e.what());
+  }
+  const auto col = [&](const char* name) {
+    std::vector<double> out(table.rows.size());
+    try {
+      for (std::size_t i = 0; i < out.size(); ++i) out[i] = table.number(i, name);
+    } catch (const files::CsvError& e) {
+      throw render::RenderError(e.what());
+    }
+    return out;
+  };
+  const std::vector<double> t = col("t");
+  const auto series = [&](std::string label, std::vector<double> y, std::string colour, int dash = 1) {
+    render::Series s;
+    s.label = std::move(label);
+    s.x = t;
+    s.y = std::move(y);
+    s.colour = std::move(colour);
+    s.dash = dash;
+    return s;
+  };
+  const auto flat = [&](double v) { return std::vector<double>(t.size(), v); };
+  render::LineChart energy;
+  energy.title = "energy of the bed alone";
+  energy.xlabel = "time t  [(d_g/g)^{1/2}]";
+  energy.ylabel = "energy  [m_g g d_g]";
+  energy.legend_position = "top left";
+  energy.series.push_back(series("ΔU_g  grain potential", col("dU_g"), "#0072b2"));
+  const std::vector<double> dissipated = col("dissipated");
+  if (std::none_of(dissipated.begin(), dissipated.end(), [](double v) { return std::isnan(v); }))
+    energy.series.push_back(series("dissipated (every channel)", dissipated, "#d55e00"));
+  energy.series.push_back(series("K_g  grain kinetic", col("K_g"), "#009e73"));
+  energy.series.push_back(series(fmt::format("±creep limit {:.3g}", creep_limit), flat(creep_limit), "#555555", 2));
+  energy.series.push_back(series("", flat(-creep_limit), "#555555", 2));
+  render::LineChart speed;
+  speed.title = "fastest grain";
+  speed.xlabel = energy.xlabel;
+  speed.ylabel = "|v| + |ω| r  [(g d_g)^{1/2}]";
+  speed.log_y = true;
+  speed.legend_position = "top right";
+  std::vector<double> v = col("max_speed");
+  for (double& x : v) x = std::max(x, 1e-12);  // a bed exactly at rest has no log
+  speed.series.push_back(series("fastest free grain", std::move(v), "#0072b2"));
+  speed.series.push_back(series(fmt::format("rest speed {:g}", rest_speed), flat(rest_speed), "#555555", 2));
+  render::Figure figure = render::side_by_side(std::move(energy), std::move(speed), 1600, 700);
+  figure.title = title;
+  return render::render_figure(figure, stem);
+}
+
+}  // namespace crater::figures
