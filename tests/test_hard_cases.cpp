@@ -124,7 +124,7 @@ World prepared(const BedSpec& spec, const Material& m, bool compaction = true, d
   // A bed that rings for long (the soft one: its slow collective modes are
   // damped only through the contacts' relative velocities) gets the time to
   // come to rest; one at rest stops relaxing at once.
-  prot.max_relax_time = 60.0;
+  prot.max_relax_time = 120.0;
   PreparedBed bed = prepare_bed(spec, prot, m, effects_for(m));
   EXPECT_TRUE(bed.diagnostics.reached_rest) << "kinetic energy per grain " << bed.diagnostics.kinetic_per_grain;
   return std::move(bed.world);

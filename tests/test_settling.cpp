@@ -68,7 +68,7 @@ TEST(Settling, ABedAtRestUnderTheSameLawIsLeftAsItIs) {
   World w = strike_world(bed_prepared_at_half(), 0.5, c);
   const SettleRecord rec = settle_bed(w, SettleProtocol{});
   EXPECT_TRUE(rec.at_rest);
-  EXPECT_NEAR(rec.time, SettleProtocol{}.min_time, 0.06);
+  EXPECT_NEAR(rec.time, SettleProtocol{}.drag_time + SettleProtocol{}.min_time, 0.06);
   EXPECT_LT(rec.max_displacement, 1e-3);
   EXPECT_NEAR(rec.packing_after, rec.packing_before, 1e-4);
 }

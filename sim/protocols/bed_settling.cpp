@@ -63,7 +63,20 @@ SettleRecord settle_bed(World& w, const SettleProtocol& prot, const SettleObserv
     t += static_cast<double>(per_sample) * w.dt();
     return fastest_grain(w.particles());
   };
-  while (t < prot.max_time) {
+  if (prot.drag > 0.0 && prot.drag_time > 0.0) {
+    w.set_viscous_damping(prot.drag);
+    while (t + 1e-9 < prot.drag_time) {
+      rec.peak_speed = std::max(rec.peak_speed, sample());
+      if (observer && !observer(w, t)) {
+        w.set_viscous_damping(0.0);
+        rec.interrupted = true;
+        return rec;
+      }
+    }
+    w.set_viscous_damping(0.0);
+  }
+  const double t_free = t;
+  while (t - t_free < prot.max_time) {
     const double v = sample();
     rec.peak_speed = std::max(rec.peak_speed, v);
     recent.push_back(v);
@@ -72,7 +85,7 @@ SettleRecord settle_bed(World& w, const SettleProtocol& prot, const SettleObserv
       rec.interrupted = true;
       return rec;
     }
-    if (t + 1e-9 >= prot.min_time && recent.size() == window &&
+    if (t - t_free + 1e-9 >= prot.min_time && recent.size() == window &&
         *std::max_element(recent.begin(), recent.end()) < prot.rest_speed) {
       rec.at_rest = true;
       break;

@@ -16,7 +16,12 @@
 namespace crater::sim {
 
 struct SettleProtocol {
-  double min_time = 2.0;     // run at least this long: a bed at rest at once may still give way [sqrt(d_g/g)]
+  // First a background drag (booked nowhere: no ledger runs here) takes out
+  // the ringing of a bed that gives way, as the preparation's relaxation
+  // does; it changes no static balance, which the law alone sets. Then free.
+  double drag = 2.0;         // drag rate [sqrt(g/d_g)]; 0: none
+  double drag_time = 3.0;    // [sqrt(d_g/g)]
+  double min_time = 2.0;     // free, at least this long: a bed at rest at once may still give way [sqrt(d_g/g)]
   double rest_speed = 0.01;  // at rest: no free grain faster than this over rest_time [sqrt(g d_g)]
   double rest_time = 1.0;    // [sqrt(d_g/g)]
   double max_time = 60.0;    // give up (and say so) after [sqrt(d_g/g)]
@@ -25,7 +30,7 @@ struct SettleProtocol {
 
 struct SettleRecord {
   bool at_rest = false;            // rest reached before max_time
-  double time = 0.0;               // simulated time to rest (the probe not included) [sqrt(d_g/g)]
+  double time = 0.0;               // simulated time to rest, drag included, probe not [sqrt(d_g/g)]
   std::uint64_t steps = 0;         // steps, the probe included
   double max_displacement = 0.0;   // largest grain displacement, start to end of the probe [d_g]
   double mean_displacement = 0.0;  // mean over the free grains [d_g]
@@ -47,8 +52,9 @@ struct SettleRecord {
 using SettleObserver = std::function<bool(const World& world, double t)>;
 
 // Runs `world` (a bed under the strike's material, time step and effects;
-// no ball) free from rest until its grains are at rest by the protocol, then
-// for the probe, and measures both. The world is left in the settled state.
+// no ball) from rest under the drag, then free until its grains are at rest
+// by the protocol, then for the probe, and measures all of it. The world is
+// left in the settled state.
 SettleRecord settle_bed(World& world, const SettleProtocol& protocol, const SettleObserver& observer = {});
 
 // The fastest free grain's speed |v| + |ω| r [sqrt(g d_g)], and the free

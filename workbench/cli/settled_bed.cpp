@@ -20,18 +20,27 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The settling steps at t_c/20 of the strike's material and the default
+// skin, whatever run.dt and run.skin the strike itself takes: the bed at rest
+// is a property of the material, so the Fig. 2 run (dt "auto") and the
+// Fig. 4 sweep (an explicit dt) strike one settled bed.
+double settle_dt(const recipe::Recipe& r) {
+  return sim::auto_time_step(r.material, recipe::lightest_grain_mass(r), sim::kDefaultTimeStepFraction);
+}
+
 // Every number that shapes the settling: the strike's grain law (the floor's
-// contacts take it too; no ball is there), its step and contact effects,
-// gravity, and the protocol. Threads are left out (they change no bit).
+// contacts take it too; no ball is there), the step and skin it settles at,
+// the contact effects, gravity, and the protocol. Threads are left out (they
+// change no bit).
 std::string settling_shape(const recipe::Recipe& r) {
   const sim::ContactLaw& g = r.material.grain;
   const sim::SettleProtocol& s = r.settle;
   const sim::Effects& e = r.effects;
   return fmt::format(
-      "settle v1\nkn {:.17g} kt {:.17g} gamma_n {:.17g} gamma_t {:.17g} mu {:.17g}\ndt {:.17g} skin {:.17g}\n"
+      "settle v2 drag {:.17g} drag_time {:.17g}\nkn {:.17g} kt {:.17g} gamma_n {:.17g} gamma_t {:.17g} mu {:.17g}\ndt {:.17g} skin {:.17g}\n"
       "friction {} normal_damping {} tangential_damping {} gravity {}\n"
       "min_time {:.17g} rest_speed {:.17g} rest_time {:.17g} max_time {:.17g} probe_time {:.17g}\n",
-      g.kn, g.kt, g.gamma_n, g.gamma_t, g.mu, r.run.dt, r.run.skin, e.friction, e.normal_damping,
+      s.drag, s.drag_time, g.kn, g.kt, g.gamma_n, g.gamma_t, g.mu, settle_dt(r), sim::ImpactControl{}.skin, e.friction, e.normal_damping,
       e.tangential_damping, e.gravity, s.min_time, s.rest_speed, s.rest_time, s.max_time, s.probe_time);
 }
 
@@ -113,13 +122,16 @@ SettledBed settle_for_strike(const recipe::Recipe& r, const std::shared_ptr<cons
   sim::Effects effects = r.effects;
   effects.energy_ledger = false;
   effects.freeze_at_rest = false;
-  sim::World world = sim::impact_world(bed->state, bed->box, r.material, effects, r.run);
+  sim::ImpactControl control = r.run;
+  control.dt = settle_dt(r);
+  control.skin = sim::ImpactControl{}.skin;
+  sim::World world = sim::impact_world(bed->state, bed->box, r.material, effects, control);
   out.removed_projectiles = world.remove_kind(sim::Kind::Projectile);
-  std::fprintf(stderr, "bed: settling under the strike's law (mu = %g, gamma_n = %g, dt = %g) until no grain moves "
-                       "faster than %g for %g, then a probe of %g\n",
-               r.material.grain.mu, r.material.grain.gamma_n, r.run.dt, r.settle.rest_speed, r.settle.rest_time,
-               r.settle.probe_time);
-  Progress progress(r.settle.max_time + r.settle.probe_time, r.progress_interval);
+  std::fprintf(stderr, "bed: settling under the strike's law (mu = %g, gamma_n = %g, dt = %g): drag %g for %g, then free "
+                       "until no grain moves faster than %g for %g, then a probe of %g\n",
+               r.material.grain.mu, r.material.grain.gamma_n, control.dt, r.settle.drag, r.settle.drag_time,
+               r.settle.rest_speed, r.settle.rest_time, r.settle.probe_time);
+  Progress progress(r.settle.drag_time + r.settle.max_time + r.settle.probe_time, r.progress_interval);
   out.record = sim::settle_bed(world, r.settle, [&](const sim::World& w, double t) {
     return progress.update("settling", t, w.steps());
   });

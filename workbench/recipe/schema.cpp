@@ -435,8 +435,18 @@ std::vector<KeySpec> settle_keys() {
           "before the release, let the bed come to rest under the strike's [material] (free, no ball, no drag; "
           "cached per bed and law); false strikes the bed as stored, which creeps if it was made with more friction")
           .kinds(striking),
-      key<&Recipe::settle, &S::min_time>("settle.min_time",
-                                         "settle at least this long (a bed at rest at once may still give way)")
+      key<&Recipe::settle, &S::drag>(
+          "settle.drag", "background drag rate of the first settle.drag_time (takes out the ringing of a bed that "
+                         "gives way; no static balance depends on it); 0: none")
+          .unit(kRate)
+          .range(non_negative())
+          .kinds(striking),
+      key<&Recipe::settle, &S::drag_time>("settle.drag_time", "how long the drag acts before the free settling")
+          .unit(kTime)
+          .range(non_negative())
+          .kinds(striking),
+      key<&Recipe::settle, &S::min_time>(
+          "settle.min_time", "settle free at least this long after the drag (a bed at rest at once may still give way)")
           .unit(kTime)
           .range(non_negative())
           .kinds(striking),
@@ -449,7 +459,7 @@ std::vector<KeySpec> settle_keys() {
           .unit(kTime)
           .range(positive())
           .kinds(striking),
-      key<&Recipe::settle, &S::max_time>("settle.max_time", "give up settling (and say so) after")
+      key<&Recipe::settle, &S::max_time>("settle.max_time", "give up settling (and say so) after this much free time")
           .unit(kTime)
           .range(positive())
           .kinds(striking),
