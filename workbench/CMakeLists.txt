@@ -27,6 +27,7 @@ target_link_libraries(crater_files PUBLIC fmt::fmt PRIVATE crater_warnings)
 # drops, penetration dynamics), usable by the command line and the GUI alike.
 add_library(crater_figures
   figures/figure_style.cpp
+  figures/ensemble.cpp
   figures/energy_partition.cpp
   figures/preparation_timeline.cpp
   figures/zero_velocity.cpp

@@ -19,6 +19,7 @@
 #include "workbench/cli/sweep_folder.hpp"
 #include "workbench/figures/accuracy.hpp"
 #include "workbench/figures/depth_scaling.hpp"
+#include "workbench/figures/ensemble.hpp"
 #include "workbench/figures/penetration.hpp"
 #include "workbench/figures/zero_velocity.hpp"
 #include "workbench/files/output_folder.hpp"
@@ -46,14 +47,20 @@ recipe::Value resolved_value(const recipe::Recipe& point, const std::string& pat
   return key.get(point);
 }
 
+// With an ensemble, two more columns: the combination a run belongs to and
+// its member (its x_fraction is result.csv's); the figures average over the
+// runs of one ensemble_point (figures/ensemble.hpp).
 std::string points_csv(const recipe::Sweep& sweep, const std::vector<recipe::Recipe>& points) {
+  const bool ensemble = sweep.ensemble > 1;
   std::string csv = "index,run";
   for (const auto& k : sweep.keys) csv.append(",").append(k);
+  if (ensemble) csv.append(",").append(figures::kEnsemblePointColumn).append(",").append(figures::kEnsembleMemberColumn);
   csv += "\n";
   for (std::size_t i = 0; i < points.size(); ++i) {
     csv += fmt::format("{},{}", i, sweep.points[i].label);
     // append, not "," + cell(): GCC 12 warns falsely (-Wrestrict) on the temporary
     for (const auto& k : sweep.keys) csv.append(",").append(cell(resolved_value(points[i], k)));
+    if (ensemble) csv += fmt::format(",{},{}", sweep.points[i].ensemble_point, sweep.points[i].member);
     csv += "\n";
   }
   return csv;
@@ -144,6 +151,16 @@ void draw_chart(const std::string& chart, const fs::path& dir) {
     std::fprintf(stderr, "chart: %s\n", summary.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "chart: not drawn (%s); results.csv is complete\n", e.what());
+  }
+}
+
+// ensemble.csv beside a whole sweep's results.csv: each point's mean, standard
+// error and spread over its runs (one run each without an ensemble).
+void write_ensemble_table(const fs::path& dir) {
+  try {
+    sim::write_file_atomic(dir / "ensemble.csv", figures::ensemble_csv(files::read_csv_table(dir / "results.csv")));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ensemble.csv: not written (%s); results.csv is complete\n", e.what());
   }
 }
 
@@ -250,7 +267,7 @@ void gather_results(const recipe::Recipe& r, const fs::path& dir, const SweepOpt
   if (!out.complete)
     std::fprintf(stderr, "sweep: %zu run(s) missing; run the same command again to resume\n", missing.size());
   else if (o.shards == 1)
-    draw_chart(r.sweep.chart, dir);
+    write_ensemble_table(dir), draw_chart(r.sweep.chart, dir);
   else
     std::fprintf(stderr, "sweep: shard done; gather all shards with `crater merge`\n");
 }
@@ -346,7 +363,7 @@ MergeOutcome merge_sweeps(const std::vector<fs::path>& dirs, const fs::path& out
   std::vector<std::string> unused;
   sim::write_file_atomic(out_dir / "results.csv", gather(points, {out_dir}, [](std::size_t) { return true; }, unused));
   std::fprintf(stderr, "merge: %zu of %zu runs -> %s\n", m.found, m.points, (out_dir / "results.csv").c_str());
-  if (missing.empty()) draw_chart(chart_of(out_dir), out_dir);
+  if (missing.empty()) write_ensemble_table(out_dir), draw_chart(chart_of(out_dir), out_dir);
   return m;
 }
 

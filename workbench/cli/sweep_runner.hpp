@@ -2,11 +2,13 @@
 // Runs a sweep (an impact recipe with a [sweep] section): every point in its
 // own run folder, N at a time as child processes of this executable, sharing
 // the cached bed; then gathers results.csv. The sweep folder holds
-//   points.csv         index, run folder, swept values (the sweep's definition)
+//   points.csv         index, run folder, swept values (the sweep's definition);
+//                      with sweep.ensemble > 1 also ensemble_point, ensemble_member
 //   sweep.toml         the recipe it came from and the chart to draw
 //   runs/<label>/      one impact run each (result.csv and summary.json last)
 //   results.csv        points.csv's columns + result.csv's, one row per finished run
 //   results-shard-i-of-N.csv   instead, for `--shard i/N`
+//   ensemble.csv       one row per point (its runs' mean, standard error, sd), once the sweep is whole
 // A run folder whose result is complete and whose resolved recipe equals the
 // point's is reused, so a stopped sweep resumes where it was.
 #include <filesystem>

@@ -8,10 +8,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <iterator>
 
 #include "render/chart.hpp"
 #include "render/render_error.hpp"
 #include "sim/io/atomic_file.hpp"
+#include "workbench/figures/ensemble.hpp"
 #include "workbench/figures/figure_style.hpp"
 #include "workbench/files/csv_table.hpp"
 #include "workbench/files/json_reader.hpp"
@@ -95,14 +97,30 @@ std::string literal_text(const std::string& s) {
   return out;
 }
 
+// The verdict as a table cell: within the floor, outside it, or unknown (a
+// single run on either side has no standard error); the reference has none.
+std::string floor_cell(const AccuracyRun& r, const char* within, const char* outside, const char* unknown) {
+  if (r.is_reference) return "";
+  return !r.floor_known() ? unknown : r.within_floor ? within : outside;
+}
+
+// "10.31 ± 0.05 (n = 3)", or "10.310" for a single run.
+std::string depth_cell(const AccuracyRun& r) {
+  if (!std::isfinite(r.depth_se)) return fixed(r.depth, 3);
+  return fmt::format("{} (n = {})", value_with_error(r.depth, r.depth_se), r.members.size());
+}
+
 std::string csv_text(const Accuracy& a) {
-  std::string s = "run,changes,depth,depth_error_percent,rms_s,rms_s_percent_of_depth";
+  std::string s = "run,changes,n,depth,depth_se,depth_sd,depth_error_percent,depth_difference,difference_se,"
+                  "within_floor,rms_s,rms_s_percent_of_depth";
   // append, not "," + name: GCC 12 warns falsely (-Wrestrict) on the temporary
   for (const std::string& name : a.share_names) s.append(",").append(name).append("_error_points");
   s += ",closure_residual_over_E0,max_overlap,max_overlap_class,steps,simulated_time,wall_seconds,speedup,"
        "particle_steps_per_second,default\n";
   for (const AccuracyRun& r : a.runs) {
-    s += fmt::format("{},{},{},{},{},{}", r.run, r.changes, csv_number(r.depth), csv_number(r.depth_error_percent),
+    s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}", r.run, r.changes, r.members.size(), csv_number(r.depth),
+                     csv_number(r.depth_se), csv_number(r.depth_sd), csv_number(r.depth_error_percent),
+                     csv_number(r.depth_difference), csv_number(r.difference_se), floor_cell(r, "1", "0", ""),
                      csv_number(r.rms_track), csv_number(r.rms_track_percent));
     for (double e : r.share_error_points) s.append(",").append(csv_number(e));
     s += fmt::format(",{},{},{},{},{},{},{},{},{}\n", csv_number(r.closure_residual_over_E0),
@@ -119,10 +137,18 @@ std::string markdown_text(const Accuracy& a) {
       a.default_run ? fmt::format("the default (bold) is `{}`, {}", a.runs[*a.default_run].run, a.default_note)
                     : "no default marked: " + a.default_note;
   std::string s = fmt::format(
-      "Accuracy against cost: every run against the reference `{}` (the sweep's first point: d = {} d_g, wall "
-      "time {} s); {}.\n\n",
-      ref.run, fixed(ref.depth, 3), seconds_text(ref.wall_seconds), default_text);
-  std::vector<std::string> header = {"run", "changes against the reference", "depth d [d_g]", "depth error [%]",
+      "Accuracy against cost: every point against the reference `{}` (the sweep's first point: d = {} d_g, wall "
+      "time {} s per run); {}.\n\n",
+      ref.run, depth_cell(ref), seconds_text(ref.wall_seconds), default_text);
+  s += std::isfinite(a.floor())
+           ? fmt::format("The floor: the reference ensemble's own spread, sd = {:.3g} d_g ({:.2g} % of its mean) over "
+                         "its {} runs. A variant is **within the floor** when |d − d_ref| < 2 × √(se² + se_ref²), "
+                         "the combined standard error of the two means.\n\n",
+                         a.floor(), 100.0 * a.floor() / ref.depth, ref.members.size())
+           : std::string("The reference is a single run: it has no spread, so no variant is judged against a floor "
+                         "(set sweep.ensemble = 3 or more).\n\n");
+  std::vector<std::string> header = {"point", "changes against the reference", "depth d [d_g]", "depth error [%]",
+                                     "d − d_ref ± combined se [d_g]", "within the floor",
                                      "RMS Δs(t) [d_g]", "RMS Δs(t) [% of d_ref]"};
   for (const std::string& name : a.share_names) header.push_back("Δ " + name + " [points]");
   for (const char* h : {"closure residual [E0]", "largest overlap [d_g]", "steps", "simulated time [(d_g/g)^½]",
@@ -134,7 +160,13 @@ std::string markdown_text(const Accuracy& a) {
   for (std::size_t k = 0; k < header.size(); ++k) s += k < 2 ? " --- |" : " ---: |";
   s += "\n";
   for (const AccuracyRun& r : a.runs) {
-    std::vector<std::string> cells = {"`" + r.run + "`", r.changes, fixed(r.depth, 3), signed3(r.depth_error_percent),
+    const std::string difference =
+        r.is_reference ? std::string()
+        : r.floor_known()
+            ? fmt::format("{:+.3f} ± {:.3f}", r.depth_difference, r.difference_se)
+            : fmt::format("{:+.3f}", r.depth_difference);
+    std::vector<std::string> cells = {"`" + r.run + "`", r.changes, depth_cell(r), signed3(r.depth_error_percent),
+                                      difference, floor_cell(r, "yes", "no", "—"),
                                       plain3(r.rms_track), plain3(r.rms_track_percent)};
     for (double e : r.share_error_points) cells.push_back(signed3(e));
     cells.push_back(std::isfinite(r.closure_residual_over_E0) ? fmt::format("{:.2e}", r.closure_residual_over_E0)
@@ -149,17 +181,25 @@ std::string markdown_text(const Accuracy& a) {
     for (const std::string& c : cells) s += " " + (r.is_default && !c.empty() ? "**" + c + "**" : c) + " |";
     s += "\n";
   }
-  s += "\nDepth error: 100 (d − d_ref)/d_ref. RMS Δs(t): s(t) − s_ref(t) over the reference's samples from release "
-       "to its stopping time, each run's track interpolated linearly onto them. Share errors: each final share of "
-       "E0 minus the reference's, in percentage points (empty where a run wrote no final_shares). Speed-up: the "
-       "reference's wall time over the run's.\n";
+  s += "\nEach point's numbers are means over its runs (sweep.ensemble: the same impact landing at x_fraction "
+       "(k + 0.5)/N), ± the standard error sd/√n. Depth error: 100 (d − d_ref)/d_ref of the means. RMS Δs(t): "
+       "s(t) − s_ref(t) over the reference's samples from release to its stopping time, each run against the "
+       "reference run at its landing spot, its track interpolated linearly onto them, averaged over the runs. Share "
+       "errors: each mean final share of E0 minus the reference's, in percentage points (empty where a run wrote no "
+       "final_shares). Closure residual: the largest in size among the runs; largest overlap: the largest. Wall "
+       "time and steps: per run. Speed-up: the reference's wall time over the point's.\n";
   return s;
 }
 
 files::JsonObject metrics_json(const AccuracyRun& r) {
   files::JsonObject o;
   o.add("run", r.run).add("changes", r.changes);
-  o.add("depth", r.depth).add("depth_error_percent", r.depth_error_percent);
+  o.add("n", static_cast<unsigned long long>(r.members.size()));
+  o.add("depth", r.depth).add("depth_se", r.depth_se).add("depth_sd", r.depth_sd);
+  o.add("depth_error_percent", r.depth_error_percent);
+  o.add("depth_difference", r.depth_difference).add("difference_se", r.difference_se);
+  if (r.is_reference || !r.floor_known()) o.add_json("within_floor", "");
+  else o.add("within_floor", r.within_floor);
   o.add("rms_s_percent_of_depth", r.rms_track_percent);
   o.add("worst_share_error_points", r.worst_share_error_points());
   o.add("closure_residual_over_E0", r.closure_residual_over_E0).add("max_overlap", r.max_overlap);
@@ -177,7 +217,10 @@ std::string json_text(const Accuracy& a) {
   j.add("default_note", a.default_note);
   if (a.default_run) j.add("default_metrics", metrics_json(a.runs[*a.default_run]));
   else j.add_json("default_metrics", "");
-  j.add("error_floor_percent", kErrorFloorPercent);
+  j.add("reference_n", static_cast<unsigned long long>(ref.members.size()));
+  j.add("reference_depth_se", ref.depth_se).add("floor_depth_sd", a.floor());
+  j.add("within_floor_rule", "|d - d_ref| < 2 sqrt(se^2 + se_ref^2), the means over each point's runs; null when "
+                             "either point is a single run");
   std::vector<files::JsonObject> runs;
   for (const AccuracyRun& r : a.runs) runs.push_back(metrics_json(r));
   j.add_json("runs", json_array(runs));
@@ -230,83 +273,119 @@ std::string chart_label(const Accuracy& a, const AccuracyRun& r) {
   return chart_label(a, r, a.default_run ? a.runs[*a.default_run] : a.reference());
 }
 
-// |depth error| against wall time, log–log.
+// The signed depth error against wall time (log): each variant its own
+// marker, named in the legend beside the plot (labels inside it would
+// overlap where variants cost alike), bars of ± 2 combined standard errors,
+// so a bar across zero is within the floor (drawn hollow).
 render::LineChart accuracy_chart(const Accuracy& a) {
   render::LineChart c;
-  c.title = "Accuracy against cost";
-  c.xlabel = "wall time  [s]";
-  c.ylabel = "|depth error| against the reference  [%]";
-  c.log_x = c.log_y = true;
-  c.legend_position = "top right";  // cheap runs err most (top left), costly ones least (bottom right)
-  c.font_size = 14;
-  c.width = 1400;
+  const AccuracyRun& ref = a.reference();
+  const bool ensembles = std::isfinite(a.floor());
+  c.title = ensembles ? fmt::format("Accuracy against cost: means of {} runs against the reference's",
+                                    ref.members.size())
+                      : std::string("Accuracy against cost (single runs)");
+  c.xlabel = "wall time per run  [s]";
+  c.ylabel = ensembles ? "depth error against the reference  [%]  (bars: ± 2 combined standard errors)"
+                       : "depth error against the reference  [%]";
+  c.log_x = true;
+  c.legend_position = "outside right top Left reverse";  // samples first, the texts left-aligned after them
+  c.plot_right = 0.56;
+  c.font_size = 13;
+  c.width = 1700;
   c.height = 900;
-  // Neighbours in wall time alternate their labels above and below the
-  // points (plain and plain_below), so close points keep readable labels.
-  render::Series plain, plain_below, clamped, star;
-  plain.style = plain_below.style = clamped.style = star.style = "points";
-  plain.colour = plain_below.colour = clamped.colour = render::palette_colour(0);
-  plain.point_type = plain_below.point_type = 7;
-  clamped.point_type = 6;
-  plain.point_size = plain_below.point_size = clamped.point_size = 1.6;
-  plain_below.labels_below = true;
-  plain.label = a.default_run ? "variant (labelled with what it changes against the default)"
-                                : "variant (labelled with what it changes)";
-  clamped.label = fmt::format("|error| < {:g} %, drawn at {:g} %", kErrorFloorPercent, kErrorFloorPercent);
-  star.point_type = 3;
-  star.point_size = 4.0;
-  star.colour = render::palette_colour(1);
+  const double to_percent = 100.0 / ref.depth;
   std::vector<const AccuracyRun*> drawn;
   for (const AccuracyRun& r : a.runs)
     if (!r.is_reference && r.wall_seconds > 0.0 && std::isfinite(r.depth_error_percent)) drawn.push_back(&r);
   std::stable_sort(drawn.begin(), drawn.end(),
                    [](const AccuracyRun* u, const AccuracyRun* v) { return u->wall_seconds < v->wall_seconds; });
   std::vector<double> xs, ys;
-  bool below = false;
+  std::size_t k = 0;
   for (const AccuracyRun* run : drawn) {
     const AccuracyRun& r = *run;
-    const double err = std::fabs(r.depth_error_percent);
-    const double y = std::max(err, kErrorFloorPercent);
+    const double err = r.depth_error_percent;
+    const double bar = r.floor_known() ? 2.0 * r.difference_se * to_percent : 0.0;
+    render::Series s;
+    s.style = "points";
+    s.x = {r.wall_seconds};
+    s.y = {err};
+    if (ensembles) s.y_error = {bar};
+    const std::string verdict = !r.floor_known() ? "" : r.within_floor ? ", within the floor" : "";
+    const std::string amount = r.floor_known() ? fmt::format("{:+.2f} ± {:.2f} %", err, bar) : fmt::format("{:+.2f} %", err);
+    if (r.is_default) {
+      s.point_type = 3;
+      s.point_size = 3.5;
+      s.line_width = 2.5;
+      s.colour = "#d55e00";
+      s.label = literal_text(fmt::format("default ({}): {}{}", chart_label(a, r, ref), amount, verdict));
+    } else {
+      const auto [filled, hollow] = marker_types(k);
+      s.point_type = r.within_floor ? hollow : filled;
+      s.point_size = 2.0;
+      s.colour = render::palette_colour(k == 0 ? 0 : k + 1);  // palette 1 (orange) is the default's
+      s.label = literal_text(fmt::format("{}: {}{}", chart_label(a, r), amount, verdict));
+      ++k;
+    }
     xs.push_back(r.wall_seconds);
-    ys.push_back(y);
-    render::Series& into = r.is_default ? star : err < kErrorFloorPercent ? clamped : (below ? plain_below : plain);
-    if (!r.is_default && err >= kErrorFloorPercent) below = !below;
-    into.x.push_back(r.wall_seconds);
-    into.y.push_back(y);
-    const std::string changes = chart_label(a, r);
-    into.point_labels.push_back(r.is_default ? "default" : changes);
-    if (r.is_default)
-      star.label = literal_text(fmt::format("default: {}{}", chart_label(a, r, a.reference()),
-                                            err < kErrorFloorPercent ? " (drawn at the floor)" : ""));
+    ys.push_back(err + bar);
+    ys.push_back(err - bar);
+    c.series.push_back(std::move(s));
   }
-  const AccuracyRun& ref = a.reference();
   const bool ref_line = ref.wall_seconds > 0.0;
   if (ref_line) xs.push_back(ref.wall_seconds);
-  const double y_lo = ys.empty() ? kErrorFloorPercent : *std::min_element(ys.begin(), ys.end());
-  const double y_hi = ys.empty() ? 1.0 : *std::max_element(ys.begin(), ys.end());
-  c.ymin = y_lo / 10.0;
-  c.ymax = y_hi * 10.0;
+  const double floor_percent = ensembles ? a.floor() * to_percent : kNan;
+  ys.push_back(0.0);
+  if (ensembles) ys.push_back(floor_percent), ys.push_back(-floor_percent);
+  const double y_lo = *std::min_element(ys.begin(), ys.end()), y_hi = *std::max_element(ys.begin(), ys.end());
+  const double pad = 0.08 * std::max(y_hi - y_lo, 1e-6);
+  c.ymin = y_lo - pad;
+  c.ymax = y_hi + pad;
   if (!xs.empty()) {
-    c.xmin = *std::min_element(xs.begin(), xs.end()) / 2.0;
-    c.xmax = *std::max_element(xs.begin(), xs.end()) * 3.0;  // room for the labels right of the points
+    c.xmin = *std::min_element(xs.begin(), xs.end()) / 1.5;
+    c.xmax = *std::max_element(xs.begin(), xs.end()) * 1.5;
     c.xtics = log_tics(*c.xmin, *c.xmax);
   }
-  for (render::Series* s : {&plain, &plain_below, &clamped, &star})
-    if (!s->x.empty()) c.series.push_back(std::move(*s));
+  const auto horizontal = [&](double y, const std::string& label, int dash, const std::string& colour) {
+    render::Series line;
+    line.label = label;
+    line.colour = colour;
+    line.dash = dash;
+    line.line_width = 1.5;
+    line.x = {*c.xmin, *c.xmax};
+    line.y = {y, y};
+    return line;
+  };
+  std::vector<render::Series> under;  // drawn first, under the markers
+  if (c.xmin) {
+    under.push_back(horizontal(0.0, "", 1, "#999999"));
+    if (ensembles) {
+      under.push_back(horizontal(floor_percent,
+                                 fmt::format("the floor: the reference's spread, ± sd = ± {:.2f} %", floor_percent), 2,
+                                 "#555555"));
+      under.push_back(horizontal(-floor_percent, "", 2, "#555555"));
+    }
+  }
   if (ref_line) {
     render::Series line;
     const std::string against = a.default_run ? chart_label(a, ref) : ref.run;
-    line.label = literal_text(fmt::format("reference ({}): wall time {} s", against, seconds_text(ref.wall_seconds)));
+    line.label = literal_text(fmt::format("reference ({}): {} s per run", against, seconds_text(ref.wall_seconds)));
     line.colour = "#333333";
-    line.dash = 2;
+    line.dash = 4;
     line.line_width = 1.5;
-    line.x = {ref.wall_seconds, ref.wall_seconds, ref.wall_seconds};
-    line.y = {kNan, kNan, kNan};  // its extent once the legend has its room (the line spans the axis)
-    line.point_labels = {"", "reference", ""};  // low down, under every variant (the lowest sits 10× above ymin)
-    c.series.push_back(std::move(line));
+    line.x = {ref.wall_seconds, ref.wall_seconds};
+    line.y = {*c.ymin, *c.ymax};
+    under.push_back(std::move(line));
   }
-  raise_above_legend(c, false, c.width, c.height);
-  if (ref_line) c.series.back().y = {*c.ymin, *c.ymin * 2.5, *c.ymax};
+  if (ensembles) {
+    render::Series key;  // a legend entry only: one point gnuplot skips
+    key.label = "hollow: within the floor, |Δd| < 2 combined standard errors";
+    key.style = "points";
+    key.point_type = 6;
+    key.colour = "#555555";
+    key.x = key.y = {kNan};
+    c.series.push_back(std::move(key));
+  }
+  c.series.insert(c.series.begin(), std::make_move_iterator(under.begin()), std::make_move_iterator(under.end()));
   return c;
 }
 
@@ -318,9 +397,14 @@ std::string summary_line(const Accuracy& a) {
   if (!a.default_run) return s + "No default marked: " + a.default_note + ".";
   const AccuracyRun& d = a.runs[*a.default_run];
   const double worst = d.worst_share_error_points();
-  return s + fmt::format("Default {}: depth {} % of the reference, shares within {} points, {} s instead of {} s "
+  const std::string verdict =
+      !d.floor_known() ? std::string()
+                       : fmt::format(" ({} the floor: |Δd| = {:.3g} against 2 × {:.3g} combined standard error)",
+                                     d.within_floor ? "within" : "outside", std::fabs(d.depth_difference),
+                                     d.difference_se);
+  return s + fmt::format("Default {}: depth {} % of the reference{}, shares within {} points, {} s instead of {} s "
                          "({:.2f}× faster).",
-                         d.run, signed3(d.depth_error_percent),
+                         d.run, signed3(d.depth_error_percent), verdict,
                          std::isfinite(worst) ? plain3(worst) : std::string("(no shares)"),
                          seconds_text(d.wall_seconds), seconds_text(ref.wall_seconds), d.speedup);
 }
@@ -334,6 +418,100 @@ double AccuracyRun::worst_share_error_points() const {
   return worst;
 }
 
+void judge_against_reference(AccuracyRun& r, const AccuracyRun& ref) {
+  r.depth_difference = r.depth - ref.depth;
+  r.difference_se = std::sqrt(r.depth_se * r.depth_se + ref.depth_se * ref.depth_se);  // NaN unless both have one
+  r.within_floor = r.floor_known() && std::fabs(r.depth_difference) < 2.0 * r.difference_se;
+}
+
+namespace {
+
+// A run's folder name without the ensemble's "_x_fraction=..." (recipe/sweep.cpp adds it last).
+std::string point_name(const std::string& label, bool ensemble) {
+  const auto at = label.rfind("_x_fraction=");
+  return ensemble && at != std::string::npos ? label.substr(0, at) : label;
+}
+
+// What one finished run of a point says.
+struct MemberRun {
+  std::string label;
+  int member = 0;
+  double depth = kNan, stopping_time = kNan, steps = kNan, simulated_time = kNan, wall_seconds = kNan;
+  double residual = kNan, max_overlap = kNan, particle_steps_per_second = kNan;
+  std::string max_overlap_class;
+  bool has_shares = false;
+  std::vector<std::pair<std::string, double>> shares;
+  std::optional<Track> track;
+};
+
+MemberRun read_member(const fs::path& dir, const files::CsvTable& results, std::size_t row, const std::string& label) {
+  MemberRun m;
+  m.label = label;
+  const fs::path run_dir = dir / "runs" / label;
+  const files::JsonValue summary =
+      fs::exists(run_dir / "summary.json") ? files::read_json_file(run_dir / "summary.json") : files::JsonValue{};
+  m.depth = metric(summary, results, row, "depth");
+  m.stopping_time = metric(summary, results, row, "stopping_time");
+  m.steps = metric(summary, results, row, "steps");
+  m.simulated_time = metric(summary, results, row, "simulated_time");
+  m.wall_seconds = metric(summary, results, row, "wall_seconds");
+  m.residual = summary.number_or("closure_residual_over_E0", kNan);
+  m.max_overlap = summary.number_or("max_overlap", kNan);
+  m.max_overlap_class = summary.string_or("max_overlap_class", "");
+  m.particle_steps_per_second = summary.number_or("particle_steps_per_second", kNan);
+  if (std::isnan(m.particle_steps_per_second) && m.wall_seconds > 0.0)
+    m.particle_steps_per_second = m.steps * summary.number_or("particles", kNan) / m.wall_seconds;
+  if (const files::JsonValue* shares = summary.find("final_shares"); shares && shares->is_object()) {
+    m.has_shares = true;
+    for (std::size_t k = 0; k < shares->keys.size(); ++k)
+      if (shares->keys[k] != "sum" && shares->items[k].is_number())
+        m.shares.emplace_back(shares->keys[k], shares->items[k].number);
+  }
+  if (fs::exists(run_dir / "track.csv")) m.track = read_track(run_dir / "track.csv");
+  return m;
+}
+
+double share_of(const std::vector<std::pair<std::string, double>>& shares, const std::string& name) {
+  for (const auto& [n, v] : shares)
+    if (n == name) return v;
+  return kNan;
+}
+
+// A point's numbers from its finished runs: means, the largest overlap, the
+// residual largest in size.
+void summarise(AccuracyRun& r, const std::vector<MemberRun>& members, const std::vector<std::string>& share_names) {
+  const auto mean_of = [&](double MemberRun::*field) {
+    std::vector<double> v;
+    for (const MemberRun& m : members) v.push_back(m.*field);
+    return ensemble_stat(v);
+  };
+  const EnsembleStat depth = mean_of(&MemberRun::depth);
+  r.depth = depth.mean;
+  r.depth_se = depth.se;
+  r.depth_sd = depth.sd;
+  r.stopping_time = mean_of(&MemberRun::stopping_time).mean;
+  r.steps = mean_of(&MemberRun::steps).mean;
+  r.simulated_time = mean_of(&MemberRun::simulated_time).mean;
+  r.wall_seconds = mean_of(&MemberRun::wall_seconds).mean;
+  r.particle_steps_per_second = mean_of(&MemberRun::particle_steps_per_second).mean;
+  for (const MemberRun& m : members) {
+    r.members.push_back(m.label);
+    if (std::isfinite(m.residual) && !(std::fabs(r.closure_residual_over_E0) >= std::fabs(m.residual)))
+      r.closure_residual_over_E0 = m.residual;
+    if (std::isfinite(m.max_overlap) && !(r.max_overlap >= m.max_overlap))
+      r.max_overlap = m.max_overlap, r.max_overlap_class = m.max_overlap_class;
+    r.has_shares = r.has_shares || m.has_shares;
+  }
+  for (const std::string& name : share_names) {
+    std::vector<double> v;
+    for (const MemberRun& m : members) v.push_back(share_of(m.shares, name));
+    const EnsembleStat st = ensemble_stat(v);
+    if (st.n > 0) r.shares.emplace_back(name, st.mean);
+  }
+}
+
+}  // namespace
+
 Accuracy analyse_accuracy(const fs::path& dir, const SweptValues* base_values, const std::string& default_note) {
   const files::CsvTable points = files::read_csv_table(dir / "points.csv");
   if (points.header.size() < 2 || points.header[0] != "index" || points.header[1] != "run")
@@ -341,66 +519,57 @@ Accuracy analyse_accuracy(const fs::path& dir, const SweptValues* base_values, c
   if (points.rows.empty()) throw files::CsvError(points.path + ": no points");
   const files::CsvTable results = files::read_csv_table(dir / "results.csv");
   results.column("run");
+  const bool ensemble = points.has_column(kEnsemblePointColumn);
 
   Accuracy a;
   a.sweep_dir = dir;
-  a.swept_keys.assign(points.header.begin() + 2, points.header.end());
-  std::vector<Track> tracks;
-  std::vector<bool> has_track;
-  for (std::size_t p = 0; p < points.rows.size(); ++p) {
+  std::vector<std::size_t> key_columns;
+  for (std::size_t c = 2; c < points.header.size(); ++c)
+    if (points.header[c] != kEnsemblePointColumn && points.header[c] != kEnsembleMemberColumn)
+      a.swept_keys.push_back(points.header[c]), key_columns.push_back(c);
+
+  // Each point's finished runs, in member order.
+  const auto groups = ensemble_groups(ensemble_points(points));
+  std::vector<std::vector<MemberRun>> members;
+  for (std::size_t p = 0; p < groups.size(); ++p) {
+    const std::size_t first = groups[p].front();
     AccuracyRun r;
-    r.run = points.text(p, "run");
-    r.index = p;
+    r.run = point_name(points.text(first, "run"), ensemble);
+    r.index = first;
     r.is_reference = p == 0;
-    std::size_t row = results.rows.size();
-    for (std::size_t i = 0; i < results.rows.size(); ++i)
-      if (results.text(i, "run") == r.run) row = i;
-    if (row == results.rows.size()) {
+    for (std::size_t c : key_columns) r.values.push_back(points.rows[first][c]);
+    std::vector<MemberRun> finished;
+    for (std::size_t row_in_points : groups[p]) {
+      const std::string& label = points.text(row_in_points, "run");
+      std::size_t row = results.rows.size();
+      for (std::size_t i = 0; i < results.rows.size(); ++i)
+        if (results.text(i, "run") == label) row = i;
+      if (row == results.rows.size()) continue;  // not finished: left out
+      MemberRun m = read_member(dir, results, row, label);
+      m.member = ensemble ? static_cast<int>(points.number(row_in_points, kEnsembleMemberColumn)) : 0;
+      if (p == 0 && !m.track)
+        throw files::CsvError((dir / "runs" / label / "track.csv").string() + ": the reference's track is missing");
+      finished.push_back(std::move(m));
+    }
+    if (finished.empty()) {
       if (p == 0)
         throw files::CsvError(fmt::format("{}: the reference run {} (the sweep's first point) has no result",
                                           results.path, r.run));
-      continue;  // not finished: left out
+      continue;
     }
-    for (std::size_t k = 0; k < a.swept_keys.size(); ++k) r.values.push_back(points.rows[p][k + 2]);
-    const fs::path run_dir = dir / "runs" / r.run;
-    const files::JsonValue summary =
-        fs::exists(run_dir / "summary.json") ? files::read_json_file(run_dir / "summary.json") : files::JsonValue{};
-    r.depth = metric(summary, results, row, "depth");
-    r.stopping_time = metric(summary, results, row, "stopping_time");
-    r.steps = metric(summary, results, row, "steps");
-    r.simulated_time = metric(summary, results, row, "simulated_time");
-    r.wall_seconds = metric(summary, results, row, "wall_seconds");
-    r.closure_residual_over_E0 = summary.number_or("closure_residual_over_E0", kNan);
-    r.max_overlap = summary.number_or("max_overlap", kNan);
-    r.max_overlap_class = summary.string_or("max_overlap_class", "");
-    r.particle_steps_per_second = summary.number_or("particle_steps_per_second", kNan);
-    if (std::isnan(r.particle_steps_per_second) && r.wall_seconds > 0.0)
-      r.particle_steps_per_second = r.steps * summary.number_or("particles", kNan) / r.wall_seconds;
-    if (const files::JsonValue* shares = summary.find("final_shares"); shares && shares->is_object()) {
-      r.has_shares = true;
-      for (std::size_t k = 0; k < shares->keys.size(); ++k)
-        if (shares->keys[k] != "sum" && shares->items[k].is_number())
-          r.shares.emplace_back(shares->keys[k], shares->items[k].number);
-    }
-    for (const auto& [name, value] : r.shares)
-      if (std::find(a.share_names.begin(), a.share_names.end(), name) == a.share_names.end())
-        a.share_names.push_back(name);
-    const bool track = fs::exists(run_dir / "track.csv");
-    if (!track && p == 0) throw files::CsvError((run_dir / "track.csv").string() + ": the reference's track is missing");
-    tracks.push_back(track ? read_track(run_dir / "track.csv") : Track{});
-    has_track.push_back(track);
+    for (const MemberRun& m : finished)
+      for (const auto& [name, value] : m.shares)
+        if (std::find(a.share_names.begin(), a.share_names.end(), name) == a.share_names.end())
+          a.share_names.push_back(name);
     a.runs.push_back(std::move(r));
+    members.push_back(std::move(finished));
   }
+  for (std::size_t i = 0; i < a.runs.size(); ++i) summarise(a.runs[i], members[i], a.share_names);
 
-  // Against the reference.
+  // Against the reference; each member's track against the reference member
+  // that landed at the same spot (else the reference's first).
   const AccuracyRun& ref = a.runs.front();
-  const Track& ref_track = tracks.front();
-  const double t_end = std::isfinite(ref.stopping_time) ? ref.stopping_time : ref_track.t.back();
-  const auto share_of = [](const AccuracyRun& r, const std::string& name) {
-    for (const auto& [n, v] : r.shares)
-      if (n == name) return v;
-    return kNan;
-  };
+  const std::vector<MemberRun>& ref_members = members.front();
   for (std::size_t i = 0; i < a.runs.size(); ++i) {
     AccuracyRun& r = a.runs[i];
     std::string changes;
@@ -408,12 +577,22 @@ Accuracy analyse_accuracy(const fs::path& dir, const SweptValues* base_values, c
       if (r.values[k] != ref.values[k]) changes += (changes.empty() ? "" : "; ") + a.swept_keys[k] + "=" + r.values[k];
     r.changes = r.is_reference ? "reference" : changes.empty() ? "none" : changes;
     r.depth_error_percent = 100.0 * (r.depth - ref.depth) / ref.depth;
-    if (has_track[i]) {
-      r.rms_track = rms_difference(ref_track, tracks[i], t_end);
+    judge_against_reference(r, ref);
+    std::vector<double> rms;
+    for (const MemberRun& m : members[i]) {
+      if (!m.track) continue;
+      const MemberRun* against = &ref_members.front();
+      for (const MemberRun& rm : ref_members)
+        if (rm.member == m.member) against = &rm;
+      const double t_end = std::isfinite(against->stopping_time) ? against->stopping_time : against->track->t.back();
+      rms.push_back(rms_difference(*against->track, *m.track, t_end));
+    }
+    if (!rms.empty()) {
+      r.rms_track = ensemble_stat(rms).mean;
       r.rms_track_percent = 100.0 * r.rms_track / ref.depth;
     }
     for (const std::string& name : a.share_names)
-      r.share_error_points.push_back(100.0 * (share_of(r, name) - share_of(ref, name)));
+      r.share_error_points.push_back(100.0 * (share_of(r.shares, name) - share_of(ref.shares, name)));
     r.speedup = ref.wall_seconds / r.wall_seconds;
   }
 

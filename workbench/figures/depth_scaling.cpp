@@ -122,7 +122,7 @@ files::JsonObject poncelet_json(const sim::PonceletFit& f, std::size_t n) {
 // and the 2D model curves.
 render::LineChart main_chart(const DepthScaling& a) {
   render::LineChart c;
-  c.title = "Depth scaling (Fig. 4)";
+  c.title = ensemble_title("Depth scaling (Fig. 4)", a.points);
   c.xlabel = "(ρ_b/ρ_g)^{3/2} D_b^2 H  [d_g^3]";
   c.ylabel = "final depth d  [d_g]";
   c.log_x = c.log_y = true;
@@ -139,17 +139,20 @@ render::LineChart main_chart(const DepthScaling& a) {
   for (std::size_t k = 0; k < a.series.size(); ++k) {
     render::Series filled, hollow;
     filled.label = series_label(a.series[k].diameter, a.series[k].density_ratio);
+    if (k < a.series_xi.size() && a.series_xi[k].ok())
+      filled.label += fmt::format(": ξ = {:.3f} {}", a.series_xi[k].estimate, interval_text(a.series_xi[k]));
     filled.style = hollow.style = "points";
     filled.point_type = markers(k).first;
     hollow.point_type = markers(k).second;
     filled.colour = hollow.colour = render::palette_colour(k);
     double v0_max = 0.0;
-    for (const DepthRun& r : a.runs) {
-      if (r.series != k || !(r.depth > 0.0) || !(r.scaled_energy > 0.0)) continue;
-      render::Series& s = r.at_rest ? filled : hollow;
-      s.x.push_back(r.scaled_energy);
-      s.y.push_back(r.depth);
-      v0_max = std::max(v0_max, r.v0);
+    for (const DepthPoint& p : a.points) {  // ensemble means, ± their standard errors
+      if (p.series != k || p.n == 0 || !(p.scaled_energy.mean > 0.0)) continue;
+      render::Series& s = p.at_rest() ? filled : hollow;
+      s.x.push_back(p.scaled_energy.mean);
+      s.y.push_back(p.depth.mean);
+      s.y_error.push_back(p.depth.se_or_zero());
+      v0_max = std::max(v0_max, p.v0);
     }
     if (filled.x.empty() && !hollow.x.empty()) std::swap(filled.label, hollow.label);  // keep the series in the legend
     if (!filled.x.empty()) c.series.push_back(filled);
@@ -168,8 +171,9 @@ render::LineChart main_chart(const DepthScaling& a) {
   for (render::Series& m : curves) c.series.push_back(std::move(m));
   if (any_hollow) c.series.push_back(hollow_marker_key());
   if (a.log_fit.ok()) {
-    const std::string err = value_with_error(a.xi, a.xi_error());
-    c.fits.push_back({"fit: ξ = " + err, a.prefactor, a.xi, 1, "#000000", 2.5});
+    const std::string err = a.xi_ci.ok() ? fmt::format("{:.3f} {} (95 % bootstrap over runs)", a.xi, interval_text(a.xi_ci))
+                                         : value_with_error(a.xi, a.xi_error());
+    c.fits.push_back({"fit to the runs: ξ = " + err, a.prefactor, a.xi, 1, "#000000", 2.5});
     // Reference slopes through the fitted runs' centre of mass in log–log.
     double mx = 0.0, my = 0.0, n = 0.0;
     for (const DepthRun& r : a.runs)
@@ -208,12 +212,14 @@ render::LineChart inset_chart(const DepthScaling& a) {
     hollow.point_type = markers(k).second;
     filled.colour = hollow.colour = render::palette_colour(k);
     filled.point_size = hollow.point_size = 1.0;
-    for (const DepthRun& r : a.runs) {
-      if (r.series != k || r.v0 != 0.0 || !(r.depth > 0.0)) continue;
-      (r.at_rest ? filled : hollow).x.push_back(r.diameter);
-      (r.at_rest ? filled : hollow).y.push_back(r.depth);
-      d_max = std::max(d_max, r.diameter);
-      y_max = std::max(y_max, r.depth);
+    for (const DepthPoint& p : a.points) {
+      if (p.series != k || p.v0 != 0.0 || p.n == 0) continue;
+      render::Series& s = p.at_rest() ? filled : hollow;
+      s.x.push_back(p.diameter);
+      s.y.push_back(p.depth.mean);
+      s.y_error.push_back(p.depth.se_or_zero());
+      d_max = std::max(d_max, p.diameter);
+      y_max = std::max(y_max, p.depth.mean + p.depth.se_or_zero());
     }
     for (render::Series* s : {&filled, &hollow})
       if (!s->x.empty()) c.series.push_back(std::move(*s));
@@ -227,7 +233,8 @@ render::LineChart inset_chart(const DepthScaling& a) {
     for (const DepthRun& r : a.runs)
       if (r.v0 == 0.0 && r.fitted() && r.density_ratio == z.density_ratio) d_top = std::max(d_top, r.diameter);
     render::Series line;
-    line.label = fmt::format("ρ_b/ρ_g = {:g}: d_0 = {:.3g} D_b", z.density_ratio, z.slope_through_origin);
+    line.label = fmt::format("ρ_b/ρ_g = {:g}: d_0 = {:.3g} D_b {}", z.density_ratio, z.slope_through_origin,
+                             z.slope_ci.ok() ? interval_text(z.slope_ci) : std::string());
     line.colour = render::palette_colour(colour);
     line.line_width = 1.5;
     line.x = {0.0, 1.08 * d_top};
@@ -257,11 +264,17 @@ render::ChartPanel inset_place(const render::LineChart& main, const render::Line
 std::string summary(const DepthScaling& a) {
   std::string s = fmt::format("Fig. 4 (depth_scaling.png): {} runs in {} series (D_b, ρ_b/ρ_g); ", a.runs.size(),
                               a.series.size());
-  if (a.log_fit.ok())
-    s += fmt::format("d ∝ X^ξ with ξ = {} (OLS error {:.2g}, jackknife over {} {:.2g}; paper: close to 2/5) from {} "
-                     "runs",
-                     value_with_error(a.xi, a.xi_error()), a.xi_stderr,
-                     a.jackknife_blocks.empty() ? "-" : a.jackknife_blocks, a.xi_jackknife_stderr, a.n_fitted);
+  if (a.log_fit.ok()) {
+    s += fmt::format("d ∝ X^ξ with ξ = {:.4f}, 95 % bootstrap interval {} ({} replicates, runs resampled {}; OLS "
+                     "error {:.2g}, jackknife over {} {:.2g}; paper: close to 2/5) from {} runs at {} points",
+                     a.xi, interval_text(a.xi_ci), a.xi_ci.replicates, a.xi_ci.scheme.empty() ? "-" : a.xi_ci.scheme,
+                     a.xi_stderr, a.jackknife_blocks.empty() ? "-" : a.jackknife_blocks, a.xi_jackknife_stderr,
+                     a.n_fitted, a.points.size());
+    s += "; each ball's own ξ: ";
+    for (std::size_t k = 0; k < a.series.size(); ++k)
+      s += fmt::format("{}{} {:.3f} {}", k ? ", " : "", series_label(a.series[k].diameter, a.series[k].density_ratio),
+                       a.series_xi[k].estimate, interval_text(a.series_xi[k]));
+  }
   else
     s += fmt::format("too few runs at rest with d > 0 ({}) to fit ξ", a.n_fitted);
   s += fmt::format("; left out of the fits: {} not at rest (hollow), {} with d ≤ 0 (not plotted). ", a.n_not_at_rest,
@@ -272,8 +285,8 @@ std::string summary(const DepthScaling& a) {
     const ZeroVelocityLine& z = a.zero_velocity_by_density[i];
     s += fmt::format("ρ_b/ρ_g = {:g}: ", z.density_ratio);
     if (z.line())
-      s += fmt::format("d0 = {:.3g} D_b over {} D_b (worst deviation {:.1f} %)", z.slope_through_origin, z.n_diameters,
-                       100.0 * z.max_relative_deviation);
+      s += fmt::format("d0 = {:.3g} D_b {} over {} D_b (worst deviation {:.1f} %)", z.slope_through_origin,
+                       interval_text(z.slope_ci), z.n_diameters, 100.0 * z.max_relative_deviation);
     else if (z.n > 0)
       s += fmt::format("d0/D_b = {:.3g} at one D_b, no line", z.slope_through_origin);
     else
@@ -306,8 +319,10 @@ DepthScaling analyse_depth_scaling(const files::CsvTable& t) {
   DepthScaling a;
   a.source = t.path;
   std::set<std::pair<double, double>> pairs;
+  const std::vector<std::size_t> point = ensemble_points(t);
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     DepthRun r;
+    r.point = point[i];
     r.diameter = t.number(i, "diameter");
     r.density_ratio = t.number(i, "density_ratio");
     r.v0 = t.number(i, "v0");
@@ -344,6 +359,13 @@ DepthScaling analyse_depth_scaling(const files::CsvTable& t) {
   a.xi_stderr = a.log_fit.slope_stderr;
   a.prefactor = std::exp(a.log_fit.intercept);
   jackknife_xi(a);
+  const auto log_xy = [](const DepthRun& r) { return RunXY{std::log(r.scaled_energy), std::log(r.depth)}; };
+  a.xi_ci = bootstrap(run_groups(a.runs, [](const DepthRun& r) { return r.fitted(); }, log_xy), ols_slope);
+  for (std::size_t k = 0; k < a.series.size(); ++k)
+    a.series_xi.push_back(
+        bootstrap(run_groups(a.runs, [k](const DepthRun& r) { return r.fitted() && r.series == k; }, log_xy),
+                  ols_slope));
+  a.points = depth_points(a.runs);
   a.zero_velocity = fit_line(d0_x, d0_y);
   a.zero_velocity_by_density = fit_zero_velocity_lines(a.runs);
   if (samples.size() >= 2) {
@@ -384,6 +406,21 @@ std::string depth_scaling_figure(const DepthScaling& a, const fs::path& dir) {
   j.add("fits_use", "runs with at_rest = 1 and d > 0; not at rest: hollow markers; d <= 0: not plotted");
   j.add("xi", a.xi).add("xi_stderr", a.xi_stderr).add("xi_jackknife_stderr", a.xi_jackknife_stderr);
   j.add("jackknife_blocks", a.jackknife_blocks).add("prefactor", a.prefactor).add("log_fit_r2", a.log_fit.r2);
+  j.add("xi_interval", "95 % percentile bootstrap: the fitted runs resampled with replacement within each ensemble "
+                       "point (deviations from the point's mean scaled by sqrt(n/(n-1))), xi refitted per replicate");
+  j.add("xi_bootstrap", bootstrap_json(a.xi_ci));
+  j.add("points", "ensemble means over the runs of each (D_b, rho_b/rho_g, v0), bars: standard error sd/sqrt(n)");
+  j.add("n_points", static_cast<unsigned long long>(a.points.size()));
+  std::vector<files::JsonObject> moving;
+  for (const DepthPoint& p : a.points)
+    if (!p.at_rest()) {
+      files::JsonObject o;
+      o.add("diameter", p.diameter).add("density_ratio", p.density_ratio).add("v0", p.v0);
+      o.add("n", static_cast<unsigned long long>(p.n)).add("n_at_rest", static_cast<unsigned long long>(p.n_at_rest));
+      moving.push_back(std::move(o));
+    }
+  j.add("n_points_not_at_rest", static_cast<unsigned long long>(moving.size()));
+  j.add_json("points_not_at_rest", json_array(moving));
   j.add("zero_velocity_fit", line_fit_json(a.zero_velocity));  // pooled over densities
   std::vector<files::JsonObject> by_density;
   for (const ZeroVelocityLine& z : a.zero_velocity_by_density) by_density.push_back(zero_velocity_line_json(z));
@@ -399,6 +436,7 @@ std::string depth_scaling_figure(const DepthScaling& a, const fs::path& dir) {
     files::JsonObject o;
     o.add("diameter", a.series[k].diameter).add("density_ratio", a.series[k].density_ratio);
     o.add("n_runs", static_cast<unsigned long long>(n)).add("n_fitted", static_cast<unsigned long long>(fitted));
+    o.add_json("xi_bootstrap", bootstrap_json(a.series_xi[k]).str(2));
     series.push_back(std::move(o));
   }
   j.add_json("series", json_array(series));

@@ -24,6 +24,7 @@ struct DepthScaling {
   std::string source;  // the results.csv read, for messages
   std::vector<DepthRun> runs;
   std::vector<DepthSeries> series;  // sorted by D_b, then ρ_b/ρ_g
+  std::vector<DepthPoint> points;   // the ensemble means the chart draws, ± their standard errors
   std::size_t n_fitted = 0, n_not_at_rest = 0, n_nonpositive_depth = 0;
   // log d = log prefactor + ξ log X over the fitted runs.
   LineFit log_fit;
@@ -31,6 +32,12 @@ struct DepthScaling {
   double xi_stderr = LineFit::nan;            // OLS, assumes independent scatter
   double xi_jackknife_stderr = LineFit::nan;  // delete-one-block jackknife
   std::string jackknife_blocks;               // "series" (three or more) or "runs"
+  // ξ's 95 % interval from a bootstrap over the fitted runs, resampled within
+  // their ensemble points (ensemble.hpp) ...
+  BootstrapInterval xi_ci;
+  // ... and each series' own ξ (a line through that ball's runs alone) with its
+  // interval, one per series (NaN estimate with fewer than two speeds).
+  std::vector<BootstrapInterval> series_xi;
   // The inset: d at v0 = 0 against D_b, d0 = slope D_b + intercept, pooled
   // over densities (in the JSON only: d0 depends on ρ_b/ρ_g as well) ...
   LineFit zero_velocity;

@@ -70,9 +70,12 @@ render::Figure deceleration_chart(const PenetrationDynamics& p) {
   speed.legend_position = decel.legend_position = "top right";
   speed.font_size = decel.font_size = 14;
   double lo = 0.0, hi = 0.0;
+  bool ensembles = false;
+  for (const PenetrationPoint& q : p.points) ensembles = ensembles || q.n > 1;
+  if (ensembles) speed.title += " (first landing spot of each ensemble)";
   for (std::size_t k = 0; k < p.runs.size(); ++k) {
     const PenetrationRun& r = p.runs[k];
-    if (r.t.empty()) continue;
+    if (r.t.empty() || !r.first_member) continue;
     render::Series v, a;
     v.label = a.label = speed_label(r, p.groups.size() > 1);
     v.colour = a.colour = render::palette_colour(k);
@@ -107,7 +110,11 @@ render::Figure stopping_figure(const PenetrationDynamics& p) {
   decel.title = "Penetration-phase deceleration (Ciamarra: a ∝ v_0)";
   times.xlabel = decel.xlabel = "release speed v_0  [(g d_g)^{1/2}]";
   times.ylabel = "stopping time  [(d_g/g)^{1/2}]";
-  decel.ylabel = "deceleration a  [g]  (bars: fit standard error)";
+  decel.ylabel = "deceleration a  [g]";
+  std::vector<std::size_t> sizes;
+  for (const PenetrationPoint& q : p.points) sizes.push_back(q.n_stopped);
+  times.xlabel += "; points: " + ensemble_caption(sizes);
+  decel.xlabel = times.xlabel;
   times.xmin = decel.xmin = times.ymin = 0.0;
   times.legend_position = "bottom right";
   decel.legend_position = "top left";
@@ -122,18 +129,19 @@ render::Figure stopping_figure(const PenetrationDynamics& p) {
     ts.point_type = as.point_type = 7 + 2 * static_cast<int>(k % 4);  // filled circle, triangles, diamond
     ts.label = as.label = many ? series_label(g.diameter, g.density_ratio) : "runs";
     double v_max = 0.0;
-    for (const PenetrationRun& r : p.runs) {
-      if (r.diameter != g.diameter || r.density_ratio != g.density_ratio || !r.stopped) continue;
-      ts.x.push_back(r.v0);
-      ts.y.push_back(r.stopping_time);
-      if (std::isfinite(r.plateau_deceleration)) {
-        as.x.push_back(r.v0);
-        as.y.push_back(r.plateau_deceleration);
-        as.y_error.push_back(std::isfinite(r.plateau_stderr) ? r.plateau_stderr : 0.0);
+    for (const PenetrationPoint& q : p.points) {  // ensemble means ± standard errors
+      if (q.diameter != g.diameter || q.density_ratio != g.density_ratio || q.n_stopped == 0) continue;
+      ts.x.push_back(q.v0);
+      ts.y.push_back(q.stopping_time.mean);
+      ts.y_error.push_back(q.stopping_time.se_or_zero());
+      if (q.plateau_deceleration.n > 0) {
+        as.x.push_back(q.v0);
+        as.y.push_back(q.plateau_deceleration.mean);
+        as.y_error.push_back(q.plateau_deceleration.se_or_zero());
       }
-      v_max = std::max(v_max, r.v0);
+      v_max = std::max(v_max, q.v0);
     }
-    for (double y : ts.y) t_max = std::max(t_max, y);
+    for (std::size_t i = 0; i < ts.y.size(); ++i) t_max = std::max(t_max, ts.y[i] + ts.y_error[i]);
     if (!ts.x.empty()) times.series.push_back(std::move(ts));
     if (!as.x.empty()) decel.series.push_back(std::move(as));
     if (g.deceleration_vs_v0.ok()) {
@@ -166,6 +174,17 @@ files::JsonObject run_json(const PenetrationRun& r) {
   return o;
 }
 
+files::JsonObject point_json(const PenetrationPoint& q) {
+  files::JsonObject o;
+  o.add("diameter", q.diameter).add("density_ratio", q.density_ratio).add("v0", q.v0);
+  o.add("n", static_cast<unsigned long long>(q.n)).add("n_stopped", static_cast<unsigned long long>(q.n_stopped));
+  o.add("stopping_time_mean", q.stopping_time.mean).add("stopping_time_se", q.stopping_time.se);
+  o.add("stopping_time_sd", q.stopping_time.sd);
+  o.add("plateau_deceleration_mean", q.plateau_deceleration.mean).add("plateau_deceleration_se", q.plateau_deceleration.se);
+  o.add("plateau_deceleration_sd", q.plateau_deceleration.sd);
+  return o;
+}
+
 files::JsonObject group_json(const PenetrationGroup& g) {
   const LineFit& f = g.deceleration_vs_v0;
   files::JsonObject fit;
@@ -194,8 +213,14 @@ std::string summary(const PenetrationDynamics& p, bool stopping_drawn) {
     else
       s += "too few speeds for a fit of a(v0), ";
     s += fmt::format("stopping time {:.3g} with spread {:.1f} % over {} runs with v0 > 0 (Ciamarra: independent "
-                     "of v0). ",
+                     "of v0); per v0 (mean ± standard error over its runs): ",
                      g.stopping_time_mean, 100.0 * g.stopping_time_spread, g.n);
+    for (const PenetrationPoint& q : p.points)
+      if (q.diameter == g.diameter && q.density_ratio == g.density_ratio && q.n_stopped > 0)
+        s += fmt::format("v0 = {:g}: t = {}, a = {} (n = {}); ", q.v0,
+                         value_with_error(q.stopping_time.mean, q.stopping_time.se_or_zero()),
+                         value_with_error(q.plateau_deceleration.mean, q.plateau_deceleration.se_or_zero()),
+                         q.n_stopped);
   }
   return s;
 }
@@ -257,10 +282,15 @@ PenetrationDynamics analyse_penetration(const files::CsvTable& results, const fs
   PenetrationDynamics p;
   p.source = results.path;
   p.smoothing_window = window;
+  const std::vector<std::size_t> point = ensemble_points(results);
+  std::vector<bool> seen(results.rows.size(), false);
   for (std::size_t i = 0; i < results.rows.size(); ++i) {
     const std::string& name = results.text(i, "run");
     PenetrationRun r = analyse_track(files::read_csv_table(sweep_dir / "runs" / name / "track.csv"), window);
     r.run = name;
+    r.point = point[i];
+    r.first_member = !seen[point[i]];
+    seen[point[i]] = true;
     r.diameter = results.number(i, "diameter");
     r.density_ratio = results.number(i, "density_ratio");
     r.v0 = results.number(i, "v0");
@@ -270,6 +300,29 @@ PenetrationDynamics analyse_penetration(const files::CsvTable& results, const fs
   std::stable_sort(p.runs.begin(), p.runs.end(), [](const PenetrationRun& a, const PenetrationRun& b) {
     return std::tie(a.diameter, a.density_ratio, a.v0) < std::tie(b.diameter, b.density_ratio, b.v0);
   });
+  std::map<std::size_t, std::vector<const PenetrationRun*>> members;
+  std::vector<std::size_t> order;
+  for (const PenetrationRun& r : p.runs) {
+    if (!members.contains(r.point)) order.push_back(r.point);
+    members[r.point].push_back(&r);
+  }
+  for (std::size_t id : order) {
+    PenetrationPoint q;
+    q.diameter = members[id].front()->diameter;
+    q.density_ratio = members[id].front()->density_ratio;
+    q.v0 = members[id].front()->v0;
+    std::vector<double> ts, a;
+    for (const PenetrationRun* r : members[id]) {
+      ++q.n;
+      if (!r->stopped) continue;
+      ++q.n_stopped;
+      ts.push_back(r->stopping_time);
+      a.push_back(r->plateau_deceleration);
+    }
+    q.stopping_time = ensemble_stat(ts);
+    q.plateau_deceleration = ensemble_stat(a);
+    p.points.push_back(q);
+  }
   std::map<std::pair<double, double>, std::vector<const PenetrationRun*>> balls;
   for (const PenetrationRun& r : p.runs) balls[{r.diameter, r.density_ratio}].push_back(&r);
   for (const auto& [ball, runs] : balls) {
@@ -326,6 +379,11 @@ std::string deceleration_figure(const PenetrationDynamics& p, const fs::path& di
   j.add("plateau_window", "20-80 % of the stopping time");
   j.add("n_runs", static_cast<unsigned long long>(p.runs.size()));
   j.add("n_stopped", static_cast<unsigned long long>(stopped));
+  std::vector<files::JsonObject> points;
+  for (const PenetrationPoint& q : p.points) points.push_back(point_json(q));
+  j.add("points", "per (ball, v0): mean, standard error (sd/sqrt(n)) and sd over its runs; the curves of "
+                  "deceleration.png are each point's first run");
+  j.add_json("ensemble_points", json_array(points));
   j.add_json("runs", json_array(runs));
   j.add_json("groups", json_array(groups));
   sim::write_file_atomic(dir / "penetration_dynamics.json", j.str() + "\n");

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "workbench/figures/ensemble.hpp"
 #include "workbench/figures/line_fit.hpp"
 #include "workbench/files/csv_table.hpp"
 
@@ -19,6 +20,8 @@ namespace crater::figures {
 struct PenetrationRun {
   std::string run;  // folder under <sweep>/runs/
   double diameter = 0, density_ratio = 0, v0 = 0;
+  std::size_t point = 0;  // its ensemble point (ensemble.hpp)
+  bool first_member = true;  // the first run of its point: the one whose curves deceleration.png draws
   bool stopped = false;                    // ṡ returned to zero within the track
   double stopping_time = LineFit::nan;     // ṡ = 0, interpolated between samples
   // Over 20–80 % of the stopping time (the penetration phase, as the
@@ -30,6 +33,15 @@ struct PenetrationRun {
   double plateau_intercept = LineFit::nan;  // ṡ(0) of that line, to draw it
   double mean_deceleration = LineFit::nan, deceleration_std = LineFit::nan;
   std::vector<double> t, deceleration, speed;  // −s̈ smoothed by a running mean, and ṡ, for the charts
+};
+
+// One ensemble point (a ball at one v0): its runs' stopping time and plateau
+// deceleration as mean ± standard error, over the runs that stopped (and,
+// for the deceleration, had a penetration phase to fit).
+struct PenetrationPoint {
+  double diameter = 0, density_ratio = 0, v0 = 0;
+  std::size_t n = 0, n_stopped = 0;
+  EnsembleStat stopping_time, plateau_deceleration;
 };
 
 struct PenetrationGroup {
@@ -45,6 +57,7 @@ struct PenetrationDynamics {
   std::string source;  // the results.csv read, for messages
   double smoothing_window = 0.2;  // [sqrt(d_g/g)]
   std::vector<PenetrationRun> runs;
+  std::vector<PenetrationPoint> points;  // in the runs' order (by ball, then v0)
   std::vector<PenetrationGroup> groups;  // sorted by D_b, then ρ_b/ρ_g
 };
 
@@ -58,9 +71,10 @@ PenetrationRun analyse_track(const files::CsvTable& track, double smoothing_wind
 PenetrationDynamics analyse_penetration(const files::CsvTable& results, const std::filesystem::path& sweep_dir,
                                         double smoothing_window = 0.2);
 
-// dir/deceleration.{png,...}: smoothed −s̈ against t, one curve per run;
-// dir/stopping.{png,...}: stopping time and plateau deceleration against v0
-// (two panels); dir/penetration_dynamics.json. Returns a summary.
+// dir/deceleration.{png,...}: smoothed −s̈ and ṡ against t, one curve per
+// ensemble point (its first member, the first landing spot);
+// dir/stopping.{png,...}: stopping time and plateau deceleration against v0,
+// each point's ensemble mean ± standard error (two panels); dir/penetration_dynamics.json. Returns a summary.
 std::string deceleration_figure(const files::CsvTable& results, const std::filesystem::path& dir);
 std::string deceleration_figure(const PenetrationDynamics& analysis, const std::filesystem::path& dir);
 

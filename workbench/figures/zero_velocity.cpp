@@ -26,6 +26,52 @@ namespace crater::figures {
 
 namespace fs = std::filesystem;
 
+std::vector<DepthPoint> depth_points(const std::vector<DepthRun>& runs) {
+  std::vector<DepthPoint> points;
+  std::map<std::size_t, std::vector<const DepthRun*>> members;
+  std::vector<std::size_t> order;
+  for (const DepthRun& r : runs) {
+    if (!members.contains(r.point)) order.push_back(r.point);
+    members[r.point].push_back(&r);
+  }
+  for (std::size_t id : order) {
+    DepthPoint p;
+    const DepthRun& first = *members[id].front();
+    p.series = first.series;
+    p.diameter = first.diameter;
+    p.density_ratio = first.density_ratio;
+    p.v0 = first.v0;
+    std::vector<double> d, H, X;
+    for (const DepthRun* r : members[id]) {
+      if (!(r->depth > 0.0)) continue;
+      ++p.n;
+      p.n_at_rest += r->at_rest;
+      d.push_back(r->depth), H.push_back(r->H), X.push_back(r->scaled_energy);
+    }
+    p.depth = ensemble_stat(d);
+    p.H = ensemble_stat(H);
+    p.scaled_energy = ensemble_stat(X);
+    points.push_back(p);
+  }
+  return points;
+}
+
+std::string ensemble_title(const std::string& title, const std::vector<DepthPoint>& points) {
+  std::vector<std::size_t> sizes;
+  for (const DepthPoint& p : points) sizes.push_back(p.n);
+  return title + ": " + ensemble_caption(sizes);
+}
+
+files::JsonObject bootstrap_json(const BootstrapInterval& b) {
+  const BootstrapOptions o;
+  files::JsonObject j;
+  j.add("estimate", b.estimate).add("lo", b.lo).add("hi", b.hi).add("level", b.level);
+  j.add("std_error", b.std_error).add("replicates", static_cast<unsigned long long>(b.replicates));
+  j.add("scheme", b.scheme.empty() ? "not computed (fewer than three runs)" : b.scheme);
+  j.add("seed", static_cast<unsigned long long>(o.seed));
+  return j;
+}
+
 std::vector<ZeroVelocityLine> fit_zero_velocity_lines(const std::vector<DepthRun>& runs) {
   std::map<double, std::vector<const DepthRun*>> by_density;
   for (const DepthRun& r : runs)
@@ -61,6 +107,9 @@ std::vector<ZeroVelocityLine> fit_zero_velocity_lines(const std::vector<DepthRun
       if (z.n >= 2) z.slope_stderr = std::sqrt(ssr / static_cast<double>(z.n - 1) / DD);
       z.max_relative_deviation = worst;
       if (z.n_diameters >= 3) z.free_fit = fit_line(D, d);
+      const auto keep = [&](const DepthRun& r) { return r.v0 == 0.0 && r.fitted() && r.density_ratio == rho; };
+      const RunGroups groups = run_groups(runs, keep, [](const DepthRun& r) { return RunXY{r.diameter, r.depth}; });
+      z.slope_ci = bootstrap(groups, slope_through_origin);
     }
     lines.push_back(std::move(z));
   }
@@ -74,6 +123,7 @@ files::JsonObject zero_velocity_line_json(const ZeroVelocityLine& z) {
   o.add("n_not_at_rest", static_cast<unsigned long long>(z.n_not_at_rest));
   o.add("line_drawn", z.line());
   o.add("slope_through_origin", z.slope_through_origin).add("slope_stderr", z.slope_stderr);
+  o.add_json("slope_bootstrap", bootstrap_json(z.slope_ci).str(2));
   // Laid out for an element of json_array (one level in); null with
   // fewer than three distinct D_b.
   o.add_json("free_fit", z.free_fit.ok() ? line_fit_json(z.free_fit).str(2) : "");
@@ -108,17 +158,26 @@ std::string with_error(double v, double err) {
   return value_with_error(v, err);
 }
 
-// "(0.348 ± 0.004) D_b", or "0.3482 D_b" without an error to show.
+// "0.348 D_b, 95 % [0.344, 0.352]" (the bootstrap interval), else
+// "(0.348 ± 0.004) D_b" (the fit's error), or "0.3482 D_b" without an error to show.
 std::string slope_text(const ZeroVelocityLine& l) {
+  if (l.slope_ci.ok() && l.slope_ci.hi > l.slope_ci.lo)
+    return fmt::format("{:.4g} D_b {}", l.slope_through_origin, interval_text(l.slope_ci));
   const std::string v = with_error(l.slope_through_origin, l.slope_stderr);
   return (v.find("±") == std::string::npos ? v : "(" + v + ")") + " D_b";
+}
+
+// β with its bootstrap interval, as a legend or summary prints it.
+std::string beta_text(const ZeroVelocity& z) {
+  if (z.beta_ci.ok() && z.beta_ci.hi > z.beta_ci.lo) return fmt::format("{:.3g} {}", z.beta, interval_text(z.beta_ci));
+  return with_error(z.beta, z.beta_stderr);
 }
 
 // Panel (a): d0 against D_b, one marker shape and colour per density, each
 // density's line through the origin in its colour (under the markers).
 render::LineChart size_panel(const ZeroVelocity& z) {
   render::LineChart c;
-  c.title = "(a) Depth at v_0 = 0 against ball size";
+  c.title = ensemble_title("(a) Depth at v_0 = 0", z.points);
   c.xlabel = "ball diameter D_b  [d_g]";
   c.ylabel = "final depth d_0  [d_g]";
   c.font_size = 14;
@@ -136,13 +195,15 @@ render::LineChart size_panel(const ZeroVelocity& z) {
     hollow.point_type = marker_types(k).second;
     filled.colour = hollow.colour = render::palette_colour(k);
     double d_top = 0.0;
-    for (const DepthRun& r : z.runs) {
-      if (r.series != k || !(r.depth > 0.0)) continue;
-      (r.at_rest ? filled : hollow).x.push_back(r.diameter);
-      (r.at_rest ? filled : hollow).y.push_back(r.depth);
-      d_max = std::max(d_max, r.diameter);
-      y_max = std::max(y_max, r.depth);
-      if (r.fitted()) d_top = std::max(d_top, r.diameter);
+    for (const DepthPoint& p : z.points) {  // the ensemble means, ± their standard errors
+      if (p.series != k || p.n == 0) continue;
+      render::Series& into = p.at_rest() ? filled : hollow;
+      into.x.push_back(p.diameter);
+      into.y.push_back(p.depth.mean);
+      into.y_error.push_back(p.depth.se_or_zero());
+      d_max = std::max(d_max, p.diameter);
+      y_max = std::max(y_max, p.depth.mean + p.depth.se_or_zero());
+      if (p.n_at_rest > 0) d_top = std::max(d_top, p.diameter);
     }
     if (l.line()) {
       render::Series line;
@@ -187,13 +248,15 @@ render::LineChart density_panel(const ZeroVelocity& z) {
     filled.point_type = marker_types(k).first;
     hollow.point_type = marker_types(k).second;
     filled.colour = hollow.colour = render::palette_colour(k);
-    for (const DepthRun& r : z.runs) {
-      if (r.series != k || !(r.depth > 0.0)) continue;
-      const double y = r.depth / r.diameter;
-      (r.at_rest ? filled : hollow).x.push_back(r.density_ratio);
-      (r.at_rest ? filled : hollow).y.push_back(y);
-      x_lo = std::min(x_lo, r.density_ratio), x_hi = std::max(x_hi, r.density_ratio);
-      y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
+    for (const DepthPoint& p : z.points) {
+      if (p.series != k || p.n == 0) continue;
+      const double y = p.depth.mean / p.diameter, e = p.depth.se_or_zero() / p.diameter;
+      render::Series& into = p.at_rest() ? filled : hollow;
+      into.x.push_back(p.density_ratio);
+      into.y.push_back(y);
+      into.y_error.push_back(e);
+      x_lo = std::min(x_lo, p.density_ratio), x_hi = std::max(x_hi, p.density_ratio);
+      y_lo = std::min(y_lo, y - e), y_hi = std::max(y_hi, y + e);
     }
     if (!filled.x.empty()) c.series.push_back(std::move(filled));
     if (!hollow.x.empty()) c.series.push_back(std::move(hollow));
@@ -204,7 +267,7 @@ render::LineChart density_panel(const ZeroVelocity& z) {
   c.ymax = y_hi * 1.25;
   if (z.power_law.ok()) {
     render::Series fit;
-    fit.label = fmt::format("fit: d_0/D_b = {:.3g} (ρ_b/ρ_g)^{{{}}}", z.k, with_error(z.beta, z.beta_stderr));
+    fit.label = fmt::format("fit: d_0/D_b = {:.3g} (ρ_b/ρ_g)^β, β = {}", z.k, beta_text(z));
     fit.colour = "#000000";
     fit.line_width = 2.5;
     fit.x = {*c.xmin, *c.xmax};
@@ -262,8 +325,9 @@ std::string summary(const ZeroVelocity& z, bool density_panel_drawn) {
     }
   }
   if (z.power_law.ok()) {
-    s += fmt::format("Across densities d0/D_b = {:.3g} (ρ_b/ρ_g)^β with β = {} over {} runs", z.k,
-                     with_error(z.beta, z.beta_stderr), z.power_law.n);
+    s += fmt::format("Across densities d0/D_b = {:.3g} (ρ_b/ρ_g)^β with β = {} (95 % bootstrap over runs) over {} "
+                     "runs",
+                     z.k, beta_text(z), z.power_law.n);
     if (z.power_law_of_slopes.ok())
       s += fmt::format(" ({} over the {} densities' slopes)",
                        with_error(z.power_law_of_slopes.slope, z.power_law_of_slopes.slope_stderr),
@@ -284,9 +348,11 @@ ZeroVelocity analyse_zero_velocity(const files::CsvTable& t) {
   ZeroVelocity z;
   z.source = t.path;
   z.n_rows = t.rows.size();
+  const std::vector<std::size_t> point = ensemble_points(t);
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     if (t.number(i, "v0") != 0.0) continue;  // only the v0 = 0 rows are read further
     DepthRun r;
+    r.point = point[i];
     r.diameter = t.number(i, "diameter");
     r.density_ratio = t.number(i, "density_ratio");
     r.depth = r.H = t.number(i, "depth");
@@ -304,12 +370,18 @@ ZeroVelocity analyse_zero_velocity(const files::CsvTable& t) {
     for (std::size_t k = 0; k < z.lines.size(); ++k)
       if (z.lines[k].density_ratio == r.density_ratio) r.series = k;
   }
+  z.points = depth_points(z.runs);
   std::vector<double> lx, ly;
   for (const DepthRun& r : z.runs)
     if (r.fitted()) lx.push_back(std::log(r.density_ratio)), ly.push_back(std::log(r.depth / r.diameter));
   z.power_law = fit_line(lx, ly);
   z.beta = z.power_law.slope;
   z.beta_stderr = z.power_law.slope_stderr;
+  z.beta_ci = bootstrap(run_groups(z.runs, [](const DepthRun& r) { return r.fitted(); },
+                                   [](const DepthRun& r) {
+                                     return RunXY{std::log(r.density_ratio), std::log(r.depth / r.diameter)};
+                                   }),
+                        ols_slope);
   z.k = std::exp(z.power_law.intercept);
   lx.clear();
   ly.clear();
@@ -366,6 +438,19 @@ std::string zero_velocity_figure(const ZeroVelocity& z, const fs::path& dir) {
   j.add_json("densities", json_array(lines));
   j.add("power_law_form", "d0/D_b = k (rho_b/rho_g)^beta, least squares in log-log");
   j.add("power_law", power_law_json(z.power_law));                      // over the fitted runs
+  j.add("beta_bootstrap", bootstrap_json(z.beta_ci));
+  j.add("points", "ensemble means (n runs each, differing in where the ball lands) with their standard error as bars");
+  j.add("n_points", static_cast<unsigned long long>(z.points.size()));
+  std::vector<files::JsonObject> moving;
+  for (const DepthPoint& p : z.points)
+    if (!p.at_rest()) {
+      files::JsonObject o;
+      o.add("diameter", p.diameter).add("density_ratio", p.density_ratio);
+      o.add("n", static_cast<unsigned long long>(p.n)).add("n_at_rest", static_cast<unsigned long long>(p.n_at_rest));
+      moving.push_back(std::move(o));
+    }
+  j.add("n_points_not_at_rest", static_cast<unsigned long long>(moving.size()));
+  j.add_json("points_not_at_rest", json_array(moving));
   j.add("power_law_of_slopes", power_law_json(z.power_law_of_slopes));  // over the densities' c
   files::JsonObject ref;
   ref.add("beta_2d_eq9", 2.0 / 3.0).add("beta_3d_eq8", 0.5);

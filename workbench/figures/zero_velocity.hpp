@@ -26,6 +26,9 @@ struct ZeroVelocityLine {
   std::size_t n_not_at_rest = 0;
   double slope_through_origin = LineFit::nan;  // c = Σ D_b d0 / Σ D_b² (one D_b: d0/D_b)
   double slope_stderr = LineFit::nan;          // residual variance over n − 1; NaN with n < 2
+  // c's 95 % bootstrap interval over the runs (ensemble.hpp): the error the
+  // charts show, as it holds when the runs of one point share their offset.
+  BootstrapInterval slope_ci;
   // d0 = slope D_b + intercept [d_g]: an intercept far from 0 is a departure
   // from proportionality. Fitted with three or more distinct D_b only (a free
   // line through two diameters fits any data); otherwise NaN fields.
@@ -45,10 +48,12 @@ struct ZeroVelocity {
   std::size_t n_rows = 0;  // every row of results.csv
   std::size_t n_fitted = 0, n_not_at_rest = 0, n_nonpositive_depth = 0;  // of `runs`
   std::vector<ZeroVelocityLine> lines;  // one per density ratio, sorted
+  std::vector<DepthPoint> points;       // the ensemble means the panels draw (series: index into lines)
   // log(d0/D_b) = log k + β log(ρ_b/ρ_g) over the fitted runs (NaN with one
   // density ratio) ...
   LineFit power_law;
   double beta = LineFit::nan, beta_stderr = LineFit::nan, k = LineFit::nan;
+  BootstrapInterval beta_ci;  // over the fitted runs, resampled within their points
   // ... and over the densities' slopes c(ρ), one point each, so a density
   // with many runs weighs no more than one with few.
   LineFit power_law_of_slopes;
@@ -68,6 +73,9 @@ ZeroVelocity analyse_zero_velocity(const files::CsvTable& results);
 // failure, unwritable dir).
 std::string zero_velocity_figure(const files::CsvTable& results, const std::filesystem::path& dir);
 std::string zero_velocity_figure(const ZeroVelocity& analysis, const std::filesystem::path& dir);
+
+// A bootstrap interval as the fit JSONs write it: estimate, lo, hi, level, replicates, scheme, seed.
+files::JsonObject bootstrap_json(const BootstrapInterval& b);
 
 // One ZeroVelocityLine, as both depth_scaling_fit.json and zero_velocity_fit.json write it (an element of json_array).
 files::JsonObject zero_velocity_line_json(const ZeroVelocityLine& z);

@@ -49,6 +49,13 @@ struct SweepPoint {
   std::vector<std::string> overrides;  // "impact.v0=4.0", applied after the file and --set
   std::vector<std::pair<std::string, Value>> values;  // swept key path -> value, in key order
   std::string label;  // its run folder's name: "diameter=30_density_ratio=1_v0=4"
+  // With sweep.ensemble = N > 1, each combination of the swept values (an
+  // ensemble point) is run N times: member k lands at impact.x_fraction =
+  // (k + 0.5) / N (among its overrides, not its values), and its label ends
+  // in "_x_fraction=0.1667". `ensemble_point` counts the combinations in run
+  // order; with N = 1 it is the point's own index and `member` is 0.
+  std::size_t ensemble_point = 0;
+  int member = 0;
 };
 
 // A [sweep] section: the swept keys and every point of their combination
@@ -59,6 +66,9 @@ struct Sweep {
   // Drawn when every point is done: "depth_scaling", "deceleration", "zero_velocity",
   // "accuracy" (every point against the first, figures/accuracy.hpp).
   std::string chart = "none";
+  // sweep.ensemble: the runs of each combination, differing only in where the
+  // ball lands (SweepPoint::member). 1: one run each, labelled as before.
+  int ensemble = 1;
 };
 
 // The numbers of a comma-separated list; throws std::invalid_argument naming the bad item.

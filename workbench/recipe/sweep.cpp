@@ -9,7 +9,15 @@ namespace crater::recipe::detail {
 namespace {
 
 constexpr std::size_t kMaxPoints = 100000;  // a typo in a range should not start a million runs
+constexpr std::int64_t kMaxEnsemble = 1000;
 const std::vector<std::string> kCharts = {"none", "depth_scaling", "deceleration", "zero_velocity", "accuracy"};
+constexpr const char* kLandingKey = "impact.x_fraction";  // what an ensemble varies
+
+std::string charts_text() {
+  std::string s;
+  for (std::size_t i = 0; i < kCharts.size(); ++i) s += (i ? ", \"" : "\"") + kCharts[i] + "\"";
+  return s;
+}
 
 // One swept assignment as written, with its line.
 struct Entry {
@@ -125,8 +133,18 @@ std::string label_value(const Value& v) {
 
 }  // namespace
 
+std::string sweep_key_rows() {
+  return fmt::format(
+      "| `sweep.chart` | enum | - | `\"none\"` | {} | a sweep's chart, drawn when every run is done |\n"
+      "| `sweep.ensemble` | int | - | `1` | [1, {}] | runs of each point of a sweep, differing only in where the ball "
+      "lands: member k at impact.x_fraction = (k + 0.5)/N; the charts and ensemble.csv take their mean and standard "
+      "error; with N > 1 impact.x_fraction cannot be swept |\n",
+      charts_text(), kMaxEnsemble);
+}
+
 Sweep parse_sweep(const toml::table& table, const Recipe& recipe, Diagnostics& diag) {
   Sweep sweep;
+  std::optional<Origin> ensemble_origin;
   std::vector<Entry> list_entries;
   std::vector<std::vector<Entry>> row_entries;
   for (auto&& [k, node] : table) {
@@ -134,11 +152,18 @@ Sweep parse_sweep(const toml::table& table, const Recipe& recipe, Diagnostics& d
     if (name == "chart") {
       const auto* s = node.as_string();
       if (!s || std::find(kCharts.begin(), kCharts.end(), s->get()) == kCharts.end())
-        diag.error(origin_of(node), fmt::format("sweep.chart = {}: must be one of \"none\", \"depth_scaling\", "
-                                                "\"deceleration\", \"zero_velocity\", \"accuracy\"",
-                                                raw_value(node).text));
+        diag.error(origin_of(node), fmt::format("sweep.chart = {}: must be one of {}", raw_value(node).text,
+                                                charts_text()));
       else
         sweep.chart = s->get();
+    } else if (name == "ensemble") {
+      const auto* n = node.as_integer();
+      if (!n || n->get() < 1 || n->get() > kMaxEnsemble)
+        diag.error(origin_of(node), fmt::format("sweep.ensemble = {}: must be an integer in [1, {}], the runs of "
+                                                "each point (member k lands at impact.x_fraction = (k + 0.5)/N)",
+                                                raw_value(node).text, kMaxEnsemble));
+      else
+        sweep.ensemble = static_cast<int>(n->get()), ensemble_origin = origin_of(node);
     } else if (name == "rows") {
       const auto* rows = node.as_array();
       if (!rows || !rows->is_array_of_tables()) {
@@ -153,7 +178,7 @@ Sweep parse_sweep(const toml::table& table, const Recipe& recipe, Diagnostics& d
       flatten(*section, name, list_entries, diag);
     } else {
       diag.error(origin_of(k), fmt::format("sweep.{}: expected a swept key such as impact.v0 = [1.0, 2.0], "
-                                           "[[sweep.rows]] or chart = \"...\"",
+                                           "[[sweep.rows]], chart = \"...\" or ensemble = N",
                                            name));
     }
   }
@@ -218,9 +243,23 @@ Sweep parse_sweep(const toml::table& table, const Recipe& recipe, Diagnostics& d
     if (!values.empty()) lists.emplace_back(e.path, std::move(values));
   }
   if (rows.empty()) rows.emplace_back();
+  if (sweep.ensemble > 1 && targets.contains(kLandingKey)) {
+    int line = 0;  // where the sweep sets it
+    for (const Entry& e : list_entries)
+      if (e.path == kLandingKey) line = e.origin.line;
+    for (const auto& row : row_entries)
+      for (const Entry& e : row)
+        if (e.path == kLandingKey && line == 0) line = e.origin.line;
+    diag.error(*ensemble_origin,
+               fmt::format("sweep.ensemble = {}: the sweep also sweeps {} (line {}), which an ensemble spreads "
+                           "itself, member k at (k + 0.5)/{}; sweep one or the other",
+                           sweep.ensemble, kLandingKey, line, sweep.ensemble));
+    return sweep;
+  }
 
   std::size_t total = rows.size();
   for (const auto& [path, values] : lists) total *= values.size();
+  total *= static_cast<std::size_t>(sweep.ensemble);
   if (sweep.keys.empty()) {
     diag.error(origin_of(table), "[sweep]: no swept keys; list values, e.g. impact.v0 = [1.0, 2.0]");
     return sweep;
@@ -234,9 +273,11 @@ Sweep parse_sweep(const toml::table& table, const Recipe& recipe, Diagnostics& d
   std::map<std::string, int> name_count;
   for (const auto& path : sweep.keys) ++name_count[find_key(path)->name()];
   std::set<std::string> labels;
+  std::size_t combination = 0;
+  const std::size_t per_row = total / rows.size() / static_cast<std::size_t>(sweep.ensemble);
   for (const auto& row : rows) {
     std::vector<std::size_t> at(lists.size(), 0);
-    for (std::size_t n = 0; n < total / rows.size(); ++n) {
+    for (std::size_t n = 0; n < per_row; ++n, ++combination) {
       SweepPoint p;
       p.values = row;
       for (std::size_t l = 0; l < lists.size(); ++l) p.values.emplace_back(lists[l].first, lists[l].second[at[l]]);
@@ -253,7 +294,17 @@ Sweep parse_sweep(const toml::table& table, const Recipe& recipe, Diagnostics& d
       if (bed_set != recipe.bed_set) p.overrides.push_back("impact.bed_set=" + quote_toml(bed_set));
       if (!labels.insert(p.label).second)
         diag.error(origin_of(table), fmt::format("[sweep]: the run {} is listed twice", p.label));
-      sweep.points.push_back(std::move(p));
+      p.ensemble_point = combination;
+      for (int k = 0; k < sweep.ensemble; ++k) {
+        SweepPoint member = p;
+        if (sweep.ensemble > 1) {
+          const double x = (k + 0.5) / sweep.ensemble;
+          member.member = k;
+          member.overrides.push_back(std::string(kLandingKey) + "=" + format_value(x));
+          member.label += fmt::format("_x_fraction={:.4g}", x);
+        }
+        sweep.points.push_back(std::move(member));
+      }
       for (std::size_t l = lists.size(); l-- > 0;) {  // odometer: the last list fastest
         if (++at[l] < lists[l].second.size()) break;
         at[l] = 0;
