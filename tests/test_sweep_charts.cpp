@@ -171,7 +171,7 @@ TEST_F(SweepCharts, PowerLawExponentAndFigureFiles) {
   EXPECT_EQ(png.width, 1500);
   EXPECT_EQ(png.height, 900);
   const std::string svg = slurp(dir_ / "depth_scaling.svg");
-  EXPECT_NEAR(number_after(svg, "fit: ξ = "), a.xi, 1e-3) << "the legend prints ξ";
+  EXPECT_NEAR(number_after(svg, "fit to the runs: ξ = "), a.xi, 1e-3) << "the legend prints ξ";
   EXPECT_NE(svg.find("hollow: not at rest"), std::string::npos);
   EXPECT_NE(svg.find("slope 2/5"), std::string::npos);
   EXPECT_NE(svg.find("slope 1/3"), std::string::npos);
@@ -524,8 +524,8 @@ TEST_F(SweepCharts, ResultsWithEmptyEnergyColumnsAreRead) {
         for (double v0 : {0.0, 2.0, 4.0}) {
           const double d = 0.25 * D * std::pow(rho, 0.8) * (1.0 + 0.1 * v0), H = d + 0.5 * v0 * v0;
           const std::string run = fmt::format("run_{}", k);
-          // diameter..deceleration_cv, seven empty energy columns, steps, simulated_time, wall_seconds
-          out << fmt::format("{},{},{},{},{},{},0.3,0.3,0.5,{},{},{},100.0,1,0.5,3.0,{},0.9,0.1,,,,,,,,1000,10.0,1.0\n",
+          // diameter..deceleration_cv (gamma_n = 50), seven empty energy columns, steps, simulated_time, wall_seconds
+          out << fmt::format("{},{},{},{},{},{},0.3,0.3,50,0.5,{},{},{},100.0,1,0.5,3.0,{},0.9,0.1,,,,,,,,1000,10.0,1.0\n",
                              k, run, v0, D, rho, v0, d, H, std::pow(rho, 1.5) * D * D * H, 2 * v0);
           fs::create_directories(dir_ / "runs" / run);
           std::ofstream track(dir_ / "runs" / run / "track.csv");

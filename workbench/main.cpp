@@ -254,7 +254,8 @@ int main(int argc, char** argv) {
       return kOk;
     }
     if (*keys_cmd) {
-      std::printf("%s", recipe::key_reference_markdown().c_str());
+      std::printf("%s\nThe keys of [sweep] itself (every other key of [sweep] is one of the above, swept):\n\n%s",
+                  recipe::key_reference_markdown().c_str(), recipe::sweep_key_reference_markdown().c_str());
       return kOk;
     }
   } catch (const recipe::RecipeError& e) {

@@ -139,7 +139,7 @@ render::LineChart main_chart(const DepthScaling& a) {
   for (std::size_t k = 0; k < a.series.size(); ++k) {
     render::Series filled, hollow;
     filled.label = series_label(a.series[k].diameter, a.series[k].density_ratio);
-    if (k < a.series_xi.size() && a.series_xi[k].ok())
+    if (k < a.series_xi.size() && a.series_xi[k].resolved())
       filled.label += fmt::format(": ξ = {:.3f} {}", a.series_xi[k].estimate, interval_text(a.series_xi[k]));
     filled.style = hollow.style = "points";
     filled.point_type = markers(k).first;
@@ -171,7 +171,7 @@ render::LineChart main_chart(const DepthScaling& a) {
   for (render::Series& m : curves) c.series.push_back(std::move(m));
   if (any_hollow) c.series.push_back(hollow_marker_key());
   if (a.log_fit.ok()) {
-    const std::string err = a.xi_ci.ok() ? fmt::format("{:.3f} {} (95 % bootstrap over runs)", a.xi, interval_text(a.xi_ci))
+    const std::string err = a.xi_ci.resolved() ? fmt::format("{:.3f} {} (95 % bootstrap over runs)", a.xi, interval_text(a.xi_ci))
                                          : value_with_error(a.xi, a.xi_error());
     c.fits.push_back({"fit to the runs: ξ = " + err, a.prefactor, a.xi, 1, "#000000", 2.5});
     // Reference slopes through the fitted runs' centre of mass in log–log.
@@ -234,7 +234,7 @@ render::LineChart inset_chart(const DepthScaling& a) {
       if (r.v0 == 0.0 && r.fitted() && r.density_ratio == z.density_ratio) d_top = std::max(d_top, r.diameter);
     render::Series line;
     line.label = fmt::format("ρ_b/ρ_g = {:g}: d_0 = {:.3g} D_b {}", z.density_ratio, z.slope_through_origin,
-                             z.slope_ci.ok() ? interval_text(z.slope_ci) : std::string());
+                             interval_text(z.slope_ci));
     line.colour = render::palette_colour(colour);
     line.line_width = 1.5;
     line.x = {0.0, 1.08 * d_top};
@@ -267,7 +267,8 @@ std::string summary(const DepthScaling& a) {
   if (a.log_fit.ok()) {
     s += fmt::format("d ∝ X^ξ with ξ = {:.4f}, 95 % bootstrap interval {} ({} replicates, runs resampled {}; OLS "
                      "error {:.2g}, jackknife over {} {:.2g}; paper: close to 2/5) from {} runs at {} points",
-                     a.xi, interval_text(a.xi_ci), a.xi_ci.replicates, a.xi_ci.scheme.empty() ? "-" : a.xi_ci.scheme,
+                     a.xi, a.xi_ci.resolved() ? interval_text(a.xi_ci) : "(none: the runs scatter by rounding only)",
+                     a.xi_ci.replicates, a.xi_ci.scheme.empty() ? "-" : a.xi_ci.scheme,
                      a.xi_stderr, a.jackknife_blocks.empty() ? "-" : a.jackknife_blocks, a.xi_jackknife_stderr,
                      a.n_fitted, a.points.size());
     s += "; each ball's own ξ: ";

@@ -202,7 +202,7 @@ double slope_through_origin(const RunGroups& groups) {
 }
 
 std::string interval_text(const BootstrapInterval& b) {
-  if (!b.ok()) return "[-]";
+  if (!b.resolved()) return "";
   // Digits enough to tell the ends apart: two significant ones of the width.
   const double width = b.hi - b.lo;
   int decimals = 3;

@@ -82,6 +82,8 @@ struct BootstrapInterval {
   // points are drawn from all of them (case resampling); "": too few runs.
   std::string scheme;
   bool ok() const { return lo == lo && hi == hi; }
+  // An interval wider than rounding (exact data give one of zero width, which says nothing).
+  bool resolved() const { return ok() && hi - lo > 1e-9 * (estimate < 0 ? -estimate : estimate); }
   double half_width() const { return 0.5 * (hi - lo); }
 };
 
@@ -97,7 +99,7 @@ BootstrapInterval bootstrap(const RunGroups& groups, const std::function<double(
 double ols_slope(const RunGroups& groups);
 double slope_through_origin(const RunGroups& groups);
 
-// "[0.381, 0.402]": an interval as the charts and summaries print it.
+// "[0.381, 0.402]": an interval as the charts and summaries print it; "" unless resolved().
 std::string interval_text(const BootstrapInterval& b);
 
 }  // namespace crater::figures

@@ -161,7 +161,7 @@ std::string with_error(double v, double err) {
 // "0.348 D_b, 95 % [0.344, 0.352]" (the bootstrap interval), else
 // "(0.348 ± 0.004) D_b" (the fit's error), or "0.3482 D_b" without an error to show.
 std::string slope_text(const ZeroVelocityLine& l) {
-  if (l.slope_ci.ok() && l.slope_ci.hi > l.slope_ci.lo)
+  if (l.slope_ci.resolved())
     return fmt::format("{:.4g} D_b {}", l.slope_through_origin, interval_text(l.slope_ci));
   const std::string v = with_error(l.slope_through_origin, l.slope_stderr);
   return (v.find("±") == std::string::npos ? v : "(" + v + ")") + " D_b";
@@ -169,7 +169,7 @@ std::string slope_text(const ZeroVelocityLine& l) {
 
 // β with its bootstrap interval, as a legend or summary prints it.
 std::string beta_text(const ZeroVelocity& z) {
-  if (z.beta_ci.ok() && z.beta_ci.hi > z.beta_ci.lo) return fmt::format("{:.3g} {}", z.beta, interval_text(z.beta_ci));
+  if (z.beta_ci.resolved()) return fmt::format("{:.3g} {}", z.beta, interval_text(z.beta_ci));
   return with_error(z.beta, z.beta_stderr);
 }
 
@@ -325,9 +325,11 @@ std::string summary(const ZeroVelocity& z, bool density_panel_drawn) {
     }
   }
   if (z.power_law.ok()) {
-    s += fmt::format("Across densities d0/D_b = {:.3g} (ρ_b/ρ_g)^β with β = {} (95 % bootstrap over runs) over {} "
-                     "runs",
-                     z.k, beta_text(z), z.power_law.n);
+    s += fmt::format("Across densities d0/D_b = {:.3g} (ρ_b/ρ_g)^β with β = {} over {} runs{}", z.k, beta_text(z),
+                     z.power_law.n,
+                     z.beta_ci.resolved() ? fmt::format(" (95 % bootstrap interval, {} replicates, runs resampled {})",
+                                                  z.beta_ci.replicates, z.beta_ci.scheme)
+                                    : std::string());
     if (z.power_law_of_slopes.ok())
       s += fmt::format(" ({} over the {} densities' slopes)",
                        with_error(z.power_law_of_slopes.slope, z.power_law_of_slopes.slope_stderr),

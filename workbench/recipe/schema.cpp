@@ -1,7 +1,5 @@
 #include "workbench/recipe/schema.hpp"
 
-#include "workbench/recipe/sweep.hpp"
-
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -1078,7 +1076,7 @@ std::string key_reference_markdown() {
         fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", k.path, markdown_cell(type_text(k)), markdown_cell(k.unit),
                     markdown_cell(def), markdown_cell(valid_text(k)), markdown_cell(k.description));
   }
-  return out + detail::sweep_key_rows();
+  return out;
 }
 
 }  // namespace crater::recipe

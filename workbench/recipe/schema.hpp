@@ -115,5 +115,9 @@ std::optional<Value> check_value(const KeySpec& key, const Value& raw, std::stri
 
 // The whole schema as a Markdown table: key | type | unit | default | valid | description.
 std::string key_reference_markdown();
+// The keys of [sweep] itself (chart, ensemble; the swept keys are the
+// schema's) as a table of the same columns (recipe/sweep.cpp, from the
+// constants its parser checks against).
+std::string sweep_key_reference_markdown();
 
 }  // namespace crater::recipe

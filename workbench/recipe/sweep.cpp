@@ -133,14 +133,25 @@ std::string label_value(const Value& v) {
 
 }  // namespace
 
-std::string sweep_key_rows() {
+}  // namespace crater::recipe::detail
+
+namespace crater::recipe {
+
+std::string sweep_key_reference_markdown() {
+  using detail::charts_text;
   return fmt::format(
-      "| `sweep.chart` | enum | - | `\"none\"` | {} | a sweep's chart, drawn when every run is done |\n"
-      "| `sweep.ensemble` | int | - | `1` | [1, {}] | runs of each point of a sweep, differing only in where the ball "
-      "lands: member k at impact.x_fraction = (k + 0.5)/N; the charts and ensemble.csv take their mean and standard "
-      "error; with N > 1 impact.x_fraction cannot be swept |\n",
-      charts_text(), kMaxEnsemble);
+      "| key | type | unit | default | valid | description |\n"
+      "|-----|------|------|---------|-------|-------------|\n"
+      "| `sweep.chart` | enum | - | `\"none\"` | {} | the chart drawn when every run of the sweep is done |\n"
+      "| `sweep.ensemble` | int | - | `1` | [1, {}] | runs of each point, differing only in where the ball lands: "
+      "member k = 0..N-1 at impact.x_fraction = (k + 0.5)/N; ensemble.csv and the charts take their mean and "
+      "standard error; with N > 1 impact.x_fraction cannot be swept |\n",
+      charts_text(), detail::kMaxEnsemble);
 }
+
+}  // namespace crater::recipe
+
+namespace crater::recipe::detail {
 
 Sweep parse_sweep(const toml::table& table, const Recipe& recipe, Diagnostics& diag) {
   Sweep sweep;

@@ -29,8 +29,5 @@ namespace crater::recipe::detail {
 // the command line's values). Every problem goes to `diag` with its line.
 Sweep parse_sweep(const toml::table& table, const Recipe& recipe, Diagnostics& diag);
 
-// The rows of the key reference (key_reference_markdown) for the keys of
-// [sweep] itself, chart and ensemble, from the same constants the parser checks.
-std::string sweep_key_rows();
 
 }  // namespace crater::recipe::detail
