@@ -16,6 +16,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -61,15 +62,19 @@ struct FakeRun {
 // The sweep folder analyse_accuracy reads: points.csv, results.csv (only
 // the columns it reads, among others it must skip), and each run's
 // summary.json (written by the same JsonObject the impact runner uses) and track.csv.
-void write_sweep(const fs::path& dir, const std::vector<std::string>& keys, const std::vector<FakeRun>& runs) {
+// With `members` (one (ensemble_point, ensemble_member) per run), the ensemble columns too.
+void write_sweep(const fs::path& dir, const std::vector<std::string>& keys, const std::vector<FakeRun>& runs,
+                 const std::vector<std::pair<int, int>>& members = {}) {
   std::string points = "index,run", results = "index,run";
   for (const auto& k : keys) points += "," + k, results += "," + k;
+  if (!members.empty()) points += ",ensemble_point,ensemble_member", results += ",ensemble_point,ensemble_member";
   points += "\n";
   results += ",diameter,depth,at_rest,stopping_time,steps,simulated_time,wall_seconds\n";
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const FakeRun& r = runs[i];
     std::string row = fmt::format("{},{}", i, r.label);
     for (const auto& v : r.values) row += "," + v;
+    if (!members.empty()) row += fmt::format(",{},{}", members[i].first, members[i].second);
     points += row + "\n";
     results += row + fmt::format(",10.0,{},1,{},{},{},{:.1f}\n", r.depth, r.stopping_time, r.steps, r.t_max, r.wall);
     files::JsonObject summary;
@@ -228,7 +233,7 @@ TEST_F(Accuracy, DefaultIsThePointAtTheRecipesOwnValues) {
   for (const AccuracyRun& r : unknown.runs) EXPECT_FALSE(r.is_default);
 }
 
-TEST_F(Accuracy, ChartPlotsEveryVariantOnceAndZeroErrorsAtTheFloor) {
+TEST_F(Accuracy, ChartNamesEveryVariantOnceInItsLegend) {
   FakeRun ref{.label = "ref", .values = {"1"}, .wall = 40.0};
   FakeRun same{.label = "same_depth", .values = {"2"}, .wall = 30.0};  // bitwise the reference's depth
   FakeRun coarse{.label = "coarse", .values = {"3"}, .depth = 10.2, .wall = 5.0};
@@ -239,20 +244,82 @@ TEST_F(Accuracy, ChartPlotsEveryVariantOnceAndZeroErrorsAtTheFloor) {
   for (const char* f : {"accuracy.png", "accuracy.svg", "accuracy.gp", "accuracy.dat", "accuracy.csv", "accuracy.md",
                         "accuracy.json"})
     EXPECT_TRUE(fs::exists(dir_ / f)) << f;
-  // Each variant is one point at (wall time, |depth error|) labelled with
-  // what it changes (the key's section dropped); the zero error at the
-  // 1e-4 % floor; the default as "default"; the reference not as a point
-  // but as the line labelled "reference".
-  const std::string dat = slurp(dir_ / "accuracy.dat");
-  EXPECT_NE(dat.find("30 0.0001 \"x=2\""), std::string::npos) << dat;
-  EXPECT_NE(dat.find("5 2 \"x=3\""), std::string::npos) << dat;
-  EXPECT_NE(dat.find("12 0.1 \"default\""), std::string::npos) << dat;
-  EXPECT_EQ(dat.find("\"ref\""), std::string::npos) << dat;
-  EXPECT_NE(dat.find("\"reference\""), std::string::npos) << dat;
+  // Each variant is one marker at (wall time, signed depth error in %),
+  // named in the legend (not beside the point, where names of variants that
+  // cost alike overlap) by what it changes, the key's section dropped; the
+  // default as "default"; the reference not as a point but as its wall-time line.
   const std::string gp = slurp(dir_ / "accuracy.gp");
-  EXPECT_NE(gp.find("drawn at 0.0001 %"), std::string::npos) << "the legend says the floor";
-  EXPECT_NE(gp.find("set logscale x"), std::string::npos);
-  EXPECT_NE(gp.find("set logscale y"), std::string::npos);
+  EXPECT_NE(gp.find("title \"x=2: +0.00 %\""), std::string::npos) << gp;
+  EXPECT_NE(gp.find("title \"x=3: +2.00 %\""), std::string::npos) << gp;
+  EXPECT_NE(gp.find("title \"default (x=4): -0.10 %\""), std::string::npos) << gp;
+  EXPECT_NE(gp.find("title \"reference (x=1): 40 s per run\""), std::string::npos) << gp;
+  EXPECT_EQ(gp.find("with labels"), std::string::npos) << "no texts inside the plot";
+  EXPECT_NE(gp.find("set key outside"), std::string::npos) << "the legend beside the plot";
+  const std::string dat = slurp(dir_ / "accuracy.dat");
+  EXPECT_NE(dat.find("\n5 2\n"), std::string::npos) << dat;
+  EXPECT_NE(dat.find("\n12 -0.1\n"), std::string::npos) << dat;
+  // Single runs have no spread: no bars, no floor, and the table says so.
+  EXPECT_EQ(gp.find("yerrorbars"), std::string::npos);
+  EXPECT_NE(slurp(dir_ / "accuracy.md").find("The reference is a single run"), std::string::npos);
+  EXPECT_EQ(files::read_csv_table(dir_ / "accuracy.csv").text(1, "within_floor"), "");
+}
+
+// An ensemble reference (three landing spots) and two variants of three runs
+// each, every one of the reference's depths shifted by a constant: 10.0 ± 0.2
+// → mean 10, sd 0.2, se 0.2/√3 = 0.11547; a variant's combined standard
+// error is √2 × 0.11547 = 0.16330, so the floor's threshold is 0.32660.
+// "close" (+0.1) is within it, "far" (+0.5) is not.
+TEST_F(Accuracy, WithinTheFloorOnlyWhenTheDifferenceIsUnderTwoCombinedStandardErrors) {
+  const std::vector<double> spread = {0.0, 0.2, -0.2};
+  std::vector<FakeRun> runs;
+  std::vector<std::pair<int, int>> members;
+  const std::vector<std::tuple<std::string, std::string, double, double>> points = {
+      {"ref", "1", 0.0, 40.0}, {"close", "2", 0.1, 10.0}, {"far", "3", 0.5, 5.0}};
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    const auto& [name, value, shift, wall] = points[p];
+    for (int k = 0; k < 3; ++k) {
+      FakeRun r{.label = fmt::format("{}_x_fraction={:.4g}", name, (k + 0.5) / 3), .values = {value}};
+      r.depth = 10.0 + shift + spread[static_cast<std::size_t>(k)];
+      r.wall = wall;
+      runs.push_back(r);
+      members.emplace_back(static_cast<int>(p), k);
+    }
+  }
+  write_sweep(dir_, {"run.x"}, runs, members);
+  const figures::Accuracy a = figures::analyse_accuracy(dir_, nullptr);
+  ASSERT_EQ(a.runs.size(), 3u) << "one row per ensemble point, not per run";
+  EXPECT_EQ(a.runs[0].run, "ref") << "named without the landing spot";
+  EXPECT_EQ(a.runs[0].members.size(), 3u);
+  EXPECT_NEAR(a.floor(), 0.2, 1e-12);
+  EXPECT_NEAR(a.runs[0].depth_se, 0.2 / std::sqrt(3.0), 1e-12);
+  const AccuracyRun& close = run_named(a, "close");
+  const AccuracyRun& far = run_named(a, "far");
+  EXPECT_NEAR(close.depth, 10.1, 1e-12);
+  EXPECT_NEAR(close.depth_difference, 0.1, 1e-12);
+  EXPECT_NEAR(close.difference_se, 0.16330, 1e-5);
+  EXPECT_TRUE(close.within_floor) << "|0.1| < 2 × 0.1633";
+  EXPECT_NEAR(far.depth_difference, 0.5, 1e-12);
+  EXPECT_FALSE(far.within_floor) << "|0.5| > 2 × 0.1633";
+
+  figures::accuracy_figure(a, dir_);
+  const files::CsvTable csv = files::read_csv_table(dir_ / "accuracy.csv");
+  ASSERT_EQ(csv.rows.size(), 3u);
+  EXPECT_EQ(csv.text(1, "within_floor"), "1");
+  EXPECT_EQ(csv.text(2, "within_floor"), "0");
+  EXPECT_EQ(csv.number(1, "n"), 3.0);
+  const std::string md = slurp(dir_ / "accuracy.md");
+  EXPECT_NE(md.find("sd = 0.2 d_g"), std::string::npos) << md;
+  EXPECT_NE(md.find("| +0.100 ± 0.163 | yes |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| +0.500 ± 0.163 | no |"), std::string::npos) << md;
+  const files::JsonValue j = files::read_json_file(dir_ / "accuracy.json");
+  EXPECT_NEAR(j.number_or("floor_depth_sd", 0.0), 0.2, 1e-12);
+  // The chart: bars of ± 2 combined standard errors (in % of the reference's
+  // 10: ± 3.266 %), the floor at ± 2 %, "close" hollow and said to be within.
+  const std::string gp = slurp(dir_ / "accuracy.gp");
+  EXPECT_NE(gp.find("with yerrorbars"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("x=2: +1.00 ± 3.27 %, within the floor"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("x=3: +5.00 ± 3.27 %\""), std::string::npos) << gp;
+  EXPECT_NE(gp.find("± sd = ± 2.00 %"), std::string::npos) << gp;
 }
 
 TEST_F(Accuracy, AReferenceWithoutItsResultIsRefusedByName) {
