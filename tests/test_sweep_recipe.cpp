@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -167,4 +168,79 @@ TEST(SweepRecipe, ShippedSweepsExpand) {
   const Recipe pen = load_recipe(std::string(CRATER_SOURCE_DIR) + "/recipes/penetration_dynamics.toml");
   EXPECT_EQ(pen.sweep.points.size(), 7u);
   EXPECT_EQ(pen.sweep.chart, "deceleration");
+}
+
+// sweep.ensemble = 3: each combination runs three times, next to each other,
+// landing at x_fraction = 1/6, 1/2, 5/6 (exactly (k + 0.5)/3), labelled by
+// the landing spot; every other key as the combination's.
+TEST(SweepRecipe, EnsembleRunsEachPointAtEvenlySpreadLandingSpots) {
+  const Recipe r = load_recipe(sweep_file("ensemble", "[sweep]\nensemble = 3\nimpact.v0 = [1.0, 2.0]\n"));
+  EXPECT_EQ(r.sweep.ensemble, 3);
+  ASSERT_EQ(r.sweep.points.size(), 6u);
+  EXPECT_EQ(r.sweep.keys, (std::vector<std::string>{"impact.v0"})) << "x_fraction is no swept key";
+  EXPECT_EQ(labels(r), (std::vector<std::string>{"v0=1.0_x_fraction=0.1667", "v0=1.0_x_fraction=0.5",
+                                                 "v0=1.0_x_fraction=0.8333", "v0=2.0_x_fraction=0.1667",
+                                                 "v0=2.0_x_fraction=0.5", "v0=2.0_x_fraction=0.8333"}));
+  for (std::size_t i = 0; i < 6; ++i) {
+    const Recipe p = cli::load_sweep_point(r, {}, i);
+    const int k = static_cast<int>(i % 3);
+    EXPECT_EQ(p.impact.x_fraction, (k + 0.5) / 3.0) << i;
+    EXPECT_EQ(p.impact.v0, i < 3 ? 1.0 : 2.0) << i;
+    EXPECT_EQ(r.sweep.points[i].ensemble_point, i / 3) << i;
+    EXPECT_EQ(r.sweep.points[i].member, k) << i;
+  }
+  // N = 1 is the default: one run per point, labelled as ever.
+  const Recipe one = load_recipe(sweep_file("ensemble1", "[sweep]\nensemble = 1\nimpact.v0 = [1.0, 2.0]\n"));
+  EXPECT_EQ(labels(one), (std::vector<std::string>{"v0=1.0", "v0=2.0"}));
+  EXPECT_EQ(cli::load_sweep_point(one, {}, 1).impact.x_fraction, load_recipe(kSmallBed).impact.x_fraction);
+}
+
+// An ensemble over rows: the landing spots are spread for every row, the
+// spots of N = 4 are 1/8, 3/8, 5/8, 7/8.
+TEST(SweepRecipe, EnsembleSpreadsEveryRow) {
+  const Recipe r = load_recipe(sweep_file("ensemble_rows", R"([sweep]
+ensemble = 4
+[[sweep.rows]]
+impact.diameter = 20.0
+[[sweep.rows]]
+impact.diameter = 30.0
+)"));
+  ASSERT_EQ(r.sweep.points.size(), 8u);
+  for (std::size_t i = 0; i < 8; ++i) {
+    const Recipe p = cli::load_sweep_point(r, {}, i);
+    EXPECT_DOUBLE_EQ(p.impact.x_fraction, (2.0 * static_cast<double>(i % 4) + 1.0) / 8.0) << i;
+    EXPECT_EQ(p.impact.diameter, i < 4 ? 20.0 : 30.0) << i;
+  }
+}
+
+TEST(SweepRecipe, EnsembleAndASweptLandingSpotAreRefused) {
+  const std::string listed = sweep_file("ensemble_x", "[sweep]\nensemble = 3\nimpact.x_fraction = [0.2, 0.4]\n");
+  EXPECT_TRUE(Contains(error_of(listed), listed + ":7: sweep.ensemble = 3: the sweep also sweeps impact.x_fraction "
+                                                  "(line 8), which an ensemble spreads itself"));
+  const std::string rows =
+      sweep_file("ensemble_xrow", "[sweep]\nensemble = 2\n[[sweep.rows]]\nimpact.x_fraction = 0.3\n");
+  EXPECT_TRUE(Contains(error_of(rows), rows + ":7: sweep.ensemble = 2: the sweep also sweeps impact.x_fraction "
+                                              "(line 9)"));
+  // With N = 1 a sweep over the landing spot is an ordinary sweep.
+  EXPECT_EQ(load_recipe(sweep_file("x_one", "[sweep]\nensemble = 1\nimpact.x_fraction = [0.2, 0.4]\n"))
+                .sweep.points.size(),
+            2u);
+  for (const char* bad : {"0", "-2", "2.5", "\"3\"", "1001"}) {
+    const std::string path = sweep_file("ensemble_bad", std::string("[sweep]\nensemble = ") + bad + "\nimpact.v0 = [1.0]\n");
+    EXPECT_TRUE(Contains(error_of(path), path + ":7: sweep.ensemble = " + bad + ": must be an integer in [1, 1000]"))
+        << bad;
+  }
+}
+
+// recipes/README.md documents the keys of [sweep] itself with the table
+// sweep_key_reference_markdown() makes (`crater keys` prints it too).
+TEST(SweepRecipe, ReadmeSweepKeyTableIsCurrent) {
+  std::ifstream in(std::string(CRATER_SOURCE_DIR) + "/recipes/README.md");
+  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string begin = "<!-- sweep-keys:begin -->\n", end = "<!-- sweep-keys:end -->";
+  const auto b = readme.find(begin), e = readme.find(end);
+  ASSERT_NE(b, std::string::npos) << "recipes/README.md has no " << begin;
+  ASSERT_NE(e, std::string::npos);
+  EXPECT_EQ(readme.substr(b + begin.size(), e - b - begin.size()), recipe::sweep_key_reference_markdown())
+      << "paste recipe::sweep_key_reference_markdown() (crater keys prints it last) between the markers";
 }
