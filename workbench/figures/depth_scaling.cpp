@@ -122,14 +122,15 @@ files::JsonObject poncelet_json(const sim::PonceletFit& f, std::size_t n) {
 // and the 2D model curves.
 render::LineChart main_chart(const DepthScaling& a) {
   render::LineChart c;
-  c.title = ensemble_title("Depth scaling (Fig. 4)", a.points);
+  c.title = ensemble_title("Fig. 4", a.points);
+  if (a.xi_ci.resolved()) c.title += "; ξ [95 % bootstrap]";
   c.xlabel = "(ρ_b/ρ_g)^{3/2} D_b^2 H  [d_g^3]";
   c.ylabel = "final depth d  [d_g]";
   c.log_x = c.log_y = true;
   // Outside: seven series and their fits would hide data anywhere inside.
   // The plot ends at 60 % of the width; the legend and the inset share the rest.
   c.legend_position = "outside right top";
-  c.plot_right = 0.6;
+  c.plot_right = 0.57;
   c.font_size = 14;
   c.width = 1500;
   c.height = 900;
@@ -171,7 +172,7 @@ render::LineChart main_chart(const DepthScaling& a) {
   for (render::Series& m : curves) c.series.push_back(std::move(m));
   if (any_hollow) c.series.push_back(hollow_marker_key());
   if (a.log_fit.ok()) {
-    const std::string err = a.xi_ci.resolved() ? fmt::format("{:.3f} {} (95 % bootstrap over runs)", a.xi, interval_text(a.xi_ci))
+    const std::string err = a.xi_ci.resolved() ? fmt::format("{:.3f} {}", a.xi, interval_text(a.xi_ci))
                                          : value_with_error(a.xi, a.xi_error());
     c.fits.push_back({"fit to the runs: ξ = " + err, a.prefactor, a.xi, 1, "#000000", 2.5});
     // Reference slopes through the fitted runs' centre of mass in log–log.
@@ -233,8 +234,9 @@ render::LineChart inset_chart(const DepthScaling& a) {
     for (const DepthRun& r : a.runs)
       if (r.v0 == 0.0 && r.fitted() && r.density_ratio == z.density_ratio) d_top = std::max(d_top, r.diameter);
     render::Series line;
-    line.label = fmt::format("ρ_b/ρ_g = {:g}: d_0 = {:.3g} D_b {}", z.density_ratio, z.slope_through_origin,
-                             interval_text(z.slope_ci));
+    const std::string interval = interval_text(z.slope_ci);
+    line.label = fmt::format("ρ_b/ρ_g = {:g}: d_0 = {:.3g}{} D_b", z.density_ratio, z.slope_through_origin,
+                             interval.empty() ? "" : " " + interval);
     line.colour = render::palette_colour(colour);
     line.line_width = 1.5;
     line.x = {0.0, 1.08 * d_top};

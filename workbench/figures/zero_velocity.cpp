@@ -162,7 +162,7 @@ std::string with_error(double v, double err) {
 // "(0.348 ± 0.004) D_b" (the fit's error), or "0.3482 D_b" without an error to show.
 std::string slope_text(const ZeroVelocityLine& l) {
   if (l.slope_ci.resolved())
-    return fmt::format("{:.4g} D_b {}", l.slope_through_origin, interval_text(l.slope_ci));
+    return fmt::format("{:.4g} {} D_b", l.slope_through_origin, interval_text(l.slope_ci));
   const std::string v = with_error(l.slope_through_origin, l.slope_stderr);
   return (v.find("±") == std::string::npos ? v : "(" + v + ")") + " D_b";
 }
