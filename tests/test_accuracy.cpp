@@ -365,7 +365,7 @@ TEST_F(Accuracy, JsonReaderReadsWhatTheWriterWrites) {
 TEST_F(Accuracy, SmallStudyRecipeLoads) {
   const recipe::Recipe r = recipe::load_recipe(CRATER_SOURCE_DIR "/recipes/accuracy_vs_cost_small.toml");
   EXPECT_EQ(r.sweep.chart, "accuracy");
-  ASSERT_EQ(r.sweep.points.size(), 7u);
+  ASSERT_EQ(r.sweep.points.size(), 21u) << "seven points, three landing spots each";
   for (const recipe::SweepPoint& p : r.sweep.points)
     for (const auto& [key, value] : p.values)
       if (key == "run.dt_fraction") {

@@ -163,11 +163,14 @@ TEST(SweepRecipe, ShardTextIsChecked) {
 
 TEST(SweepRecipe, ShippedSweepsExpand) {
   const Recipe fig4 = load_recipe(std::string(CRATER_SOURCE_DIR) + "/recipes/fig4_depth_scaling.toml");
-  EXPECT_EQ(fig4.sweep.points.size(), 42u);  // the paper's seven balls x six speeds
+  EXPECT_EQ(fig4.sweep.points.size(), 126u);  // the paper's seven balls x six speeds, three landing spots each
+  EXPECT_EQ(fig4.sweep.ensemble, 3);
   EXPECT_EQ(fig4.sweep.chart, "depth_scaling");
   const Recipe pen = load_recipe(std::string(CRATER_SOURCE_DIR) + "/recipes/penetration_dynamics.toml");
-  EXPECT_EQ(pen.sweep.points.size(), 7u);
+  EXPECT_EQ(pen.sweep.points.size(), 21u);
   EXPECT_EQ(pen.sweep.chart, "deceleration");
+  for (const char* name : {"zero_velocity_depth", "accuracy_vs_cost", "accuracy_vs_cost_small"})
+    EXPECT_EQ(load_recipe(std::string(CRATER_SOURCE_DIR) + "/recipes/" + name + ".toml").sweep.ensemble, 3) << name;
 }
 
 // sweep.ensemble = 3: each combination runs three times, next to each other,
