@@ -25,9 +25,13 @@ bool print_recipe_list(const std::string& dir) {
     try {
       const recipe::Recipe r = recipe::load_recipe(f.string());
       // A sweep says how many runs it makes: the first thing one wants to know of it.
-      const std::string kind = r.sweep.points.empty()
-                                   ? to_string(r.kind)
-                                   : to_string(r.kind) + " sweep of " + std::to_string(r.sweep.points.size());
+      // With an ensemble: its points, times the runs of each ("sweep of 42 x 3").
+      const std::size_t ensemble = static_cast<std::size_t>(r.sweep.ensemble);
+      const std::string kind =
+          r.sweep.points.empty() ? to_string(r.kind)
+          : ensemble > 1 ? to_string(r.kind) + " sweep of " + std::to_string(r.sweep.points.size() / ensemble) +
+                               " x " + std::to_string(ensemble)
+                         : to_string(r.kind) + " sweep of " + std::to_string(r.sweep.points.size());
       std::printf("%-28s %-18s %s\n", f.filename().c_str(), kind.c_str(), r.description.c_str());
     } catch (const recipe::RecipeError& e) {
       std::printf("%-28s ?                  (does not load: %s)\n", f.filename().c_str(),
