@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -16,8 +17,10 @@
 #include <vector>
 
 #include "tests/cli_helpers.hpp"
+#include "workbench/files/csv_table.hpp"
 
 namespace fs = std::filesystem;
+namespace files = crater::files;
 using crater::test::contains;
 using crater::test::run_crater;
 using crater::test::scratch;
@@ -191,4 +194,58 @@ TEST(SweepCli, BadShardAndPointAreBadInput) {
   EXPECT_EQ(single.code, 2) << single.output;
   EXPECT_TRUE(contains(single.output, "the recipe has no [sweep]")) << single.output;
   EXPECT_FALSE(fs::exists(dir / "results.csv"));
+}
+
+// An ensemble sweep through the command: two speeds, two landing spots each.
+// Every run lands where its label says, results.csv carries the member,
+// ensemble.csv one row per speed with n = 2 and the runs' mean, a second
+// run reuses all four, and two shards merged give the same tables.
+TEST(SweepCli, EnsembleRunsEveryMemberAndTabulatesThePoints) {
+  const std::string sweep = "tests/recipes/small_ensemble.toml";
+  const fs::path dir = scratch("sweep_ensemble");
+  const auto r = run_crater("run " + sweep + " -j 2 --out " + dir.string(), cache_env());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const files::CsvTable results = files::read_csv_table(dir / "results.csv");
+  ASSERT_EQ(results.rows.size(), 4u);
+  const std::vector<std::string> labels = {"v0=0.0_x_fraction=0.25", "v0=0.0_x_fraction=0.75",
+                                           "v0=3.0_x_fraction=0.25", "v0=3.0_x_fraction=0.75"};
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(results.text(i, "run"), labels[i]);
+    EXPECT_EQ(results.number(i, "ensemble_point"), static_cast<double>(i / 2));
+    EXPECT_EQ(results.number(i, "ensemble_member"), static_cast<double>(i % 2));
+    EXPECT_EQ(results.number(i, "x_fraction"), i % 2 ? 0.75 : 0.25) << "the run landed where its label says";
+  }
+  // Two landing spots are two different impacts.
+  EXPECT_NE(results.number(2, "depth"), results.number(3, "depth"));
+  const files::CsvTable e = files::read_csv_table(dir / "ensemble.csv");
+  ASSERT_EQ(e.rows.size(), 2u);
+  for (std::size_t p = 0; p < 2; ++p) {
+    EXPECT_EQ(e.number(p, "n"), 2.0);
+    const double d0 = results.number(2 * p, "depth"), d1 = results.number(2 * p + 1, "depth");
+    EXPECT_NEAR(e.number(p, "depth_mean"), 0.5 * (d0 + d1), 1e-12 * std::fabs(d0 + d1));
+    EXPECT_NEAR(e.number(p, "depth_se"), 0.5 * std::fabs(d0 - d1), 1e-9 * std::fabs(d0 + d1)) << "sd/√2 of two runs";
+  }
+  EXPECT_NE(read_text(dir / "depth_scaling.gp").find("yerrorbars"), std::string::npos);
+
+  const auto again = run_crater("run " + sweep + " -j 2 --out " + dir.string(), cache_env());
+  EXPECT_EQ(again.code, 0) << again.output;
+  EXPECT_TRUE(contains(again.output, "4 finished before, 0 to run")) << again.output;
+
+  std::string folders;
+  for (int i = 1; i <= 2; ++i) {
+    const fs::path shard = scratch("sweep_ensemble_shard" + std::to_string(i));
+    folders.append(" ").append(shard.string());
+    // The shards reuse nothing of the whole run: they run their members again.
+    const auto s = run_crater("run " + sweep + " --shard " + std::to_string(i) + "/2 --out " + shard.string(),
+                              cache_env());
+    ASSERT_EQ(s.code, 0) << s.output;
+  }
+  const fs::path merged = scratch("sweep_ensemble_merged");
+  const auto m = run_crater("merge" + folders + " --out " + merged.string());
+  ASSERT_EQ(m.code, 0) << m.output;
+  EXPECT_EQ(without_wall_time(merged / "results.csv"), without_wall_time(dir / "results.csv"));
+  EXPECT_TRUE(fs::exists(merged / "ensemble.csv"));
+  const files::CsvTable me = files::read_csv_table(merged / "ensemble.csv");
+  ASSERT_EQ(me.rows.size(), 2u);
+  EXPECT_EQ(me.text(1, "depth_mean"), e.text(1, "depth_mean"));
 }
