@@ -267,7 +267,7 @@ std::string summary(const DepthScaling& a) {
   std::string s = fmt::format("Fig. 4 (depth_scaling.png): {} runs in {} series (D_b, ρ_b/ρ_g); ", a.runs.size(),
                               a.series.size());
   if (a.log_fit.ok()) {
-    s += fmt::format("d ∝ X^ξ with ξ = {:.4f}, 95 % bootstrap interval {} ({} replicates, runs resampled {}; OLS "
+    s += fmt::format("d ∝ X^ξ with ξ = {:.4f}, 95 % bootstrap interval {} ({} replicates, resampling {}; OLS "
                      "error {:.2g}, jackknife over {} {:.2g}; paper: close to 2/5) from {} runs at {} points",
                      a.xi, a.xi_ci.resolved() ? interval_text(a.xi_ci) : "(none: the runs scatter by rounding only)",
                      a.xi_ci.replicates, a.xi_ci.scheme.empty() ? "-" : a.xi_ci.scheme,

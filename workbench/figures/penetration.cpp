@@ -72,7 +72,7 @@ render::Figure deceleration_chart(const PenetrationDynamics& p) {
   double lo = 0.0, hi = 0.0;
   bool ensembles = false;
   for (const PenetrationPoint& q : p.points) ensembles = ensembles || q.n > 1;
-  if (ensembles) speed.title += " (first landing spot of each ensemble)";
+  if (ensembles) speed.title = "Speed of the ball (each point's first run), fit dashed";
   for (std::size_t k = 0; k < p.runs.size(); ++k) {
     const PenetrationRun& r = p.runs[k];
     if (r.t.empty() || !r.first_member) continue;

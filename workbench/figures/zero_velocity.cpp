@@ -220,6 +220,7 @@ render::LineChart size_panel(const ZeroVelocity& z) {
     } else {
       hollow.label = density_label(l.density_ratio) + " (none at rest)";
     }
+    if (filled.x.empty() && hollow.label.empty()) std::swap(filled.label, hollow.label);  // keep the density in the legend
     if (!filled.x.empty()) c.series.push_back(std::move(filled));
     if (!hollow.x.empty()) c.series.push_back(std::move(hollow)), any_hollow = true;
   }
@@ -267,11 +268,16 @@ render::LineChart density_panel(const ZeroVelocity& z) {
   c.ymax = y_hi * 1.25;
   if (z.power_law.ok()) {
     render::Series fit;
-    fit.label = fmt::format("fit: d_0/D_b = {:.3g} (ρ_b/ρ_g)^β, β = {}", z.k, beta_text(z));
+    fit.label = fmt::format("fit: d_0/D_b ∝ (ρ_b/ρ_g)^β, β = {}", beta_text(z));
     fit.colour = "#000000";
     fit.line_width = 2.5;
-    fit.x = {*c.xmin, *c.xmax};
-    fit.y = {z.k * std::pow(*c.xmin, z.beta), z.k * std::pow(*c.xmax, z.beta)};
+    // Sampled across the axis: gnuplot leaves out a segment whose two ends
+    // both lie outside the y range, which a steep fit's two ends may.
+    for (int i = 0; i <= 32; ++i) {
+      const double x = *c.xmin * std::pow(*c.xmax / *c.xmin, i / 32.0);
+      fit.x.push_back(x);
+      fit.y.push_back(z.k * std::pow(x, z.beta));
+    }
     c.series.insert(c.series.begin(), std::move(fit));
     double mx = 0.0, my = 0.0, n = 0.0;
     for (const DepthRun& r : z.runs)
@@ -327,7 +333,7 @@ std::string summary(const ZeroVelocity& z, bool density_panel_drawn) {
   if (z.power_law.ok()) {
     s += fmt::format("Across densities d0/D_b = {:.3g} (ρ_b/ρ_g)^β with β = {} over {} runs{}", z.k, beta_text(z),
                      z.power_law.n,
-                     z.beta_ci.resolved() ? fmt::format(" (95 % bootstrap interval, {} replicates, runs resampled {})",
+                     z.beta_ci.resolved() ? fmt::format(" (95 % bootstrap interval, {} replicates, resampling {})",
                                                   z.beta_ci.replicates, z.beta_ci.scheme)
                                     : std::string());
     if (z.power_law_of_slopes.ok())
