@@ -120,21 +120,22 @@ TEST_F(Ensemble, TableHoldsEachPointsMeanAndStandardErrorWorkedOutByHand) {
   EXPECT_TRUE(std::isnan(one.se));
 }
 
-// On 30 points of 10 runs with σ = 0.3, and on 30 points of only two runs:
-// the bootstrap's 95 % half-width of the slope is within 25 % of the
-// textbook interval t_{0.975} se (its own scatter, from the 2000 replicates
-// and from the data's estimate of σ, is a few per cent). Two runs a point is
-// the case the √(n/(n − 1)) scaling is for: plain resampling would narrow the
-// interval by √2, 29 %.
+// On 30 points of 10 runs with σ = 0.3 the bootstrap's 95 % half-width of
+// the slope is within 25 % of the textbook interval t_{0.975} se (the
+// within-point scatter it resamples estimates σ from 270 degrees of freedom,
+// ±4 %, and 2000 replicates place a percentile to a few per cent). At two
+// runs a point, the case the √(n/(n − 1)) scaling is for (plain resampling
+// narrows the interval by √2, to 0.71), 200 points give σ to ±5 %, and the
+// tolerance is 15 %.
 TEST_F(Ensemble, BootstrapIntervalOfASlopeMatchesTheAnalyticOne) {
   for (const int runs : {10, 2}) {
-    const RunGroups g = noisy_line(30, runs, 0.3, 7u + static_cast<unsigned>(runs));
+    const RunGroups g = noisy_line(runs == 2 ? 200 : 30, runs, 0.3, 7u + static_cast<unsigned>(runs));
     const BootstrapInterval b = bootstrap(g, ols_slope);
     ASSERT_TRUE(b.ok()) << runs;
     EXPECT_EQ(b.scheme, "runs within points");
     EXPECT_EQ(b.replicates, 2000u);
     const double analytic = analytic_half_width(g);
-    EXPECT_NEAR(b.half_width() / analytic, 1.0, 0.25) << runs << " runs a point: " << b.half_width() << " against "
+    EXPECT_NEAR(b.half_width() / analytic, 1.0, runs == 2 ? 0.15 : 0.25) << runs << " runs a point: " << b.half_width() << " against "
                                                       << analytic;
     EXPECT_LT(b.lo, b.estimate);
     EXPECT_GT(b.hi, b.estimate);
