@@ -213,15 +213,7 @@ render::LineChart inset_chart(const DepthScaling& a) {
     hollow.point_type = markers(k).second;
     filled.colour = hollow.colour = render::palette_colour(k);
     filled.point_size = hollow.point_size = 1.0;
-    for (const DepthPoint& p : a.points) {
-      if (p.series != k || p.v0 != 0.0 || p.n == 0) continue;
-      render::Series& s = p.at_rest() ? filled : hollow;
-      s.x.push_back(p.diameter);
-      s.y.push_back(p.depth.mean);
-      s.y_error.push_back(p.depth.se_or_zero());
-      d_max = std::max(d_max, p.diameter);
-      y_max = std::max(y_max, p.depth.mean + p.depth.se_or_zero());
-    }
+    add_d0_markers(a.points, k, filled, hollow, d_max, y_max);
     for (render::Series* s : {&filled, &hollow})
       if (!s->x.empty()) c.series.push_back(std::move(*s));
   }
@@ -412,18 +404,7 @@ std::string depth_scaling_figure(const DepthScaling& a, const fs::path& dir) {
   j.add("xi_interval", "95 % percentile bootstrap: the fitted runs resampled with replacement within each ensemble "
                        "point (deviations from the point's mean scaled by sqrt(n/(n-1))), xi refitted per replicate");
   j.add("xi_bootstrap", bootstrap_json(a.xi_ci));
-  j.add("points", "ensemble means over the runs of each (D_b, rho_b/rho_g, v0), bars: standard error sd/sqrt(n)");
-  j.add("n_points", static_cast<unsigned long long>(a.points.size()));
-  std::vector<files::JsonObject> moving;
-  for (const DepthPoint& p : a.points)
-    if (!p.at_rest()) {
-      files::JsonObject o;
-      o.add("diameter", p.diameter).add("density_ratio", p.density_ratio).add("v0", p.v0);
-      o.add("n", static_cast<unsigned long long>(p.n)).add("n_at_rest", static_cast<unsigned long long>(p.n_at_rest));
-      moving.push_back(std::move(o));
-    }
-  j.add("n_points_not_at_rest", static_cast<unsigned long long>(moving.size()));
-  j.add_json("points_not_at_rest", json_array(moving));
+  add_points_json(j, a.points);
   j.add("zero_velocity_fit", line_fit_json(a.zero_velocity));  // pooled over densities
   std::vector<files::JsonObject> by_density;
   for (const ZeroVelocityLine& z : a.zero_velocity_by_density) by_density.push_back(zero_velocity_line_json(z));

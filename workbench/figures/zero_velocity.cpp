@@ -62,6 +62,34 @@ std::string ensemble_title(const std::string& title, const std::vector<DepthPoin
   return title + ": " + ensemble_caption(sizes);
 }
 
+void add_d0_markers(const std::vector<DepthPoint>& points, std::size_t k, render::Series& filled,
+                    render::Series& hollow, double& d_max, double& y_max) {
+  for (const DepthPoint& p : points) {
+    if (p.series != k || p.v0 != 0.0 || p.n == 0) continue;
+    render::Series& into = p.at_rest() ? filled : hollow;
+    into.x.push_back(p.diameter);
+    into.y.push_back(p.depth.mean);
+    into.y_error.push_back(p.depth.se_or_zero());
+    d_max = std::max(d_max, p.diameter);
+    y_max = std::max(y_max, p.depth.mean + p.depth.se_or_zero());
+  }
+}
+
+void add_points_json(files::JsonObject& j, const std::vector<DepthPoint>& points) {
+  j.add("points", "ensemble means over the runs of each (D_b, rho_b/rho_g, v0), bars: standard error sd/sqrt(n)");
+  j.add("n_points", static_cast<unsigned long long>(points.size()));
+  std::vector<files::JsonObject> moving;
+  for (const DepthPoint& p : points)
+    if (!p.at_rest()) {
+      files::JsonObject o;
+      o.add("diameter", p.diameter).add("density_ratio", p.density_ratio).add("v0", p.v0);
+      o.add("n", static_cast<unsigned long long>(p.n)).add("n_at_rest", static_cast<unsigned long long>(p.n_at_rest));
+      moving.push_back(std::move(o));
+    }
+  j.add("n_points_not_at_rest", static_cast<unsigned long long>(moving.size()));
+  j.add_json("points_not_at_rest", json_array(moving));
+}
+
 files::JsonObject bootstrap_json(const BootstrapInterval& b) {
   const BootstrapOptions o;
   files::JsonObject j;
@@ -195,16 +223,9 @@ render::LineChart size_panel(const ZeroVelocity& z) {
     hollow.point_type = marker_types(k).second;
     filled.colour = hollow.colour = render::palette_colour(k);
     double d_top = 0.0;
-    for (const DepthPoint& p : z.points) {  // the ensemble means, ± their standard errors
-      if (p.series != k || p.n == 0) continue;
-      render::Series& into = p.at_rest() ? filled : hollow;
-      into.x.push_back(p.diameter);
-      into.y.push_back(p.depth.mean);
-      into.y_error.push_back(p.depth.se_or_zero());
-      d_max = std::max(d_max, p.diameter);
-      y_max = std::max(y_max, p.depth.mean + p.depth.se_or_zero());
-      if (p.n_at_rest > 0) d_top = std::max(d_top, p.diameter);
-    }
+    add_d0_markers(z.points, k, filled, hollow, d_max, y_max);
+    for (const DepthPoint& p : z.points)
+      if (p.series == k && p.n_at_rest > 0) d_top = std::max(d_top, p.diameter);
     if (l.line()) {
       render::Series line;
       line.label = density_label(l.density_ratio) + ": d_0 = " + slope_text(l);
@@ -447,18 +468,7 @@ std::string zero_velocity_figure(const ZeroVelocity& z, const fs::path& dir) {
   j.add("power_law_form", "d0/D_b = k (rho_b/rho_g)^beta, least squares in log-log");
   j.add("power_law", power_law_json(z.power_law));                      // over the fitted runs
   j.add("beta_bootstrap", bootstrap_json(z.beta_ci));
-  j.add("points", "ensemble means (n runs each, differing in where the ball lands) with their standard error as bars");
-  j.add("n_points", static_cast<unsigned long long>(z.points.size()));
-  std::vector<files::JsonObject> moving;
-  for (const DepthPoint& p : z.points)
-    if (!p.at_rest()) {
-      files::JsonObject o;
-      o.add("diameter", p.diameter).add("density_ratio", p.density_ratio);
-      o.add("n", static_cast<unsigned long long>(p.n)).add("n_at_rest", static_cast<unsigned long long>(p.n_at_rest));
-      moving.push_back(std::move(o));
-    }
-  j.add("n_points_not_at_rest", static_cast<unsigned long long>(moving.size()));
-  j.add_json("points_not_at_rest", json_array(moving));
+  add_points_json(j, z.points);
   j.add("power_law_of_slopes", power_law_json(z.power_law_of_slopes));  // over the densities' c
   files::JsonObject ref;
   ref.add("beta_2d_eq9", 2.0 / 3.0).add("beta_3d_eq8", 0.5);

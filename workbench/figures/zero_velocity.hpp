@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "render/chart.hpp"
 #include "workbench/figures/depth_run.hpp"
 #include "workbench/figures/line_fit.hpp"
 #include "workbench/files/csv_table.hpp"
@@ -73,6 +74,16 @@ ZeroVelocity analyse_zero_velocity(const files::CsvTable& results);
 // failure, unwritable dir).
 std::string zero_velocity_figure(const files::CsvTable& results, const std::filesystem::path& dir);
 std::string zero_velocity_figure(const ZeroVelocity& analysis, const std::filesystem::path& dir);
+
+// The v0 = 0 points of series k as markers at (D_b, mean d0) ± its standard
+// error, into `filled` (every run at rest) or `hollow`; widens d_max and
+// y_max to the largest D_b and bar top. Panel (a) here and Fig. 4's inset.
+void add_d0_markers(const std::vector<DepthPoint>& points, std::size_t k, render::Series& filled,
+                    render::Series& hollow, double& d_max, double& y_max);
+
+// The ensemble points of a fit JSON: n_points, and those not at rest (each
+// with its ball, v0, n and n_at_rest) under points_not_at_rest.
+void add_points_json(files::JsonObject& j, const std::vector<DepthPoint>& points);
 
 // A bootstrap interval as the fit JSONs write it: estimate, lo, hi, level, replicates, scheme, seed.
 files::JsonObject bootstrap_json(const BootstrapInterval& b);
