@@ -57,6 +57,7 @@ target_compile_definitions(test_sweep_recipe PRIVATE CRATER_SOURCE_DIR="${PROJEC
 crater_test(test_sweep_charts)
 target_link_libraries(test_sweep_charts PRIVATE crater_cli)
 crater_cli_test(test_sweep_cli)
+target_link_libraries(test_sweep_cli PRIVATE crater_files)
 crater_cli_test(test_effects)
 target_link_libraries(test_effects PRIVATE crater_cli)
 crater_cli_test(test_accuracy)
