@@ -133,7 +133,8 @@ SettledBed settle_for_strike(const recipe::Recipe& r, const std::shared_ptr<cons
                r.settle.rest_speed, r.settle.rest_time, r.settle.probe_time);
   Progress progress(r.settle.drag_time + r.settle.max_time + r.settle.probe_time, r.progress_interval);
   out.record = sim::settle_bed(world, r.settle, [&](const sim::World& w, double t) {
-    return progress.update("settling", t, w.steps());
+    return progress.update(fmt::format("settling, fastest grain {:.2g}", sim::fastest_grain(w.particles())), t,
+                           w.steps());
   });
   progress.finish();
   if (out.record.interrupted) {
