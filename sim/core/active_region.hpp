@@ -10,8 +10,19 @@
 // Rules (Effects::freeze_* thresholds, checked by World):
 //  - a free grain freezes when, at two successive checks, it and every
 //    neighbour within the skin (the ball included) move slower than
-//    freeze_speed; its velocity is set to zero and its kinetic energy booked
-//    in the ledger's frozen_kinetic channel, so the ledger still closes;
+//    freeze_speed and it is in balance: its contact force plus its weight
+//    (and its torque over its radius) within thaw_force_fraction of the
+//    contact forces it carries (Σ k_n δ, at least its weight), the measure a
+//    thaw by force uses. A grain momentarily slow but pushed (a grain released
+//    at rest in free fall, one at the turning point of a bounce) is not at
+//    rest and must not be held. Its velocity is set to zero and its kinetic
+//    energy booked in the ledger's frozen_kinetic channel, so the ledger
+//    still closes;
+//  - driven wall grains are never still, whatever their velocity now: they
+//    count as moving for every grain near them (none within the quiet layers
+//    freezes), and a frozen grain that comes to list one (a wall moved up to
+//    it) thaws at the end of that step, since a pair with a wall would
+//    otherwise sit in the dormant list, evaluated once while the wall moves;
 //  - it thaws, at the step it happens, when a listed neighbour moves faster
 //    than thaw_speed or its total contact force has changed since it froze by
 //    more than thaw_force_fraction of the contact forces it carried then
@@ -45,6 +56,7 @@ struct ActiveRegion {
   // Pairs of the per-step lists with exactly one frozen member: (frozen, other).
   std::vector<std::pair<std::uint32_t, std::uint32_t>> frontier;
   std::vector<std::uint32_t> frontier_grains;  // their frozen members, once each
+  std::vector<std::uint32_t> wall_touched;     // frozen grains with a dormant pair with a wall grain
   std::vector<KernelForce> dormant_force;      // what the dormant pairs exert, by index
   PerClass dormant_elastic{};                  // their stored energy
   std::uint64_t next_check_step = 0;

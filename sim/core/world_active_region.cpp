@@ -17,6 +17,7 @@ void ActiveRegion::clear(std::size_t n) {
   moving.clear();
   frontier.clear();
   frontier_grains.clear();
+  wall_touched.clear();
   dormant_force.clear();
   dormant_elastic = {};
   stats.frozen = 0;
@@ -102,6 +103,13 @@ void World::refresh_region() {
   };
   for_each_pair(neighbours_.grains(), frontier_pair);
   for_each_pair(neighbours_.large(), frontier_pair);
+  // A wall grain is immobile, so the lists file its pairs with frozen grains
+  // as dormant; but it is driven: those grains thaw at the end of the step.
+  a.wall_touched.clear();
+  for_each_pair(neighbours_.dormant(), [&](std::uint32_t i, std::uint32_t j) {
+    if (p_.kind[i] == Kind::Wall && a.frozen[j]) a.wall_touched.push_back(j);
+    if (p_.kind[j] == Kind::Wall && a.frozen[i]) a.wall_touched.push_back(i);
+  });
   // Pairs of two still particles: their force is constant while both stay,
   // so it is evaluated here, once. Both sides are at rest, so v_n = v_t = 0:
   // the evaluation dissipates nothing and leaves the springs as they are
@@ -124,7 +132,7 @@ bool World::thaw_where_disturbed() {
   ActiveRegion& a = region_;
   const Effects& e = config_.effects;
   const double g = e.gravity ? config_.gravity : 0.0;
-  std::vector<std::uint32_t> thaw;
+  std::vector<std::uint32_t> thaw = a.wall_touched;
   for (const auto& [f, other] : a.frontier)
     if (speed(p_, other) > e.thaw_speed) thaw.push_back(f);
   const std::size_t by_speed = thaw.size();
@@ -160,7 +168,9 @@ bool World::freeze_quiet_grains() {
   // faster than v_rest: the quiet grains between a frozen region and the
   // motion are a buffer, so a disturbance that dies out in it thaws nothing.
   std::vector<std::uint8_t> loud(n, 0);
-  for (std::size_t i = 0; i < n; ++i) loud[i] = !a.frozen[i] && !(speed(p_, i) < v_rest);
+  // A driven wall grain is loud whatever its velocity now: it may move at any step.
+  for (std::size_t i = 0; i < n; ++i)
+    loud[i] = p_.kind[i] == Kind::Wall || (!a.frozen[i] && !(speed(p_, i) < v_rest));
   std::vector<std::uint8_t> loud_near = loud;
   for (int layer = 0; layer < kQuietLayers; ++layer) {
     std::vector<std::uint8_t> grown = loud_near;
@@ -194,6 +204,15 @@ bool World::freeze_quiet_grains() {
   for (std::size_t i = 0; i < n; ++i) {
     if (a.frozen[i] || p_.kind[i] != Kind::Grain || large[i]) continue;
     if (loud[i] || loud_near[i]) {
+      a.quiet_checks[i] = 0;
+      continue;
+    }
+    // In balance: the net force (contact + weight) and the torque over the
+    // radius within the thaw tolerance of what the grain carries. A grain
+    // frozen out of balance would be held against that force.
+    const double scale = e.thaw_force_fraction * std::max(carried[i], p_.mass[i] * g);
+    const double net = std::hypot(force_[i].fx, force_[i].fy - p_.mass[i] * g);
+    if (net > scale || std::fabs(force_[i].torque) > scale * p_.radius[i]) {
       a.quiet_checks[i] = 0;
       continue;
     }
