@@ -7,6 +7,8 @@ function(crater_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE crater_sim crater_warnings GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  # Committed beds and other small inputs (tests/data/README.md).
+  target_compile_definitions(${name} PRIVATE CRATER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

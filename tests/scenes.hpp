@@ -2,8 +2,10 @@
 // Small scenes shared by the test suites and the benchmark.
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "sim/core/world.hpp"
+#include "sim/io/bed_file.hpp"
 #include "sim/protocols/bed_preparation.hpp"
 
 namespace crater::test {
@@ -21,6 +23,21 @@ inline sim::World prepared_bed(int n_grains, double width, int taps,
   protocol.pour_time = pour_time;
   return sim::prepare_bed(spec, protocol, sim::Material{}, sim::Effects{}).world;
 }
+
+#ifdef CRATER_TEST_DATA_DIR
+// A committed bed, tests/data/NAME.bed (made once by `crater run
+// tests/data/NAME.toml`, see tests/data/README.md), in a world of the default
+// physics: the same particles and springs whatever the preparation code now
+// does, so numbers measured on it stay put.
+inline sim::World committed_bed(const std::string& name) {
+  const sim::BedFile file = sim::read_bed_file(std::string(CRATER_TEST_DATA_DIR) + "/" + name + ".bed");
+  sim::WorldConfig cfg;
+  cfg.box = file.box;
+  sim::World w(cfg);
+  w.restore(file.state);
+  return w;
+}
+#endif
 
 // A row of fixed grains of diameter `d` along y = y0 spanning the periodic box.
 inline void add_floor(sim::World& world, double y0, double d = 1.0) { sim::add_fixed_row(world, y0, d); }

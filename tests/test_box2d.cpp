@@ -28,10 +28,12 @@ using crater::sim::crosscheck::run_box2d_settling;
 
 namespace {
 
-// 800 grains in a box 24 wide (about 28 grains deep), one tap (~2 s): wide
-// enough for a D_b = 6 ball in the middle to stay 9 d_g from either side.
+// 800 grains in a box 24 wide (about 28 grains deep), one tap: wide enough
+// for a D_b = 6 ball in the middle to stay 9 d_g from either side.
+// Committed (tests/data/box2d_bed.bed), so the depths measured on it do not
+// move when the preparation code does.
 const World& small_bed() {
-  static const World bed = crater::test::prepared_bed(800, 24.0, 1, 6.0);
+  static const World bed = crater::test::committed_bed("box2d_bed");
   return bed;
 }
 
@@ -139,16 +141,20 @@ TEST(Box2dFreeFall, BothEnginesFollowTheParabolaBeforeContact) {
 // springs k_n = 2e5 must sink by the same order: the depth is set by how far the
 // ball pushes grains aside before the bed can carry its weight, which both
 // engines resolve, not by contact compliance (δ ~ weight/k_n ~ 1e-3 d_g).
-// They may differ by tens of percent: a static pile's force network is not
+// They differ by tens of percent: a static pile's force network is not
 // unique, and Box2D's few Gauss-Seidel sweeps per step leave a deep pile
-// softer (slower to carry load) than a converged rigid solution. Tolerance: a
-// factor 1.6 either way.
+// softer (slower to carry load) than a converged rigid solution. Measured on
+// the committed bed at ρ_b/ρ_g = 2: crater 1.541, Box2D 1.044, a ratio of
+// 0.678. One drop is chaotic: released 1 to 4 steps later crater's depth
+// ranges over 1.48-1.61 (sd 3.5 %). Tolerance: the measured ratio ± 25 %
+// (0.51-0.85), about seven such standard deviations, room for Box2D's own
+// scatter; a change of either engine that moves a depth by more than a
+// drop's scatter fails it.
 TEST(Box2dSettling, ZeroVelocityDepthsAgreeWithinTensOfPercent) {
   const Pair p = settle(6.0, 2.0);
   ASSERT_GT(p.crater_depth, 0.1);
   ASSERT_GT(p.box2d_depth, 0.1);
-  EXPECT_LT(p.box2d_depth / p.crater_depth, 1.6);
-  EXPECT_GT(p.box2d_depth / p.crater_depth, 1.0 / 1.6);
+  EXPECT_NEAR(p.box2d_depth / p.crater_depth, 0.678, 0.25 * 0.678);
 }
 
 TEST(Box2dSettling, DepthGrowsWithBallDensityInBothEngines) {

@@ -11,9 +11,15 @@
 //    estimate δ ≈ v sqrt(m/k_n) and justified where it is set;
 //  - the ledger closes: max |residual| < 1 % of E0;
 //  - the run ends by its end condition (the ball at rest), not at max_time;
-//  - what remains undissipated (kinetic + elastic change + potential change,
-//    the ball's measured from its rest height, so it starts at E0) never
-//    exceeds E0 plus the residual of that sample.
+//  - no contact gives energy back: every dissipation channel (dashpots and
+//    Coulomb sliding, per class) is non-decreasing from sample to sample, to
+//    a measured bound for the trapezoid's booking (kChannelDecrease);
+//  - the mechanical energy read from the state (kinetic + potential + elastic,
+//    the ledger's state channels, not its flows) never rises above what it
+//    was at an earlier sample by more than kMechanicalRise of E0: passive
+//    contacts and gravity cannot lift it, and a kernel that pushed a sliding
+//    contact along its slip (booking the work it did as a negative
+//    dissipation, so the ledger still closed) would.
 // Every run takes dt from the default rule, auto_time_step (what run.dt =
 // "auto" does: kDefaultTimeStepFraction × t_c, capped by the dashpots'
 // γ dt), unless the case is the time step itself. Each case prints one line (overlap, closure,
@@ -253,6 +259,7 @@ struct Scan {
   bool x_in_box = true;
   double x_worst = 0.0;   // an x outside [x_min, x_min + W), if any
   double lowest = HUGE_VAL, highest = -HUGE_VAL;  // extreme centres of mobile particles [d_g]
+  double max_spin = 0.0;  // largest |ω| of a mobile particle
   int samples = 0;
 };
 
@@ -321,6 +328,7 @@ Outcome drop(const Drop& d) {
         s.x_in_box = false;
         s.x_worst = p.x[i];
       }
+      s.max_spin = std::max(s.max_spin, std::fabs(p.omega[i]));
       s.lowest = std::min(s.lowest, p.y[i]);
       s.highest = std::max(s.highest, p.y[i]);
     }
@@ -357,24 +365,70 @@ double worst_closure(const ImpactResult& r) {
   return worst / r.E0;
 }
 
-// What remains undissipated at a sample, relative to the start (E0 at release).
-double undissipated(const EnergySample& e) {
+// The mechanical energy at a sample, from the state alone (kinetic,
+// potential, elastic; the ball's potential from its rest height, so it starts
+// at E0): what the ledger's flows have not taken.
+double mechanical(const EnergySample& e) {
   return e.ball_potential + e.ball_kinetic + e.grain_kinetic_trans + e.grain_kinetic_rot + e.grain_potential +
          e.elastic_change;
+}
+
+// The largest decrease of a dissipation channel between two samples [E0].
+// A dashpot books γ_n m_eff v_n² dt (1 − γ_n dt/2) ≥ 0 and a sliding
+// contact ½ k_t (ξ_old + ξ_new)(v_t dt − Δξ), the slip against the spring's
+// mean force: ≥ 0 but for a step in which the spring reverses through zero
+// while the contact unloads (ξ_old above the new cap) or the contact opens
+// against its spring (½ k_t ξ (ξ + v_t dt)): a trapezoid error of order
+// k_t (v_t dt)², not a gain. Measured: at most 3.6e-8 E0 (VeryRough, the
+// ball's contacts at μ = 1; 3.3e-8 Bidisperse, 6e-9 ShallowBed, 5e-9 at
+// t_c/10, under 1e-9 in the other cases, all in D_bg^t), so the bound is
+// kChannelDecrease = 1e-6 E0, thirty times that. A kernel that pushed a
+// sliding contact along its slip would book whole fractions of E0 negative.
+constexpr double kChannelDecrease = 1e-6;
+double worst_channel_decrease(const ImpactResult& r, std::string& which) {
+  double worst = 0.0;
+  for (std::size_t k = 1; k < r.energy.size(); ++k) {
+    const EnergySample &a = r.energy[k - 1], &b = r.energy[k];
+    const std::pair<const char*, double> drops[] = {
+        {"D_gg^n", a.gg_normal - b.gg_normal},       {"D_gg^t", a.gg_tangential - b.gg_tangential},
+        {"D_bg^n", a.bg_normal - b.bg_normal},       {"D_bg^t", a.bg_tangential - b.bg_tangential},
+        {"D_floor", a.floor_dissipation - b.floor_dissipation}};
+    for (const auto& [name, drop] : drops)
+      if (drop / r.E0 > worst) worst = drop / r.E0, which = std::string(name) + " at t = " + std::to_string(b.t);
+  }
+  return worst;
+}
+
+// The largest rise of the mechanical energy over any earlier sample [E0].
+// Velocity Verlet keeps a contact's energy only on average (it oscillates by
+// about (ω dt)²/8 of what the contact holds), but between two samples (0.01
+// apart, 40 steps at t_c/20) the dashpots and friction take more than that:
+// measured, the mechanical energy never rose from one sample to a later one
+// in any case (0 to the last bit). The bound, kMechanicalRise = 1e-6 E0,
+// leaves room for a rounding; a kernel that gave energy would exceed it by
+// orders of magnitude.
+constexpr double kMechanicalRise = 1e-6;
+double worst_mechanical_rise(const ImpactResult& r, double& when) {
+  double lowest = HUGE_VAL, worst = 0.0;
+  for (const EnergySample& e : r.energy) {
+    const double m = mechanical(e);
+    lowest = std::min(lowest, m);
+    if ((m - lowest) / r.E0 > worst) worst = (m - lowest) / r.E0, when = e.t;
+  }
+  return worst;
 }
 
 void expect_stable_and_honest(const std::string& name, const Outcome& run, const Tolerances& tol) {
   const ImpactResult& r = run.r;
   SCOPED_TRACE(name);
-  double excess = -HUGE_VAL, excess_t = 0.0;  // undissipated − (E0 + |residual|), its worst sample
-  for (const EnergySample& e : r.energy) {
-    const double x = undissipated(e) - (r.E0 + std::fabs(e.residual));
-    if (x > excess) excess = x, excess_t = e.t;
-  }
+  std::string channel;
+  double rise_t = 0.0;
+  const double channel_drop = worst_channel_decrease(r, channel), rise = worst_mechanical_rise(r, rise_t);
   std::printf("[hard case] %-28s dt/tc=%.3f max_overlap=%.4f d_g (%s, t=%.2f; bound %.3f) closure=%.2e E0 "
-              "E0=%.4g excess=%.2e E0 duration=%.2f steps=%llu at_rest=%d depth=%.2f highest=%.1f wall=%.2f s\n",
+              "E0=%.4g channel_drop=%.2e E0 mech_rise=%.2e E0 (t=%.2f) duration=%.2f steps=%llu at_rest=%d "
+              "depth=%.2f highest=%.1f wall=%.2f s\n",
               name.c_str(), run.dt / run.tc, r.max_overlap, to_string(r.max_overlap_class), r.max_overlap_time,
-              tol.max_overlap, worst_closure(r), r.E0, excess / r.E0, r.duration,
+              tol.max_overlap, worst_closure(r), r.E0, channel_drop, rise, rise_t, r.duration,
               static_cast<unsigned long long>(r.steps),
               r.at_rest ? 1 : 0, r.depth, run.scan.highest, run.wall_seconds);
   std::fflush(stdout);
@@ -404,11 +458,12 @@ void expect_stable_and_honest(const std::string& name, const Outcome& run, const
   EXPECT_LT(r.max_overlap, tol.max_overlap) << "class " << to_string(r.max_overlap_class) << " at t = "
                                             << r.max_overlap_time;
 
-  // The ledger closes, and no energy appears from nowhere.
+  // The ledger closes, no contact gives energy back, and the state's
+  // mechanical energy never rises.
   EXPECT_TRUE(r.energy_ledger);
   EXPECT_LT(worst_closure(r), tol.closure);
-  EXPECT_LE(excess, 1e-9 * r.E0) << "undissipated energy above E0 + |residual| by " << excess / r.E0
-                                 << " E0 at t = " << excess_t;
+  EXPECT_LE(channel_drop, kChannelDecrease) << channel << " decreased by " << channel_drop << " E0";
+  EXPECT_LE(rise, kMechanicalRise) << "the mechanical energy rose by " << rise << " E0 by t = " << rise_t;
 
   // Ends by its end condition.
   EXPECT_FALSE(r.interrupted);
@@ -465,7 +520,9 @@ TEST(HardCases, Frictionless) {
   const Outcome r = drop(d);
   // Head-on on the heaviest grain at v0: 0.010 d_g.
   expect_stable_and_honest("Frictionless", r, {0.05});
-  EXPECT_EQ(r.r.energy.back().gg_tangential, 0.0);
+  // Without friction no contact exerts a torque: the bed was prepared
+  // frictionless and the ball released without spin, so nothing ever spins.
+  EXPECT_EQ(r.scan.max_spin, 0.0);
 }
 
 // μ = 1 for grains and ball. The default bed (prepared at μ = 0.5) is in

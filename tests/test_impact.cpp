@@ -1,6 +1,6 @@
 // Impacts on a small prepared bed (issue 4): the ledger closes to 1% of the
 // released energy, grain friction grows with the speed, the depth is deterministic, friction
-// off leaves the friction channels exactly empty, a ball released at rest
+// off leaves every spin as it was, a ball released at rest
 // sinks to a positive depth, and a world of another time step is refused.
 // (A run with the ledger off: tests/test_effects.cpp.)
 // Each drop starts from the bed's stored state, as a `crater run` does.
@@ -77,15 +77,45 @@ TEST(Impact, DepthIsDeterministic) {
   EXPECT_EQ(a.energy.back().gg_tangential, b.energy.back().gg_tangential);
 }
 
-TEST(Impact, FrictionOffLeavesFrictionChannelsExactlyZero) {
-  const ImpactResult r = drop(3.0, 0.3, /*friction=*/false);
-  for (const EnergySample& e : r.energy) {
-    ASSERT_EQ(e.gg_tangential, 0.0);
-    ASSERT_EQ(e.bg_tangential, 0.0);
-  }
-  EXPECT_GT(r.energy.back().gg_normal, 0.0);
+// Friction off: every contact force lies along the line of centres, so no
+// torque acts on anything. Every grain keeps the spin it had at release, bit
+// for bit, and the ball (released without spin) never turns, through the
+// whole impact, while the normal dashpots take the energy and the ledger
+// closes within 1 % of E0.
+TEST(Impact, FrictionOffNothingChangesItsSpin) {
+  const World& bed = small_bed();
+  Material m;
+  m.grain.mu = 0.3;
+  m.projectile = m.grain;
+  Effects e = bed.config().effects;
+  e.friction = false;
+  e.energy_ledger = true;
+  ImpactSpec spec;
+  spec.diameter = 8.0;
+  spec.density_ratio = 2.0;
+  spec.v0 = 3.0;
+  ImpactControl control;
+  control.max_time = 25.0;
+  World w = impact_world(bed.state(), bed.config().box, m, e, control);
+  std::vector<double> omega0;  // by id, at the release (the first sample)
+  std::size_t changed = 0, samples = 0, spinning_ball = 0;
+  const ImpactResult r = run_impact(w, spec, control, {}, [&](const World& world, double) {
+    const Particles& p = world.particles();
+    if (samples++ == 0) {
+      omega0.assign(p.size(), 0.0);
+      for (std::size_t i = 0; i < p.size(); ++i) omega0[p.id[i]] = p.omega[i];
+    }
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      changed += p.omega[i] != omega0[p.id[i]];
+      spinning_ball += p.kind[i] == Kind::Projectile && p.omega[i] != 0.0;
+    }
+  });
+  EXPECT_EQ(spinning_ball, 0u) << "samples at which the ball spun";
+  EXPECT_GT(samples, 10u);
+  EXPECT_EQ(changed, 0u) << "particle-samples whose spin changed";
+  EXPECT_GT(r.energy.back().gg_normal, 0.1 * r.E0);
   double worst = 0.0;
-  for (const EnergySample& e : r.energy) worst = std::max(worst, std::fabs(e.residual));
+  for (const EnergySample& s : r.energy) worst = std::max(worst, std::fabs(s.residual));
   EXPECT_LT(worst, 0.01 * r.E0);
 }
 

@@ -28,11 +28,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A few hundred grains at rest on a floor, from a quick preparation (~1 s):
+// A few hundred grains at rest on a floor (400 grains 12 wide, one tap):
 // real overlaps, real springs, deep enough (about 35 grains) for a bulk
-// density to place a ball by.
+// density to place a ball by. Committed (tests/data/lammps_bed.bed), so the
+// agreement measured on it does not move when the preparation code does.
 const World& small_bed() {
-  static const World bed = crater::test::prepared_bed(400, 12.0, 1, 6.0);
+  static const World bed = crater::test::committed_bed("lammps_bed");
   return bed;
 }
 
@@ -497,17 +498,18 @@ TrackAgreement compare_tracks(Drop d, std::uint64_t steps, double v0, const std:
 // How far the two engines agree, and why. Both integrate by velocity Verlet
 // from the same state, so they differ only by the order of floating-point
 // operations (force summation, the minimum image of a ghost atom, masses a
-// rounding apart) and by one modelling detail. Chaos amplifies any
-// difference: two crater runs whose grains differ by one ulp in x stay
-// within 1e-12 in the ball's speed for 2,000 steps of this drop (D_b = 4,
-// v0 = 3 on the 400-grain bed), then grow to 1e-8 by step 3,000 and 1e-3 by
-// step 7,500. The comparisons therefore stop at 2,000 steps (0.2 time
-// units: the first collision, the ball loses ~1.2 of its 3 sqrt(g d_g)).
+// rounding apart) and, with friction, by how they discretise the tangential
+// spring. Chaos amplifies any difference: on the committed bed, two crater
+// runs whose grains differ by one ulp in x part in the ball's speed by 1e-11
+// at 2,000 steps of this drop (D_b = 4, v0 = 3 on the 400-grain bed; 3e-11
+// with friction), 1e-9 at 3,000 and 3e-4 at 6,000 (frictionless). The
+// comparisons therefore stop at 2,000 steps (0.2 time units: the first
+// collision, the ball loses ~2.4 of its 3 sqrt(g d_g)).
 //
-// Without friction LAMMPS and crater agree to roundoff: measured 3e-14 in s,
-// 6e-13 in ṡ and 2.4e-11 of the peak in the grains' kinetic energy K_g over
-// the 2,000 steps; the bounds, 1e-10, 1e-9 and 1e-8, leave two to three
-// orders of magnitude for other machines and compilers.
+// Without friction LAMMPS and crater agree to roundoff: measured 6.0e-13 in
+// s, 2.1e-11 in ṡ and 5.2e-11 of the peak in the grains' kinetic energy K_g
+// over the 2,000 steps; the bounds, 1e-10, 1e-9 and 1e-8, leave two orders
+// of magnitude for other machines and compilers.
 TEST(LammpsTrajectory, FrictionlessImpactAgreesToRoundoff) {
   if (!have_lmp()) GTEST_SKIP() << "lmp (LAMMPS) is not on PATH; setup.sh installs it";
   const TrackAgreement a = compare_tracks(drop_world(4.0, 3.0, 0.3, false), 2000, 3.0, "track_frictionless");
@@ -520,20 +522,22 @@ TEST(LammpsTrajectory, FrictionlessImpactAgreesToRoundoff) {
               a.worst_s_dot, a.worst_kg);
 }
 
-// With friction they differ systematically, if slightly: LAMMPS keeps its
-// spring as a 3-vector and projects it onto the new tangent plane each step,
-// shrinking it by cos(dθ) as the contact turns by dθ, where crater carries
-// its scalar ξ rigidly along t = ẑ × n; the springs part by ξ dθ²/2 per
-// step (dθ ~ 1e-4 here). How much that shows depends on the bed, which is
-// prepared afresh by the code under test (any change of rounding prepares
-// another one): on one bed, 6e-9 in s, 4.5e-8 in ṡ and 3.8e-5 of the peak
-// in K_g over the 2,000 steps; on the bed of the two-pass forces, where the
-// ball comes to sit on a single grain and slides on it, 1.05e-5 in s,
-// 5.3e-4 in ṡ and 2.2e-4 of K_g (crater's two-pass and scalar kernels agree
-// on that drop to 1e-13 in y and 4e-12 in v_y: the difference is the
-// engines' spring models, not the forces). The bounds, 1e-4, 3e-3 (1e-3 of
-// v0) and 1e-3, leave an order of magnitude over the worse bed. Past
-// ~2,500 steps chaos takes over, as for two crater runs one ulp apart. (The
+// With friction they differ systematically, if slightly, from the first
+// collision on: 1.9e-9 in s and 4.4e-8 in ṡ after 100 steps. That is not the
+// springs' history (both start every spring at zero here) nor the release
+// (the frictionless drop, from the same release, agrees to 6e-13). It
+// scales as dt²: 1.9e-9, 4.8e-10 and 1.2e-10 in s after 0.01 time units at
+// dt = 1e-4, 5e-5 and 2.5e-5 (the same with μ = 1000, no contact sliding),
+// so the engines discretise the frictional contact differently at the
+// integrator's own order. (LAMMPS also projects its 3-vector spring onto
+// the new tangent plane each step, shrinking it by cos dθ where crater
+// carries its scalar ξ rigidly along t = ẑ × n; that part would scale as
+// dt, and is not the leading one here.) Chaos then multiplies it by ~1e4
+// over the 2,000 steps, as it does a one-ulp nudge, most of it when the
+// ball, having bounced off the bed, lands again at t = 0.13: 2e-8 in s at
+// t = 0.12, 1.05e-5 by 0.19. Measured on the committed bed: 1.05e-5 in s,
+// 5.3e-4 in ṡ and 2.2e-4 of the peak in K_g (at dt = 5e-5: 1.3e-7, 8.7e-6
+// and 4.9e-5). The bounds, 1e-4, 5e-3 and 2e-3, are ten times those. (The
 // ball's friction differs from the grains', so the deck runs two
 // gran/hooke/history instances under pair_style hybrid.)
 TEST(LammpsTrajectory, ImpactWithFrictionAgrees) {
@@ -542,8 +546,8 @@ TEST(LammpsTrajectory, ImpactWithFrictionAgrees) {
   EXPECT_EQ(a.rows, 21u);
   EXPECT_GT(a.speed_lost, 0.5) << "the comparison must cover the collision";
   EXPECT_LT(a.worst_s, 1e-4);
-  EXPECT_LT(a.worst_s_dot, 3e-3);
-  EXPECT_LT(a.worst_kg, 1e-3);
+  EXPECT_LT(a.worst_s_dot, 5e-3);
+  EXPECT_LT(a.worst_kg, 2e-3);
   std::printf("frictional track: |ds| %.3g, |ds_dot| %.3g, |dK_g|/max K_g %.3g over 2000 steps\n", a.worst_s,
               a.worst_s_dot, a.worst_kg);
 }
@@ -624,11 +628,13 @@ TEST(LammpsCli, CrosscheckWithoutLammpsIsRefusedBeforeRunning) {
   EXPECT_FALSE(fs::exists(out)) << "nothing runs, nothing is written";
 }
 
-// The small cross-check recipe: the same impact in both engines, both
-// starting with every spring at zero. The runs outlast the 2,500 steps over
-// which the two stay within roundoff-and-rotation of each other (see
+// The small cross-check recipe on the committed quick bed
+// (tests/data/quick_bed.bed): the same impact in both engines, both starting
+// with every spring at zero. The runs (2,250 steps of t_c/20) are past the
+// first collision, where chaos has taken the two apart (see
 // LammpsTrajectory), so only the physics must agree: the final depths within
-// 3 % (measured 0.13 % at t = 0.5).
+// 3 % (measured 0.31 % at t = 0.5: crater 1.2674, LAMMPS 1.2635; 0.49 % at
+// dt = 1e-4; with the bed's springs kept in crater, 0.56 % and 1.25 %).
 TEST(LammpsCli, CrosscheckRunsBothEnginesAndCompares) {
   if (!have_lmp()) GTEST_SKIP() << "lmp (LAMMPS) is not on PATH; setup.sh installs it";
   const fs::path out = scratch("cli_crosscheck") / "run";

@@ -2,6 +2,7 @@
 // leaves kinetic and potential energy must show up in a ledger channel.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/core/world.hpp"
@@ -47,11 +48,23 @@ TEST(LedgerClosure, DampedFrictionalSettlingClosesWithinHalfPercent) {
               0.005 * dissipated);
 }
 
-TEST(LedgerClosure, FrictionlessRunHasNoTangentialDissipation) {
+// Without friction a contact's force is along the line of centres, so it
+// exerts no torque: 2,000 polydisperse grains settling from rest in spin
+// (thousands of oblique contacts) keep ω = 0 and θ = 0 exactly, and the
+// dashpots alone take what the fall releases, the ledger closing to 0.5 % of
+// it. A kernel that let any tangential force through (a tangential dashpot,
+// a spring, a torque arm) would spin them.
+TEST(LedgerClosure, FrictionlessGrainsNeverSpinAndTheLedgerCloses) {
   World w = settling_bed(false);
-  w.run(20000);
+  for (int block = 0; block < 4; ++block) {
+    w.run(5000);
+    const Particles& p = w.particles();
+    double spin = 0.0, turn = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) spin = std::max(spin, std::fabs(p.omega[i])), turn = std::max(turn, std::fabs(p.theta[i]));
+    ASSERT_EQ(spin, 0.0) << "at t = " << w.time();
+    ASSERT_EQ(turn, 0.0) << "at t = " << w.time();
+  }
   const EnergyReport e = w.energy();
-  for (double d : e.tangential_dissipation) EXPECT_EQ(d, 0.0);
   EXPECT_GT(e.dissipated(), 0.0);
   EXPECT_LT(std::fabs(e.residual), 0.005 * e.dissipated());
 }
