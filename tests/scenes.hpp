@@ -39,6 +39,30 @@ inline sim::World committed_bed(const std::string& name) {
 }
 #endif
 
+// When the contact of particles a and b, head on along x (a left of b), began
+// and ended: `w` is stepped until their overlap r_a + r_b − (x_b − x_a) has
+// turned positive and back (at most `max_steps` steps), each crossing
+// interpolated linearly between the two steps around it; −1 if not reached.
+struct ContactTimes {
+  double start = -1.0, end = -1.0;
+  double duration() const { return end - start; }
+};
+inline ContactTimes time_head_on_contact(sim::World& w, std::size_t a, std::size_t b, int max_steps = 1000000) {
+  const sim::Particles& p = w.particles();
+  const auto overlap = [&] { return p.radius[a] + p.radius[b] - (p.x[b] - p.x[a]); };
+  ContactTimes c;
+  double prev = overlap(), prev_t = w.time();
+  for (int s = 0; s < max_steps && c.end < 0.0; ++s) {
+    w.step();
+    const double now = overlap();
+    if (prev <= 0.0 && now > 0.0) c.start = prev_t + (w.time() - prev_t) * (-prev) / (now - prev);
+    if (prev > 0.0 && now <= 0.0) c.end = prev_t + (w.time() - prev_t) * prev / (prev - now);
+    prev = now;
+    prev_t = w.time();
+  }
+  return c;
+}
+
 // A row of fixed grains of diameter `d` along y = y0 spanning the periodic box.
 inline void add_floor(sim::World& world, double y0, double d = 1.0) { sim::add_fixed_row(world, y0, d); }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "sim/core/world.hpp"
+#include "tests/scenes.hpp"
 
 using namespace crater::sim;
 
@@ -34,20 +35,10 @@ Outcome collide(double gamma_n, double dt_fraction, double v) {
   const auto b = w.add(Kind::Grain, 0.5 + 0.01, 0.0, 0.5);
   w.particles().vx[a] = 0.5 * v;
   w.particles().vx[b] = -0.5 * v;
-  auto overlap = [&] { return 1.0 - (w.particles().x[b] - w.particles().x[a]); };
-  double t_start = -1, t_end = -1;
-  double prev = overlap(), prev_t = 0;
-  for (int s = 0; s < 100000 && t_end < 0; ++s) {
-    w.step();
-    const double now = overlap();
-    if (prev <= 0 && now > 0) t_start = prev_t + (w.time() - prev_t) * (-prev) / (now - prev);
-    if (prev > 0 && now <= 0) t_end = prev_t + (w.time() - prev_t) * prev / (prev - now);
-    prev = now;
-    prev_t = w.time();
-  }
+  const crater::test::ContactTimes c = crater::test::time_head_on_contact(w, a, b, 100000);
   w.run(10);  // well apart: the relative velocity is final
   const double v_after = w.particles().vx[b] - w.particles().vx[a];
-  return {v_after / v, t_end - t_start};
+  return {v_after / v, c.duration()};
 }
 
 }  // namespace

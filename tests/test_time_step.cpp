@@ -9,6 +9,7 @@
 #include <string>
 
 #include "sim/core/world.hpp"
+#include "tests/scenes.hpp"
 
 using namespace crater::sim;
 
@@ -38,19 +39,10 @@ double measured_contact_duration(double gamma_n, double r_a, double r_b, double 
   const auto b = w.add(fixed ? Kind::Fixed : Kind::Grain, rb + 0.01, 0.0, rb);
   w.particles().vx[a] = fixed ? v : 0.5 * v;
   if (!fixed) w.particles().vx[b] = -0.5 * v;
-  const auto overlap = [&] { return r_a + rb - (w.particles().x[b] - w.particles().x[a]); };
-  double t_start = -1.0, t_end = -1.0, prev = overlap(), prev_t = 0.0;
-  for (int s = 0; s < 1000000 && t_end < 0.0; ++s) {
-    w.step();
-    const double now = overlap();
-    if (prev <= 0.0 && now > 0.0) t_start = prev_t + (w.time() - prev_t) * (-prev) / (now - prev);
-    if (prev > 0.0 && now <= 0.0) t_end = prev_t + (w.time() - prev_t) * prev / (prev - now);
-    prev = now;
-    prev_t = w.time();
-  }
-  EXPECT_GT(t_start, 0.0);
-  EXPECT_GT(t_end, t_start);
-  return t_end - t_start;
+  const crater::test::ContactTimes c = crater::test::time_head_on_contact(w, a, b);
+  EXPECT_GT(c.start, 0.0);
+  EXPECT_GT(c.end, c.start);
+  return c.duration();
 }
 
 }  // namespace
