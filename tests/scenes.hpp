@@ -2,8 +2,10 @@
 // Small scenes shared by the test suites and the benchmark.
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "sim/core/world.hpp"
+#include "sim/io/bed_file.hpp"
 #include "sim/protocols/bed_preparation.hpp"
 
 namespace crater::test {
@@ -20,6 +22,45 @@ inline sim::World prepared_bed(int n_grains, double width, int taps,
   protocol.taps = taps;
   protocol.pour_time = pour_time;
   return sim::prepare_bed(spec, protocol, sim::Material{}, sim::Effects{}).world;
+}
+
+#ifdef CRATER_TEST_DATA_DIR
+// A committed bed, tests/data/NAME.bed (made once by `crater run
+// tests/data/NAME.toml`, see tests/data/README.md), in a world of the default
+// physics: the same particles and springs whatever the preparation code now
+// does, so numbers measured on it stay put.
+inline sim::World committed_bed(const std::string& name) {
+  const sim::BedFile file = sim::read_bed_file(std::string(CRATER_TEST_DATA_DIR) + "/" + name + ".bed");
+  sim::WorldConfig cfg;
+  cfg.box = file.box;
+  sim::World w(cfg);
+  w.restore(file.state);
+  return w;
+}
+#endif
+
+// When the contact of particles a and b, head on along x (a left of b), began
+// and ended: `w` is stepped until their overlap r_a + r_b − (x_b − x_a) has
+// turned positive and back (at most `max_steps` steps), each crossing
+// interpolated linearly between the two steps around it; −1 if not reached.
+struct ContactTimes {
+  double start = -1.0, end = -1.0;
+  double duration() const { return end - start; }
+};
+inline ContactTimes time_head_on_contact(sim::World& w, std::size_t a, std::size_t b, int max_steps = 1000000) {
+  const sim::Particles& p = w.particles();
+  const auto overlap = [&] { return p.radius[a] + p.radius[b] - (p.x[b] - p.x[a]); };
+  ContactTimes c;
+  double prev = overlap(), prev_t = w.time();
+  for (int s = 0; s < max_steps && c.end < 0.0; ++s) {
+    w.step();
+    const double now = overlap();
+    if (prev <= 0.0 && now > 0.0) c.start = prev_t + (w.time() - prev_t) * (-prev) / (now - prev);
+    if (prev > 0.0 && now <= 0.0) c.end = prev_t + (w.time() - prev_t) * prev / (prev - now);
+    prev = now;
+    prev_t = w.time();
+  }
+  return c;
 }
 
 // A row of fixed grains of diameter `d` along y = y0 spanning the periodic box.
