@@ -26,6 +26,7 @@
 #include "workbench/figures/ensemble.hpp"
 #include "workbench/figures/line_fit.hpp"
 #include "workbench/figures/penetration.hpp"
+#include "workbench/figures/xi_material.hpp"
 #include "workbench/figures/zero_velocity.hpp"
 #include "workbench/files/csv_table.hpp"
 
@@ -558,8 +559,8 @@ TEST_F(SweepCharts, ResultsWithEmptyEnergyColumnsAreRead) {
         for (double v0 : {0.0, 2.0, 4.0}) {
           const double d = 0.25 * D * std::pow(rho, 0.8) * (1.0 + 0.1 * v0), H = d + 0.5 * v0 * v0;
           const std::string run = fmt::format("run_{}", k);
-          // diameter..deceleration_cv (gamma_n = 50), seven empty energy columns, steps, simulated_time, wall_seconds
-          out << fmt::format("{},{},{},{},{},{},0.3,0.3,50,0.5,{},{},{},100.0,1,0.5,3.0,{},0.9,0.1,,,,,,,,1000,10.0,1.0\n",
+          // diameter..deceleration_cv (gamma_n = 50, restitution 0.894), seven empty energy columns, steps, simulated_time, wall_seconds
+          out << fmt::format("{},{},{},{},{},{},0.3,0.3,50,0.894,0.5,{},{},{},100.0,1,0.5,3.0,{},0.9,0.1,,,,,,,,1000,10.0,1.0\n",
                              k, run, v0, D, rho, v0, d, H, std::pow(rho, 1.5) * D * D * H, 2 * v0);
           fs::create_directories(dir_ / "runs" / run);
           std::ofstream track(dir_ / "runs" / run / "track.csv");
@@ -742,4 +743,80 @@ TEST_F(SweepCharts, EnsembleMeansAreDrawnWithErrorBars) {
   EXPECT_GT(pd.points[1].stopping_time.se, 0.0);
   deceleration_figure(pd, dir_);
   EXPECT_NE(slurp(dir_ / "stopping.gp").find("with yerrorbars"), std::string::npos);
+}
+
+// ---- ξ against the grains' material (workbench/figures/xi_material.hpp) --------------
+
+// Seven materials as recipes/xi_material.toml sweeps them (μ = 0.1, 0.3, 0.5,
+// 0.9 at the default e = 0.894; e = 0.5, 0.7, 0.88 at μ = 0.3), two balls,
+// four speeds, three runs each scattered by ×(1, 1.002, 0.998). The depths
+// follow d = (0.21/μ) X^ξ with ξ = 0.4 + 0.2 (0.894 − e), solved for d
+// (fixed point, as power_law_rows): ξ is 0.4 along the friction series, so
+// d at a fixed H is c/μ there, with c = 0.21 (c_ball H*)^0.4. The scatter
+// moves d and H = d + v0²/2 together, off the curve (at v0 = 0 along slope
+// 1): ±2 % biases ξ by up to 0.004 and c by 2 %, ±0.2 % by a tenth of that,
+// which the tolerances below allow.
+TEST_F(SweepCharts, XiMaterialRecoversTheExponentsAndUeharasInverseFriction) {
+  struct Material {
+    double mu, gamma_n, e;
+  };
+  const std::vector<Material> materials = {{0.1, 50, 0.894}, {0.3, 50, 0.894}, {0.5, 50, 0.894}, {0.9, 50, 0.894},
+                                           {0.3, 302.811, 0.5}, {0.3, 158.547, 0.7}, {0.3, 57.142, 0.88}};
+  const std::vector<std::pair<double, double>> balls = {{20, 3}, {30, 2}};
+  const auto xi_of = [](const Material& m) { return 0.4 + 0.2 * (0.894 - m.e); };
+  std::ofstream out(dir_ / "results.csv");
+  out.precision(17);
+  out << "index,run,ensemble_point,ensemble_member,diameter,density_ratio,v0,mu,ball_mu,gamma_n,restitution,depth,H,"
+         "at_rest\n";
+  int index = 0, point = 0;
+  const double scatter[3] = {1.0, 1.002, 0.998};
+  for (const Material& m : materials)
+    for (const auto& [D, rho] : balls)
+      for (double v0 : {0.0, 3.0, 8.0, 14.0}) {
+        const double c = std::pow(rho, 1.5) * D * D;
+        double d = 1.0;
+        for (int it = 0; it < 300; ++it) d = 0.21 / m.mu * std::pow(c * (d + 0.5 * v0 * v0), xi_of(m));
+        for (int k = 0; k < 3; ++k) {
+          const double dk = d * scatter[k];
+          out << index << ",r" << index << "," << point << "," << k << "," << D << "," << rho << "," << v0 << ","
+              << m.mu << "," << m.mu << "," << m.gamma_n << "," << m.e << "," << dk << "," << dk + 0.5 * v0 * v0
+              << ",1\n";
+          ++index;
+        }
+        ++point;
+      }
+  out.close();
+  const XiMaterial a = analyse_xi_material(read_csv_table(dir_ / "results.csv"));
+  ASSERT_EQ(a.materials.size(), 7u);
+  ASSERT_EQ(a.balls.size(), 2u);
+  EXPECT_NEAR(a.series_restitution, 0.894, 1e-12) << "the friction series' e";
+  EXPECT_EQ(a.series_mu, 0.3);
+  std::size_t friction = 0, restitution = 0;
+  for (const XiMaterialKind& m : a.materials) {
+    friction += m.in_friction_series, restitution += m.in_restitution_series;
+    const double truth = 0.4 + 0.2 * (0.894 - m.restitution);
+    EXPECT_NEAR(m.xi.estimate, truth, 1e-3) << m.mu << " " << m.restitution;
+    EXPECT_LE(m.xi.lo, truth + 1e-3);
+    EXPECT_GE(m.xi.hi, truth - 1e-3);
+    EXPECT_EQ(m.xi.scheme, "runs within points");
+  }
+  EXPECT_EQ(friction, 4u);
+  EXPECT_EQ(restitution, 4u);
+  for (std::size_t b = 0; b < 2; ++b) {
+    const XiMaterialBall& ball = a.balls[b];
+    const double c_ball = std::pow(ball.density_ratio, 1.5) * ball.diameter * ball.diameter;
+    const double c_true = 0.21 * std::pow(c_ball * ball.H_star, 0.4);
+    EXPECT_NEAR(ball.uehara_c.estimate, c_true, 0.01 * c_true) << b;
+    EXPECT_LT(ball.uehara_max_deviation, 0.01) << "d(H*) is c/μ along the friction series";
+    EXPECT_TRUE(ball.uehara_c.ok());
+  }
+  xi_material_figure(a, dir_);
+  const CsvTable table = read_csv_table(dir_ / "xi_material.csv");
+  EXPECT_EQ(table.rows.size(), 7u * 3u) << "each ball and both pooled, per material";
+  const std::string gp = slurp(dir_ / "xi_material.gp");
+  EXPECT_NE(gp.find("with yerrorbars"), std::string::npos);
+  EXPECT_NE(gp.find("2/5 (paper, 2D)"), std::string::npos);
+  EXPECT_NE(gp.find("1/3 (3D, Uehara)"), std::string::npos);
+  EXPECT_NE(gp.find("/μ, worst misfit"), std::string::npos) << "the line through the origin of panel (d)";
+  EXPECT_NE(slurp(dir_ / "xi_material.md").find("Uehara"), std::string::npos);
 }

@@ -36,6 +36,7 @@ add_library(crater_figures
   figures/crosscheck.cpp
   figures/box2d_crosscheck.cpp
   figures/accuracy.cpp
+  figures/xi_material.cpp
 )
 target_include_directories(crater_figures PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crater_figures PUBLIC crater_files crater_render crater_sim fmt::fmt PRIVATE crater_warnings)

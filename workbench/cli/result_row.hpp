@@ -13,7 +13,8 @@ namespace crater::cli {
 // column that differs between two runs of the same recipe. Without `energy`
 // (output.energy = false) the energy columns, D_gg_t to residual, are empty;
 // the sweep figures read none of them. gamma_n is the grains' normal damping
-// rate (with k_n it sets their restitution), so a material sweep can be grouped.
+// rate and restitution the restitution it gives their lightest pair (with
+// k_n), so a material sweep can be grouped.
 std::string result_header();
 std::string result_row(const recipe::Recipe& r, const sim::ImpactResult& res, double wall_seconds,
                        bool energy = true);

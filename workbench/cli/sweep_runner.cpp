@@ -21,6 +21,7 @@
 #include "workbench/figures/depth_scaling.hpp"
 #include "workbench/figures/ensemble.hpp"
 #include "workbench/figures/penetration.hpp"
+#include "workbench/figures/xi_material.hpp"
 #include "workbench/figures/zero_velocity.hpp"
 #include "workbench/files/output_folder.hpp"
 
@@ -147,6 +148,7 @@ void draw_chart(const std::string& chart, const fs::path& dir) {
     const files::CsvTable results = files::read_csv_table(dir / "results.csv");
     const std::string summary = chart == "depth_scaling"   ? figures::depth_scaling_figure(results, dir)
                                 : chart == "zero_velocity" ? figures::zero_velocity_figure(results, dir)
+                                : chart == "xi_material"   ? figures::xi_material_figure(results, dir)
                                                            : figures::deceleration_figure(results, dir);
     std::fprintf(stderr, "chart: %s\n", summary.c_str());
   } catch (const std::exception& e) {

@@ -289,9 +289,9 @@ render::LineChart accuracy_chart(const Accuracy& a) {
                        : "depth error against the reference  [%]";
   c.log_x = true;
   c.legend_position = "outside right top Left reverse";  // samples first, the texts left-aligned after them
-  c.plot_right = 0.56;
+  c.plot_right = 0.52;  // the legend's longest entries (two changed keys, the error, the verdict) fit beside
   c.font_size = 13;
-  c.width = 1700;
+  c.width = 1800;
   c.height = 900;
   const double to_percent = 100.0 / ref.depth;
   std::vector<const AccuracyRun*> drawn;
@@ -391,9 +391,10 @@ render::LineChart accuracy_chart(const Accuracy& a) {
 
 std::string summary_line(const Accuracy& a) {
   const AccuracyRun& ref = a.reference();
-  std::string s = fmt::format("Accuracy (accuracy.png, accuracy.md): {} runs against the reference {} (d = {:.3f}, "
-                              "{} s). ",
-                              a.runs.size(), ref.run, ref.depth, seconds_text(ref.wall_seconds));
+  std::string s = fmt::format("Accuracy (accuracy.png, accuracy.md): {} points against the reference {} (d = {}, "
+                              "{} s per run{}). ",
+                              a.runs.size(), ref.run, depth_cell(ref), seconds_text(ref.wall_seconds),
+                              std::isfinite(a.floor()) ? fmt::format("; floor: its runs' sd {:.3g}", a.floor()) : "");
   if (!a.default_run) return s + "No default marked: " + a.default_note + ".";
   const AccuracyRun& d = a.runs[*a.default_run];
   const double worst = d.worst_share_error_points();

@@ -64,7 +64,8 @@ struct Sweep {
   std::vector<std::string> keys;  // swept key paths in order of first appearance
   std::vector<SweepPoint> points;
   // Drawn when every point is done: "depth_scaling", "deceleration", "zero_velocity",
-  // "accuracy" (every point against the first, figures/accuracy.hpp).
+  // "accuracy" (every point against the first, figures/accuracy.hpp), "xi_material"
+  // (ξ against the grains' friction and restitution, figures/xi_material.hpp).
   std::string chart = "none";
   // sweep.ensemble: the runs of each combination, differing only in where the
   // ball lands (SweepPoint::member). 1: one run each, labelled as before.

@@ -10,7 +10,8 @@ namespace {
 
 constexpr std::size_t kMaxPoints = 100000;  // a typo in a range should not start a million runs
 constexpr std::int64_t kMaxEnsemble = 1000;
-const std::vector<std::string> kCharts = {"none", "depth_scaling", "deceleration", "zero_velocity", "accuracy"};
+const std::vector<std::string> kCharts = {"none", "depth_scaling", "deceleration", "zero_velocity", "accuracy",
+                                          "xi_material"};
 constexpr const char* kLandingKey = "impact.x_fraction";  // what an ensemble varies
 
 std::string charts_text() {
