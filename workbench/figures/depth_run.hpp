@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "workbench/figures/ensemble.hpp"
+#include "workbench/files/csv_table.hpp"
 
 namespace crater::figures {
 
@@ -32,6 +33,11 @@ struct DepthPoint {
   EnsembleStat depth, H, scaled_energy;  // over its runs with d > 0
   bool at_rest() const { return n > 0 && n_at_rest == n; }
 };
+
+// Row `row` of a results.csv (diameter, density_ratio, v0, depth, H, at_rest
+// by name; X from them) as a run of ensemble point `point`. Throws
+// files::CsvError naming the line of a bad number or a non-positive ball.
+DepthRun depth_run_of(const files::CsvTable& results, std::size_t row, std::size_t point);
 
 // "title: means of 3 runs ± standard error" for a chart of these points.
 std::string ensemble_title(const std::string& title, const std::vector<DepthPoint>& points);

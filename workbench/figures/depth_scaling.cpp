@@ -316,17 +316,7 @@ DepthScaling analyse_depth_scaling(const files::CsvTable& t) {
   std::set<std::pair<double, double>> pairs;
   const std::vector<std::size_t> point = ensemble_points(t);
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
-    DepthRun r;
-    r.point = point[i];
-    r.diameter = t.number(i, "diameter");
-    r.density_ratio = t.number(i, "density_ratio");
-    r.v0 = t.number(i, "v0");
-    r.depth = t.number(i, "depth");
-    r.H = t.number(i, "H");
-    r.at_rest = t.number(i, "at_rest") != 0.0;
-    if (!(r.diameter > 0.0) || !(r.density_ratio > 0.0))
-      throw files::CsvError(t.path + " line " + std::to_string(t.lines[i]) + ": diameter and density_ratio must be positive");
-    r.scaled_energy = std::pow(r.density_ratio, 1.5) * r.diameter * r.diameter * r.H;
+    const DepthRun r = depth_run_of(t, i, point[i]);
     pairs.insert({r.diameter, r.density_ratio});
     a.runs.push_back(r);
   }

@@ -58,17 +58,7 @@ XiMaterial analyse_xi_material(const files::CsvTable& t) {
   std::set<std::pair<double, double>> balls;
   std::vector<std::pair<double, double>> material_key, ball_key;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
-    DepthRun r;
-    r.point = point[i];
-    r.diameter = t.number(i, "diameter");
-    r.density_ratio = t.number(i, "density_ratio");
-    r.v0 = t.number(i, "v0");
-    r.depth = t.number(i, "depth");
-    r.H = t.number(i, "H");
-    r.at_rest = t.number(i, "at_rest") != 0.0;
-    if (!(r.diameter > 0.0) || !(r.density_ratio > 0.0))
-      throw files::CsvError(t.path + " line " + std::to_string(t.lines[i]) + ": diameter and density_ratio must be positive");
-    r.scaled_energy = std::pow(r.density_ratio, 1.5) * r.diameter * r.diameter * r.H;
+    const DepthRun r = depth_run_of(t, i, point[i]);
     XiMaterialKind m;
     m.mu = t.number(i, "mu");
     m.gamma_n = t.number(i, "gamma_n");
@@ -192,6 +182,28 @@ XiMaterial analyse_xi_material(const files::CsvTable& t) {
 
 namespace {
 
+// A panel's frame, as the four panels share it.
+render::LineChart panel(const std::string& title, const std::string& xlabel, const std::string& ylabel,
+                        const std::string& legend) {
+  render::LineChart c;
+  c.title = title;
+  c.xlabel = xlabel;
+  c.ylabel = ylabel;
+  c.font_size = 13;
+  c.legend_position = legend;
+  return c;
+}
+
+// Ball b's markers, in its colour and shape in every panel.
+render::Series ball_markers(const XiMaterial& a, std::size_t b) {
+  render::Series s;
+  s.style = "points";
+  s.label = series_label(a.balls[b].diameter, a.balls[b].density_ratio);
+  s.colour = render::palette_colour(b);
+  s.point_type = marker_types(b).first;
+  return s;
+}
+
 // ξ (or d(H*)) with its interval's half-width as a symmetric bar.
 double bar(const BootstrapInterval& b) { return b.ok() ? b.half_width() : 0.0; }
 
@@ -212,22 +224,14 @@ void add_guides(render::LineChart& c, double x0, double x1) {
 // ξ of each ball and pooled against x(material) for the materials `in` accepts.
 template <class In, class X>
 render::LineChart xi_panel(const XiMaterial& a, const std::string& title, const std::string& xlabel, In in, X x_of) {
-  render::LineChart c;
-  c.title = title;
-  c.xlabel = xlabel;
-  c.ylabel = "ξ of d ∝ X^ξ  (bars: 95 % bootstrap)";
-  c.font_size = 13;
-  c.legend_position = "top left";
+  render::LineChart c = panel(title, xlabel, "ξ of d ∝ X^ξ  (bars: 95 % bootstrap)", "top left");
   double lo = 1e300, hi = -1e300, y_lo = 1.0 / 3.0, y_hi = 0.4, x_span = 0.0;
   for (const XiMaterialKind& m : a.materials)
     if (in(m)) x_span = std::max(x_span, std::fabs(x_of(m)));
   for (std::size_t b = 0; b <= a.balls.size(); ++b) {  // b == balls.size(): pooled
-    render::Series s;
-    s.style = "points";
     const bool pooled = b == a.balls.size();
-    s.label = pooled ? "both balls" : series_label(a.balls[b].diameter, a.balls[b].density_ratio);
-    s.colour = pooled ? "#000000" : render::palette_colour(b);
-    s.point_type = pooled ? 5 : marker_types(b).first;
+    render::Series s = ball_markers(a, pooled ? 0 : b);
+    if (pooled) s.label = "both balls", s.colour = "#000000", s.point_type = 5;
     for (std::size_t m = 0; m < a.materials.size(); ++m) {
       if (!in(a.materials[m])) continue;
       const BootstrapInterval& xi = pooled ? a.materials[m].xi : a.cell(m, b).xi;
@@ -255,18 +259,10 @@ render::LineChart xi_panel(const XiMaterial& a, const std::string& title, const 
 }
 
 render::LineChart d0_panel(const XiMaterial& a) {
-  render::LineChart c;
-  c.title = "(c) Depth at v_0 = 0 against friction";
-  c.xlabel = "grain friction μ";
-  c.ylabel = "d_0/D_b  (means ± standard error)";
-  c.font_size = 13;
-  c.legend_position = "top right";
+  render::LineChart c = panel("(c) Depth at v_0 = 0 against friction", "grain friction μ",
+                              "d_0/D_b  (means ± standard error)", "top right");
   for (std::size_t b = 0; b < a.balls.size(); ++b) {
-    render::Series s;
-    s.style = "points";
-    s.label = series_label(a.balls[b].diameter, a.balls[b].density_ratio);
-    s.colour = render::palette_colour(b);
-    s.point_type = marker_types(b).first;
+    render::Series s = ball_markers(a, b);
     for (std::size_t m = 0; m < a.materials.size(); ++m) {
       const XiMaterialCell& cell = a.cell(m, b);
       if (!a.materials[m].in_friction_series || cell.d0_over_diameter.n == 0) continue;
@@ -285,22 +281,15 @@ render::LineChart d0_panel(const XiMaterial& a) {
 }
 
 render::LineChart uehara_panel(const XiMaterial& a) {
-  render::LineChart c;
-  c.title = "(d) Depth at a fixed H against 1/μ (Uehara: d ∝ μ^{-1})";
-  c.xlabel = "1/μ";
-  c.ylabel = "d(H^*)  [d_g]  (bars: 95 % bootstrap)";
-  c.font_size = 13;
-  c.legend_position = "top left";
+  render::LineChart c = panel("(d) Depth at a fixed H against 1/μ (Uehara: d ∝ μ^{-1})", "1/μ",
+                              "d(H^*)  [d_g]  (bars: 95 % bootstrap)", "top left");
   c.xmin = 0.0;
   c.ymin = 0.0;
   double x_max = 0.0, y_max = 0.0;
   std::vector<render::Series> lines;
   for (std::size_t b = 0; b < a.balls.size(); ++b) {
-    render::Series s;
-    s.style = "points";
-    s.label = series_label(a.balls[b].diameter, a.balls[b].density_ratio) + fmt::format(", H^* = {:.3g}", a.balls[b].H_star);
-    s.colour = render::palette_colour(b);
-    s.point_type = marker_types(b).first;
+    render::Series s = ball_markers(a, b);
+    s.label += fmt::format(", H^* = {:.3g}", a.balls[b].H_star);
     for (std::size_t m = 0; m < a.materials.size(); ++m) {
       const BootstrapInterval& d = a.cell(m, b).depth_at_H;
       if (!a.materials[m].in_friction_series || !(a.materials[m].mu > 0.0) || !std::isfinite(d.estimate)) continue;

@@ -56,6 +56,21 @@ std::vector<DepthPoint> depth_points(const std::vector<DepthRun>& runs) {
   return points;
 }
 
+DepthRun depth_run_of(const files::CsvTable& t, std::size_t i, std::size_t point) {
+  DepthRun r;
+  r.point = point;
+  r.diameter = t.number(i, "diameter");
+  r.density_ratio = t.number(i, "density_ratio");
+  r.v0 = t.number(i, "v0");
+  r.depth = t.number(i, "depth");
+  r.H = t.number(i, "H");
+  r.at_rest = t.number(i, "at_rest") != 0.0;
+  if (!(r.diameter > 0.0) || !(r.density_ratio > 0.0))
+    throw files::CsvError(t.path + " line " + std::to_string(t.lines[i]) + ": diameter and density_ratio must be positive");
+  r.scaled_energy = std::pow(r.density_ratio, 1.5) * r.diameter * r.diameter * r.H;
+  return r;
+}
+
 std::string ensemble_title(const std::string& title, const std::vector<DepthPoint>& points) {
   std::vector<std::size_t> sizes;
   for (const DepthPoint& p : points) sizes.push_back(p.n);
