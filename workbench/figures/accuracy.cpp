@@ -120,7 +120,8 @@ std::string csv_text(const Accuracy& a) {
   for (const AccuracyRun& r : a.runs) {
     s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}", r.run, r.changes, r.members.size(), csv_number(r.depth),
                      csv_number(r.depth_se), csv_number(r.depth_sd), csv_number(r.depth_error_percent),
-                     csv_number(r.depth_difference), csv_number(r.difference_se), floor_cell(r, "1", "0", ""),
+                     r.is_reference ? "" : csv_number(r.depth_difference),
+                     r.is_reference ? "" : csv_number(r.difference_se), floor_cell(r, "1", "0", ""),
                      csv_number(r.rms_track), csv_number(r.rms_track_percent));
     for (double e : r.share_error_points) s.append(",").append(csv_number(e));
     s += fmt::format(",{},{},{},{},{},{},{},{},{}\n", csv_number(r.closure_residual_over_E0),
