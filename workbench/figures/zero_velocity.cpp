@@ -252,7 +252,8 @@ render::LineChart size_panel(const ZeroVelocity& z) {
       lines.push_back(std::move(line));
     } else if (l.n > 0) {
       filled.label =
-          density_label(l.density_ratio) + fmt::format(": d_0/D_b = {:.3g} (one D_b)", l.slope_through_origin);
+          density_label(l.density_ratio) + fmt::format(": d_0/D_b = {:.3g}{} (one D_b)", l.slope_through_origin,
+                                                       l.slope_ci.resolved() ? " " + interval_text(l.slope_ci) : "");
     } else {
       hollow.label = density_label(l.density_ratio) + " (none at rest)";
     }
@@ -361,7 +362,8 @@ std::string summary(const ZeroVelocity& z, bool density_panel_drawn) {
       }
       s += ". ";
     } else if (l.n > 0) {
-      s += fmt::format("one D_b only, d0/D_b = {:.3g} ({} runs): no line. ", l.slope_through_origin, l.n);
+      s += fmt::format("one D_b only, d0/D_b = {:.3g}{} ({} runs): no line. ", l.slope_through_origin,
+                       l.slope_ci.resolved() ? " " + interval_text(l.slope_ci) : "", l.n);
     } else {
       s += "no run at rest. ";
     }
