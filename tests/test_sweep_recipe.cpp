@@ -178,8 +178,9 @@ TEST(SweepRecipe, ShippedSweepsExpand) {
     EXPECT_EQ(p.ball_mu, p.material.grain.mu) << "the ball's friction follows the grains': " << i;
     // γ_n was computed from e for the lightest grain pair: it gives e back (to the 3 decimals it was written with).
     const double e = sim::restitution_coefficient(p.material.grain, 0.5 * recipe::lightest_grain_mass(p));
-    if (p.material.grain.gamma_n != 50.0)
+    if (p.material.grain.gamma_n != 50.0) {
       EXPECT_TRUE(std::fabs(e - 0.5) < 1e-4 || std::fabs(e - 0.7) < 1e-4 || std::fabs(e - 0.88) < 1e-4) << e;
+    }
   }
   for (const char* name : {"zero_velocity_depth", "accuracy_vs_cost", "accuracy_vs_cost_small"})
     EXPECT_EQ(load_recipe(std::string(CRATER_SOURCE_DIR) + "/recipes/" + name + ".toml").sweep.ensemble, 3) << name;
