@@ -169,9 +169,9 @@ TEST(SweepRecipe, ShippedSweepsExpand) {
   const Recipe pen = load_recipe(std::string(CRATER_SOURCE_DIR) + "/recipes/penetration_dynamics.toml");
   EXPECT_EQ(pen.sweep.points.size(), 21u);
   EXPECT_EQ(pen.sweep.chart, "deceleration");
-  // ξ against material: 7 materials x 2 balls as rows, 4 speeds, 3 landing spots.
+  // ξ against material: 6 materials x 2 balls as rows, 3 speeds, 3 landing spots.
   const Recipe xi = load_recipe(std::string(CRATER_SOURCE_DIR) + "/recipes/xi_material.toml");
-  EXPECT_EQ(xi.sweep.points.size(), 168u);
+  EXPECT_EQ(xi.sweep.points.size(), 108u);
   EXPECT_EQ(xi.sweep.chart, "xi_material");
   for (std::size_t i = 0; i < xi.sweep.points.size(); i += 3) {
     const Recipe p = cli::load_sweep_point(xi, {}, i);

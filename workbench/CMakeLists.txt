@@ -30,6 +30,7 @@ add_library(crater_figures
   figures/ensemble.cpp
   figures/energy_partition.cpp
   figures/bed_control.cpp
+  figures/chart_table.cpp
   figures/preparation_timeline.cpp
   figures/zero_velocity.cpp
   figures/depth_scaling.cpp

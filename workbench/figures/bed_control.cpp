@@ -5,8 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/render_error.hpp"
-#include "workbench/files/csv_table.hpp"
+#include "workbench/figures/chart_table.hpp"
 
 namespace crater::figures {
 
@@ -20,22 +19,8 @@ std::string control_csv(const sim::ControlResult& c) {
 
 render::ChartFiles bed_control_chart(const std::string& control_csv, const std::string& stem,
                                      const std::string& title, double creep_limit, double rest_speed) {
-  files::CsvTable table;
-  try {
-    table = files::read_csv_table(control_csv);
-    if (table.rows.empty()) throw files::CsvError(control_csv + ": no data rows");
-  } catch (const files::CsvError& e) {
-    throw render::RenderError(e.what());
-  }
-  const auto col = [&](const char* name) {
-    std::vector<double> out(table.rows.size());
-    try {
-      for (std::size_t i = 0; i < out.size(); ++i) out[i] = table.number(i, name);
-    } catch (const files::CsvError& e) {
-      throw render::RenderError(e.what());
-    }
-    return out;
-  };
+  const files::CsvTable table = read_chart_table(control_csv);
+  const auto col = [&](const char* name) { return chart_column(table, name); };
   const std::vector<double> t = col("t");
   const auto series = [&](std::string label, std::vector<double> y, std::string colour, int dash = 1) {
     render::Series s;
@@ -48,7 +33,7 @@ render::ChartFiles bed_control_chart(const std::string& control_csv, const std::
   };
   const auto flat = [&](double v) { return std::vector<double>(t.size(), v); };
   render::LineChart energy;
-  energy.title = "energy of the bed alone";
+  energy.title = "";  // the figure's title says what both panels show
   energy.xlabel = "time t  [(d_g/g)^{1/2}]";
   energy.ylabel = "energy  [m_g g d_g]";
   energy.legend_position = "top left";
@@ -60,7 +45,7 @@ render::ChartFiles bed_control_chart(const std::string& control_csv, const std::
   energy.series.push_back(series(fmt::format("±creep limit {:.3g}", creep_limit), flat(creep_limit), "#555555", 2));
   energy.series.push_back(series("", flat(-creep_limit), "#555555", 2));
   render::LineChart speed;
-  speed.title = "fastest grain";
+  speed.title = "";
   speed.xlabel = energy.xlabel;
   speed.ylabel = "|v| + |ω| r  [(g d_g)^{1/2}]";
   speed.log_y = true;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "render/render_error.hpp"
+#include "workbench/figures/chart_table.hpp"
 #include "workbench/files/csv_table.hpp"
 
 namespace crater::figures {
@@ -64,21 +65,13 @@ files::JsonObject energy_shares_json(const sim::EnergySample& e, double E0) {
 
 render::ChartFiles energy_partition_chart(const std::string& energy_csv, const std::string& stem,
                                           const std::string& title) {
-  files::CsvTable table;
-  try {
-    table = files::read_csv_table(energy_csv);
-    if (table.rows.empty()) throw files::CsvError(energy_csv + ": no data rows");
-  } catch (const files::CsvError& e) {
-    throw render::RenderError(e.what());
-  }
+  const files::CsvTable table = read_chart_table(energy_csv);
   // Sums of columns, so K_g = trans + rot and D_bg = normal + tangential.
   const auto col = [&](std::initializer_list<const char*> names) {
     std::vector<double> out(table.rows.size(), 0.0);
-    try {
-      for (const char* n : names)
-        for (std::size_t i = 0; i < out.size(); ++i) out[i] += table.number(i, n);
-    } catch (const files::CsvError& e) {
-      throw render::RenderError(e.what());
+    for (const char* n : names) {
+      const std::vector<double> c = chart_column(table, n);
+      for (std::size_t i = 0; i < out.size(); ++i) out[i] += c[i];
     }
     return out;
   };

@@ -9,6 +9,7 @@
 #include "render/render_error.hpp"
 #include "sim/protocols/bed_preparation.hpp"
 #include "sim/protocols/bed_structure.hpp"
+#include "workbench/figures/chart_table.hpp"
 #include "workbench/files/csv_table.hpp"
 
 namespace crater::figures {
@@ -78,24 +79,9 @@ std::string timeline_csv(const std::vector<TimelineRow>& rows) {
 }
 
 render::ChartFiles preparation_chart(const std::string& csv, const std::string& stem, const std::string& title) {
-  files::CsvTable table;
-  std::vector<double> t;
-  try {
-    table = files::read_csv_table(csv);
-    if (table.rows.empty()) throw files::CsvError(csv + ": no data rows");
-    for (std::size_t i = 0; i < table.rows.size(); ++i) t.push_back(table.number(i, "t"));
-  } catch (const files::CsvError& e) {
-    throw render::RenderError(e.what());
-  }
-  const auto col = [&](const char* name) {
-    std::vector<double> out;
-    try {
-      for (std::size_t i = 0; i < table.rows.size(); ++i) out.push_back(table.number(i, name));
-    } catch (const files::CsvError& e) {
-      throw render::RenderError(e.what());
-    }
-    return out;
-  };
+  const files::CsvTable table = read_chart_table(csv);
+  const std::vector<double> t = chart_column(table, "t");
+  const auto col = [&](const char* name) { return chart_column(table, name); };
   // One band per phase, from the end of the one before (its last row is its
   // end, a row of its own) to its own end; the instants (insertion, wall
   // removal) have no width and are left out.

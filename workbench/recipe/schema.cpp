@@ -432,7 +432,7 @@ std::vector<KeySpec> settle_keys() {
   return {
       key<&Recipe::settle_enabled>(
           "settle.enabled",
-          "before the release, let the bed come to rest under the strike's [material] (free, no ball, no drag; "
+          "before the release, let the bed come to rest under the strike's [material] (no ball, a drag, then free; "
           "cached per bed and law); false strikes the bed as stored, which creeps if it was made with more friction")
           .kinds(striking),
       key<&Recipe::settle, &S::drag>(
