@@ -50,12 +50,17 @@ render::ChartFiles bed_control_chart(const std::string& control_csv, const std::
   speed.ylabel = "|v| + |ω| r  [(g d_g)^{1/2}]";
   speed.log_y = true;
   speed.legend_position = "top right";
+  // Released at rest, the first sample has no speed: the axis starts at
+  // 10⁻⁶, far below any rest speed worth setting, and a slower grain sits on it.
+  constexpr double kSlowest = 1e-6;
+  speed.ymin = kSlowest;
   std::vector<double> v = col("max_speed");
-  for (double& x : v) x = std::max(x, 1e-12);  // a bed exactly at rest has no log
+  for (double& x : v) x = std::max(x, kSlowest);
   speed.series.push_back(series("fastest free grain", std::move(v), "#0072b2"));
   speed.series.push_back(series(fmt::format("rest speed {:g}", rest_speed), flat(rest_speed), "#555555", 2));
   render::Figure figure = render::side_by_side(std::move(energy), std::move(speed), 1600, 700);
   figure.title = title;
+  for (render::ChartPanel& panel : figure.panels) panel.height = 0.92;  // the title's line above them
   return render::render_figure(figure, stem);
 }
 
