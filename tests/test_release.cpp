@@ -62,10 +62,11 @@ TEST(Release, AStrikeWithLessFrictionThanTheBedWasMadeWithBooksNothingAtRelease)
     ASSERT_GT(at_impact_dt.elastic, 0.0);
     EXPECT_LE(std::fabs(at_impact_dt.residual), 1e-6 * at_impact_dt.elastic)
         << "mu = " << mu << ": residual " << at_impact_dt.residual << " against elastic " << at_impact_dt.elastic;
-    if (std::fabs(at_impact_dt.residual) > 1e-10 * at_impact_dt.elastic)  // above roundoff: it must scale
+    if (std::fabs(at_impact_dt.residual) > 1e-10 * at_impact_dt.elastic) {  // above roundoff: it must scale
       EXPECT_GE(std::fabs(at_impact_dt.residual), 8.0 * std::fabs(half.residual))
           << "mu = " << mu << ": the first step's residual does not fall with dt (" << at_impact_dt.residual
           << " at dt = 2e-4, " << half.residual << " at 1e-4): something is booked at release";
+    }
     EXPECT_LE(std::fabs(fine.residual), 1e-9 * fine.elastic) << "mu = " << mu << " at dt = 2.5e-5";
   }
 }
