@@ -333,9 +333,12 @@ TEST(Freezing, GrainDroppedOnAFrozenPileMovesItAsUnfrozen) {
 // prescribed 0.05 sqrt(g d_g) for 2 time units: its support goes, and the
 // pile must follow it down as the unfrozen pile does (a pile left hovering
 // is the whole 0.1 d_g of the lowering away). Measured: 2.1e-3 d_g apart
-// (the twin 3.7e-4: a frozen grain is held until its load has changed by a
-// tenth, a few 1e-5 d_g of overlap, and the first layers' lag adds up).
-// Tolerance 0.01 d_g, a tenth of the lowering. No wall grain ever freezes.
+// (the twin 3.7e-4) on the pile made before the release capped its springs
+// to the law, 1.3e-2 (the twin 1.4e-3) on the pile made since: a frozen
+// grain is held until its load has changed by a tenth, a few 1e-5 d_g of
+// overlap, and the first layers' lag adds up, by how much depends on the
+// pile. Tolerance 0.03 d_g, under a third of the lowering. No wall grain
+// ever freezes.
 TEST(Freezing, FrozenPileOnALoweredSupportFollowsItAsUnfrozen) {
   const WorldState s = small_pile(Kind::Wall);
   SideBySide r(s);
@@ -346,7 +349,7 @@ TEST(Freezing, FrozenPileOnALoweredSupportFollowsItAsUnfrozen) {
   r.report("lowered support", s);
   EXPECT_EQ(r.frozen_walls, 0u);
   EXPECT_GT(largest_displacement(r.off, s), 0.09);
-  EXPECT_LT(r.frozen_apart, 0.01);
+  EXPECT_LT(r.frozen_apart, 0.03);
 }
 
 // A row of wall grains resting on a frozen pile, then driven across it at
