@@ -311,7 +311,7 @@ void settle(SideBySide& r) {
 // (which creeps from its nearly balanced rest); after, the bounce is
 // chaotic: the twin, one grain of its pile 1e-9 d_g aside, parts from the
 // unfrozen run by up to 0.016 d_g over the 4 time units, and the frozen run
-// by 0.013 (measured). Tolerance 0.05 d_g, three times the twin's; a pile that did not thaw would
+// by 0.013 (measured; 0.022, the twin 0.014, on the pile made since the release caps springs). Tolerance 0.05 d_g, three times the twin's; a pile that did not thaw would
 // hold the grain on its top, d_g away. The falling grain itself must not
 // freeze: released at rest it is slow at its first checks, but not in balance.
 TEST(Freezing, GrainDroppedOnAFrozenPileMovesItAsUnfrozen) {
@@ -356,7 +356,7 @@ TEST(Freezing, FrozenPileOnALoweredSupportFollowsItAsUnfrozen) {
 // 0.05 sqrt(g d_g) for 2 time units: it drags the pile's top as it does with
 // freezing off. A driven wall grain is never still, whatever its speed now:
 // no grain touching it freezes while it rests, and none of it ever does.
-// Measured: up to 9.6e-3 d_g apart, the twin 2.9e-3 (the drag is a slow
+// Measured: up to 9.6e-3 d_g apart, the twin 2.9e-3 (1.3e-2 and 1.8e-2 on the pile made since the release caps springs) (the drag is a slow
 // shear, mildly chaotic); the wall moves 0.1 d_g and drags the top by 0.07.
 // Tolerance 0.03 d_g: a top the wall slid through would be 0.07 away.
 TEST(Freezing, WallDrivenAcrossAFrozenPileDragsItAsUnfrozen) {
