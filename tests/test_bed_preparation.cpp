@@ -1,5 +1,5 @@
 // The paper's bed protocol on the small bed: pour, press, shear, tap, remove
-// the wall, relax. Issue 3 asks for a bulk packing fraction in [0.80, 0.85],
+// the wall, relax. The bed is asked for a bulk packing fraction in [0.80, 0.85],
 // no overlap above 1% of a grain diameter, and rest.
 #include <gtest/gtest.h>
 
@@ -95,7 +95,7 @@ TEST(BedPreparation, RemovingTheWallKeepsSurvivorsSprings) {
   EXPECT_EQ(w.particles().size(), 20u);
 }
 
-// ---- Reaching a target packing (issue 11) -----------------------------------
+// ---- Reaching a target packing -----------------------------------
 
 namespace {
 // Grains dropped from random places, as the paper's "dropping 20,000

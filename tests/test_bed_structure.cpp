@@ -1,4 +1,4 @@
-// Bed structure (issue 14, sim/protocols/bed_structure.hpp) on scenes whose
+// Bed structure (sim/protocols/bed_structure.hpp) on scenes whose
 // answer is known: a hexagonal patch of touching disks has |ψ6| = 1, six
 // contacts and the packing π/(2√3); a random packing is not crystalline; a
 // hole cut into a packing is found as the largest void, where it was cut and

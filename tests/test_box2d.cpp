@@ -1,4 +1,4 @@
-// crater and Box2D (issue 16): the same ball released on the same small bed
+// crater and Box2D: the same ball released on the same small bed
 // in crater (soft springs, velocity Verlet) and in Box2D (rigid contacts, an
 // iterative solver, symplectic Euler in float32): the same free fall before
 // the first contact, settled depths of the same size at v0 = 0, the same

@@ -147,7 +147,7 @@ TEST(Cli, HealthFailureStopsTheRunWithADiagnosticAndNoResult) {
     EXPECT_NE(e.path().extension(), ".part") << e.path();
 }
 
-// A bed recipe with [frames] films its preparation (issue 14): at least one
+// A bed recipe with [frames] films its preparation: at least one
 // frame in every phase, frames.csv naming the phases in protocol order, a
 // montage of one panel per phase, the movie, and always the timeline
 // preparation.csv with its chart; summary.json carries the structure.

@@ -1,4 +1,4 @@
-// Contact physics against analytic results (issue 13, item 5: tests that
+// Contact physics against analytic results (item 5: tests that
 // assert physics, not definitions). Each test compares what the integrated
 // contact law does to a disk, or to a pair of disks, with what mechanics says
 // it must do, within a stated tolerance, so each can fail:
@@ -386,7 +386,7 @@ TEST(ContactPhysics, StuckTangentialSpringStoresAndReturnsEnergy) {
 // makes single ratios noisy (with 100 grains one fell to 1.3), hence 200.
 // A channel booked with a relative error of even 10⁻³ leaves a residual floor
 // that stops shrinking and fails this; before the two ledger corrections of
-// issue 13 (the dashpot's own half kick, the opening spring's last half step)
+// the ledger corrections (the dashpot's own half kick, the opening spring's last half step)
 // it was 1.6 here, from two first-order errors of opposite sign cancelling at
 // coarse steps (the residual itself 2–5 times larger).
 TEST(ContactPhysics, ClosureResidualShrinksWithTimeStep) {

@@ -1,5 +1,4 @@
-// Effects chosen from the scene and the time step from the contact (issue 12,
-// items 3 and 4). An effect a recipe leaves unset follows from the values
+// Effects chosen from the scene and the time step from the contact. An effect a recipe leaves unset follows from the values
 // (μ = 0 everywhere: the frictionless kernel; γ_n = 0: the undamped one; the
 // ledger only for output.energy), one it sets wins, and the run shows which
 // kernel it ran; run.dt = "auto" is run.dt_fraction of the lightest grain

@@ -1,4 +1,4 @@
-// The active region (effects.freeze_at_rest, issue 12): with its thresholds at
+// The active region (effects.freeze_at_rest): with its thresholds at
 // zero a run is bit for bit the run without it; a bed left to rest freezes
 // and keeps its springs and stored energy while frozen; a ball striking a
 // frozen bed thaws it and lands within the scatter of unfrozen drops (a

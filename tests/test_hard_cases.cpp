@@ -1,4 +1,4 @@
-// Hard cases (issue 13, item 1): crater pushed past the paper's settings. Each
+// Hard cases: crater pushed past the paper's settings. Each
 // case must stay numerically stable and honest, checked by one helper
 // (expect_stable_and_honest) at every sample of the run:
 //  - every position, velocity, force and energy channel finite;
@@ -25,7 +25,7 @@
 // γ dt), unless the case is the time step itself. Each case prints one line (overlap, closure,
 // duration, steps, wall time) for the record.
 //
-// What the cases taught (issue 13):
+// What the cases taught:
 //  - ShallowBedBallReachesFloor and LargeBall (a 14-deep bed) first threw
 //    "particle density must be positive" before the run: measure_bed left the
 //    bulk packing of a bed under 20 deep at 0, so the ball's density was 0.
@@ -36,7 +36,7 @@
 //  - VerySoftContact did not come to rest in 30: the soft bed rings in its
 //    slowest vertical mode for ~50 more (physics, not a bug; see the case).
 //    Its bed likewise needs longer than the protocol's 20 to relax. Once the
-//    ledger booked the dashpot exactly (issue 13, item 5), its closure at
+//    ledger booked the dashpot exactly, its closure at
 //    t_c/20 was 1.4 % of E0, first order in dt (0.72 % at t_c/40, 0.36 % at
 //    t_c/80): γ_n dt = 0.11 there. run.dt = "auto" now also caps γ dt at
 //    kAutoDampingStep = 0.05 (the defaults' 0.011 is far below).

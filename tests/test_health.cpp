@@ -1,4 +1,4 @@
-// Health checks during a run (issue 13, sim/core/health_check.hpp): a run
+// Health checks during a run (sim/core/health_check.hpp): a run
 // that goes wrong stops at the next check with a HealthError naming the step,
 // the particle and its neighbours, never carries on to a garbage result; a
 // sound run is never stopped. Every other suite runs with the checks on at

@@ -1,4 +1,4 @@
-// Impacts on a small prepared bed (issue 4): the ledger closes to 1% of the
+// Impacts on a small prepared bed: the ledger closes to 1% of the
 // released energy, grain friction grows with the speed, the depth is deterministic, friction
 // off leaves every spin as it was, a ball released at rest
 // sinks to a positive depth, and a world of another time step is refused.

@@ -1,4 +1,4 @@
-// crater and LAMMPS (issue 11): a bed written as a LAMMPS data file reads
+// crater and LAMMPS: a bed written as a LAMMPS data file reads
 // back as the same particles; bad data files are refused naming file and
 // line; and, where `lmp` is installed, LAMMPS computes the same forces on
 // the same state and follows the same impact.

@@ -260,7 +260,7 @@ TEST(Render, SpeedModeUsesTheAutomaticRange) {
   EXPECT_EQ(fixed.at(static_cast<int>(v.column(15.0)), static_cast<int>(v.row(2.0))), speed_colour(3.0, 6.0));
 }
 
-// The debugging modes of a bed (issue 14): a loose pocket cut into a
+// The debugging modes of a bed: a loose pocket cut into a
 // hexagonal packing shows in the local-packing colour beyond the golden-image
 // tolerance (8 per channel), and a grain touching nobody is a rattler.
 TEST(Render, LoosePocketShowsInLocalPackingAndARattlerInCoordination) {

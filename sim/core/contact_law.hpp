@@ -48,7 +48,7 @@ inline constexpr double kMaxDampingStep = 0.2;
 
 // The default time step of an impact (run.dt = "auto", run.dt_fraction), as a
 // fraction of the same t_c: t_c/20. The one place it is set; the accuracy
-// study of issue 12 confirms or changes it.
+// study (README, "What accuracy costs") measured it.
 inline constexpr double kDefaultTimeStepFraction = 0.05;
 static_assert(kDefaultTimeStepFraction > 0.0 && kDefaultTimeStepFraction <= kMaxTimeStepFraction);
 

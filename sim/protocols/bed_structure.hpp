@@ -1,6 +1,6 @@
 #pragma once
 // The structure of a granular bed, grain by grain and as a whole: what a
-// physicist looks at to judge a preparation (issue 14). Pure functions of the
+// physicist looks at to judge a preparation. Pure functions of the
 // particles and the box, with their own neighbour search (they do not need,
 // or trust, the world's Verlet lists), so they can be called on a bed file,
 // a frame, or a state mid-preparation.

@@ -1,5 +1,5 @@
 #pragma once
-// The benchmark scene of issue 2: a settled, dense bed of ~20,000 grains
+// The benchmark scene: a settled, dense bed of ~20,000 grains
 // (diameters uniform in [0.9, 1.1]), periodic in x (width 100), a floor of
 // fixed grains, the classic material (k_n = 2e5, k_t = 2/7 k_n, γ_n = 50,
 // μ = 0.5) and dt = 1e-4. Prepared once per process, outside any timed loop.

@@ -1,5 +1,5 @@
 #pragma once
-// Frames of a bed preparation (issue 14): attached to a bed recipe's
+// Frames of a bed preparation: attached to a bed recipe's
 // preparation when it asks for [frames]. A frame every frames.every of
 // preparation time, and one at the end of any phase that got none (the
 // instant phases, insertion and wall removal, among them), so every phase is

@@ -1,5 +1,5 @@
 #pragma once
-// The timeline of a bed preparation (issue 14): what the bed did, phase by
+// The timeline of a bed preparation: what the bed did, phase by
 // phase, sampled every output.timeline_every of preparation time, and the
 // multi-panel chart of it with the phases shaded. This file is the one place
 // that knows preparation.csv's columns: it measures a row from the world,
