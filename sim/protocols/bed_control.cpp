@@ -23,12 +23,7 @@ double ControlResult::max_speed_after(double t) const {
 
 ControlResult run_control(World& w, const ImpactControl& control, const ImpactObserver& observer) {
   ControlResult out;
-  {
-    Particles& p = w.particles();  // released from rest, as run_impact releases the bed
-    std::fill(p.vx.begin(), p.vx.end(), 0.0);
-    std::fill(p.vy.begin(), p.vy.end(), 0.0);
-    std::fill(p.omega.begin(), p.omega.end(), 0.0);
-  }
+  bring_to_rest(w.particles());  // released from rest, as run_impact releases the bed
   w.reset_ledger();
   const bool ledger = w.config().effects.energy_ledger;
   const double g = w.config().effects.gravity ? w.config().gravity : 0.0;

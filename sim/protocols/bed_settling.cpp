@@ -30,6 +30,12 @@ double fastest_grain(const Particles& p) {
   return worst;
 }
 
+void bring_to_rest(Particles& p) {
+  std::fill(p.vx.begin(), p.vx.end(), 0.0);
+  std::fill(p.vy.begin(), p.vy.end(), 0.0);
+  std::fill(p.omega.begin(), p.omega.end(), 0.0);
+}
+
 double grain_potential(const Particles& p, double g) {
   double u = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -44,12 +50,7 @@ double SettleRecord::creep_over(double duration) const {
 SettleRecord settle_bed(World& w, const SettleProtocol& prot, const SettleObserver& observer) {
   SettleRecord rec;
   const double g = w.config().effects.gravity ? w.config().gravity : 0.0;
-  {
-    Particles& p = w.particles();  // from rest, as the bed was stored
-    std::fill(p.vx.begin(), p.vx.end(), 0.0);
-    std::fill(p.vy.begin(), p.vy.end(), 0.0);
-    std::fill(p.omega.begin(), p.omega.end(), 0.0);
-  }
+  bring_to_rest(w.particles());  // from rest, as the bed was stored
   rec.packing_before = measure_bed(w).packing_bulk;
   const std::vector<double> x0 = positions_by_id(w.particles(), false), y0 = positions_by_id(w.particles(), true);
   const double u0 = grain_potential(w.particles(), g);

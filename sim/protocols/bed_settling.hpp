@@ -61,6 +61,9 @@ SettleRecord settle_bed(World& world, const SettleProtocol& protocol, const Sett
 // grains' potential energy Σ m g y [m_g g d_g]: what settling and the
 // ball-free control watch.
 double fastest_grain(const Particles& p);
+// Every particle at rest (v = ω = 0): how a stored bed is released, by the
+// settling, the impact and the control alike.
+void bring_to_rest(Particles& p);
 double grain_potential(const Particles& p, double g);
 
 }  // namespace crater::sim

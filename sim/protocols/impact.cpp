@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/protocols/bed_settling.hpp"
 #include "sim/protocols/surface.hpp"
 
 namespace crater::sim {
@@ -181,12 +182,7 @@ ImpactResult run_impact(World& w, const ImpactSpec& spec, const ImpactControl& c
   ImpactResult r;
   const Box& box = w.config().box;
   const double g = w.config().gravity;
-  {
-    Particles& p = w.particles();  // the bed is at rest at release
-    std::fill(p.vx.begin(), p.vx.end(), 0.0);
-    std::fill(p.vy.begin(), p.vy.end(), 0.0);
-    std::fill(p.omega.begin(), p.omega.end(), 0.0);
-  }
+  bring_to_rest(w.particles());  // the bed is at rest at release
   // Release: lowest point on the local surface, moving down at v0.
   const BallPlacement ball = place_ball(w, spec);
   r.bed_density = ball.bed_density;
