@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "sim/core/contact_walk.hpp"
 #include "sim/protocols/bed_structure.hpp"
 
 namespace crater::render {
@@ -54,29 +55,6 @@ Rgba lookup(const std::array<Stop, N>& table, double t) {
 
 double ratio(double v, double max) { return max > 0.0 ? v / max : 0.0; }
 
-template <typename F>
-void for_each_contact(const sim::World& world, F&& f) {
-  const sim::Particles& p = world.particles();
-  const sim::Box& box = world.config().box;
-  const auto scan = [&](const sim::PairList& list, double kn) {
-    for (std::size_t r = 0; r < list.rows(); ++r) {
-      const std::uint32_t i = list.row_particle[r];
-      for (std::uint32_t k = list.row_start[r]; k < list.row_start[r + 1]; ++k) {
-        const std::uint32_t j = list.partner[k];
-        if (i >= p.size() || j >= p.size()) continue;
-        const double dx = box.wrap_dx(p.x[j] - p.x[i]);
-        const double dy = p.y[j] - p.y[i];
-        const double reach = p.radius[i] + p.radius[j];
-        const double d2 = dx * dx + dy * dy;
-        if (d2 >= reach * reach) continue;
-        f(i, j, dx, dy, kn * (reach - std::sqrt(d2)));
-      }
-    }
-  };
-  scan(world.neighbours().grains(), world.config().material.grain.kn);
-  scan(world.neighbours().large(), world.config().material.projectile.kn);
-}
-
 }  // namespace
 
 Rgba band_colour(double x_initial, double x_min, double band_width, double period) {
@@ -113,9 +91,7 @@ double auto_speed_max(const sim::World& world) {
 
 double auto_force_max(const sim::World& world) {
   double fmax = 0.0;
-  for_each_contact(world, [&](std::uint32_t, std::uint32_t, double, double, double f) {
-    fmax = std::max(fmax, f);
-  });
+  sim::for_each_contact(world, [&](const sim::ListedPair& c) { fmax = std::max(fmax, c.elastic_normal_force()); });
   return fmax > 0.0 ? fmax : 1.0;
 }
 
@@ -254,8 +230,8 @@ std::vector<Rgba> colour_bar(ColourMode mode, int steps) {
 
 void contact_forces(const sim::World& world, std::vector<Contact>& out) {
   out.clear();
-  for_each_contact(world, [&](std::uint32_t i, std::uint32_t j, double dx, double dy, double fn) {
-    out.push_back({i, j, dx, dy, fn});
+  sim::for_each_contact(world, [&](const sim::ListedPair& c) {
+    out.push_back({c.i, c.j, c.dx, c.dy, c.elastic_normal_force()});
   });
 }
 

@@ -79,8 +79,8 @@ struct ColourRange {
 //    so a few fast ejecta do not wash out the bed; falls back to the maximum,
 //    then to 1 when nothing moves;
 //  - force: the largest normal force k_n δ of a touching pair in the world's
-//    neighbour lists (grain law for world.neighbours().grains(), projectile
-//    law for large()); 1 when there is no contact.
+//    neighbour lists (sim::for_each_contact: every list, the frozen grains'
+//    dormant pairs too; the projectile's law for its pairs); 1 when there is no contact.
 double auto_speed_max(const sim::World& world);
 double auto_force_max(const sim::World& world);
 

@@ -2,9 +2,12 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One executable per suite keeps failures easy to read and lets ctest run
-# suites in parallel.
-function(crater_test name)
-  add_executable(${name} ${name}.cpp)
+# suites in parallel. The suites sit in folders that mirror the layer they
+# test (sim/core, sim/io, sim/protocols, sim/model, render, workbench/...),
+# plus end_to_end/ for those that run the `crater` executable as a user
+# would; shared helpers are in support/. Every binary lands in build/tests/.
+function(crater_test dir name)
+  add_executable(${name} ${dir}/${name}.cpp)
   target_link_libraries(${name} PRIVATE crater_sim crater_warnings GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   # Committed beds and other small inputs (tests/data/README.md).
@@ -13,62 +16,72 @@ function(crater_test name)
 endfunction()
 
 # A suite that runs the `crater` executable as a user would
-# (tests/cli_helpers.hpp): built after it, told where it and the sources are.
-function(crater_cli_test name)
-  crater_test(${name})
+# (tests/support/cli_helpers.hpp): built after it, told where it and the sources are.
+function(crater_end_to_end_test name)
+  crater_test(end_to_end ${name})
   add_dependencies(${name} crater)
   target_compile_definitions(${name} PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              CRATER_EXE="$<TARGET_FILE:crater>")
 endfunction()
 
-crater_test(test_collision)
-crater_test(test_rolling)
-crater_test(test_contact_physics)
-crater_test(test_energy_conservation)
-crater_test(test_ledger_closure)
-crater_test(test_release)
-crater_test(test_settling)
-crater_cli_test(test_settle_cli)
-crater_test(test_neighbours)
-crater_test(test_determinism)
-crater_test(test_parallel)
+# sim/core: the contact law, integrator, lists, ledger, threads, the active region, health checks.
+crater_test(sim/core test_collision)
+crater_test(sim/core test_rolling)
+crater_test(sim/core test_contact_physics)
+crater_test(sim/core test_energy_conservation)
+crater_test(sim/core test_ledger_closure)
+crater_test(sim/core test_release)
+crater_test(sim/core test_neighbours)
+crater_test(sim/core test_determinism)
+crater_test(sim/core test_parallel)
 find_package(hwy REQUIRED)
 target_link_libraries(test_parallel PRIVATE hwy::hwy)  # to force each vector unit in turn
-crater_test(test_time_step)
-crater_test(test_freezing)
-crater_test(test_health)
-crater_test(test_bed_structure)
-crater_test(test_bed_file)
-crater_test(test_recipe)
-target_link_libraries(test_recipe PRIVATE crater_recipe)
-target_compile_definitions(test_recipe PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-crater_cli_test(test_lammps)
-crater_test(test_bed_preparation)
-crater_cli_test(test_cli)
-crater_test(test_impact)
-crater_test(test_hard_cases)
-crater_test(test_render)
+crater_test(sim/core test_time_step)
+crater_test(sim/core test_freezing)
+crater_test(sim/core test_health)
+
+# sim/io, sim/protocols, sim/model
+crater_test(sim/io test_bed_file)
+crater_test(sim/protocols test_settling)
+crater_test(sim/protocols test_bed_structure)
+crater_test(sim/protocols test_bed_preparation)
+crater_test(sim/protocols test_impact)
+crater_test(sim/protocols test_hard_cases)
+crater_test(sim/model test_poncelet)
+
+# render
+crater_test(render test_render)
 target_link_libraries(test_render PRIVATE crater_render)
 target_compile_definitions(test_render PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-crater_test(test_charts)
+crater_test(render test_charts)
 target_link_libraries(test_charts PRIVATE crater_render crater_figures)
 target_compile_definitions(test_charts PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-crater_test(test_poncelet)
-crater_test(test_sweep_recipe)
-target_link_libraries(test_sweep_recipe PRIVATE crater_cli)
+
+# workbench: recipes, figures, the runs' registry
+crater_test(workbench/recipe test_recipe)
+target_link_libraries(test_recipe PRIVATE crater_recipe)
+target_compile_definitions(test_recipe PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+crater_test(workbench/recipe test_sweep_recipe)
+target_link_libraries(test_sweep_recipe PRIVATE crater_runs)
 target_compile_definitions(test_sweep_recipe PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-crater_test(test_sweep_charts)
-target_link_libraries(test_sweep_charts PRIVATE crater_cli)
-crater_cli_test(test_sweep_cli)
+crater_test(workbench/figures test_sweep_charts)
+target_link_libraries(test_sweep_charts PRIVATE crater_runs)
+crater_test(workbench/runs test_kinds)
+target_link_libraries(test_kinds PRIVATE crater_runs)
+target_compile_definitions(test_kinds PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# end_to_end: the `crater` executable as a user runs it
+crater_end_to_end_test(test_cli)
+crater_end_to_end_test(test_settle_cli)
+crater_end_to_end_test(test_lammps)
+crater_end_to_end_test(test_sweep_cli)
 target_link_libraries(test_sweep_cli PRIVATE crater_files)
-crater_cli_test(test_effects)
-target_link_libraries(test_effects PRIVATE crater_cli)
-crater_cli_test(test_accuracy)
-target_link_libraries(test_accuracy PRIVATE crater_cli)
+crater_end_to_end_test(test_effects)
+target_link_libraries(test_effects PRIVATE crater_runs)
+crater_end_to_end_test(test_accuracy)
+target_link_libraries(test_accuracy PRIVATE crater_runs)
 target_compile_definitions(test_accuracy PRIVATE CRATER_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_output")
-
-crater_cli_test(test_workbench)
-target_link_libraries(test_workbench PRIVATE crater_render)
-
-crater_cli_test(test_box2d)
+crater_end_to_end_test(test_workbench)
+target_link_libraries(test_workbench PRIVATE crater_render crater_files)
+crater_end_to_end_test(test_box2d)
 target_link_libraries(test_box2d PRIVATE crater_box2d)

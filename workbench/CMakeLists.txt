@@ -1,4 +1,4 @@
-# workbench: recipes and the `crater` executable (CLI, recipe runner).
+# workbench: recipes, the runs of every kind, figures, the GUI and the `crater` executable (main.cpp).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 find_package(fmt REQUIRED)
@@ -9,6 +9,7 @@ add_library(crater_recipe
   recipe/schema.cpp
   recipe/recipe.cpp
   recipe/sweep.cpp
+  recipe/sweep_record.cpp
 )
 target_include_directories(crater_recipe PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crater_recipe PUBLIC crater_sim PkgConfig::TOMLPP fmt::fmt PRIVATE crater_warnings)
@@ -43,33 +44,39 @@ add_library(crater_figures
 target_include_directories(crater_figures PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crater_figures PUBLIC crater_files crater_render crater_sim fmt::fmt PRIVATE crater_warnings)
 
-add_library(crater_cli
-  cli/progress.cpp
-  cli/bed_runner.cpp
-  cli/impact_bed.cpp
-  cli/settled_bed.cpp
-  cli/control_runner.cpp
-  cli/impact_runner.cpp
-  cli/lammps_import.cpp
-  cli/lammps_export.cpp
-  cli/crosscheck_runner.cpp
-  cli/box2d_crosscheck_runner.cpp
-  cli/result_row.cpp
-  cli/sweep_runner.cpp
-  cli/sweep_folder.cpp
-  cli/sweep_children.cpp
-  cli/frame_capture.cpp
-  cli/frame_painter.cpp
-  cli/preparation_film.cpp
-  cli/poncelet_runner.cpp
-  cli/recipe_list.cpp
+add_library(crater_runs
+  runs/progress.cpp
+  runs/bed_runner.cpp
+  runs/impact_bed.cpp
+  runs/settled_bed.cpp
+  runs/control_runner.cpp
+  runs/impact_runner.cpp
+  runs/lammps_import.cpp
+  runs/lammps_export.cpp
+  runs/crosscheck_runner.cpp
+  runs/box2d_crosscheck_runner.cpp
+  runs/result_row.cpp
+  runs/sweep_runner.cpp
+  runs/sweep_folder.cpp
+  runs/sweep_children.cpp
+  runs/frame_capture.cpp
+  runs/frame_painter.cpp
+  runs/preparation_film.cpp
+  runs/poncelet_runner.cpp
+  runs/recipe_list.cpp
+  runs/kinds.cpp
+  runs/kinds/bed.cpp
+  runs/kinds/impact.cpp
+  runs/kinds/poncelet.cpp
+  runs/kinds/crosscheck.cpp
+  runs/kinds/box2d_crosscheck.cpp
 )
-target_include_directories(crater_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(crater_cli PUBLIC crater_recipe crater_figures crater_files crater_render crater_box2d fmt::fmt
+target_include_directories(crater_runs PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(crater_runs PUBLIC crater_recipe crater_figures crater_files crater_render crater_box2d fmt::fmt
                       PRIVATE crater_warnings)
 
 add_executable(crater main.cpp)
-target_link_libraries(crater PRIVATE crater_cli CLI11::CLI11 crater_warnings)
+target_link_libraries(crater PRIVATE crater_runs CLI11::CLI11 crater_warnings)
 target_compile_definitions(crater PRIVATE CRATER_VERSION="${PROJECT_VERSION}")
 # The executable sits at build/crater, next to nothing else.
 set_target_properties(crater PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
@@ -84,13 +91,12 @@ add_library(crater_gui
   gui/recorder.cpp
   gui/readout_dump.cpp
   gui/workbench_model.cpp
-  gui/recipe_catalogue.cpp
   gui/panels.cpp
   gui/script.cpp
   gui/headless_app.cpp
   gui/window_app.cpp
 )
 target_include_directories(crater_gui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(crater_gui PUBLIC crater_cli crater_render PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS}
+target_link_libraries(crater_gui PUBLIC crater_runs crater_render PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS}
                       PRIVATE crater_warnings)
 target_link_libraries(crater PRIVATE crater_gui)

@@ -14,21 +14,18 @@
 
 #include "sim/io/atomic_file.hpp"
 #include "sim/core/health_check.hpp"
-#include "sim/core/thread_pool.hpp"
-#include "sim/core/threads.hpp"
+#include "sim/core/parallel/thread_pool.hpp"
+#include "sim/core/parallel/threads.hpp"
 #include "sim/io/bed_file.hpp"
 #include "sim/io/lammps_data.hpp"
-#include "workbench/cli/bed_runner.hpp"
-#include "workbench/cli/box2d_crosscheck_runner.hpp"
-#include "workbench/cli/crosscheck_runner.hpp"
-#include "workbench/cli/settled_bed.hpp"
-#include "workbench/cli/impact_runner.hpp"
-#include "workbench/cli/lammps_export.hpp"
-#include "workbench/cli/lammps_import.hpp"
-#include "workbench/cli/poncelet_runner.hpp"
-#include "workbench/cli/progress.hpp"
-#include "workbench/cli/recipe_list.hpp"
-#include "workbench/cli/sweep_runner.hpp"
+#include "workbench/runs/settled_bed.hpp"
+#include "workbench/files/run_folder.hpp"
+#include "workbench/runs/kind.hpp"
+#include "workbench/runs/lammps_export.hpp"
+#include "workbench/runs/lammps_import.hpp"
+#include "workbench/runs/progress.hpp"
+#include "workbench/runs/recipe_list.hpp"
+#include "workbench/runs/sweep_runner.hpp"
 #include "workbench/files/output_folder.hpp"
 #include "workbench/gui/workbench_app.hpp"
 #include "workbench/recipe/recipe.hpp"
@@ -64,18 +61,18 @@ struct RunOptions {
 
 
 int run_sweep(const recipe::Recipe& r, const std::string& path, const RunOptions& o) {
-  cli::SweepOptions so;
+  runs::SweepOptions so;
   so.recipe_path = path;
   so.sets = o.sets;
   so.jobs = o.jobs;
   // Each run of the sweep gets its share of the cores unless told otherwise.
   so.threads = o.threads >= 0 ? o.threads : r.threads > 0 ? r.threads : sim::threads_per_job(o.jobs);
   so.cache_dir = cache_dir();
-  if (!o.shard.empty()) std::tie(so.shard, so.shards) = cli::parse_shard(o.shard);
+  if (!o.shard.empty()) std::tie(so.shard, so.shards) = runs::parse_shard(o.shard);
   // No timestamp: running the same command again resumes the same sweep.
   const fs::path dir = o.out.empty() ? fs::path("out") / r.name : fs::path(o.out);
-  cli::install_interrupt_handler();
-  const cli::SweepOutcome s = cli::run_sweep(r, dir, so);
+  runs::install_interrupt_handler();
+  const runs::SweepOutcome s = runs::run_sweep(r, dir, so);
   if (s.interrupted) {
     std::fprintf(stderr, "sweep: interrupted; finished runs are kept, run the same command to resume\n");
     return kRunFailure;
@@ -89,34 +86,18 @@ int run(const std::string& path, const RunOptions& o) {
   if (o.point >= 0 && r.sweep.points.empty())
     throw recipe::RecipeError({path + ": --point: the recipe has no [sweep]"});
   if (!o.shard.empty()) throw recipe::RecipeError({path + ": --shard: the recipe has no [sweep]"});
-  if (o.point >= 0) r = cli::load_sweep_point(r, o.sets, static_cast<std::size_t>(o.point));
+  if (o.point >= 0) r = runs::load_sweep_point(r, o.sets, static_cast<std::size_t>(o.point));
   if (o.threads >= 0) recipe::set_threads(r, o.threads);  // --threads wins over the recipe's
   const fs::path run_dir = o.out.empty() ? fs::path("out") / fmt::format("{}-{}", r.name, timestamp())
                                          : fs::path(o.out);
-  cli::install_interrupt_handler();
+  runs::install_interrupt_handler();
   std::fprintf(stderr, "run: %s -> %s\n", path.c_str(), run_dir.c_str());
   bool interrupted = false;
   try {
-  switch (r.kind) {
-    case recipe::RecipeKind::Impact:
-      interrupted = cli::run_impact_recipe(r, run_dir, cache_dir()).interrupted;
-      break;
-    case recipe::RecipeKind::Poncelet:
-      cli::run_poncelet_recipe(r, run_dir);
-      break;
-    case recipe::RecipeKind::Bed:
-      interrupted = cli::run_bed_recipe(r, run_dir, cache_dir()).interrupted;
-      break;
-    case recipe::RecipeKind::Crosscheck:
-      interrupted = cli::run_crosscheck_recipe(r, run_dir, cache_dir()).interrupted;
-      break;
-    case recipe::RecipeKind::Box2dCrosscheck:
-      interrupted = cli::run_box2d_crosscheck_recipe(r, run_dir, cache_dir()).interrupted;
-      break;
-  }
+    interrupted = runs::kind_of(r.kind).run(r, run_dir, cache_dir()).interrupted;
   } catch (const sim::HealthError& e) {
     // The run went wrong: no result is written, only what happened.
-    const fs::path report = run_dir / "health_failure.txt";
+    const fs::path report = files::run_folder::health_failure(run_dir);
     fs::create_directories(run_dir);
     sim::write_file_atomic(report, e.report);
     std::fprintf(stderr, "run: %s\nrun: stopped; the particle, its neighbours and contacts are in %s\n", e.what(),
@@ -136,7 +117,7 @@ int run(const std::string& path, const RunOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // The smallest share of a loop worth a thread (sim/core/thread_pool.hpp):
+  // The smallest share of a loop worth a thread (sim/core/parallel/thread_pool.hpp):
   // CRATER_ITEMS_PER_THREAD lowers it to share out small scenes too (tests).
   if (const char* items = std::getenv("CRATER_ITEMS_PER_THREAD"))
     sim::set_items_per_thread(static_cast<std::size_t>(std::max(1L, std::strtol(items, nullptr, 10))));
@@ -194,7 +175,7 @@ int main(int argc, char** argv) {
   import_cmd->require_subcommand(1);
   auto* import_lammps = import_cmd->add_subcommand(
       "lammps", "a LAMMPS data file (atom_style sphere, 2d, periodic in x) as a crater bed file");
-  cli::LammpsImportArgs import_args;
+  runs::LammpsImportArgs import_args;
   double floor_y = 0.0;
   import_lammps->add_option("datafile", import_args.data_file, "LAMMPS data file")->required();
   import_lammps->add_option("--out", import_args.out, "the bed file to write")->required();
@@ -214,7 +195,7 @@ int main(int argc, char** argv) {
   export_cmd->require_subcommand(1);
   auto* export_lammps = export_cmd->add_subcommand(
       "lammps", "a bed file, bed recipe or impact recipe as a LAMMPS data file and input deck");
-  cli::LammpsExportArgs export_args;
+  runs::LammpsExportArgs export_args;
   export_lammps->add_option("input", export_args.input, "bed file, or bed or impact recipe (.toml)")->required();
   export_lammps->add_option("--out", export_args.out, "folder for scene.data and in.scene (default out/lammps/NAME)");
   export_lammps->add_option("--set", export_args.sets, "override a recipe key (repeatable)");
@@ -230,29 +211,29 @@ int main(int argc, char** argv) {
     if (*run_cmd) return run(recipe_path, run_options);
     if (*merge_cmd) {
       std::vector<fs::path> dirs(merge_dirs.begin(), merge_dirs.end());
-      const auto m = cli::merge_sweeps(dirs, merge_out.empty() ? dirs.front() : fs::path(merge_out), merge_partial);
+      const auto m = runs::merge_sweeps(dirs, merge_out.empty() ? dirs.front() : fs::path(merge_out), merge_partial);
       return m.missing.empty() ? kOk : kRunFailure;
     }
     if (*check_cmd) {
       const recipe::Recipe r = recipe::load_recipe(check_path, check_sets);
       std::printf("%s: ok (%s recipe '%s')\n", check_path.c_str(), to_string(r.kind).c_str(), r.name.c_str());
-      if (recipe::strikes_a_bed(r.kind)) std::printf("bed: %s\n", cli::settle_check_line(r, cache_dir()).c_str());
+      if (recipe::strikes_a_bed(r.kind)) std::printf("bed: %s\n", runs::settle_check_line(r, cache_dir()).c_str());
       return kOk;
     }
     if (*gui_cmd) {
       gui_options.cache_dir = cache_dir();
       return gui_options.headless ? gui::run_headless(gui_options) : gui::run_window(gui_options);
     }
-    if (*list_cmd) return cli::print_recipe_list(list_dir) ? kOk : kBadInput;
+    if (*list_cmd) return runs::print_recipe_list(list_dir) ? kOk : kBadInput;
     if (*import_lammps) {
       if (*floor_y_opt) import_args.floor_y = floor_y;
-      cli::import_lammps(import_args);
+      runs::import_lammps(import_args);
       return kOk;
     }
     if (*export_lammps) {
       export_args.cache_dir = cache_dir();
-      cli::install_interrupt_handler();
-      cli::export_lammps(export_args);
+      runs::install_interrupt_handler();
+      runs::export_lammps(export_args);
       return kOk;
     }
     if (*keys_cmd) {

@@ -38,7 +38,7 @@ double restitution_coefficient(const ContactLaw& law, double m_eff);
 // we ask for at least 10 steps per collision. The dashpot switches on mid-step,
 // an O(dt/t_c) error: restitution and contact duration are resolved to 1% at
 // dt ≤ t_c/50 (the usual choice) and to 3% at this limit
-// (tests/test_collision.cpp measures both).
+// (tests/sim/core/test_collision.cpp measures both).
 inline constexpr double kMaxTimeStepFraction = 0.1;
 // The dashpots are integrated explicitly too: a damping rate γ kicks a
 // velocity by −γ v dt per step (at most: m_eff ≤ m), which must stay a small
@@ -48,7 +48,7 @@ inline constexpr double kMaxDampingStep = 0.2;
 
 // The default time step of an impact (run.dt = "auto", run.dt_fraction), as a
 // fraction of the same t_c: t_c/20. The one place it is set; the accuracy
-// study (README, "What accuracy costs") measured it.
+// study (docs/accuracy.md) measured it.
 inline constexpr double kDefaultTimeStepFraction = 0.05;
 static_assert(kDefaultTimeStepFraction > 0.0 && kDefaultTimeStepFraction <= kMaxTimeStepFraction);
 
@@ -56,7 +56,7 @@ static_assert(kDefaultTimeStepFraction > 0.0 && kDefaultTimeStepFraction <= kMax
 // ledger books a dashpot to first order in γ dt: on the soft bed of
 // HardCases.VerySoftContact (k_n = 2e3, γ_n = 50, γ_n dt = 0.11 at t_c/20)
 // the closure residual is 1.4 % of E0, 0.72 % at half that step and 0.36 %
-// at a quarter (tests/test_hard_cases.cpp). The defaults' γ_n dt at t_c/20
+// at a quarter (tests/sim/protocols/test_hard_cases.cpp). The defaults' γ_n dt at t_c/20
 // is 0.011, so the cap leaves them alone; it binds only for γ_n above
 // ~250 at the default k_n, or for contacts much softer than the dashpot.
 inline constexpr double kAutoDampingStep = 0.05;

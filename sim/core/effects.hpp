@@ -29,6 +29,26 @@ struct Effects {
   double freeze_check_interval = 0.05;  // time between freeze checks [sqrt(d_g/g)]
 };
 
+// Which compiled force kernel a scene runs: the contact-level effects it
+// needs. `index()` numbers the 16 variants (friction 8, tangential damping
+// 4, normal damping 2, ledger 1) for the tables of compiled kernels.
+struct KernelChoice {
+  bool friction = true;
+  bool tangential_damping = false;  // only with friction
+  bool normal_damping = true;
+  bool ledger = false;
+
+  static constexpr KernelChoice of(const Effects& e) {
+    return {e.friction, e.friction && e.tangential_damping, e.normal_damping, e.energy_ledger};
+  }
+  static constexpr KernelChoice of_index(int i) {
+    return {(i & 8) != 0, (i & 8) != 0 && (i & 4) != 0, (i & 2) != 0, (i & 1) != 0};
+  }
+  constexpr int index() const {
+    return (friction ? 8 : 0) | (friction && tangential_damping ? 4 : 0) | (normal_damping ? 2 : 0) | (ledger ? 1 : 0);
+  }
+};
+
 // Compile-time image of Effects for the kernel.
 template <bool Friction, bool TangentialDamping, bool NormalDamping, bool Ledger>
 struct KernelPolicy {

@@ -1,5 +1,5 @@
 #pragma once
-// The energy ledger (DESIGN.md, the paper's Fig. 2): cumulative dissipation
+// The energy ledger (the channels of the paper's Fig. 2): cumulative dissipation
 // per channel and contact class, stored elastic energy, kinetic and
 // gravitational energies, and the closure residual
 //   residual = [K + U + E_elastic + D_contacts + D_drag + K_frozen − W_boundary] − [same at reset],

@@ -1,5 +1,7 @@
 #include "sim/core/health_check.hpp"
 
+#include "sim/core/contact_walk.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -66,6 +68,7 @@ const char* to_string(HealthFault fault) {
 }
 
 std::optional<HealthProblem> find_health_problem(const Particles& p, const NeighbourList& lists, const Box& box,
+                                                 const Material& material,
                                                  const HealthLimits& limits) {
   // The floor: the line of the fixed grains' centres (a free centre below it
   // has tunnelled through them) and the lowest fixed top (heights count from it).
@@ -107,12 +110,9 @@ std::optional<HealthProblem> find_health_problem(const Particles& p, const Neigh
   }
   // The deepest overlap relative to the smaller diameter of its pair.
   HealthProblem deepest{HealthFault::Overlap, kNoParticle, kNoParticle, 0.0, {}};
-  lists.for_each_pair([&](std::uint32_t i, std::uint32_t j, double) {
-    const double dx = box.wrap_dx(p.x[i] - p.x[j]), dy = p.y[i] - p.y[j];
-    const double contact = p.radius[i] + p.radius[j];
-    if (dx * dx + dy * dy >= contact * contact) return;
-    const double fraction = (contact - std::sqrt(dx * dx + dy * dy)) / (2.0 * std::min(p.radius[i], p.radius[j]));
-    if (fraction > deepest.value) deepest.index = i, deepest.other = j, deepest.value = fraction;
+  for_each_contact(p, box, material, lists, [&](const ListedPair& c) {
+    const double fraction = c.overlap / (2.0 * std::min(p.radius[c.i], p.radius[c.j]));
+    if (fraction > deepest.value) deepest.index = c.i, deepest.other = c.j, deepest.value = fraction;
   });
   if (deepest.value <= limits.max_overlap) return std::nullopt;
   deepest.what = (Text() << Who{p, deepest.index} << " and " << Who{p, deepest.other} << " overlap by "
@@ -125,7 +125,7 @@ std::optional<HealthProblem> find_health_problem(const Particles& p, const Neigh
 }
 
 std::string health_report(const HealthProblem& problem, const Particles& p, const NeighbourList& lists,
-                          const Box& box, std::uint64_t step, double time) {
+                          const Box& box, const Material& material, std::uint64_t step, double time) {
   Text s;
   s << "crater health check failed\nstep: " << step << "\ntime: " << time << "\nfault: " << to_string(problem.fault)
     << "\nwhat: " << problem.what << "\n";
@@ -135,18 +135,15 @@ std::string health_report(const HealthProblem& problem, const Particles& p, cons
       << Vec{p.x[i], p.y[i]} << ", initial x " << p.x_initial[i] << "\n  velocity " << Vec{p.vx[i], p.vy[i]}
       << ", spin " << p.omega[i] << "\n  force " << Vec{p.fx[i], p.fy[i]} << ", torque " << p.torque[i]
       << "\n  neighbours (listed pairs): partner, position, distance, overlap, tangential spring xi\n";
-    lists.for_each_pair([&](std::uint32_t a, std::uint32_t b, double xi) {
-      if (a != i && b != i) return;
-      const std::uint32_t j = a == i ? b : a;
-      const double dx = box.wrap_dx(p.x[j] - p.x[i]), dy = p.y[j] - p.y[i];
-      const double distance = std::sqrt(dx * dx + dy * dy);
-      const double overlap = p.radius[i] + p.radius[j] - distance;
-      s << "    " << Who{p, j} << ", " << Vec{p.x[j], p.y[j]} << ", " << distance << ", ";
-      if (overlap > 0.0)
-        s << overlap << " (in contact)";
+    for_each_listed_pair(p, box, material, lists, [&](const ListedPair& c) {
+      if (c.i != i && c.j != i) return;
+      const std::uint32_t j = c.i == i ? c.j : c.i;
+      s << "    " << Who{p, j} << ", " << Vec{p.x[j], p.y[j]} << ", " << c.distance << ", ";
+      if (c.touching())
+        s << c.overlap << " (in contact)";
       else
         s << "-";
-      s << ", " << xi << "\n";
+      s << ", " << c.xi << "\n";
     });
   }
   return s.str();

@@ -12,7 +12,7 @@
 // HealthError, whose report (health_report) the runners write to the run
 // folder. The scan is O(particles + listed pairs), one pass like a force
 // evaluation without the arithmetic; every 100 steps it costs well under 1 %
-// of a run (README: "Health checks").
+// of a run (docs/dem_core.md, "Health checks during a run").
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -21,6 +21,7 @@
 #include <utility>
 
 #include "sim/core/box.hpp"
+#include "sim/core/contact_law.hpp"
 #include "sim/core/neighbour_list.hpp"
 #include "sim/core/particles.hpp"
 
@@ -58,6 +59,7 @@ struct HealthProblem {
 // number meaningless), or nothing. A scene without fixed particles has no
 // floor and no vertical bounds.
 std::optional<HealthProblem> find_health_problem(const Particles& p, const NeighbourList& lists, const Box& box,
+                                                 const Material& material,
                                                  const HealthLimits& limits);
 
 // The diagnostic of a problem, as the run folder's health_failure.txt holds
@@ -65,7 +67,7 @@ std::optional<HealthProblem> find_health_problem(const Particles& p, const Neigh
 // position, velocity, spin, force), and each listed neighbour (its distance,
 // overlap and tangential spring).
 std::string health_report(const HealthProblem& problem, const Particles& p, const NeighbourList& lists,
-                          const Box& box, std::uint64_t step, double time);
+                          const Box& box, const Material& material, std::uint64_t step, double time);
 
 struct HealthError : std::runtime_error {
   HealthError(HealthProblem problem_, std::string report_, const std::string& message)

@@ -1,6 +1,6 @@
 #include "sim/core/neighbour_list.hpp"
 
-#include "sim/core/thread_pool.hpp"
+#include "sim/core/parallel/thread_pool.hpp"
 
 #include <algorithm>
 #include <cmath>

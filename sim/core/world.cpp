@@ -10,9 +10,9 @@
 #include <string>
 
 #include "sim/core/contact_kernel.hpp"
-#include "sim/core/kick_drift.hpp"
-#include "sim/core/thread_pool.hpp"
-#include "sim/core/threads.hpp"
+#include "sim/core/parallel/kick_drift.hpp"
+#include "sim/core/parallel/thread_pool.hpp"
+#include "sim/core/parallel/threads.hpp"
 
 namespace crater::sim {
 
@@ -90,22 +90,16 @@ std::size_t World::bytes() const {
   return total + b(body_) + b(force_) + b(index_of_id_) + b(region_.frozen) + contact_.bytes();
 }
 
-namespace {
-// The index into kKernels of the kernel `e` selects (tangential damping only with friction).
-int kernel_bits(const Effects& e) {
-  return (e.friction ? 8 : 0) | (e.friction && e.tangential_damping ? 4 : 0) | (e.normal_damping ? 2 : 0) |
-         (e.energy_ledger ? 1 : 0);
+void World::select_kernel() {
+  kernel_ = kKernels[static_cast<std::size_t>(KernelChoice::of(config_.effects).index())];
 }
-}  // namespace
-
-void World::select_kernel() { kernel_ = kKernels[static_cast<std::size_t>(kernel_bits(config_.effects))]; }
 
 std::string World::kernel_name() const {
-  const int bits = kernel_bits(config_.effects);
-  std::string name = (bits & 8) ? "friction" : "frictionless";
-  if (bits & 4) name += "+tangential_damping";
-  name += (bits & 2) ? "+normal_damping" : "+undamped";
-  if (bits & 1) name += "+ledger";
+  const KernelChoice k = KernelChoice::of(config_.effects);
+  std::string name = k.friction ? "friction" : "frictionless";
+  if (k.tangential_damping) name += "+tangential_damping";
+  name += k.normal_damping ? "+normal_damping" : "+undamped";
+  if (k.ledger) name += "+ledger";
   return name;
 }
 
@@ -271,7 +265,7 @@ void World::pack_bodies() {
                       p_.omega[i], p_.radius[i], p_.inv_mass[i], 0.0};
 }
 
-double World::compute_and_store_forces(bool count_work, double kick, bool spin_fresh, bool next) {
+double World::compute_and_store_forces(bool count_work, double kick, bool rim_speeds_stored, bool next) {
   const ClosingKick closing{p_.fx.data(),   p_.fy.data(),       p_.torque.data(),
                             p_.vx.data(),   p_.vy.data(),       p_.omega.data(),
                             p_.mass.data(), p_.inv_mass.data(), p_.inv_inertia.data(),
@@ -280,13 +274,13 @@ double World::compute_and_store_forces(bool count_work, double kick, bool spin_f
   if (region_.any()) {
     // Frozen grains are out of the kick (their force is taken when they
     // thaw): the kick goes over the moving grains after the forces.
-    compute_contact_forces(count_work, nullptr, spin_fresh, false);
+    compute_contact_forces(count_work, nullptr, rim_speeds_stored, false);
     const std::vector<std::uint32_t>& moving = region_.moving;
     parallel_for(threads_, moving.size(), items_per_thread(), [&](std::size_t begin, std::size_t end, int) {
       for (std::size_t k = begin; k < end; ++k) closing.apply(moving[k], force_[moving[k]]);
     });
   } else {
-    moved_next = compute_contact_forces(count_work, &closing, spin_fresh, next);
+    moved_next = compute_contact_forces(count_work, &closing, rim_speeds_stored, next);
   }
   if (config_.viscous_damping > 0.0 && kick > 0.0) apply_viscous_damping();
   return moved_next;
@@ -308,7 +302,7 @@ bool World::can_chain() const {
   return !region_.any() && !keeps_contact_forces(true) && !(config_.viscous_damping > 0.0) && !health_due;
 }
 
-double World::compute_contact_forces(bool count_work, const ClosingKick* closing, bool spin_fresh, bool next) {
+double World::compute_contact_forces(bool count_work, const ClosingKick* closing, bool rim_speeds_stored, bool next) {
   const std::size_t n = p_.size();
   LedgerSums* sums = config_.effects.energy_ledger ? &ledger_.sums() : nullptr;
   const bool keep = keeps_contact_forces(closing != nullptr);
@@ -323,10 +317,18 @@ double World::compute_contact_forces(bool count_work, const ClosingKick* closing
   // Without a step (count_work false: the state's own forces) the springs do
   // not advance: ξ at this instant, not ξ + v_t dt.
   const double spring_dt = count_work ? config_.dt : 0.0;
-  const double moved_next =
-      contact_.compute(kernel_bits(config_.effects), neighbours_, p_, config_.box, config_.material, spring_dt,
-                       threads_, sums, keep ? force_.data() : nullptr, closing, next ? &next_kick_drift : nullptr,
-                       spin_fresh);
+  ForcePass pass;
+  pass.kernel = KernelChoice::of(config_.effects);
+  pass.box = &config_.box;
+  pass.material = &config_.material;
+  pass.dt = spring_dt;
+  pass.threads = threads_;
+  pass.ledger = sums;
+  pass.out = keep ? force_.data() : nullptr;
+  pass.closing = closing;
+  pass.next = next ? &next_kick_drift : nullptr;
+  pass.rim_speeds_stored = rim_speeds_stored;
+  const double moved_next = contact_.compute(neighbours_, p_, pass);
   if (sums && region_.any())  // frozen pairs store what they stored when last evaluated
     for (int c = 0; c < kNumContactClasses; ++c) sums->elastic[c] += region_.dormant_elastic[c];
   if (sums) {
@@ -367,15 +369,15 @@ void World::apply_viscous_damping() {
   if (config_.effects.energy_ledger) ledger_.sums().drag_dissipation += removed;
 }
 
-double World::kick_drift(bool& spin_fresh) {
+double World::kick_drift(bool& rim_speeds_stored) {
   KickDrift s = kick_drift_of(p_, neighbours_.x_at_build().data(), neighbours_.y_at_build().data(), config_.box,
                               config_.dt);
   // Each range's largest squared displacement; their maximum is the same whatever the cut.
   worst_of_.assign(static_cast<std::size_t>(std::max(threads_, 1)), 0.0);
   const bool some_frozen = region_.any();  // then only the moving grains, by index
   const std::uint32_t* moving = region_.moving.data();
-  spin_fresh = !some_frozen;  // frozen grains' ω is zeroed outside the kick-drift: ContactForces makes ω r
-  if (spin_fresh) s.spin = contact_.spin_buffer(p_.size());
+  rim_speeds_stored = !some_frozen;  // frozen grains' ω is zeroed outside the kick-drift: ContactForces makes ω r
+  if (rim_speeds_stored) s.spin = contact_.spin_buffer(p_.size());
   parallel_for(threads_, some_frozen ? region_.moving.size() : p_.size(), items_per_thread(),
                [&](std::size_t begin, std::size_t end, int t) {
                  worst_of_[static_cast<std::size_t>(t)] = some_frozen
@@ -387,16 +389,16 @@ double World::kick_drift(bool& spin_fresh) {
 
 void World::step() {
   prepare();
-  bool spin_fresh = true;
-  if (drifted_) ++fused_kick_drifts_;
-  const double moved_sq = drifted_ ? drifted_moved_ : kick_drift(spin_fresh);
-  drifted_ = false;
+  bool rim_speeds_stored = true;
+  if (kick_drift_done_) ++fused_kick_drifts_;
+  const double moved_sq = kick_drift_done_ ? kick_drift_moved_ : kick_drift(rim_speeds_stored);
+  kick_drift_done_ = false;
   if (moved_sq > neighbours_.rebuild_threshold_sq()) {
     ++builds_since_sort_;
     if (config_.sort_every_builds > 0 &&
         builds_since_sort_ >= static_cast<std::uint64_t>(config_.sort_every_builds)) {
       sort_spatially();
-      spin_fresh = false;  // the particles were reordered, their ω r was not
+      rim_speeds_stored = false;  // the particles were reordered, their ω r was not
     } else {
       rebuild_neighbours();
     }
@@ -407,8 +409,8 @@ void World::step() {
   // over the particles a step instead of two. The same operations on the
   // same numbers, so the same bits as step() after step().
   const bool next = chain_next_ && can_chain();
-  const double moved_next = compute_and_store_forces(true, 0.5 * config_.dt, spin_fresh, next);
-  if (next) drifted_ = true, drifted_moved_ = moved_next;
+  const double moved_next = compute_and_store_forces(true, 0.5 * config_.dt, rim_speeds_stored, next);
+  if (next) kick_drift_done_ = true, kick_drift_moved_ = moved_next;
   time_ += config_.dt;
   ++steps_;
   if (config_.effects.freeze_at_rest) update_active_region();
@@ -416,9 +418,9 @@ void World::step() {
 }
 
 void World::check_health() const {
-  const std::optional<HealthProblem> problem = find_health_problem(p_, neighbours_, config_.box, config_.health);
+  const std::optional<HealthProblem> problem = find_health_problem(p_, neighbours_, config_.box, config_.material, config_.health);
   if (!problem) return;
-  throw HealthError(*problem, health_report(*problem, p_, neighbours_, config_.box, steps_, time_),
+  throw HealthError(*problem, health_report(*problem, p_, neighbours_, config_.box, config_.material, steps_, time_),
                     "health check failed at step " + std::to_string(steps_) + " (t = " + std::to_string(time_) +
                         "): " + problem->what);
 }

@@ -8,7 +8,7 @@
 
 #include "sim/core/active_region.hpp"
 #include "sim/core/box.hpp"
-#include "sim/core/contact_forces.hpp"
+#include "sim/core/parallel/contact_forces.hpp"
 #include "sim/core/contact_kernel.hpp"
 #include "sim/core/contact_law.hpp"
 #include "sim/core/effects.hpp"
@@ -163,12 +163,12 @@ class World {
   void pack_bodies();
   // Contact forces, then the total forces stored and the closing half kick
   // (kick = dt/2, or 0): fused into the forces' second pass unless grains are
-  // frozen. `spin_fresh`: the kick-drift stored ω r (ContactForces::spin_buffer).
+  // frozen. `rim_speeds_stored`: the kick-drift stored ω r (ContactForces::spin_buffer).
   // With `next` (only when can_chain()), the next step's kick-drift too,
   // whose largest squared displacement since the build it returns.
-  double compute_and_store_forces(bool count_work, double kick, bool spin_fresh = false, bool next = false);
-  double compute_contact_forces(bool count_work, const ClosingKick* closing, bool spin_fresh, bool next);
-  double kick_drift(bool& spin_fresh);  // returns the largest squared displacement since the last build
+  double compute_and_store_forces(bool count_work, double kick, bool rim_speeds_stored = false, bool next = false);
+  double compute_contact_forces(bool count_work, const ClosingKick* closing, bool rim_speeds_stored, bool next);
+  double kick_drift(bool& rim_speeds_stored);  // returns the largest squared displacement since the last build
   // Whether this step's pass 2 may run the next step's kick-drift: nothing
   // between the two steps may read or change the state (run() asks for it
   // on all but its last step).
@@ -197,10 +197,10 @@ class World {
   int threads_ = 1;
   std::vector<double> worst_of_;  // kick_drift: each thread's largest displacement (kept: no allocation per step)
   // run(): the next step follows at once (chain_next_); the previous step's
-  // pass 2 did this step's kick-drift (drifted_), which moved the particles
-  // by at most sqrt(drifted_moved_) since the build.
-  bool chain_next_ = false, drifted_ = false;
-  double drifted_moved_ = 0.0;
+  // pass 2 did this step's kick-drift already (kick_drift_done_), which moved the particles
+  // by at most sqrt(kick_drift_moved_) since the build.
+  bool chain_next_ = false, kick_drift_done_ = false;
+  double kick_drift_moved_ = 0.0;
   std::uint64_t fused_kick_drifts_ = 0;
   std::vector<std::uint32_t> index_of_id_;
   std::vector<std::uint32_t> driven_;  // wall grains: their work enters the ledger

@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "sim/core/world.hpp"
-#include "sim/protocols/bed_preparation.hpp"
+#include "sim/core/fixed_row.hpp"
 
 namespace crater::sim {
 

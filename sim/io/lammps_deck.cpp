@@ -75,7 +75,7 @@ std::string header(const World& w, const LammpsDeckOptions& o, const Atoms& a) {
   std::string s;
   s += "# crater scene for LAMMPS";
   if (!o.source.empty()) s += ": " + o.source;
-  s += "\n# (written by crater export lammps; README, \"crater and LAMMPS\", says what is and is not the same)\n";
+  s += "\n# (written by crater export lammps; docs/crosschecks.md, \"crater and LAMMPS\", says what is and is not the same)\n";
   s += "#\n#   lmp -in in.scene                    run it here, serially\n";
   s += "#   mpirun -np 4 lmp -in in.scene       the same scene on 4 MPI ranks\n";
   s += "#   -var steps N                        run N steps (default " + std::to_string(o.steps) + ")\n";

@@ -5,7 +5,7 @@
 // the grains' kinetic energy) into a file, so the same scene runs in LAMMPS,
 // serially (`lmp -in in.scene`) or under MPI (`mpirun -np N lmp -in in.scene`).
 //
-// The mapping (README, "crater and LAMMPS"):
+// The mapping (docs/crosschecks.md, "crater and LAMMPS"):
 //   F_n = k_n δ − γ_n m_eff v_n        pair_style gran/hooke/history Kn Kt gamma_n gamma_t xmu 1,
 //   F_t = −k_t ξ − γ_t m_eff v_t,      one law for every pair; when the ball's law differs
 //   |F_t| ≤ μ |F_n|                    (crater's impact.ball_mu) two instances of it under

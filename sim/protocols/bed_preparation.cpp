@@ -1,4 +1,6 @@
 #include "sim/protocols/bed_preparation.hpp"
+#include "sim/core/contact_walk.hpp"
+#include "sim/core/fixed_row.hpp"
 #include "sim/protocols/surface.hpp"
 
 #include <algorithm>
@@ -218,19 +220,11 @@ BedDiagnostics measure_bed(const World& world) {
     d.packing_bulk = total_area / (box.width * (d.surface_height - y_floor));
   // Contacts and overlaps from the neighbour lists (valid between steps).
   std::vector<int> contacts(p.size(), 0);
-  const NeighbourList& nl = world.neighbours();
-  for (const PairList* list : {&nl.grains(), &nl.large()})
-    for (std::size_t r = 0; r < list->rows(); ++r)
-      for (auto k = list->row_start[r]; k < list->row_start[r + 1]; ++k) {
-        const auto i = list->row_particle[r], j = list->partner[k];
-        if (i >= p.size() || j >= p.size()) continue;
-        const double dx = box.wrap_dx(p.x[i] - p.x[j]), dy = p.y[i] - p.y[j];
-        const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy);
-        if (overlap <= 0.0) continue;
-        ++contacts[i];
-        ++contacts[j];
-        d.max_overlap = std::max(d.max_overlap, overlap);
-      }
+  for_each_contact(world, [&](const ListedPair& c) {
+    ++contacts[c.i];
+    ++contacts[c.j];
+    d.max_overlap = std::max(d.max_overlap, c.overlap);
+  });
   long total = 0, total_nr = 0, nonrattlers = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::Grain) continue;
@@ -244,13 +238,6 @@ BedDiagnostics measure_bed(const World& world) {
   if (nonrattlers > 0) d.coordination_nonrattlers = static_cast<double>(total_nr) / static_cast<double>(nonrattlers);
   d.kinetic_per_grain = kinetic_per_grain(p);
   return d;
-}
-
-void add_fixed_row(World& w, double y, double diameter) {
-  const Box& box = w.config().box;
-  const int n = std::max(1, static_cast<int>(std::floor(box.width / diameter)));
-  const double pitch = box.width / n;
-  for (int k = 0; k < n; ++k) w.add(Kind::Fixed, box.x_min + (k + 0.5) * pitch, y, 0.5 * diameter);
 }
 
 double planned_duration(const PreparationProtocol& prot) {

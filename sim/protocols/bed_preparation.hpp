@@ -53,7 +53,7 @@ struct PreparationProtocol {
   double ke_threshold = 1.0e-6;  // stop when kinetic energy per grain falls below [m_g g d_g]
   double max_relax_time = 20.0;  // give up (and say so) after [sqrt(d_g/g)]
   HealthLimits health;           // checks during the preparation (health_check.hpp)
-  int threads = 1;               // threads the world steps on (0: every core; sim/core/threads.hpp)
+  int threads = 1;               // threads the world steps on (0: every core; sim/core/parallel/threads.hpp)
 };
 
 // How the compaction went against preparation.target_packing.
@@ -83,10 +83,6 @@ struct BedDiagnostics {
 };
 
 BedDiagnostics measure_bed(const World& world);
-
-// A row of fixed grains of one diameter at height y, evenly spaced across the
-// periodic box: the floor (or a ceiling in closed test boxes).
-void add_fixed_row(World& world, double y, double diameter);
 
 // Called every few hundred steps with the phase name and simulated time, so a
 // command line can draw a progress line or stop the run (return false).

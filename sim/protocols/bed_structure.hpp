@@ -69,7 +69,7 @@ struct StructureDiagnostics {
   std::vector<std::string> warnings;  // plain words, one per limit passed
 };
 
-// Documented limits (README, "Bed diagnostics").
+// Documented limits (docs/bed_preparation.md, "Diagnostics and their limits").
 inline constexpr double kWarnCrystalline = 0.10;   // a tenth of the bed in hexagonal patches
 inline constexpr double kWarnRattlers = 0.05;      // a twentieth of the grains carry no load
 inline constexpr double kWarnVoid = 1.0;           // an empty pocket a whole grain fits in [d_g]

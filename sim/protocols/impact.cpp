@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/core/contact_walk.hpp"
 #include "sim/protocols/bed_settling.hpp"
 #include "sim/protocols/surface.hpp"
 
@@ -17,31 +18,6 @@ constexpr int kObserveEverySamples = 20;
 
 double per_class(const PerClass& a, ContactClass c) { return a[static_cast<std::size_t>(c)]; }
 
-EnergySample energy_sample(double t, const EnergyReport& r, double elastic0, bool ledger) {
-  using C = ContactClass;
-  EnergySample e{};
-  e.t = t;
-  e.ball_kinetic = r.kinetic_projectile_translational + r.kinetic_projectile_rotational;
-  e.grain_kinetic_trans = r.kinetic_grain_translational;
-  e.grain_kinetic_rot = r.kinetic_grain_rotational;
-  e.grain_potential = r.delta_potential_grain;
-  if (!ledger) {  // kinetic and potential energies are read off the particles; the rest is the ledger's
-    constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
-    e.gg_normal = e.gg_tangential = e.bg_normal = e.bg_tangential = kNone;
-    e.floor_dissipation = e.elastic_change = e.residual = kNone;
-    return e;
-  }
-  e.gg_normal = per_class(r.normal_dissipation, C::GrainGrain);
-  e.gg_tangential = per_class(r.tangential_dissipation, C::GrainGrain);
-  e.bg_normal = per_class(r.normal_dissipation, C::ProjectileGrain);
-  e.bg_tangential = per_class(r.tangential_dissipation, C::ProjectileGrain);
-  for (C c : {C::GrainFloor, C::GrainWall, C::ProjectileBoundary})
-    e.floor_dissipation += per_class(r.normal_dissipation, c) + per_class(r.tangential_dissipation, c);
-  e.elastic_change = r.elastic_total() - elastic0;
-  e.frozen_kinetic = r.frozen_kinetic;
-  e.residual = r.residual;
-  return e;
-}
 
 double max_ball_overlap(const World& w, std::size_t ball) {
   const Particles& p = w.particles();
@@ -62,15 +38,9 @@ struct PairOverlap {
   ContactClass cls = ContactClass::GrainGrain;
 };
 PairOverlap max_pair_overlap(const World& w) {
-  const Particles& p = w.particles();
-  const Box& box = w.config().box;
   PairOverlap worst;
-  w.neighbours().for_each_pair([&](std::uint32_t i, std::uint32_t j, double) {
-    const double dx = box.wrap_dx(p.x[i] - p.x[j]), dy = p.y[i] - p.y[j];
-    const double reach = p.radius[i] + p.radius[j] - worst.overlap;
-    if (reach <= 0.0 || dx * dx + dy * dy >= reach * reach) return;  // not deeper than the worst so far
-    worst.overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy);
-    worst.cls = contact_class(p.kind[i], p.kind[j]);
+  for_each_contact(w, [&](const ListedPair& c) {
+    if (c.overlap > worst.overlap) worst = {c.overlap, c.cls};
   });
   return worst;
 }
@@ -142,6 +112,32 @@ void require_impact_world(const World& w, const ImpactControl& control) {
 }
 
 }  // namespace
+
+EnergySample energy_sample(double t, const EnergyReport& r, double elastic0, bool ledger) {
+  using C = ContactClass;
+  EnergySample e{};
+  e.t = t;
+  e.ball_kinetic = r.kinetic_projectile_translational + r.kinetic_projectile_rotational;
+  e.grain_kinetic_trans = r.kinetic_grain_translational;
+  e.grain_kinetic_rot = r.kinetic_grain_rotational;
+  e.grain_potential = r.delta_potential_grain;
+  if (!ledger) {  // kinetic and potential energies are read off the particles; the rest is the ledger's
+    constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+    e.gg_normal = e.gg_tangential = e.bg_normal = e.bg_tangential = kNone;
+    e.floor_dissipation = e.elastic_change = e.residual = kNone;
+    return e;
+  }
+  e.gg_normal = per_class(r.normal_dissipation, C::GrainGrain);
+  e.gg_tangential = per_class(r.tangential_dissipation, C::GrainGrain);
+  e.bg_normal = per_class(r.normal_dissipation, C::ProjectileGrain);
+  e.bg_tangential = per_class(r.tangential_dissipation, C::ProjectileGrain);
+  for (C c : {C::GrainFloor, C::GrainWall, C::ProjectileBoundary})
+    e.floor_dissipation += per_class(r.normal_dissipation, c) + per_class(r.tangential_dissipation, c);
+  e.elastic_change = r.elastic_total() - elastic0;
+  e.frozen_kinetic = r.frozen_kinetic;
+  e.residual = r.residual;
+  return e;
+}
 
 double stopping_time(const std::vector<TrackSample>& track, double moving_speed) {
   double top = 0.0;

@@ -30,7 +30,7 @@ struct ImpactControl {
   double sample_interval = 0.01;  // time between rows of track.csv / energy.csv
   double skin = WorldConfig{}.skin;  // Verlet neighbour skin of the impact's world [d_g]
   HealthLimits health;               // checks during the run (health_check.hpp)
-  int threads = 1;                   // threads the world steps on (0: every core; sim/core/threads.hpp)
+  int threads = 1;                   // threads the world steps on (0: every core; sim/core/parallel/threads.hpp)
 };
 
 struct TrackSample {
@@ -54,6 +54,13 @@ struct EnergySample {
   double frozen_kinetic;                // set aside as grains froze (effects.freeze_at_rest)
   double residual;                      // closure residual of the ledger
 };
+
+// The Fig. 2 channels at time t from the world's energy report (`elastic0`:
+// the stored elastic energy at release). ball_potential is left 0: it is
+// U_b(t) - U_b(end), known when the run ends. Without the ledger only the
+// kinetic and potential energies (read off the particles) are numbers, the
+// rest NaN. The impact's energy.csv and the workbench's live plots both take it.
+EnergySample energy_sample(double t, const EnergyReport& r, double elastic0, bool ledger);
 
 struct CraterShape {
   // Highest rise of the settled surface above its initial level within one

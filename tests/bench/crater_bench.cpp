@@ -1,4 +1,4 @@
-// crater_bench: throughput of the DEM core on the issue-2 scenes, reported as
+// crater_bench: throughput of the DEM core on the dense-bed scenes (tests/bench/dense_bed.hpp), reported as
 // items_per_second = particle-steps per second, on one thread unless the
 // name ends in the thread count (DenseBedThreaded/20000/2, the scaling and
 // impact cases). Every case reports bytes_per_particle (what the world
@@ -10,6 +10,7 @@
 //        prepared bed as a LAMMPS data file (see tests/bench/lammps/README.md)
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -17,7 +18,8 @@
 #include <string>
 #include <utility>
 
-#include "sim/core/pair_sweep.hpp"
+#include "sim/core/parallel/pair_sweep.hpp"
+#include "sim/core/parallel/sweep_schedule.hpp"
 #include "sim/io/lammps_bed.hpp"
 #include "tests/bench/dense_bed.hpp"
 
@@ -64,6 +66,19 @@ void DenseBedScaling(benchmark::State& state) {
   crater::sim::World world = n <= 20000 ? bed(n, 0.0).world : crater::bench::tiled_dense_bed(20000, n / 20000);
   world.set_threads(static_cast<int>(state.range(1)));
   run_steps(state, world);
+}
+
+// The two schedules of the force passes on the scaling beds: state.range(2)
+// = 0 forces the two passes in pieces any thread may take, 1 the waves
+// (sweep_schedule.hpp), whatever the size; to decide whether one serves everywhere.
+void DenseBedSchedule(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  crater::sim::World world = n <= 20000 ? bed(n, 0.0).world : crater::bench::tiled_dense_bed(20000, n / 20000);
+  world.set_threads(static_cast<int>(state.range(1)));
+  const std::size_t before = crater::sim::slots_for_waves();
+  crater::sim::set_slots_for_waves(state.range(2) != 0 ? 0 : SIZE_MAX);
+  run_steps(state, world);
+  crater::sim::set_slots_for_waves(before);
 }
 
 // The impact phase: a D_b = 30 ball of twice the grains' density released
@@ -152,6 +167,10 @@ BENCHMARK(DenseBed)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(DenseBedThreaded)->Args({20000, 1})->Args({20000, 2})->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(DenseBedScaling)
     ->ArgsProduct({{5000, 20000, 80000, 320000}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0);
+BENCHMARK(DenseBedSchedule)
+    ->ArgsProduct({{5000, 20000, 80000, 320000}, {1, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(3.0);
 BENCHMARK(DenseBedImpact)->Args({20000, 1})->Args({20000, 2})->Unit(benchmark::kMillisecond)->MinTime(3.0);

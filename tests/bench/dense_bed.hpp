@@ -16,7 +16,7 @@
 #include "sim/io/bed_file.hpp"
 #include "sim/protocols/bed_preparation.hpp"
 #include "sim/protocols/impact.hpp"
-#include "tests/scenes.hpp"
+#include "tests/support/scenes.hpp"
 
 namespace crater::bench {
 

@@ -18,6 +18,7 @@
 #include "workbench/files/csv_table.hpp"
 #include "workbench/files/json_reader.hpp"
 #include "workbench/files/json_writer.hpp"
+#include "workbench/files/run_folder.hpp"
 
 namespace crater::figures {
 
@@ -449,9 +450,9 @@ struct MemberRun {
 MemberRun read_member(const fs::path& dir, const files::CsvTable& results, std::size_t row, const std::string& label) {
   MemberRun m;
   m.label = label;
-  const fs::path run_dir = dir / "runs" / label;
+  const fs::path run_dir = files::run_folder::run_of(dir, label);
   const files::JsonValue summary =
-      fs::exists(run_dir / "summary.json") ? files::read_json_file(run_dir / "summary.json") : files::JsonValue{};
+      fs::exists(files::run_folder::summary(run_dir)) ? files::read_json_file(files::run_folder::summary(run_dir)) : files::JsonValue{};
   m.depth = metric(summary, results, row, "depth");
   m.stopping_time = metric(summary, results, row, "stopping_time");
   m.steps = metric(summary, results, row, "steps");
@@ -469,7 +470,7 @@ MemberRun read_member(const fs::path& dir, const files::CsvTable& results, std::
       if (shares->keys[k] != "sum" && shares->items[k].is_number())
         m.shares.emplace_back(shares->keys[k], shares->items[k].number);
   }
-  if (fs::exists(run_dir / "track.csv")) m.track = read_track(run_dir / "track.csv");
+  if (fs::exists(files::run_folder::track(run_dir))) m.track = read_track(files::run_folder::track(run_dir));
   return m;
 }
 
@@ -515,11 +516,11 @@ void summarise(AccuracyRun& r, const std::vector<MemberRun>& members, const std:
 }  // namespace
 
 Accuracy analyse_accuracy(const fs::path& dir, const SweptValues* base_values, const std::string& default_note) {
-  const files::CsvTable points = files::read_csv_table(dir / "points.csv");
+  const files::CsvTable points = files::read_csv_table(files::run_folder::points(dir));
   if (points.header.size() < 2 || points.header[0] != "index" || points.header[1] != "run")
     throw files::CsvError(points.path + ": not a sweep's points.csv (no index,run header)");
   if (points.rows.empty()) throw files::CsvError(points.path + ": no points");
-  const files::CsvTable results = files::read_csv_table(dir / "results.csv");
+  const files::CsvTable results = files::read_csv_table(files::run_folder::results(dir));
   results.column("run");
   const bool ensemble = points.has_column(kEnsemblePointColumn);
 
@@ -550,7 +551,7 @@ Accuracy analyse_accuracy(const fs::path& dir, const SweptValues* base_values, c
       MemberRun m = read_member(dir, results, row, label);
       m.member = ensemble ? static_cast<int>(points.number(row_in_points, kEnsembleMemberColumn)) : 0;
       if (p == 0 && !m.track)
-        throw files::CsvError((dir / "runs" / label / "track.csv").string() + ": the reference's track is missing");
+        throw files::CsvError((files::run_folder::track(files::run_folder::run_of(dir, label))).string() + ": the reference's track is missing");
       finished.push_back(std::move(m));
     }
     if (finished.empty()) {

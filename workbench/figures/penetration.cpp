@@ -15,6 +15,7 @@
 #include "render/render_error.hpp"
 #include "sim/io/atomic_file.hpp"
 #include "workbench/figures/figure_style.hpp"
+#include "workbench/files/run_folder.hpp"
 #include "workbench/figures/penetration.hpp"
 
 namespace crater::figures {
@@ -286,7 +287,7 @@ PenetrationDynamics analyse_penetration(const files::CsvTable& results, const fs
   std::vector<bool> seen(results.rows.size(), false);
   for (std::size_t i = 0; i < results.rows.size(); ++i) {
     const std::string& name = results.text(i, "run");
-    PenetrationRun r = analyse_track(files::read_csv_table(sweep_dir / "runs" / name / "track.csv"), window);
+    PenetrationRun r = analyse_track(files::read_csv_table(files::run_folder::track(files::run_folder::run_of(sweep_dir, name))), window);
     r.run = name;
     r.point = point[i];
     r.first_member = !seen[point[i]];

@@ -24,6 +24,11 @@ class JsonObject {
     for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + number(v[i]);
     return raw(key, s + "]");
   }
+  JsonObject& add(const std::string& key, const std::vector<long long>& v) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + fmt::format("{}", v[i]);
+    return raw(key, s + "]");
+  }
   JsonObject& add(const std::string& key, const std::vector<std::string>& v) {
     std::string s = "[";
     for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + quote(v[i]);

@@ -8,7 +8,6 @@
 
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <stdexcept>
 
@@ -62,7 +61,7 @@ class HeadlessDriver : public ScriptHost {
     io.DisplaySize = ImVec2(static_cast<float>(o.width), static_cast<float>(o.height));
     io.Fonts->AddFontDefault();
     ui_renderer_ = std::make_unique<OsmesaImguiRenderer>();
-    ui_.catalogue = read_catalogue(o.recipes_dir);
+    ui_.catalogue = runs::list_recipes(o.recipes_dir, nullptr).value_or(std::vector<runs::RecipeListing>{});
   }
   ~HeadlessDriver() override {
     ui_renderer_.reset();
@@ -118,24 +117,6 @@ class HeadlessDriver : public ScriptHost {
 };
 
 }  // namespace
-
-void write_layout(const UiLayout& layout, const std::string& path) {
-  std::ofstream out(path);
-  const auto rect = [&](const Rect& r) {
-    out << "{\"x\": " << r.x << ", \"y\": " << r.y << ", \"w\": " << r.w << ", \"h\": " << r.h << "}";
-  };
-  out << "{\n  \"scene_image\": ";
-  rect(layout.scene_image);
-  out << ",\n  \"windows\": {";
-  bool first = true;
-  for (const auto& [name, r] : layout.windows) {
-    out << (first ? "\n" : ",\n") << "    \"" << name << "\": ";
-    rect(r);
-    first = false;
-  }
-  out << "\n  }\n}\n";
-  if (!out) throw std::runtime_error("cannot write " + path);
-}
 
 int run_headless(const AppOptions& o) {
   HeadlessDriver driver(o);

@@ -5,7 +5,9 @@
 #include <limits>
 #include <utility>
 
-#include "workbench/cli/impact_bed.hpp"
+#include "sim/core/contact_walk.hpp"
+#include "workbench/runs/impact_bed.hpp"
+#include "workbench/runs/kind.hpp"
 #include "workbench/figures/preparation_timeline.hpp"
 
 namespace crater::gui {
@@ -99,13 +101,17 @@ void LiveRun::mark_stepping_start() {
 
 void LiveRun::worker_main() {
   try {
-    if (recipe_.kind == recipe::RecipeKind::Bed)
-      run_bed();
-    else if (recipe_.kind == recipe::RecipeKind::Impact)
-      run_impact_recipe();
-    else
-      throw std::invalid_argument("the workbench runs bed and impact recipes; this one is a " +
-                                  to_string(recipe_.kind) + " recipe (use crater run)");
+    switch (runs::kind_of(recipe_.kind).live) {
+      case runs::LivePlay::PrepareBed:
+        run_bed();
+        break;
+      case runs::LivePlay::StrikeBed:
+        run_impact_recipe();
+        break;
+      case runs::LivePlay::NotLive:
+        throw std::invalid_argument("the workbench plays bed and impact recipes; this one is a " +
+                                    to_string(recipe_.kind) + " recipe (use crater run)");
+    }
   } catch (const std::exception& e) {
     std::lock_guard lock(mutex_);
     status_.error = e.what();
@@ -146,7 +152,7 @@ bool LiveRun::pace(const sim::World& world) {
 
 void LiveRun::publish(const sim::World& world) {
   auto copy = std::make_shared<const sim::World>(world);
-  if (recipe_.kind == recipe::RecipeKind::Bed && world.time() - last_bed_measure_ >= kBedMeasureEvery)
+  if (runs::kind_of(recipe_.kind).live == runs::LivePlay::PrepareBed && world.time() - last_bed_measure_ >= kBedMeasureEvery)
     measure_bed_now(world);
   std::lock_guard lock(mutex_);
   world_ = std::move(copy);
@@ -168,12 +174,8 @@ void LiveRun::measure_bed_now(const sim::World& world) {
   s.wall_force = wall.force;
   // Overlaps of touching pairs, the deepest in the last bin.
   std::vector<double> histogram(kOverlapBins, 0.0);
-  const sim::Box& box = world.config().box;
-  world.neighbours().for_each_pair([&](std::uint32_t i, std::uint32_t j, double) {
-    const double dx = box.wrap_dx(p.x[j] - p.x[i]), dy = p.y[j] - p.y[i];
-    const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy);
-    if (overlap <= 0.0) return;
-    const int bin = std::min(kOverlapBins - 1, static_cast<int>(overlap / kOverlapBin));
+  sim::for_each_contact(world, [&](const sim::ListedPair& c) {
+    const int bin = std::min(kOverlapBins - 1, static_cast<int>(c.overlap / kOverlapBin));
     histogram[static_cast<std::size_t>(bin)] += 1.0;
   });
   std::lock_guard lock(mutex_);
@@ -219,8 +221,8 @@ void LiveRun::run_impact_recipe() {
     status_.stage = "obtaining the bed (cache, or prepared now)";
     released_ = true;
   }
-  cli::ImpactBed bed = cli::impact_bed(recipe_, cache_dir_);
-  sim::World world = cli::impact_world_on(bed, recipe_);
+  runs::ImpactBed bed = runs::impact_bed(recipe_, cache_dir_);
+  sim::World world = runs::impact_world_on(bed, recipe_);
   {
     std::lock_guard lock(mutex_);
     status_.stage = "impact";
@@ -235,6 +237,8 @@ void LiveRun::run_impact_recipe() {
   std::uint32_t ball_id = 0;
   double release_y = 0.0;
   bool have_ball = false;
+  double elastic0 = 0.0;  // stored elastic energy at release
+  bool have_elastic0 = false;
   mark_stepping_start();
   sim::ImpactResult result = sim::run_impact(
       world, recipe_.impact, recipe_.run,
@@ -253,22 +257,14 @@ void LiveRun::run_impact_recipe() {
               break;
             }
         const sim::EnergyReport e = w.energy();
+        if (!have_elastic0) elastic0 = e.elastic_total(), have_elastic0 = true;  // the first sample is the release
         ImpactSample s;
-        s.t = t;
+        s.energy = sim::energy_sample(t, e, elastic0, w.config().effects.energy_ledger);
         if (have_ball) {
           const std::uint32_t b = w.index_of(ball_id);
           s.depth = release_y - p.y[b];
           s.speed = -p.vy[b];
         }
-        s.ball_kinetic = e.kinetic_projectile_translational + e.kinetic_projectile_rotational;
-        s.grain_kinetic = e.kinetic_grain_translational + e.kinetic_grain_rotational;
-        s.grain_potential = e.delta_potential_grain;
-        s.elastic = e.elastic_total();
-        for (int c = 0; c < sim::kNumContactClasses; ++c) {
-          s.normal_dissipation += e.normal_dissipation[static_cast<std::size_t>(c)];
-          s.tangential_dissipation += e.tangential_dissipation[static_cast<std::size_t>(c)];
-        }
-        s.residual = e.residual;
         {
           std::lock_guard lock(mutex_);
           status_.impact_samples.push_back(s);

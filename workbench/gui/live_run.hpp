@@ -41,12 +41,14 @@ struct BedSample {
   double wall_force = 0.0;   // their total vertical contact force [m_g g]
 };
 
-// Impact measurements at one instant (the energy panel's plots), in units of
-// the energy released so far is not known until the end, so raw [m_g g d_g].
+// Impact measurements at one instant (the energy panel's plots): the ball's
+// depth below its release point and its sinking speed, and the Fig. 2
+// channels as the impact's energy.csv samples them (sim::energy_sample; the
+// ball's potential still to release is known only at the end, so 0 here),
+// in m_g g d_g.
 struct ImpactSample {
-  double t = 0.0, depth = 0.0, speed = 0.0;
-  double ball_kinetic = 0.0, grain_kinetic = 0.0, grain_potential = 0.0;
-  double normal_dissipation = 0.0, tangential_dissipation = 0.0, elastic = 0.0, residual = 0.0;
+  double depth = 0.0, speed = 0.0;
+  sim::EnergySample energy{};
 };
 
 // What the UI shows besides the world.

@@ -1,4 +1,6 @@
 #include "workbench/gui/panels.hpp"
+#include "sim/core/contact_walk.hpp"
+#include "workbench/runs/kind.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -37,7 +39,7 @@ std::vector<float> to_floats(const std::vector<double>& v) { return {v.begin(), 
 
 // ---------------------------------------------------------------- browser
 void draw_browser(Workbench& wb, UiState& ui) {
-  for (const std::string& group : catalogue_groups()) {
+  for (const std::string& group : runs::browser_groups()) {
     bool any = false;
     for (const auto& e : ui.catalogue) any = any || e.group == group;
     if (!any) continue;
@@ -57,7 +59,12 @@ void draw_browser(Workbench& wb, UiState& ui) {
           wb.message = err.what();
         }
       }
-      if (ImGui::IsItemHovered() && !e.description.empty()) ImGui::SetTooltip("%s", e.description.c_str());
+      // The tooltip says what the file makes ("impact sweep of 14 x 3") before what it is for.
+      if (ImGui::IsItemHovered()) {
+        const std::string& what = e.problem.empty() ? e.description : e.problem;
+        ImGui::SetTooltip("%s%s%s", e.kind_label.c_str(), e.kind_label.empty() || what.empty() ? "" : ": ",
+                          what.c_str());
+      }
     }
   }
 }
@@ -278,8 +285,8 @@ void draw_parameters(Workbench& wb, UiState& ui) {
     const std::string section = key.section().empty() ? "(top level)" : key.section();
     if (section != open_section) {
       open_section = section;
-      shown = ImGui::CollapsingHeader(section.c_str(),
-                                      section == "impact" || section == "bed" ? ImGuiTreeNodeFlags_DefaultOpen : 0);
+      shown = ImGui::CollapsingHeader(
+          section.c_str(), section == runs::kind_of(r.kind).own_section ? ImGuiTreeNodeFlags_DefaultOpen : 0);
     }
     if (!shown) continue;
     ImGui::PushID(key.path.c_str());
@@ -363,7 +370,7 @@ void draw_energy(Workbench& wb) {
     return;
   }
   const ImpactSample& last = st.impact_samples.back();
-  ImGui::Text("t = %.3f  depth s = %.3f  speed = %.3f", last.t, last.depth, last.speed);
+  ImGui::Text("t = %.3f  depth s = %.3f  speed = %.3f", last.energy.t, last.depth, last.speed);
   const auto series = [&](const char* label, auto get) {
     std::vector<float> v;
     for (const ImpactSample& s : st.impact_samples) v.push_back(static_cast<float>(get(s)));
@@ -371,15 +378,19 @@ void draw_energy(Workbench& wb) {
     std::snprintf(overlay, sizeof overlay, "%s: %.4g", label, v.back());
     ImGui::PlotLines(label, v.data(), static_cast<int>(v.size()), 0, overlay, FLT_MAX, FLT_MAX, ImVec2(ImGui::GetContentRegionAvail().x - 110.0f, 44));
   };
+  // The paper's Fig. 2 channels [m_g g d_g].
   series("ball depth s", [](const ImpactSample& s) { return s.depth; });
   series("ball speed", [](const ImpactSample& s) { return s.speed; });
-  series("K_b", [](const ImpactSample& s) { return s.ball_kinetic; });
-  series("K_g", [](const ImpactSample& s) { return s.grain_kinetic; });
-  series("dU_g", [](const ImpactSample& s) { return s.grain_potential; });
-  series("D^n", [](const ImpactSample& s) { return s.normal_dissipation; });
-  series("D^t", [](const ImpactSample& s) { return s.tangential_dissipation; });
-  series("elastic", [](const ImpactSample& s) { return s.elastic; });
-  series("log10 K_g", [](const ImpactSample& s) { return std::log10(std::max(s.grain_kinetic, 1e-12)); });
+  series("K_b", [](const ImpactSample& s) { return s.energy.ball_kinetic; });
+  series("K_g", [](const ImpactSample& s) { return s.energy.grain_kinetic_trans + s.energy.grain_kinetic_rot; });
+  series("dU_g", [](const ImpactSample& s) { return s.energy.grain_potential; });
+  series("D_gg^n", [](const ImpactSample& s) { return s.energy.gg_normal; });
+  series("D_gg^t", [](const ImpactSample& s) { return s.energy.gg_tangential; });
+  series("D_bg", [](const ImpactSample& s) { return s.energy.bg_normal + s.energy.bg_tangential; });
+  series("dE_elastic", [](const ImpactSample& s) { return s.energy.elastic_change; });
+  series("log10 K_g", [](const ImpactSample& s) {
+    return std::log10(std::max(s.energy.grain_kinetic_trans + s.energy.grain_kinetic_rot, 1e-12));
+  });
   if (st.impact) ImGui::Text("final depth d = %.4f, H = %.3f", st.impact->depth, st.impact->H);
 }
 
@@ -423,17 +434,9 @@ void draw_inspect(Workbench& wb) {
 
 std::vector<ContactRow> contacts_of(const sim::World& world, std::uint32_t index) {
   std::vector<ContactRow> rows;
-  const sim::Particles& p = world.particles();
-  const sim::Box& box = world.config().box;
-  world.neighbours().for_each_pair([&](std::uint32_t i, std::uint32_t j, double xi) {
-    if (i != index && j != index) return;
-    const std::uint32_t o = i == index ? j : i;
-    const double dx = box.wrap_dx(p.x[o] - p.x[index]), dy = p.y[o] - p.y[index];
-    const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy);
-    if (overlap <= 0.0) return;
-    const bool ball = p.kind[i] == sim::Kind::Projectile || p.kind[j] == sim::Kind::Projectile;
-    const sim::ContactLaw& law = ball ? world.config().material.projectile : world.config().material.grain;
-    rows.push_back({o, overlap, law.kn * overlap, law.kt * std::abs(xi)});
+  sim::for_each_contact(world, [&](const sim::ListedPair& c) {
+    if (c.i != index && c.j != index) return;
+    rows.push_back({c.i == index ? c.j : c.i, c.overlap, c.elastic_normal_force(), c.spring_force()});
   });
   return rows;
 }

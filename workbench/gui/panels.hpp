@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "workbench/gui/recipe_catalogue.hpp"
+#include "workbench/runs/recipe_list.hpp"
 #include "workbench/gui/recorder.hpp"
 #include "workbench/gui/scene_canvas.hpp"
 #include "workbench/gui/workbench_model.hpp"
@@ -32,7 +32,7 @@ struct UiLayout {
 };
 
 struct UiState {
-  std::vector<CatalogueEntry> catalogue;
+  std::vector<runs::RecipeListing> catalogue;
   std::string panel = "Parameters";  // the tab to show
   bool select_panel = true;          // set the tab this frame (script "panel")
   std::map<std::string, std::string> edit_text;  // the parameter fields being typed

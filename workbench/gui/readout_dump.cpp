@@ -1,39 +1,69 @@
-// The script action dump-readout: what the Run and Inspect panels show, as
-// JSON, so tests assert on the readout rather than on pixels of text.
-#include <fstream>
-#include <stdexcept>
+// The script's dumps, for tests to assert on what the UI shows rather than on
+// pixels of text: dump-readout (what the Run and Inspect panels show), the
+// layout of the windows beside a screenshot, and dump-world (the particles).
+// Written whole or not at all (sim::write_file_atomic), like every file crater writes.
+#include <fmt/format.h>
 
+#include <string>
+#include <vector>
+
+#include "sim/io/atomic_file.hpp"
+#include "workbench/files/json_writer.hpp"
 #include "workbench/gui/script.hpp"
 
 namespace crater::gui {
 
+namespace {
+
+files::JsonObject rect_json(const Rect& r) {
+  files::JsonObject o;
+  o.add("x", double{r.x}).add("y", double{r.y}).add("w", double{r.w}).add("h", double{r.h});
+  return o;
+}
+
+}  // namespace
+
+void write_layout(const UiLayout& layout, const std::string& path) {
+  files::JsonObject windows;
+  for (const auto& [name, r] : layout.windows) windows.add(name, rect_json(r));
+  files::JsonObject j;
+  j.add("scene_image", rect_json(layout.scene_image)).add("windows", windows);
+  sim::write_file_atomic(path, j.str() + "\n");
+}
+
 void write_readout(Workbench& wb, const UiState& ui, const UiLayout& layout, const std::string& path) {
-  std::ofstream out(path);
-  out.precision(17);
   const LiveStatus st = wb.run() ? wb.run()->status() : LiveStatus{};
-  out << "{\n  \"steps\": " << st.steps << ",\n  \"sim_time\": " << st.sim_time
-      << ",\n  \"steps_per_second\": " << wb.steps_per_second()
-      << ",\n  \"particle_steps_per_second\": " << wb.particle_steps_per_second()
-      << ",\n  \"particles\": " << (wb.run() ? wb.run()->particle_count() : 0)
-      << ",\n  \"released\": " << (wb.released() ? "true" : "false") << ",\n  \"edits\": [";
-  for (std::size_t k = 0; k < wb.edits().size(); ++k) out << (k ? ", " : "") << '"' << wb.edits()[k] << '"';
-  out << "],\n  \"recording\": " << (ui.recorder.recording() ? "true" : "false")
-      << ",\n  \"recorded_frames\": " << ui.recorder.frames() << ",\n  \"impact_samples\": " << st.impact_samples.size()
-      << ",\n  \"scene\": {\"x\": " << layout.scene_image.x << ", \"y\": " << layout.scene_image.y
-      << ", \"w\": " << layout.scene_image.w << ", \"h\": " << layout.scene_image.h
-      << ", \"origin_x\": " << layout.scene_origin_x << ", \"origin_y\": " << layout.scene_origin_y
-      << ", \"scale\": " << layout.scene_scale << "},\n  \"selected_id\": " << wb.selected_id << ",\n  \"contacts\": [";
+  files::JsonObject scene = rect_json(layout.scene_image);
+  scene.add("origin_x", layout.scene_origin_x).add("origin_y", layout.scene_origin_y).add("scale", layout.scene_scale);
+  std::vector<long long> contacts;
   const auto world = wb.run() ? wb.run()->world() : nullptr;
   if (world && wb.selected_id >= 0 && static_cast<std::size_t>(wb.selected_id) < world->particles().size()) {
     const std::uint32_t i = world->index_of(static_cast<std::uint32_t>(wb.selected_id));
-    bool first = true;
-    for (const ContactRow& r : contacts_of(*world, i)) {
-      out << (first ? "" : ", ") << world->particles().id[r.other];
-      first = false;
-    }
+    for (const ContactRow& r : contacts_of(*world, i)) contacts.push_back(world->particles().id[r.other]);
   }
-  out << "]\n}\n";
-  if (!out) throw std::runtime_error("cannot write " + path);
+  files::JsonObject j;
+  j.add("steps", static_cast<unsigned long long>(st.steps))
+      .add("sim_time", st.sim_time)
+      .add("steps_per_second", wb.steps_per_second())
+      .add("particle_steps_per_second", wb.particle_steps_per_second())
+      .add("particles", static_cast<unsigned long long>(wb.run() ? wb.run()->particle_count() : 0))
+      .add("released", wb.released())
+      .add("edits", wb.edits())
+      .add("recording", ui.recorder.recording())
+      .add("recorded_frames", ui.recorder.frames())
+      .add("impact_samples", static_cast<unsigned long long>(st.impact_samples.size()))
+      .add("scene", scene)
+      .add("selected_id", static_cast<long long>(wb.selected_id))
+      .add("contacts", contacts);
+  sim::write_file_atomic(path, j.str() + "\n");
+}
+
+void write_world_csv(const sim::World& world, const std::string& path) {
+  std::string csv = "id,x,y,radius\n";
+  const sim::Particles& p = world.particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    csv += fmt::format("{},{},{},{}\n", p.id[i], p.x[i], p.y[i], p.radius[i]);  // shortest round-trip digits
+  sim::write_file_atomic(path, csv);
 }
 
 }  // namespace crater::gui

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "render/png_io.hpp"
+#include "workbench/files/run_folder.hpp"
 
 namespace crater::gui {
 
@@ -32,7 +33,7 @@ render::MovieResult Recorder::stop() {
   if (!recording_) return {false, "not recording"};
   recording_ = false;
   if (frames_ == 0) return {false, "no frames were recorded (the run did not advance)"};
-  return render::make_movie(dir_, kPattern, kFps, (std::filesystem::path(dir_) / "movie.mp4").string());
+  return render::make_movie(dir_, kPattern, kFps, files::run_folder::movie(dir_).string());
 }
 
 }  // namespace crater::gui

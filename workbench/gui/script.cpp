@@ -108,12 +108,7 @@ void run_script_line(const std::string& raw, ScriptHost& host) {
   } else if (action == "dump-world") {
     const auto world = wb.run() ? wb.run()->world() : nullptr;
     if (!world) throw std::runtime_error("no state to dump yet: " + raw);
-    std::ofstream out(rest());
-    out << "id,x,y,radius\n";
-    out.precision(17);
-    const sim::Particles& p = world->particles();
-    for (std::size_t i = 0; i < p.size(); ++i) out << p.id[i] << ',' << p.x[i] << ',' << p.y[i] << ',' << p.radius[i] << '\n';
-    if (!out) throw std::runtime_error("cannot write: " + raw);
+    write_world_csv(*world, rest());
   } else if (action == "screenshot") {
     host.screenshot(rest());
   } else {

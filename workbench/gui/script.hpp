@@ -44,5 +44,6 @@ void run_script_file(const std::string& path, ScriptHost& host);
 void run_script_line(const std::string& line, ScriptHost& host);
 void write_layout(const UiLayout& layout, const std::string& path);
 void write_readout(Workbench& wb, const UiState& ui, const UiLayout& layout, const std::string& path);
+void write_world_csv(const sim::World& world, const std::string& path);
 
 }  // namespace crater::gui

@@ -177,7 +177,7 @@ int run_window(const AppOptions& o) {
       ThreadCanvas canvas(o.width, o.height, gl);
       Workbench wb(o.cache_dir);
       UiState ui;
-      ui.catalogue = read_catalogue(o.recipes_dir);
+      ui.catalogue = runs::list_recipes(o.recipes_dir, nullptr).value_or(std::vector<runs::RecipeListing>{});
       if (!o.recipe.empty()) {
         wb.open(o.recipe);
         wb.play();

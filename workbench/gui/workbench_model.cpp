@@ -1,9 +1,9 @@
 #include "workbench/gui/workbench_model.hpp"
 
-#include <fstream>
 #include <stdexcept>
 #include <utility>
 
+#include "sim/io/atomic_file.hpp"
 #include "workbench/gui/edit_policy.hpp"
 #include "workbench/recipe/schema.hpp"
 
@@ -52,9 +52,7 @@ std::string Workbench::set(const std::string& key, const std::string& value) {
 
 void Workbench::save_as(const std::string& path) const {
   if (!recipe_) throw std::runtime_error("no recipe is open");
-  std::ofstream out(path);
-  out << recipe::resolved_toml(*recipe_);
-  if (!out) throw std::runtime_error("cannot write " + path);
+  sim::write_file_atomic(path, recipe::resolved_toml(*recipe_));
 }
 
 void Workbench::reset() {

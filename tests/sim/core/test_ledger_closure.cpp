@@ -1,0 +1,105 @@
+// Damped, frictional settling of 2,000 polydisperse grains: every joule that
+// leaves kinetic and potential energy must show up in a ledger channel.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/core/world.hpp"
+#include "tests/support/scenes.hpp"
+
+using namespace crater::sim;
+
+namespace {
+World settling_bed(bool friction) {
+  WorldConfig cfg;
+  cfg.box = Box{.periodic_x = true, .x_min = 0.0, .width = 40.0};
+  cfg.effects = Effects{.gravity = true, .normal_damping = true, .friction = friction,
+                        .energy_ledger = true};
+  World w(cfg);
+  crater::test::add_floor(w, 0.0);
+  crater::test::add_lattice_grains(w, 2000, 0.9, 1.1, 0.05, 0.5, 7u);
+  w.reset_ledger();
+  return w;
+}
+}  // namespace
+
+TEST(LedgerClosure, DampedFrictionalSettlingClosesWithinHalfPercent) {
+  World w = settling_bed(true);
+  const double kinetic0 = w.energy().kinetic();
+  double dissipated = 0.0;
+  for (int block = 0; block < 12; ++block) {
+    w.run(10000);  // 12 time units in all: the pile has come to rest
+    const EnergyReport e = w.energy();
+    dissipated = e.dissipated();
+    EXPECT_LT(std::fabs(e.residual), 0.005 * dissipated) << "at t = " << w.time();
+  }
+  const EnergyReport e = w.energy();
+  // Friction and inelastic collisions both did real work, in their own channels.
+  const auto gg = static_cast<int>(ContactClass::GrainGrain);
+  const auto gf = static_cast<int>(ContactClass::GrainFloor);
+  EXPECT_GT(e.normal_dissipation[gg], 0.05 * dissipated);
+  EXPECT_GT(e.tangential_dissipation[gg], 0.05 * dissipated);
+  EXPECT_GT(e.normal_dissipation[gf], 0.0);
+  EXPECT_EQ(e.normal_dissipation[static_cast<int>(ContactClass::ProjectileGrain)], 0.0);
+  // At rest, the potential and initial kinetic energy are dissipated or stored.
+  EXPECT_LT(e.kinetic(), 1e-3 * dissipated);
+  EXPECT_NEAR(kinetic0 - e.delta_potential_grain, dissipated + e.elastic_total() + e.kinetic(),
+              0.005 * dissipated);
+}
+
+// Without friction a contact's force is along the line of centres, so it
+// exerts no torque: 2,000 polydisperse grains settling from rest in spin
+// (thousands of oblique contacts) keep ω = 0 and θ = 0 exactly, and the
+// dashpots alone take what the fall releases, the ledger closing to 0.5 % of
+// it. A kernel that let any tangential force through (a tangential dashpot,
+// a spring, a torque arm) would spin them.
+TEST(LedgerClosure, FrictionlessGrainsNeverSpinAndTheLedgerCloses) {
+  World w = settling_bed(false);
+  for (int block = 0; block < 4; ++block) {
+    w.run(5000);
+    const Particles& p = w.particles();
+    double spin = 0.0, turn = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) spin = std::max(spin, std::fabs(p.omega[i])), turn = std::max(turn, std::fabs(p.theta[i]));
+    ASSERT_EQ(spin, 0.0) << "at t = " << w.time();
+    ASSERT_EQ(turn, 0.0) << "at t = " << w.time();
+  }
+  const EnergyReport e = w.energy();
+  EXPECT_GT(e.dissipated(), 0.0);
+  EXPECT_LT(std::fabs(e.residual), 0.005 * e.dissipated());
+}
+
+TEST(LedgerClosure, ViscousDragIsBookedAndTheLedgerStillCloses) {
+  World w = settling_bed(true);
+  w.set_viscous_damping(2.0);
+  w.run(40000);
+  const EnergyReport e = w.energy();
+  EXPECT_GT(e.drag_dissipation, 0.05 * e.dissipated());
+  EXPECT_LT(std::fabs(e.residual), 0.005 * (e.dissipated() + e.drag_dissipation));
+}
+
+TEST(LedgerClosure, DrivenWallWorkEntersTheBalance) {
+  // A grain layer sheared by a wall of glued grains moving at constant speed:
+  // the wall's work is what the grains dissipate and store.
+  WorldConfig cfg;
+  cfg.box = Box{.periodic_x = true, .x_min = 0.0, .width = 20.0};
+  cfg.effects.energy_ledger = true;
+  World w(cfg);
+  crater::test::add_floor(w, 0.0);
+  crater::test::add_lattice_grains(w, 200, 0.9, 1.1, 0.05, 0.0, 3u);
+  w.run(60000);  // settle first
+  double top = 0.0;
+  for (std::size_t i = 0; i < w.particles().size(); ++i)
+    top = std::max(top, w.particles().y[i] + w.particles().radius[i]);
+  for (int k = 0; k < 20; ++k) {
+    const auto g = w.add(Kind::Wall, 0.5 + k, top + 0.52, 0.5);
+    w.particles().vx[g] = 0.5;
+    w.particles().vy[g] = -0.2;  // presses down into the layer while shearing
+  }
+  w.reset_ledger();
+  w.run(20000);
+  const EnergyReport e = w.energy();
+  EXPECT_GT(e.boundary_work, 1.0);
+  EXPECT_GT(e.dissipated(), 0.5 * e.boundary_work);
+  EXPECT_LT(std::fabs(e.residual), 0.005 * e.boundary_work);
+}

@@ -1,0 +1,199 @@
+// Impacts on a small prepared bed: the ledger closes to 1% of the
+// released energy, grain friction grows with the speed, the depth is deterministic, friction
+// off leaves every spin as it was, a ball released at rest
+// sinks to a positive depth, and a world of another time step is refused.
+// (A run with the ledger off: tests/end_to_end/test_effects.cpp.)
+// Each drop starts from the bed's stored state, as a `crater run` does.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <vector>
+
+#include "sim/protocols/bed_preparation.hpp"
+#include "sim/protocols/impact.hpp"
+#include "tests/support/scenes.hpp"
+
+using namespace crater::sim;
+
+namespace {
+
+// One small bed for every test of this file (prepared once, ~5 s).
+const World& small_bed() {
+  static const World bed = crater::test::prepared_bed(1200, 30.0, 2);
+  return bed;
+}
+
+// The bed's state in the impact's world (impact_world), as the runner makes it.
+ImpactResult drop(double v0, double mu, bool friction = true) {
+  const World& bed = small_bed();
+  Material m;
+  m.grain.mu = mu;
+  m.projectile = m.grain;
+  Effects e = bed.config().effects;
+  e.friction = friction;
+  e.energy_ledger = true;  // every test here reads the energy channels
+  ImpactSpec spec;
+  spec.diameter = 8.0;
+  spec.density_ratio = 2.0;
+  spec.v0 = v0;
+  ImpactControl control;
+  control.max_time = 25.0;
+  World w = impact_world(bed.state(), bed.config().box, m, e, control);
+  return run_impact(w, spec, control);
+}
+
+
+}  // namespace
+
+TEST(Impact, LedgerClosesAndFrictionGrowsWithSpeed) {
+  const ImpactResult r = drop(4.0, 0.3);
+  ASSERT_TRUE(r.at_rest) << "did not come to rest within max_time";
+  EXPECT_GT(r.depth, 0.5);
+  EXPECT_LT(r.placement_overlap, 0.01);
+  double worst = 0.0;
+  for (const EnergySample& e : r.energy) worst = std::max(worst, std::fabs(e.residual));
+  EXPECT_LT(worst, 0.01 * r.E0) << "closure residual over the run";
+  // At rest, nearly everything is dissipated or lifted, not moving.
+  const EnergySample& e = r.energy.back();
+  EXPECT_LT((e.ball_kinetic + e.grain_kinetic_trans + e.grain_kinetic_rot) / r.E0, 0.01);
+  EXPECT_GT(e.gg_tangential / r.E0, 0.1);  // grain friction is a main channel (paper: ~70%)
+  // At release the energy is the ball's: kinetic ½ m v0² and potential m g (y0 − y_end).
+  EXPECT_NEAR(r.energy.front().ball_kinetic, 0.5 * r.ball_mass * 16.0, 1e-9 * r.E0);
+  EXPECT_GT(r.stopping_time, 0.0);
+  EXPECT_GT(r.peak_deceleration, 0.0);
+  // A slower ball brings less energy and the grains' friction takes less of
+  // it in absolute terms (E0 differs by ~30 %, far above a drop's scatter).
+  const ImpactResult slow = drop(3.0, 0.3);
+  EXPECT_LT(slow.E0, r.E0);
+  EXPECT_LT(slow.energy.back().gg_tangential, r.energy.back().gg_tangential);
+}
+
+TEST(Impact, DepthIsDeterministic) {
+  const ImpactResult a = drop(3.0, 0.3), b = drop(3.0, 0.3);
+  EXPECT_EQ(std::memcmp(&a.depth, &b.depth, sizeof a.depth), 0);
+  EXPECT_EQ(a.track.size(), b.track.size());
+  EXPECT_EQ(a.energy.back().gg_tangential, b.energy.back().gg_tangential);
+}
+
+// Friction off: every contact force lies along the line of centres, so no
+// torque acts on anything. Every grain keeps the spin it had at release, bit
+// for bit, and the ball (released without spin) never turns, through the
+// whole impact, while the normal dashpots take the energy and the ledger
+// closes within 1 % of E0.
+TEST(Impact, FrictionOffNothingChangesItsSpin) {
+  const World& bed = small_bed();
+  Material m;
+  m.grain.mu = 0.3;
+  m.projectile = m.grain;
+  Effects e = bed.config().effects;
+  e.friction = false;
+  e.energy_ledger = true;
+  ImpactSpec spec;
+  spec.diameter = 8.0;
+  spec.density_ratio = 2.0;
+  spec.v0 = 3.0;
+  ImpactControl control;
+  control.max_time = 25.0;
+  World w = impact_world(bed.state(), bed.config().box, m, e, control);
+  std::vector<double> omega0;  // by id, at the release (the first sample)
+  std::size_t changed = 0, samples = 0, spinning_ball = 0;
+  const ImpactResult r = run_impact(w, spec, control, {}, [&](const World& world, double) {
+    const Particles& p = world.particles();
+    if (samples++ == 0) {
+      omega0.assign(p.size(), 0.0);
+      for (std::size_t i = 0; i < p.size(); ++i) omega0[p.id[i]] = p.omega[i];
+    }
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      changed += p.omega[i] != omega0[p.id[i]];
+      spinning_ball += p.kind[i] == Kind::Projectile && p.omega[i] != 0.0;
+    }
+  });
+  EXPECT_EQ(spinning_ball, 0u) << "samples at which the ball spun";
+  EXPECT_GT(samples, 10u);
+  EXPECT_EQ(changed, 0u) << "particle-samples whose spin changed";
+  EXPECT_GT(r.energy.back().gg_normal, 0.1 * r.E0);
+  double worst = 0.0;
+  for (const EnergySample& s : r.energy) worst = std::max(worst, std::fabs(s.residual));
+  EXPECT_LT(worst, 0.01 * r.E0);
+}
+
+TEST(Impact, BallReleasedAtRestSinksToPositiveDepth) {
+  const ImpactResult r = drop(0.0, 0.3);
+  EXPECT_TRUE(r.at_rest);
+  EXPECT_GT(r.depth, 0.0);
+  EXPECT_NEAR(r.H, r.depth, 1e-12);  // no free-fall height
+  EXPECT_LT(r.depth, 8.0);           // a shallow crater by its weight
+}
+
+TEST(Impact, FasterBallGoesDeeperAndRaisesARim) {
+  const ImpactResult slow = drop(1.0, 0.3), fast = drop(6.0, 0.3);
+  EXPECT_GT(fast.depth, slow.depth);
+  EXPECT_GT(fast.crater.rim_height, 0.0);
+  EXPECT_GT(fast.crater.width, 8.0);  // the rims stand outside the ball
+}
+
+TEST(Impact, RefusesAWorldOfAnotherTimeStep) {
+  ImpactSpec spec;
+  spec.diameter = 8.0;
+  ImpactControl control;
+  const World& bed = small_bed();
+  World w = impact_world(bed.state(), bed.config().box, Material{}, Effects{}, control);
+  EXPECT_EQ(w.dt(), control.dt);
+  control.dt = 0.5 * w.dt();
+  EXPECT_THROW(run_impact(w, spec, control), std::invalid_argument);
+  EXPECT_EQ(w.particles().size(), bed.particles().size()) << "a refused world is left as it was";
+}
+
+// The largest overlap the run reports is the largest over every pair (found
+// here by brute force over all particle pairs, minimum image in x) at every
+// sample: the pair lists it is read from miss no contact. And run.skin
+// reaches the world.
+TEST(Impact, MaxOverlapIsTheLargestOfAllPairsOverEverySample) {
+  const World& bed = small_bed();
+  ImpactSpec spec;
+  spec.diameter = 8.0;
+  spec.density_ratio = 2.0;
+  spec.v0 = 6.0;
+  ImpactControl control;
+  control.max_time = 1.0;  // the violent part: the ball's deepest overlaps come early
+  control.skin = 0.15;
+  World w = impact_world(bed.state(), bed.config().box, Material{}, Effects{}, control);
+  EXPECT_EQ(w.config().skin, 0.15);
+  double brute = 0.0;
+  ContactClass brute_class = ContactClass::GrainGrain;
+  const ImpactResult r = run_impact(w, spec, control, {}, [&](const World& world, double) {
+    const Particles& p = world.particles();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t j = i + 1; j < p.size(); ++j) {
+        if (is_immobile(p.kind[i]) && is_immobile(p.kind[j])) continue;  // never in contact: never listed
+        const double dx = world.config().box.wrap_dx(p.x[i] - p.x[j]), dy = p.y[i] - p.y[j];
+        const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy);
+        if (overlap > brute) brute = overlap, brute_class = contact_class(p.kind[i], p.kind[j]);
+      }
+  });
+  EXPECT_GT(r.max_overlap, 0.0);
+  EXPECT_NEAR(r.max_overlap, brute, 1e-12);
+  EXPECT_EQ(r.max_overlap_class, brute_class);
+  EXPECT_GE(r.max_overlap, r.placement_overlap - 1e-12) << "the release is a sample too";
+  EXPECT_LT(r.max_overlap, 0.05) << "a stiff contact: overlaps stay a few hundredths of d_g";
+}
+
+// A ball released at v0 = 0 that never sinks faster than run.rest_speed still
+// gets the time it stops, not the end of the run: "moving" is then half its
+// own top speed. A ball that never moved down stops at once.
+TEST(Impact, StoppingTimeOfASlowSinkingBallIsWhenItStops) {
+  std::vector<TrackSample> track;
+  for (int k = 0; k <= 100; ++k) {
+    const double t = 0.1 * k;  // ṡ = 0.1 sin(π t/3) for t < 3, then a small rocking about zero
+    const double v = t < 3.0 ? 0.1 * std::sin(3.14159265358979 * t / 3.0) : -0.01 * std::sin(5.0 * t);
+    track.push_back({t, 0.0, v, 0.0});
+  }
+  const double t_stop = stopping_time(track, 0.25);
+  EXPECT_NEAR(t_stop, 3.0, 0.1 + 1e-9);  // the first sample with ṡ <= 0 after the rise
+  EXPECT_LT(t_stop, track.back().t);
+  std::vector<TrackSample> still(10, TrackSample{0.0, 0.0, 0.0, 0.0});
+  for (std::size_t k = 0; k < still.size(); ++k) still[k].t = 0.1 * static_cast<double>(k);
+  EXPECT_EQ(stopping_time(still, 0.25), 0.0);
+}

@@ -1,0 +1,48 @@
+#pragma once
+// Runs a bed recipe: prepares the bed (or takes it from the cache, keyed by a
+// hash of everything that shapes it) and writes the run folder.
+#include <filesystem>
+#include <string>
+
+#include "sim/io/bed_file.hpp"
+#include "sim/protocols/bed_preparation.hpp"
+#include "workbench/recipe/recipe.hpp"
+
+namespace crater::runs {
+
+struct BedRunResult {
+  bool interrupted = false;
+  bool from_cache = false;
+  std::filesystem::path bed_file;  // in the run folder
+};
+
+// Cache key of a bed: the hash of its resolved recipe without the keys that
+// do not change the bed (name, description, progress interval).
+std::string bed_cache_key(const recipe::Recipe& r);
+std::filesystem::path bed_cache_path(const std::filesystem::path& cache_dir, const recipe::Recipe& r);
+
+// Returns the cached bed for `r` if a valid one exists (and `afresh` is
+// false); otherwise prepares it (showing progress, calling `sampler` after
+// every step), stores it in the cache with its timeline
+// (bed_timeline_path, every r.timeline_every), and returns it. `interrupted`
+// is set if the user stopped the preparation.
+sim::BedFile obtain_bed(const recipe::Recipe& r, const std::filesystem::path& cache_dir,
+                        bool* from_cache, bool* interrupted, const sim::PreparationSampler& sampler = {},
+                        bool afresh = false);
+// The cached bed's preparation.csv, beside it (absent for a bed cached
+// before timelines, or with output.timeline_every = 0).
+std::filesystem::path bed_timeline_path(const std::filesystem::path& cache_dir, const recipe::Recipe& r);
+
+// Creates the run folder and writes the resolved recipe into it first, so
+// every run folder says what produced it.
+void open_run_folder(const std::filesystem::path& run_dir, const recipe::Recipe& r);
+
+// A world holding a stored bed, with the given physics and step.
+sim::World world_from_bed(const sim::BedFile& bed, const sim::Material& material,
+                          const sim::Effects& effects, double dt);
+
+// The whole `crater run` of a bed recipe into `run_dir`.
+BedRunResult run_bed_recipe(const recipe::Recipe& r, const std::filesystem::path& run_dir,
+                            const std::filesystem::path& cache_dir);
+
+}  // namespace crater::runs
