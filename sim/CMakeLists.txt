@@ -12,6 +12,7 @@ add_library(crater_sim
   # core/parallel: the machinery that runs a step's loops on threads and vector units
   core/parallel/contact_forces.cpp
   core/parallel/sweep_schedule.cpp
+  core/parallel/wave_schedule.cpp
   core/parallel/pair_sweep.cpp
   core/parallel/particle_sums.cpp
   core/parallel/kick_drift.cpp

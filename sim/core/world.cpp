@@ -38,8 +38,8 @@ constexpr std::array<KernelFn, sizeof...(B)> make_table(std::integer_sequence<in
 constexpr auto kKernels = make_table(std::make_integer_sequence<int, 16>{});
 }  // namespace
 
-World::World(WorldConfig config) : config_(config), neighbours_(config.skin) {
-  set_threads(config_.threads);
+World::World(WorldConfig config) : config_(config), neighbours_(config.step.skin) {
+  set_threads(config_.step.threads);
   sim::validate(config_.material.grain, "material.grain");
   sim::validate(config_.material.projectile, "material.projectile");
   if (config_.box.periodic_x && !(config_.box.width > 0.0))
@@ -59,7 +59,7 @@ std::size_t World::add(Kind kind, double x, double y, double r, double density) 
 }
 
 void World::set_time_step(double dt) {
-  config_.dt = dt;
+  config_.step.dt = dt;
   dirty_ = true;
   resuming_ = false;
 }
@@ -76,7 +76,7 @@ void World::set_effects(const Effects& e) {
 }
 void World::set_gravity(double g) { config_.gravity = g; }
 void World::set_threads(int threads) {
-  config_.threads = threads;
+  config_.step.threads = threads;
   threads_ = resolve_threads(threads);
   neighbours_.set_threads(threads_);
 }
@@ -114,7 +114,7 @@ double World::collision_time() const {
   return sim::collision_time(config_.material.grain, 0.5 * lightest_mobile_mass());
 }
 
-void World::validate() const { check_time_step(config_.material, lightest_mobile_mass(), config_.dt); }
+void World::validate() const { check_time_step(config_.material, lightest_mobile_mass(), config_.step.dt); }
 
 void World::refresh_id_index() {
   index_of_id_.assign(p_.size(), 0);
@@ -127,7 +127,7 @@ void World::refresh_id_index() {
 void World::prepare() {
   if (!dirty_) return;
   validate();
-  neighbours_.set_skin(config_.skin);
+  neighbours_.set_skin(config_.step.skin);
   if (resuming_) {
     // The lists the interrupted run was using: built where it built them
     // (the order of particles has not changed since, a sort being a build).
@@ -298,7 +298,7 @@ bool World::can_chain() const {
   // viscous damping, the active region (its update, a frozen region's own
   // kick), the health check (of the state at the end of the step), and
   // whoever reads the contact forces kept apart after the pass.
-  const bool health_due = config_.health.every > 0 && (steps_ + 1) % config_.health.every == 0;
+  const bool health_due = config_.step.health.every > 0 && (steps_ + 1) % config_.step.health.every == 0;
   return !region_.any() && !keeps_contact_forces(true) && !(config_.viscous_damping > 0.0) && !health_due;
 }
 
@@ -311,12 +311,12 @@ double World::compute_contact_forces(bool count_work, const ClosingKick* closing
   KickDrift next_kick_drift;
   if (next) {
     next_kick_drift = kick_drift_of(p_, neighbours_.x_at_build().data(), neighbours_.y_at_build().data(),
-                                    config_.box, config_.dt);
+                                    config_.box, config_.step.dt);
     next_kick_drift.spin = contact_.spin_buffer(n);
   }
   // Without a step (count_work false: the state's own forces) the springs do
   // not advance: ξ at this instant, not ξ + v_t dt.
-  const double spring_dt = count_work ? config_.dt : 0.0;
+  const double spring_dt = count_work ? config_.step.dt : 0.0;
   ForcePass pass;
   pass.kernel = KernelChoice::of(config_.effects);
   pass.box = &config_.box;
@@ -342,7 +342,7 @@ double World::compute_contact_forces(bool count_work, const ClosingKick* closing
       const KernelForce& f = force_[w];
       const double fxm = 0.5 * (f.fx + previous[0]);
       const double fym = 0.5 * (f.fy + previous[1]);
-      if (count_work) sums->boundary_work -= (fxm * p_.vx[w] + fym * p_.vy[w]) * config_.dt;
+      if (count_work) sums->boundary_work -= (fxm * p_.vx[w] + fym * p_.vy[w]) * config_.step.dt;
       previous[0] = f.fx;
       previous[1] = f.fy;
     }
@@ -354,7 +354,7 @@ void World::apply_viscous_damping() {
   // Background drag for bed preparation (like LAMMPS's fix viscous): every
   // mobile velocity decays as exp(−c dt) per step. What it removes is booked
   // as drag dissipation, so the ledger still closes.
-  const double factor = std::exp(-config_.viscous_damping * config_.dt);
+  const double factor = std::exp(-config_.viscous_damping * config_.step.dt);
   const double lost = 1.0 - factor * factor;
   double removed = 0.0;
   for (std::size_t i = 0; i < p_.size(); ++i) {
@@ -371,7 +371,7 @@ void World::apply_viscous_damping() {
 
 double World::kick_drift(bool& rim_speeds_stored) {
   KickDrift s = kick_drift_of(p_, neighbours_.x_at_build().data(), neighbours_.y_at_build().data(), config_.box,
-                              config_.dt);
+                              config_.step.dt);
   // Each range's largest squared displacement; their maximum is the same whatever the cut.
   worst_of_.assign(static_cast<std::size_t>(std::max(threads_, 1)), 0.0);
   const bool some_frozen = region_.any();  // then only the moving grains, by index
@@ -409,16 +409,16 @@ void World::step() {
   // over the particles a step instead of two. The same operations on the
   // same numbers, so the same bits as step() after step().
   const bool next = chain_next_ && can_chain();
-  const double moved_next = compute_and_store_forces(true, 0.5 * config_.dt, rim_speeds_stored, next);
+  const double moved_next = compute_and_store_forces(true, 0.5 * config_.step.dt, rim_speeds_stored, next);
   if (next) kick_drift_done_ = true, kick_drift_moved_ = moved_next;
-  time_ += config_.dt;
+  time_ += config_.step.dt;
   ++steps_;
   if (config_.effects.freeze_at_rest) update_active_region();
-  if (config_.health.every > 0 && steps_ % config_.health.every == 0) check_health();
+  if (config_.step.health.every > 0 && steps_ % config_.step.health.every == 0) check_health();
 }
 
 void World::check_health() const {
-  const std::optional<HealthProblem> problem = find_health_problem(p_, neighbours_, config_.box, config_.material, config_.health);
+  const std::optional<HealthProblem> problem = find_health_problem(p_, neighbours_, config_.box, config_.material, config_.step.health);
   if (!problem) return;
   throw HealthError(*problem, health_report(*problem, p_, neighbours_, config_.box, config_.material, steps_, time_),
                     "health check failed at step " + std::to_string(steps_) + " (t = " + std::to_string(time_) +

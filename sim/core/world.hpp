@@ -16,6 +16,7 @@
 #include "sim/core/health_check.hpp"
 #include "sim/core/neighbour_list.hpp"
 #include "sim/core/particles.hpp"
+#include "sim/core/step_settings.hpp"
 
 namespace crater::sim {
 
@@ -37,23 +38,17 @@ struct WorldState {
 };
 
 struct WorldConfig {
+  StepSettings step;         // dt, skin, threads, health checks
   Box box;
   Material material;
   Effects effects;
-  double dt = 1.0e-4;        // [sqrt(d_g/g)]
   double gravity = 1.0;      // magnitude, pointing to −y [g]
-  double skin = 0.25;        // Verlet skin [d_g]
   // Reorder particles along the neighbour grid every this many list builds
   // (0: never). Keeps neighbours close in memory as the bed deforms.
   int sort_every_builds = 25;
   // Background viscous drag rate c [sqrt(g/d_g)]: v ← v·exp(−c dt) each step.
   // For bed preparation only; 0 (off) in every physical run.
   double viscous_damping = 0.0;
-  // Threads the step runs on (0: every core; threads.hpp). Any count gives
-  // the same run bit for bit (contact_forces.hpp).
-  int threads = 1;
-  // Checks every health.every steps (health_check.hpp); a failure throws HealthError.
-  HealthLimits health;
 };
 
 class World {
@@ -77,7 +72,7 @@ class World {
 
   // Advances by one step (or n). The first step after a change of particles
   // or parameters validates the time step and builds the neighbour lists.
-  // Every config().health.every steps the state is checked (check_health).
+  // Every config().step.health.every steps the state is checked (check_health).
   void step();
   // n steps; all but the last may do the next step's kick-drift in their
   // force pass (can_chain), which gives step()'s bits in less time.
@@ -97,7 +92,7 @@ class World {
 
   double time() const { return time_; }
   std::uint64_t steps() const { return steps_; }
-  double dt() const { return config_.dt; }
+  double dt() const { return config_.step.dt; }
 
   // Changing dt, the material or the effects re-validates on the next step.
   void set_time_step(double dt);
@@ -105,14 +100,14 @@ class World {
   void set_effects(const Effects& e);
   void set_gravity(double g);
   void set_viscous_damping(double rate) { config_.viscous_damping = rate; }
-  void set_health(const HealthLimits& limits) { config_.health = limits; }
+  void set_health(const HealthLimits& limits) { config_.step.health = limits; }
   // 0: every core of the machine.
   void set_threads(int threads);
   int threads() const { return threads_; }
   // Bytes the world holds for its particles, lists and force passes.
   std::size_t bytes() const;
   // Throws HealthError (its report names the step, the particle, its
-  // neighbours and contacts) if the state breaks config().health's limits.
+  // neighbours and contacts) if the state breaks config().step.health's limits.
   void check_health() const;
   // The force kernel the effects selected, by what it computes:
   // "friction+normal_damping+ledger", "frictionless+undamped", ...

@@ -119,7 +119,7 @@ void World::refresh_region() {
   LedgerSums local;
   const bool ledger = config_.effects.energy_ledger;
   kernel_(neighbours_.dormant(), body_.data(), a.dormant_force.data(), p_.kind.data(), config_.box,
-          config_.material.grain, config_.dt, ledger ? &local : nullptr);
+          config_.material.grain, config_.step.dt, ledger ? &local : nullptr);
   a.dormant_elastic = local.elastic;
   if (ledger)
     for (int c = 0; c < kNumContactClasses; ++c) {
@@ -238,8 +238,8 @@ void World::update_active_region() {
   if (a.frozen.size() != p_.size()) a.clear(p_.size());
   if (a.any() && thaw_where_disturbed()) reroute_region();
   if (steps_ >= a.next_check_step) {
-    const double every = std::max(config_.effects.freeze_check_interval, config_.dt);
-    a.next_check_step = steps_ + static_cast<std::uint64_t>(std::llround(every / config_.dt));
+    const double every = std::max(config_.effects.freeze_check_interval, config_.step.dt);
+    a.next_check_step = steps_ + static_cast<std::uint64_t>(std::llround(every / config_.step.dt));
     if (freeze_quiet_grains()) reroute_region();
   }
   a.stats.frozen_particle_steps += static_cast<double>(a.stats.frozen);

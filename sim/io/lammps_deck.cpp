@@ -168,9 +168,9 @@ std::string physics(const WorldConfig& c, const Atoms& a, const std::string& pai
   d += "# gamma_t is written explicitly: LAMMPS reads NULL as gamma_n/2, crater's default is 0.\n";
   d += pair;
   // A ball makes `bin` size every bin for its cutoff; `multi` bins by size.
-  d += "neighbor        " + num(c.skin) + (a.ball_id ? " multi" : " bin") + "\n";
+  d += "neighbor        " + num(c.step.skin) + (a.ball_id ? " multi" : " bin") + "\n";
   d += "neigh_modify    delay 0 every 1 check yes exclude type 2 2\n";
-  d += "timestep        " + num(c.dt) + "\n\n";
+  d += "timestep        " + num(c.step.dt) + "\n\n";
   d += "# The floor is frozen (never integrated, zero force); fix freeze also makes the gran\n";
   d += "# pair styles take m_eff = m_free for a contact with it, as crater's immobile partner.\n";
   d += "fix             frz floor freeze\n";
@@ -217,7 +217,7 @@ LammpsScene lammps_scene(const World& w, const LammpsDeckOptions& o) {
   std::vector<std::string>& notes = scene.notes;
   const std::string pair = pair_lines(w, notes);
   const double g = c.effects.gravity ? c.gravity : 0.0;
-  const auto every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(o.sample_interval / c.dt)));
+  const auto every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(o.sample_interval / c.step.dt)));
   scene.deck = header(w, o, a) + variables(o, every) + system(c.box) + mass_check(a) + physics(c, a, pair, g) +
                track_and_run(a, o.surface, every);
 
@@ -230,7 +230,7 @@ LammpsScene lammps_scene(const World& w, const LammpsDeckOptions& o) {
   notes.push_back("floor: " + std::to_string(a.floor) + " fixed grains as type 2 under fix freeze (m_eff = m_free)");
   notes.push_back("mass: checked on atom " + std::to_string(a.reference_id) +
                   " after read_data; a LAMMPS reading 2d densities as 3d gets set density/disc");
-  notes.push_back("time step " + num(c.dt) + ", skin " + num(c.skin) + ", gravity " + num(g) + ", " +
+  notes.push_back("time step " + num(c.step.dt) + ", skin " + num(c.step.skin) + ", gravity " + num(g) + ", " +
                   std::to_string(o.steps) + " steps by default");
   return scene;
 }

@@ -32,7 +32,7 @@ ControlResult run_control(World& w, const ImpactControl& control, const ImpactOb
   const double t0 = w.time();
   const std::uint64_t steps0 = w.steps();
   const auto per_sample =
-      std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(control.sample_interval / control.dt)));
+      std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(control.sample_interval / control.step.dt)));
   constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
   const auto record = [&] {
     const EnergyReport e = w.energy();

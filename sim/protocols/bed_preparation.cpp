@@ -259,9 +259,7 @@ PreparedBed prepare_bed(const BedSpec& bed, const PreparationProtocol& prot,
   // Every phase of a preparation moves the whole bed (pour, press, shear,
   // taps), and its end is judged by the kinetic energy of every grain.
   cfg.effects.freeze_at_rest = false;
-  cfg.dt = prot.dt;
-  cfg.health = prot.health;
-  cfg.threads = prot.threads;
+  cfg.step = prot.step;
   PreparedBed out{World(cfg), {}, {}, false};
   World& w = out.world;
   std::mt19937_64 rng(bed.seed);

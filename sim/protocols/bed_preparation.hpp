@@ -23,8 +23,16 @@ struct BedSpec {
   std::uint64_t seed = 1;
 };
 
+// The preparation's step: t_c/20 of a grain of diameter 1 under the default material.
+inline StepSettings preparation_step() {
+  StepSettings s;
+  s.dt = 2.5e-4;
+  return s;
+}
+
 struct PreparationProtocol {
-  double dt = 2.5e-4;           // step of the preparation (t_c/20 for the default material) [sqrt(d_g/g)]
+  // The preparation world's dt, skin, threads and health checks.
+  StepSettings step = preparation_step();
   double pour_time = 12.0;      // free pour under gravity [sqrt(d_g/g)]
   // Grain friction while the grains are dropped and come to rest: a higher
   // μ freezes a looser pile (deposition "with friction", the usual way to
@@ -52,8 +60,6 @@ struct PreparationProtocol {
   double relax_drag_time = 3.0;  // [sqrt(d_g/g)]
   double ke_threshold = 1.0e-6;  // stop when kinetic energy per grain falls below [m_g g d_g]
   double max_relax_time = 20.0;  // give up (and say so) after [sqrt(d_g/g)]
-  HealthLimits health;           // checks during the preparation (health_check.hpp)
-  int threads = 1;               // threads the world steps on (0: every core; sim/core/parallel/threads.hpp)
 };
 
 // How the compaction went against preparation.target_packing.

@@ -102,10 +102,10 @@ CraterShape crater_shape(const SurfaceProfile& before, const SurfaceProfile& aft
 // run_impact takes the world as impact_world_config made it; a world that
 // differs was made some other way, and quietly fixing it would hide that.
 void require_impact_world(const World& w, const ImpactControl& control) {
-  if (w.dt() != control.dt) {
+  if (w.dt() != control.step.dt) {
     std::ostringstream text;
     text.precision(17);
-    text << "run_impact: the world's time step " << w.dt() << " is not the impact's dt " << control.dt
+    text << "run_impact: the world's time step " << w.dt() << " is not the impact's dt " << control.step.dt
          << " (make the world with impact_world)";
     throw std::invalid_argument(text.str());
   }
@@ -158,10 +158,7 @@ WorldConfig impact_world_config(const Box& box, const Material& material, const 
   cfg.box = box;
   cfg.material = material;
   cfg.effects = effects;
-  cfg.dt = control.dt;
-  cfg.skin = control.skin;
-  cfg.health = control.health;
-  cfg.threads = control.threads;
+  cfg.step = control.step;
   return cfg;
 }
 
@@ -194,7 +191,7 @@ ImpactResult run_impact(World& w, const ImpactSpec& spec, const ImpactControl& c
   const double elastic0 = w.energy().elastic_total();
 
   const auto steps_per_sample =
-      std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(control.sample_interval / control.dt)));
+      std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(control.sample_interval / control.step.dt)));
   const auto window = static_cast<std::size_t>(std::ceil(control.rest_time / control.sample_interval));
   std::vector<double> ball_y, ball_speed;
   const double t_release = w.time();  // the bed's clock runs on from its preparation

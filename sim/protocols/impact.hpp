@@ -16,7 +16,7 @@
 namespace crater::sim {
 
 struct ImpactControl {
-  double dt = 1.0e-4;           // [sqrt(d_g/g)]
+  StepSettings step;            // the impact world's dt, skin, threads and health checks
   // The ball is at rest once, over the last rest_time, its speed never
   // exceeded rest_speed (which rules out rocking: a ball that still rocks
   // swings faster than that) and its lowest point moved less than
@@ -28,9 +28,6 @@ struct ImpactControl {
   double creep_distance = 0.02; // [d_g]
   double max_time = 60.0;       // give up (and say so) after [sqrt(d_g/g)]
   double sample_interval = 0.01;  // time between rows of track.csv / energy.csv
-  double skin = WorldConfig{}.skin;  // Verlet neighbour skin of the impact's world [d_g]
-  HealthLimits health;               // checks during the run (health_check.hpp)
-  int threads = 1;                   // threads the world steps on (0: every core; sim/core/parallel/threads.hpp)
 };
 
 struct TrackSample {

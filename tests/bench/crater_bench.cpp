@@ -149,7 +149,7 @@ void DenseBedFrozen(benchmark::State& state, double ball) {
 // benchmark here runs with). Run the captures in one sitting and compare.
 void DenseBedHealth(benchmark::State& state, std::uint64_t every) {
   crater::sim::World world = bed(static_cast<int>(state.range(0)), 0.0).world;
-  crater::sim::HealthLimits limits = world.config().health;
+  crater::sim::HealthLimits limits = world.config().step.health;
   limits.every = every;
   world.set_health(limits);
   run_steps(state, world);

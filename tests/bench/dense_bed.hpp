@@ -30,7 +30,7 @@ struct PreparedBed {
 inline sim::WorldConfig benchmark_config() {
   sim::WorldConfig cfg;
   cfg.box = sim::Box{.periodic_x = true, .x_min = 0.0, .width = 100.0};
-  cfg.dt = 1.0e-4;
+  cfg.step.dt = 1.0e-4;
   cfg.effects = sim::Effects{.gravity = true, .normal_damping = true, .friction = true,
                              .tangential_damping = false, .energy_ledger = false};
   return cfg;  // material defaults are the benchmark material
@@ -49,7 +49,7 @@ inline PreparedBed prepare_dense_bed(int n_grains, double ball_diameter = 0.0) {
   // a background drag takes the kinetic energy out of the column, then it
   // relaxes without drag on the benchmark step.
   sim::WorldConfig pour = benchmark_config();
-  pour.dt = 2.5e-4;
+  pour.step.dt = 2.5e-4;
   sim::World world(pour);
   test::add_floor(world, 0.0);
   test::add_hex_grains(world, n_grains, 0.9, 1.1, 0.5, 2005u);

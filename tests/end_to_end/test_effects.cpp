@@ -230,10 +230,10 @@ TEST(Effects, AutoTimeStepIsTheFractionOfTheContactTime) {
   };
   const recipe::Recipe automatic = recipe::load_recipe(path);
   EXPECT_TRUE(automatic.dt_auto);
-  EXPECT_NEAR(automatic.run.dt / (0.05 * contact_time(automatic.material)), 1.0, 1e-12);
+  EXPECT_NEAR(automatic.run.step.dt / (0.05 * contact_time(automatic.material)), 1.0, 1e-12);
   const recipe::Recipe stiff = recipe::load_recipe(path, {"run.dt_fraction=0.02", "material.kn=4e5"});
-  EXPECT_NEAR(stiff.run.dt / (0.02 * contact_time(stiff.material)), 1.0, 1e-12);
-  EXPECT_LT(stiff.run.dt, 0.5 * automatic.run.dt) << "a stiffer contact, a shorter t_c, a shorter step";
+  EXPECT_NEAR(stiff.run.step.dt / (0.02 * contact_time(stiff.material)), 1.0, 1e-12);
+  EXPECT_LT(stiff.run.step.dt, 0.5 * automatic.run.step.dt) << "a stiffer contact, a shorter t_c, a shorter step";
 
   const std::string resolved = recipe::resolved_toml(stiff);
   EXPECT_TRUE(contains(resolved, "\ndt = \"auto\"")) << resolved;
@@ -242,12 +242,12 @@ TEST(Effects, AutoTimeStepIsTheFractionOfTheContactTime) {
   std::ofstream(again) << resolved;
   const recipe::Recipe reread = recipe::load_recipe(again);
   EXPECT_TRUE(reread.dt_auto);
-  EXPECT_EQ(reread.run.dt, stiff.run.dt);
+  EXPECT_EQ(reread.run.step.dt, stiff.run.step.dt);
   EXPECT_EQ(reread.dt_fraction, 0.02);
 
   const recipe::Recipe given = recipe::load_recipe(path, {"run.dt=0.0001"});
   EXPECT_FALSE(given.dt_auto);
-  EXPECT_EQ(given.run.dt, 1e-4);
+  EXPECT_EQ(given.run.step.dt, 1e-4);
   EXPECT_TRUE(contains(recipe::resolved_toml(given), "\ndt = 0.0001")) << recipe::resolved_toml(given);
 }
 
@@ -260,7 +260,7 @@ TEST(Effects, SummaryRecordsTheTimeStepAndItsFractionOfTc) {
   EXPECT_TRUE(contains(summary, "\"dt_mode\": \"auto\"")) << summary;
   EXPECT_NEAR(json_number(summary, "dt_over_tc"), 0.05, 1e-12);
   const recipe::Recipe r = recipe::load_recipe(kSourceDir + "/recipes/default.toml");
-  EXPECT_EQ(json_number(summary, "dt"), r.run.dt);
+  EXPECT_EQ(json_number(summary, "dt"), r.run.step.dt);
 
   const ImpactRun given = short_impact("dt_given", "--set run.dt=0.0001", 0.2);
   EXPECT_TRUE(contains(given.log, "dt = 0.0001 = t_c/44.7 (explicit)")) << given.log;

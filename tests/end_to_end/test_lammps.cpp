@@ -107,7 +107,7 @@ World unsprung(const Material& m, const Effects& e) {
   WorldConfig cfg = small_bed().config();
   cfg.material = m;
   cfg.effects = e;
-  cfg.dt = 1e-4;
+  cfg.step.dt = 1e-4;
   World w(cfg);
   w.restore(s);
   return w;

@@ -387,7 +387,7 @@ void check_bed_source(const Collected& c, const Recipe& recipe, Diagnostics& dia
 void resolve_time_step(Recipe& r) {
   if (!r.dt_auto) return;
   try {
-    r.run.dt = sim::auto_time_step(r.material, lightest_grain_mass(r), r.dt_fraction);
+    r.run.step.dt = sim::auto_time_step(r.material, lightest_grain_mass(r), r.dt_fraction);
   } catch (const std::exception&) {
   }
 }
@@ -461,7 +461,7 @@ RecipeError::RecipeError(std::vector<std::string> messages)
 
 void set_threads(Recipe& recipe, int threads) {
   recipe.threads = threads;
-  recipe.run.threads = recipe.preparation.threads = threads;
+  recipe.run.step.threads = recipe.preparation.step.threads = threads;
 }
 
 Recipe load_recipe(const std::string& path, const std::vector<std::string>& overrides, const Recipe* known) {
@@ -485,8 +485,8 @@ Recipe load_recipe(const std::string& path, const std::vector<std::string>& over
   }
   derive_effects(collected, recipe);
   // [health] is one table for every kind; the sim reads it where it runs.
-  recipe.run.health = recipe.health;
-  recipe.preparation.health = recipe.health;
+  recipe.run.step.health = recipe.health;
+  recipe.preparation.step.health = recipe.health;
   set_threads(recipe, recipe.threads);
   check_damping_without_effect(collected, recipe, diag);
   check_structure(collected, recipe, diag);

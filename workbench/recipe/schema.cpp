@@ -247,7 +247,7 @@ std::vector<KeySpec> preparation_keys() {
   const std::string dt_text = fmt::format(
       "integration time step; at most {} t_c of the lightest grain contact", sim::kMaxTimeStepFraction);
   return {
-      key<&Recipe::preparation, &P::dt>("preparation.dt", dt_text).unit(kTime).range(positive()),
+      key<&Recipe::preparation, &P::step, &sim::StepSettings::dt>("preparation.dt", dt_text).unit(kTime).range(positive()),
       key<&Recipe::preparation, &P::pour_time>("preparation.pour_time",
                                                "duration of the free pour under gravity")
           .unit(kTime)
@@ -484,11 +484,11 @@ std::vector<KeySpec> settle_keys() {
 // when the recipe loads.
 constexpr std::string_view kAuto = "auto";
 
-Value get_run_dt(const Recipe& r) { return r.dt_auto ? Value(std::string(kAuto)) : Value(r.run.dt); }
+Value get_run_dt(const Recipe& r) { return r.dt_auto ? Value(std::string(kAuto)) : Value(r.run.step.dt); }
 
 void set_run_dt(Recipe& r, const Value& v) {
   r.dt_auto = std::holds_alternative<std::string>(v);  // check_value lets only "auto" through
-  if (!r.dt_auto) r.run.dt = std::get<double>(v);
+  if (!r.dt_auto) r.run.step.dt = std::get<double>(v);
 }
 
 KeyBuilder run_dt_key(std::string description) {
@@ -533,7 +533,7 @@ std::vector<KeySpec> run_keys() {
                                              "time between rows of track.csv and energy.csv")
           .unit(kTime)
           .range(positive()),
-      key<&Recipe::run, &C::skin>("run.skin",
+      key<&Recipe::run, &C::step, &sim::StepSettings::skin>("run.skin",
                                   "Verlet neighbour skin: pairs closer than this are listed, the lists rebuilt "
                                   "when a particle has moved half of it (changes the cost, not the forces)")
           .unit(kLength)
@@ -654,9 +654,9 @@ double grain_mass(double d) { return sim::kGrainDensity * std::numbers::pi * 0.2
 std::string check_stable_time_step(const Recipe& r) {
   const double lightest_mass = grain_mass(r.bed.diameter_min);
   try {
-    sim::check_time_step(Material{r.material.grain, r.material.grain}, lightest_mass, r.preparation.dt);
+    sim::check_time_step(Material{r.material.grain, r.material.grain}, lightest_mass, r.preparation.step.dt);
   } catch (const sim::TimeStepError& e) {
-    return fmt::format("preparation.dt = {}: {}", format_double(r.preparation.dt), e.what());
+    return fmt::format("preparation.dt = {}: {}", format_double(r.preparation.step.dt), e.what());
   }
   return {};
 }
@@ -729,9 +729,9 @@ std::string check_impact_time_step(const Recipe& r) {
     return {};  // reported by check_bed_recipe, check_bed_file or check_bed_source
   }
   try {
-    sim::check_time_step(r.material, lightest_mass, r.run.dt);
+    sim::check_time_step(r.material, lightest_mass, r.run.step.dt);
   } catch (const sim::TimeStepError& e) {
-    return fmt::format("run.dt = {}: {}", format_double(r.run.dt), e.what());
+    return fmt::format("run.dt = {}: {}", format_double(r.run.step.dt), e.what());
   }
   return {};
 }
@@ -782,16 +782,16 @@ std::string check_ball_step(const Recipe& r) {
   const double r_min = bed->grain_radius, height = bed->height;
   const double g = 1.0;  // the unit of acceleration
   const double v_max = std::sqrt(r.impact.v0 * r.impact.v0 + 2.0 * g * height);
-  const double travel = v_max * r.run.dt;
+  const double travel = v_max * r.run.step.dt;
   if (travel <= kMaxStepTravel * r_min) return {};
   const double dt_max = kMaxStepTravel * r_min / v_max;
   const std::string fraction =
-      r.dt_auto ? fmt::format(" (run.dt_fraction to at most {:.3g})", dt_max / r.run.dt * r.dt_fraction) : "";
+      r.dt_auto ? fmt::format(" (run.dt_fraction to at most {:.3g})", dt_max / r.run.step.dt * r.dt_fraction) : "";
   return fmt::format(
       "run.dt = {}: the ball can reach {:.4g} sqrt(g d_g) (v0 = {:g}, then falling through the {:.4g} d_g bed) and "
       "would move {:.3g} d_g per step, more than {} of the smallest grain radius {:.3g}; lower run.dt to at most "
       "{:.3g}{} or impact.v0",
-      format_double(r.run.dt), v_max, r.impact.v0, height, travel, kMaxStepTravel, r_min, dt_max, fraction);
+      format_double(r.run.step.dt), v_max, r.impact.v0, height, travel, kMaxStepTravel, r_min, dt_max, fraction);
 }
 
 // A head-on hit at v0 presses a struck grain of mass m into the ball by about

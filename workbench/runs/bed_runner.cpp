@@ -176,7 +176,7 @@ sim::World world_from_bed(const sim::BedFile& bed, const sim::Material& material
   cfg.box = bed.box;
   cfg.material = material;
   cfg.effects = effects;
-  cfg.dt = dt;
+  cfg.step.dt = dt;
   sim::World world(cfg);
   world.restore(bed.state);
   return world;
@@ -240,7 +240,7 @@ BedRunResult run_bed_recipe(const recipe::Recipe& r, const fs::path& run_dir,
   sim::write_bed_file(result.bed_file.string(), bed);
 
   // Re-measure from the stored state, so a cached bed reports the same numbers.
-  sim::World world = world_from_bed(bed, r.material, r.effects, r.preparation.dt);
+  sim::World world = world_from_bed(bed, r.material, r.effects, r.preparation.step.dt);
   sim::BedDiagnostics d = sim::measure_bed(world);
   d.reached_rest = d.kinetic_per_grain < r.preparation.ke_threshold;
   const sim::StructureDiagnostics structure =

@@ -48,7 +48,7 @@ Made from_recipe(const LammpsExportArgs& args) {
       bool from_cache = false, interrupted = false;
       const sim::BedFile bed = obtain_bed(r, args.cache_dir, &from_cache, &interrupted);
       if (interrupted) throw std::runtime_error("export: interrupted while preparing the bed");
-      return bed_scene(world_from_bed(bed, r.material, r.effects, r.preparation.dt), "the bed of " + args.input,
+      return bed_scene(world_from_bed(bed, r.material, r.effects, r.preparation.step.dt), "the bed of " + args.input,
                        r.name);
     }
     case recipe::RecipeKind::Poncelet:
@@ -67,7 +67,7 @@ Made from_bed_file(const LammpsExportArgs& args) {
   const recipe::Recipe defaults;
   std::fprintf(stderr, "export: a bed file carries no physics; the deck uses the defaults (recipes/README.md) "
                        "and run.dt; export an impact recipe with impact.bed_file to choose them\n");
-  sim::World world = world_from_bed(bed, defaults.material, defaults.effects, defaults.run.dt);
+  sim::World world = world_from_bed(bed, defaults.material, defaults.effects, defaults.run.step.dt);
   // run.dt's default, "auto": its fraction of t_c of the bed's lightest contact.
   if (defaults.dt_auto) {
     double m_min = HUGE_VAL;
@@ -87,7 +87,7 @@ sim::LammpsScene impact_scene(const sim::World& bed_world, const recipe::Recipe&
   const sim::BallPlacement ball = sim::place_ball(w, r.impact);
   sim::add_ball(w, ball);
   sim::LammpsDeckOptions o;
-  o.steps = steps_for(r.run.max_time, r.run.dt);
+  o.steps = steps_for(r.run.max_time, r.run.step.dt);
   o.sample_interval = r.run.sample_interval;
   o.surface = ball.release_level();  // s, as crater's track.csv measures it
   o.source = source;

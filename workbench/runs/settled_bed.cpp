@@ -40,7 +40,7 @@ std::string settling_shape(const recipe::Recipe& r) {
       "settle v2 drag {:.17g} drag_time {:.17g}\nkn {:.17g} kt {:.17g} gamma_n {:.17g} gamma_t {:.17g} mu {:.17g}\ndt {:.17g} skin {:.17g}\n"
       "friction {} normal_damping {} tangential_damping {} gravity {}\n"
       "min_time {:.17g} rest_speed {:.17g} rest_time {:.17g} max_time {:.17g} probe_time {:.17g}\n",
-      s.drag, s.drag_time, g.kn, g.kt, g.gamma_n, g.gamma_t, g.mu, settle_dt(r), sim::ImpactControl{}.skin, e.friction, e.normal_damping,
+      s.drag, s.drag_time, g.kn, g.kt, g.gamma_n, g.gamma_t, g.mu, settle_dt(r), sim::ImpactControl{}.step.skin, e.friction, e.normal_damping,
       e.tangential_damping, e.gravity, s.min_time, s.rest_speed, s.rest_time, s.max_time, s.probe_time);
 }
 
@@ -123,13 +123,13 @@ SettledBed settle_for_strike(const recipe::Recipe& r, const std::shared_ptr<cons
   effects.energy_ledger = false;
   effects.freeze_at_rest = false;
   sim::ImpactControl control = r.run;
-  control.dt = settle_dt(r);
-  control.skin = sim::ImpactControl{}.skin;
+  control.step.dt = settle_dt(r);
+  control.step.skin = sim::ImpactControl{}.step.skin;
   sim::World world = sim::impact_world(bed->state, bed->box, r.material, effects, control);
   out.removed_projectiles = world.remove_kind(sim::Kind::Projectile);
   std::fprintf(stderr, "bed: settling under the strike's law (mu = %g, gamma_n = %g, dt = %g): drag %g for %g, then free "
                        "until no grain moves faster than %g for %g, then a probe of %g\n",
-               r.material.grain.mu, r.material.grain.gamma_n, control.dt, r.settle.drag, r.settle.drag_time,
+               r.material.grain.mu, r.material.grain.gamma_n, control.step.dt, r.settle.drag, r.settle.drag_time,
                r.settle.rest_speed, r.settle.rest_time, r.settle.probe_time);
   Progress progress(r.settle.drag_time + r.settle.max_time + r.settle.probe_time, r.progress_interval);
   out.record = sim::settle_bed(world, r.settle, [&](const sim::World& w, double t) {

@@ -50,7 +50,7 @@ void ContactForces::index(const NeighbourList& lists, const Particles& p, int ta
     throw std::logic_error("ContactForces: the grain list has " + std::to_string(g.rows()) + " rows for " +
                            std::to_string(n) + " particles (lists not rebuilt after a change of particles)");
   constexpr std::size_t G = ParticleSums::kGroup;
-  schedule_ = plan_sweeps(g, pl, lists.large_marks(), n, G, tasks, slots >= slots_for_waves() * static_cast<std::size_t>(tasks) ? wave_rows_ : 0);
+  schedule_ = plan_sweeps(g, pl, lists.large_marks(), n, G, tasks, waves_pay(slots, tasks) ? wave_rows_ : 0);
   const std::vector<std::uint32_t>& place = schedule_.place;
   // Each particle's entries, in the order pass 2 sums them: its own row, the
   // grain slots it is the partner of, then the projectile rows' (ascending),
@@ -211,12 +211,12 @@ double ContactForces::compute(NeighbourList& lists, const Particles& particles, 
   if (ledger) block_sums_.assign(blocks, BlockSums{});
   const auto T = static_cast<int>(schedule_.threads());
   worst_of_.assign(schedule_.threads(), 0.0);
-  if (schedule_.any_thread) {
+  if (schedule_.pieces) {
     // Two passes, every force in place: a thread that is done with its own
     // pieces takes the others' (parallel_steal). A sweep piece is whole
     // ledger blocks, booked while its work terms are still in cache.
     const auto& before = schedule_.before;
-    const auto& after = schedule_.waves;
+    const auto& after = schedule_.after;
     parallel_steal(
         T, [&](std::size_t v) { return before[v].size(); },
         [&](int, std::size_t v, std::size_t k) {
@@ -241,7 +241,7 @@ double ContactForces::compute(NeighbourList& lists, const Particles& particles, 
       for (std::size_t t = begin; t < end; ++t) run(schedule_.before[t]);
     });
     parallel_for(T, schedule_.threads(), 1, [&](std::size_t begin, std::size_t end, int) {
-      for (std::size_t t = begin; t < end; ++t) worst_of_[t] = run(schedule_.waves[t]);
+      for (std::size_t t = begin; t < end; ++t) worst_of_[t] = run(schedule_.after[t]);
     });
     if (ledger)
       parallel_for(threads, blocks, std::max<std::size_t>(1, items_per_thread() / kPairBlock),
@@ -262,7 +262,7 @@ double ContactForces::compute(NeighbourList& lists, const Particles& particles, 
 std::size_t ContactForces::bytes() const {
   const auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   std::size_t plan = b(schedule_.place);
-  for (const auto* side : {&schedule_.before, &schedule_.waves})
+  for (const auto* side : {&schedule_.before, &schedule_.after})
     for (const auto& steps : *side) plan += b(steps);
   return b(owner_grains_) + b(owner_large_) + b(slot_class_) + b(other_class_) + b(group_start_) + b(entry_) + b(m_eff_) + b(rsum_) + b(spin_) +
          b(slot_force_) + b(normal_work_) + b(tangential_work_) + b(elastic_) + b(block_sums_) + b(worst_of_) + plan;

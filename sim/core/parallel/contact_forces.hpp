@@ -9,9 +9,10 @@
 //     neighbour-list build; vectorised across particles (particle_sums.hpp)
 //     and followed there by the closing half kick and, within World::run,
 //     the next step's kick-drift.
-// Each thread takes a contiguous range of particles and interleaves the two
-// passes in waves (sweep_schedule.hpp), so that the slot forces wait in
-// cache rather than in memory. No result depends on which thread did which
+// The passes run in pieces any thread may take or, on beds larger than the
+// caches, in waves over each thread's range of particles, so that the slot
+// forces wait in cache rather than in memory (sweep_schedule.hpp chooses).
+// No result depends on which thread did which
 // slot or particle: a run is bit for bit the same on 1, 2 or 64 threads, and
 // on every vector unit. The ledger's sums are taken per block of kPairBlock
 // slots (book_block), then over blocks in order.
@@ -52,8 +53,8 @@ class ContactForces {
   static constexpr std::size_t kPairBlock = kLedgerBlock;  // sweep_schedule.hpp: its pieces are whole blocks
   static constexpr std::size_t kWaveRows = 512;  // particles a wave (sweep_schedule.hpp)
 
-  // Waves of `wave_rows` particles (0: none, the two passes one after the
-  // other), on lists of at least slots_for_waves() slots.
+  // Waves of `wave_rows` particles (0: never; pieces always) where
+  // waves_pay (sweep_schedule.hpp).
   explicit ContactForces(std::size_t wave_rows = kWaveRows) : wave_rows_(wave_rows) {}
 
   // The contact force and torque on each particle of p (pass.out), the
@@ -72,7 +73,7 @@ class ContactForces {
   // The rim speeds ω r the last compute's sweep read, by particle.
   const std::vector<double>& rim_speeds() const { return spin_; }
 
-  // The waves of the last compute: who swept and summed what, where the forces waited.
+  // The schedule of the last compute: who swept and summed what, where the forces waited.
   const SweepSchedule& schedule() const { return schedule_; }
 
   // Bytes held (for memory-per-grain reports).

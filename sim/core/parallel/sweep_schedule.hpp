@@ -1,24 +1,19 @@
 #pragma once
 // When each thread sweeps which pair slots and sums which particles, and
-// where each slot's force waits in between (ContactForces::compute).
+// where each slot's force waits in between (ContactForces::compute). Two
+// schedules, chosen in one place (waves_pay):
 //
-// Sweeping every slot and then summing every particle sends the slot forces
-// (24 bytes a slot, 70 a grain) out to memory and back each step once the
-// bed is larger than the caches: the 320,000-grain bed ran a fifth slower
-// per grain than one in L2. So each thread goes through its particles in
-// waves: it sweeps the rows of a wave, then sums (and kicks, and drifts)
-// every particle whose slots are all swept, and the forces wait in a ring
-// that later waves overwrite, a few hundred kilobytes that stay in cache.
+//  - pieces (here): every slot swept, then every particle summed, each pass
+//    cut into pieces any thread may take (parallel_steal), every force kept
+//    in place. Cheapest while a thread's slot forces fit in its L2.
+//  - waves (wave_schedule.hpp): each thread interleaves the passes over its
+//    own particles, so the forces wait in a ring that stays in cache; on
+//    beds larger than the caches sweeping then summing everything sends the
+//    forces (24 bytes a slot, 70 a grain) out to memory and back each step.
 //
-// This is safe because a small grain's row lists only partners after it
-// (NeighbourList), so once the rows up to i are swept, every slot of i is,
-// and no later row reads i's state, which its sum then changes. Rows that
-// read another thread's particles, a large grain's row (its partners are
-// anywhere) and the projectile rows are swept first, by all threads, before
-// any particle moves ("before"), and their forces are kept in place; each
-// thread's first wave is swept then too (sweeps only read particles). The
-// schedule only moves where forces wait, not what is computed or in which
-// order it is summed: the same bits for any number of threads.
+// Either way, the schedule only moves where forces wait and who computes
+// what, not what is computed or in which order it is summed: the same bits
+// for any number of threads.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -37,45 +32,55 @@ struct SweepStep {
 
 struct SweepSchedule {
   std::vector<std::vector<SweepStep>> before;  // per thread: what it sweeps before any particle moves
-  std::vector<std::vector<SweepStep>> waves;   // per thread: its waves, after every thread's `before`
+  // Per thread, after every thread's `before`: its waves of sweeps and sums,
+  // or (pieces) its share of the sums.
+  std::vector<std::vector<SweepStep>> after;
   // Buffer slot of each grain slot, then of each large slot, then of the
   // zero slot (which pads pass 2's rounds).
   std::vector<std::uint32_t> place;
   std::size_t buffer_slots = 0;  // slots the force buffer must hold
   std::size_t ring_slots = 0;    // of which in the threads' rings
-  // Without waves every force stays in place, so any thread may run any
-  // step of a phase (parallel_steal): thread t's lists are only where it
-  // starts. Each sweep step is then whole ledger blocks of its list
-  // (kLedgerBlock), which the thread books as soon as it has swept them.
-  bool any_thread = false;
-  std::size_t threads() const { return waves.size(); }
+  // Pieces: every force stays in place, so any thread may run any step of a
+  // phase (parallel_steal): thread t's lists are only where it starts. Each
+  // sweep step is then whole ledger blocks of its list (kLedgerBlock),
+  // which the thread books as soon as it has swept them.
+  bool pieces = false;
+  std::size_t threads() const { return after.size(); }
 };
 
 // The ledger's sums are taken per block of this many slots of a list
 // (ContactForces::kPairBlock is this one constant). The two passes' steps:
 // grain slots in pieces of one or more blocks (from slot 0 of their list),
-// large slots a block a step, particle groups in pieces too. About kPiecesPerThread pieces a thread, so that a thread
-// that finishes early finds pieces left to take, and at most 4 blocks
-// (about 20 us of sweeping), so that taking one costs nothing beside it.
+// large slots a block a step, particle groups in pieces too. About
+// kPiecesPerThread pieces a thread, so that a thread that finishes early
+// finds pieces left to take, and at most kMaxBlocksPerPiece blocks (about
+// 20 us of sweeping), so that taking one costs nothing beside it.
 inline constexpr std::size_t kLedgerBlock = 1024;
 inline constexpr std::size_t kPiecesPerThread = 8;
+inline constexpr std::size_t kMaxBlocksPerPiece = 4;
 
-// Below this many pair slots a thread (default 32,768: 0.75 MB of forces,
-// which wait in its L2 anyway) ContactForces runs the two passes one after
-// the other instead, each in pieces shared among the threads: on two
-// threads 10–15 % faster at 5,000 grains and 2–4 % at 20,000, where a
-// wave's cross-thread rows cost more than the ring saves. The tests lower
-// it to 0 to run waves on small scenes.
+// The choice: waves when each of `tasks` threads has at least
+// slots_for_waves() pair slots (default 32,768: 0.75 MB of forces, which
+// wait in its L2 anyway), pieces below (on two threads 10–15 % faster at
+// 5,000 grains and 2–4 % at 20,000, where a wave's cross-thread rows cost
+// more than the ring saves). The tests lower the threshold to 0 to run
+// waves on small scenes, the benchmark sets it either way.
+bool waves_pay(std::size_t slots, int tasks);
 std::size_t slots_for_waves();
 void set_slots_for_waves(std::size_t slots);
 
-// `rows_per_wave` particles a wave (0: no waves, the two passes one after
-// the other: every slot swept before, every sum after, in pieces any
-// thread may take); the particles are cut into `threads`
-// contiguous ranges of whole groups of `group` (ParticleSums::kGroup);
-// large[i] marks the large particles. Throws std::logic_error if a small
-// grain's row lists a partner before it.
+// The two passes in pieces, for `pg` grain slots, `pl` large slots and
+// `groups` particle groups on T threads.
+SweepSchedule plan_pieces(std::size_t pg, std::size_t pl, std::size_t groups, std::size_t T);
+
+// `rows_per_wave` particles a wave (0: pieces); the particles are cut into
+// `threads` contiguous ranges of whole groups of `group`
+// (ParticleSums::kGroup); large[i] marks the large particles. Throws
+// std::logic_error if a small grain's row lists a partner before it.
 SweepSchedule plan_sweeps(const PairList& grains, std::size_t large_slots, const std::vector<std::uint8_t>& large,
                           std::size_t particles, std::size_t group, int threads, std::size_t rows_per_wave);
+
+// Both layouts put the large slots first, [0, pl), then the zero slot.
+void place_large_slots(SweepSchedule& s, std::size_t pg, std::size_t pl);
 
 }  // namespace crater::sim

@@ -29,7 +29,7 @@ Outcome collide(double gamma_n, double dt_fraction, double v) {
   World probe(cfg);
   probe.add(Kind::Grain, 0, 0, 0.5);
   probe.add(Kind::Grain, 2, 0, 0.5);
-  cfg.dt = dt_fraction * probe.collision_time();
+  cfg.step.dt = dt_fraction * probe.collision_time();
   World w(cfg);
   const auto a = w.add(Kind::Grain, -0.5 - 0.01, 0.0, 0.5);
   const auto b = w.add(Kind::Grain, 0.5 + 0.01, 0.0, 0.5);

@@ -50,7 +50,7 @@ WorldConfig collision_config(const ContactLaw& law, double dt) {
                         .friction = true,
                         .tangential_damping = law.gamma_t > 0.0,
                         .energy_ledger = true};
-  cfg.dt = dt;
+  cfg.step.dt = dt;
   return cfg;
 }
 
@@ -396,7 +396,7 @@ TEST(ContactPhysics, ClosureResidualShrinksWithTimeStep) {
     WorldConfig cfg;
     cfg.box = Box{.periodic_x = true, .x_min = 0.0, .width = 20.0};
     cfg.effects = Effects{.gravity = true, .normal_damping = true, .friction = true, .energy_ledger = true};
-    cfg.dt = dt;
+    cfg.step.dt = dt;
     World w(cfg);
     crater::test::add_floor(w, 0.0);
     crater::test::add_lattice_grains(w, 200, 0.9, 1.1, 0.05, 0.5, 7u);

@@ -20,8 +20,8 @@ TEST(EnergyConservation, UndampedFrictionlessGasOver1e5Steps) {
   cfg.effects = Effects{.gravity = false, .normal_damping = false, .friction = false,
                         .energy_ledger = true};
   World w(cfg);
-  cfg.dt = 0.01 * collision_time(cfg.material.grain, 0.5 * std::pow(0.45, 2) * 4.0);
-  w.set_time_step(cfg.dt);
+  cfg.step.dt = 0.01 * collision_time(cfg.material.grain, 0.5 * std::pow(0.45, 2) * 4.0);
+  w.set_time_step(cfg.step.dt);
   crater::test::add_floor(w, 0.0);
   crater::test::add_floor(w, 31.0);
   crater::test::add_lattice_grains(w, 300, 0.9, 1.1, 0.4, 1.0, 42u, 1.0);

@@ -39,7 +39,7 @@ ImpactSpec small_ball() {
 
 ImpactControl control() {
   ImpactControl c;
-  c.dt = 2.5e-4;  // t_c/20
+  c.step.dt = 2.5e-4;  // t_c/20
   c.max_time = 25.0;
   return c;
 }

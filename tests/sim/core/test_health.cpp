@@ -22,8 +22,8 @@ bool contains(const std::string& s, const std::string& part) { return s.find(par
 World settling_pile() {
   WorldConfig cfg;
   cfg.box.width = 12.0;
-  cfg.dt = 2.5e-4;
-  cfg.health.every = 10;
+  cfg.step.dt = 2.5e-4;
+  cfg.step.health.every = 10;
   World w(cfg);
   crater::test::add_floor(w, 0.0);
   crater::test::add_lattice_grains(w, 60, 0.9, 1.1, 0.05, 0.5, 7);
@@ -61,17 +61,17 @@ Stopped head_on(double v, double kn) {
   cfg.effects = Effects{.gravity = false, .normal_damping = false, .friction = false};
   cfg.material.grain.kn = kn;
   cfg.material.projectile = cfg.material.grain;
-  cfg.health.every = 1;
+  cfg.step.health.every = 1;
   World probe(cfg);
   probe.add(Kind::Grain, 0, 0, 0.5);
   probe.add(Kind::Grain, 2, 0, 0.5);
-  cfg.dt = 0.02 * probe.collision_time();
+  cfg.step.dt = 0.02 * probe.collision_time();
   World w(cfg);
   const auto a = w.add(Kind::Grain, -0.51, 0.0, 0.5);
   const auto b = w.add(Kind::Grain, 0.51, 0.0, 0.5);
   w.particles().vx[a] = 0.5 * v;
   w.particles().vx[b] = -0.5 * v;
-  return run_until_stopped(w, static_cast<std::uint64_t>(3.0 * probe.collision_time() / cfg.dt + 0.02 / v / cfg.dt));
+  return run_until_stopped(w, static_cast<std::uint64_t>(3.0 * probe.collision_time() / cfg.step.dt + 0.02 / v / cfg.step.dt));
 }
 
 }  // namespace
@@ -129,7 +129,7 @@ TEST(Health, GrainBelowTheFloorStopsTheRun) {
 
 TEST(Health, GrainAboveTheCeilingStopsTheRun) {
   World w = settling_pile();
-  HealthLimits limits = w.config().health;
+  HealthLimits limits = w.config().step.health;
   limits.ceiling = 50.0;
   w.set_health(limits);
   w.particles().vy[40] = 40.0;  // rises v²/2g = 800 d_g: past the ceiling after ~1.3 time units
@@ -142,7 +142,7 @@ TEST(Health, GrainAboveTheCeilingStopsTheRun) {
 
 TEST(Health, ZeroEveryTurnsTheChecksOff) {
   World w = settling_pile();
-  HealthLimits limits = w.config().health;
+  HealthLimits limits = w.config().step.health;
   limits.every = 0;
   w.set_health(limits);
   w.particles().y[20] = -3.0;

@@ -71,7 +71,7 @@ TEST(Neighbours, ListsEqualBruteForceWithinTheSkin) {
   for (unsigned seed : {1u, 2u, 3u}) {
     for (double width : {100.0, 63.7}) {
       const World w = random_scene(seed, width, seed == 3u);
-      const double skin = w.config().skin;
+      const double skin = w.config().step.skin;
       std::size_t dup = 0;
       const PairSet listed = from_lists(w, skin, &dup);
       const PairSet truth = brute_force(w.particles(), w.config().box, skin);
@@ -90,7 +90,7 @@ TEST(Neighbours, ContactsStayCompleteUntilHalfTheSkinIsUsed) {
   Particles& p = w.particles();
   std::mt19937_64 rng(99);
   std::uniform_real_distribution<double> angle(0.0, 6.283185307179586);
-  const double step = 0.49 * 0.5 * w.config().skin;  // each particle moves just under skin/2
+  const double step = 0.49 * 0.5 * w.config().step.skin;  // each particle moves just under skin/2
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.inv_mass[i] == 0.0) continue;
     const double a = angle(rng);

@@ -76,7 +76,7 @@ WorldConfig scene_config(int threads, bool ledger, bool freeze) {
   cfg.box = Box{.periodic_x = true, .x_min = 0.0, .width = 40.0};
   cfg.effects.energy_ledger = ledger;
   cfg.sort_every_builds = 3;
-  cfg.threads = threads;
+  cfg.step.threads = threads;
   // The ball's law differs from the grains' (as in every impact: its own μ),
   // so a pair evaluated under the wrong law shows.
   cfg.material.grain.mu = 0.3;
@@ -264,7 +264,7 @@ TEST(SweepSchedule, ShortWavesKeepTheForcesInASmallRingAndChangeNoBit) {
     const Evaluation waves = two_pass(w, 15, threads, 16, &plan);
     const std::string what = std::to_string(threads) + " threads, waves of 16 grains";
     ASSERT_EQ(plan.threads(), static_cast<std::size_t>(threads)) << what;
-    EXPECT_GT(steps_of(plan.waves, SweepStep::SumGroups), 20u * static_cast<std::size_t>(threads)) << what;
+    EXPECT_GT(steps_of(plan.after, SweepStep::SumGroups), 20u * static_cast<std::size_t>(threads)) << what;
     // The point of the waves: the forces wait in rings holding a small part
     // of the slots (so each ring is overwritten many times in a step).
     EXPECT_LT(plan.ring_slots, pairs / 4) << what;

@@ -26,7 +26,7 @@ FirstStep first_step(const World& bed, double mu, double dt = 2.0e-4) {
   Effects e;
   e.energy_ledger = true;
   ImpactControl control;
-  control.dt = dt;
+  control.step.dt = dt;
   World w = impact_world(bed.state(), bed.config().box, m, e, control);
   Particles& p = w.particles();
   for (std::size_t i = 0; i < p.size(); ++i) p.vx[i] = p.vy[i] = p.omega[i] = 0.0;
@@ -82,7 +82,7 @@ TEST(Release, SpringsOverTheStrikesCapAreTruncatedToIt) {
   Effects e;
   e.energy_ledger = true;
   ImpactControl control;
-  control.dt = 2.0e-4;
+  control.step.dt = 2.0e-4;
   World w = impact_world(bed.state(), bed.config().box, m, e, control);
   for (std::size_t i = 0; i < w.particles().size(); ++i)  // at rest, as run_impact releases it
     w.particles().vx[i] = w.particles().vy[i] = w.particles().omega[i] = 0.0;

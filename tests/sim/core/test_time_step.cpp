@@ -32,8 +32,8 @@ double measured_contact_duration(double gamma_n, double r_a, double r_b, double 
   const double ma = kGrainDensity * std::numbers::pi * r_a * r_a, mb = kGrainDensity * std::numbers::pi * rb * rb;
   const double m_eff = fixed ? ma : ma * mb / (ma + mb);
   const double tc = std::numbers::pi / std::sqrt(cfg.material.grain.kn / m_eff - 0.25 * gamma_n * gamma_n);
-  cfg.dt = fraction * tc;
-  cfg.health.every = 0;  // a lone pair, not a bed: the floor test would read the fixed grain as a floor
+  cfg.step.dt = fraction * tc;
+  cfg.step.health.every = 0;  // a lone pair, not a bed: the floor test would read the fixed grain as a floor
   World w(cfg);
   const auto a = w.add(Kind::Grain, -r_a - 0.01, 0.0, r_a);
   const auto b = w.add(fixed ? Kind::Fixed : Kind::Grain, rb + 0.01, 0.0, rb);
@@ -98,7 +98,7 @@ TEST(TimeStep, DefaultStepIsAccepted) {
 
 TEST(TimeStep, StepAboveStableFractionIsRefusedNamingTc) {
   WorldConfig cfg;
-  cfg.dt = 1.0e-3;  // about t_c/5 for the default material
+  cfg.step.dt = 1.0e-3;  // about t_c/5 for the default material
   World w(cfg);
   w.add(Kind::Grain, 1, 1, 0.45);  // lightest grain sets the limit
   try {
@@ -115,7 +115,7 @@ TEST(TimeStep, StepAboveStableFractionIsRefusedNamingTc) {
 
 TEST(TimeStep, NonPositiveStepIsRefused) {
   WorldConfig cfg;
-  cfg.dt = -1e-5;
+  cfg.step.dt = -1e-5;
   World w(cfg);
   w.add(Kind::Grain, 1, 1, 0.5);
   EXPECT_THROW(w.step(), TimeStepError);
@@ -123,7 +123,7 @@ TEST(TimeStep, NonPositiveStepIsRefused) {
 
 TEST(TimeStep, StifferMaterialLowersTheLimit) {
   WorldConfig cfg;
-  cfg.dt = 2.0e-4;  // fine for k_n = 2e5 ...
+  cfg.step.dt = 2.0e-4;  // fine for k_n = 2e5 ...
   World w(cfg);
   w.add(Kind::Grain, 1, 1, 0.5);
   EXPECT_NO_THROW(w.step());

@@ -61,7 +61,7 @@ TEST(BedStructure, RandomPackingIsNotCrystalline) {
   // cannot crystallise into one lattice) poured on a floor and settled.
   WorldConfig cfg;
   cfg.box.width = 30.0;
-  cfg.dt = 2.5e-4;
+  cfg.step.dt = 2.5e-4;
   World w(cfg);
   crater::test::add_floor(w, 0.0);
   std::mt19937_64 rng(3);

@@ -127,7 +127,7 @@ World prepared(const BedSpec& spec, const Material& m, bool compaction = true, d
   prot.pour_mu = m.grain.mu;
   prot.compaction = compaction;
   const double m_min = grain_mass(spec.diameter_min);
-  prot.dt = kDefaultTimeStepFraction * collision_time(m.grain, 0.5 * m_min);
+  prot.step.dt = kDefaultTimeStepFraction * collision_time(m.grain, 0.5 * m_min);
   // A bed that rings for long (the soft one: its slow collective modes are
   // damped only through the contacts' relative velocities) gets the time to
   // come to rest; one at rest stops relaxing at once.
@@ -202,7 +202,7 @@ const World& bidisperse_bed() {
     cfg.box = Box{.periodic_x = true, .x_min = 0.0, .width = 40.0};
     cfg.material = m;
     cfg.effects = effects_for(m);
-    cfg.dt = kDefaultTimeStepFraction * collision_time(m.grain, 0.5 * grain_mass(1.0));
+    cfg.step.dt = kDefaultTimeStepFraction * collision_time(m.grain, 0.5 * grain_mass(1.0));
     World w(cfg);
     add_fixed_row(w, 0.0, 1.0);
     std::mt19937_64 rng(7);
@@ -301,9 +301,9 @@ Outcome drop(const Drop& d) {
   control.max_time = d.max_time;
   World w = impact_world(bed.state(), bed.config().box, d.material, e, control);
   out.tc = w.collision_time();
-  control.dt = auto_time_step(d.material, lightest_grain_mass(w), d.dt_fraction);
-  w.set_time_step(control.dt);
-  out.dt = control.dt;
+  control.step.dt = auto_time_step(d.material, lightest_grain_mass(w), d.dt_fraction);
+  w.set_time_step(control.step.dt);
+  out.dt = control.step.dt;
   out.m_min = lightest_grain_mass(w);
   const Particles& p0 = w.particles();
   out.floor_y = HUGE_VAL;
@@ -626,7 +626,7 @@ TEST(HardCases, GrainAHairLeftOfTheSeamStaysInTheBox) {
   cfg.effects.gravity = false;
   World w(cfg);
   w.add(Kind::Grain, 0.0, 5.0, 0.5);
-  w.particles().vx[0] = -1e-16 / cfg.dt;  // one step moves it 1e-16 left of the seam
+  w.particles().vx[0] = -1e-16 / cfg.step.dt;  // one step moves it 1e-16 left of the seam
   w.step();
   const double x = w.particles().x[0];
   EXPECT_GE(x, cfg.box.x_min);

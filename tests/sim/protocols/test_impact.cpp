@@ -140,8 +140,8 @@ TEST(Impact, RefusesAWorldOfAnotherTimeStep) {
   ImpactControl control;
   const World& bed = small_bed();
   World w = impact_world(bed.state(), bed.config().box, Material{}, Effects{}, control);
-  EXPECT_EQ(w.dt(), control.dt);
-  control.dt = 0.5 * w.dt();
+  EXPECT_EQ(w.dt(), control.step.dt);
+  control.step.dt = 0.5 * w.dt();
   EXPECT_THROW(run_impact(w, spec, control), std::invalid_argument);
   EXPECT_EQ(w.particles().size(), bed.particles().size()) << "a refused world is left as it was";
 }
@@ -158,9 +158,9 @@ TEST(Impact, MaxOverlapIsTheLargestOfAllPairsOverEverySample) {
   spec.v0 = 6.0;
   ImpactControl control;
   control.max_time = 1.0;  // the violent part: the ball's deepest overlaps come early
-  control.skin = 0.15;
+  control.step.skin = 0.15;
   World w = impact_world(bed.state(), bed.config().box, Material{}, Effects{}, control);
-  EXPECT_EQ(w.config().skin, 0.15);
+  EXPECT_EQ(w.config().step.skin, 0.15);
   double brute = 0.0;
   ContactClass brute_class = ContactClass::GrainGrain;
   const ImpactResult r = run_impact(w, spec, control, {}, [&](const World& world, double) {

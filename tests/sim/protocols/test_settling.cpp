@@ -14,7 +14,7 @@ namespace {
 
 ImpactControl strike_control(double duration) {
   ImpactControl c;
-  c.dt = 2.0e-4;
+  c.step.dt = 2.0e-4;
   c.max_time = duration;
   c.sample_interval = 0.05;
   return c;

@@ -60,8 +60,10 @@ template <class Protocol>
 auto protocol_fields(Protocol& p) {
   // threads is the top-level key (Recipe::threads), copied in by the loader
   // (RunThreadsReachEveryWorld), not a key of [preparation].
-  auto& [f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, f13, f14, f15, f16, health, threads] = p;
-  return std::tie(f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, f13, f14, f15, f16, health);
+  // Its step settings' skin is no key either: a preparation steps at the world's default skin.
+  auto& [step, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, f13, f14, f15, f16] = p;
+  auto& [dt, skin, threads, health] = step;
+  return std::tie(dt, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, f13, f14, f15, f16, health);
 }
 template <class Law>
 auto law_fields(Law& l) {
@@ -70,8 +72,9 @@ auto law_fields(Law& l) {
 }
 template <class Control>
 auto control_fields(Control& c) {
-  auto& [f0, f1, f2, f3, f4, f5, f6, health, threads] = c;  // threads: as in protocol_fields
-  return std::tie(f0, f1, f2, f3, f4, f5, f6, health);
+  auto& [step, f1, f2, f3, f4, f5] = c;
+  auto& [dt, skin, threads, health] = step;  // threads: as in protocol_fields
+  return std::tie(dt, f1, f2, f3, f4, f5, skin, health);
 }
 template <class Health>
 auto health_fields(Health& h) {
@@ -174,7 +177,7 @@ TEST(Recipe, ResolvedTomlRoundTrips) {
   bump(original.progress_interval);
   bump_all(health_fields(original.health));
   original.health.max_overlap = 0.45;  // within (0, 1]
-  original.run.health = original.preparation.health = original.health;  // as the loader copies it
+  original.run.step.health = original.preparation.step.health = original.health;  // as the loader copies it
 
   const std::string text = recipe::resolved_toml(original);
   const std::string path = temp_path("recipe_round_trip.toml");
@@ -314,12 +317,12 @@ TEST(Recipe, ImpactRecipesLoadAndNameTheirBed) {
 TEST(Recipe, RunThreadsReachEveryWorld) {
   const Recipe every_core = load_recipe(shipped("small_impact.toml"));
   EXPECT_EQ(every_core.threads, 0);  // the default: every core
-  EXPECT_EQ(every_core.run.threads, 0);
+  EXPECT_EQ(every_core.run.step.threads, 0);
   const Recipe three = load_recipe(shipped("small_impact.toml"), {"threads=3"});
-  EXPECT_EQ(three.run.threads, 3);
-  EXPECT_EQ(three.preparation.threads, 3);
+  EXPECT_EQ(three.run.step.threads, 3);
+  EXPECT_EQ(three.preparation.step.threads, 3);
   const Recipe bed = load_recipe(shipped("small_bed.toml"), {"threads=2"});
-  EXPECT_EQ(bed.preparation.threads, 2);
+  EXPECT_EQ(bed.preparation.step.threads, 2);
   const std::string bad = error_of(shipped("small_impact.toml"), {"threads=-1"});
   EXPECT_TRUE(Contains(bad, "threads = -1: must be in [0, 4096]")) << bad;
 }
@@ -327,7 +330,7 @@ TEST(Recipe, RunThreadsReachEveryWorld) {
 TEST(Recipe, ImpactRunSettingsRoundTrip) {
   Recipe original = load_recipe(shipped("small_impact.toml"));
   // Unset keys take the core's defaults: the skin is the world's own.
-  EXPECT_EQ(original.run.skin, sim::WorldConfig{}.skin);
+  EXPECT_EQ(original.run.step.skin, sim::WorldConfig{}.step.skin);
   original.dt_auto = false;  // an explicit step, so the bumped value is what is written
   bump_all(control_fields(original.run));  // dt 1.1e-4 stays below 0.1 t_c of the small bed
   const std::string text = recipe::resolved_toml(original);
@@ -424,7 +427,7 @@ TEST(Recipe, ImpactTimeStepIsCheckedAgainstTheBedFilesLightestGrain) {
   EXPECT_NO_THROW(load_recipe(impact_on("light_ok.toml", "bed_file = \"" + bed + "\"\n[run]\ndt = 2e-5\n")));
   // The default, "auto", takes its step from that grain: 2.5e-5, where a fixed 1e-4 would be refused.
   const Recipe automatic = load_recipe(impact_on("light_auto.toml", "bed_file = \"" + bed + "\"\n"));
-  EXPECT_NEAR(automatic.run.dt, 2.49e-5, 0.01e-5);
+  EXPECT_NEAR(automatic.run.step.dt, 2.49e-5, 0.01e-5);
 }
 
 TEST(Recipe, TimeStepIsAPositiveNumberOrAuto) {
@@ -460,7 +463,7 @@ TEST(Recipe, ImpactResolvedTomlRoundTrips) {
     write_text(path, text);
     const Recipe loaded = load_recipe(path);
     expect_same_settings(original, loaded);
-    EXPECT_EQ(loaded.run.dt, original.run.dt);  // "auto" resolves to the very same step
+    EXPECT_EQ(loaded.run.step.dt, original.run.step.dt);  // "auto" resolves to the very same step
     Recipe unpathed = loaded;
     unpathed.path = original.path;
     EXPECT_EQ(recipe::resolved_toml(unpathed), text);
