@@ -36,6 +36,13 @@ struct Kind {
   LivePlay live;
 };
 
+// A kind's runner from a runner function whose result says `interrupted`.
+template <auto Runner>
+RunOutcome run_with(const recipe::Recipe& r, const std::filesystem::path& run_dir,
+                    const std::filesystem::path& cache_dir) {
+  return {Runner(r, run_dir, cache_dir).interrupted};
+}
+
 // Every registered kind, in recipe::recipe_kinds() order.
 const std::vector<const Kind*>& registered_kinds();
 // The entry of a kind (every RecipeKind has one: a test checks it).

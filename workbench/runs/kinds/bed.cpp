@@ -5,12 +5,6 @@
 
 namespace crater::runs::kinds {
 
-namespace {
-RunOutcome run(const recipe::Recipe& r, const std::filesystem::path& run_dir, const std::filesystem::path& cache) {
-  return {run_bed_recipe(r, run_dir, cache).interrupted};
-}
-}  // namespace
-
-const Kind bed{recipe::RecipeKind::Bed, "bed", "beds", &run, LivePlay::PrepareBed};
+const Kind bed{recipe::RecipeKind::Bed, "bed", "beds", &run_with<&run_bed_recipe>, LivePlay::PrepareBed};
 
 }  // namespace crater::runs::kinds

@@ -4,12 +4,6 @@
 
 namespace crater::runs::kinds {
 
-namespace {
-RunOutcome run(const recipe::Recipe& r, const std::filesystem::path& run_dir, const std::filesystem::path& cache) {
-  return {run_box2d_crosscheck_recipe(r, run_dir, cache).interrupted};
-}
-}  // namespace
-
-const Kind box2d_crosscheck{recipe::RecipeKind::Box2dCrosscheck, "box2d", "cross-checks", &run, LivePlay::NotLive};
+const Kind box2d_crosscheck{recipe::RecipeKind::Box2dCrosscheck, "box2d", "cross-checks", &run_with<&run_box2d_crosscheck_recipe>, LivePlay::NotLive};
 
 }  // namespace crater::runs::kinds

@@ -4,12 +4,6 @@
 
 namespace crater::runs::kinds {
 
-namespace {
-RunOutcome run(const recipe::Recipe& r, const std::filesystem::path& run_dir, const std::filesystem::path& cache) {
-  return {run_crosscheck_recipe(r, run_dir, cache).interrupted};
-}
-}  // namespace
-
-const Kind crosscheck{recipe::RecipeKind::Crosscheck, "lammps", "cross-checks", &run, LivePlay::NotLive};
+const Kind crosscheck{recipe::RecipeKind::Crosscheck, "lammps", "cross-checks", &run_with<&run_crosscheck_recipe>, LivePlay::NotLive};
 
 }  // namespace crater::runs::kinds

@@ -4,12 +4,6 @@
 
 namespace crater::runs::kinds {
 
-namespace {
-RunOutcome run(const recipe::Recipe& r, const std::filesystem::path& run_dir, const std::filesystem::path& cache) {
-  return {run_impact_recipe(r, run_dir, cache).interrupted};
-}
-}  // namespace
-
-const Kind impact{recipe::RecipeKind::Impact, "impact", "impacts", &run, LivePlay::StrikeBed};
+const Kind impact{recipe::RecipeKind::Impact, "impact", "impacts", &run_with<&run_impact_recipe>, LivePlay::StrikeBed};
 
 }  // namespace crater::runs::kinds
