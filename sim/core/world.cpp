@@ -13,6 +13,7 @@
 #include "sim/core/parallel/kick_drift.hpp"
 #include "sim/core/parallel/thread_pool.hpp"
 #include "sim/core/parallel/threads.hpp"
+#include "sim/core/stop_request.hpp"
 
 namespace crater::sim {
 
@@ -431,8 +432,15 @@ void World::run(std::uint64_t n) {
     ~Unchain() { chain = false; }
   } unchain{chain_next_};
   for (std::uint64_t s = 0; s < n; ++s) {
-    chain_next_ = s + 1 < n;
+    // A stop request ends the run after a whole step: decided before the
+    // step, so it fuses no kick-drift of a step that will not follow.
+    // The countdown runs across calls, so runs of a few steps are checked too.
+    const bool check = --steps_to_stop_check_ == 0;
+    if (check) steps_to_stop_check_ = kStopCheckSteps;
+    const bool stop_after = check && stop_requested();
+    chain_next_ = s + 1 < n && !stop_after;
     step();
+    if (stop_after) return;
   }
 }
 

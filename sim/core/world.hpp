@@ -77,6 +77,9 @@ class World {
   // n steps; all but the last may do the next step's kick-drift in their
   // force pass (can_chain), which gives step()'s bits in less time.
   void run(std::uint64_t n);
+  // run() looks for a stop request (stop_request.hpp) every this many steps
+  // and then ends at once: a cost of one relaxed load per 64 steps.
+  static constexpr std::uint64_t kStopCheckSteps = 64;
   // How many steps so far had their kick-drift done by the step before.
   std::uint64_t fused_kick_drifts() const { return fused_kick_drifts_; }
   // The rim speeds ω r of the half-step velocities the last step's pair
@@ -195,6 +198,7 @@ class World {
   // pass 2 did this step's kick-drift already (kick_drift_done_), which moved the particles
   // by at most sqrt(kick_drift_moved_) since the build.
   bool chain_next_ = false, kick_drift_done_ = false;
+  std::uint64_t steps_to_stop_check_ = kStopCheckSteps;  // run(): steps left before it looks for a stop request
   double kick_drift_moved_ = 0.0;
   std::uint64_t fused_kick_drifts_ = 0;
   std::vector<std::uint32_t> index_of_id_;

@@ -124,6 +124,35 @@ TEST(Cli, InterruptLeavesNoPartialOutputs) {
     EXPECT_NE(e.path().extension(), ".part") << e.path();
 }
 
+// Ctrl-C stops a run within a second whatever its step: an impact stepped at
+// dt = 1e-7 with one sample a time unit takes 10^7 steps between samples
+// (minutes on the quick bed), and the stepping loop itself must notice the
+// interrupt, not only the sampling around it.
+TEST(Cli, InterruptStopsARunWithinASecondWhateverItsStep) {
+  const fs::path dir = scratch("interrupt_fast");
+  fs::create_directories(dir);
+  const fs::path recipe = dir / "tiny_step.toml";
+  std::ofstream(recipe) << "kind = \"impact\"\nname = \"tiny_step\"\n[impact]\nbed_file = \""
+                        << CRATER_SOURCE_DIR << "/tests/data/quick_bed.bed\"\ndiameter = 6.0\ndensity_ratio = 2.0\n"
+                        << "v0 = 1.0\n[run]\ndt = 1e-7\nsample_interval = 1.0\nmax_time = 30.0\n[settle]\nenabled = false\n";
+  const fs::path out = dir / "run", times = dir / "times.txt";
+  // The wall time from the SIGINT to the exit, written by the shell, polled
+  // every 20 ms for at most 20 s (a run that ignores the interrupt is then killed).
+  const std::string cmd = "(" CRATER_EXE " run " + recipe.string() + " --out " + out.string() +
+                          " >" + (dir / "log.txt").string() + " 2>&1 & pid=$!; sleep 2; t0=$(date +%s.%N); "
+                          "kill -INT $pid; for i in $(seq 1000); do kill -0 $pid 2>/dev/null || break; sleep 0.02; done; "
+                          "t1=$(date +%s.%N); kill -KILL $pid 2>/dev/null; wait $pid; "
+                          "echo $? $t0 $t1 > " + times.string() + ")";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::ifstream in(times);
+  int code = -1;
+  double t0 = 0, t1 = 0;
+  in >> code >> t0 >> t1;
+  EXPECT_EQ(code, 1) << std::ifstream(dir / "log.txt").rdbuf();
+  EXPECT_LT(t1 - t0, 1.0) << "seconds from SIGINT to exit";
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+}
+
 // A run that breaks a health limit (here an overlap limit far below what a
 // pour reaches) stops with exit 1, says why, and leaves the diagnostic and no
 // result: no summary, no bed, nothing half written, nothing cached.

@@ -8,12 +8,13 @@
 #include <csignal>
 #include <cstdio>
 
+#include "sim/core/stop_request.hpp"
+
 namespace crater::runs {
 
 namespace {
-std::atomic<bool> g_interrupted{false};
 extern "C" void on_interrupt(int signal) {
-  g_interrupted = true;
+  sim::request_stop();  // the stepping loops end at their next check
   std::signal(signal, SIG_DFL);  // a second Ctrl-C kills at once
 }
 
@@ -31,7 +32,7 @@ void install_interrupt_handler() {
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
 }
-bool interrupt_requested() { return g_interrupted.load(); }
+bool interrupt_requested() { return sim::stop_requested(); }
 
 Progress::Progress(double planned_time, double log_interval_seconds)
     : planned_(planned_time),
