@@ -1,6 +1,7 @@
 #include "workbench/recipe/schema.hpp"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -816,6 +817,121 @@ std::string check_impact_overlap(const Recipe& r) {
 }
 
 // The ledger is what energy.csv, the chart and the shares are read from.
+// ---- What a run would cost, estimated before it starts ----------------------
+// A run that cannot end in reason is refused with the estimate and the key to
+// change, by `crater check` as by `crater run`, instead of starting and
+// running for years, or growing until the allocator gives up.
+
+// One thread's cost of a particle-step: DenseBed/20000 runs 4.1·10⁷
+// particle-steps/s here (docs/performance.md), an impact somewhat fewer.
+constexpr double kSecondsPerParticleStep = 3.0e-8;
+constexpr double kMaxWallSeconds = 7.0 * 86400.0;  // a week of one core
+// What a particle holds in a run: bytes_per_particle is 292 on one thread
+// and 416 on two (the benchmark's counter); the lists and samples on top.
+constexpr double kBytesPerParticle = 600.0;
+constexpr double kMaxGridCells = 5.0e7;  // NeighbourList's own limit
+
+double physical_memory_bytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 8.0e9;
+}
+
+std::string duration_text(double seconds) {
+  if (!(seconds < 1e300)) return "forever";
+  if (seconds < 3600) return fmt::format("{:.3g} min", seconds / 60);
+  if (seconds < 86400 * 3) return fmt::format("{:.3g} h", seconds / 3600);
+  if (seconds < 86400.0 * 365 * 3) return fmt::format("{:.3g} days", seconds / 86400);
+  return fmt::format("{:.3g} years", seconds / (86400.0 * 365.25));
+}
+
+// "" if `steps` of `particles` fit in memory and in a week of one core, else
+// what they would cost, ending with `remedy`.
+std::string cost_refusal(double particles, double steps, const std::string& remedy) {
+  const double bytes = particles * kBytesPerParticle, memory = physical_memory_bytes();
+  if (!(bytes <= 0.8 * memory))
+    return fmt::format("{:.3g} particles would need about {:.3g} GiB, more than this machine's {:.3g} GiB; {}", particles,
+                       bytes / (1 << 30), memory / (1 << 30), remedy);
+  const double wall = steps * particles * kSecondsPerParticleStep;
+  if (!(wall <= kMaxWallSeconds))
+    return fmt::format("{:.3g} steps of {:.3g} particles: about {} of stepping on one core at {:.0f} ns a "
+                       "particle-step (the limit is a week); {}",
+                       steps, particles, duration_text(wall), kSecondsPerParticleStep * 1e9, remedy);
+  return {};
+}
+
+// The particles of the bed an impact strikes (its grains and floor), nullopt
+// if the bed does not load (the bed checks report that).
+std::optional<double> struck_particles(const Recipe& r) {
+  try {
+    if (!r.bed_file.empty()) return static_cast<double>(bed_file_of(r).state.particles.size());
+    const sim::BedSpec& b = bed_of(r).bed;
+    return b.n_grains + std::floor(b.width / b.floor_diameter);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::string check_impact_cost(const Recipe& r) {
+  if (!strikes_a_bed(r.kind)) return {};
+  const std::optional<double> particles = struck_particles(r);
+  if (!particles) return {};
+  const double steps = r.run.max_time / r.run.step.dt;
+  const std::string why = cost_refusal(*particles + 1.0, steps,
+                                       "lower run.max_time, or raise run.dt (run.dt_fraction; material.kn sets t_c)");
+  if (why.empty()) return {};
+  return fmt::format("run.max_time = {} at run.dt = {}: {}", format_double(r.run.max_time),
+                     format_double(r.run.step.dt), why);
+}
+
+// A periodic box narrower than the ball and its neighbours would let the
+// ball touch its own image: the neighbour list refuses it at the first step,
+// so the check refuses it first.
+std::string check_ball_fits_the_box(const Recipe& r) {
+  if (!strikes_a_bed(r.kind)) return {};
+  double width = 0.0, r_max = 0.0;
+  try {
+    if (!r.bed_file.empty()) {
+      const sim::BedFile& bed = bed_file_of(r);
+      width = bed.box.width;
+      for (std::size_t i = 0; i < bed.state.particles.size(); ++i)
+        if (bed.state.particles.kind[i] == sim::Kind::Grain) r_max = std::max(r_max, bed.state.particles.radius[i]);
+    } else {
+      const sim::BedSpec& b = bed_of(r).bed;
+      width = b.width;
+      r_max = 0.5 * b.diameter_max;
+    }
+  } catch (const std::exception&) {
+    return {};
+  }
+  const double needed = 2.0 * (0.5 * r.impact.diameter + r_max + r.run.step.skin);
+  if (width >= needed) return {};
+  return fmt::format("impact.diameter = {}: the bed is {} wide, and a ball of that diameter would touch its own "
+                     "periodic image (the width must be at least 2 (D_b/2 + largest grain radius {} + run.skin {}) "
+                     "= {}); lower impact.diameter to at most {} or strike a wider bed",
+                     format_double(r.impact.diameter), format_double(width), format_double(r_max),
+                     format_double(r.run.step.skin), format_double(needed),
+                     format_double(2.0 * (0.5 * width - r_max - r.run.step.skin)));
+}
+
+// A bed recipe's preparation: its grains in memory and its planned steps in a
+// week, and a neighbour grid NeighbourList can hold (at least one row of cells
+// across the width).
+std::string check_bed_cost(const Recipe& r) {
+  if (r.kind != RecipeKind::Bed) return {};
+  const sim::BedSpec& b = r.bed;
+  const double cell = b.diameter_max + sim::StepSettings{}.skin;
+  const double columns = b.width / cell;
+  if (!(columns <= kMaxGridCells))
+    return fmt::format("bed.width = {}: the neighbour grid would need at least {:.3g} cells across it (at most {:.3g}); "
+                       "lower bed.width",
+                       format_double(b.width), columns, kMaxGridCells);
+  const double particles = b.n_grains + std::floor(b.width / b.floor_diameter);
+  const double steps = (sim::planned_duration(r.preparation) + r.preparation.max_relax_time) / r.preparation.step.dt;
+  const std::string why = cost_refusal(particles, steps, "lower bed.n_grains (or the preparation's times, or raise preparation.dt)");
+  if (why.empty()) return {};
+  return fmt::format("bed.n_grains = {}: {}", b.n_grains, why);
+}
+
 std::string check_energy_output(const Recipe& r) {
   if (!strikes_a_bed(r.kind) || !r.output_energy || r.effects.energy_ledger) return {};
   return "effects.energy_ledger = false: output.energy = true needs the ledger (energy.csv, the Fig. 2 chart, the "
@@ -953,6 +1069,11 @@ const std::vector<CrossCheck>& cross_checks() {
       {{"effects.energy_ledger", "output.energy"}, &check_energy_output},
       {{"run.dt", "impact.v0", "impact.bed_recipe", "impact.bed_file"}, &check_ball_step},
       {{"impact.v0", "material.kn", "impact.bed_recipe", "impact.bed_file"}, &check_impact_overlap},
+      {{"run.max_time", "run.dt", "run.dt_fraction", "material.kn", "impact.bed_recipe", "impact.bed_file"},
+       &check_impact_cost},
+      {{"impact.diameter", "impact.bed_recipe", "impact.bed_file", "run.skin"}, &check_ball_fits_the_box},
+      {{"bed.n_grains", "bed.width", "preparation.dt", "preparation.pour_time", "preparation.max_relax_time"},
+       &check_bed_cost},
   };
   return all;
 }

@@ -608,3 +608,34 @@ TEST(Recipe, Box2dCrosscheckDropsAreCheckedAndResolve) {
   EXPECT_TRUE(Contains(text, "[box2d]"));
   EXPECT_TRUE(Contains(text, "steps_per_time = 512.0"));
 }
+
+// Runs that cannot end in reason are refused before they start, with the
+// estimate and the key to change, by the same checks `crater check` runs:
+// a stiffness that makes the step 10⁻¹⁵¹ (which ran silently for ever), a
+// bed larger than the machine's memory, a width no neighbour grid holds, a
+// ball wider than its periodic box (which `crater run` used to refuse only
+// at its first step).
+TEST(RecipeCost, RunsThatCannotEndInReasonAreRefusedWithTheEstimate) {
+  const std::string stiff = crater::test::error_of(shipped("small_impact.toml"), {"material.kn=1e300"});
+  EXPECT_TRUE(crater::test::Contains(stiff, "run.max_time = 30.0 at run.dt = "));
+  EXPECT_TRUE(crater::test::Contains(stiff, "years of stepping on one core"));
+  EXPECT_TRUE(crater::test::Contains(stiff, "raise run.dt"));
+
+  const std::string huge = crater::test::error_of(shipped("small_bed.toml"), {"bed.n_grains=100000000"});
+  EXPECT_TRUE(crater::test::Contains(huge, "bed.n_grains = 100000000: 1e+08 particles would need about"));
+  EXPECT_TRUE(crater::test::Contains(huge, "GiB, more than this machine's"));
+
+  const std::string wide = crater::test::error_of(shipped("small_bed.toml"), {"bed.width=1e9"});
+  EXPECT_TRUE(crater::test::Contains(wide, "bed.width = 1000000000.0: the neighbour grid would need"));
+
+  const std::string ball = crater::test::error_of(shipped("small_impact.toml"), {"impact.diameter=100"});
+  EXPECT_TRUE(crater::test::Contains(ball, "would touch its own periodic image"));
+  EXPECT_TRUE(crater::test::Contains(ball, "lower impact.diameter to at most 38.4"));
+  // At the largest diameter it names, the ball fits.
+  EXPECT_NO_THROW(recipe::load_recipe(shipped("small_impact.toml"), {"impact.diameter=38.4"}));
+  // A month of stepping is refused, a day is not: the small impact at t_c/20
+  // for 30 time units passes, for 10^7 (a month) it does not.
+  EXPECT_NO_THROW(recipe::load_recipe(shipped("small_impact.toml")));
+  EXPECT_TRUE(crater::test::Contains(crater::test::error_of(shipped("small_impact.toml"), {"run.max_time=1e7"}),
+                                     "days of stepping"));
+}
