@@ -9,6 +9,7 @@
 #include <ctime>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <tuple>
 #include <vector>
 
@@ -132,10 +133,22 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run_options.out,
                       "run folder (default out/NAME-TIMESTAMP; a sweep: out/NAME, so rerunning resumes)");
   run_cmd->add_option("--set", run_options.sets, "override a key: --set bed.n_grains=500 (repeatable)");
-  run_cmd->add_option("-j,--jobs", run_options.jobs, "sweep runs at a time")->check(CLI::PositiveNumber);
+  // More threads than cores only wait for each other: at most kThreadsPerCore a core.
+  constexpr int kThreadsPerCore = 4;
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const CLI::Validator thread_count(
+      [&](std::string& text) -> std::string {
+        const long n = std::strtol(text.c_str(), nullptr, 10);
+        if (n >= 0 && n <= static_cast<long>(kThreadsPerCore) * cores) return {};
+        return fmt::format("{} threads: give 0 (every core) to {} ({} a core on this machine's {} cores)", text,
+                           kThreadsPerCore * cores, kThreadsPerCore, cores);
+      },
+      "0..4 per core");
+  run_cmd->add_option("-j,--jobs", run_options.jobs, "sweep runs at a time")
+      ->check(CLI::Range(1, 4096).description("1 to 4096"));
   run_cmd->add_option("--threads", run_options.threads,
                       "threads a run steps on, 0: every core (default: the recipe's threads; a sweep: cores / -j per run)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Number & thread_count);
   run_cmd->add_option("--shard", run_options.shard, "run only share i of N of a sweep: --shard 2/8");
   run_cmd->add_option("--point", run_options.point, "run only point K of a sweep (0-based), as a single run")
       ->check(CLI::NonNegativeNumber);

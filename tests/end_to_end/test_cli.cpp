@@ -300,3 +300,18 @@ TEST(Cli, PonceletRecipeWritesCurvesAndCharts) {
   // 2 shapes × 3 ratios × (8 speeds + v0 = 0) rows.
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 3 * 9);
 }
+
+// Odd inputs are refused where they enter, with what would be valid: a folder
+// given as a recipe, no sweep runs at a time, more threads than the cores can use.
+TEST(Cli, OddInputsAreRefusedWhereTheyEnter) {
+  const Result folder = run_crater("check recipes");
+  EXPECT_EQ(folder.code, 2) << folder.output;
+  EXPECT_TRUE(contains(folder.output, "recipes: is a folder, not a recipe file")) << folder.output;
+  const Result jobs = run_crater("run recipes/small_impact.toml -j 0");
+  EXPECT_EQ(jobs.code, 2) << jobs.output;
+  EXPECT_TRUE(contains(jobs.output, "--jobs: Value 0 not in range 1 to 4096")) << jobs.output;
+  const Result threads = run_crater("run recipes/small_impact.toml --threads 100000");
+  EXPECT_EQ(threads.code, 2) << threads.output;
+  EXPECT_TRUE(contains(threads.output, "100000 threads: give 0 (every core) to")) << threads.output;
+  EXPECT_TRUE(contains(threads.output, "4 a core on this machine's")) << threads.output;
+}

@@ -285,3 +285,30 @@ TEST(Workbench, AClickSelectsTheGrainNearestThePointAndListsItsContacts) {
   }
   EXPECT_GE(listed, 1) << p;
 }
+
+// A script stops at the first line it cannot carry out, with its line number
+// and a non-zero exit: a refused `set` not answered by expect-refused on the
+// next line, a negative or non-numeric count.
+TEST(Workbench, AScriptStopsAtALineItCannotCarryOut) {
+  const fs::path dir = scratch("wb_script_errors");
+  const std::string cache = "CRATER_CACHE=" + (dir / "cache").string();
+  const std::string open = "open " + tiny_impact_recipe(dir, 0.2).string() + "\n";
+  const auto run_script = [&](const std::string& name, const std::string& text) {
+    return run_crater("workbench --headless --script " + write_script(dir / name, open + text).string(), cache);
+  };
+  const auto refused = run_script("a", "set impact.diameter -1\nrun 10\n");
+  EXPECT_NE(refused.code, 0) << refused.output;
+  EXPECT_NE(refused.output.find("actions.txt:3: the set before this line was refused"), std::string::npos)
+      << refused.output;
+  const auto last = run_script("b", "run 10\nset impact.diameter -1\n");
+  EXPECT_NE(last.code, 0) << last.output;
+  EXPECT_NE(last.output.find("actions.txt:3: the last set was refused"), std::string::npos) << last.output;
+  for (const char* bad : {"run -5", "run abc", "frames 2.5", "spf"}) {
+    const auto r = run_script("c", std::string(bad) + "\n");
+    EXPECT_NE(r.code, 0) << bad << ": " << r.output;
+    EXPECT_NE(r.output.find("actions.txt:2: expected a whole number >= 0 in: " + std::string(bad)), std::string::npos)
+        << r.output;
+  }
+  // Answered, the refusal passes, and a valid script exits 0.
+  EXPECT_EQ(run_script("d", "set impact.diameter -1\nexpect-refused impact.diameter\nrun 10\n").code, 0);
+}

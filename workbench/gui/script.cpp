@@ -11,13 +11,37 @@ namespace crater::gui {
 
 namespace {
 std::string last_refusal;
+// A refused `set` must be answered by the next line's expect-refused, or the
+// script stops there: an edit that did not take would otherwise let the rest
+// of the script run on the wrong recipe and exit 0.
+bool refusal_unanswered = false;
+
+// The whole-number argument of `action` (run, frames, spf), or the script stops.
+template <class T>
+T count_argument(std::istringstream& in, const std::string& raw) {
+  std::string token;
+  in >> token;
+  std::size_t used = 0;
+  long long v = -1;
+  try {
+    v = std::stoll(token, &used);
+  } catch (const std::exception&) {
+  }
+  if (token.empty() || used != token.size() || v < 0)
+    throw std::runtime_error("expected a whole number >= 0 in: " + raw);
+  return static_cast<T>(v);
 }
+}  // namespace
 
 void run_script_line(const std::string& raw, ScriptHost& host) {
   const std::string line = raw.substr(0, raw.find('#'));
   std::istringstream in(line);
   std::string action;
   if (!(in >> action)) return;
+  if (refusal_unanswered && action != "expect-refused") {
+    refusal_unanswered = false;
+    throw std::runtime_error("the set before this line was refused: " + last_refusal);
+  }
   Workbench& wb = host.workbench();
   UiState& ui = host.ui();
   const auto rest = [&] {
@@ -34,17 +58,17 @@ void run_script_line(const std::string& raw, ScriptHost& host) {
     std::string key;
     in >> key;
     last_refusal = wb.set(key, rest());
+    refusal_unanswered = !last_refusal.empty();
     ui.edit_text.clear();
     host.frame();
   } else if (action == "expect-refused") {
+    refusal_unanswered = false;
     const std::string text = rest();
     if (last_refusal.empty() || last_refusal.find(text) == std::string::npos)
       throw std::runtime_error("expected the last set to be refused with \"" + text + "\", got \"" +
                                last_refusal + "\"");
   } else if (action == "run") {
-    unsigned long long n = 0;
-    in >> n;
-    wb.run_steps(n);
+    wb.run_steps(count_argument<unsigned long long>(in, raw));
     host.frame();
   } else if (action == "finish") {
     wb.finish();
@@ -64,14 +88,13 @@ void run_script_line(const std::string& raw, ScriptHost& host) {
   } else if (action == "pause") {
     wb.pause();
   } else if (action == "frames") {
-    int n = 0;
-    in >> n;
+    const int n = count_argument<int>(in, raw);
     for (int k = 0; k < n; ++k) {
       host.frame();
       if (wb.run() && wb.playing()) wb.run()->wait_idle();
     }
   } else if (action == "spf") {
-    in >> wb.steps_per_frame;
+    wb.steps_per_frame = count_argument<decltype(wb.steps_per_frame)>(in, raw);
   } else if (action == "colour" || action == "color") {
     const auto mode = render::parse_mode(rest());
     if (!mode) throw std::runtime_error("unknown colour mode in: " + raw);
@@ -121,6 +144,7 @@ void run_script_file(const std::string& path, ScriptHost& host) {
   if (!in) throw std::runtime_error("cannot read the script " + path);
   std::string line;
   int n = 0;
+  refusal_unanswered = false;
   while (std::getline(in, line)) {
     ++n;
     try {
@@ -128,6 +152,10 @@ void run_script_file(const std::string& path, ScriptHost& host) {
     } catch (const std::exception& e) {
       throw std::runtime_error(path + ":" + std::to_string(n) + ": " + e.what());
     }
+  }
+  if (refusal_unanswered) {
+    refusal_unanswered = false;
+    throw std::runtime_error(path + ":" + std::to_string(n) + ": the last set was refused: " + last_refusal);
   }
 }
 

@@ -323,6 +323,10 @@ void check_rules(const Collected& c, const Recipe& recipe, const std::set<std::s
 }
 
 toml::table read_document(const std::string& path) {
+  // A folder opens as an empty stream on Linux, and would be read as an empty recipe.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw RecipeError({path + ": is a folder, not a recipe file; give a .toml file (crater list shows the recipes of a folder)"});
   std::ifstream in(path, std::ios::binary);
   if (!in) throw RecipeError({path + ": cannot open the recipe file"});
   std::ostringstream content;
