@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cerrno>
@@ -406,6 +407,90 @@ void check_particles(const std::string& path, const Particles& p) {
   }
 }
 
+// Two particles overlapping by more than this fraction of the smaller one's
+// diameter are no state a contact law starts from (a run's health check
+// stops at 0.4; a settled bed stays below 0.03): two grains written at one
+// place, or a bed made by something else than a relaxation.
+constexpr double kMaxStoredOverlap = 0.5;
+
+// Refuses coincident or deeply overlapping particles, naming both by id.
+// A grid of cells two small radii wide finds the pairs in O(N); particles
+// much larger than the median (a ball) are checked against every particle.
+void check_overlaps(const std::string& path, const Particles& p, const Box& box) {
+  const std::size_t n = p.size();
+  if (n < 2) return;
+  std::vector<double> radii(p.radius.begin(), p.radius.end());
+  std::nth_element(radii.begin(), radii.begin() + static_cast<std::ptrdiff_t>(n / 2), radii.end());
+  const double large = 3.0 * radii[n / 2];
+  double r_small = 0.0, x_lo = HUGE_VAL, x_hi = -HUGE_VAL, y_lo = HUGE_VAL, y_hi = -HUGE_VAL;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.radius[i] <= large) r_small = std::max(r_small, p.radius[i]);
+    x_lo = std::min(x_lo, p.x[i]), x_hi = std::max(x_hi, p.x[i]);
+    y_lo = std::min(y_lo, p.y[i]), y_hi = std::max(y_hi, p.y[i]);
+  }
+  const auto wrap_dx = [&](double dx) { return box.wrap_dx(dx); };
+  const auto check_pair = [&](std::size_t i, std::size_t j) {
+    const double dx = wrap_dx(p.x[j] - p.x[i]), dy = p.y[j] - p.y[i];
+    const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy);
+    const double smaller = 2.0 * std::min(p.radius[i], p.radius[j]);
+    if (overlap > kMaxStoredOverlap * smaller)
+      fail(path, "invalid value: particles id " + std::to_string(p.id[i]) + " and id " + std::to_string(p.id[j]) +
+                     " overlap by " + std::to_string(overlap / smaller) + " of the smaller diameter (at x = " +
+                     std::to_string(p.x[i]) + ", y = " + std::to_string(p.y[i]) + "; at most " +
+                     std::to_string(kMaxStoredOverlap) + "): two particles at one place are no state to start from");
+  };
+  // The large particles against everything.
+  for (std::size_t i = 0; i < n; ++i)
+    if (p.radius[i] > large)
+      for (std::size_t j = 0; j < n; ++j)
+        if (j != i && (p.radius[j] <= large || j > i)) check_pair(i, j);
+  if (!(r_small > 0.0)) return;
+  const double cell = 2.0 * r_small;
+  const double width = box.periodic_x ? box.width : x_hi - x_lo;
+  const double x0 = box.periodic_x ? box.x_min : x_lo;
+  const auto columns = static_cast<std::size_t>(std::max(1.0, std::floor(width / cell)));
+  const auto rows = static_cast<std::size_t>(std::max(1.0, std::floor((y_hi - y_lo) / cell) + 1));
+  if (static_cast<double>(columns) * static_cast<double>(rows) > 4.0 * static_cast<double>(n) + 1e6)
+    return;  // grains spread far apart (a sparse test scene): no grid worth its memory, and nothing near
+  const auto column_of = [&](double x) {
+    double u = (x - x0) / cell;
+    auto c = static_cast<long long>(std::floor(u));
+    if (box.periodic_x) c = ((c % static_cast<long long>(columns)) + static_cast<long long>(columns)) %
+                            static_cast<long long>(columns);
+    return static_cast<std::size_t>(std::clamp<long long>(c, 0, static_cast<long long>(columns) - 1));
+  };
+  const auto row_of = [&](double y) {
+    return static_cast<std::size_t>(std::clamp<long long>(static_cast<long long>(std::floor((y - y_lo) / cell)), 0,
+                                                          static_cast<long long>(rows) - 1));
+  };
+  std::vector<std::uint32_t> start(columns * rows + 1, 0), items;
+  std::vector<std::size_t> cell_of(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (p.radius[i] <= large) ++start[(cell_of[i] = row_of(p.y[i]) * columns + column_of(p.x[i])) + 1];
+  for (std::size_t c = 0; c < columns * rows; ++c) start[c + 1] += start[c];
+  items.resize(start.back());
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    if (p.radius[i] <= large) items[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.radius[i] > large) continue;
+    const std::size_t ri = cell_of[i] / columns, ci = cell_of[i] % columns;
+    for (long long dr = -1; dr <= 1; ++dr)
+      for (long long dc = -1; dc <= 1; ++dc) {
+        const long long r = static_cast<long long>(ri) + dr;
+        long long c = static_cast<long long>(ci) + dc;
+        if (r < 0 || r >= static_cast<long long>(rows)) continue;
+        if (box.periodic_x)
+          c = (c + static_cast<long long>(columns)) % static_cast<long long>(columns);
+        else if (c < 0 || c >= static_cast<long long>(columns))
+          continue;
+        const std::size_t k = static_cast<std::size_t>(r) * columns + static_cast<std::size_t>(c);
+        for (std::uint32_t m = start[k]; m < start[k + 1]; ++m)
+          if (items[m] > i) check_pair(i, items[m]);
+      }
+  }
+}
+
 // World::restore looks springs up by binary search, so they must be sorted
 // and unique, as World::state() produces them.
 void check_springs(const std::string& path, const std::vector<SpringMemory>& springs,
@@ -470,6 +555,7 @@ BedFile decode_payload(const std::string& path, const Bytes& bytes, const Header
   bed.preparation = r.get_string(static_cast<std::size_t>(h.preparation_size));
   bed.summary = r.get_string(static_cast<std::size_t>(h.summary_size));
   check_particles(path, p);
+  check_overlaps(path, p, bed.box);
   check_clock(path, bed.state);
   check_springs(path, bed.state.springs, n);
   return bed;

@@ -343,9 +343,21 @@ toml::table read_document(const std::string& path) {
 // An impact recipe's bed, read once here for the checks and the runners; a
 // bed that does not load is kept as its error, for check_bed_recipe or
 // check_bed_file to report. Naming both or neither is check_bed_source's.
+// The recipe files being loaded on this thread, outermost first: an impact
+// whose bed chain comes back to a recipe already being loaded (an impact
+// naming itself as its bed) is refused instead of loading for ever.
+thread_local std::vector<std::string> loading_chain;
+
 LoadedBed load_bed(const Recipe& impact) {
   if (impact.bed_recipe.empty() == impact.bed_file.empty()) return {};
   try {
+    std::error_code ec;
+    const std::string bed = std::filesystem::weakly_canonical(impact.bed_recipe, ec).string();
+    if (std::find(loading_chain.begin(), loading_chain.end(), bed) != loading_chain.end()) {
+      std::string chain;
+      for (const std::string& p : loading_chain) chain += p + " -> ";
+      throw RecipeError({"the bed chain comes back to a recipe it started from: " + chain + bed});
+    }
     if (!impact.bed_file.empty())
       return {nullptr, std::make_shared<const sim::BedFile>(sim::read_bed_file(impact.bed_file)), nullptr};
     return {std::make_shared<const Recipe>(load_bed_recipe(impact)), nullptr, nullptr};
@@ -470,6 +482,11 @@ void set_threads(Recipe& recipe, int threads) {
 
 Recipe load_recipe(const std::string& path, const std::vector<std::string>& overrides, const Recipe* known) {
   const toml::table doc = read_document(path);
+  std::error_code ec;
+  loading_chain.push_back(std::filesystem::weakly_canonical(path, ec).string());
+  struct Pop {
+    ~Pop() { loading_chain.pop_back(); }
+  } pop;
   Diagnostics diag(path);
   Collected collected;
   collect_file(doc, collected, diag);

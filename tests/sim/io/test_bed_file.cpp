@@ -312,6 +312,19 @@ TEST_F(BedFile, NonFinitePositionIsRefused) {
   expect_refused(p, "particle 3 ('y') is not finite");
 }
 
+// Two grains at one place load as nothing a contact law can start from (the
+// health check would later blame the time step): refused at load, both named.
+TEST_F(BedFile, CoincidentGrainsAreRefusedWithTheirIds) {
+  const std::string p = patched(path("coincident.bed"), [](Bytes& b) {
+    const std::size_t n = n_particles();
+    std::memcpy(b.data() + kHeader + 8 * 7, b.data() + kHeader + 8 * 3, 8);                  // x[7] = x[3]
+    std::memcpy(b.data() + kHeader + 8 * n + 8 * 7, b.data() + kHeader + 8 * n + 8 * 3, 8);  // y[7] = y[3]
+  });
+  expect_refused(p, "overlap by");
+  expect_refused(p, "of the smaller diameter");
+  expect_refused(p, "two particles at one place are no state to start from");
+}
+
 TEST_F(BedFile, NonPositiveRadiusIsRefused) {
   const std::string p = patched(path("radius.bed"), [](Bytes& b) {
     const double zero = 0.0;

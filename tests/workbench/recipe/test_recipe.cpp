@@ -639,3 +639,15 @@ TEST(RecipeCost, RunsThatCannotEndInReasonAreRefusedWithTheEstimate) {
   EXPECT_TRUE(crater::test::Contains(crater::test::error_of(shipped("small_impact.toml"), {"run.max_time=1e7"}),
                                      "days of stepping"));
 }
+
+// An impact whose bed chain comes back to itself is refused at its key, not
+// loaded until the stack runs out.
+TEST(RecipeCost, ABedChainThatComesBackToItselfIsRefused) {
+  const std::string self = temp_path("self_bed.toml");
+  write_text(self, "kind = \"impact\"\nname = \"self_bed\"\n[impact]\nbed_recipe = \"self_bed.toml\"\n"
+                   "diameter = 6.0\ndensity_ratio = 2.0\nv0 = 1.0\n");
+  const std::string e = crater::test::error_of(self);
+  EXPECT_TRUE(crater::test::Contains(e, "impact.bed_recipe = "));
+  EXPECT_TRUE(crater::test::Contains(e, "the bed chain comes back to a recipe it started from"));
+  EXPECT_TRUE(crater::test::Contains(e, "self_bed.toml -> "));
+}
