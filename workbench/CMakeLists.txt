@@ -77,7 +77,8 @@ target_link_libraries(crater_runs PUBLIC crater_recipe crater_figures crater_fil
 
 add_executable(crater main.cpp)
 target_link_libraries(crater PRIVATE crater_runs CLI11::CLI11 crater_warnings)
-target_compile_definitions(crater PRIVATE CRATER_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(crater PRIVATE CRATER_VERSION="${PROJECT_VERSION}"
+                                          CRATER_RECIPE_DIR="${PROJECT_SOURCE_DIR}/recipes")
 # The executable sits at build/crater, next to nothing else.
 set_target_properties(crater PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 

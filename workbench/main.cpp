@@ -45,6 +45,30 @@ std::string timestamp() {
   return buf;
 }
 
+// A recipe (or recipe folder) named relative to a folder other than the
+// working directory: as given if it is there; else in $CRATER_RECIPES, then
+// in the recipe folder of this build's sources (CRATER_RECIPE_DIR), with a
+// leading "recipes/" taken as that folder. So `crater run`, `check`, `list`
+// and `workbench` work from any directory.
+std::string find_recipe(const std::string& given) {
+  std::error_code ec;
+  const fs::path p(given);
+  if (given.empty() || p.is_absolute() || fs::exists(p, ec)) return given;
+  std::vector<fs::path> bases;
+  if (const char* env = std::getenv("CRATER_RECIPES"); env && *env) bases.emplace_back(env);
+  bases.emplace_back(CRATER_RECIPE_DIR);
+  const auto first = p.begin();
+  fs::path rest;  // the path without a leading "recipes/"
+  if (first != p.end() && *first == "recipes")
+    for (auto it = std::next(first); it != p.end(); ++it) rest /= *it;
+  for (const fs::path& base : bases) {
+    if (fs::exists(base / p, ec)) return (base / p).string();
+    if (first != p.end() && *first == "recipes" && fs::exists(base / rest, ec))
+      return (rest.empty() ? base : base / rest).string();
+  }
+  return given;
+}
+
 fs::path cache_dir() {
   if (const char* env = std::getenv("CRATER_CACHE")) return env;
   return "out/cache";
@@ -221,6 +245,11 @@ int main(int argc, char** argv) {
   }
 
   try {
+    recipe_path = find_recipe(recipe_path);
+    check_path = find_recipe(check_path);
+    list_dir = find_recipe(list_dir);
+    gui_options.recipe = find_recipe(gui_options.recipe);
+    gui_options.recipes_dir = find_recipe(gui_options.recipes_dir);
     if (*run_cmd) return run(recipe_path, run_options);
     if (*merge_cmd) {
       std::vector<fs::path> dirs(merge_dirs.begin(), merge_dirs.end());

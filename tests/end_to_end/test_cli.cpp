@@ -315,3 +315,29 @@ TEST(Cli, OddInputsAreRefusedWhereTheyEnter) {
   EXPECT_TRUE(contains(threads.output, "100000 threads: give 0 (every core) to")) << threads.output;
   EXPECT_TRUE(contains(threads.output, "4 a core on this machine's")) << threads.output;
 }
+
+// Recipes are found from any working directory: as given if they are there,
+// else in $CRATER_RECIPES, then in this build's recipe folder (a leading
+// "recipes/" naming that folder).
+TEST(Cli, RecipesAreFoundFromAnyWorkingDirectory) {
+  const fs::path elsewhere = scratch("elsewhere");
+  fs::create_directories(elsewhere);
+  const std::string there = "cd " + elsewhere.string() + " &&";
+  const Result list = run_crater("list", there);
+  EXPECT_EQ(list.code, 0) << list.output;
+  EXPECT_TRUE(contains(list.output, "fig2_energy_partition.toml")) << list.output;
+  const Result check = run_crater("check recipes/small_impact.toml", there);
+  EXPECT_EQ(check.code, 0) << check.output;
+  EXPECT_TRUE(contains(check.output, "recipes/small_impact.toml: ok (impact recipe 'small_impact')")) << check.output;
+  // $CRATER_RECIPES first: a recipe of its own, by its bare name.
+  const fs::path mine = elsewhere / "mine";
+  fs::create_directories(mine);
+  std::ofstream(mine / "probe.toml") << "kind = \"poncelet\"\nname = \"probe\"\n";
+  const Result own = run_crater("check probe.toml", there + " CRATER_RECIPES=" + mine.string());
+  EXPECT_EQ(own.code, 0) << own.output;
+  EXPECT_TRUE(contains(own.output, (mine / "probe.toml").string() + ": ok (poncelet recipe 'probe')")) << own.output;
+  // Nowhere: the message names what was given.
+  const Result none = run_crater("check no_such_recipe.toml", there);
+  EXPECT_EQ(none.code, 2) << none.output;
+  EXPECT_TRUE(contains(none.output, "no_such_recipe.toml: cannot open the recipe file")) << none.output;
+}
