@@ -30,8 +30,6 @@ struct ListedPair {
   const ContactLaw* law = nullptr;  // the projectile's law for its pairs, the grains' for the rest
 
   bool touching() const { return overlap > 0.0; }
-  double nx() const { return dx / distance; }  // unit normal from i to j
-  double ny() const { return dy / distance; }
   double elastic_normal_force() const { return law->kn * overlap; }  // k_n delta, no dashpot
   double spring_force() const { return law->kt * std::abs(xi); }      // |k_t xi|, before the Coulomb cap
 };

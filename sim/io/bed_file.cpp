@@ -428,9 +428,8 @@ void check_overlaps(const std::string& path, const Particles& p, const Box& box)
     x_lo = std::min(x_lo, p.x[i]), x_hi = std::max(x_hi, p.x[i]);
     y_lo = std::min(y_lo, p.y[i]), y_hi = std::max(y_hi, p.y[i]);
   }
-  const auto wrap_dx = [&](double dx) { return box.wrap_dx(dx); };
   const auto check_pair = [&](std::size_t i, std::size_t j) {
-    const double dx = wrap_dx(p.x[j] - p.x[i]), dy = p.y[j] - p.y[i];
+    const double dx = box.wrap_dx(p.x[j] - p.x[i]), dy = p.y[j] - p.y[i];
     const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy);
     const double smaller = 2.0 * std::min(p.radius[i], p.radius[j]);
     if (overlap > kMaxStoredOverlap * smaller)

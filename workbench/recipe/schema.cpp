@@ -758,15 +758,30 @@ double lightest_grain_radius(const Recipe& r) {
   return std::sqrt(lightest_grain_mass(r) / (sim::kGrainDensity * std::numbers::pi));
 }
 
-// What the impact checks read of the bed struck: its lightest grain and its
-// height; nothing if the bed did not load (the bed checks report that).
+// What the impact checks read of the bed struck: its lightest grain, its
+// height, its particles, its width and its largest grain; nothing if the bed
+// did not load (the bed checks report that).
 struct StruckBed {
-  double grain_mass, grain_radius, height;
+  double grain_mass, grain_radius, height, particles, width, largest_grain_radius;
 };
 std::optional<StruckBed> struck_bed(const Recipe& r) {
   if (!strikes_a_bed(r.kind)) return std::nullopt;
   try {
-    return StruckBed{lightest_grain_mass(r), lightest_grain_radius(r), bed_height(r)};
+    StruckBed b{lightest_grain_mass(r), lightest_grain_radius(r), bed_height(r), 0.0, 0.0, 0.0};
+    if (!r.bed_file.empty()) {
+      const sim::BedFile& file = bed_file_of(r);
+      const sim::Particles& p = file.state.particles;
+      b.particles = static_cast<double>(p.size());
+      b.width = file.box.width;
+      for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.kind[i] == sim::Kind::Grain) b.largest_grain_radius = std::max(b.largest_grain_radius, p.radius[i]);
+    } else {
+      const sim::BedSpec& spec = bed_of(r).bed;
+      b.particles = spec.n_grains + std::floor(spec.width / spec.floor_diameter);
+      b.width = spec.width;
+      b.largest_grain_radius = 0.5 * spec.diameter_max;
+    }
+    return b;
   } catch (const std::exception&) {
     return std::nullopt;
   }
@@ -859,24 +874,11 @@ std::string cost_refusal(double particles, double steps, const std::string& reme
   return {};
 }
 
-// The particles of the bed an impact strikes (its grains and floor), nullopt
-// if the bed does not load (the bed checks report that).
-std::optional<double> struck_particles(const Recipe& r) {
-  try {
-    if (!r.bed_file.empty()) return static_cast<double>(bed_file_of(r).state.particles.size());
-    const sim::BedSpec& b = bed_of(r).bed;
-    return b.n_grains + std::floor(b.width / b.floor_diameter);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
-
 std::string check_impact_cost(const Recipe& r) {
-  if (!strikes_a_bed(r.kind)) return {};
-  const std::optional<double> particles = struck_particles(r);
-  if (!particles) return {};
+  const std::optional<StruckBed> bed = struck_bed(r);
+  if (!bed) return {};
   const double steps = r.run.max_time / r.run.step.dt;
-  const std::string why = cost_refusal(*particles + 1.0, steps,
+  const std::string why = cost_refusal(bed->particles + 1.0, steps,
                                        "lower run.max_time, or raise run.dt (run.dt_fraction; material.kn sets t_c)");
   if (why.empty()) return {};
   return fmt::format("run.max_time = {} at run.dt = {}: {}", format_double(r.run.max_time),
@@ -887,22 +889,9 @@ std::string check_impact_cost(const Recipe& r) {
 // ball touch its own image: the neighbour list refuses it at the first step,
 // so the check refuses it first.
 std::string check_ball_fits_the_box(const Recipe& r) {
-  if (!strikes_a_bed(r.kind)) return {};
-  double width = 0.0, r_max = 0.0;
-  try {
-    if (!r.bed_file.empty()) {
-      const sim::BedFile& bed = bed_file_of(r);
-      width = bed.box.width;
-      for (std::size_t i = 0; i < bed.state.particles.size(); ++i)
-        if (bed.state.particles.kind[i] == sim::Kind::Grain) r_max = std::max(r_max, bed.state.particles.radius[i]);
-    } else {
-      const sim::BedSpec& b = bed_of(r).bed;
-      width = b.width;
-      r_max = 0.5 * b.diameter_max;
-    }
-  } catch (const std::exception&) {
-    return {};
-  }
+  const std::optional<StruckBed> bed = struck_bed(r);
+  if (!bed) return {};
+  const double width = bed->width, r_max = bed->largest_grain_radius;
   const double needed = 2.0 * (0.5 * r.impact.diameter + r_max + r.run.step.skin);
   if (width >= needed) return {};
   return fmt::format("impact.diameter = {}: the bed is {} wide, and a ball of that diameter would touch its own "
