@@ -20,6 +20,7 @@ add_library(crater_sim
   core/parallel/thread_pool.cpp
   io/atomic_file.cpp
   io/bed_file.cpp
+  io/checkpoint_file.cpp
   io/lammps_data.cpp
   io/lammps_bed.cpp
   io/lammps_deck.cpp

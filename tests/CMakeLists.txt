@@ -42,6 +42,7 @@ crater_test(sim/core test_health)
 
 # sim/io, sim/protocols, sim/model
 crater_test(sim/io test_bed_file)
+crater_test(sim/io test_checkpoint)
 crater_test(sim/protocols test_settling)
 crater_test(sim/protocols test_bed_structure)
 crater_test(sim/protocols test_bed_preparation)
@@ -72,6 +73,8 @@ target_compile_definitions(test_kinds PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURC
 
 # end_to_end: the `crater` executable as a user runs it
 crater_end_to_end_test(test_cli)
+crater_end_to_end_test(test_run_folders)
+crater_end_to_end_test(test_resume)
 crater_end_to_end_test(test_settle_cli)
 crater_end_to_end_test(test_lammps)
 crater_end_to_end_test(test_sweep_cli)

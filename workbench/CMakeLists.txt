@@ -20,6 +20,7 @@ add_library(crater_files
   files/csv_table.cpp
   files/json_reader.cpp
   files/output_folder.cpp
+  files/staged_folder.cpp
 )
 target_include_directories(crater_files PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crater_files PUBLIC fmt::fmt PRIVATE crater_warnings)
@@ -51,6 +52,7 @@ add_library(crater_runs
   runs/settled_bed.cpp
   runs/control_runner.cpp
   runs/impact_runner.cpp
+  runs/impact_checkpoints.cpp
   runs/lammps_import.cpp
   runs/lammps_export.cpp
   runs/crosscheck_runner.cpp

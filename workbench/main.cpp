@@ -18,6 +18,7 @@
 #include "sim/core/parallel/thread_pool.hpp"
 #include "sim/core/parallel/threads.hpp"
 #include "sim/io/bed_file.hpp"
+#include "sim/io/checkpoint_file.hpp"
 #include "sim/io/lammps_data.hpp"
 #include "workbench/runs/settled_bed.hpp"
 #include "workbench/files/run_folder.hpp"
@@ -28,6 +29,7 @@
 #include "workbench/runs/recipe_list.hpp"
 #include "workbench/runs/sweep_runner.hpp"
 #include "workbench/files/output_folder.hpp"
+#include "workbench/files/staged_folder.hpp"
 #include "workbench/gui/workbench_app.hpp"
 #include "workbench/recipe/recipe.hpp"
 
@@ -81,6 +83,8 @@ struct RunOptions {
   long point = -1;        // one point of a sweep (how a sweep starts its runs)
   std::string shard;      // "i/N"
   int threads = -1;       // --threads (0: every core); -1: the recipe's threads
+  bool overwrite = false; // --overwrite: a finished run replaces the run in --out
+  std::string resume;     // --resume DIR: continue the run stopped in DIR from its checkpoint
 };
 
 
@@ -105,8 +109,52 @@ int run_sweep(const recipe::Recipe& r, const std::string& path, const RunOptions
   return s.failed == 0 && s.complete ? kOk : kRunFailure;
 }
 
-int run(const std::string& path, const RunOptions& o) {
+// The run a --resume continues: the recipe of the stopped run's folder, into
+// the folder that run was going to (DIR without ".interrupted") or --out.
+struct Resumed {
+  std::string recipe;       // the stopped run's recipe.resolved.toml
+  std::string recipe_path;  // the recipe that run was started from, which its resolved text names
+  fs::path out;
+};
+Resumed resumed_run(const RunOptions& o) {
+  const fs::path dir = fs::path(o.resume).lexically_normal();
+  const std::string given = dir.string();
+  const auto refuse = [&](const std::string& why) {
+    throw recipe::RecipeError({fmt::format("--resume {}: {}", given, why)});
+  };
+  if (!o.sets.empty()) refuse("--set is not taken: a resumed run is the run that stopped, with its recipe");
+  if (o.point >= 0 || !o.shard.empty()) refuse("--point and --shard are not taken: the folder names its run");
+  if (!fs::is_directory(dir)) refuse("no such folder");
+  if (!fs::exists(files::run_folder::checkpoint(dir)))
+    refuse(fmt::format("holds no checkpoint ({}): only an impact writes one, when it is interrupted or every "
+                       "run.checkpoint_every", files::run_folder::checkpoint(dir).filename().string()));
+  const std::string suffix = ".interrupted";
+  fs::path out = o.out;
+  if (out.empty()) {
+    if (given.size() <= suffix.size() || given.compare(given.size() - suffix.size(), suffix.size(), suffix) != 0)
+      refuse("give --out: the folder's name does not end in \".interrupted\", so it names no run folder to make");
+    out = given.substr(0, given.size() - suffix.size());
+  }
+  // Read (and so checked) before anything is made: a damaged checkpoint is refused here.
+  const sim::Checkpoint c = sim::read_checkpoint(files::run_folder::checkpoint(dir).string());
+  return {files::run_folder::resolved_recipe(dir).string(), c.recipe_path, out};
+}
+
+int run(const std::string& given_path, const RunOptions& given) {
+  RunOptions o = given;
+  std::string path = given_path;
+  fs::path resume_from;
+  std::string started_from;
+  if (!o.resume.empty()) {
+    const Resumed resumed = resumed_run(o);
+    path = resumed.recipe;
+    started_from = resumed.recipe_path;
+    o.out = resumed.out.string();
+    resume_from = fs::path(o.resume);
+  }
   recipe::Recipe r = recipe::load_recipe(path, o.sets);
+  // Its paths are resolved already; the name is the one the run was started with.
+  if (!resume_from.empty()) r.path = started_from;
   if (!r.sweep.points.empty() && o.point < 0) return run_sweep(r, path, o);
   if (o.point >= 0 && r.sweep.points.empty())
     throw recipe::RecipeError({path + ": --point: the recipe has no [sweep]"});
@@ -115,27 +163,43 @@ int run(const std::string& path, const RunOptions& o) {
   if (o.threads >= 0) recipe::set_threads(r, o.threads);  // --threads wins over the recipe's
   const fs::path run_dir = o.out.empty() ? fs::path("out") / fmt::format("{}-{}", r.name, timestamp())
                                          : fs::path(o.out);
+  // Refused before anything is made: an --out that holds a run, without --overwrite.
+  files::StagedFolder stage(run_dir, o.overwrite);
+  // A resumed run starts from a copy of the stopped one's folder: its
+  // frames so far and its checkpoint, which the runner continues from.
+  if (!resume_from.empty()) fs::copy(resume_from, stage.dir(), fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  const std::string before = stage.target_existed() ? fmt::format("{} is as it was", run_dir.string())
+                                                    : fmt::format("{} was not made", run_dir.string());
   runs::install_interrupt_handler();
   std::fprintf(stderr, "run: %s -> %s\n", path.c_str(), run_dir.c_str());
   bool interrupted = false;
   try {
-    interrupted = runs::kind_of(r.kind).run(r, run_dir, cache_dir()).interrupted;
+    interrupted = runs::kind_of(r.kind).run(r, stage.dir(), cache_dir()).interrupted;
   } catch (const sim::HealthError& e) {
-    // The run went wrong: no result is written, only what happened.
-    const fs::path report = files::run_folder::health_failure(run_dir);
-    fs::create_directories(run_dir);
-    sim::write_file_atomic(report, e.report);
-    std::fprintf(stderr, "run: %s\nrun: stopped; the particle, its neighbours and contacts are in %s\n", e.what(),
-                 report.c_str());
+    // The run went wrong: no result is kept, only what happened.
+    sim::write_file_atomic(files::run_folder::health_failure(stage.dir()), e.report);
+    const fs::path kept = stage.keep_as("failed");
+    std::fprintf(stderr, "run: %s\nrun: stopped; %s; the particle, its neighbours and contacts are in %s\n",
+                 e.what(), before.c_str(), files::run_folder::health_failure(kept).c_str());
     return kRunFailure;
+  } catch (const std::exception&) {
+    std::fprintf(stderr, "run: failed; %s, and nothing of this run is kept\n", before.c_str());
+    throw;
   }
   if (interrupted) {
-    std::fprintf(stderr,
-                 "run: interrupted; %s holds only the resolved recipe, no partial outputs\n",
-                 run_dir.c_str());
+    const fs::path kept = stage.keep_as("interrupted");
+    std::fprintf(stderr, "run: interrupted; %s; what this run made is in %s: %s\n", before.c_str(), kept.c_str(),
+                 files::folder_listing(kept).c_str());
+    if (fs::exists(files::run_folder::checkpoint(kept)))
+      std::fprintf(stderr, "run: continue it with: crater run --resume %s%s\n", kept.c_str(),
+                   stage.target_existed() ? " --overwrite" : "");
     return kRunFailure;
   }
-  std::fprintf(stderr, "run: done, outputs in %s\n", run_dir.c_str());
+  stage.publish();
+  // The stopped run's folder has become this one.
+  if (!resume_from.empty() && fs::exists(resume_from) && !fs::equivalent(resume_from, run_dir)) fs::remove_all(resume_from);
+  std::fprintf(stderr, "run: done, outputs in %s%s\n", run_dir.c_str(),
+               stage.target_existed() ? " (the previous run there replaced)" : "");
   return kOk;
 }
 
@@ -153,9 +217,14 @@ int main(int argc, char** argv) {
   auto* run_cmd = app.add_subcommand("run", "run a recipe (default: recipes/default.toml)");
   std::string recipe_path = "recipes/default.toml";
   RunOptions run_options;
-  run_cmd->add_option("recipe", recipe_path, "recipe file")->capture_default_str();
+  auto* recipe_opt = run_cmd->add_option("recipe", recipe_path, "recipe file")->capture_default_str();
   run_cmd->add_option("--out", run_options.out,
                       "run folder (default out/NAME-TIMESTAMP; a sweep: out/NAME, so rerunning resumes)");
+  run_cmd->add_flag("--overwrite", run_options.overwrite,
+                    "replace the run in --out, once the new run has finished (a sweep folder is resumed instead)");
+  run_cmd->add_option("--resume", run_options.resume,
+                      "continue the run stopped in this folder (NAME.interrupted) from its checkpoint, bit for bit, "
+                      "into NAME (or --out)");
   run_cmd->add_option("--set", run_options.sets, "override a key: --set bed.n_grains=500 (repeatable)");
   // More threads than cores only wait for each other: at most kThreadsPerCore a core.
   constexpr int kThreadsPerCore = 4;
@@ -250,6 +319,9 @@ int main(int argc, char** argv) {
     list_dir = find_recipe(list_dir);
     gui_options.recipe = find_recipe(gui_options.recipe);
     gui_options.recipes_dir = find_recipe(gui_options.recipes_dir);
+    if (*run_cmd && *recipe_opt && !run_options.resume.empty())
+      throw recipe::RecipeError({"--resume " + run_options.resume +
+                                 ": a recipe is not taken as well; the folder's recipe.resolved.toml is the run's"});
     if (*run_cmd) return run(recipe_path, run_options);
     if (*merge_cmd) {
       std::vector<fs::path> dirs(merge_dirs.begin(), merge_dirs.end());
@@ -296,6 +368,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kBadInput;
   } catch (const sim::LammpsDataError& e) {  // a data file refused, like a bad recipe
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kBadInput;
+  } catch (const sim::CheckpointError& e) {  // a checkpoint refused, like a bad bed file given to resume
     std::fprintf(stderr, "error: %s\n", e.what());
     return kBadInput;
   } catch (const sim::BedFileError& e) {

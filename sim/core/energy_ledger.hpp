@@ -63,8 +63,27 @@ struct EnergyReport {
 
 class EnergyLedger {
  public:
+  // Everything the ledger carries from step to step: its sums and the
+  // reference the residual is measured from (what a checkpoint stores).
+  struct State {
+    LedgerSums sums;
+    double reference_kinetic = 0, reference_potential_grain = 0, reference_potential_projectile = 0,
+           reference_elastic = 0;
+    bool started = false;
+  };
+
   LedgerSums& sums() { return sums_; }
   const LedgerSums& sums() const { return sums_; }
+  State state() const {
+    return {sums_, reference_.kinetic, reference_.potential_grain, reference_.potential_projectile,
+            reference_.elastic, started_};
+  }
+  void restore(const State& s) {
+    sums_ = s.sums;
+    reference_ = {s.reference_kinetic, s.reference_potential_grain, s.reference_potential_projectile,
+                  s.reference_elastic};
+    started_ = s.started;
+  }
 
   // Zeroes the cumulative channels and takes the current state as reference.
   void reset(const Particles& p, double gx, double gy);

@@ -139,6 +139,10 @@ class World {
   // start the accounting from the current state.
   void reset_ledger();
   EnergyReport energy() const;
+  // The ledger's sums and reference, for a checkpoint; resume_ledger() after
+  // resume() continues the accounting where that run left it.
+  EnergyLedger::State ledger_state() const { return ledger_.state(); }
+  void resume_ledger(const EnergyLedger::State& s) { ledger_.restore(s); }
 
   const NeighbourList& neighbours() const { return neighbours_; }
   // Mutable access to the lists (and their spring history) for inspection tools.

@@ -82,15 +82,28 @@ void remove_temporary(const fs::path& temporary) {
 
 void rename_over(const fs::path& temporary, const fs::path& target) {
   std::error_code ec;
-  // rename(2) replaces a file or an empty folder; a folder of a previous
-  // (unfinished) copy is cleared first.
-  if (fs::is_directory(temporary, ec) && fs::is_directory(target, ec)) fs::remove_all(target, ec);
+  // rename(2) replaces a file or an empty folder. A folder in the way is
+  // first renamed aside and removed only once the new one is in place, so
+  // at every instant one whole folder answers to the target's name (or, if
+  // the machine stops between the two renames, the old one under ".old").
+  fs::path aside;
+  if (fs::is_directory(temporary, ec) && fs::is_directory(target, ec) && !fs::is_empty(target, ec)) {
+    aside = fs::path(target.string() + "." + std::to_string(::getpid()) + ".old");
+    fs::remove_all(aside, ec);
+    if (std::rename(target.c_str(), aside.c_str()) != 0) {
+      const int error = errno;
+      remove_temporary(temporary);
+      fail(target, "cannot move the old folder aside to '" + aside.string() + "': " + os_reason(error));
+    }
+  }
   if (std::rename(temporary.c_str(), target.c_str()) != 0) {
     const int error = errno;
+    if (!aside.empty()) std::rename(aside.c_str(), target.c_str());  // the old folder back in place
     remove_temporary(temporary);
     fail(target, "cannot replace with '" + temporary.string() + "': " + os_reason(error));
   }
   sync_folder(folder_of(target));
+  if (!aside.empty()) fs::remove_all(aside, ec);
 }
 
 }  // namespace

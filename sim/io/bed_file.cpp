@@ -590,6 +590,22 @@ void write_bed_file(const std::string& path, const BedFile& bed) {
   }
 }
 
+std::string bed_file_bytes(const BedFile& bed, const std::string& name) {
+  check_state(name, bed);
+  const Bytes bytes = encode(bed);
+  return {reinterpret_cast<const char*>(bytes.data()), bytes.size()};
+}
+
+BedFile parse_bed_file(std::string_view text, const std::string& name) {
+  const Bytes bytes(text.begin(), text.end());
+  check_preamble(name, bytes);
+  const Header header = parse_header(bytes);
+  check_size(name, header, bytes.size());
+  check_checksum(name, bytes);
+  check_header_values(name, header);
+  return decode_payload(name, bytes, header);
+}
+
 BedFile read_bed_file(const std::string& path) {
   const Bytes bytes = read_whole_file(path);
   check_preamble(path, bytes);
@@ -598,6 +614,10 @@ BedFile read_bed_file(const std::string& path) {
   check_checksum(path, bytes);
   check_header_values(path, header);
   return decode_payload(path, bytes, header);
+}
+
+std::uint64_t checksum64(std::string_view bytes) {
+  return fnv1a(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size());
 }
 
 std::string content_hash(const std::string& text) {

@@ -51,6 +51,7 @@
 // checksum differently. A file that fails any check is refused as a whole.
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "sim/core/box.hpp"
 #include "sim/core/world.hpp"
@@ -79,6 +80,16 @@ void write_bed_file(const std::string& path, const BedFile& bed);
 // Reads and verifies a bed file (see the layout above); throws BedFileError
 // saying exactly what is wrong.
 BedFile read_bed_file(const std::string& path);
+
+// A bed file's bytes, and a bed from bytes checked as read_bed_file checks a
+// file, `name` starting every message: a checkpoint carries its world as a
+// bed file inside it.
+std::string bed_file_bytes(const BedFile& bed, const std::string& name);
+BedFile parse_bed_file(std::string_view bytes, const std::string& name);
+
+// The FNV-1a 64 hash bed files and checkpoints end with: any change of a
+// single byte changes it.
+std::uint64_t checksum64(std::string_view bytes);
 
 // 16 lowercase hex digits of the FNV-1a 64 hash of `text` (the checksum of the
 // bed files): names cached beds by the text of the recipe that prepared them.

@@ -169,86 +169,116 @@ World impact_world(const WorldState& bed, const Box& box, const Material& materi
   return world;
 }
 
-ImpactResult run_impact(World& w, const ImpactSpec& spec, const ImpactControl& control,
-                        const ImpactObserver& observer, const SampleHook& on_sample) {
+ImpactRun::ImpactRun(World& w, const ImpactSpec& spec, const ImpactControl& control, const SampleHook& on_sample)
+    : w_(w), spec_(spec), control_(control) {
   require_impact_world(w, control);
-  ImpactResult r;
-  const Box& box = w.config().box;
-  const double g = w.config().gravity;
+  ImpactResult& r = p_.result;
   bring_to_rest(w.particles());  // the bed is at rest at release
   // Release: lowest point on the local surface, moving down at v0.
   const BallPlacement ball = place_ball(w, spec);
   r.bed_density = ball.bed_density;
   r.surface0 = ball.surface;
   r.release_level = ball.release_level();
-  const double R = ball.radius, x_ball = ball.x;
-  const SurfaceProfile before = surface_profile(w.particles(), box);  // for the crater's rims
-  const std::uint32_t ball_id = add_ball(w, ball);
-  r.ball_mass = w.particles().mass[w.index_of(ball_id)];
-  r.placement_overlap = max_ball_overlap(w, w.index_of(ball_id));
+  p_.radius = ball.radius;
+  p_.x_ball = ball.x;
+  p_.before = surface_profile(w.particles(), w.config().box);  // for the crater's rims
+  p_.ball_id = add_ball(w, ball);
+  r.ball_mass = w.particles().mass[w.index_of(p_.ball_id)];
+  r.placement_overlap = max_ball_overlap(w, w.index_of(p_.ball_id));
   w.reset_ledger();
   r.energy_ledger = w.config().effects.energy_ledger;
-  const double elastic0 = w.energy().elastic_total();
+  p_.elastic0 = w.energy().elastic_total();
+  p_.t_release = w.time();  // the bed's clock runs on from its preparation
+  p_.steps_release = w.steps();
+  record(on_sample);
+}
 
-  const auto steps_per_sample =
-      std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(control.sample_interval / control.step.dt)));
-  const auto window = static_cast<std::size_t>(std::ceil(control.rest_time / control.sample_interval));
-  std::vector<double> ball_y, ball_speed;
-  const double t_release = w.time();  // the bed's clock runs on from its preparation
-  const std::uint64_t steps_release = w.steps();
-  auto record = [&] {
-    const Particles& p = w.particles();
-    const auto b = w.index_of(ball_id);
-    const double s = r.release_level - (p.y[b] - R);
-    const double t = w.time() - t_release;
-    r.track.push_back({t, s, -p.vy[b], -p.fy[b] / p.mass[b]});
-    r.energy.push_back(energy_sample(t, w.energy(), elastic0, r.energy_ledger));
-    ball_y.push_back(p.y[b]);
-    ball_speed.push_back(std::hypot(p.vx[b], p.vy[b]));
-    if (const PairOverlap o = max_pair_overlap(w); o.overlap > r.max_overlap) {
-      r.max_overlap = o.overlap;
-      r.max_overlap_class = o.cls;
-      r.max_overlap_time = t;
-    }
-    if (on_sample) on_sample(w, t);
+ImpactRun::ImpactRun(World& w, const ImpactSpec& spec, const ImpactControl& control, ImpactProgress progress)
+    : w_(w), spec_(spec), control_(control), p_(std::move(progress)) {
+  require_impact_world(w, control);
+  if (p_.ball_y.empty() || p_.ball_y.size() != p_.ball_speed.size() || p_.ball_y.size() != p_.result.track.size() ||
+      p_.ball_id >= w.particles().size())
+    throw std::invalid_argument("ImpactRun: the progress to continue does not match its world");
+}
+
+void ImpactRun::record(const SampleHook& on_sample) {
+  ImpactResult& r = p_.result;
+  const Particles& p = w_.particles();
+  const auto b = w_.index_of(p_.ball_id);
+  const double s = r.release_level - (p.y[b] - p_.radius);
+  const double t = w_.time() - p_.t_release;
+  r.track.push_back({t, s, -p.vy[b], -p.fy[b] / p.mass[b]});
+  r.energy.push_back(energy_sample(t, w_.energy(), p_.elastic0, r.energy_ledger));
+  p_.ball_y.push_back(p.y[b]);
+  p_.ball_speed.push_back(std::hypot(p.vx[b], p.vy[b]));
+  if (const PairOverlap o = max_pair_overlap(w_); o.overlap > r.max_overlap) {
+    r.max_overlap = o.overlap;
+    r.max_overlap_class = o.cls;
+    r.max_overlap_time = t;
+  }
+  if (on_sample) on_sample(w_, t);
+}
+
+ImpactResult ImpactRun::run(const ImpactObserver& observer, const SampleHook& on_sample,
+                            const std::function<void(const ImpactRun&)>& after_sample) {
+  const auto steps_per_sample = std::max<std::uint64_t>(
+      1, static_cast<std::uint64_t>(std::llround(control_.sample_interval / control_.step.dt)));
+  const auto window = static_cast<std::size_t>(std::ceil(control_.rest_time / control_.sample_interval));
+  const auto stopped = [&] {
+    ImpactResult r = p_.result;
+    r.interrupted = true;
+    return r;
   };
-  record();
-  while (w.time() - t_release < control.max_time) {
-    w.run(steps_per_sample);
-    record();
-    const std::size_t n = ball_y.size();
+  while (w_.time() - p_.t_release < control_.max_time) {
+    const std::uint64_t before = w_.steps();
+    w_.run(steps_per_sample - p_.steps_into_sample);
+    p_.steps_into_sample += w_.steps() - before;
+    if (p_.steps_into_sample < steps_per_sample) return stopped();  // a stop request, mid-sample
+    p_.steps_into_sample = 0;
+    record(on_sample);
+    if (after_sample) after_sample(*this);
+    const std::size_t n = p_.ball_y.size();
     if (n > window) {
-      const double fastest = *std::max_element(ball_speed.end() - static_cast<std::ptrdiff_t>(window), ball_speed.end());
-      const double crept = std::fabs(ball_y.back() - ball_y[n - 1 - window]);
-      if (fastest < control.rest_speed && crept < control.creep_distance) {
-        r.at_rest = true;
+      const auto last = static_cast<std::ptrdiff_t>(window);
+      const double fastest = *std::max_element(p_.ball_speed.end() - last, p_.ball_speed.end());
+      const double crept = std::fabs(p_.ball_y.back() - p_.ball_y[n - 1 - window]);
+      if (fastest < control_.rest_speed && crept < control_.creep_distance) {
+        p_.result.at_rest = true;
         break;
       }
     }
-    if (observer && n % kObserveEverySamples == 0 &&
-        !observer(w, r.track.back().t, r.track.back().s, r.track.back().s_dot)) {
-      r.interrupted = true;
-      return r;
-    }
+    const TrackSample& k = p_.result.track.back();
+    if (observer && n % kObserveEverySamples == 0 && !observer(w_, k.t, k.s, k.s_dot)) return stopped();
   }
+  return finish();
+}
 
-  const double y_end = ball_y.back();
-  r.duration = w.time() - t_release;
-  r.steps = w.steps() - steps_release;
-  r.depth = r.release_level - (y_end - R);  // the ball's drop from release
-  r.H = r.depth + spec.v0 * spec.v0 / (2.0 * g);
+ImpactResult ImpactRun::finish() {
+  ImpactResult r = p_.result;
+  const double g = w_.config().gravity;
+  const double y_end = p_.ball_y.back();
+  r.duration = w_.time() - p_.t_release;
+  r.steps = w_.steps() - p_.steps_release;
+  r.depth = r.release_level - (y_end - p_.radius);  // the ball's drop from release
+  r.H = r.depth + spec_.v0 * spec_.v0 / (2.0 * g);
   r.E0 = r.ball_mass * g * r.H;
-  for (std::size_t k = 0; k < r.energy.size(); ++k)
-    r.energy[k].ball_potential = r.ball_mass * g * (ball_y[k] - y_end);
+  for (std::size_t k = 0; k < r.energy.size(); ++k) r.energy[k].ball_potential = r.ball_mass * g * (p_.ball_y[k] - y_end);
 
-  r.stopping_time = stopping_time(r.track, control.rest_speed);
+  r.stopping_time = stopping_time(r.track, control_.rest_speed);
   for (const TrackSample& s : r.track)
     if (s.t <= r.stopping_time) r.peak_deceleration = std::max(r.peak_deceleration, -s.s_ddot);
   penetration_phase(r.track, r.stopping_time, r);
   // Grains still in flight from the splash are not part of the crater.
   constexpr double kSettledSpeed = 0.5;
-  r.crater = crater_shape(before, surface_profile(w.particles(), box, 1.0, kSettledSpeed), box, x_ball, R);
+  r.crater = crater_shape(p_.before, surface_profile(w_.particles(), w_.config().box, 1.0, kSettledSpeed),
+                          w_.config().box, p_.x_ball, p_.radius);
   return r;
+}
+
+ImpactResult run_impact(World& w, const ImpactSpec& spec, const ImpactControl& control,
+                        const ImpactObserver& observer, const SampleHook& on_sample) {
+  ImpactRun run(w, spec, control, on_sample);
+  return run.run(observer, on_sample);
 }
 
 }  // namespace crater::sim

@@ -12,6 +12,7 @@
 
 #include "sim/core/world.hpp"
 #include "sim/protocols/ball_placement.hpp"
+#include "sim/protocols/surface.hpp"
 
 namespace crater::sim {
 
@@ -120,6 +121,52 @@ double stopping_time(const std::vector<TrackSample>& track, double moving_speed)
 // clock) in impact_world_config.
 World impact_world(const WorldState& bed, const Box& box, const Material& material, const Effects& effects,
                    const ImpactControl& control);
+
+// Everything an impact carries from sample to sample besides the world: what
+// a checkpoint stores beside the world's state and ledger, so that a resumed
+// run is the uninterrupted run bit for bit.
+struct ImpactProgress {
+  ImpactResult result;          // so far: the release's measurements, track, energy, worst overlap
+  SurfaceProfile before;        // the surface at release, which the crater's rims are measured against
+  double radius = 0.0, x_ball = 0.0;
+  std::uint32_t ball_id = 0;
+  double elastic0 = 0.0;        // stored elastic energy at release
+  double t_release = 0.0;       // the world's clock at release (it runs on from the bed's preparation)
+  std::uint64_t steps_release = 0;
+  std::vector<double> ball_y, ball_speed;  // the rest test's history, one entry a sample
+  std::uint64_t steps_into_sample = 0;     // steps of the next sample already done (stopped between two)
+};
+
+// An impact run that can stop at any whole step and be continued: run_impact
+// is one of these run to its end.
+class ImpactRun {
+ public:
+  // Releases the ball in `world` (a prepared bed, as impact_world makes it)
+  // as place_ball does and records the first sample. A world whose dt is
+  // not control.dt is refused (std::invalid_argument).
+  ImpactRun(World& world, const ImpactSpec& spec, const ImpactControl& control, const SampleHook& on_sample = {});
+  // Continues from `progress`, in a world resume()d and resume_ledger()ed
+  // from the same checkpoint.
+  ImpactRun(World& world, const ImpactSpec& spec, const ImpactControl& control, ImpactProgress progress);
+
+  // Steps to rest or max_time and measures. Stops early, with
+  // result.interrupted and progress() ready for a checkpoint, when the
+  // observer returns false or a stop is requested (stop_request.hpp); then
+  // the result holds only what progress() holds. `after_sample` is called
+  // after every sample with this run (periodic checkpoints).
+  ImpactResult run(const ImpactObserver& observer = {}, const SampleHook& on_sample = {},
+                   const std::function<void(const ImpactRun&)>& after_sample = {});
+  const ImpactProgress& progress() const { return p_; }
+  const World& world() const { return w_; }
+
+ private:
+  void record(const SampleHook& on_sample);
+  ImpactResult finish();
+  World& w_;
+  ImpactSpec spec_;
+  ImpactControl control_;
+  ImpactProgress p_;
+};
 
 // Places the ball in `world` (a prepared bed, as impact_world makes it) as
 // place_ball does (ball_placement.hpp), runs

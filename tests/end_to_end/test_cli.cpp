@@ -110,20 +110,6 @@ TEST(Cli, RunWritesRunFolderAndReusesTheCachedBed) {
   EXPECT_TRUE(contains(third.output, "preparing")) << third.output;
 }
 
-TEST(Cli, InterruptLeavesNoPartialOutputs) {
-  const fs::path out = scratch("interrupted");
-  const std::string cmd = std::string("cd " CRATER_SOURCE_DIR " && (CRATER_CACHE=") +
-                          scratch("cache_int").string() + " " CRATER_EXE " run recipes/small_bed.toml --out " +
-                          out.string() + " >/dev/null 2>&1 & pid=$!; sleep 1.5; kill -INT $pid; wait $pid)";
-  const int status = std::system(cmd.c_str());
-  EXPECT_EQ(WEXITSTATUS(status), 1);
-  EXPECT_TRUE(fs::exists(out / "recipe.resolved.toml"));
-  EXPECT_FALSE(fs::exists(out / "summary.json"));
-  EXPECT_FALSE(fs::exists(out / "bed.bed"));
-  for (const auto& e : fs::recursive_directory_iterator(out))
-    EXPECT_NE(e.path().extension(), ".part") << e.path();
-}
-
 // Ctrl-C stops a run within a second whatever its step: an impact stepped at
 // dt = 1e-7 with one sample a time unit takes 10^7 steps between samples
 // (minutes on the quick bed), and the stepping loop itself must notice the
@@ -151,29 +137,6 @@ TEST(Cli, InterruptStopsARunWithinASecondWhateverItsStep) {
   EXPECT_EQ(code, 1) << std::ifstream(dir / "log.txt").rdbuf();
   EXPECT_LT(t1 - t0, 1.0) << "seconds from SIGINT to exit";
   EXPECT_FALSE(fs::exists(out / "summary.json"));
-}
-
-// A run that breaks a health limit (here an overlap limit far below what a
-// pour reaches) stops with exit 1, says why, and leaves the diagnostic and no
-// result: no summary, no bed, nothing half written, nothing cached.
-TEST(Cli, HealthFailureStopsTheRunWithADiagnosticAndNoResult) {
-  const fs::path out = scratch("health"), cache = scratch("cache_health");
-  const Result r = run_crater("run recipes/small_bed.toml --out " + out.string() +
-                                  " --set bed.n_grains=300 --set bed.width=15 --set health.max_overlap=0.001",
-                              "CRATER_CACHE=" + cache.string());
-  EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_TRUE(contains(r.output, "health check failed at step")) << r.output;
-  EXPECT_TRUE(contains(r.output, "past health.max_overlap = 0.001")) << r.output;
-  std::stringstream report;
-  report << std::ifstream(out / "health_failure.txt").rdbuf();
-  for (const char* part : {"step: ", "time: ", "fault: overlap", "particle grain ", "position (", "velocity (",
-                           "(in contact)"})
-    EXPECT_TRUE(contains(report.str(), part)) << part << "\n" << report.str();
-  EXPECT_FALSE(fs::exists(out / "summary.json"));
-  EXPECT_FALSE(fs::exists(out / "bed.bed"));
-  EXPECT_FALSE(fs::exists(cache / "beds")) << "a failed preparation is not cached";
-  for (const auto& e : fs::recursive_directory_iterator(out))
-    EXPECT_NE(e.path().extension(), ".part") << e.path();
 }
 
 // A bed recipe with [frames] films its preparation: at least one

@@ -19,6 +19,11 @@ inline Path resolved_recipe(const Path& dir) { return dir / "recipe.resolved.tom
 // finished run; read by the sweeps (runs/sweep_folder.cpp), figures/accuracy
 // and the tests.
 inline Path summary(const Path& dir) { return dir / "summary.json"; }
+// The state of an impact stopped at a whole step (sim/io/checkpoint_file.hpp):
+// written every run.checkpoint_every and at an interrupt by
+// runs/impact_runner.cpp, which continues from it when a run folder it is
+// given holds one (`crater run --resume`); removed when the run finishes.
+inline Path checkpoint(const Path& dir) { return dir / "checkpoint.bin"; }
 // Only when a health check stopped the run (workbench/main.cpp), instead of any result.
 inline Path health_failure(const Path& dir) { return dir / "health_failure.txt"; }
 // Frames, their list, movie and montage (runs/frame_capture.cpp for impacts,
@@ -66,5 +71,12 @@ inline Path ensemble(const Path& dir) { return dir / "ensemble.csv"; }
 // The folder of every run, and one run's folder by its label.
 inline Path runs_dir(const Path& dir) { return dir / "runs"; }
 inline Path run_of(const Path& dir, const std::string& label) { return dir / "runs" / label; }
+// A run's output (stdout and stderr) while it runs, beside its folder because
+// the run's folder appears only when it ends (files/staged_folder.hpp); then
+// moved into whichever folder the run left (log_in).
+inline Path run_log_while_running(const Path& dir, const std::string& label) {
+  return dir / "runs" / (label + ".log.txt");
+}
+inline Path log_in(const Path& run) { return run / "log.txt"; }
 
 }  // namespace crater::files::run_folder

@@ -601,8 +601,10 @@ std::string resolve_beside(const Recipe& r, const std::string& path) {
   namespace fs = std::filesystem;
   const fs::path given(path);
   if (given.empty() || given.is_absolute()) return path;
+  // Absolute, so the resolved recipe a run folder keeps reads back from
+  // that folder (`crater run --resume`) as from anywhere else.
   const fs::path beside = (fs::path(r.path).parent_path() / given).lexically_normal();
-  return fs::exists(beside) ? beside.string() : path;
+  return fs::absolute(fs::exists(beside) ? beside : given).lexically_normal().string();
 }
 
 std::string resolved_toml(const Recipe& recipe) {

@@ -85,4 +85,44 @@ std::string FrameCapture::finish(double depth) {
   return log;
 }
 
+namespace {
+void save_image(sim::ByteWriter& out, const render::Image& image) {
+  out.put(image.width);
+  out.put(image.height);
+  out.put_vector(image.rgba);
+}
+render::Image restore_image(sim::ByteReader& in) {
+  render::Image image;
+  image.width = in.get<int>("snapshot width");
+  image.height = in.get<int>("snapshot height");
+  image.rgba = in.get_vector<std::uint8_t>("snapshot pixels");
+  if (image.width < 0 || image.height < 0 ||
+      image.rgba.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4)
+    throw sim::ByteStreamError("a snapshot's pixels do not fill its size");
+  return image;
+}
+}  // namespace
+
+void FrameCapture::save(sim::ByteWriter& out) const {
+  out.put(next_frame_);
+  out.put(frames_);
+  out.put(early_t_);
+  out.put(late_t_);
+  out.put(surface_y_);
+  out.put(static_cast<std::uint8_t>(have_surface_));
+  save_image(out, early_);
+  save_image(out, late_);
+}
+
+void FrameCapture::restore(sim::ByteReader& in) {
+  next_frame_ = in.get<double>("next frame time");
+  frames_ = in.get<int>("frames written");
+  early_t_ = in.get<double>("early snapshot time");
+  late_t_ = in.get<double>("late snapshot time");
+  surface_y_ = in.get<double>("surface height");
+  have_surface_ = in.get<std::uint8_t>("surface known") != 0;
+  early_ = restore_image(in);
+  late_ = restore_image(in);
+}
+
 }  // namespace crater::runs

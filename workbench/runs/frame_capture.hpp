@@ -10,6 +10,7 @@
 #include "render/disk_renderer.hpp"
 #include "render/image.hpp"
 #include "sim/core/world.hpp"
+#include "sim/io/byte_stream.hpp"
 #include "workbench/runs/frame_painter.hpp"
 #include "workbench/recipe/recipe.hpp"
 
@@ -22,6 +23,12 @@ class FrameCapture {
   void on_sample(const sim::World& world, double t);
   // Movie and montage; returns a line for the log.
   std::string finish(double depth);
+  // Where it is (the next frame due, the frames written, the two snapshots),
+  // for a checkpoint; restore() gives a capture of the same recipe and folder
+  // that state, so a resumed run films on as if never stopped. restore()
+  // throws sim::ByteStreamError on a state it cannot read.
+  void save(sim::ByteWriter& out) const;
+  void restore(sim::ByteReader& in);
 
  private:
   render::Camera camera(const sim::World& world) const;

@@ -15,6 +15,7 @@
 #include "workbench/runs/control_runner.hpp"
 #include "workbench/runs/frame_capture.hpp"
 #include "workbench/runs/impact_bed.hpp"
+#include "workbench/runs/impact_checkpoints.hpp"
 #include "workbench/runs/progress.hpp"
 #include "workbench/runs/settled_bed.hpp"
 #include "workbench/runs/result_row.hpp"
@@ -64,21 +65,27 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
   std::unique_ptr<FrameCapture> capture;
   if (r.frames.every > 0.0 || r.frames.snapshot_early >= 0.0 || r.frames.snapshot_late >= 0.0)
     capture = std::make_unique<FrameCapture>(r, run_dir);
+  const sim::SampleHook on_sample =
+      capture ? sim::SampleHook([&](const sim::World& w, double t) { capture->on_sample(w, t); }) : sim::SampleHook{};
+  ImpactCheckpoints checkpoints(r, run_dir);
+  double wall_before = 0.0;  // of the runs this one continues
+  std::unique_ptr<sim::ImpactRun> run = checkpoints.start(world, on_sample, capture.get(), &wall_before);
   Progress progress(r.run.max_time, r.progress_interval);
-  out.impact = sim::run_impact(
-      world, r.impact, r.run,
+  out.impact = run->run(
       [&](const sim::World& w, double t, double s, double v) {
         return progress.update(fmt::format("s={:.2f} v={:.2f}", s, v), t, w.steps());
       },
-      capture ? sim::SampleHook([&](const sim::World& w, double t) { capture->on_sample(w, t); })
-              : sim::SampleHook{});
+      on_sample, [&](const sim::ImpactRun& at) { checkpoints.when_due(at, capture.get(), wall_before); });
   progress.finish();
   if (out.impact.interrupted) {
     out.interrupted = true;
+    std::fprintf(stderr, "%s\n", checkpoints.on_interrupt(*run, capture.get(), wall_before).c_str());
     return out;
   }
+  checkpoints.finished();
   const sim::ImpactResult& res = out.impact;
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   files::JsonObject crater;
   crater.add("rim_height", res.crater.rim_height)

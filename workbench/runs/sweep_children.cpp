@@ -17,6 +17,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "workbench/files/run_folder.hpp"
 #include "workbench/runs/progress.hpp"
@@ -31,19 +32,22 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Starts `crater run RECIPE --point K --out RUN` with its output in RUN/log.txt,
+// Starts `crater run RECIPE --point K --out RUN` with its output in `log_file`,
 // in a process group of its own: a Ctrl-C reaches the sweep, which passes it
 // on once, so each run stops cleanly instead of being killed by a second one.
-pid_t spawn_point(const std::string& exe, const SweepOptions& o, std::size_t index, const fs::path& run) {
-  fs::create_directories(run);
-  std::vector<std::string> args = {exe,   "run", o.recipe_path, "--point", std::to_string(index), "--out", run.string(),
+// A run that is not reused replaces what its folder held (an older recipe's run).
+pid_t spawn_point(const std::string& exe, const SweepOptions& o, std::size_t index, const fs::path& run,
+                  const fs::path& log_file) {
+  fs::create_directories(run.parent_path());
+  std::vector<std::string> args = {exe,       "run",       o.recipe_path,           "--point",
+                                   std::to_string(index), "--out", run.string(), "--overwrite",
                                    "--threads", std::to_string(o.threads)};
   for (const auto& s : o.sets) args.insert(args.end(), {"--set", s});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
 
-  const std::string log = (run / "log.txt").string();
+  const std::string log = log_file.string();
   posix_spawn_file_actions_t files;
   posix_spawn_file_actions_init(&files);
   posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -79,10 +83,27 @@ std::string result_brief(const fs::path& run) {
                      m["at_rest"] == "1" ? "at rest" : "NOT at rest (max_time)", std::stod(m["wall_seconds"]));
 }
 
+// The ended run's log, moved into the folder it left (files/staged_folder.hpp):
+// its run folder if it finished, else the folder it kept when it stopped
+// early, told from an older one by having been written since `spawned`.
+// Returns where the log is.
+fs::path file_log(const fs::path& run, const fs::path& log_file, bool finished, fs::file_time_type spawned) {
+  std::error_code ec;
+  std::vector<fs::path> folders = {run};
+  if (!finished) folders = {fs::path(run.string() + ".interrupted"), fs::path(run.string() + ".failed")};
+  for (const fs::path& folder : folders) {
+    if (!fs::is_directory(folder, ec) || fs::last_write_time(folder, ec) < spawned) continue;
+    const fs::path moved = files::run_folder::log_in(folder);
+    fs::rename(log_file, moved, ec);
+    if (!ec) return moved;
+  }
+  return log_file;
+}
+
 // The report of a child that ended with `status`, counted into `out`;
 // `ended` of `to_run` have ended so far (for the ETA).
-void report_ended(const fs::path& run, const std::string& label, int status, std::size_t ended, std::size_t to_run,
-                  SweepClock::time_point start, SweepOutcome& out) {
+void report_ended(const fs::path& run, const fs::path& log, const std::string& label, int status, std::size_t ended,
+                  std::size_t to_run, SweepClock::time_point start, SweepOutcome& out) {
   const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && run_finished(run);
   if (ok) {
     ++out.ran;
@@ -97,7 +118,7 @@ void report_ended(const fs::path& run, const std::string& label, int status, std
     std::fprintf(stderr, "sweep: %s FAILED (%s); last lines of %s:\n%s", label.c_str(),
                  WIFEXITED(status) ? fmt::format("exit {}", WEXITSTATUS(status)).c_str()
                                    : fmt::format("signal {}", WTERMSIG(status)).c_str(),
-                 (run / "log.txt").c_str(), tail_of(run / "log.txt", 5).c_str());
+                 log.c_str(), tail_of(log, 5).c_str());
   }
 }
 
@@ -107,20 +128,27 @@ void run_children(std::deque<std::size_t> queue, const std::vector<recipe::Sweep
                   const SweepOptions& o, SweepClock::time_point start, SweepOutcome& out) {
   ::setenv("CRATER_CACHE", o.cache_dir.c_str(), 1);
   const std::string exe = fs::read_symlink("/proc/self/exe").string();
-  std::map<pid_t, std::size_t> running;
+  struct Running {
+    std::size_t point;
+    fs::file_time_type spawned;
+  };
+  std::map<pid_t, Running> running;
   const std::size_t to_run = queue.size();
   std::size_t ended = 0;
   while (!queue.empty() || !running.empty()) {
     if (interrupt_requested() && !out.interrupted) {
       out.interrupted = true;
       std::fprintf(stderr, "sweep: stopping; waiting for %zu running run(s) to stop cleanly\n", running.size());
-      for (const auto& [pid, i] : running) ::kill(pid, SIGINT);
+      for (const auto& [pid, run] : running) ::kill(pid, SIGINT);
       queue.clear();
     }
     while (!out.interrupted && static_cast<int>(running.size()) < o.jobs && !queue.empty()) {
       const std::size_t i = queue.front();
       queue.pop_front();
-      running[spawn_point(exe, o, i, files::run_folder::run_of(dir, points[i].label))] = i;
+      const fs::path log = files::run_folder::run_log_while_running(dir, points[i].label);
+      // A second's margin: file times may be coarser than the clock.
+      const fs::file_time_type spawned = fs::file_time_type::clock::now() - std::chrono::seconds(1);
+      running[spawn_point(exe, o, i, files::run_folder::run_of(dir, points[i].label), log)] = {i, spawned};
     }
     int status = 0;
     const pid_t pid = ::waitpid(-1, &status, WNOHANG);
@@ -131,10 +159,14 @@ void run_children(std::deque<std::size_t> queue, const std::vector<recipe::Sweep
     if (pid < 0) throw std::runtime_error(fmt::format("waiting for the runs: {}", std::strerror(errno)));
     const auto it = running.find(pid);
     if (it == running.end()) continue;
-    const std::size_t i = it->second;
+    const auto [i, spawned] = it->second;
     running.erase(it);
     ++ended;
-    report_ended(files::run_folder::run_of(dir, points[i].label), points[i].label, status, ended, to_run, start, out);
+    const fs::path run = files::run_folder::run_of(dir, points[i].label);
+    const bool exited_ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    const fs::path log =
+        file_log(run, files::run_folder::run_log_while_running(dir, points[i].label), exited_ok, spawned);
+    report_ended(run, log, points[i].label, status, ended, to_run, start, out);
   }
 }
 

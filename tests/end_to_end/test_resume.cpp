@@ -1,0 +1,144 @@
+// `crater run --resume`: an impact interrupted at whatever step the signal
+// finds it, and continued from the checkpoint the interrupt wrote, leaves
+// the same files as the run never interrupted, byte for byte (track, energy,
+// final bed, frames and movie), on one thread and on two; so does one killed
+// outright and continued from its last periodic checkpoint. A damaged
+// checkpoint is refused before anything is made.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "tests/support/cli_helpers.hpp"
+
+namespace fs = std::filesystem;
+
+using crater::test::contains;
+using crater::test::run_crater;
+using crater::test::scratch;
+using Result = crater::test::CommandResult;
+
+namespace {
+
+std::string text_of(const fs::path& f) {
+  std::stringstream ss;
+  ss << std::ifstream(f, std::ios::binary).rdbuf();
+  return ss.str();
+}
+
+// An impact on the committed quick bed, filmed, about two seconds of wall time.
+fs::path filmed_impact(const fs::path& dir) {
+  fs::create_directories(dir);
+  const fs::path recipe = dir / "filmed_impact.toml";
+  std::ofstream(recipe) << "kind = \"impact\"\nname = \"filmed_impact\"\n[impact]\nbed_file = \"" << CRATER_SOURCE_DIR
+                        << "/tests/data/quick_bed.bed\"\ndiameter = 6.0\ndensity_ratio = 2.0\nv0 = 1.0\n"
+                        << "[run]\nmax_time = 8.0\n[settle]\nenabled = false\n"
+                        << "[frames]\nevery = 0.5\nwidth = 120\nheight = 100\n";
+  return recipe;
+}
+
+// `crater ARGS` in the background, `signal` after `seconds`; the exit code and output.
+Result stopped(const std::string& args, double seconds, const std::string& signal, const std::string& env,
+               const fs::path& log) {
+  const std::string cmd = std::string("cd " CRATER_SOURCE_DIR " && (") + env + " " CRATER_EXE " " + args + " >" +
+                          log.string() + " 2>&1 & pid=$!; sleep " + std::to_string(seconds) + "; kill -" + signal +
+                          " $pid; wait $pid)";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text_of(log)};
+}
+
+void expect_same_run(const fs::path& a, const fs::path& b) {
+  for (const char* f : {"track.csv", "energy.csv", "final.bed", "recipe.resolved.toml", "movie.mp4",
+                        "frames/frame_00003.png", "frames/frame_00016.png"})
+    EXPECT_TRUE(text_of(a / f) == text_of(b / f)) << f << " differs from the uninterrupted run's";
+  EXPECT_FALSE(fs::exists(b / "checkpoint.bin")) << "a finished run keeps no checkpoint";
+}
+
+void interrupt_and_resume(int threads) {
+  const fs::path dir = scratch("resume_" + std::to_string(threads));
+  const fs::path recipe = filmed_impact(dir), straight = dir / "straight", run = dir / "run";
+  // Every loop shared out even on this 1,000-grain bed.
+  const std::string env = "CRATER_ITEMS_PER_THREAD=64";
+  const std::string args = " --threads " + std::to_string(threads);
+  const Result s = run_crater("run " + recipe.string() + " --out " + straight.string() + args, env);
+  ASSERT_EQ(s.code, 0) << s.output;
+  // Stopped twice, at whatever steps the signals find, and continued each time.
+  const Result first = stopped("run " + recipe.string() + " --out " + run.string() + args, 0.8, "INT", env,
+                               dir / "first.log");
+  ASSERT_EQ(first.code, 1) << first.output;
+  ASSERT_TRUE(contains(first.output, "crater run --resume " + run.string() + ".interrupted")) << first.output;
+  const Result second = stopped("run --resume " + run.string() + ".interrupted" + args, 0.6, "TERM", env,
+                                dir / "second.log");
+  ASSERT_EQ(second.code, 1) << second.output;
+  ASSERT_TRUE(contains(second.output, "continuing from")) << second.output;
+  const Result last = run_crater("run --resume " + run.string() + ".interrupted" + args, env);
+  ASSERT_EQ(last.code, 0) << last.output;
+  expect_same_run(straight, run);
+  EXPECT_FALSE(fs::exists(run.string() + ".interrupted")) << "the stopped run became the finished one";
+}
+
+}  // namespace
+
+TEST(Resume, AnInterruptedImpactResumesToTheSameFilesOnOneThread) { interrupt_and_resume(1); }
+TEST(Resume, AnInterruptedImpactResumesToTheSameFilesOnTwoThreads) { interrupt_and_resume(2); }
+
+// Killed outright (no chance to write anything), a run continues from the
+// last of its periodic checkpoints in its staging folder.
+TEST(Resume, AKilledImpactResumesFromItsLastPeriodicCheckpoint) {
+  const fs::path dir = scratch("resume_killed");
+  const fs::path recipe = filmed_impact(dir), straight = dir / "straight", run = dir / "run";
+  const std::string every = " --set run.checkpoint_every=0.0002";  // 12 ms of wall time
+  ASSERT_EQ(run_crater("run " + recipe.string() + " --out " + straight.string() + every).code, 0);
+  const Result killed = stopped("run " + recipe.string() + " --out " + run.string() + every, 1.0, "KILL", "",
+                                dir / "killed.log");
+  ASSERT_NE(killed.code, 0);
+  fs::path stage;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (contains(e.path().filename().string(), "run.") && contains(e.path().string(), ".part")) stage = e.path();
+  ASSERT_FALSE(stage.empty()) << "the killed run's staging folder";
+  ASSERT_TRUE(fs::exists(stage / "checkpoint.bin")) << killed.output;
+  const Result r = run_crater("run --resume " + stage.string() + " --out " + run.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  expect_same_run(straight, run);
+}
+
+// A checkpoint with one byte changed is refused, exit 2, and neither the run
+// folder nor anything else is made; the stopped run's folder stays as it was.
+TEST(Resume, ADamagedCheckpointIsRefusedAndNothingIsMade) {
+  const fs::path dir = scratch("resume_damaged");
+  const fs::path recipe = filmed_impact(dir), run = dir / "run", kept = dir / "run.interrupted";
+  ASSERT_EQ(stopped("run " + recipe.string() + " --out " + run.string(), 0.8, "INT", "", dir / "log").code, 1);
+  ASSERT_TRUE(fs::exists(kept / "checkpoint.bin"));
+  {
+    std::fstream f(kept / "checkpoint.bin", std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(1000);
+    f.put('\x5a');
+  }
+  const Result r = run_crater("run --resume " + kept.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "checksum mismatch")) << r.output;
+  EXPECT_FALSE(fs::exists(run));
+  EXPECT_TRUE(fs::exists(kept / "checkpoint.bin"));
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_FALSE(contains(e.path().string(), ".part")) << e.path();
+}
+
+// What --resume cannot take is refused with what it needs.
+TEST(Resume, WhatCannotBeResumedIsRefusedWithTheReason) {
+  const fs::path dir = scratch("resume_refused");
+  fs::create_directories(dir);
+  const Result none = run_crater("run --resume " + dir.string());
+  EXPECT_EQ(none.code, 2);
+  EXPECT_TRUE(contains(none.output, "holds no checkpoint")) << none.output;
+  const Result sets = run_crater("run --resume " + dir.string() + " --set run.max_time=3");
+  EXPECT_EQ(sets.code, 2);
+  EXPECT_TRUE(contains(sets.output, "--set is not taken")) << sets.output;
+  const Result both = run_crater("run recipes/small_impact.toml --resume " + dir.string());
+  EXPECT_EQ(both.code, 2);
+  EXPECT_TRUE(contains(both.output, "a recipe is not taken as well")) << both.output;
+}

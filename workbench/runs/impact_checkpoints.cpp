@@ -1,0 +1,98 @@
+#include "workbench/runs/impact_checkpoints.hpp"
+
+#include <fmt/core.h>
+
+#include <cstdio>
+
+#include "sim/io/byte_stream.hpp"
+#include "sim/io/checkpoint_file.hpp"
+#include "workbench/files/run_folder.hpp"
+
+namespace crater::runs {
+
+namespace fs = std::filesystem;
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+}  // namespace
+
+ImpactCheckpoints::ImpactCheckpoints(const recipe::Recipe& r, const fs::path& run_dir)
+    : recipe_(r), file_(files::run_folder::checkpoint(run_dir)) {
+  // The grains frozen by the active region are no part of a world's state,
+  // so a continued run would thaw them all: not the same run.
+  if (r.effects.freeze_at_rest) cannot_ = "effects.freeze_at_rest: the frozen grains are not part of a checkpoint";
+  started_ = last_ = std::chrono::steady_clock::now();
+}
+
+std::unique_ptr<sim::ImpactRun> ImpactCheckpoints::start(sim::World& world, const sim::SampleHook& on_sample,
+                                                         FrameCapture* capture, double* wall_before) {
+  *wall_before = 0.0;
+  std::error_code ec;
+  if (!fs::exists(file_, ec)) return std::make_unique<sim::ImpactRun>(world, recipe_.impact, recipe_.run, on_sample);
+  if (!cannot_.empty()) throw sim::CheckpointError(file_.string() + ": cannot continue: " + cannot_);
+  const sim::Checkpoint c = sim::read_checkpoint(file_.string());
+  if (c.recipe != recipe::resolved_toml(recipe_))
+    throw sim::CheckpointError(file_.string() + ": written by another recipe than the run folder's "
+                                                "recipe.resolved.toml: not continued");
+  const sim::Box& box = world.config().box;
+  if (c.world.box.periodic_x != box.periodic_x || c.world.box.x_min != box.x_min || c.world.box.width != box.width)
+    throw sim::CheckpointError(file_.string() + ": its box is not the bed's: not continued");
+  sim::ByteReader runner(c.runner, file_.string() + " (runner state)");
+  try {
+    *wall_before = runner.get<double>("wall seconds");
+    const bool filmed = runner.get<std::uint8_t>("frame capture") != 0;
+    if (filmed != (capture != nullptr))
+      throw sim::ByteStreamError(filmed ? "the run it stopped filmed frames, this one does not"
+                                        : "this run films frames, the one it stopped did not");
+    if (capture) capture->restore(runner);
+    runner.expect_end("the runner state");
+  } catch (const sim::ByteStreamError& e) {
+    throw sim::CheckpointError(file_.string() + ": " + e.what());
+  }
+  world.resume(c.world.state);
+  world.resume_ledger(c.ledger);
+  std::fprintf(stderr, "impact: continuing from %s at t = %.4f after release (step %llu)\n", file_.c_str(),
+               c.world.state.time - c.impact.t_release, static_cast<unsigned long long>(c.world.state.steps));
+  return std::make_unique<sim::ImpactRun>(world, recipe_.impact, recipe_.run, c.impact);
+}
+
+void ImpactCheckpoints::write(const sim::ImpactRun& run, const FrameCapture* capture, double wall_before) {
+  sim::Checkpoint c;
+  c.recipe = recipe::resolved_toml(recipe_);
+  c.recipe_path = recipe_.path;
+  c.world.state = run.world().state();
+  c.world.box = run.world().config().box;
+  c.ledger = run.world().ledger_state();
+  c.impact = run.progress();
+  sim::ByteWriter runner;
+  runner.put(wall_before + seconds_since(started_));
+  runner.put(static_cast<std::uint8_t>(capture != nullptr));
+  if (capture) capture->save(runner);
+  c.runner = std::move(runner.bytes());
+  sim::write_checkpoint(file_.string(), c);
+  last_ = std::chrono::steady_clock::now();
+}
+
+void ImpactCheckpoints::when_due(const sim::ImpactRun& run, const FrameCapture* capture, double wall_before) {
+  if (!cannot_.empty() || !(recipe_.checkpoint_every > 0.0) || seconds_since(last_) < 60.0 * recipe_.checkpoint_every)
+    return;
+  write(run, capture, wall_before);
+}
+
+std::string ImpactCheckpoints::on_interrupt(const sim::ImpactRun& run, const FrameCapture* capture,
+                                            double wall_before) {
+  if (!cannot_.empty()) return "impact: no checkpoint (" + cannot_ + ")";
+  write(run, capture, wall_before);
+  const sim::World& w = run.world();
+  return fmt::format("impact: checkpoint at t = {:.4f} after release (step {}): `crater run --resume` continues it",
+                     w.time() - run.progress().t_release, w.steps());
+}
+
+void ImpactCheckpoints::finished() {
+  std::error_code ec;
+  fs::remove(file_, ec);
+}
+
+}  // namespace crater::runs
