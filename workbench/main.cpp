@@ -85,6 +85,7 @@ struct RunOptions {
   int threads = -1;       // --threads (0: every core); -1: the recipe's threads
   bool overwrite = false; // --overwrite: a finished run replaces the run in --out
   std::string resume;     // --resume DIR: continue the run stopped in DIR from its checkpoint
+  bool force = false;     // --force: past the wall-time estimate (a sweep passes it to its runs)
 };
 
 
@@ -94,6 +95,7 @@ int run_sweep(const recipe::Recipe& r, const std::string& path, const RunOptions
   so.recipe_path = path;
   so.sets = o.sets;
   so.jobs = o.jobs;
+  so.force = o.force;
   // Each run of the sweep gets its share of the cores unless told otherwise.
   so.threads = o.threads >= 0 ? o.threads : r.threads > 0 ? r.threads : sim::threads_per_job(o.jobs);
   so.cache_dir = cache_dir();
@@ -222,6 +224,9 @@ int main(int argc, char** argv) {
                       "run folder (default out/NAME-TIMESTAMP; a sweep: out/NAME, so rerunning resumes)");
   run_cmd->add_flag("--overwrite", run_options.overwrite,
                     "replace the run in --out, once the new run has finished (a sweep folder is resumed instead)");
+  bool force = false;
+  run_cmd->add_flag("--force", force,
+                    "run even if the estimated wall time is over a week of one core (never past the memory check)");
   run_cmd->add_option("--resume", run_options.resume,
                       "continue the run stopped in this folder (NAME.interrupted) from its checkpoint, bit for bit, "
                       "into NAME (or --out)");
@@ -259,6 +264,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> check_sets;
   check_cmd->add_option("recipe", check_path, "recipe file")->required();
   check_cmd->add_option("--set", check_sets, "override a key (repeatable)");
+  check_cmd->add_flag("--force", force, "pass a run whose estimated wall time is over a week (as run --force)");
 
   auto* list_cmd = app.add_subcommand("list", "the named experiments in recipes/");
   std::string list_dir = "recipes";
@@ -314,6 +320,8 @@ int main(int argc, char** argv) {
   }
 
   try {
+    recipe::allow_long_runs(force);
+    run_options.force = force;
     recipe_path = find_recipe(recipe_path);
     check_path = find_recipe(check_path);
     list_dir = find_recipe(list_dir);

@@ -240,6 +240,10 @@ void set_threads(Recipe& recipe, int threads);
 
 Recipe load_recipe(const std::string& path, const std::vector<std::string>& overrides = {},
                    const Recipe* known = nullptr);
+// After allow_long_runs(true) (`crater run --force`, `crater check --force`)
+// load_recipe no longer refuses a run for its estimated wall time (more than
+// a week of one core); it still refuses one that would not fit in memory.
+void allow_long_runs(bool allowed);
 
 // Every key with its value, defaults filled in, grouped by section, each line
 // commented with its unit. load_recipe reads it back to an identical Recipe.

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -868,15 +869,21 @@ std::string duration_text(double seconds) {
 
 // "" if `steps` of `particles` fit in memory and in a week of one core, else
 // what they would cost, ending with `remedy`.
+std::atomic<bool>& long_runs_allowed() {
+  static std::atomic<bool> allowed{false};
+  return allowed;
+}
+
 std::string cost_refusal(double particles, double steps, const std::string& remedy) {
   const double bytes = particles * kBytesPerParticle, memory = physical_memory_bytes();
   if (!(bytes <= 0.8 * memory))
-    return fmt::format("{:.3g} particles would need about {:.3g} GiB, more than this machine's {:.3g} GiB; {}", particles,
-                       bytes / (1 << 30), memory / (1 << 30), remedy);
+    return fmt::format("{:.3g} particles would need about {:.3g} GiB, more than 80 % of this machine's {:.3g} GiB "
+                       "(--force does not lift this); {}",
+                       particles, bytes / (1 << 30), memory / (1 << 30), remedy);
   const double wall = steps * particles * kSecondsPerParticleStep;
-  if (!(wall <= kMaxWallSeconds))
+  if (!(wall <= kMaxWallSeconds) && !long_runs_allowed().load())
     return fmt::format("{:.3g} steps of {:.3g} particles: about {} of stepping on one core at {:.0f} ns a "
-                       "particle-step (the limit is a week); {}",
+                       "particle-step (the limit is a week); {}, or give --force to run it anyway",
                        steps, particles, duration_text(wall), kSecondsPerParticleStep * 1e9, remedy);
   return {};
 }
@@ -1073,6 +1080,8 @@ const std::vector<CrossCheck>& cross_checks() {
   };
   return all;
 }
+
+void allow_long_runs(bool allowed) { long_runs_allowed().store(allowed); }
 
 const KeySpec* find_key(std::string_view path) {
   const auto& keys = schema();

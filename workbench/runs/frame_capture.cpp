@@ -63,7 +63,8 @@ void FrameCapture::on_sample(const sim::World& world, double t) {
 }
 
 std::string FrameCapture::finish(double depth) {
-  std::string log = fmt::format("frames: {} in {}", frames_, dir_.string());
+  // Named inside the run folder: the folder is published under its own name when the run ends.
+  std::string log = fmt::format("frames: {} in frames/", frames_);
   if (recipe_.frames.movie && frames_ > 1) {
     const render::MovieResult movie = render::make_movie(dir_.string(), "frame_%05d.png", recipe_.frames.fps,
                                                          (files::run_folder::movie(dir_.parent_path())).string());

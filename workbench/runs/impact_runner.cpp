@@ -185,7 +185,7 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
           (files::run_folder::energy(run_dir)).string(), (files::run_folder::energy_chart(run_dir)).string(),
           fmt::format("Energy partition: D_b = {:g}, ρ_b/ρ_g = {:g}, v_0 = {:g}, μ = {:g}", r.impact.diameter,
                       r.impact.density_ratio, r.impact.v0, r.material.grain.mu));
-      std::fprintf(stderr, "chart: %s\n", (run_dir / "energy_partition.png").c_str());
+      std::fprintf(stderr, "chart: energy_partition.png\n");
     } catch (const render::RenderError& e) {
       std::fprintf(stderr, "chart: not drawn (%s); energy.csv is complete\n", e.what());
     }

@@ -62,7 +62,7 @@ void run_poncelet_recipe(const recipe::Recipe& r, const fs::path& run_dir) {
     chart.fits.push_back({"d ∝ H", 0.05, 1.0});
     chart.fits.push_back({"d ∝ H^{1/3}", 0.3, 1.0 / 3.0});
     const render::ChartFiles files = render::render_chart(chart, (run_dir / ("poncelet_" + name)).string());
-    std::fprintf(stderr, "chart: %s\n", files.png.c_str());
+    std::fprintf(stderr, "chart: %s\n", fs::path(files.png).filename().c_str());
   }
   sim::write_file_atomic(run_dir / "poncelet_curves.csv", csv);
 }

@@ -73,7 +73,8 @@ void PreparationFilm::on_step(const std::string& phase, bool phase_end, const si
 }
 
 std::string PreparationFilm::finish() {
-  std::string log = fmt::format("frames: {} in {}", frames_, dir_.string());
+  // Named inside the run folder: the folder is published under its own name when the run ends.
+  std::string log = fmt::format("frames: {} in frames/", frames_);
   sim::write_file_atomic(files::run_folder::frames_list(run_dir_), csv_);
   if (recipe_.frames.movie && frames_ > 1) {
     const render::MovieResult movie =

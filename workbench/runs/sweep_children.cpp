@@ -43,6 +43,7 @@ pid_t spawn_point(const std::string& exe, const SweepOptions& o, std::size_t ind
                                    std::to_string(index), "--out", run.string(), "--overwrite",
                                    "--threads", std::to_string(o.threads)};
   for (const auto& s : o.sets) args.insert(args.end(), {"--set", s});
+  if (o.force) args.push_back("--force");
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

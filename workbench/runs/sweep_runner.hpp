@@ -24,6 +24,7 @@ struct SweepOptions {
   std::string recipe_path;        // the sweep recipe (children re-read it)
   std::vector<std::string> sets;  // the user's --set, applied to every point
   int jobs = 1;                   // runs at a time
+  bool force = false;             // crater run --force, passed to every run
   int threads = 1;                // each run's threads (crater run --threads)
   int shard = 1, shards = 1;      // --shard i/N: the points with index % N == i - 1
   std::filesystem::path cache_dir;

@@ -623,7 +623,7 @@ TEST(RecipeCost, RunsThatCannotEndInReasonAreRefusedWithTheEstimate) {
 
   const std::string huge = crater::test::error_of(shipped("small_bed.toml"), {"bed.n_grains=100000000"});
   EXPECT_TRUE(crater::test::Contains(huge, "bed.n_grains = 100000000: 1e+08 particles would need about"));
-  EXPECT_TRUE(crater::test::Contains(huge, "GiB, more than this machine's"));
+  EXPECT_TRUE(crater::test::Contains(huge, "GiB, more than 80 % of this machine's"));
 
   const std::string wide = crater::test::error_of(shipped("small_bed.toml"), {"bed.width=1e9"});
   EXPECT_TRUE(crater::test::Contains(wide, "bed.width = 1000000000.0: the neighbour grid would need"));
@@ -638,6 +638,18 @@ TEST(RecipeCost, RunsThatCannotEndInReasonAreRefusedWithTheEstimate) {
   EXPECT_NO_THROW(recipe::load_recipe(shipped("small_impact.toml")));
   EXPECT_TRUE(crater::test::Contains(crater::test::error_of(shipped("small_impact.toml"), {"run.max_time=1e7"}),
                                      "days of stepping"));
+}
+
+// --force lifts the wall-time estimate and nothing else: the month-long
+// impact loads, the bed too large for memory is still refused.
+TEST(RecipeCost, ForceLiftsTheWallTimeLimitButNeverTheMemoryLimit) {
+  recipe::allow_long_runs(true);
+  EXPECT_NO_THROW(recipe::load_recipe(shipped("small_impact.toml"), {"run.max_time=1e7"}));
+  const std::string huge = crater::test::error_of(shipped("small_bed.toml"), {"bed.n_grains=100000000"});
+  EXPECT_TRUE(crater::test::Contains(huge, "(--force does not lift this)")) << huge;
+  recipe::allow_long_runs(false);
+  EXPECT_TRUE(crater::test::Contains(crater::test::error_of(shipped("small_impact.toml"), {"run.max_time=1e7"}),
+                                     "or give --force to run it anyway"));
 }
 
 // An impact whose bed chain comes back to itself is refused at its key, not
