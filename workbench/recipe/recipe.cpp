@@ -604,7 +604,8 @@ std::string resolve_beside(const Recipe& r, const std::string& path) {
   // Absolute, so the resolved recipe a run folder keeps reads back from
   // that folder (`crater run --resume`) as from anywhere else.
   const fs::path beside = (fs::path(r.path).parent_path() / given).lexically_normal();
-  return fs::absolute(fs::exists(beside) ? beside : given).lexically_normal().string();
+  if (fs::exists(beside)) return fs::absolute(beside).lexically_normal().string();
+  return fs::exists(given) ? fs::absolute(given).lexically_normal().string() : path;  // else refused as written
 }
 
 std::string resolved_toml(const Recipe& recipe) {
