@@ -114,12 +114,23 @@ TEST(SweepCli, InterruptedSweepResumesToTheSameResults) {
   // The stopped run left no result that could pass for a finished one.
   for (const auto& e : fs::recursive_directory_iterator(dir)) EXPECT_NE(e.path().extension(), ".part") << e.path();
 
+  // A run stopped in its impact kept a checkpoint beside its folder.
+  std::size_t checkpoints = 0;
+  for (const auto& e : fs::directory_iterator(dir / "runs"))
+    if (e.path().extension() == ".interrupted" && fs::exists(e.path() / "checkpoint.bin")) ++checkpoints;
+
   const auto resumed = run_crater("run " + kSweep + " -j 2 --out " + dir.string(), cache_env());
   ASSERT_EQ(resumed.code, 0) << resumed.output;
   EXPECT_TRUE(contains(resumed.output, std::to_string(done) + " finished before, " +
                                            std::to_string(kPoints - done) + " to run"))
       << resumed.output;
+  // Continued from its checkpoint, bit for bit: the results are the uninterrupted sweep's.
+  if (checkpoints > 0) {
+    EXPECT_TRUE(contains(resumed.output, "continues from its checkpoint")) << resumed.output;
+  }
   EXPECT_EQ(without_wall_time(dir / "results.csv"), without_wall_time(reference / "results.csv"));
+  for (const auto& e : fs::directory_iterator(dir / "runs"))
+    EXPECT_NE(e.path().extension(), ".interrupted") << "a finished sweep keeps no stopped run: " << e.path();
 }
 
 TEST(SweepCli, ShardsMergedEqualTheWhole) {

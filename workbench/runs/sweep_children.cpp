@@ -36,13 +36,16 @@ namespace {
 // in a process group of its own: a Ctrl-C reaches the sweep, which passes it
 // on once, so each run stops cleanly instead of being killed by a second one.
 // A run that is not reused replaces what its folder held (an older recipe's run).
-pid_t spawn_point(const std::string& exe, const SweepOptions& o, std::size_t index, const fs::path& run,
+pid_t spawn_point(const std::string& exe, const SweepOptions& o, std::size_t index, bool resume, const fs::path& run,
                   const fs::path& log_file) {
   fs::create_directories(run.parent_path());
-  std::vector<std::string> args = {exe,       "run",       o.recipe_path,           "--point",
-                                   std::to_string(index), "--out", run.string(), "--overwrite",
-                                   "--threads", std::to_string(o.threads)};
-  for (const auto& s : o.sets) args.insert(args.end(), {"--set", s});
+  std::vector<std::string> args = {exe, "run", "--out", run.string(), "--overwrite", "--threads", std::to_string(o.threads)};
+  if (resume) {
+    args.insert(args.end(), {"--resume", run.string() + ".interrupted"});
+  } else {
+    args.insert(args.end(), {o.recipe_path, "--point", std::to_string(index)});
+    for (const auto& s : o.sets) args.insert(args.end(), {"--set", s});
+  }
   if (o.force) args.push_back("--force");
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
@@ -125,8 +128,9 @@ void report_ended(const fs::path& run, const fs::path& log, const std::string& l
 
 }  // namespace
 
-void run_children(std::deque<std::size_t> queue, const std::vector<recipe::SweepPoint>& points, const fs::path& dir,
-                  const SweepOptions& o, SweepClock::time_point start, SweepOutcome& out) {
+void run_children(std::deque<std::size_t> queue, const std::vector<char>& resumable,
+                  const std::vector<recipe::SweepPoint>& points, const fs::path& dir, const SweepOptions& o,
+                  SweepClock::time_point start, SweepOutcome& out) {
   ::setenv("CRATER_CACHE", o.cache_dir.c_str(), 1);
   const std::string exe = fs::read_symlink("/proc/self/exe").string();
   struct Running {
@@ -149,7 +153,9 @@ void run_children(std::deque<std::size_t> queue, const std::vector<recipe::Sweep
       const fs::path log = files::run_folder::run_log_while_running(dir, points[i].label);
       // A second's margin: file times may be coarser than the clock.
       const fs::file_time_type spawned = fs::file_time_type::clock::now() - std::chrono::seconds(1);
-      running[spawn_point(exe, o, i, files::run_folder::run_of(dir, points[i].label), log)] = {i, spawned};
+      if (resumable[i]) std::fprintf(stderr, "sweep: %s continues from its checkpoint\n", points[i].label.c_str());
+      running[spawn_point(exe, o, i, resumable[i] != 0, files::run_folder::run_of(dir, points[i].label), log)] = {
+          i, spawned};
     }
     int status = 0;
     const pid_t pid = ::waitpid(-1, &status, WNOHANG);

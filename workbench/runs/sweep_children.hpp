@@ -16,10 +16,12 @@
 namespace crater::runs {
 
 // Runs the points of `queue` (indices into `points`, each into
-// dir/runs/<label>) and counts them into out.ran, out.failed and
-// out.interrupted; out.reused and out.in_shard number the report lines, and
-// `start` (the sweep's) times them.
-void run_children(std::deque<std::size_t> queue, const std::vector<recipe::SweepPoint>& points,
+// dir/runs/<label>; a point marked in `resumable` continues from the
+// checkpoint in dir/runs/<label>.interrupted) and counts them into out.ran,
+// out.failed and out.interrupted; out.reused and out.in_shard number the
+// report lines, and `start` (the sweep's) times them.
+void run_children(std::deque<std::size_t> queue, const std::vector<char>& resumable,
+                  const std::vector<recipe::SweepPoint>& points,
                   const std::filesystem::path& dir, const SweepOptions& o, SweepClock::time_point start,
                   SweepOutcome& out);
 

@@ -211,6 +211,21 @@ bool reusable(const fs::path& run, const recipe::Recipe& point) {
          !result.empty() && result.front() == result_header();
 }
 
+// A point whose earlier run was interrupted with a checkpoint of exactly
+// this point's recipe continues from it (crater run --resume) instead of
+// starting over.
+std::vector<char> resumable_runs(const std::vector<recipe::Recipe>& points, const recipe::Recipe& r,
+                                 const fs::path& dir, const std::deque<std::size_t>& queue) {
+  std::vector<char> resumable(points.size(), 0);
+  for (std::size_t i : queue) {
+    const fs::path stopped = files::run_folder::run_of(dir, r.sweep.points[i].label).string() + ".interrupted";
+    std::error_code ec;
+    resumable[i] = fs::exists(files::run_folder::checkpoint(stopped), ec) &&
+                   read_text(files::run_folder::resolved_recipe(stopped)) == recipe::resolved_toml(points[i]);
+  }
+  return resumable;
+}
+
 // The points of this shard still to run, in order; counts the shard's runs
 // and those reused into `out`, and says so.
 std::deque<std::size_t> plan_runs(const recipe::Recipe& r, const std::vector<recipe::Recipe>& points,
@@ -311,7 +326,8 @@ SweepOutcome run_sweep(const recipe::Recipe& r, const fs::path& dir, const Sweep
   std::deque<std::size_t> queue = plan_runs(r, points, dir, o, out);
   out.interrupted = !prepare_beds(points, queue, o.cache_dir);
   if (out.interrupted) return out;
-  run_children(std::move(queue), r.sweep.points, dir, o, start, out);
+  const std::vector<char> resumable = resumable_runs(points, r, dir, queue);
+  run_children(std::move(queue), resumable, r.sweep.points, dir, o, start, out);
   gather_results(r, dir, o, start, out);
   return out;
 }
