@@ -16,13 +16,62 @@ namespace {
 constexpr int kObserveEvery = 500;  // steps between observer calls
 constexpr double kTargetCheck = 0.5;  // shear time between checks of the target packing [sqrt(d_g/g)]
 
-// What a phase reports to: the progress observer every kObserveEvery steps,
-// the sampler after every step.
+// Where the protocol is: its steps and the measurements it decided on. A
+// continued preparation (PreparationResume) replays the protocol without
+// stepping up to the stopped run's step, answering each measurement from the
+// stopped run's record, and there takes that run's state; from then on it
+// steps, measures and records as a fresh one.
+class ProtocolClock {
+ public:
+  ProtocolClock(World& w, const PreparationResume* resume) : w_(w), resume_(resume) {}
+  bool replaying() const { return resume_ != nullptr && !resumed_; }
+  // Before a protocol step: true if the stopped run took it already (then
+  // nothing is stepped); the last of those steps brings in its state.
+  bool skip_step() {
+    if (!replaying()) return false;
+    if (++progress_.steps_done == resume_->progress.steps_done) take_over();
+    return true;
+  }
+  void stepped() { ++progress_.steps_done; }
+  // A measurement the protocol decides on.
+  template <class Measure>
+  double reading(Measure&& measure) {
+    const std::size_t k = progress_.readings.size();
+    const double value = replaying() && k < resume_->progress.readings.size() ? resume_->progress.readings[k] : measure();
+    progress_.readings.push_back(value);
+    return value;
+  }
+  // The rough wall while it exists (its speed is part of the progress).
+  void set_wall_speed(double* speed) { wall_speed_ = speed; }
+  PreparationProgress progress() const {
+    PreparationProgress p = progress_;
+    p.wall_speed = wall_speed_ ? *wall_speed_ : 0.0;
+    return p;
+  }
+
+ private:
+  void take_over() {
+    w_.resume(resume_->state);
+    if (wall_speed_) *wall_speed_ = resume_->progress.wall_speed;
+    resumed_ = true;
+  }
+  World& w_;
+  const PreparationResume* resume_;
+  bool resumed_ = false;
+  PreparationProgress progress_;
+  double* wall_speed_ = nullptr;
+};
+
+// What a phase reports to: the progress observer (and the checkpoint hook)
+// every kObserveEvery steps, the sampler after every step; none of them for
+// the steps a continued preparation replays.
 struct PhaseHooks {
   const PreparationObserver& observer;
   const PreparationSampler& sampler;
+  const PreparationCheckpointHook& at_check;
+  ProtocolClock& clock;
   void end(const std::string& phase, const World& w) const {
-    if (sampler) sampler(phase, true, w);
+    if (sampler && !clock.replaying()) sampler(phase, true, w);
   }
 };
 
@@ -33,10 +82,14 @@ bool run_phase(World& w, double duration, const std::string& phase, const PhaseH
                EachStep&& each_step) {
   const auto steps = static_cast<std::uint64_t>(std::llround(duration / w.dt()));
   for (std::uint64_t s = 0; s < steps; ++s) {
+    if (hooks.clock.skip_step()) continue;
     each_step();
     w.step();
+    hooks.clock.stepped();
     if (hooks.sampler) hooks.sampler(phase, false, w);
-    if (hooks.observer && (s + 1) % kObserveEvery == 0 && !hooks.observer(phase, w)) return false;
+    if ((s + 1) % kObserveEvery != 0) continue;
+    if (hooks.at_check) hooks.at_check(w, hooks.clock.progress());
+    if (hooks.observer && !hooks.observer(phase, w)) return false;
   }
   return true;
 }
@@ -131,12 +184,16 @@ void insert_random(World& w, const BedSpec& bed, double y0, std::mt19937_64& rng
 // prescribed. Its grains are immobile particles moved by their velocity.
 class RoughWall {
  public:
-  RoughWall(World& w, const BedSpec& bed, const PreparationProtocol& prot)
-      : w_(w), load_(prot.wall_pressure * bed.width), mass_(prot.wall_mass) {
+  RoughWall(World& w, const BedSpec& bed, const PreparationProtocol& prot, ProtocolClock& clock)
+      : w_(w), clock_(clock), load_(prot.wall_pressure * bed.width), mass_(prot.wall_mass) {
     const double y = highest_grain_top(w.particles()) + 0.5 + 0.05;
     const int n = std::max(1, static_cast<int>(std::floor(bed.width / 1.0)));
     for (int k = 0; k < n; ++k) ids_.push_back(static_cast<std::uint32_t>(w.add(Kind::Wall, (k + 0.5) * bed.width / n, y, 0.5)));
+    clock_.set_wall_speed(&vy_);
   }
+  ~RoughWall() { clock_.set_wall_speed(nullptr); }
+  RoughWall(const RoughWall&) = delete;
+  RoughWall& operator=(const RoughWall&) = delete;
 
   // Load-controlled vertical motion (called before each step).
   void press(double shear_velocity) {
@@ -166,6 +223,7 @@ class RoughWall {
   }
   static constexpr double kWallDamping = 5.0;  // [sqrt(g/d_g)]
   World& w_;
+  ProtocolClock& clock_;
   double load_, mass_, vy_ = 0.0;
   std::vector<std::uint32_t> ids_;
 };
@@ -248,8 +306,8 @@ double planned_duration(const PreparationProtocol& prot) {
 
 PreparedBed prepare_bed(const BedSpec& bed, const PreparationProtocol& prot,
                         const Material& material, const Effects& effects,
-                        const PreparationObserver& observer, const PreparationSampler& sampler) {
-  const PhaseHooks hooks{observer, sampler};
+                        const PreparationObserver& observer, const PreparationSampler& sampler,
+                        const PreparationResume* resume, const PreparationCheckpointHook& at_check) {
   WorldConfig cfg;
   cfg.box = Box{.periodic_x = true, .x_min = 0.0, .width = bed.width};
   cfg.material = material;
@@ -260,8 +318,10 @@ PreparedBed prepare_bed(const BedSpec& bed, const PreparationProtocol& prot,
   // taps), and its end is judged by the kinetic energy of every grain.
   cfg.effects.freeze_at_rest = false;
   cfg.step = prot.step;
-  PreparedBed out{World(cfg), {}, {}, false};
+  PreparedBed out{World(cfg), {}, {}, false, {}};
   World& w = out.world;
+  ProtocolClock clock(w, resume);
+  const PhaseHooks hooks{observer, sampler, at_check, clock};
   std::mt19937_64 rng(bed.seed);
 
   add_fixed_row(w, 0.0, bed.floor_diameter);
@@ -275,6 +335,7 @@ PreparedBed prepare_bed(const BedSpec& bed, const PreparationProtocol& prot,
 
   auto interrupted = [&](bool ok) {
     out.interrupted = !ok;
+    out.progress = clock.progress();
     return out.interrupted;
   };
   // The pour at its own friction; the material's μ from then on.
@@ -287,19 +348,19 @@ PreparedBed prepare_bed(const BedSpec& bed, const PreparationProtocol& prot,
 
   CompactionRecord& record = out.compaction;
   record.target = prot.target_packing;
-  record.after_pour = measure_bed(w).packing_bulk;
+  record.after_pour = clock.reading([&] { return measure_bed(w).packing_bulk; });
   record.at_stop = record.after_pour;
   record.stopped_after = "pour";
   // True once the bulk packing has reached the target (never without one).
   const auto at_target = [&](const std::string& stage) {
     if (!(prot.target_packing > 0.0)) return false;
-    record.at_stop = measure_bed(w).packing_bulk;
+    record.at_stop = clock.reading([&] { return measure_bed(w).packing_bulk; });
     record.stopped_after = stage;
     return record.at_stop >= prot.target_packing;
   };
   const bool compact = prot.compaction && !(prot.target_packing > 0.0 && record.after_pour >= prot.target_packing);
   if (compact) {
-    RoughWall wall(w, bed, prot);
+    RoughWall wall(w, bed, prot, clock);
     const auto compaction = [&]() -> bool {  // false: interrupted; returns at the target
       if (interrupted(run_phase(w, prot.press_time, "press", hooks, [&] { wall.press(0.0); }))) return false;
       hooks.end("press", w);
@@ -328,7 +389,7 @@ PreparedBed prepare_bed(const BedSpec& bed, const PreparationProtocol& prot,
         hooks.end(phase, w);
         if (at_target("tap " + std::to_string(t + 1))) return true;
       }
-      if (!(prot.target_packing > 0.0)) record.at_stop = measure_bed(w).packing_bulk;
+      if (!(prot.target_packing > 0.0)) record.at_stop = clock.reading([&] { return measure_bed(w).packing_bulk; });
       record.stopped_after = "protocol end";
       return true;
     };
@@ -345,10 +406,14 @@ PreparedBed prepare_bed(const BedSpec& bed, const PreparationProtocol& prot,
   // Free relaxation until the kinetic energy per grain is below the threshold.
   const double chunk = 0.25;
   for (double t = 0.0; t < prot.max_relax_time; t += chunk) {
-    if (kinetic_per_grain(w.particles()) < prot.ke_threshold) break;
+    if (clock.reading([&] { return kinetic_per_grain(w.particles()); }) < prot.ke_threshold) break;
     if (interrupted(run_phase(w, chunk, "relax", hooks))) return out;
   }
+  if (clock.replaying())
+    throw std::invalid_argument("prepare_bed: the preparation to continue stopped at protocol step " +
+                                std::to_string(resume->progress.steps_done) + ", past this protocol's last");
   hooks.end("relax", w);
+  out.progress = clock.progress();
   out.diagnostics = measure_bed(w);
   out.diagnostics.reached_rest = out.diagnostics.kinetic_per_grain < prot.ke_threshold;
   return out;

@@ -103,18 +103,44 @@ using PreparationObserver = std::function<bool(const std::string& phase, const W
 // timelines of a preparation; it must not change the world.
 using PreparationSampler = std::function<void(const std::string& phase, bool phase_end, const World& world)>;
 
+// Where a preparation is, for a checkpoint: with the world's state, all that
+// prepare_bed needs to continue it as the run never stopped. The protocol's
+// decisions (the target packing reached, the bed at rest) depend on the
+// measurements it took, so a continued run replays the protocol up to the
+// step it stopped at, taking those measurements from here instead of from a
+// world that has not yet moved, and then takes the stopped run's state.
+struct PreparationProgress {
+  std::uint64_t steps_done = 0;  // protocol steps taken, over every phase
+  std::vector<double> readings;  // every measurement the protocol decided on so far, in order
+  double wall_speed = 0.0;       // the rough wall's vertical speed (0 without a wall)
+};
+
+// A preparation to continue: the stopped run's state and progress.
+struct PreparationResume {
+  WorldState state;
+  PreparationProgress progress;
+};
+
 struct PreparedBed {
   World world;
   BedDiagnostics diagnostics;
   CompactionRecord compaction;
   bool interrupted = false;
+  PreparationProgress progress;  // where it stopped (interrupted) or ended
 };
 
+// Called with the observer (every few hundred steps) with where the
+// preparation is: what a periodic checkpoint stores.
+using PreparationCheckpointHook = std::function<void(const World& world, const PreparationProgress& progress)>;
+
 // Runs the whole protocol. `material` and `effects` are the bed's physics;
-// gravity is always on and the ledger off (nobody reads it here).
+// gravity is always on and the ledger off (nobody reads it here). With
+// `resume`, continues the run that stopped there: the result is that run's,
+// bit for bit, and the sampler is called only for the steps after it.
 PreparedBed prepare_bed(const BedSpec& bed, const PreparationProtocol& protocol,
                         const Material& material, const Effects& effects,
-                        const PreparationObserver& observer = {}, const PreparationSampler& sampler = {});
+                        const PreparationObserver& observer = {}, const PreparationSampler& sampler = {},
+                        const PreparationResume* resume = nullptr, const PreparationCheckpointHook& at_check = {});
 
 // Simulated time the protocol will take before its final free relaxation
 // (which lasts until rest, at most max_relax_time): for progress and ETA.
