@@ -129,7 +129,7 @@ Resumed resumed_run(const RunOptions& o) {
   if (!fs::is_directory(dir)) refuse("no such folder");
   if (!fs::exists(files::run_folder::checkpoint(dir)))
     refuse(fmt::format("holds no checkpoint ({}): only an impact writes one, when it is interrupted or every "
-                       "run.checkpoint_every", files::run_folder::checkpoint(dir).filename().string()));
+                       "checkpoint_every", files::run_folder::checkpoint(dir).filename().string()));
   const std::string suffix = ".interrupted";
   fs::path out = o.out;
   if (out.empty()) {

@@ -87,6 +87,7 @@ std::string checkpoint_bytes(const Checkpoint& c) {
   w.put(kCheckpointVersion);
   w.put_string(c.recipe);
   w.put_string(c.recipe_path);
+  w.put(static_cast<std::uint8_t>(c.stage));
   w.put_string(bed_file_bytes(c.world, "checkpoint world"));
   w.put(c.ledger.sums);
   w.put(c.ledger.reference_kinetic);
@@ -94,7 +95,13 @@ std::string checkpoint_bytes(const Checkpoint& c) {
   w.put(c.ledger.reference_potential_projectile);
   w.put(c.ledger.reference_elastic);
   w.put(static_cast<std::uint8_t>(c.ledger.started));
-  put_progress(w, c.impact);
+  if (c.stage == CheckpointStage::Impact) {
+    put_progress(w, c.impact);
+  } else {
+    w.put(c.preparation.steps_done);
+    w.put_vector(c.preparation.readings);
+    w.put(c.preparation.wall_speed);
+  }
   w.put_string(c.runner);
   w.put(checksum64(w.bytes()));
   return std::move(w.bytes());
@@ -121,6 +128,10 @@ Checkpoint parse_checkpoint(std::string_view bytes, const std::string& name) {
     Checkpoint c;
     c.recipe = in.get_string("recipe");
     c.recipe_path = in.get_string("recipe path");
+    const auto stage = in.get<std::uint8_t>("stage");
+    if (stage > static_cast<std::uint8_t>(CheckpointStage::Preparation))
+      throw ByteStreamError("stage " + std::to_string(stage) + " is neither an impact (0) nor a preparation (1)");
+    c.stage = static_cast<CheckpointStage>(stage);
     c.world = parse_bed_file(in.get_string("world"), name + " (its world)");
     c.ledger.sums = in.get<LedgerSums>("ledger sums");
     c.ledger.reference_kinetic = in.get<double>("ledger reference");
@@ -128,10 +139,16 @@ Checkpoint parse_checkpoint(std::string_view bytes, const std::string& name) {
     c.ledger.reference_potential_projectile = in.get<double>("ledger reference");
     c.ledger.reference_elastic = in.get<double>("ledger reference");
     c.ledger.started = in.get<std::uint8_t>("ledger started") != 0;
-    c.impact = get_progress(in);
+    if (c.stage == CheckpointStage::Preparation) {
+      c.preparation.steps_done = in.get<std::uint64_t>("preparation steps");
+      c.preparation.readings = in.get_vector<double>("preparation readings");
+      c.preparation.wall_speed = in.get<double>("wall speed");
+    } else {
+      c.impact = get_progress(in);
+    }
     c.runner = in.get_string("runner state");
     in.expect_end("the runner state");
-    if (c.impact.ball_id >= c.world.state.particles.size())
+    if (c.stage == CheckpointStage::Impact && c.impact.ball_id >= c.world.state.particles.size())
       throw ByteStreamError("the ball's id " + std::to_string(c.impact.ball_id) + " is not among the world's " +
                             std::to_string(c.world.state.particles.size()) + " particles");
     return c;

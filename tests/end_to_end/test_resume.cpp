@@ -2,8 +2,9 @@
 // finds it, and continued from the checkpoint the interrupt wrote, leaves
 // the same files as the run never interrupted, byte for byte (track, energy,
 // final bed, frames and movie), on one thread and on two; so does one killed
-// outright and continued from its last periodic checkpoint. A damaged
-// checkpoint is refused before anything is made.
+// outright and continued from its last periodic checkpoint; a bed
+// preparation the same. A damaged checkpoint is refused before anything is
+// made.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -15,7 +16,9 @@
 #include <string>
 #include <thread>
 
+#include "sim/io/bed_file.hpp"
 #include "tests/support/cli_helpers.hpp"
+#include "tests/support/same_bits.hpp"
 
 namespace fs = std::filesystem;
 
@@ -93,7 +96,7 @@ TEST(Resume, AnInterruptedImpactResumesToTheSameFilesOnTwoThreads) { interrupt_a
 TEST(Resume, AKilledImpactResumesFromItsLastPeriodicCheckpoint) {
   const fs::path dir = scratch("resume_killed");
   const fs::path recipe = filmed_impact(dir), straight = dir / "straight", run = dir / "run";
-  const std::string every = " --set run.checkpoint_every=0.0002";  // 12 ms of wall time
+  const std::string every = " --set checkpoint_every=0.0002";  // 12 ms of wall time
   ASSERT_EQ(run_crater("run " + recipe.string() + " --out " + straight.string() + every).code, 0);
   const Result killed = stopped("run " + recipe.string() + " --out " + run.string() + every, 1.0, "KILL", "",
                                 dir / "killed.log");
@@ -141,4 +144,50 @@ TEST(Resume, WhatCannotBeResumedIsRefusedWithTheReason) {
   const Result both = run_crater("run recipes/small_impact.toml --resume " + dir.string());
   EXPECT_EQ(both.code, 2);
   EXPECT_TRUE(contains(both.output, "a recipe is not taken as well")) << both.output;
+}
+
+// A bed preparation interrupted part way and continued ends in the
+// uninterrupted preparation's bed (particles, springs, clock: the bed file's
+// summary differs only in wall time) and timeline, byte for byte.
+TEST(Resume, AnInterruptedBedPreparationResumesToTheSameBed) {
+  const fs::path dir = scratch("resume_bed"), straight = dir / "straight", run = dir / "run";
+  fs::create_directories(dir);
+  const std::string args = " --set bed.n_grains=600 --set bed.width=20";
+  const Result s = run_crater("run recipes/small_bed.toml --out " + straight.string() + args,
+                              "CRATER_CACHE=" + (dir / "cache1").string());
+  ASSERT_EQ(s.code, 0) << s.output;
+  const std::string cache = "CRATER_CACHE=" + (dir / "cache2").string();
+  const Result first = stopped("run recipes/small_bed.toml --out " + run.string() + args, 1.0, "INT", cache,
+                               dir / "first.log");
+  ASSERT_EQ(first.code, 1) << first.output;
+  ASSERT_TRUE(contains(first.output, "bed: checkpoint at t = ")) << first.output;
+  const Result last = run_crater("run --resume " + run.string() + ".interrupted", cache);
+  ASSERT_EQ(last.code, 0) << last.output;
+  EXPECT_TRUE(contains(last.output, "bed: continuing from")) << last.output;
+  const crater::sim::BedFile a = crater::sim::read_bed_file((straight / "bed.bed").string());
+  const crater::sim::BedFile b = crater::sim::read_bed_file((run / "bed.bed").string());
+  using crater::test::same_bits;
+  EXPECT_TRUE(same_bits(a.state.particles.x, b.state.particles.x) && same_bits(a.state.particles.y, b.state.particles.y) &&
+              same_bits(a.state.particles.vx, b.state.particles.vx) &&
+              same_bits(a.state.particles.omega, b.state.particles.omega) &&
+              same_bits(a.state.particles.id, b.state.particles.id) && same_bits(a.state.springs, b.state.springs))
+      << "the continued preparation's bed differs";
+  EXPECT_EQ(a.state.steps, b.state.steps);
+  EXPECT_EQ(a.preparation, b.preparation);
+  for (const char* f : {"preparation.csv", "packing_profile.csv", "recipe.resolved.toml"})
+    EXPECT_TRUE(text_of(straight / f) == text_of(run / f)) << f;
+  EXPECT_FALSE(fs::exists(run.string() + ".interrupted"));
+}
+
+// A filmed preparation cannot be continued yet: its interrupt says so and
+// writes no checkpoint.
+TEST(Resume, AFilmedBedPreparationSaysItWroteNoCheckpoint) {
+  const fs::path dir = scratch("resume_filmed_bed"), run = dir / "run";
+  fs::create_directories(dir);
+  const Result r = stopped("run recipes/small_bed.toml --out " + run.string() +
+                               " --set frames.every=0.5 --set frames.width=80 --set frames.height=80",
+                           1.5, "INT", "CRATER_CACHE=" + (dir / "cache").string(), dir / "log");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "no checkpoint (a filmed preparation")) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "run.interrupted" / "checkpoint.bin"));
 }

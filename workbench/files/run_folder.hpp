@@ -20,7 +20,7 @@ inline Path resolved_recipe(const Path& dir) { return dir / "recipe.resolved.tom
 // and the tests.
 inline Path summary(const Path& dir) { return dir / "summary.json"; }
 // The state of an impact stopped at a whole step (sim/io/checkpoint_file.hpp):
-// written every run.checkpoint_every and at an interrupt by
+// written every checkpoint_every and at an interrupt by
 // runs/impact_runner.cpp, which continues from it when a run folder it is
 // given holds one (`crater run --resume`); removed when the run finishes.
 inline Path checkpoint(const Path& dir) { return dir / "checkpoint.bin"; }

@@ -134,7 +134,7 @@ struct Recipe {
   // [health]: checks during the run; the loader copies it into run and preparation.
   sim::HealthLimits health;
   double progress_interval = 5.0;  // wall-clock seconds between progress lines in a log
-  // run.checkpoint_every (impacts): wall minutes between checkpoints
+  // checkpoint_every (impacts, beds): wall minutes between checkpoints
   // (sim/io/checkpoint_file.hpp) in the run folder, besides the one every
   // interrupt writes; 0: only at an interrupt.
   double checkpoint_every = 30.0;

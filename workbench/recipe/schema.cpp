@@ -190,6 +190,14 @@ std::vector<KeySpec> top_level_keys() {
                             "--threads overrides it")
           .range({Bound{0.0, true}, Bound{4096.0, true}})
           .changes_no_result(),
+      key<&Recipe::checkpoint_every>(
+          "checkpoint_every",
+          "impacts and bed preparations: wall minutes between checkpoints in the run folder, which `crater run "
+          "--resume` continues bit for bit (an interrupt always writes one); 0: only at an interrupt")
+          .unit("min")
+          .range(non_negative())
+          .kinds({RecipeKind::Impact, RecipeKind::Bed})
+          .changes_no_result(),
   };
 }
 
@@ -528,13 +536,6 @@ std::vector<KeySpec> run_keys() {
           "run.creep_distance", "at rest: the ball moved less than this over rest_time (no creeping)")
           .unit(kLength)
           .range(positive()),
-      key<&Recipe::checkpoint_every>(
-          "run.checkpoint_every",
-          "impact: wall minutes between checkpoints in the run folder, which `crater run --resume` continues bit "
-          "for bit (an interrupt always writes one); 0: only at an interrupt")
-          .unit("min")
-          .range(non_negative())
-          .kinds({RecipeKind::Impact}),
       key<&Recipe::run, &C::max_time>("run.max_time", "stop (and say so) if not at rest by then")
           .unit(kTime)
           .range(positive()),

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "sim/io/atomic_file.hpp"
 #include "sim/protocols/bed_structure.hpp"
 #include "workbench/files/run_folder.hpp"
+#include "workbench/runs/preparation_checkpoints.hpp"
 #include "workbench/runs/preparation_film.hpp"
 #include "workbench/runs/progress.hpp"
 #include "workbench/figures/preparation_timeline.hpp"
@@ -101,15 +103,20 @@ fs::path bed_timeline_path(const fs::path& cache_dir, const recipe::Recipe& r) {
 }
 
 sim::BedFile obtain_bed(const recipe::Recipe& r, const fs::path& cache_dir, bool* from_cache,
-                        bool* interrupted, const sim::PreparationSampler& sampler, bool afresh) {
+                        bool* interrupted, const sim::PreparationSampler& sampler, bool afresh,
+                        const fs::path& checkpoint) {
   *from_cache = false;
   *interrupted = false;
+  // A filmed preparation's frames are not part of a checkpoint yet.
+  PreparationCheckpoints checkpoints(r, checkpoint,
+                                     sampler ? "a filmed preparation ([frames]) cannot be continued yet" : "");
   const fs::path cached = bed_cache_path(cache_dir, r);
   if (!afresh && fs::exists(cached)) {
     try {
       sim::BedFile bed = sim::read_bed_file(cached.string());
       *from_cache = true;
       std::fprintf(stderr, "bed: reusing %s\n", cached.c_str());
+      checkpoints.finished();  // the stopped preparation's bed is the one in the cache, bit for bit
       return bed;
     } catch (const sim::BedFileError& e) {
       // A damaged cache entry is not fatal: say so and prepare afresh.
@@ -119,14 +126,14 @@ sim::BedFile obtain_bed(const recipe::Recipe& r, const fs::path& cache_dir, bool
   std::fprintf(stderr, "bed: preparing %d grains in a container %g wide\n", r.bed.n_grains,
                r.bed.width);
   Progress progress(sim::planned_duration(r.preparation), r.progress_interval);
-  const auto start = std::chrono::steady_clock::now();
   // The timeline: a row every timeline_every, and one at each phase's end.
-  std::vector<figures::TimelineRow> timeline;
-  double next_row = 0.0;
+  TimelineSoFar timeline;
+  const std::optional<sim::PreparationResume> resume = checkpoints.start(timeline);
   const auto record = [&](const std::string& phase, bool phase_end, const sim::World& w) {
-    if (r.timeline_every > 0.0 && (phase_end || w.time() + 1e-9 >= next_row)) {
-      timeline.push_back(figures::timeline_row(phase, w));
-      while (next_row <= w.time() + 1e-9) next_row += r.timeline_every;  // the schedule goes on from here
+    if (r.timeline_every > 0.0 && (phase_end || w.time() + 1e-9 >= timeline.next_row)) {
+      timeline.rows.push_back(figures::timeline_row(phase, w));
+      // The schedule goes on from here.
+      while (timeline.next_row <= w.time() + 1e-9) timeline.next_row += r.timeline_every;
     }
     if (sampler) sampler(phase, phase_end, w);
   };
@@ -135,12 +142,14 @@ sim::BedFile obtain_bed(const recipe::Recipe& r, const fs::path& cache_dir, bool
       [&](const std::string& phase, const sim::World& w) {
         return progress.update(phase, w.time(), w.steps());
       },
-      record);
+      record, resume ? &*resume : nullptr,
+      [&](const sim::World& w, const sim::PreparationProgress& at) { checkpoints.when_due(w, at, timeline); });
   progress.finish();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall = checkpoints.wall_seconds();
   sim::BedFile bed{prepared.world.state(), prepared.world.config().box, recipe::resolved_toml(r), ""};
   if (prepared.interrupted) {
     *interrupted = true;
+    std::fprintf(stderr, "%s\n", checkpoints.on_interrupt(prepared.world, prepared.progress, timeline).c_str());
     return bed;
   }
   files::JsonObject summary = diagnostics_json(prepared.diagnostics);
@@ -157,11 +166,12 @@ sim::BedFile obtain_bed(const recipe::Recipe& r, const fs::path& cache_dir, bool
   files::ensure_writable_dir(cached.parent_path());
   // The timeline first: a bed in the cache always has the timeline it was made with.
   const fs::path timeline_file = bed_timeline_path(cache_dir, r);
-  if (!timeline.empty())
-    sim::write_file_atomic(timeline_file, figures::timeline_csv(timeline));
+  if (!timeline.rows.empty())
+    sim::write_file_atomic(timeline_file, figures::timeline_csv(timeline.rows));
   else
     fs::remove(timeline_file);
   sim::write_bed_file(cached.string(), bed);
+  checkpoints.finished();
   return bed;
 }
 
@@ -233,7 +243,7 @@ BedRunResult run_bed_recipe(const recipe::Recipe& r, const fs::path& run_dir,
         film->on_step(phase, end, w);
       })
            : sim::PreparationSampler{},
-      film != nullptr);
+      film != nullptr, files::run_folder::checkpoint(run_dir));
   if (result.interrupted) return result;  // nothing half-made is left behind
   if (film) std::fprintf(stderr, "%s\n", film->finish().c_str());
   result.bed_file = files::run_folder::bed(run_dir);

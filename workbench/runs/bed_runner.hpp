@@ -25,10 +25,12 @@ std::filesystem::path bed_cache_path(const std::filesystem::path& cache_dir, con
 // false); otherwise prepares it (showing progress, calling `sampler` after
 // every step), stores it in the cache with its timeline
 // (bed_timeline_path, every r.timeline_every), and returns it. `interrupted`
-// is set if the user stopped the preparation.
+// is set if the user stopped the preparation. With `checkpoint` (a bed
+// recipe's run folder's checkpoint.bin) the preparation writes checkpoints
+// there and continues from one it finds (runs/preparation_checkpoints.hpp).
 sim::BedFile obtain_bed(const recipe::Recipe& r, const std::filesystem::path& cache_dir,
                         bool* from_cache, bool* interrupted, const sim::PreparationSampler& sampler = {},
-                        bool afresh = false);
+                        bool afresh = false, const std::filesystem::path& checkpoint = {});
 // The cached bed's preparation.csv, beside it (absent for a bed cached
 // before timelines, or with output.timeline_every = 0).
 std::filesystem::path bed_timeline_path(const std::filesystem::path& cache_dir, const recipe::Recipe& r);

@@ -12,27 +12,21 @@ namespace crater::runs {
 
 namespace fs = std::filesystem;
 
-namespace {
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-}  // namespace
-
 ImpactCheckpoints::ImpactCheckpoints(const recipe::Recipe& r, const fs::path& run_dir)
-    : recipe_(r), file_(files::run_folder::checkpoint(run_dir)) {
+    : recipe_(r), file_(files::run_folder::checkpoint(run_dir)), clock_(r.checkpoint_every) {
   // The grains frozen by the active region are no part of a world's state,
   // so a continued run would thaw them all: not the same run.
   if (r.effects.freeze_at_rest) cannot_ = "effects.freeze_at_rest: the frozen grains are not part of a checkpoint";
-  started_ = last_ = std::chrono::steady_clock::now();
 }
 
 std::unique_ptr<sim::ImpactRun> ImpactCheckpoints::start(sim::World& world, const sim::SampleHook& on_sample,
-                                                         FrameCapture* capture, double* wall_before) {
-  *wall_before = 0.0;
+                                                         FrameCapture* capture) {
   std::error_code ec;
   if (!fs::exists(file_, ec)) return std::make_unique<sim::ImpactRun>(world, recipe_.impact, recipe_.run, on_sample);
   if (!cannot_.empty()) throw sim::CheckpointError(file_.string() + ": cannot continue: " + cannot_);
   const sim::Checkpoint c = sim::read_checkpoint(file_.string());
+  if (c.stage != sim::CheckpointStage::Impact)
+    throw sim::CheckpointError(file_.string() + ": a bed preparation's checkpoint, not an impact's: not continued");
   if (c.recipe != recipe::resolved_toml(recipe_))
     throw sim::CheckpointError(file_.string() + ": written by another recipe than the run folder's "
                                                 "recipe.resolved.toml: not continued");
@@ -41,7 +35,7 @@ std::unique_ptr<sim::ImpactRun> ImpactCheckpoints::start(sim::World& world, cons
     throw sim::CheckpointError(file_.string() + ": its box is not the bed's: not continued");
   sim::ByteReader runner(c.runner, file_.string() + " (runner state)");
   try {
-    *wall_before = runner.get<double>("wall seconds");
+    clock_.continues(runner.get<double>("wall seconds"));
     const bool filmed = runner.get<std::uint8_t>("frame capture") != 0;
     if (filmed != (capture != nullptr))
       throw sim::ByteStreamError(filmed ? "the run it stopped filmed frames, this one does not"
@@ -58,7 +52,7 @@ std::unique_ptr<sim::ImpactRun> ImpactCheckpoints::start(sim::World& world, cons
   return std::make_unique<sim::ImpactRun>(world, recipe_.impact, recipe_.run, c.impact);
 }
 
-void ImpactCheckpoints::write(const sim::ImpactRun& run, const FrameCapture* capture, double wall_before) {
+void ImpactCheckpoints::write(const sim::ImpactRun& run, const FrameCapture* capture) {
   sim::Checkpoint c;
   c.recipe = recipe::resolved_toml(recipe_);
   c.recipe_path = recipe_.path;
@@ -67,24 +61,21 @@ void ImpactCheckpoints::write(const sim::ImpactRun& run, const FrameCapture* cap
   c.ledger = run.world().ledger_state();
   c.impact = run.progress();
   sim::ByteWriter runner;
-  runner.put(wall_before + seconds_since(started_));
+  runner.put(clock_.wall_seconds());
   runner.put(static_cast<std::uint8_t>(capture != nullptr));
   if (capture) capture->save(runner);
   c.runner = std::move(runner.bytes());
   sim::write_checkpoint(file_.string(), c);
-  last_ = std::chrono::steady_clock::now();
+  clock_.written();
 }
 
-void ImpactCheckpoints::when_due(const sim::ImpactRun& run, const FrameCapture* capture, double wall_before) {
-  if (!cannot_.empty() || !(recipe_.checkpoint_every > 0.0) || seconds_since(last_) < 60.0 * recipe_.checkpoint_every)
-    return;
-  write(run, capture, wall_before);
+void ImpactCheckpoints::when_due(const sim::ImpactRun& run, const FrameCapture* capture) {
+  if (cannot_.empty() && clock_.due()) write(run, capture);
 }
 
-std::string ImpactCheckpoints::on_interrupt(const sim::ImpactRun& run, const FrameCapture* capture,
-                                            double wall_before) {
+std::string ImpactCheckpoints::on_interrupt(const sim::ImpactRun& run, const FrameCapture* capture) {
   if (!cannot_.empty()) return "impact: no checkpoint (" + cannot_ + ")";
-  write(run, capture, wall_before);
+  write(run, capture);
   const sim::World& w = run.world();
   return fmt::format("impact: checkpoint at t = {:.4f} after release (step {}): `crater run --resume` continues it",
                      w.time() - run.progress().t_release, w.steps());

@@ -3,7 +3,6 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -50,7 +49,7 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
     return out;
   }
   open_run_folder(run_dir, r);
-  const auto start = std::chrono::steady_clock::now();
+  ImpactCheckpoints checkpoints(r, run_dir);  // its clock times the run from here
 
   ImpactBed bed = impact_bed(r, cache_dir);
   out.interrupted = bed.interrupted;
@@ -67,25 +66,23 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
     capture = std::make_unique<FrameCapture>(r, run_dir);
   const sim::SampleHook on_sample =
       capture ? sim::SampleHook([&](const sim::World& w, double t) { capture->on_sample(w, t); }) : sim::SampleHook{};
-  ImpactCheckpoints checkpoints(r, run_dir);
-  double wall_before = 0.0;  // of the runs this one continues
-  std::unique_ptr<sim::ImpactRun> run = checkpoints.start(world, on_sample, capture.get(), &wall_before);
+  std::unique_ptr<sim::ImpactRun> run = checkpoints.start(world, on_sample, capture.get());
   Progress progress(r.run.max_time, r.progress_interval);
   out.impact = run->run(
       [&](const sim::World& w, double t, double s, double v) {
         return progress.update(fmt::format("s={:.2f} v={:.2f}", s, v), t, w.steps());
       },
-      on_sample, [&](const sim::ImpactRun& at) { checkpoints.when_due(at, capture.get(), wall_before); });
+      on_sample, [&](const sim::ImpactRun& at) { checkpoints.when_due(at, capture.get()); });
   progress.finish();
   if (out.impact.interrupted) {
     out.interrupted = true;
-    std::fprintf(stderr, "%s\n", checkpoints.on_interrupt(*run, capture.get(), wall_before).c_str());
+    std::fprintf(stderr, "%s\n", checkpoints.on_interrupt(*run, capture.get()).c_str());
     return out;
   }
   checkpoints.finished();
   const sim::ImpactResult& res = out.impact;
-  const double wall =
-      wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // From the run's start (the bed's loading included), and of the runs it continues.
+  const double wall = checkpoints.wall_seconds();
 
   files::JsonObject crater;
   crater.add("rim_height", res.crater.rim_height)

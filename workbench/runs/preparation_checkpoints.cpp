@@ -1,0 +1,108 @@
+#include "workbench/runs/preparation_checkpoints.hpp"
+
+#include <fmt/core.h>
+
+#include <cstdio>
+
+#include "sim/io/byte_stream.hpp"
+#include "sim/io/checkpoint_file.hpp"
+
+namespace crater::runs {
+
+namespace fs = std::filesystem;
+
+namespace {
+void save_timeline(sim::ByteWriter& out, const TimelineSoFar& t) {
+  out.put(t.next_row);
+  out.put<std::uint64_t>(t.rows.size());
+  for (const figures::TimelineRow& row : t.rows) {
+    out.put(row.t);
+    out.put_string(row.phase);
+    for (double v : {row.packing, row.coordination, row.kinetic, row.max_overlap, row.wall_height, row.wall_force,
+                     row.crystalline})
+      out.put(v);
+  }
+}
+
+TimelineSoFar restore_timeline(sim::ByteReader& in) {
+  TimelineSoFar t;
+  t.next_row = in.get<double>("next timeline row");
+  const auto n = in.get<std::uint64_t>("timeline rows");
+  // Each row is at least 8 doubles and a length: a count beyond what is left is corrupt.
+  if (n > in.left() / (9 * sizeof(double))) throw sim::ByteStreamError("more timeline rows than bytes left");
+  t.rows.resize(static_cast<std::size_t>(n));
+  for (figures::TimelineRow& row : t.rows) {
+    row.t = in.get<double>("timeline t");
+    row.phase = in.get_string("timeline phase");
+    for (double* v : {&row.packing, &row.coordination, &row.kinetic, &row.max_overlap, &row.wall_height,
+                      &row.wall_force, &row.crystalline})
+      *v = in.get<double>("timeline value");
+  }
+  return t;
+}
+}  // namespace
+
+PreparationCheckpoints::PreparationCheckpoints(const recipe::Recipe& r, fs::path file, std::string cannot)
+    : recipe_(r), file_(std::move(file)), cannot_(std::move(cannot)), clock_(r.checkpoint_every) {}
+
+std::optional<sim::PreparationResume> PreparationCheckpoints::start(TimelineSoFar& timeline) {
+  std::error_code ec;
+  if (file_.empty() || !fs::exists(file_, ec)) return std::nullopt;
+  if (!cannot_.empty()) throw sim::CheckpointError(file_.string() + ": cannot continue: " + cannot_);
+  const sim::Checkpoint c = sim::read_checkpoint(file_.string());
+  if (c.stage != sim::CheckpointStage::Preparation)
+    throw sim::CheckpointError(file_.string() + ": an impact's checkpoint, not a bed preparation's: not continued");
+  if (c.recipe != recipe::resolved_toml(recipe_))
+    throw sim::CheckpointError(file_.string() + ": written by another recipe than the run folder's "
+                                                "recipe.resolved.toml: not continued");
+  sim::ByteReader runner(c.runner, "");
+  try {
+    clock_.continues(runner.get<double>("wall seconds"));
+    timeline = restore_timeline(runner);
+    runner.expect_end("the runner state");
+  } catch (const sim::ByteStreamError& e) {
+    throw sim::CheckpointError(file_.string() + ": " + e.what());
+  }
+  std::fprintf(stderr, "bed: continuing from %s at t = %.4f (protocol step %llu)\n", file_.c_str(),
+               c.world.state.time, static_cast<unsigned long long>(c.preparation.steps_done));
+  return sim::PreparationResume{c.world.state, c.preparation};
+}
+
+void PreparationCheckpoints::write(const sim::World& w, const sim::PreparationProgress& progress,
+                                   const TimelineSoFar& timeline) {
+  sim::Checkpoint c;
+  c.recipe = recipe::resolved_toml(recipe_);
+  c.recipe_path = recipe_.path;
+  c.stage = sim::CheckpointStage::Preparation;
+  c.world.state = w.state();
+  c.world.box = w.config().box;
+  c.ledger = w.ledger_state();
+  c.preparation = progress;
+  sim::ByteWriter runner;
+  runner.put(clock_.wall_seconds());
+  save_timeline(runner, timeline);
+  c.runner = std::move(runner.bytes());
+  sim::write_checkpoint(file_.string(), c);
+  clock_.written();
+}
+
+void PreparationCheckpoints::when_due(const sim::World& w, const sim::PreparationProgress& progress,
+                                      const TimelineSoFar& timeline) {
+  if (!file_.empty() && cannot_.empty() && clock_.due()) write(w, progress, timeline);
+}
+
+std::string PreparationCheckpoints::on_interrupt(const sim::World& w, const sim::PreparationProgress& progress,
+                                                 const TimelineSoFar& timeline) {
+  if (file_.empty()) return "bed: no checkpoint (a bed prepared for an impact is prepared afresh when it runs again)";
+  if (!cannot_.empty()) return "bed: no checkpoint (" + cannot_ + ")";
+  write(w, progress, timeline);
+  return fmt::format("bed: checkpoint at t = {:.4f} (protocol step {}): `crater run --resume` continues it",
+                     w.time(), progress.steps_done);
+}
+
+void PreparationCheckpoints::finished() {
+  std::error_code ec;
+  if (!file_.empty()) fs::remove(file_, ec);
+}
+
+}  // namespace crater::runs
