@@ -53,7 +53,11 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
 
   ImpactBed bed = impact_bed(r, cache_dir);
   out.interrupted = bed.interrupted;
-  if (out.interrupted) return out;
+  if (out.interrupted) {
+    std::fprintf(stderr, "impact: no checkpoint: stopped while its bed was being made, which a rerun makes afresh "
+                         "(its bed recipe, run by itself, can be continued)\n");
+    return out;
+  }
 
   sim::World world = impact_world_on(bed, r);
   const RunPhysics physics = run_physics(r, world);
