@@ -596,8 +596,9 @@ std::string bed_file_bytes(const BedFile& bed, const std::string& name) {
   return {reinterpret_cast<const char*>(bytes.data()), bytes.size()};
 }
 
-BedFile parse_bed_file(std::string_view text, const std::string& name) {
-  const Bytes bytes(text.begin(), text.end());
+namespace {
+// The checks in the order the layout above gives them, then the payload.
+BedFile decode(const std::string& name, const Bytes& bytes) {
   check_preamble(name, bytes);
   const Header header = parse_header(bytes);
   check_size(name, header, bytes.size());
@@ -605,16 +606,13 @@ BedFile parse_bed_file(std::string_view text, const std::string& name) {
   check_header_values(name, header);
   return decode_payload(name, bytes, header);
 }
+}  // namespace
 
-BedFile read_bed_file(const std::string& path) {
-  const Bytes bytes = read_whole_file(path);
-  check_preamble(path, bytes);
-  const Header header = parse_header(bytes);
-  check_size(path, header, bytes.size());
-  check_checksum(path, bytes);
-  check_header_values(path, header);
-  return decode_payload(path, bytes, header);
+BedFile parse_bed_file(std::string_view text, const std::string& name) {
+  return decode(name, Bytes(text.begin(), text.end()));
 }
+
+BedFile read_bed_file(const std::string& path) { return decode(path, read_whole_file(path)); }
 
 std::uint64_t checksum64(std::string_view bytes) {
   return fnv1a(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size());

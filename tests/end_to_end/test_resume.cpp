@@ -29,37 +29,21 @@ using Result = crater::test::CommandResult;
 
 namespace {
 
-std::string text_of(const fs::path& f) {
-  std::stringstream ss;
-  ss << std::ifstream(f, std::ios::binary).rdbuf();
-  return ss.str();
-}
-
-// An impact on the committed quick bed, filmed, about two seconds of wall time.
+// Filmed, about two seconds of wall time.
 fs::path filmed_impact(const fs::path& dir) {
-  fs::create_directories(dir);
-  const fs::path recipe = dir / "filmed_impact.toml";
-  std::ofstream(recipe) << "kind = \"impact\"\nname = \"filmed_impact\"\n[impact]\nbed_file = \"" << CRATER_SOURCE_DIR
-                        << "/tests/data/quick_bed.bed\"\ndiameter = 6.0\ndensity_ratio = 2.0\nv0 = 1.0\n"
-                        << "[run]\nmax_time = 8.0\n[settle]\nenabled = false\n"
-                        << "[frames]\nevery = 0.5\nwidth = 120\nheight = 100\n";
-  return recipe;
+  return crater::test::quick_impact_recipe(dir, "filmed_impact", 8.0, "every = 0.5\nwidth = 120\nheight = 100\n");
 }
 
-// `crater ARGS` in the background, `signal` after `seconds`; the exit code and output.
+// `crater ARGS` sent `signal` after `seconds`.
 Result stopped(const std::string& args, double seconds, const std::string& signal, const std::string& env,
                const fs::path& log) {
-  const std::string cmd = std::string("cd " CRATER_SOURCE_DIR " && (") + env + " " CRATER_EXE " " + args + " >" +
-                          log.string() + " 2>&1 & pid=$!; sleep " + std::to_string(seconds) + "; kill -" + signal +
-                          " $pid; wait $pid)";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text_of(log)};
+  return crater::test::run_and_signal(args, seconds, signal, log, env);
 }
 
 void expect_same_run(const fs::path& a, const fs::path& b) {
   for (const char* f : {"track.csv", "energy.csv", "final.bed", "recipe.resolved.toml", "movie.mp4",
                         "frames/frame_00003.png", "frames/frame_00016.png"})
-    EXPECT_TRUE(text_of(a / f) == text_of(b / f)) << f << " differs from the uninterrupted run's";
+    EXPECT_TRUE(crater::test::file_text(a / f) == crater::test::file_text(b / f)) << f << " differs from the uninterrupted run's";
   EXPECT_FALSE(fs::exists(b / "checkpoint.bin")) << "a finished run keeps no checkpoint";
 }
 
@@ -175,7 +159,7 @@ TEST(Resume, AnInterruptedBedPreparationResumesToTheSameBed) {
   EXPECT_EQ(a.state.steps, b.state.steps);
   EXPECT_EQ(a.preparation, b.preparation);
   for (const char* f : {"preparation.csv", "packing_profile.csv", "recipe.resolved.toml"})
-    EXPECT_TRUE(text_of(straight / f) == text_of(run / f)) << f;
+    EXPECT_TRUE(crater::test::file_text(straight / f) == crater::test::file_text(run / f)) << f;
   EXPECT_FALSE(fs::exists(run.string() + ".interrupted"));
 }
 

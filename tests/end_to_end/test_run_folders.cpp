@@ -25,12 +25,6 @@ using Result = crater::test::CommandResult;
 
 namespace {
 
-std::string text_of(const fs::path& f) {
-  std::stringstream ss;
-  ss << std::ifstream(f, std::ios::binary).rdbuf();
-  return ss.str();
-}
-
 std::size_t files_in(const fs::path& dir) {
   std::size_t n = 0;
   std::error_code ec;
@@ -54,28 +48,18 @@ std::string fingerprint(const fs::path& dir) {
   std::string all;
   for (const auto& e : fs::recursive_directory_iterator(dir))
     if (e.is_regular_file())
-      all += e.path().string() + " " + std::to_string(std::hash<std::string>{}(text_of(e.path()))) + "\n";
+      all += e.path().string() + " " + std::to_string(std::hash<std::string>{}(crater::test::file_text(e.path()))) + "\n";
   return all;
 }
 
-// A small impact on the committed quick bed: no preparation, a few seconds.
+// A small impact, a second or two.
 fs::path quick_impact_recipe(const fs::path& dir) {
-  fs::create_directories(dir);
-  const fs::path recipe = dir / "quick_impact.toml";
-  std::ofstream(recipe) << "kind = \"impact\"\nname = \"quick_impact\"\n[impact]\nbed_file = \""
-                        << CRATER_SOURCE_DIR << "/tests/data/quick_bed.bed\"\ndiameter = 6.0\ndensity_ratio = 2.0\n"
-                        << "v0 = 1.0\n[run]\nmax_time = 2.0\n[settle]\nenabled = false\n"
-                        << "[frames]\nwidth = 120\nheight = 100\n";
-  return recipe;
+  return crater::test::quick_impact_recipe(dir, "quick_impact", 2.0, "width = 120\nheight = 100\n");
 }
 
-// `crater run ARGS` in the background, SIGINT after `seconds`; its exit code and output.
+// `crater run ARGS`, SIGINT after `seconds`.
 Result interrupted_run(const std::string& args, double seconds, const fs::path& log, const std::string& env = "") {
-  const std::string cmd = std::string("cd " CRATER_SOURCE_DIR " && (") + env + " " CRATER_EXE " run " + args + " >" +
-                          log.string() + " 2>&1 & pid=$!; sleep " + std::to_string(seconds) +
-                          "; kill -INT $pid; wait $pid)";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text_of(log)};
+  return crater::test::run_and_signal("run " + args, seconds, "INT", log, env);
 }
 
 }  // namespace
@@ -113,7 +97,7 @@ TEST(RunFolders, OverwriteReplacesTheWholeFolder) {
   EXPECT_LT(frames, first_frames / 2);
   EXPECT_EQ(frames, 5u) << "a frame each 0.5 over 2 time units, and the first";
   EXPECT_EQ(movie_frames(out / "movie.mp4"), frames) << "the movie is made of this run's frames only";
-  EXPECT_TRUE(contains(text_of(out / "recipe.resolved.toml"), "every = 0.5"));
+  EXPECT_TRUE(contains(crater::test::file_text(out / "recipe.resolved.toml"), "every = 0.5"));
   const Result none = run_crater("run " + recipe.string() + " --out " + out.string() +
                                  " --set frames.every=0 --overwrite");
   ASSERT_EQ(none.code, 0) << none.output;
@@ -131,7 +115,7 @@ TEST(RunFolders, AnotherKindOverAnImpactLeavesOnlyItsOwnFiles) {
   const Result p = run_crater("run recipes/fig3_poncelet.toml --set model.points=4 --out " + out.string() +
                               " --overwrite");
   ASSERT_EQ(p.code, 0) << p.output;
-  EXPECT_TRUE(contains(text_of(out / "recipe.resolved.toml"), "kind = \"poncelet\"")) << text_of(out / "recipe.resolved.toml");
+  EXPECT_TRUE(contains(crater::test::file_text(out / "recipe.resolved.toml"), "kind = \"poncelet\"")) << crater::test::file_text(out / "recipe.resolved.toml");
   EXPECT_TRUE(fs::exists(out / "poncelet_curves.csv"));
   for (const char* f : {"summary.json", "track.csv", "energy.csv", "final.bed"})
     EXPECT_FALSE(fs::exists(out / f)) << f << " of the impact is still there";
@@ -153,7 +137,7 @@ TEST(RunFolders, AnInterruptedOverwriteLeavesTheOldRunAndSaysWhereItsWorkIs) {
   ASSERT_TRUE(fs::is_directory(kept)) << r.output;
   EXPECT_TRUE(contains(r.output, out.string() + " is as it was")) << r.output;
   EXPECT_TRUE(contains(r.output, kept.string())) << r.output;
-  EXPECT_TRUE(contains(text_of(kept / "recipe.resolved.toml"), "max_time = 200"));
+  EXPECT_TRUE(contains(crater::test::file_text(kept / "recipe.resolved.toml"), "max_time = 200"));
   EXPECT_FALSE(fs::exists(kept / "summary.json"));
   // The message lists the frames the folder holds, as many as there are.
   const std::size_t frames = files_in(kept / "frames");
@@ -195,7 +179,7 @@ TEST(RunFolders, AHealthFailureKeepsItsDiagnosticInAFailedFolder) {
   EXPECT_TRUE(contains(r.output, "past health.max_overlap = 0.001")) << r.output;
   EXPECT_FALSE(fs::exists(out));
   const fs::path failed = dir / "run.failed";
-  const std::string report = text_of(failed / "health_failure.txt");
+  const std::string report = crater::test::file_text(failed / "health_failure.txt");
   for (const char* part : {"step: ", "time: ", "fault: overlap", "particle grain ", "position (", "velocity (",
                            "(in contact)"})
     EXPECT_TRUE(contains(report, part)) << part << "\n" << report;

@@ -7,6 +7,8 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -50,5 +52,41 @@ inline std::filesystem::path scratch(const std::string& name) {
 }
 
 inline bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+// `crater ARGS` (run from the source folder, with `env`) in the background,
+// sent `signal` ("INT", "TERM", "KILL") after `seconds`; its exit code and
+// its output, which `log` keeps.
+inline CommandResult run_and_signal(const std::string& args, double seconds, const std::string& signal,
+                                    const std::filesystem::path& log, const std::string& env = "") {
+  const std::string cmd = std::string("cd " CRATER_SOURCE_DIR " && (") + env + " " CRATER_EXE " " + args + " >" +
+                          log.string() + " 2>&1 & pid=$!; sleep " + std::to_string(seconds) + "; kill -" + signal +
+                          " $pid; wait $pid)";
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(log, std::ios::binary);
+  std::stringstream out;
+  out << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out.str()};
+}
+
+// An impact recipe NAME.toml in `dir` on the committed quick bed
+// (tests/data/quick_bed.bed, 1,030 particles): D_b = 6, ρ_b/ρ_g = 2, v0 = 1,
+// struck as stored, with `max_time` and these [frames] lines. A few seconds.
+inline std::filesystem::path quick_impact_recipe(const std::filesystem::path& dir, const std::string& name,
+                                                 double max_time, const std::string& frames) {
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path recipe = dir / (name + ".toml");
+  std::ofstream(recipe) << "kind = \"impact\"\nname = \"" << name << "\"\n[impact]\nbed_file = \""
+                        << CRATER_SOURCE_DIR << "/tests/data/quick_bed.bed\"\ndiameter = 6.0\ndensity_ratio = 2.0\n"
+                        << "v0 = 1.0\n[run]\nmax_time = " << max_time << "\n[settle]\nenabled = false\n[frames]\n"
+                        << frames;
+  return recipe;
+}
+
+// A file's bytes ("" if it cannot be read).
+inline std::string file_text(const std::filesystem::path& f) {
+  std::stringstream ss;
+  ss << std::ifstream(f, std::ios::binary).rdbuf();
+  return ss.str();
+}
 
 }  // namespace crater::test
