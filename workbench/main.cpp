@@ -128,7 +128,7 @@ Resumed resumed_run(const RunOptions& o) {
   if (o.point >= 0 || !o.shard.empty()) refuse("--point and --shard are not taken: the folder names its run");
   if (!fs::is_directory(dir)) refuse("no such folder");
   if (!fs::exists(files::run_folder::checkpoint(dir)))
-    refuse(fmt::format("holds no checkpoint ({}): only an impact writes one, when it is interrupted or every "
+    refuse(fmt::format("holds no checkpoint ({}): an impact or a bed preparation writes one when it is interrupted and every "
                        "checkpoint_every", files::run_folder::checkpoint(dir).filename().string()));
   const std::string suffix = ".interrupted";
   fs::path out = o.out;
