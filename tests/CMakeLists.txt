@@ -85,3 +85,10 @@ crater_end_to_end_test(test_workbench)
 target_link_libraries(test_workbench PRIVATE crater_render crater_files)
 crater_end_to_end_test(test_box2d)
 target_link_libraries(test_box2d PRIVATE crater_box2d)
+
+# fuzz: every seed and every input a fuzzer crashed on, replayed through the
+# fuzz targets' entries (tests/fuzz/README.md)
+crater_test(fuzz test_fuzz_regressions)
+target_link_libraries(test_fuzz_regressions PRIVATE crater_recipe)
+target_compile_definitions(test_fuzz_regressions PRIVATE CRATER_FUZZ_RECIPE
+                                                         CRATER_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")

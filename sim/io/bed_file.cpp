@@ -578,6 +578,16 @@ void check_state(const std::string& path, const BedFile& bed) {
   }
 }
 
+// The checks of read_bed_file, in the order the header comment gives.
+BedFile parse_bytes(const std::string& path, const Bytes& bytes) {
+  check_preamble(path, bytes);
+  const Header header = parse_header(bytes);
+  check_size(path, header, bytes.size());
+  check_checksum(path, bytes);
+  check_header_values(path, header);
+  return decode_payload(path, bytes, header);
+}
+
 }  // namespace
 
 void write_bed_file(const std::string& path, const BedFile& bed) {
@@ -590,14 +600,10 @@ void write_bed_file(const std::string& path, const BedFile& bed) {
   }
 }
 
-BedFile read_bed_file(const std::string& path) {
-  const Bytes bytes = read_whole_file(path);
-  check_preamble(path, bytes);
-  const Header header = parse_header(bytes);
-  check_size(path, header, bytes.size());
-  check_checksum(path, bytes);
-  check_header_values(path, header);
-  return decode_payload(path, bytes, header);
+BedFile read_bed_file(const std::string& path) { return parse_bytes(path, read_whole_file(path)); }
+
+BedFile parse_bed_file(std::string_view bytes, const std::string& name) {
+  return parse_bytes(name, Bytes(bytes.begin(), bytes.end()));
 }
 
 std::string content_hash(const std::string& text) {

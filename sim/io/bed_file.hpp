@@ -51,6 +51,7 @@
 // checksum differently. A file that fails any check is refused as a whole.
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "sim/core/box.hpp"
 #include "sim/core/world.hpp"
@@ -79,6 +80,9 @@ void write_bed_file(const std::string& path, const BedFile& bed);
 // Reads and verifies a bed file (see the layout above); throws BedFileError
 // saying exactly what is wrong.
 BedFile read_bed_file(const std::string& path);
+// The same checks on a file's bytes already in memory (a fuzzer's input);
+// `name` stands for the file in messages.
+BedFile parse_bed_file(std::string_view bytes, const std::string& name);
 
 // 16 lowercase hex digits of the FNV-1a 64 hash of `text` (the checksum of the
 // bed files): names cached beds by the text of the recipe that prepared them.

@@ -322,6 +322,16 @@ void check_rules(const Collected& c, const Recipe& recipe, const std::set<std::s
   }
 }
 
+toml::table parse_document(const std::string& text, const std::string& path) {
+  try {
+    return toml::parse(text, path);
+  } catch (const toml::parse_error& e) {
+    const auto& begin = e.source().begin;
+    throw RecipeError({fmt::format("{}:{}: invalid TOML (column {}): {}", path, begin.line, begin.column,
+                                   e.description())});
+  }
+}
+
 toml::table read_document(const std::string& path) {
   // A folder opens as an empty stream on Linux, and would be read as an empty recipe.
   std::error_code ec;
@@ -331,13 +341,7 @@ toml::table read_document(const std::string& path) {
   if (!in) throw RecipeError({path + ": cannot open the recipe file"});
   std::ostringstream content;
   content << in.rdbuf();
-  try {
-    return toml::parse(content.str(), path);
-  } catch (const toml::parse_error& e) {
-    const auto& begin = e.source().begin;
-    throw RecipeError({fmt::format("{}:{}: invalid TOML (column {}): {}", path, begin.line, begin.column,
-                                   e.description())});
-  }
+  return parse_document(content.str(), path);
 }
 
 // An impact recipe's bed, read once here for the checks and the runners; a
@@ -480,8 +484,12 @@ void set_threads(Recipe& recipe, int threads) {
   recipe.run.step.threads = recipe.preparation.step.threads = threads;
 }
 
-Recipe load_recipe(const std::string& path, const std::vector<std::string>& overrides, const Recipe* known) {
-  const toml::table doc = read_document(path);
+namespace {
+
+// load_recipe once its file is read: `path` names it in messages and is the
+// folder its bed recipe or bed file is found beside.
+Recipe load_document(const toml::table& doc, const std::string& path, const std::vector<std::string>& overrides,
+                     const Recipe* known) {
   std::error_code ec;
   loading_chain.push_back(std::filesystem::weakly_canonical(path, ec).string());
   struct Pop {
@@ -520,6 +528,16 @@ Recipe load_recipe(const std::string& path, const std::vector<std::string>& over
     recipe.sweep = parse_sweep(*collected.sweep, recipe, diag);
   diag.throw_if_any();
   return recipe;
+}
+
+}  // namespace
+
+Recipe load_recipe(const std::string& path, const std::vector<std::string>& overrides, const Recipe* known) {
+  return load_document(read_document(path), path, overrides, known);
+}
+
+Recipe load_recipe_text(const std::string& text, const std::string& path, const std::vector<std::string>& overrides) {
+  return load_document(parse_document(text, path), path, overrides, nullptr);
 }
 
 std::vector<double> parse_number_list(const std::string& text) {

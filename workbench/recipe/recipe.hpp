@@ -236,6 +236,10 @@ void set_threads(Recipe& recipe, int threads);
 
 Recipe load_recipe(const std::string& path, const std::vector<std::string>& overrides = {},
                    const Recipe* known = nullptr);
+// The same from a recipe's text already in memory (a fuzzer's input): `path`
+// stands for the file in messages, and the bed it names is found beside it.
+Recipe load_recipe_text(const std::string& text, const std::string& path,
+                        const std::vector<std::string>& overrides = {});
 
 // Every key with its value, defaults filled in, grouped by section, each line
 // commented with its unit. load_recipe reads it back to an identical Recipe.
