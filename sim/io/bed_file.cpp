@@ -447,21 +447,30 @@ void check_overlaps(const std::string& path, const Particles& p, const Box& box)
   const double cell = 2.0 * r_small;
   const double width = box.periodic_x ? box.width : x_hi - x_lo;
   const double x0 = box.periodic_x ? box.x_min : x_lo;
-  const auto columns = static_cast<std::size_t>(std::max(1.0, std::floor(width / cell)));
-  const auto rows = static_cast<std::size_t>(std::max(1.0, std::floor((y_hi - y_lo) / cell) + 1));
-  if (static_cast<double>(columns) * static_cast<double>(rows) > 4.0 * static_cast<double>(n) + 1e6)
+  // Counted in doubles until they are known to be small: a box or spread of
+  // 1e300 (finite, so valid values) has no integer count of cells.
+  const double columns_wide = std::max(1.0, std::floor(width / cell));
+  const double rows_high = std::max(1.0, std::floor((y_hi - y_lo) / cell) + 1);
+  if (!(columns_wide * rows_high <= 4.0 * static_cast<double>(n) + 1e6))
     return;  // grains spread far apart (a sparse test scene): no grid worth its memory, and nothing near
+  const auto columns = static_cast<std::size_t>(columns_wide);
+  const auto rows = static_cast<std::size_t>(rows_high);
+  // A cell index from a coordinate in cells, clamped while still a double
+  // (a grain far outside a periodic box wraps first, by fmod, which is exact;
+  // a difference that overflowed to infinity or NaN lands in the first cell).
+  const auto index_of = [](double u, double count) {
+    const double k = std::floor(u);
+    return static_cast<std::size_t>(k > 0.0 ? std::min(k, count - 1.0) : 0.0);
+  };
   const auto column_of = [&](double x) {
     double u = (x - x0) / cell;
-    auto c = static_cast<long long>(std::floor(u));
-    if (box.periodic_x) c = ((c % static_cast<long long>(columns)) + static_cast<long long>(columns)) %
-                            static_cast<long long>(columns);
-    return static_cast<std::size_t>(std::clamp<long long>(c, 0, static_cast<long long>(columns) - 1));
+    if (box.periodic_x) {
+      u = std::fmod(u, columns_wide);
+      if (u < 0.0) u += columns_wide;
+    }
+    return index_of(u, columns_wide);
   };
-  const auto row_of = [&](double y) {
-    return static_cast<std::size_t>(std::clamp<long long>(static_cast<long long>(std::floor((y - y_lo) / cell)), 0,
-                                                          static_cast<long long>(rows) - 1));
-  };
+  const auto row_of = [&](double y) { return index_of((y - y_lo) / cell, rows_high); };
   std::vector<std::uint32_t> start(columns * rows + 1, 0), items;
   std::vector<std::size_t> cell_of(n, 0);
   for (std::size_t i = 0; i < n; ++i)
