@@ -6,13 +6,19 @@ include(GoogleTest)
 # test (sim/core, sim/io, sim/protocols, sim/model, render, workbench/...),
 # plus end_to_end/ for those that run the `crater` executable as a user
 # would; shared helpers are in support/. Every binary lands in build/tests/.
+# CRATER_ITEMS_PER_THREAD read as crater reads it (support/items_per_thread_from_env.cpp):
+# an object library, so its initializer is linked in though nothing calls it.
+add_library(crater_test_env OBJECT support/items_per_thread_from_env.cpp)
+target_link_libraries(crater_test_env PRIVATE crater_sim crater_warnings)
+
 function(crater_test dir name)
   add_executable(${name} ${dir}/${name}.cpp)
-  target_link_libraries(${name} PRIVATE crater_sim crater_warnings GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE crater_sim crater_test_env crater_warnings GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   # Committed beds and other small inputs (tests/data/README.md).
   target_compile_definitions(${name} PRIVATE CRATER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # Labelled with the suite's name, so `ctest -L` picks whole suites (the sanitizer builds do).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${name})
 endfunction()
 
 # A suite that runs the `crater` executable as a user would
@@ -87,7 +93,7 @@ crater_end_to_end_test(test_box2d)
 target_link_libraries(test_box2d PRIVATE crater_box2d)
 
 # fuzz: every seed and every input a fuzzer crashed on, replayed through the
-# fuzz targets' entries (tests/fuzz/README.md)
+# fuzz targets' entries (tests/README.md, "Fuzzing")
 crater_test(fuzz test_fuzz_regressions)
 target_link_libraries(test_fuzz_regressions PRIVATE crater_recipe)
 target_compile_definitions(test_fuzz_regressions PRIVATE CRATER_FUZZ_RECIPE

@@ -73,19 +73,24 @@ TEST(FuzzRegressions, Recipe) {
   crater::test::drop_test_folder(folder);
 }
 
-// The checksummed bed target's mender leaves a valid file valid: a seed
-// passed through it is byte for byte the seed.
+// The checksummed bed target's mender leaves a valid file as it is: every
+// seed that reads passes through it byte for byte.
 TEST(FuzzRegressions, ChecksumMenderKeepsValidFiles) {
-  bool has_seeds = false;
-  for (const fs::path& file : inputs_of("bed_file", has_seeds)) {
-    if (file.parent_path().filename() != "bed_file" || file.parent_path().parent_path().filename() != "corpus")
+  int valid = 0;
+  for (const auto& entry : fs::directory_iterator(kFuzzDir / "corpus" / "bed_file")) {
+    SCOPED_TRACE(entry.path().string());
+    std::string bytes = read_bytes(entry.path());
+    try {
+      (void)crater::sim::parse_bed_file(bytes, entry.path().string());
+    } catch (const crater::sim::BedFileError&) {
       continue;
-    SCOPED_TRACE(file.string());
-    std::string bytes = read_bytes(file);
+    }
+    ++valid;
     const std::string before = bytes;
     crater::fuzz::fix_bed_size_and_checksum(reinterpret_cast<unsigned char*>(bytes.data()), bytes.size());
     EXPECT_EQ(bytes, before);
   }
+  EXPECT_GE(valid, 5) << "the generated seeds (make_bed_seeds.py) all read";
 }
 
 }  // namespace
