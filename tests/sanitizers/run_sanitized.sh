@@ -13,16 +13,22 @@ ROOT=$PWD
 MODE=${1:?usage: $0 asan|tsan [SUITE ...]}
 shift
 
-# Measured under ASan + UBSan on 2 cores, tests/README.md has the times.
+# ASan + UBSan (CI runs these, .ci/run): every suite that takes under about
+# half a minute under ASan on 2 cores (tests/README.md has the times), and
+# test_parallel without its two longest cases (EXCLUDE, a ctest -E regex;
+# it applies to the default list only). The others take minutes each under
+# ASan; give them as arguments:
+#   test_ledger_closure test_freezing test_settling test_impact test_bed_preparation
+#   test_hard_cases test_sweep_recipe test_sweep_charts test_kinds test_render test_charts
 ASAN_SUITES=(
-  test_collision test_rolling test_contact_physics test_energy_conservation test_ledger_closure
-  test_release test_neighbours test_determinism test_parallel test_time_step test_freezing test_health
-  test_bed_file test_settling test_bed_structure test_bed_preparation test_impact test_poncelet
-  test_recipe test_fuzz_regressions
+  test_fuzz_regressions test_bed_file test_collision test_rolling test_energy_conservation
+  test_contact_physics test_release test_neighbours test_determinism test_parallel test_time_step
+  test_health test_bed_structure test_poncelet test_recipe
 )
-# The suites that step scenes on the thread pool; CRATER_ITEMS_PER_THREAD
-# below makes even their small scenes share out.
-TSAN_SUITES=(test_parallel test_determinism test_freezing test_ledger_closure test_impact)
+ASAN_EXCLUDE='ARunIsBitIdenticalOnOneTwoAndThreeThreads|FusedKickDrift[.]RunGivesTheBitsOfOneStepAtATime'
+# TSan: the suites that step scenes on the thread pool, with
+# CRATER_ITEMS_PER_THREAD (below) low enough that their small scenes share out.
+TSAN_SUITES=(test_parallel test_determinism test_release test_health test_impact)
 
 SUPP="$ROOT/tests/sanitizers"
 case $MODE in
@@ -30,6 +36,7 @@ case $MODE in
     BUILD=${SANITIZE_BUILD:-$ROOT/build-asan}
     SANITIZE="address;undefined"
     DEFAULT_SUITES=("${ASAN_SUITES[@]}")
+    DEFAULT_EXCLUDE=$ASAN_EXCLUDE
     export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_stack_use_after_return=1:strict_string_checks=1}
     export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
     [ -f "$SUPP/ubsan.supp" ] && UBSAN_OPTIONS="$UBSAN_OPTIONS:suppressions=$SUPP/ubsan.supp"
@@ -39,6 +46,7 @@ case $MODE in
     BUILD=${SANITIZE_BUILD:-$ROOT/build-tsan}
     SANITIZE="thread"
     DEFAULT_SUITES=("${TSAN_SUITES[@]}")
+    DEFAULT_EXCLUDE=
     export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}
     [ -f "$SUPP/tsan.supp" ] && TSAN_OPTIONS="$TSAN_OPTIONS:suppressions=$SUPP/tsan.supp"
     export CRATER_ITEMS_PER_THREAD=${CRATER_ITEMS_PER_THREAD:-16}
@@ -46,7 +54,11 @@ case $MODE in
   *) echo "$0: mode '$MODE' is not asan or tsan" >&2; exit 2 ;;
 esac
 SUITES=("$@")
-[ ${#SUITES[@]} -eq 0 ] && SUITES=("${DEFAULT_SUITES[@]}")
+if [ ${#SUITES[@]} -eq 0 ]; then
+  SUITES=("${DEFAULT_SUITES[@]}")
+  EXCLUDE=${EXCLUDE-$DEFAULT_EXCLUDE}
+fi
+EXCLUDE=${EXCLUDE-}
 
 if [ ! -f "$BUILD/build.ninja" ]; then
   cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
@@ -56,5 +68,5 @@ start=$(date +%s)
 cmake --build "$BUILD" -j2 --target "${SUITES[@]}"
 built=$(date +%s)
 labels=$(IFS='|'; echo "^(${SUITES[*]})\$")
-ctest --test-dir "$BUILD" --output-on-failure -j2 -L "$labels"
+ctest --test-dir "$BUILD" --output-on-failure -j2 -L "$labels" ${EXCLUDE:+-E "$EXCLUDE"}
 echo "$MODE: built in $((built - start)) s, ran in $(($(date +%s) - built)) s: ${SUITES[*]}"
