@@ -32,24 +32,26 @@ class Pool {
  public:
   ~Pool() {
     stop_.store(true);
-    generation_.fetch_add(1, std::memory_order_release);
-    generation_.notify_all();
+    announcement_.fetch_add(kOneRun, std::memory_order_release);
+    announcement_.notify_all();
     for (auto& w : workers_) w.join();
   }
 
   void run(int tasks, void (*task)(void*, int), void* context) {
     bool expected = false;
-    if (!busy_.compare_exchange_strong(expected, true, std::memory_order_acquire)) {
-      for (int t = 0; t < tasks; ++t) task(context, t);  // in use elsewhere: alone, same result
+    // In use elsewhere, or more workers than an announcement counts (16 M): alone, same result.
+    if (static_cast<std::uint64_t>(tasks - 1) > kActiveMask ||
+        !busy_.compare_exchange_strong(expected, true, std::memory_order_acquire)) {
+      for (int t = 0; t < tasks; ++t) task(context, t);
       return;
     }
     grow(tasks - 1);
     task_ = task;
     context_ = context;
-    active_ = tasks - 1;
     remaining_.store(tasks - 1, std::memory_order_relaxed);
-    generation_.fetch_add(1, std::memory_order_release);
-    generation_.notify_all();
+    const std::uint64_t next = (announcement_.load(std::memory_order_relaxed) & ~kActiveMask) + kOneRun;
+    announcement_.store(next | static_cast<std::uint64_t>(tasks - 1), std::memory_order_release);
+    announcement_.notify_all();
     task(context, 0);
     for (int left = remaining_.load(std::memory_order_acquire); left != 0;
          left = remaining_.load(std::memory_order_acquire))
@@ -61,32 +63,42 @@ class Pool {
   void grow(int workers) {
     while (static_cast<int>(workers_.size()) < workers) {
       const int index = static_cast<int>(workers_.size());
-      // The generation it has seen is the one before this run's: read here,
-      // not in the new thread, which may start after the run is announced.
-      const std::uint64_t seen = generation_.load(std::memory_order_acquire);
+      // The announcement it has seen is the one before this run's: read
+      // here, not in the new thread, which may start after the run is announced.
+      const std::uint64_t seen = announcement_.load(std::memory_order_acquire);
       workers_.emplace_back([this, index, seen] { work(index, seen); });
     }
   }
 
   void work(int index, std::uint64_t seen) {
     for (;;) {
-      spin_then_wait(generation_, seen);
-      seen = generation_.load(std::memory_order_acquire);
+      spin_then_wait(announcement_, seen);
+      seen = announcement_.load(std::memory_order_acquire);
       if (stop_.load()) return;
-      if (index < active_) {
+      if (index < static_cast<int>(seen & kActiveMask)) {
         task_(context_, index + 1);
         if (remaining_.fetch_sub(1, std::memory_order_acq_rel) == 1) remaining_.notify_one();
       }
     }
   }
 
+  // One word announces a run: its number (the high bits) and how many
+  // workers take part (the low bits). A worker acts on the run it read, whole:
+  // one left out of a run may wake only after the caller began writing the
+  // next run's task, and must not read a half-written count from a field of
+  // its own (it used to: a data race ThreadSanitizer reported, and a worker
+  // taking part in a run it was not counted in).
+  static constexpr std::uint64_t kActiveMask = (std::uint64_t{1} << 24) - 1;
+  static constexpr std::uint64_t kOneRun = kActiveMask + 1;
+
   std::vector<std::thread> workers_;
-  std::atomic<std::uint64_t> generation_{0};
+  std::atomic<std::uint64_t> announcement_{0};
   std::atomic<int> remaining_{0};
   std::atomic<bool> busy_{false}, stop_{false};
+  // Written before a run's announcement, read after it only by the workers
+  // taking part, which the caller waits for before it writes them again.
   void (*task_)(void*, int) = nullptr;
   void* context_ = nullptr;
-  int active_ = 0;
 };
 
 Pool& pool() {
