@@ -514,3 +514,21 @@ TEST(ParallelSteal, EachItemRunsOnceAndAThreadHeldUpHasItsListTakenByTheOthers) 
   const auto taken = std::count_if(ran_on[0].begin(), ran_on[0].end(), [](int t) { return t != 0; });
   EXPECT_GE(taken, 57) << "the others took " << taken << " of the 60 items of thread 0's list";
 }
+
+// Workers left out of a run (fewer tasks than the pool has workers) are woken
+// for it all the same; one that wakes late must act on the run it read, never
+// on the next one the caller is already writing. Runs of 4 and of 2 tasks
+// alternate: every item runs exactly once in every run. ThreadSanitizer
+// (tests/README.md, "Sanitizers") checks the hand-over itself: the pool once
+// kept a run's worker count in a plain field, which a late worker read while
+// the caller wrote the next run's.
+TEST(ParallelFor, RunsOfFewerTasksThanWorkersRunEveryItemOnce) {
+  std::vector<int> counts(64);
+  for (int round = 0; round < 2000; ++round) {
+    std::fill(counts.begin(), counts.end(), 0);
+    parallel_for(round % 2 == 0 ? 4 : 2, counts.size(), 1, [&](std::size_t begin, std::size_t end, int) {
+      for (std::size_t k = begin; k < end; ++k) ++counts[k];
+    });
+    for (std::size_t k = 0; k < counts.size(); ++k) ASSERT_EQ(counts[k], 1) << "run " << round << ", item " << k;
+  }
+}
