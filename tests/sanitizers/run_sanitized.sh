@@ -26,9 +26,11 @@ ASAN_SUITES=(
   test_health test_bed_structure test_poncelet test_recipe
 )
 ASAN_EXCLUDE='ARunIsBitIdenticalOnOneTwoAndThreeThreads|FusedKickDrift[.]RunGivesTheBitsOfOneStepAtATime'
-# TSan: the suites that step scenes on the thread pool, with
-# CRATER_ITEMS_PER_THREAD (below) low enough that their small scenes share out.
-TSAN_SUITES=(test_parallel test_determinism test_release test_health test_impact)
+# TSan: the suites that step scenes on several threads of the pool, with
+# CRATER_ITEMS_PER_THREAD (below) low enough that small scenes share out. The
+# other suites' scenes step on one thread (StepSettings::threads is 1 unless
+# set); test_cli runs crater on 3 threads but needs all of crater built.
+TSAN_SUITES=(test_parallel)
 
 SUPP="$ROOT/tests/sanitizers"
 case $MODE in
