@@ -80,12 +80,12 @@ void write_bed_file(const std::string& path, const BedFile& bed);
 // Reads and verifies a bed file (see the layout above); throws BedFileError
 // saying exactly what is wrong.
 BedFile read_bed_file(const std::string& path);
-
-// A bed file's bytes, and a bed from bytes checked as read_bed_file checks a
-// file, `name` starting every message: a checkpoint carries its world as a
-// bed file inside it.
-std::string bed_file_bytes(const BedFile& bed, const std::string& name);
+// The same checks on a file's bytes already in memory (a checkpoint's world,
+// a fuzzer's input); `name` stands for the file in messages.
 BedFile parse_bed_file(std::string_view bytes, const std::string& name);
+// A bed file's bytes, checked as write_bed_file checks a state: a checkpoint
+// carries its world as a bed file inside it.
+std::string bed_file_bytes(const BedFile& bed, const std::string& name);
 
 // The FNV-1a 64 hash bed files and checkpoints end with: any change of a
 // single byte changes it.

@@ -244,6 +244,10 @@ Recipe load_recipe(const std::string& path, const std::vector<std::string>& over
 // load_recipe no longer refuses a run for its estimated wall time (more than
 // a week of one core); it still refuses one that would not fit in memory.
 void allow_long_runs(bool allowed);
+// The same from a recipe's text already in memory (a fuzzer's input): `path`
+// stands for the file in messages, and the bed it names is found beside it.
+Recipe load_recipe_text(const std::string& text, const std::string& path,
+                        const std::vector<std::string>& overrides = {});
 
 // Every key with its value, defaults filled in, grouped by section, each line
 // commented with its unit. load_recipe reads it back to an identical Recipe.
