@@ -269,17 +269,20 @@ Sweep parse_sweep(const toml::table& table, const Recipe& recipe, Diagnostics& d
     return sweep;
   }
 
-  std::size_t total = rows.size();
-  for (const auto& [path, values] : lists) total *= values.size();
-  total *= static_cast<std::size_t>(sweep.ensemble);
+  // Counted in a double: four lists of 65,536 values make 2^64 runs, which a
+  // product of std::size_t wraps to 0 (a sweep of nothing that passed this check).
+  double runs = static_cast<double>(rows.size());
+  for (const auto& [path, values] : lists) runs *= static_cast<double>(values.size());
+  runs *= sweep.ensemble;
   if (sweep.keys.empty()) {
     diag.error(origin_of(table), "[sweep]: no swept keys; list values, e.g. impact.v0 = [1.0, 2.0]");
     return sweep;
   }
-  if (total > kMaxPoints) {
-    diag.error(origin_of(table), fmt::format("[sweep]: {} runs; at most {} per sweep", total, kMaxPoints));
+  if (runs > static_cast<double>(kMaxPoints)) {
+    diag.error(origin_of(table), fmt::format("[sweep]: {:.0f} runs; at most {} per sweep", runs, kMaxPoints));
     return sweep;
   }
+  const auto total = static_cast<std::size_t>(runs);
 
   // A key's name alone labels a run, unless two swept keys share it.
   std::map<std::string, int> name_count;

@@ -129,6 +129,18 @@ impact.x_fraction = []
   EXPECT_TRUE(Contains(e, path + ":12: sweep.impact.x_fraction: the list is empty"));
 }
 
+// Four ranges of 65,536 values: 2^64 runs, refused with their number (the
+// count once wrapped to 0 and the sweep was accepted, with no run in it).
+TEST(SweepRecipe, ASweepOfTwoToTheSixtyFourRunsIsRefused) {
+  const std::string path = sweep_file("huge", R"([sweep]
+impact.v0 = { from = 1.0, to = 2.0, count = 65536 }
+impact.diameter = { from = 4.0, to = 8.0, count = 65536 }
+impact.density_ratio = { from = 1.0, to = 3.0, count = 65536 }
+material.mu = { from = 0.1, to = 0.5, count = 65536 }
+)");
+  EXPECT_TRUE(Contains(error_of(path), "[sweep]: 18446744073709551616 runs; at most 100000 per sweep"));
+}
+
 TEST(SweepRecipe, ConflictsAndDuplicatesAreRefused) {
   EXPECT_TRUE(Contains(error_of(sweep_file("twice", "[sweep]\nimpact.v0 = [1.0]\n[[sweep.rows]]\nimpact.v0 = 2.0\n")),
                        "sweep.impact.v0: also set by [[sweep.rows]]"));
