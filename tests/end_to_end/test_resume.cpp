@@ -34,10 +34,15 @@ fs::path filmed_impact(const fs::path& dir) {
   return crater::test::quick_impact_recipe(dir, "filmed_impact", 8.0, "every = 0.5\nwidth = 120\nheight = 100\n");
 }
 
-// `crater ARGS` sent `signal` after `seconds`.
-Result stopped(const std::string& args, double seconds, const std::string& signal, const std::string& env,
+// `crater ARGS` sent `signal` once `when` exists.
+Result stopped(const std::string& args, const std::string& when, const std::string& signal, const std::string& env,
                const fs::path& log) {
-  return crater::test::run_and_signal(args, seconds, signal, log, env);
+  return crater::test::run_and_signal(args, when, signal, log, env);
+}
+
+// The Nth frame (of 17) in the staging folder of the run into `run`.
+std::string frame_of(const fs::path& run, int n) {
+  return run.string() + ".*.part/frames/frame_" + (n < 10 ? "0000" : "000") + std::to_string(n) + ".png";
 }
 
 void expect_same_run(const fs::path& a, const fs::path& b) {
@@ -56,11 +61,11 @@ void interrupt_and_resume(int threads) {
   const Result s = run_crater("run " + recipe.string() + " --out " + straight.string() + args, env);
   ASSERT_EQ(s.code, 0) << s.output;
   // Stopped twice, at whatever steps the signals find, and continued each time.
-  const Result first = stopped("run " + recipe.string() + " --out " + run.string() + args, 0.8, "INT", env,
+  const Result first = stopped("run " + recipe.string() + " --out " + run.string() + args, frame_of(run, 4), "INT", env,
                                dir / "first.log");
   ASSERT_EQ(first.code, 1) << first.output;
   ASSERT_TRUE(contains(first.output, "crater run --resume " + run.string() + ".interrupted")) << first.output;
-  const Result second = stopped("run --resume " + run.string() + ".interrupted" + args, 0.6, "TERM", env,
+  const Result second = stopped("run --resume " + run.string() + ".interrupted" + args, frame_of(run, 10), "TERM", env,
                                 dir / "second.log");
   ASSERT_EQ(second.code, 1) << second.output;
   ASSERT_TRUE(contains(second.output, "continuing from")) << second.output;
@@ -82,7 +87,9 @@ TEST(Resume, AKilledImpactResumesFromItsLastPeriodicCheckpoint) {
   const fs::path recipe = filmed_impact(dir), straight = dir / "straight", run = dir / "run";
   const std::string every = " --set checkpoint_every=0.0002";  // 12 ms of wall time
   ASSERT_EQ(run_crater("run " + recipe.string() + " --out " + straight.string() + every).code, 0);
-  const Result killed = stopped("run " + recipe.string() + " --out " + run.string() + every, 1.0, "KILL", "",
+  // Killed once a periodic checkpoint and the 6th frame are there.
+  const Result killed = stopped("run " + recipe.string() + " --out " + run.string() + every,
+                                run.string() + ".*.part/checkpoint.bin " + frame_of(run, 6), "KILL", "",
                                 dir / "killed.log");
   ASSERT_NE(killed.code, 0);
   fs::path stage;
@@ -100,7 +107,8 @@ TEST(Resume, AKilledImpactResumesFromItsLastPeriodicCheckpoint) {
 TEST(Resume, ADamagedCheckpointIsRefusedAndNothingIsMade) {
   const fs::path dir = scratch("resume_damaged");
   const fs::path recipe = filmed_impact(dir), run = dir / "run", kept = dir / "run.interrupted";
-  ASSERT_EQ(stopped("run " + recipe.string() + " --out " + run.string(), 0.8, "INT", "", dir / "log").code, 1);
+  ASSERT_EQ(stopped("run " + recipe.string() + " --out " + run.string(), frame_of(run, 3), "INT", "", dir / "log").code,
+            1);
   ASSERT_TRUE(fs::exists(kept / "checkpoint.bin"));
   {
     std::fstream f(kept / "checkpoint.bin", std::ios::in | std::ios::out | std::ios::binary);
@@ -141,7 +149,10 @@ TEST(Resume, AnInterruptedBedPreparationResumesToTheSameBed) {
                               "CRATER_CACHE=" + (dir / "cache1").string());
   ASSERT_EQ(s.code, 0) << s.output;
   const std::string cache = "CRATER_CACHE=" + (dir / "cache2").string();
-  const Result first = stopped("run recipes/small_bed.toml --out " + run.string() + args, 1.0, "INT", cache,
+  // Stopped once its first periodic checkpoint is there (every 12 ms of wall time; no result changes).
+  const Result first = stopped("run recipes/small_bed.toml --out " + run.string() + args +
+                                   " --set checkpoint_every=0.0002",
+                               run.string() + ".*.part/checkpoint.bin", "INT", cache,
                                dir / "first.log");
   ASSERT_EQ(first.code, 1) << first.output;
   ASSERT_TRUE(contains(first.output, "bed: checkpoint at t = ")) << first.output;
@@ -170,7 +181,8 @@ TEST(Resume, AFilmedBedPreparationSaysItWroteNoCheckpoint) {
   fs::create_directories(dir);
   const Result r = stopped("run recipes/small_bed.toml --out " + run.string() +
                                " --set frames.every=0.5 --set frames.width=80 --set frames.height=80",
-                           1.5, "INT", "CRATER_CACHE=" + (dir / "cache").string(), dir / "log");
+                           run.string() + ".*.part/frames/frame_00002.png", "INT",
+                           "CRATER_CACHE=" + (dir / "cache").string(), dir / "log");
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_TRUE(contains(r.output, "no checkpoint (a filmed preparation")) << r.output;
   EXPECT_FALSE(fs::exists(dir / "run.interrupted" / "checkpoint.bin"));

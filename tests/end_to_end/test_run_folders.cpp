@@ -57,9 +57,10 @@ fs::path quick_impact_recipe(const fs::path& dir) {
   return crater::test::quick_impact_recipe(dir, "quick_impact", 2.0, "width = 120\nheight = 100\n");
 }
 
-// `crater run ARGS`, SIGINT after `seconds`.
-Result interrupted_run(const std::string& args, double seconds, const fs::path& log, const std::string& env = "") {
-  return crater::test::run_and_signal("run " + args, seconds, "INT", log, env);
+// `crater run ARGS`, SIGINT once `when` exists.
+Result interrupted_run(const std::string& args, const std::string& when, const fs::path& log,
+                       const std::string& env = "") {
+  return crater::test::run_and_signal("run " + args, when, "INT", log, env);
 }
 
 }  // namespace
@@ -130,7 +131,7 @@ TEST(RunFolders, AnInterruptedOverwriteLeavesTheOldRunAndSaysWhereItsWorkIs) {
   const std::string before = fingerprint(out);
   const Result r = interrupted_run(recipe.string() + " --out " + out.string() +
                                        " --set run.max_time=200 --set run.rest_speed=1e-9 --set frames.every=0.05 --overwrite",
-                                   2.0, dir / "log.txt");
+                                   out.string() + ".*.part/frames/frame_00005.png", dir / "log.txt");
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_EQ(fingerprint(out), before) << "the interrupted run changed the old folder";
   const fs::path kept = dir / "run.interrupted";
@@ -153,7 +154,8 @@ TEST(RunFolders, AnInterruptedFilmedBedSaysWhatItKept) {
   fs::create_directories(dir);
   const Result r = interrupted_run("recipes/small_bed.toml --out " + out.string() +
                                        " --set frames.every=0.2 --set frames.width=100 --set frames.height=100",
-                                   2.5, dir / "log.txt", "CRATER_CACHE=" + cache.string());
+                                   out.string() + ".*.part/frames/frame_00002.png", dir / "log.txt",
+                                   "CRATER_CACHE=" + cache.string());
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_FALSE(fs::exists(out));
   EXPECT_TRUE(contains(r.output, out.string() + " was not made")) << r.output;

@@ -54,13 +54,18 @@ inline std::filesystem::path scratch(const std::string& name) {
 inline bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 // `crater ARGS` (run from the source folder, with `env`) in the background,
-// sent `signal` ("INT", "TERM", "KILL") after `seconds`; its exit code and
-// its output, which `log` keeps.
-inline CommandResult run_and_signal(const std::string& args, double seconds, const std::string& signal,
+// sent `signal` ("INT", "TERM", "KILL") as soon as a file matching the shell
+// pattern `when` exists (what the run writes as it goes: its Nth frame, a
+// periodic checkpoint in its staging folder), so the signal lands at a point
+// of the run's progress, not of the wall clock, on a fast machine as on a
+// loaded one; its exit code and its output, which `log` keeps. A run that
+// ends before `when` appears is not signalled (and its exit code says so).
+inline CommandResult run_and_signal(const std::string& args, const std::string& when, const std::string& signal,
                                     const std::filesystem::path& log, const std::string& env = "") {
   const std::string cmd = std::string("cd " CRATER_SOURCE_DIR " && (") + env + " " CRATER_EXE " " + args + " >" +
-                          log.string() + " 2>&1 & pid=$!; sleep " + std::to_string(seconds) + "; kill -" + signal +
-                          " $pid; wait $pid)";
+                          log.string() + " 2>&1 & pid=$!; until ls " + when +
+                          " >/dev/null 2>&1 || ! kill -0 $pid 2>/dev/null; do sleep 0.01; done; kill -" + signal +
+                          " $pid 2>/dev/null; wait $pid)";
   const int status = std::system(cmd.c_str());
   std::ifstream in(log, std::ios::binary);
   std::stringstream out;
