@@ -25,6 +25,7 @@ PACKAGES=(
   gnuplot-nox              # charts (a saved script per chart)
   xvfb                     # screenshots of the interactive workbench
   lammps                   # the reference engine for the contact law (lmp), run by the cross-check tests
+  python3-vtk9 python3-numpy  # VTK's own reader checks the .vtp/.pvd files crater writes (tests)
   clang-14 libfuzzer-14-dev libclang-rt-14-dev  # the fuzz targets of tests/fuzz (libFuzzer, ASan, UBSan)
 )
 

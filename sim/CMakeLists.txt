@@ -21,6 +21,7 @@ add_library(crater_sim
   io/atomic_file.cpp
   io/bed_file.cpp
   io/checkpoint_file.cpp
+  io/vtk_polydata.cpp
   io/lammps_data.cpp
   io/lammps_bed.cpp
   io/lammps_deck.cpp

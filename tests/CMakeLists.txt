@@ -49,6 +49,12 @@ crater_test(sim/core test_health)
 # sim/io, sim/protocols, sim/model
 crater_test(sim/io test_bed_file)
 crater_test(sim/io test_checkpoint)
+# Read back by VTK's own reader: Debian's python3-vtk9 under Debian's python3
+# (setup.sh installs both; a python3 earlier on PATH may lack the module).
+find_program(CRATER_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+crater_test(sim/io test_vtk_polydata)
+target_compile_definitions(test_vtk_polydata PRIVATE CRATER_PYTHON3="${CRATER_PYTHON3}"
+                                                     CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 crater_test(sim/protocols test_settling)
 crater_test(sim/protocols test_bed_structure)
 crater_test(sim/protocols test_bed_preparation)
