@@ -88,6 +88,8 @@ target_compile_definitions(test_kinds PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURC
 crater_end_to_end_test(test_cli)
 crater_end_to_end_test(test_run_folders)
 crater_end_to_end_test(test_resume)
+crater_end_to_end_test(test_vtk_capture)
+target_compile_definitions(test_vtk_capture PRIVATE CRATER_PYTHON3="${CRATER_PYTHON3}")
 crater_end_to_end_test(test_settle_cli)
 crater_end_to_end_test(test_lammps)
 crater_end_to_end_test(test_sweep_cli)

@@ -53,6 +53,7 @@ add_library(crater_runs
   runs/control_runner.cpp
   runs/impact_runner.cpp
   runs/impact_checkpoints.cpp
+  runs/vtk_capture.cpp
   runs/preparation_checkpoints.cpp
   runs/lammps_import.cpp
   runs/lammps_export.cpp

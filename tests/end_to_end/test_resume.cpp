@@ -1,7 +1,7 @@
 // `crater run --resume`: an impact interrupted at whatever step the signal
 // finds it, and continued from the checkpoint the interrupt wrote, leaves
 // the same files as the run never interrupted, byte for byte (track, energy,
-// final bed, frames and movie), on one thread and on two; so does one killed
+// final bed, frames and movie, VTK series), on one thread and on two; so does one killed
 // outright and continued from its last periodic checkpoint; a bed
 // preparation the same. A damaged checkpoint is refused before anything is
 // made.
@@ -31,7 +31,8 @@ namespace {
 
 // Filmed, about two seconds of wall time.
 fs::path filmed_impact(const fs::path& dir) {
-  return crater::test::quick_impact_recipe(dir, "filmed_impact", 8.0, "every = 0.5\nwidth = 120\nheight = 100\n");
+  return crater::test::quick_impact_recipe(dir, "filmed_impact", 8.0,
+                                           "every = 0.5\nwidth = 120\nheight = 100\n[output]\nvtk_every = 0.5\n");
 }
 
 // `crater ARGS` sent `signal` once `when` exists.
@@ -47,7 +48,8 @@ std::string frame_of(const fs::path& run, int n) {
 
 void expect_same_run(const fs::path& a, const fs::path& b) {
   for (const char* f : {"track.csv", "energy.csv", "final.bed", "recipe.resolved.toml", "movie.mp4",
-                        "frames/frame_00003.png", "frames/frame_00016.png"})
+                        "frames/frame_00003.png", "frames/frame_00016.png", "particles.pvd", "contacts.pvd",
+                        "vtk/particles_00003.vtp", "vtk/contacts_00016.vtp"})
     EXPECT_TRUE(crater::test::file_text(a / f) == crater::test::file_text(b / f)) << f << " differs from the uninterrupted run's";
   EXPECT_FALSE(fs::exists(b / "checkpoint.bin")) << "a finished run keeps no checkpoint";
 }

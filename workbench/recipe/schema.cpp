@@ -402,6 +402,13 @@ std::vector<KeySpec> output_keys() {
           .unit(kTime)
           .range(non_negative())
           .kinds({RecipeKind::Bed}),
+      key<&Recipe::vtk_every>(
+          "output.vtk_every",
+          "impact: time between captures of the particles and contacts as VTK files for ParaView (vtk/*.vtp, "
+          "particles.pvd and contacts.pvd, the time series); 0: none")
+          .unit(kTime)
+          .range(non_negative())
+          .kinds({RecipeKind::Impact}),
   };
 }
 

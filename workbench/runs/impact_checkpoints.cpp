@@ -20,7 +20,7 @@ ImpactCheckpoints::ImpactCheckpoints(const recipe::Recipe& r, const fs::path& ru
 }
 
 std::unique_ptr<sim::ImpactRun> ImpactCheckpoints::start(sim::World& world, const sim::SampleHook& on_sample,
-                                                         FrameCapture* capture) {
+                                                         const ImpactProbes& probes) {
   std::error_code ec;
   if (!fs::exists(file_, ec)) return std::make_unique<sim::ImpactRun>(world, recipe_.impact, recipe_.run, on_sample);
   if (!cannot_.empty()) throw sim::CheckpointError(file_.string() + ": cannot continue: " + cannot_);
@@ -37,10 +37,15 @@ std::unique_ptr<sim::ImpactRun> ImpactCheckpoints::start(sim::World& world, cons
   try {
     clock_.continues(runner.get<double>("wall seconds"));
     const bool filmed = runner.get<std::uint8_t>("frame capture") != 0;
-    if (filmed != (capture != nullptr))
+    if (filmed != (probes.frames != nullptr))
       throw sim::ByteStreamError(filmed ? "the run it stopped filmed frames, this one does not"
                                         : "this run films frames, the one it stopped did not");
-    if (capture) capture->restore(runner);
+    if (probes.frames) probes.frames->restore(runner);
+    const bool captured = runner.get<std::uint8_t>("VTK capture") != 0;
+    if (captured != (probes.vtk != nullptr))
+      throw sim::ByteStreamError(captured ? "the run it stopped wrote VTK captures, this one does not"
+                                          : "this run writes VTK captures, the one it stopped did not");
+    if (probes.vtk) probes.vtk->restore(runner);
     runner.expect_end("the runner state");
   } catch (const sim::ByteStreamError& e) {
     throw sim::CheckpointError(file_.string() + ": " + e.what());
@@ -52,7 +57,7 @@ std::unique_ptr<sim::ImpactRun> ImpactCheckpoints::start(sim::World& world, cons
   return std::make_unique<sim::ImpactRun>(world, recipe_.impact, recipe_.run, c.impact);
 }
 
-void ImpactCheckpoints::write(const sim::ImpactRun& run, const FrameCapture* capture) {
+void ImpactCheckpoints::write(const sim::ImpactRun& run, const ImpactProbes& probes) {
   sim::Checkpoint c;
   c.recipe = recipe::resolved_toml(recipe_);
   c.recipe_path = recipe_.path;
@@ -62,20 +67,22 @@ void ImpactCheckpoints::write(const sim::ImpactRun& run, const FrameCapture* cap
   c.impact = run.progress();
   sim::ByteWriter runner;
   runner.put(clock_.wall_seconds());
-  runner.put(static_cast<std::uint8_t>(capture != nullptr));
-  if (capture) capture->save(runner);
+  runner.put(static_cast<std::uint8_t>(probes.frames != nullptr));
+  if (probes.frames) probes.frames->save(runner);
+  runner.put(static_cast<std::uint8_t>(probes.vtk != nullptr));
+  if (probes.vtk) probes.vtk->save(runner);
   c.runner = std::move(runner.bytes());
   sim::write_checkpoint(file_.string(), c);
   clock_.written();
 }
 
-void ImpactCheckpoints::when_due(const sim::ImpactRun& run, const FrameCapture* capture) {
-  if (cannot_.empty() && clock_.due()) write(run, capture);
+void ImpactCheckpoints::when_due(const sim::ImpactRun& run, const ImpactProbes& probes) {
+  if (cannot_.empty() && clock_.due()) write(run, probes);
 }
 
-std::string ImpactCheckpoints::on_interrupt(const sim::ImpactRun& run, const FrameCapture* capture) {
+std::string ImpactCheckpoints::on_interrupt(const sim::ImpactRun& run, const ImpactProbes& probes) {
   if (!cannot_.empty()) return "impact: no checkpoint (" + cannot_ + ")";
-  write(run, capture);
+  write(run, probes);
   const sim::World& w = run.world();
   return fmt::format("impact: checkpoint at t = {:.4f} after release (step {}): `crater run --resume` continues it",
                      w.time() - run.progress().t_release, w.steps());

@@ -18,6 +18,7 @@
 #include "workbench/runs/progress.hpp"
 #include "workbench/runs/settled_bed.hpp"
 #include "workbench/runs/result_row.hpp"
+#include "workbench/runs/vtk_capture.hpp"
 #include "workbench/figures/energy_partition.hpp"
 #include "workbench/files/json_writer.hpp"
 
@@ -68,19 +69,26 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
   std::unique_ptr<FrameCapture> capture;
   if (r.frames.every > 0.0 || r.frames.snapshot_early >= 0.0 || r.frames.snapshot_late >= 0.0)
     capture = std::make_unique<FrameCapture>(r, run_dir);
+  std::unique_ptr<VtkCapture> vtk;
+  if (r.vtk_every > 0.0) vtk = std::make_unique<VtkCapture>(r, run_dir);
   const sim::SampleHook on_sample =
-      capture ? sim::SampleHook([&](const sim::World& w, double t) { capture->on_sample(w, t); }) : sim::SampleHook{};
-  std::unique_ptr<sim::ImpactRun> run = checkpoints.start(world, on_sample, capture.get());
+      capture || vtk ? sim::SampleHook([&](const sim::World& w, double t) {
+        if (capture) capture->on_sample(w, t);
+        if (vtk) vtk->on_sample(w, t);
+      })
+                     : sim::SampleHook{};
+  const ImpactProbes probes{capture.get(), vtk.get()};
+  std::unique_ptr<sim::ImpactRun> run = checkpoints.start(world, on_sample, probes);
   Progress progress(r.run.max_time, r.progress_interval);
   out.impact = run->run(
       [&](const sim::World& w, double t, double s, double v) {
         return progress.update(fmt::format("s={:.2f} v={:.2f}", s, v), t, w.steps());
       },
-      on_sample, [&](const sim::ImpactRun& at) { checkpoints.when_due(at, capture.get()); });
+      on_sample, [&](const sim::ImpactRun& at) { checkpoints.when_due(at, probes); });
   progress.finish();
   if (out.impact.interrupted) {
     out.interrupted = true;
-    std::fprintf(stderr, "%s\n", checkpoints.on_interrupt(*run, capture.get()).c_str());
+    std::fprintf(stderr, "%s\n", checkpoints.on_interrupt(*run, probes).c_str());
     return out;
   }
   checkpoints.finished();
@@ -192,6 +200,7 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
     }
   }
   if (capture) std::fprintf(stderr, "%s\n", capture->finish(res.depth).c_str());
+  if (vtk) std::fprintf(stderr, "%s\n", vtk->finish().c_str());
   // Written last: a run folder with result.csv and summary.json is complete
   // (a sweep that resumes relies on it).
   sim::write_file_atomic(files::run_folder::result_row(run_dir),

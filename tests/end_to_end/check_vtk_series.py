@@ -1,0 +1,51 @@
+#!/usr/bin/env python3
+"""Opens a run folder's particles.pvd and contacts.pvd as ParaView would:
+every dataset they name is read by VTK's own XML reader (Debian's
+python3-vtk9); checks the number of captures, the particle count of each,
+that every contact line has its cell data, and that the last capture's
+positions are the final state's (final.csv: x, y in hex, by index)."""
+import csv
+import sys
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+
+def read(path):
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(str(path))
+    reader.Update()
+    if reader.GetErrorCode() != 0:
+        sys.exit(f"{path}: VTK could not read it")
+    return reader.GetOutput()
+
+
+def series(run, name):
+    sets = ET.parse(run / name).getroot().find("Collection").findall("DataSet")
+    return [(float(s.get("timestep")), run / s.get("file")) for s in sets]
+
+
+def main(run, captures):
+    run = Path(run)
+    parts, lines = series(run, "particles.pvd"), series(run, "contacts.pvd")
+    assert len(parts) == captures and len(lines) == captures, (len(parts), len(lines), captures)
+    times = [t for t, _ in parts]
+    assert times == sorted(times) and len(set(times)) == len(times), times
+    final = list(csv.DictReader(open(run / "final.csv")))
+    for (t, p), (_, c) in zip(parts, lines):
+        pd = read(p)
+        assert pd.GetNumberOfPoints() == len(final), (p, pd.GetNumberOfPoints())
+        cd = read(c)
+        assert cd.GetNumberOfLines() > 500, (c, cd.GetNumberOfLines())
+        for name in ("normal_force", "tangential_force", "overlap", "class"):
+            assert cd.GetCellData().GetArray(name).GetNumberOfTuples() == cd.GetNumberOfLines(), (c, name)
+    xyz = vtk_to_numpy(read(parts[-1][1]).GetPoints().GetData())
+    for k, row in enumerate(final):
+        assert xyz[k][0] == float.fromhex(row["x"]) and xyz[k][1] == float.fromhex(row["y"]), k
+    print(f"ok: {captures} captures at t = {times[0]:g} .. {times[-1]:g}, {len(final)} particles each")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], int(sys.argv[2]))
