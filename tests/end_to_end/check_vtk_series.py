@@ -6,30 +6,16 @@ that every contact line has its cell data, and that the last capture's
 positions are the final state's (final.csv: x, y in hex, by index)."""
 import csv
 import sys
-import xml.etree.ElementTree as ET
 from pathlib import Path
 
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
-from vtkmodules.util.numpy_support import vtk_to_numpy
-
-
-def read(path):
-    reader = vtkXMLPolyDataReader()
-    reader.SetFileName(str(path))
-    reader.Update()
-    if reader.GetErrorCode() != 0:
-        sys.exit(f"{path}: VTK could not read it")
-    return reader.GetOutput()
-
-
-def series(run, name):
-    sets = ET.parse(run / name).getroot().find("Collection").findall("DataSet")
-    return [(float(s.get("timestep")), run / s.get("file")) for s in sets]
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "support"))
+from vtk_read import collection, read_polydata as read  # noqa: E402
+from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 
 
 def main(run, captures):
     run = Path(run)
-    parts, lines = series(run, "particles.pvd"), series(run, "contacts.pvd")
+    parts, lines = collection(run / "particles.pvd"), collection(run / "contacts.pvd")
     assert len(parts) == captures and len(lines) == captures, (len(parts), len(lines), captures)
     times = [t for t, _ in parts]
     assert times == sorted(times) and len(set(times)) == len(times), times

@@ -35,11 +35,7 @@ TEST(VtkCapture, AnImpactsCapturesOpenAsTimeSeriesInVtk) {
   }
   const std::string cmd = std::string(CRATER_PYTHON3) + " " CRATER_SOURCE_DIR "/tests/end_to_end/check_vtk_series.py " +
                           run.string() + " 5 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (pipe && fgets(buf, sizeof buf, pipe)) out += buf;
-  const int status = pipe ? pclose(pipe) : -1;
+  const auto [status, out] = crater::test::run_shell(cmd);
   EXPECT_EQ(status, 0) << out;
   EXPECT_TRUE(crater::test::contains(out, "ok: 5 captures")) << out;
 }

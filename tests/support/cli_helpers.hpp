@@ -13,21 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/shell.hpp"
+
 namespace crater::test {
 
-struct CommandResult {
-  int code;
-  std::string output;  // stdout and stderr
-};
-
 inline CommandResult run_crater(const std::string& args, const std::string& env = "") {
-  const std::string cmd = "cd " CRATER_SOURCE_DIR " && " + env + " " CRATER_EXE " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (pipe && fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int status = pipe ? pclose(pipe) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return run_shell("cd " CRATER_SOURCE_DIR " && " + env + " " CRATER_EXE " " + args + " 2>&1");
 }
 
 // An empty scratch folder for one test, named after the process too, so two

@@ -5,20 +5,11 @@ the numbers of points, cells and arrays, and every position and force equal
 to the state's (raw Float64: exactly). Exit 0 when all holds."""
 import csv
 import sys
-import xml.etree.ElementTree as ET
 from pathlib import Path
 
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
-from vtkmodules.util.numpy_support import vtk_to_numpy
-
-
-def read(path):
-    reader = vtkXMLPolyDataReader()
-    reader.SetFileName(str(path))
-    reader.Update()
-    if reader.GetErrorCode() != 0:
-        sys.exit(f"{path}: VTK could not read it")
-    return reader.GetOutput()
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "support"))
+from vtk_read import collection, read_polydata as read  # noqa: E402
+from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 
 
 def main(folder):
@@ -46,12 +37,12 @@ def main(folder):
         assert fn[k] == float.fromhex(row["normal_force"]), k
     # The collections: every dataset they name reads, at increasing times.
     for pvd in ("particles.pvd", "contacts.pvd"):
-        sets = ET.parse(folder / pvd).getroot().find("Collection").findall("DataSet")
+        sets = collection(folder / pvd)
         assert len(sets) == 2, (pvd, len(sets))
-        times = [float(s.get("timestep")) for s in sets]
+        times = [t for t, _ in sets]
         assert times == sorted(times) and times[0] < times[1], times
-        for s in sets:
-            read(folder / s.get("file"))
+        for _, f in sets:
+            read(f)
     print(f"ok: {n} particles, {len(contacts)} contacts, 2 captures each")
 
 

@@ -15,6 +15,7 @@
 #include "sim/io/vtk_polydata.hpp"
 #include "sim/protocols/bed_structure.hpp"
 #include "tests/support/scenes.hpp"
+#include "tests/support/shell.hpp"
 #include "tests/support/scratch_folder.hpp"
 
 using namespace crater::sim;
@@ -57,11 +58,7 @@ TEST(VtkPolyData, VtkReadsBackEveryPointCellAndArrayAsWritten) {
   }
   const std::string cmd = std::string(CRATER_PYTHON3) + " " + CRATER_SOURCE_DIR "/tests/sim/io/check_vtp.py " +
                           dir.string() + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (pipe && fgets(buf, sizeof buf, pipe)) out += buf;
-  const int status = pipe ? pclose(pipe) : -1;
+  const auto [status, out] = crater::test::run_shell(cmd);
   EXPECT_EQ(status, 0) << out;
   EXPECT_NE(out.find("ok: 1031 particles"), std::string::npos) << out;
   crater::test::drop_test_folder(dir);
