@@ -55,6 +55,7 @@ add_library(crater_runs
   runs/impact_checkpoints.cpp
   runs/vtk_capture.cpp
   runs/preparation_checkpoints.cpp
+  runs/run_checkpoint.cpp
   runs/lammps_import.cpp
   runs/lammps_export.cpp
   runs/crosscheck_runner.cpp

@@ -163,12 +163,7 @@ TEST(Resume, AnInterruptedBedPreparationResumesToTheSameBed) {
   EXPECT_TRUE(contains(last.output, "bed: continuing from")) << last.output;
   const crater::sim::BedFile a = crater::sim::read_bed_file((straight / "bed.bed").string());
   const crater::sim::BedFile b = crater::sim::read_bed_file((run / "bed.bed").string());
-  using crater::test::same_bits;
-  EXPECT_TRUE(same_bits(a.state.particles.x, b.state.particles.x) && same_bits(a.state.particles.y, b.state.particles.y) &&
-              same_bits(a.state.particles.vx, b.state.particles.vx) &&
-              same_bits(a.state.particles.omega, b.state.particles.omega) &&
-              same_bits(a.state.particles.id, b.state.particles.id) && same_bits(a.state.springs, b.state.springs))
-      << "the continued preparation's bed differs";
+  EXPECT_TRUE(crater::test::same_state(a.state, b.state)) << "the continued preparation's bed differs";
   EXPECT_EQ(a.state.steps, b.state.steps);
   EXPECT_EQ(a.preparation, b.preparation);
   for (const char* f : {"preparation.csv", "packing_profile.csv", "recipe.resolved.toml"})

@@ -5,8 +5,8 @@
 #include <cstdio>
 
 #include "sim/io/byte_stream.hpp"
-#include "sim/io/checkpoint_file.hpp"
 #include "workbench/files/run_folder.hpp"
+#include "workbench/runs/run_checkpoint.hpp"
 
 namespace crater::runs {
 
@@ -24,12 +24,7 @@ std::unique_ptr<sim::ImpactRun> ImpactCheckpoints::start(sim::World& world, cons
   std::error_code ec;
   if (!fs::exists(file_, ec)) return std::make_unique<sim::ImpactRun>(world, recipe_.impact, recipe_.run, on_sample);
   if (!cannot_.empty()) throw sim::CheckpointError(file_.string() + ": cannot continue: " + cannot_);
-  const sim::Checkpoint c = sim::read_checkpoint(file_.string());
-  if (c.stage != sim::CheckpointStage::Impact)
-    throw sim::CheckpointError(file_.string() + ": a bed preparation's checkpoint, not an impact's: not continued");
-  if (c.recipe != recipe::resolved_toml(recipe_))
-    throw sim::CheckpointError(file_.string() + ": written by another recipe than the run folder's "
-                                                "recipe.resolved.toml: not continued");
+  const sim::Checkpoint c = read_run_checkpoint(file_, recipe_, sim::CheckpointStage::Impact);
   const sim::Box& box = world.config().box;
   if (c.world.box.periodic_x != box.periodic_x || c.world.box.x_min != box.x_min || c.world.box.width != box.width)
     throw sim::CheckpointError(file_.string() + ": its box is not the bed's: not continued");
@@ -58,12 +53,7 @@ std::unique_ptr<sim::ImpactRun> ImpactCheckpoints::start(sim::World& world, cons
 }
 
 void ImpactCheckpoints::write(const sim::ImpactRun& run, const ImpactProbes& probes) {
-  sim::Checkpoint c;
-  c.recipe = recipe::resolved_toml(recipe_);
-  c.recipe_path = recipe_.path;
-  c.world.state = run.world().state();
-  c.world.box = run.world().config().box;
-  c.ledger = run.world().ledger_state();
+  sim::Checkpoint c = run_checkpoint(recipe_, run.world(), sim::CheckpointStage::Impact);
   c.impact = run.progress();
   sim::ByteWriter runner;
   runner.put(clock_.wall_seconds());

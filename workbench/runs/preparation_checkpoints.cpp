@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "sim/io/byte_stream.hpp"
-#include "sim/io/checkpoint_file.hpp"
+#include "workbench/runs/run_checkpoint.hpp"
 
 namespace crater::runs {
 
@@ -49,12 +49,7 @@ std::optional<sim::PreparationResume> PreparationCheckpoints::start(TimelineSoFa
   std::error_code ec;
   if (file_.empty() || !fs::exists(file_, ec)) return std::nullopt;
   if (!cannot_.empty()) throw sim::CheckpointError(file_.string() + ": cannot continue: " + cannot_);
-  const sim::Checkpoint c = sim::read_checkpoint(file_.string());
-  if (c.stage != sim::CheckpointStage::Preparation)
-    throw sim::CheckpointError(file_.string() + ": an impact's checkpoint, not a bed preparation's: not continued");
-  if (c.recipe != recipe::resolved_toml(recipe_))
-    throw sim::CheckpointError(file_.string() + ": written by another recipe than the run folder's "
-                                                "recipe.resolved.toml: not continued");
+  const sim::Checkpoint c = read_run_checkpoint(file_, recipe_, sim::CheckpointStage::Preparation);
   sim::ByteReader runner(c.runner, "");
   try {
     clock_.continues(runner.get<double>("wall seconds"));
@@ -70,13 +65,7 @@ std::optional<sim::PreparationResume> PreparationCheckpoints::start(TimelineSoFa
 
 void PreparationCheckpoints::write(const sim::World& w, const sim::PreparationProgress& progress,
                                    const TimelineSoFar& timeline) {
-  sim::Checkpoint c;
-  c.recipe = recipe::resolved_toml(recipe_);
-  c.recipe_path = recipe_.path;
-  c.stage = sim::CheckpointStage::Preparation;
-  c.world.state = w.state();
-  c.world.box = w.config().box;
-  c.ledger = w.ledger_state();
+  sim::Checkpoint c = run_checkpoint(recipe_, w, sim::CheckpointStage::Preparation);
   c.preparation = progress;
   sim::ByteWriter runner;
   runner.put(clock_.wall_seconds());

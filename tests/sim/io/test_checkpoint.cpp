@@ -18,6 +18,7 @@
 using namespace crater::sim;
 using crater::test::committed_bed;
 using crater::test::same_bits;
+using crater::test::same_state;
 
 namespace {
 
@@ -49,13 +50,6 @@ World world_of(const Scene& s) { return impact_world(s.bed.state, s.bed.box, s.m
 
 bool same_samples(const ImpactResult& a, const ImpactResult& b) {
   return same_bits(a.track, b.track) && same_bits(a.energy, b.energy);
-}
-
-bool same_state(const WorldState& a, const WorldState& b) {
-  const Particles &p = a.particles, &q = b.particles;
-  return same_bits(p.x, q.x) && same_bits(p.y, q.y) && same_bits(p.vx, q.vx) && same_bits(p.vy, q.vy) &&
-         same_bits(p.omega, q.omega) && same_bits(p.theta, q.theta) && same_bits(p.fx, q.fx) &&
-         same_bits(p.id, q.id) && same_bits(a.springs, b.springs) && a.steps == b.steps && same_bits(a.time, b.time);
 }
 
 // The impact stopped by a stop request raised after sample `at` (the stop

@@ -40,14 +40,6 @@ PreparationProtocol quick_protocol(double target) {
   return p;
 }
 
-bool same_bed(const World& a, const World& b) {
-  const Particles &p = a.particles(), &q = b.particles();
-  const WorldState sa = a.state(), sb = b.state();
-  return same_bits(p.x, q.x) && same_bits(p.y, q.y) && same_bits(p.vx, q.vx) && same_bits(p.vy, q.vy) &&
-         same_bits(p.omega, q.omega) && same_bits(p.id, q.id) && same_bits(sa.springs, sb.springs) &&
-         a.steps() == b.steps() && same_bits(a.time(), b.time());
-}
-
 void expect_every_stop_resumes_to_the_same_bed(double target) {
   const PreparationProtocol protocol = quick_protocol(target);
   std::vector<std::string> phases;  // the phase at each observer call
@@ -79,7 +71,7 @@ void expect_every_stop_resumes_to_the_same_bed(double target) {
     const PreparedBed resumed = prepare_bed(small_bed(), protocol, Material{}, Effects{}, {}, {}, &resume);
     const std::string where = "stopped in " + phases[stop] + " (observer call " + std::to_string(stop) + ")";
     EXPECT_FALSE(resumed.interrupted) << where;
-    EXPECT_TRUE(same_bed(resumed.world, straight.world)) << where;
+    EXPECT_TRUE(crater::test::same_state(resumed.world.state(), straight.world.state())) << where;
     EXPECT_EQ(resumed.compaction.stopped_after, straight.compaction.stopped_after) << where;
     EXPECT_TRUE(same_bits(resumed.compaction.at_stop, straight.compaction.at_stop)) << where;
     EXPECT_TRUE(same_bits(resumed.diagnostics.packing_bulk, straight.diagnostics.packing_bulk)) << where;
