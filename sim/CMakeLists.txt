@@ -25,6 +25,7 @@ add_library(crater_sim
   io/lammps_data.cpp
   io/lammps_bed.cpp
   io/lammps_deck.cpp
+  io/lammps_dump.cpp
   protocols/bed_preparation.cpp
   protocols/surface.cpp
   protocols/bed_structure.cpp

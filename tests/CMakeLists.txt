@@ -49,6 +49,7 @@ crater_test(sim/core test_health)
 # sim/io, sim/protocols, sim/model
 crater_test(sim/io test_bed_file)
 crater_test(sim/io test_checkpoint)
+crater_test(sim/io test_lammps_dump)
 # Read back by VTK's own reader: Debian's python3-vtk9 under Debian's python3
 # (setup.sh installs both; a python3 earlier on PATH may lack the module).
 find_program(CRATER_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
@@ -88,8 +89,8 @@ target_compile_definitions(test_kinds PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURC
 crater_end_to_end_test(test_cli)
 crater_end_to_end_test(test_run_folders)
 crater_end_to_end_test(test_resume)
-crater_end_to_end_test(test_vtk_capture)
-target_compile_definitions(test_vtk_capture PRIVATE CRATER_PYTHON3="${CRATER_PYTHON3}")
+crater_end_to_end_test(test_state_captures)
+target_compile_definitions(test_state_captures PRIVATE CRATER_PYTHON3="${CRATER_PYTHON3}")
 crater_end_to_end_test(test_settle_cli)
 crater_end_to_end_test(test_lammps)
 crater_end_to_end_test(test_sweep_cli)

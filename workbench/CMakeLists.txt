@@ -53,7 +53,7 @@ add_library(crater_runs
   runs/control_runner.cpp
   runs/impact_runner.cpp
   runs/impact_checkpoints.cpp
-  runs/vtk_capture.cpp
+  runs/state_captures.cpp
   runs/preparation_checkpoints.cpp
   runs/run_checkpoint.cpp
   runs/lammps_import.cpp

@@ -24,21 +24,6 @@ std::string format(const char* f, double a) {
   return buf;
 }
 
-int type_of(Kind k) {
-  switch (k) {
-    case Kind::Grain:
-      return kLammpsGrainType;
-    case Kind::Fixed:
-      return kLammpsFixedType;
-    case Kind::Projectile:
-      return kLammpsProjectileType;
-    case Kind::Wall:
-      break;
-  }
-  throw std::invalid_argument(
-      "a wall grain (a driven rigid wall of the bed preparation) has no LAMMPS counterpart in the exported deck");
-}
-
 // What each atom type becomes, checked against the file's types.
 std::vector<Kind> kinds_of_types(const LammpsData& d, const LammpsImportOptions& o, const std::string& source) {
   std::vector<Kind> kind(static_cast<std::size_t>(d.atom_types) + 1, Kind::Grain);
@@ -74,6 +59,21 @@ void require_periodic_x(const std::string& boundary, const std::string& source, 
 
 }  // namespace
 
+int lammps_type(Kind k) {
+  switch (k) {
+    case Kind::Grain:
+      return kLammpsGrainType;
+    case Kind::Fixed:
+      return kLammpsFixedType;
+    case Kind::Projectile:
+      return kLammpsProjectileType;
+    case Kind::Wall:
+      break;
+  }
+  throw std::invalid_argument(
+      "a wall grain (a driven rigid wall of the bed preparation) has no LAMMPS counterpart in the exported deck");
+}
+
 std::string crater_lammps_title(const Box& box) {
   return std::string(kTitleStart) + ": boundary " + (box.periodic_x ? "p" : "m") + " m p; " + kTypesLegend +
          "; 2d, units d_g m_g g, density = mass/area";
@@ -106,7 +106,7 @@ LammpsData lammps_data_of(const Particles& p, const Box& box) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     LammpsAtom a;
     a.id = static_cast<std::int64_t>(p.id[i]) + 1;
-    a.type = type_of(p.kind[i]);
+    a.type = lammps_type(p.kind[i]);
     a.diameter = 2.0 * p.radius[i];
     a.density = p.mass[i] / (std::numbers::pi * p.radius[i] * p.radius[i]);
     a.x = p.x[i];

@@ -34,6 +34,9 @@ inline constexpr int kLammpsFixedType = 2;
 inline constexpr int kLammpsProjectileType = 3;
 inline constexpr int kLammpsTypes = 3;
 
+// The atom type of a kind; a wall grain has none in the deck (std::invalid_argument).
+int lammps_type(Kind k);
+
 // The title crater writes; the reader takes the boundary from it, and the
 // import the meaning of the types (crater_types_in).
 std::string crater_lammps_title(const Box& box);

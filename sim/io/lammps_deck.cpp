@@ -10,6 +10,7 @@
 
 #include "sim/io/atomic_file.hpp"
 #include "sim/io/lammps_bed.hpp"
+#include "sim/io/lammps_dump.hpp"
 
 namespace crater::sim {
 
@@ -81,6 +82,8 @@ std::string header(const World& w, const LammpsDeckOptions& o, const Atoms& a) {
   s += "#   -var steps N                        run N steps (default " + std::to_string(o.steps) + ")\n";
   s += "#   -var dump_forces 1                  also dump every atom's force and torque to forces.txt (at\n";
   s += "#                                       step 0 and every -var dump_every N steps; -var forces FILE)\n";
+  s += "#   -var traj_every N                   a snapshot of the trajectory every N steps (0: none) into\n";
+  s += "#                                       dump/particles_STEP.lammpstrj, the columns of crater's dumps\n";
   s += "#\n# " + std::to_string(w.particles().size()) + " atoms: type 1 free grains (" + std::to_string(a.grains) +
        "), type 2 the frozen floor (" + std::to_string(a.floor) + ")" +
        (a.ball_id ? ", type 3 the ball (atom " + std::to_string(a.ball_id) + ")" : std::string()) + ".\n";
@@ -114,14 +117,15 @@ std::string pair_lines(const World& w, std::vector<std::string>& notes) {
 }
 
 // The variables a user may set on the command line (-var NAME VALUE).
-std::string variables(const LammpsDeckOptions& o, std::uint64_t every) {
+std::string variables(const LammpsDeckOptions& o, std::uint64_t every, std::uint64_t traj_every) {
   std::string d;
   d += "variable        data index scene.data\n";
   d += "variable        steps index " + std::to_string(o.steps) + "\n";
   d += "variable        every index " + std::to_string(every) + "   # steps between rows of the track file\n";
   d += "variable        track index track.txt\n";
   d += "variable        dump_forces index 0\nvariable        forces index forces.txt\n";
-  d += "variable        dump_every index 1000000000\n\n";
+  d += "variable        dump_every index 1000000000\n";
+  d += "variable        traj_every index " + std::to_string(traj_every) + "   # steps between trajectory snapshots\n\n";
   return d;
 }
 
@@ -201,6 +205,13 @@ std::string track_and_run(const Atoms& a, double surface, std::uint64_t every) {
   d += "if              \"${dump_forces} == 1\" then &\n"
        "                \"dump frc all custom ${dump_every} ${forces} id type fx fy tqz\" &\n"
        "                \"dump_modify frc format float %.17g sort id\"\n";
+  // One file per snapshot, as crater captures them, sorted by id with
+  // every digit a double has, so the two engines' runs compare line by line.
+  d += std::string("if              \"${traj_every} > 0\" then &\n"
+                   "                \"shell mkdir dump\" &\n"
+                   "                \"dump trj all custom ${traj_every} dump/particles_*.lammpstrj ") +
+       kLammpsDumpColumns + "\" &\n" +
+       "                \"dump_modify trj format float %.17g sort id time yes\"\n";
   d += "thermo_style    custom step time atoms c_keg c_kegr cpu\nthermo          " + std::to_string(every * 100) +
        "\nthermo_modify   flush yes\n";
   d += "run             ${steps}\n";
@@ -218,7 +229,11 @@ LammpsScene lammps_scene(const World& w, const LammpsDeckOptions& o) {
   const std::string pair = pair_lines(w, notes);
   const double g = c.effects.gravity ? c.gravity : 0.0;
   const auto every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(o.sample_interval / c.step.dt)));
-  scene.deck = header(w, o, a) + variables(o, every) + system(c.box) + mass_check(a) + physics(c, a, pair, g) +
+  const auto traj_every =
+      o.trajectory_interval > 0.0
+          ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(o.trajectory_interval / c.step.dt)))
+          : std::uint64_t{0};
+  scene.deck = header(w, o, a) + variables(o, every, traj_every) + system(c.box) + mass_check(a) + physics(c, a, pair, g) +
                track_and_run(a, o.surface, every);
 
   std::size_t springs = 0;

@@ -2,7 +2,8 @@
 // A crater scene for LAMMPS: the world's particles as a data file
 // (lammps_bed.hpp) and an input deck that runs them with the same contact
 // law, gravity, time step, skin and floor, and prints the ball's track (and
-// the grains' kinetic energy) into a file, so the same scene runs in LAMMPS,
+// the grains' kinetic energy) into a file, and dumps its trajectory in the
+// columns of crater's own dumps (lammps_dump.hpp), so the same scene runs in LAMMPS,
 // serially (`lmp -in in.scene`) or under MPI (`mpirun -np N lmp -in in.scene`).
 //
 // The mapping (docs/crosschecks.md, "crater and LAMMPS"):
@@ -34,6 +35,10 @@ namespace crater::sim {
 struct LammpsDeckOptions {
   std::uint64_t steps = 10000;      // the run's default length (-var steps N overrides)
   double sample_interval = 0.01;    // time between rows of the track file
+  // Time between snapshots of the trajectory, dump/particles_STEP.lammpstrj
+  // in the columns of crater's own dumps (lammps_dump.hpp); 0: none
+  // (-var traj_every N sets it in steps, 0 turns it off).
+  double trajectory_interval = 1.0;
   double surface = 0.0;             // the reference of s = surface − (y_b − R): the ball's lowest point at release
   std::string source;               // what the scene came from, for the deck's header
 };

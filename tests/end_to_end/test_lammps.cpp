@@ -17,6 +17,7 @@
 #include "sim/io/lammps_bed.hpp"
 #include "sim/io/lammps_data.hpp"
 #include "sim/io/lammps_deck.hpp"
+#include "sim/io/lammps_dump.hpp"
 #include "sim/protocols/ball_placement.hpp"
 #include "sim/protocols/bed_preparation.hpp"
 #include "sim/protocols/impact.hpp"
@@ -550,6 +551,56 @@ TEST(LammpsTrajectory, ImpactWithFrictionAgrees) {
   EXPECT_LT(a.worst_kg, 2e-3);
   std::printf("frictional track: |ds| %.3g, |ds_dot| %.3g, |dK_g|/max K_g %.3g over 2000 steps\n", a.worst_s,
               a.worst_s_dot, a.worst_kg);
+}
+
+// The deck dumps its trajectory in crater's own dump columns, so the two
+// engines' runs open side by side (in OVITO, or line by line): the same
+// frictionless drop run 2,000 steps by both, snapshots every 1,000. At step
+// 0 LAMMPS's dump holds exactly the state crater exported (every double of
+// the data file and the dump reads back exactly); at 1,000 and 2,000 the two
+// dumps hold the same atoms (ids, types, radii) at positions that agree to
+// roundoff, as the ball's track does (FrictionlessImpactAgreesToRoundoff):
+// measured 8.5e-11 in x, y (the grains the ball strikes, through a chain of
+// collisions, part further than the ball itself); the bound, 1e-8.
+TEST(LammpsTrajectory, TheDecksDumpsAreCratersDumpsOfTheSameRun) {
+  if (!have_lmp()) GTEST_SKIP() << "lmp (LAMMPS) is not on PATH; setup.sh installs it";
+  Drop d = drop_world(4.0, 3.0, 0.3, false);
+  const fs::path dir = scratch("deck_trajectory");
+  LammpsDeckOptions o;
+  o.steps = 2000;
+  o.trajectory_interval = 1000 * d.world.dt();
+  o.surface = d.surface;
+  write_lammps_scene(dir.string(), lammps_scene(d.world, o));
+  run_lmp(dir, "");
+  double worst = 0.0;
+  for (std::uint64_t step : {0u, 1000u, 2000u}) {
+    if (step > 0) d.world.run(1000);
+    const fs::path file = dir / "dump" / ("particles_" + std::to_string(step) + ".lammpstrj");
+    ASSERT_TRUE(fs::exists(file)) << file;
+    const LammpsDumpFrame lammps = read_lammps_dump(file.string()).at(0);
+    const LammpsDumpFrame crater =
+        parse_lammps_dump(lammps_dump_text(d.world, step, static_cast<double>(step) * d.world.dt()), "crater").at(0);
+    EXPECT_EQ(lammps.columns, crater.columns);
+    EXPECT_EQ(lammps.step, step);
+    ASSERT_TRUE(lammps.has_time);
+    EXPECT_NEAR(lammps.time, crater.time, 1e-12);
+    EXPECT_EQ(lammps.bounds, crater.bounds);
+    ASSERT_EQ(lammps.atoms.size(), crater.atoms.size());
+    for (const char* same : {"id", "type", "radius", "z", "vz"}) EXPECT_EQ(lammps.values(same), crater.values(same)) << same;
+    for (const char* column : {"x", "y", "vx", "vy", "omegaz"}) {
+      const std::vector<double> a = lammps.values(column), b = crater.values(column);
+      if (step == 0) {
+        EXPECT_EQ(a, b) << column << " at step 0";
+      }
+      // x across the periodic seam: LAMMPS wraps a grain into the box when it reneighbours, crater when it rebuilds.
+      const double period = std::string(column) == "x" ? lammps.xhi - lammps.xlo : 0.0;
+      if (std::string(column) == "x" || std::string(column) == "y")
+        for (std::size_t k = 0; k < a.size(); ++k)
+          worst = std::max(worst, std::fabs(period > 0 ? std::remainder(a[k] - b[k], period) : a[k] - b[k]));
+    }
+  }
+  EXPECT_LT(worst, 1e-8);
+  std::printf("deck trajectory: worst |dx|, |dy| between the two engines' dumps %.3g over 2000 steps\n", worst);
 }
 
 // ---- The commands: crater import lammps, crater export lammps, a crosscheck run ----

@@ -1,13 +1,14 @@
 // `crater run --resume`: an impact interrupted at whatever step the signal
 // finds it, and continued from the checkpoint the interrupt wrote, leaves
 // the same files as the run never interrupted, byte for byte (track, energy,
-// final bed, frames and movie, VTK series), on one thread and on two; so does one killed
+// final bed, frames and movie, VTK series, LAMMPS dumps), on one thread and on two; so does one killed
 // outright and continued from its last periodic checkpoint; a bed
 // preparation the same. A damaged checkpoint is refused before anything is
 // made.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "sim/io/bed_file.hpp"
 #include "tests/support/cli_helpers.hpp"
@@ -32,7 +34,7 @@ namespace {
 // Filmed, about two seconds of wall time.
 fs::path filmed_impact(const fs::path& dir) {
   return crater::test::quick_impact_recipe(dir, "filmed_impact", 8.0,
-                                           "every = 0.5\nwidth = 120\nheight = 100\n[output]\nvtk_every = 0.5\n");
+                                           "every = 0.5\nwidth = 120\nheight = 100\n[output]\nvtk_every = 0.5\ndump_every = 0.5\n");
 }
 
 // `crater ARGS` sent `signal` once `when` exists.
@@ -46,11 +48,25 @@ std::string frame_of(const fs::path& run, int n) {
   return run.string() + ".*.part/frames/frame_" + (n < 10 ? "0000" : "000") + std::to_string(n) + ".png";
 }
 
+// Every file of folder `a` is in `b`, byte for byte, and `b` has no other.
+void expect_same_files(const fs::path& a, const fs::path& b) {
+  std::vector<std::string> in_a, in_b;
+  for (const auto& e : fs::directory_iterator(a)) in_a.push_back(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(b)) in_b.push_back(e.path().filename().string());
+  std::sort(in_a.begin(), in_a.end());
+  std::sort(in_b.begin(), in_b.end());
+  EXPECT_EQ(in_a, in_b) << b;
+  EXPECT_FALSE(in_a.empty()) << a;
+  for (const std::string& f : in_a)
+    EXPECT_TRUE(crater::test::file_text(a / f) == crater::test::file_text(b / f)) << f << " differs in " << b;
+}
+
 void expect_same_run(const fs::path& a, const fs::path& b) {
   for (const char* f : {"track.csv", "energy.csv", "final.bed", "recipe.resolved.toml", "movie.mp4",
                         "frames/frame_00003.png", "frames/frame_00016.png", "particles.pvd", "contacts.pvd",
                         "vtk/particles_00003.vtp", "vtk/contacts_00016.vtp"})
     EXPECT_TRUE(crater::test::file_text(a / f) == crater::test::file_text(b / f)) << f << " differs from the uninterrupted run's";
+  expect_same_files(a / "dump", b / "dump");
   EXPECT_FALSE(fs::exists(b / "checkpoint.bin")) << "a finished run keeps no checkpoint";
 }
 
@@ -142,11 +158,12 @@ TEST(Resume, WhatCannotBeResumedIsRefusedWithTheReason) {
 
 // A bed preparation interrupted part way and continued ends in the
 // uninterrupted preparation's bed (particles, springs, clock: the bed file's
-// summary differs only in wall time) and timeline, byte for byte.
+// summary differs only in wall time), timeline and captures, byte for byte.
 TEST(Resume, AnInterruptedBedPreparationResumesToTheSameBed) {
   const fs::path dir = scratch("resume_bed"), straight = dir / "straight", run = dir / "run";
   fs::create_directories(dir);
-  const std::string args = " --set bed.n_grains=600 --set bed.width=20";
+  const std::string args =
+      " --set bed.n_grains=600 --set bed.width=20 --set output.vtk_every=2 --set output.dump_every=1";
   const Result s = run_crater("run recipes/small_bed.toml --out " + straight.string() + args,
                               "CRATER_CACHE=" + (dir / "cache1").string());
   ASSERT_EQ(s.code, 0) << s.output;
@@ -166,8 +183,10 @@ TEST(Resume, AnInterruptedBedPreparationResumesToTheSameBed) {
   EXPECT_TRUE(crater::test::same_state(a.state, b.state)) << "the continued preparation's bed differs";
   EXPECT_EQ(a.state.steps, b.state.steps);
   EXPECT_EQ(a.preparation, b.preparation);
-  for (const char* f : {"preparation.csv", "packing_profile.csv", "recipe.resolved.toml"})
+  for (const char* f : {"preparation.csv", "packing_profile.csv", "recipe.resolved.toml", "particles.pvd", "contacts.pvd"})
     EXPECT_TRUE(crater::test::file_text(straight / f) == crater::test::file_text(run / f)) << f;
+  expect_same_files(straight / "vtk", run / "vtk");
+  expect_same_files(straight / "dump", run / "dump");
   EXPECT_FALSE(fs::exists(run.string() + ".interrupted"));
 }
 

@@ -33,11 +33,14 @@ inline Path frames_list(const Path& dir) { return dir / "frames.csv"; }
 inline Path movie(const Path& dir) { return dir / "movie.mp4"; }
 inline Path montage(const Path& dir) { return dir / "montage.png"; }
 
-// VTK captures (runs/vtk_capture.cpp, output.vtk_every): the .vtp files, and
-// the two collections ParaView opens as time series.
+// State captures (runs/state_captures.hpp) of impacts and bed preparations:
+// with output.vtk_every the .vtp files and the two collections ParaView
+// opens as time series; with output.dump_every the LAMMPS text dumps
+// (particles_NNNNN.lammpstrj), the file sequence OVITO opens as a trajectory.
 inline Path vtk_dir(const Path& dir) { return dir / "vtk"; }
 inline Path particles_series(const Path& dir) { return dir / "particles.pvd"; }
 inline Path contacts_series(const Path& dir) { return dir / "contacts.pvd"; }
+inline Path dump_dir(const Path& dir) { return dir / "dump"; }
 
 // ---- a bed run (runs/bed_runner.cpp)
 inline Path bed(const Path& dir) { return dir / "bed.bed"; }  // sim/io/bed_file.hpp's format

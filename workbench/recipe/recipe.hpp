@@ -148,9 +148,12 @@ struct Recipe {
   // Bed recipes: preparation time between rows of preparation.csv; 0: none.
   // Each row costs about a force evaluation and a structure scan.
   double timeline_every = 0.5;
-  // output.vtk_every (impacts): time since release between captures of the
-  // particles and the contact network as VTK files (runs/vtk_capture.hpp); 0: none.
+  // output.vtk_every and output.dump_every (impacts and beds): time on the
+  // run's clock between captures of the particles and the contact network as
+  // VTK files, and of the particles as LAMMPS text dumps
+  // (runs/state_captures.hpp); 0: none.
   double vtk_every = 0.0;
+  double dump_every = 0.0;
   // An impact recipe: the bed it strikes (a bed recipe, or a bed file such
   // as an imported bed or an earlier run's final.bed: exactly one of the two,
   // found relative to this recipe's folder, else to the working folder), the

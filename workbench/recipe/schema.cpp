@@ -404,11 +404,20 @@ std::vector<KeySpec> output_keys() {
           .kinds({RecipeKind::Bed}),
       key<&Recipe::vtk_every>(
           "output.vtk_every",
-          "impact: time between captures of the particles and contacts as VTK files for ParaView (vtk/*.vtp, "
-          "particles.pvd and contacts.pvd, the time series); 0: none")
+          "impact and bed: time between captures of the particles and contacts as VTK files for ParaView "
+          "(vtk/*.vtp, particles.pvd and contacts.pvd, the time series), since release or over the preparation, "
+          "and one of the end state; 0: none")
           .unit(kTime)
           .range(non_negative())
-          .kinds({RecipeKind::Impact}),
+          .kinds({RecipeKind::Impact, RecipeKind::Bed}),
+      key<&Recipe::dump_every>(
+          "output.dump_every",
+          "impact and bed: time between captures of the particles as LAMMPS text dumps for OVITO "
+          "(dump/particles_*.lammpstrj, the columns of the exported LAMMPS deck's trajectory), and one of the end "
+          "state; 0: none")
+          .unit(kTime)
+          .range(non_negative())
+          .kinds({RecipeKind::Impact, RecipeKind::Bed}),
   };
 }
 

@@ -18,6 +18,7 @@
 #include "workbench/runs/preparation_checkpoints.hpp"
 #include "workbench/runs/preparation_film.hpp"
 #include "workbench/runs/progress.hpp"
+#include "workbench/runs/state_captures.hpp"
 #include "workbench/figures/preparation_timeline.hpp"
 #include "workbench/files/json_writer.hpp"
 #include "workbench/files/output_folder.hpp"
@@ -103,14 +104,15 @@ fs::path bed_timeline_path(const fs::path& cache_dir, const recipe::Recipe& r) {
 }
 
 sim::BedFile obtain_bed(const recipe::Recipe& r, const fs::path& cache_dir, bool* from_cache,
-                        bool* interrupted, const sim::PreparationSampler& sampler, bool afresh,
-                        const fs::path& checkpoint) {
+                        bool* interrupted, const PreparationWatch& watch) {
   *from_cache = false;
   *interrupted = false;
   // A filmed preparation's frames are not part of a checkpoint yet.
-  PreparationCheckpoints checkpoints(r, checkpoint,
-                                     sampler ? "a filmed preparation ([frames]) cannot be continued yet" : "");
+  PreparationCheckpoints checkpoints(r, watch.checkpoint,
+                                     watch.film ? "a filmed preparation ([frames]) cannot be continued yet" : "",
+                                     watch.captures);
   const fs::path cached = bed_cache_path(cache_dir, r);
+  const bool afresh = watch.film || watch.captures;
   if (!afresh && fs::exists(cached)) {
     try {
       sim::BedFile bed = sim::read_bed_file(cached.string());
@@ -135,7 +137,8 @@ sim::BedFile obtain_bed(const recipe::Recipe& r, const fs::path& cache_dir, bool
       // The schedule goes on from here.
       while (timeline.next_row <= w.time() + 1e-9) timeline.next_row += r.timeline_every;
     }
-    if (sampler) sampler(phase, phase_end, w);
+    if (watch.film) watch.film->on_step(phase, phase_end, w);
+    if (watch.captures) watch.captures->on_sample(w, w.time(), w.steps());
   };
   sim::PreparedBed prepared = sim::prepare_bed(
       r.bed, r.preparation, r.material, r.effects,
@@ -152,6 +155,7 @@ sim::BedFile obtain_bed(const recipe::Recipe& r, const fs::path& cache_dir, bool
     std::fprintf(stderr, "%s\n", checkpoints.on_interrupt(prepared.world, prepared.progress, timeline).c_str());
     return bed;
   }
+  if (watch.captures) watch.captures->on_end(prepared.world, prepared.world.time(), prepared.world.steps());
   files::JsonObject summary = diagnostics_json(prepared.diagnostics);
   summary.add("compaction", compaction_json(prepared.compaction));
   summary.add("simulated_time", prepared.world.time())
@@ -231,21 +235,24 @@ BedRunResult run_bed_recipe(const recipe::Recipe& r, const fs::path& run_dir,
   BedRunResult result;
   open_run_folder(run_dir, r);
   const auto start = std::chrono::steady_clock::now();
-  // Filming needs the preparation itself: a cached bed is made again (and the cache refreshed).
+  // Filming and capturing need the preparation itself: a cached bed is made
+  // again (and the cache refreshed).
   std::unique_ptr<PreparationFilm> film;
   if (r.frames.every > 0.0) {
     film = std::make_unique<PreparationFilm>(r, run_dir);
     std::fprintf(stderr, "bed: [frames] films the preparation, so the bed is prepared afresh\n");
   }
-  sim::BedFile bed = obtain_bed(
-      r, cache_dir, &result.from_cache, &result.interrupted,
-      film ? sim::PreparationSampler([&](const std::string& phase, bool end, const sim::World& w) {
-        film->on_step(phase, end, w);
-      })
-           : sim::PreparationSampler{},
-      film != nullptr, files::run_folder::checkpoint(run_dir));
+  std::unique_ptr<StateCaptures> captures;
+  if (StateCaptures::wanted(r)) {
+    captures = std::make_unique<StateCaptures>(r, run_dir);
+    std::fprintf(stderr, "bed: output.vtk_every / output.dump_every capture the preparation, so the bed is "
+                         "prepared afresh\n");
+  }
+  sim::BedFile bed = obtain_bed(r, cache_dir, &result.from_cache, &result.interrupted,
+                                {film.get(), captures.get(), files::run_folder::checkpoint(run_dir)});
   if (result.interrupted) return result;  // nothing half-made is left behind
   if (film) std::fprintf(stderr, "%s\n", film->finish().c_str());
+  if (captures) std::fprintf(stderr, "%s\n", captures->finish().c_str());
   result.bed_file = files::run_folder::bed(run_dir);
   sim::write_bed_file(result.bed_file.string(), bed);
 

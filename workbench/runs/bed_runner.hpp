@@ -21,16 +21,25 @@ struct BedRunResult {
 std::string bed_cache_key(const recipe::Recipe& r);
 std::filesystem::path bed_cache_path(const std::filesystem::path& cache_dir, const recipe::Recipe& r);
 
-// Returns the cached bed for `r` if a valid one exists (and `afresh` is
-// false); otherwise prepares it (showing progress, calling `sampler` after
-// every step), stores it in the cache with its timeline
-// (bed_timeline_path, every r.timeline_every), and returns it. `interrupted`
-// is set if the user stopped the preparation. With `checkpoint` (a bed
-// recipe's run folder's checkpoint.bin) the preparation writes checkpoints
-// there and continues from one it finds (runs/preparation_checkpoints.hpp).
+class PreparationFilm;
+class StateCaptures;
+
+// What a bed recipe's own run watches of its preparation, beyond the bed.
+struct PreparationWatch {
+  PreparationFilm* film = nullptr;         // [frames]: the preparation on film
+  StateCaptures* captures = nullptr;       // output.vtk_every, output.dump_every
+  std::filesystem::path checkpoint;        // the run folder's checkpoint.bin
+};
+
+// Returns the cached bed for `r` if a valid one exists (and nothing of
+// `watch` needs the preparation itself); otherwise prepares it (showing
+// progress, filming and capturing it as `watch` asks), stores it in the
+// cache with its timeline (bed_timeline_path, every r.timeline_every), and
+// returns it. `interrupted` is set if the user stopped the preparation.
+// With a checkpoint file the preparation writes checkpoints there and
+// continues from one it finds (runs/preparation_checkpoints.hpp).
 sim::BedFile obtain_bed(const recipe::Recipe& r, const std::filesystem::path& cache_dir,
-                        bool* from_cache, bool* interrupted, const sim::PreparationSampler& sampler = {},
-                        bool afresh = false, const std::filesystem::path& checkpoint = {});
+                        bool* from_cache, bool* interrupted, const PreparationWatch& watch = {});
 // The cached bed's preparation.csv, beside it (absent for a bed cached
 // before timelines, or with output.timeline_every = 0).
 std::filesystem::path bed_timeline_path(const std::filesystem::path& cache_dir, const recipe::Recipe& r);

@@ -36,11 +36,7 @@ std::unique_ptr<sim::ImpactRun> ImpactCheckpoints::start(sim::World& world, cons
       throw sim::ByteStreamError(filmed ? "the run it stopped filmed frames, this one does not"
                                         : "this run films frames, the one it stopped did not");
     if (probes.frames) probes.frames->restore(runner);
-    const bool captured = runner.get<std::uint8_t>("VTK capture") != 0;
-    if (captured != (probes.vtk != nullptr))
-      throw sim::ByteStreamError(captured ? "the run it stopped wrote VTK captures, this one does not"
-                                          : "this run writes VTK captures, the one it stopped did not");
-    if (probes.vtk) probes.vtk->restore(runner);
+    restore_captures(runner, probes.captures);
     runner.expect_end("the runner state");
   } catch (const sim::ByteStreamError& e) {
     throw sim::CheckpointError(file_.string() + ": " + e.what());
@@ -59,8 +55,7 @@ void ImpactCheckpoints::write(const sim::ImpactRun& run, const ImpactProbes& pro
   runner.put(clock_.wall_seconds());
   runner.put(static_cast<std::uint8_t>(probes.frames != nullptr));
   if (probes.frames) probes.frames->save(runner);
-  runner.put(static_cast<std::uint8_t>(probes.vtk != nullptr));
-  if (probes.vtk) probes.vtk->save(runner);
+  save_captures(runner, probes.captures);
   c.runner = std::move(runner.bytes());
   sim::write_checkpoint(file_.string(), c);
   clock_.written();

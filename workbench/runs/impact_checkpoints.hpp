@@ -12,14 +12,14 @@
 #include "workbench/recipe/recipe.hpp"
 #include "workbench/runs/checkpoint_clock.hpp"
 #include "workbench/runs/frame_capture.hpp"
-#include "workbench/runs/vtk_capture.hpp"
+#include "workbench/runs/state_captures.hpp"
 
 namespace crater::runs {
 
 // The probes of an impact whose state a checkpoint carries (null: not attached).
 struct ImpactProbes {
   FrameCapture* frames = nullptr;
-  VtkCapture* vtk = nullptr;
+  StateCaptures* captures = nullptr;
 };
 
 class ImpactCheckpoints {

@@ -18,7 +18,7 @@
 #include "workbench/runs/progress.hpp"
 #include "workbench/runs/settled_bed.hpp"
 #include "workbench/runs/result_row.hpp"
-#include "workbench/runs/vtk_capture.hpp"
+#include "workbench/runs/state_captures.hpp"
 #include "workbench/figures/energy_partition.hpp"
 #include "workbench/files/json_writer.hpp"
 
@@ -69,15 +69,17 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
   std::unique_ptr<FrameCapture> capture;
   if (r.frames.every > 0.0 || r.frames.snapshot_early >= 0.0 || r.frames.snapshot_late >= 0.0)
     capture = std::make_unique<FrameCapture>(r, run_dir);
-  std::unique_ptr<VtkCapture> vtk;
-  if (r.vtk_every > 0.0) vtk = std::make_unique<VtkCapture>(r, run_dir);
+  std::unique_ptr<StateCaptures> captures;
+  if (StateCaptures::wanted(r)) captures = std::make_unique<StateCaptures>(r, run_dir);
+  // A dump's time step counts from the release, as the exported LAMMPS deck's does.
+  const auto step_of = [](const sim::World& w, double t) { return static_cast<std::uint64_t>(std::llround(t / w.dt())); };
   const sim::SampleHook on_sample =
-      capture || vtk ? sim::SampleHook([&](const sim::World& w, double t) {
+      capture || captures ? sim::SampleHook([&](const sim::World& w, double t) {
         if (capture) capture->on_sample(w, t);
-        if (vtk) vtk->on_sample(w, t);
+        if (captures) captures->on_sample(w, t, step_of(w, t));
       })
-                     : sim::SampleHook{};
-  const ImpactProbes probes{capture.get(), vtk.get()};
+                          : sim::SampleHook{};
+  const ImpactProbes probes{capture.get(), captures.get()};
   std::unique_ptr<sim::ImpactRun> run = checkpoints.start(world, on_sample, probes);
   Progress progress(r.run.max_time, r.progress_interval);
   out.impact = run->run(
@@ -92,6 +94,10 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
     return out;
   }
   checkpoints.finished();
+  if (captures) {
+    const double t_end = world.time() - run->progress().t_release;
+    captures->on_end(world, t_end, step_of(world, t_end));
+  }
   const sim::ImpactResult& res = out.impact;
   // From the run's start (the bed's loading included), and of the runs it continues.
   const double wall = checkpoints.wall_seconds();
@@ -200,7 +206,7 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
     }
   }
   if (capture) std::fprintf(stderr, "%s\n", capture->finish(res.depth).c_str());
-  if (vtk) std::fprintf(stderr, "%s\n", vtk->finish().c_str());
+  if (captures) std::fprintf(stderr, "%s\n", captures->finish().c_str());
   // Written last: a run folder with result.csv and summary.json is complete
   // (a sweep that resumes relies on it).
   sim::write_file_atomic(files::run_folder::result_row(run_dir),

@@ -31,6 +31,7 @@ struct Made {
 Made bed_scene(const sim::World& world, const std::string& source, const std::string& name) {
   sim::LammpsDeckOptions o;
   o.steps = steps_for(1.0, world.dt());
+  o.trajectory_interval = 0.1;
   o.source = source;
   return {sim::lammps_scene(world, o), name};
 }
@@ -89,6 +90,8 @@ sim::LammpsScene impact_scene(const sim::World& bed_world, const recipe::Recipe&
   sim::LammpsDeckOptions o;
   o.steps = steps_for(r.run.max_time, r.run.step.dt);
   o.sample_interval = r.run.sample_interval;
+  // The trajectory at the recipe's own dump interval, so it matches crater's dumps of the run.
+  if (r.dump_every > 0.0) o.trajectory_interval = r.dump_every;
   o.surface = ball.release_level();  // s, as crater's track.csv measures it
   o.source = source;
   sim::LammpsScene scene = sim::lammps_scene(w, o);
@@ -110,7 +113,7 @@ fs::path export_lammps(const LammpsExportArgs& args) {
   std::fprintf(stderr,
                "export: wrote %s and %s (%zu atoms)\n"
                "export: run it: cd %s && lmp -in in.scene   (under MPI: mpirun -np N lmp -in in.scene);"
-               " the ball's track goes to track.txt\n",
+               " the ball's track goes to track.txt, its trajectory to dump/\n",
                (dir / "scene.data").c_str(), (dir / "in.scene").c_str(), made.scene.data.atoms.size(), dir.c_str());
   return dir;
 }

@@ -42,8 +42,9 @@ TimelineSoFar restore_timeline(sim::ByteReader& in) {
 }
 }  // namespace
 
-PreparationCheckpoints::PreparationCheckpoints(const recipe::Recipe& r, fs::path file, std::string cannot)
-    : recipe_(r), file_(std::move(file)), cannot_(std::move(cannot)), clock_(r.checkpoint_every) {}
+PreparationCheckpoints::PreparationCheckpoints(const recipe::Recipe& r, fs::path file, std::string cannot,
+                                               StateCaptures* captures)
+    : recipe_(r), file_(std::move(file)), cannot_(std::move(cannot)), captures_(captures), clock_(r.checkpoint_every) {}
 
 std::optional<sim::PreparationResume> PreparationCheckpoints::start(TimelineSoFar& timeline) {
   std::error_code ec;
@@ -54,6 +55,7 @@ std::optional<sim::PreparationResume> PreparationCheckpoints::start(TimelineSoFa
   try {
     clock_.continues(runner.get<double>("wall seconds"));
     timeline = restore_timeline(runner);
+    restore_captures(runner, captures_);
     runner.expect_end("the runner state");
   } catch (const sim::ByteStreamError& e) {
     throw sim::CheckpointError(file_.string() + ": " + e.what());
@@ -70,6 +72,7 @@ void PreparationCheckpoints::write(const sim::World& w, const sim::PreparationPr
   sim::ByteWriter runner;
   runner.put(clock_.wall_seconds());
   save_timeline(runner, timeline);
+  save_captures(runner, captures_);
   c.runner = std::move(runner.bytes());
   sim::write_checkpoint(file_.string(), c);
   clock_.written();

@@ -3,8 +3,9 @@
 // in its run folder: one every checkpoint_every wall minutes (at the
 // preparation's observer calls, every 500 steps) and one at an interrupt,
 // each replacing the last; a run folder that holds one continues from it
-// (`crater run --resume`), and a finished preparation removes it. A filmed
-// preparation writes none yet (its frames' state is not stored), and says so.
+// (`crater run --resume`), and a finished preparation removes it; the state
+// captures continue with it. A filmed preparation writes none yet (its
+// frames' state is not stored), and says so.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -14,6 +15,7 @@
 #include "workbench/figures/preparation_timeline.hpp"
 #include "workbench/recipe/recipe.hpp"
 #include "workbench/runs/checkpoint_clock.hpp"
+#include "workbench/runs/state_captures.hpp"
 
 namespace crater::runs {
 
@@ -26,8 +28,10 @@ struct TimelineSoFar {
 class PreparationCheckpoints {
  public:
   // `file` empty: no checkpoints (a bed prepared for an impact); `cannot`
-  // non-empty: none either, and the interrupt says why.
-  PreparationCheckpoints(const recipe::Recipe& r, std::filesystem::path file, std::string cannot = {});
+  // non-empty: none either, and the interrupt says why. `captures` (if
+  // any) are saved with every checkpoint and restored from the one continued.
+  PreparationCheckpoints(const recipe::Recipe& r, std::filesystem::path file, std::string cannot = {},
+                         StateCaptures* captures = nullptr);
 
   // The stopped preparation the file holds, if any, with its timeline so
   // far restored into `timeline`; sim::CheckpointError for one of another
@@ -46,6 +50,7 @@ class PreparationCheckpoints {
   const recipe::Recipe& recipe_;
   std::filesystem::path file_;
   std::string cannot_;
+  StateCaptures* captures_;
   CheckpointClock clock_;
 };
 
