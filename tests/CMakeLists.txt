@@ -90,7 +90,13 @@ crater_end_to_end_test(test_cli)
 crater_end_to_end_test(test_run_folders)
 crater_end_to_end_test(test_resume)
 crater_end_to_end_test(test_state_captures)
-target_compile_definitions(test_state_captures PRIVATE CRATER_PYTHON3="${CRATER_PYTHON3}")
+# ParaView's own Python (Debian's python3-paraview, which setup.sh installs)
+# opens a run's series as ParaView does, and draws it offscreen under xvfb-run.
+find_program(CRATER_PVPYTHON pvpython)
+find_program(CRATER_XVFB_RUN xvfb-run)
+target_compile_definitions(test_state_captures PRIVATE CRATER_PYTHON3="${CRATER_PYTHON3}"
+                           CRATER_PVPYTHON="$<$<BOOL:${CRATER_PVPYTHON}>:${CRATER_PVPYTHON}>"
+                           CRATER_XVFB_RUN="$<$<BOOL:${CRATER_XVFB_RUN}>:${CRATER_XVFB_RUN}>")
 crater_end_to_end_test(test_settle_cli)
 crater_end_to_end_test(test_lammps)
 crater_end_to_end_test(test_sweep_cli)

@@ -5,7 +5,7 @@
 //
 // Particles: one point each (z = 0) with a vertex cell, and point data
 // radius, velocity (3 components, z = 0), spin (ω), x_initial, speed, kind
-// (0 grain, 1 fixed, 2 wall, 3 projectile: sim::Kind), id and coordination
+// (0 grain, 1 fixed, 2 projectile, 3 wall: sim::Kind), id and coordination
 // (contacts now), plus any per-particle fields the caller adds (local
 // packing, |ψ6|). Contacts: one line cell per touching listed pair, from the
 // centre of i to that of j taken across the periodic seam when shorter (so

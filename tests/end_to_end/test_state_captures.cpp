@@ -3,7 +3,9 @@
 // series that VTK's own reader opens (as ParaView does), and its particles
 // as LAMMPS text dumps (as OVITO reads them): a capture at every interval
 // and one of the end state, the last one's positions those of the run's
-// final bed, bit for bit, in both formats.
+// final bed, bit for bit, in both formats. ParaView itself (pvpython)
+// opens an impact's series and counts its points at two times, and draws
+// its contact network.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +13,9 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "sim/io/bed_file.hpp"
 #include "sim/io/lammps_bed.hpp"
@@ -130,4 +134,40 @@ TEST(StateCaptures, ABedPreparationsCapturesOpenInVtkAndAsLammpsDumps) {
   EXPECT_NE(first.values("y"), read_lammps_dump(dump_file(run, dumps - 1).string()).at(0).values("y"));
   expect_dump_is(dump_file(run, dumps - 1), end);
   EXPECT_EQ(read_lammps_dump(dump_file(run, dumps - 1).string()).at(0).step, end.state.steps);
+}
+
+// What a ParaView user sees: tools/paraview/contact_network.py under
+// ParaView's own pvpython opens the series, counts the particles and
+// contacts at the first and last capture (the particles are final.bed's
+// count at both; the contacts differ, the network having changed), and
+// draws the last capture offscreen into a PNG.
+TEST(StateCaptures, ParaViewOpensAnImpactsSeriesAndCountsItsPointsAtTwoTimes) {
+  if (std::string(CRATER_PVPYTHON).empty() || std::string(CRATER_XVFB_RUN).empty())
+    GTEST_SKIP() << "pvpython (python3-paraview) or xvfb-run is not installed; setup.sh installs both";
+  const fs::path dir = crater::test::scratch("state_captures_paraview"), run = dir / "run";
+  const fs::path recipe = crater::test::quick_impact_recipe(dir, "paraview_impact", 2.0, "every = 0\n");
+  const auto r = crater::test::run_crater("run " + recipe.string() + " --out " + run.string() +
+                                          " --set output.vtk_every=1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const BedFile end = read_bed_file((run / "final.bed").string());
+  const std::string n = std::to_string(end.state.particles.size());
+  const std::string cmd = std::string(CRATER_XVFB_RUN) + " -a " + CRATER_PVPYTHON +
+                          " --force-offscreen-rendering " CRATER_SOURCE_DIR "/tools/paraview/contact_network.py " +
+                          run.string() + " --png " + (dir / "network.png").string() + " --size 400 300 2>&1";
+  const auto [status, out] = crater::test::run_shell(cmd);
+  ASSERT_EQ(status, 0) << out;
+  // At 0 and 1, and the end (the run stops at the first sample past max_time).
+  EXPECT_TRUE(crater::test::contains(out, "3 captures, t = 0 .. 2")) << out;
+  std::vector<int> contacts;
+  std::istringstream lines(out);
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("t = ", 0) == 0) {
+      EXPECT_TRUE(crater::test::contains(line, ": " + n + " particles, ")) << line;
+      contacts.push_back(count_of(line, " particles, "));
+    }
+  ASSERT_EQ(contacts.size(), 2u) << out;
+  EXPECT_GT(contacts[0], static_cast<int>(end.state.particles.size())) << out;
+  EXPECT_NE(contacts[0], contacts[1]) << out;
+  ASSERT_TRUE(fs::exists(dir / "network.png")) << out;
+  EXPECT_GT(fs::file_size(dir / "network.png"), 10000u) << "a drawn network, not an empty frame";
 }
