@@ -25,7 +25,10 @@ PACKAGES=(
   gnuplot-nox              # charts (a saved script per chart)
   xvfb                     # screenshots of the interactive workbench
   lammps                   # the reference engine for the contact law (lmp), run by the cross-check tests
-  python3-vtk9 python3-numpy  # VTK's own reader checks the .vtp/.pvd files crater writes (tests)
+  # ParaView (pvpython) opens a run's VTK series as a user's ParaView does, and
+  # its Python's VTK reads back every .vtp/.pvd crater writes (tests; it
+  # replaces python3-vtk9, with which it conflicts)
+  python3-paraview python3-numpy
   clang-14 libfuzzer-14-dev libclang-rt-14-dev  # the fuzz targets of tests/fuzz (libFuzzer, ASan, UBSan)
 )
 
