@@ -1,6 +1,7 @@
 """A crater run's VTK captures in ParaView, from the command line.
 
     pvpython tools/paraview/contact_network.py RUN [--png FILE] [--time T] [--size W H]
+                                               [--window X0 X1 Y0 Y1] [--log] [--min-force F]
 
 RUN is a run folder written with output.vtk_every (an impact or a bed
 preparation). Opens its particles.pvd and contacts.pvd as one time series
@@ -8,7 +9,10 @@ each, prints the number of captures and, at the first and the last time, the
 number of particles (points) and contacts (lines), then, with --png, draws the
 capture at --time (default: the last) offscreen: the grains as grey disks
 (their radius), the contact network as lines coloured by the normal force
-k_n delta, with a colour bar. Under Debian's pvpython (python3-paraview) with
+k_n delta, with a colour bar (--log: on a log scale, as forces in a
+granular bed span decades; --min-force: the colour scale's low end, weaker
+contacts drawn in its colour), framed on every particle or on --window (in d_g).
+Under Debian's pvpython (python3-paraview) with
 no display, run it under xvfb-run.
 """
 import argparse
@@ -30,6 +34,9 @@ def main():
     parser.add_argument("--png", type=Path)
     parser.add_argument("--time", type=float)
     parser.add_argument("--size", type=int, nargs=2, default=(1600, 900))
+    parser.add_argument("--window", type=float, nargs=4, metavar=("X0", "X1", "Y0", "Y1"))
+    parser.add_argument("--log", action="store_true")
+    parser.add_argument("--min-force", type=float)
     a = parser.parse_args()
     particles = pv.PVDReader(FileName=str(a.run / "particles.pvd"))
     contacts = pv.PVDReader(FileName=str(a.run / "contacts.pvd"))
@@ -73,6 +80,11 @@ def main():
     lut.ApplyPreset("Inferno (matplotlib)", True)
     lut.InvertTransferFunction()
     lines.RescaleTransferFunctionToDataRange(False, True)
+    if a.min_force is not None:
+        low, high = lut.RGBPoints[0], lut.RGBPoints[-4]
+        lut.RescaleTransferFunction(max(a.min_force, low), high)
+    if a.log:
+        lut.UseLogScale = 1
     lines.SetScalarBarVisibility(view, True)
     bar = pv.GetScalarBar(lut, view)
     bar.Title = "normal force k_n delta [m_g g]"
@@ -82,13 +94,18 @@ def main():
     bar.Orientation = "Vertical"
     bar.Position = [0.88, 0.25]
     bar.ScalarBarLength = 0.5
+    caption = pv.Text(Text=f"t = {t:.3g}")
+    shown_caption = pv.Show(caption, view)
+    shown_caption.Color = [0, 0, 0]
+    shown_caption.FontSize = 14
+    shown_caption.WindowLocation = "Upper Left Corner"
     # Framed on the particles (the lifted network would widen a reset
     # camera's box), after the first render, which resets the camera.
     pv.Render(view)
     particles.UpdatePipeline(t)
     x0, x1, y0, y1, _, _ = particles.GetDataInformation().GetBounds()
     r = particles.GetDataInformation().GetPointDataInformation().GetArrayInformation("radius").GetComponentRange(0)[1]
-    x0, x1, y0, y1 = x0 - r, x1 + r, y0 - r, y1 + r
+    x0, x1, y0, y1 = (x0 - r, x1 + r, y0 - r, y1 + r) if not a.window else a.window
     # A margin on the right for the colour bar.
     x1 += 0.22 * (x1 - x0)
     view.CameraParallelProjection = 1
