@@ -83,11 +83,7 @@ bool crater_types_in(const LammpsData& data) {
   return data.title.rfind(kTitleStart, 0) == 0 && data.title.find(kTypesLegend) != std::string::npos;
 }
 
-LammpsData lammps_data_of(const Particles& p, const Box& box) {
-  LammpsData d;
-  d.title = crater_lammps_title(box);
-  d.boundary = box.periodic_x ? "p m p" : "m m p";
-  d.atom_types = kLammpsTypes;
+LammpsBounds lammps_bounds(const Particles& p, const Box& box) {
   double ylo = HUGE_VAL, yhi = -HUGE_VAL, xlo = HUGE_VAL, xhi = -HUGE_VAL;
   for (std::size_t i = 0; i < p.size(); ++i) {
     ylo = std::min(ylo, p.y[i] - p.radius[i]);
@@ -97,10 +93,17 @@ LammpsData lammps_data_of(const Particles& p, const Box& box) {
   }
   if (p.size() == 0) ylo = xlo = 0.0, yhi = xhi = 1.0;
   // A periodic box is the period itself; an open one encloses the particles.
-  d.xlo = box.periodic_x ? box.x_min : xlo - 1.0;
-  d.xhi = box.periodic_x ? box.x_min + box.width : xhi + 1.0;
-  d.ylo = ylo - 1.0;
-  d.yhi = yhi + 1.0;
+  return {box.periodic_x ? box.x_min : xlo - 1.0, box.periodic_x ? box.x_min + box.width : xhi + 1.0, ylo - 1.0,
+          yhi + 1.0};
+}
+
+LammpsData lammps_data_of(const Particles& p, const Box& box) {
+  LammpsData d;
+  d.title = crater_lammps_title(box);
+  d.boundary = box.periodic_x ? "p m p" : "m m p";
+  d.atom_types = kLammpsTypes;
+  const LammpsBounds b = lammps_bounds(p, box);
+  d.xlo = b.xlo, d.xhi = b.xhi, d.ylo = b.ylo, d.yhi = b.yhi;
   d.has_velocities = true;
   d.atoms.reserve(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {

@@ -44,6 +44,14 @@ std::string crater_lammps_title(const Box& box);
 // are crater's: 2 fixed, 3 projectile).
 bool crater_types_in(const LammpsData& data);
 
+// The box LAMMPS is given for these particles: in x the period (or, in an
+// open box, the particles' extent and a grain beyond), in y their extent
+// and a grain beyond (the deck's y boundary is shrink-wrapped anyway).
+struct LammpsBounds {
+  double xlo, xhi, ylo, yhi;
+};
+LammpsBounds lammps_bounds(const Particles& p, const Box& box);
+
 // Particles (with their velocities) and box as a data file. y bounds enclose
 // every particle with a margin of one grain (the deck's y boundary is
 // shrink-wrapped anyway). Wall grains are refused (std::invalid_argument):

@@ -99,21 +99,12 @@ std::string lammps_dump_text(const World& world, std::uint64_t step, double time
   std::vector<std::size_t> order(p.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
-  double ylo = HUGE_VAL, yhi = -HUGE_VAL, xlo = HUGE_VAL, xhi = -HUGE_VAL;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    ylo = std::min(ylo, p.y[i] - p.radius[i]);
-    yhi = std::max(yhi, p.y[i] + p.radius[i]);
-    xlo = std::min(xlo, p.x[i] - p.radius[i]);
-    xhi = std::max(xhi, p.x[i] + p.radius[i]);
-  }
-  if (p.size() == 0) ylo = xlo = 0.0, yhi = xhi = 1.0;
-  if (box.periodic_x) xlo = box.x_min, xhi = box.x_min + box.width;
-  else xlo -= 1.0, xhi += 1.0;
+  const LammpsBounds b = lammps_bounds(p, box);
   fmt::memory_buffer out;
   fmt::format_to(std::back_inserter(out), "ITEM: TIME\n{}\nITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n{}\n", time,
                  step, p.size());
   fmt::format_to(std::back_inserter(out), "ITEM: BOX BOUNDS {} mm pp\n{} {}\n{} {}\n-0.5 0.5\nITEM: ATOMS {}\n",
-                 box.periodic_x ? "pp" : "mm", xlo, xhi, ylo - 1.0, yhi + 1.0, kLammpsDumpColumns);
+                 box.periodic_x ? "pp" : "mm", b.xlo, b.xhi, b.ylo, b.yhi, kLammpsDumpColumns);
   for (std::size_t i : order)
     fmt::format_to(std::back_inserter(out), "{} {} {} {} 0 {} {} 0 {} {}\n", p.id[i] + 1, dump_type(p.kind[i]), p.x[i],
                    p.y[i], p.vx[i], p.vy[i], p.radius[i], p.omega[i]);

@@ -12,8 +12,8 @@
 // free grain, 2 fixed, 3 the projectile), plus 4 for a wall grain, which
 // only a bed preparation has and the deck never carries. Numbers are written
 // with the shortest text that reads back to the same double, so a dump
-// parses back to the state bit for bit. The y bounds enclose every particle
-// with a margin of one grain, as the exported data file's.
+// parses back to the state bit for bit. The box is the exported data
+// file's (lammps_bounds).
 #include <cstdint>
 #include <string>
 #include <string_view>
