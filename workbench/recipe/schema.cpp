@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -952,6 +953,42 @@ std::string check_bed_cost(const Recipe& r) {
   return fmt::format("bed.n_grains = {}: {}", b.n_grains, why);
 }
 
+// What the state captures would write (runs/state_captures.hpp): on the
+// paper's 20,000-grain bed a VTK capture is 2.4 MB of particles and 3.4 MB
+// of contacts, a dump 2.2 MB (docs/commands.md). Refused when the estimate
+// is more than half the space free where the command runs.
+constexpr double kVtkBytesPerParticle = 290.0;
+constexpr double kDumpBytesPerParticle = 110.0;
+
+std::string check_capture_size(const Recipe& r) {
+  if (!(r.vtk_every > 0.0 || r.dump_every > 0.0)) return {};
+  double particles = 0.0, duration = 0.0;
+  if (r.kind == RecipeKind::Bed) {
+    particles = r.bed.n_grains + std::floor(r.bed.width / r.bed.floor_diameter);
+    duration = sim::planned_duration(r.preparation) + r.preparation.max_relax_time;
+  } else if (r.kind == RecipeKind::Impact) {
+    const std::optional<StruckBed> bed = struck_bed(r);
+    if (!bed) return {};
+    particles = bed->particles + 1.0;
+    duration = r.run.max_time;
+  } else {
+    return {};
+  }
+  // One at every interval, the first at 0, and one of the end.
+  const auto captures = [&](double every) { return every > 0.0 ? std::floor(duration / every) + 2.0 : 0.0; };
+  const double bytes =
+      particles * (captures(r.vtk_every) * kVtkBytesPerParticle + captures(r.dump_every) * kDumpBytesPerParticle);
+  std::error_code ec;
+  const std::filesystem::space_info space = std::filesystem::space(std::filesystem::current_path(ec), ec);
+  const double free = ec ? HUGE_VAL : static_cast<double>(space.available);
+  if (bytes <= 0.5 * free) return {};
+  return fmt::format("output.vtk_every = {}, output.dump_every = {}: {:.3g} VTK captures and {:.3g} dumps of {:.3g} "
+                     "particles over {} time units would write about {:.3g} GB, more than half of the {:.3g} GB free "
+                     "here (--force does not lift this); raise output.vtk_every or output.dump_every",
+                     format_double(r.vtk_every), format_double(r.dump_every), captures(r.vtk_every),
+                     captures(r.dump_every), particles, format_double(duration), bytes / 1e9, free / 1e9);
+}
+
 std::string check_energy_output(const Recipe& r) {
   if (!strikes_a_bed(r.kind) || !r.output_energy || r.effects.energy_ledger) return {};
   return "effects.energy_ledger = false: output.energy = true needs the ledger (energy.csv, the Fig. 2 chart, the "
@@ -1094,6 +1131,9 @@ const std::vector<CrossCheck>& cross_checks() {
       {{"impact.diameter", "impact.bed_recipe", "impact.bed_file", "run.skin"}, &check_ball_fits_the_box},
       {{"bed.n_grains", "bed.width", "preparation.dt", "preparation.pour_time", "preparation.max_relax_time"},
        &check_bed_cost},
+      {{"output.vtk_every", "output.dump_every", "run.max_time", "impact.bed_recipe", "impact.bed_file"},
+       &check_capture_size},
+      {{"output.vtk_every", "output.dump_every", "bed.n_grains", "preparation.max_relax_time"}, &check_capture_size},
   };
   return all;
 }

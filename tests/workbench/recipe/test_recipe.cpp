@@ -625,6 +625,16 @@ TEST(RecipeCost, RunsThatCannotEndInReasonAreRefusedWithTheEstimate) {
   EXPECT_TRUE(crater::test::Contains(huge, "bed.n_grains = 100000000: 1e+08 particles would need about"));
   EXPECT_TRUE(crater::test::Contains(huge, "GiB, more than 80 % of this machine's"));
 
+  // Captures every step of a 30-time-unit impact, or of a preparation, would fill the disk.
+  const std::string vtk = crater::test::error_of(shipped("small_impact.toml"), {"output.vtk_every=1e-7"});
+  EXPECT_TRUE(crater::test::Contains(vtk, "output.vtk_every = 1e-07, output.dump_every = 0.0: 3e+08 VTK captures"))
+      << vtk;
+  EXPECT_TRUE(crater::test::Contains(vtk, "GB free here")) << vtk;
+  const std::string dump = crater::test::error_of(shipped("small_bed.toml"), {"output.dump_every=1e-8"});
+  EXPECT_TRUE(crater::test::Contains(dump, "raise output.vtk_every or output.dump_every")) << dump;
+  // The captures of the tests and the docs pass.
+  EXPECT_NO_THROW(recipe::load_recipe(shipped("small_impact.toml"), {"output.vtk_every=0.5", "output.dump_every=0.5"}));
+
   const std::string wide = crater::test::error_of(shipped("small_bed.toml"), {"bed.width=1e9"});
   EXPECT_TRUE(crater::test::Contains(wide, "bed.width = 1000000000.0: the neighbour grid would need"));
 
