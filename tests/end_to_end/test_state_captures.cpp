@@ -7,6 +7,7 @@
 // opens an impact's series and counts its points at two times, and draws
 // its contact network.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -151,7 +152,10 @@ TEST(StateCaptures, ParaViewOpensAnImpactsSeriesAndCountsItsPointsAtTwoTimes) {
   ASSERT_EQ(r.code, 0) << r.output;
   const BedFile end = read_bed_file((run / "final.bed").string());
   const std::string n = std::to_string(end.state.particles.size());
-  const std::string cmd = std::string(CRATER_XVFB_RUN) + " -a " + CRATER_PVPYTHON +
+  // A server number of its own to start from: two xvfb-run -a started at
+  // once (ctest -j2 runs the workbench's too) may both pick the first free one.
+  const std::string server = std::to_string(200 + ::getpid() % 700);
+  const std::string cmd = std::string(CRATER_XVFB_RUN) + " -a -n " + server + " " + CRATER_PVPYTHON +
                           " --force-offscreen-rendering " CRATER_SOURCE_DIR "/tools/paraview/contact_network.py " +
                           run.string() + " --png " + (dir / "network.png").string() + " --size 400 300 2>&1";
   const auto [status, out] = crater::test::run_shell(cmd);
