@@ -16,6 +16,23 @@ option(CRATER_BUILD_BENCH "Build the Google Benchmark executable crater_bench" O
 option(CRATER_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; tests/fuzz/run_fuzzers.sh)" OFF)
 set(CRATER_SANITIZE "" CACHE STRING
     "Sanitizers for every target, as a list: address;undefined or thread (tests/README.md)")
+# The Python module (python/, docs/python.md): off by default in sanitizer and
+# fuzz trees, where an instrumented extension would need the sanitizer's
+# runtime preloaded into the interpreter.
+if(CRATER_SANITIZE OR CRATER_FUZZ)
+  set(crater_python_default OFF)
+else()
+  set(crater_python_default ON)
+endif()
+option(CRATER_BUILD_PYTHON "Build the Python module crater (pybind11) into build/python/crater" ${crater_python_default})
+if(CRATER_BUILD_PYTHON)
+  # The module is a shared object that links the same static libraries as the
+  # executable, so they are compiled position-independent. Without semantic
+  # interposition the compiler still inlines and optimises across a library's
+  # own functions as it does for the executable alone.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
 
 # Warnings for our own targets only (not for third-party headers).
 add_library(crater_warnings INTERFACE)
@@ -60,6 +77,9 @@ endif()
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(workbench)
+if(CRATER_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(CRATER_BUILD_TESTS)
   enable_testing()

@@ -56,6 +56,7 @@ add_library(crater_runs
   runs/vtk_capture.cpp
   runs/preparation_checkpoints.cpp
   runs/run_checkpoint.cpp
+  runs/run_recipe.cpp
   runs/lammps_import.cpp
   runs/lammps_export.cpp
   runs/crosscheck_runner.cpp

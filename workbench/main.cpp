@@ -3,10 +3,8 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <filesystem>
 #include <string>
 #include <thread>
@@ -14,7 +12,6 @@
 #include <vector>
 
 #include "sim/io/atomic_file.hpp"
-#include "sim/core/health_check.hpp"
 #include "sim/core/parallel/thread_pool.hpp"
 #include "sim/core/parallel/threads.hpp"
 #include "sim/io/bed_file.hpp"
@@ -22,14 +19,13 @@
 #include "sim/io/lammps_data.hpp"
 #include "workbench/runs/settled_bed.hpp"
 #include "workbench/files/run_folder.hpp"
-#include "workbench/runs/kind.hpp"
 #include "workbench/runs/lammps_export.hpp"
 #include "workbench/runs/lammps_import.hpp"
 #include "workbench/runs/progress.hpp"
 #include "workbench/runs/recipe_list.hpp"
+#include "workbench/runs/run_recipe.hpp"
 #include "workbench/runs/sweep_runner.hpp"
 #include "workbench/files/output_folder.hpp"
-#include "workbench/files/staged_folder.hpp"
 #include "workbench/gui/workbench_app.hpp"
 #include "workbench/recipe/recipe.hpp"
 
@@ -39,13 +35,6 @@ using namespace crater;
 namespace {
 
 constexpr int kOk = 0, kRunFailure = 1, kBadInput = 2;
-
-std::string timestamp() {
-  const std::time_t now = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::localtime(&now));
-  return buf;
-}
 
 // A recipe (or recipe folder) named relative to a folder other than the
 // working directory: as given if it is there; else in $CRATER_RECIPES, then
@@ -71,11 +60,6 @@ std::string find_recipe(const std::string& given) {
   return given;
 }
 
-fs::path cache_dir() {
-  if (const char* env = std::getenv("CRATER_CACHE")) return env;
-  return "out/cache";
-}
-
 struct RunOptions {
   std::string out;
   std::vector<std::string> sets;
@@ -98,7 +82,7 @@ int run_sweep(const recipe::Recipe& r, const std::string& path, const RunOptions
   so.force = o.force;
   // Each run of the sweep gets its share of the cores unless told otherwise.
   so.threads = o.threads >= 0 ? o.threads : r.threads > 0 ? r.threads : sim::threads_per_job(o.jobs);
-  so.cache_dir = cache_dir();
+  so.cache_dir = runs::default_cache_dir();
   if (!o.shard.empty()) std::tie(so.shard, so.shards) = runs::parse_shard(o.shard);
   // No timestamp: running the same command again resumes the same sweep.
   const fs::path dir = o.out.empty() ? fs::path("out") / r.name : fs::path(o.out);
@@ -163,46 +147,14 @@ int run(const std::string& given_path, const RunOptions& given) {
   if (!o.shard.empty()) throw recipe::RecipeError({path + ": --shard: the recipe has no [sweep]"});
   if (o.point >= 0) r = runs::load_sweep_point(r, o.sets, static_cast<std::size_t>(o.point));
   if (o.threads >= 0) recipe::set_threads(r, o.threads);  // --threads wins over the recipe's
-  const fs::path run_dir = o.out.empty() ? fs::path("out") / fmt::format("{}-{}", r.name, timestamp())
-                                         : fs::path(o.out);
-  // Refused before anything is made: an --out that holds a run, without --overwrite.
-  files::StagedFolder stage(run_dir, o.overwrite);
-  // A resumed run starts from a copy of the stopped one's folder: its
-  // frames so far and its checkpoint, which the runner continues from.
-  if (!resume_from.empty()) fs::copy(resume_from, stage.dir(), fs::copy_options::recursive | fs::copy_options::overwrite_existing);
-  const std::string before = stage.target_existed() ? fmt::format("{} is as it was", run_dir.string())
-                                                    : fmt::format("{} was not made", run_dir.string());
+  runs::RecipeRunRequest request;
+  request.out = o.out.empty() ? runs::default_run_folder(r) : fs::path(o.out);
+  request.overwrite = o.overwrite;
+  request.cache_dir = runs::default_cache_dir();
+  request.resume_from = resume_from;
+  request.recipe_label = path;
   runs::install_interrupt_handler();
-  std::fprintf(stderr, "run: %s -> %s\n", path.c_str(), run_dir.c_str());
-  bool interrupted = false;
-  try {
-    interrupted = runs::kind_of(r.kind).run(r, stage.dir(), cache_dir()).interrupted;
-  } catch (const sim::HealthError& e) {
-    // The run went wrong: no result is kept, only what happened.
-    sim::write_file_atomic(files::run_folder::health_failure(stage.dir()), e.report);
-    const fs::path kept = stage.keep_as("failed");
-    std::fprintf(stderr, "run: %s\nrun: stopped; %s; the particle, its neighbours and contacts are in %s\n",
-                 e.what(), before.c_str(), files::run_folder::health_failure(kept).c_str());
-    return kRunFailure;
-  } catch (const std::exception&) {
-    std::fprintf(stderr, "run: failed; %s, and nothing of this run is kept\n", before.c_str());
-    throw;
-  }
-  if (interrupted) {
-    const fs::path kept = stage.keep_as("interrupted");
-    std::fprintf(stderr, "run: interrupted; %s; what this run made is in %s: %s\n", before.c_str(), kept.c_str(),
-                 files::folder_listing(kept).c_str());
-    if (fs::exists(files::run_folder::checkpoint(kept)))
-      std::fprintf(stderr, "run: continue it with: crater run --resume %s%s\n", kept.c_str(),
-                   stage.target_existed() ? " --overwrite" : "");
-    return kRunFailure;
-  }
-  stage.publish();
-  // The stopped run's folder has become this one.
-  if (!resume_from.empty() && fs::exists(resume_from) && !fs::equivalent(resume_from, run_dir)) fs::remove_all(resume_from);
-  std::fprintf(stderr, "run: done, outputs in %s%s\n", run_dir.c_str(),
-               stage.target_existed() ? " (the previous run there replaced)" : "");
-  return kOk;
+  return runs::run_recipe(r, request).end == runs::RunEnd::Finished ? kOk : kRunFailure;
 }
 
 }  // namespace
@@ -339,11 +291,12 @@ int main(int argc, char** argv) {
     if (*check_cmd) {
       const recipe::Recipe r = recipe::load_recipe(check_path, check_sets);
       std::printf("%s: ok (%s recipe '%s')\n", check_path.c_str(), to_string(r.kind).c_str(), r.name.c_str());
-      if (recipe::strikes_a_bed(r.kind)) std::printf("bed: %s\n", runs::settle_check_line(r, cache_dir()).c_str());
+      if (recipe::strikes_a_bed(r.kind))
+        std::printf("bed: %s\n", runs::settle_check_line(r, runs::default_cache_dir()).c_str());
       return kOk;
     }
     if (*gui_cmd) {
-      gui_options.cache_dir = cache_dir();
+      gui_options.cache_dir = runs::default_cache_dir();
       return gui_options.headless ? gui::run_headless(gui_options) : gui::run_window(gui_options);
     }
     if (*list_cmd) return runs::print_recipe_list(list_dir) ? kOk : kBadInput;
@@ -353,7 +306,7 @@ int main(int argc, char** argv) {
       return kOk;
     }
     if (*export_lammps) {
-      export_args.cache_dir = cache_dir();
+      export_args.cache_dir = runs::default_cache_dir();
       runs::install_interrupt_handler();
       runs::export_lammps(export_args);
       return kOk;

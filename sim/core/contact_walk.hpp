@@ -7,6 +7,7 @@
 // class and law. The force kernels do not use it: they sweep the lists in
 // their own order for speed. Valid between steps (World::step rebuilds the
 // lists before it evaluates forces).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <utility>
@@ -32,6 +33,9 @@ struct ListedPair {
   bool touching() const { return overlap > 0.0; }
   double elastic_normal_force() const { return law->kn * overlap; }  // k_n delta, no dashpot
   double spring_force() const { return law->kt * std::abs(xi); }      // |k_t xi|, before the Coulomb cap
+  // What a contact network shows as the tangential force (the VTK contacts, the
+  // Python module's contacts): |k_t xi| capped at mu k_n delta.
+  double capped_tangential_force() const { return std::min(spring_force(), law->mu * elastic_normal_force()); }
 };
 
 namespace detail {

@@ -104,7 +104,7 @@ void write_contacts_vtp(const std::string& path, const World& world) {
     points.insert(points.end(), {p.x[c.i], p.y[c.i], 0.0, p.x[c.i] + c.dx, p.y[c.i] + c.dy, 0.0});
     const double fn = c.elastic_normal_force();
     normal.push_back(fn);
-    tangential.push_back(std::min(c.spring_force(), c.law->mu * fn));
+    tangential.push_back(c.capped_tangential_force());
     overlap.push_back(c.overlap);
     cls.push_back(static_cast<std::uint8_t>(c.cls));
   });

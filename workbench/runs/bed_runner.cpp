@@ -2,7 +2,9 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -189,6 +191,18 @@ sim::World world_from_bed(const sim::BedFile& bed, const sim::Material& material
   cfg.step.dt = dt;
   sim::World world(cfg);
   world.restore(bed.state);
+  return world;
+}
+
+sim::World world_under_default_law(const sim::BedFile& bed) {
+  const recipe::Recipe defaults;
+  sim::World world = world_from_bed(bed, defaults.material, defaults.effects, defaults.run.step.dt);
+  if (defaults.dt_auto) {
+    double m_min = HUGE_VAL;
+    for (std::size_t i = 0; i < world.particles().size(); ++i)
+      if (world.particles().kind[i] == sim::Kind::Grain) m_min = std::min(m_min, world.particles().mass[i]);
+    world.set_time_step(sim::auto_time_step(defaults.material, m_min, defaults.dt_fraction));
+  }
   return world;
 }
 

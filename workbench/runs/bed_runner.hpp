@@ -43,6 +43,12 @@ void open_run_folder(const std::filesystem::path& run_dir, const recipe::Recipe&
 sim::World world_from_bed(const sim::BedFile& bed, const sim::Material& material,
                           const sim::Effects& effects, double dt);
 
+// A world holding a bed file alone, which carries no physics of its own:
+// the schema's defaults (recipes/README.md), run.dt "auto" taken of the
+// lightest free grain's contact (its default fraction of that t_c). The
+// LAMMPS export of a bed file and the Python module's World.from_bed take it.
+sim::World world_under_default_law(const sim::BedFile& bed);
+
 // The whole `crater run` of a bed recipe into `run_dir`.
 BedRunResult run_bed_recipe(const recipe::Recipe& r, const std::filesystem::path& run_dir,
                             const std::filesystem::path& cache_dir);

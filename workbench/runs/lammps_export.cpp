@@ -63,18 +63,9 @@ Made from_bed_file(const LammpsExportArgs& args) {
   if (!args.sets.empty())
     throw recipe::RecipeError({args.input + ": --set applies to a recipe, not to a bed file"});
   const sim::BedFile bed = sim::read_bed_file(args.input);
-  // A bed file carries no physics of its own: the schema's defaults.
-  const recipe::Recipe defaults;
   std::fprintf(stderr, "export: a bed file carries no physics; the deck uses the defaults (recipes/README.md) "
                        "and run.dt; export an impact recipe with impact.bed_file to choose them\n");
-  sim::World world = world_from_bed(bed, defaults.material, defaults.effects, defaults.run.step.dt);
-  // run.dt's default, "auto": its fraction of t_c of the bed's lightest contact.
-  if (defaults.dt_auto) {
-    double m_min = HUGE_VAL;
-    for (std::size_t i = 0; i < world.particles().size(); ++i)
-      if (world.particles().kind[i] == sim::Kind::Grain) m_min = std::min(m_min, world.particles().mass[i]);
-    world.set_time_step(sim::auto_time_step(defaults.material, m_min, defaults.dt_fraction));
-  }
+  const sim::World world = world_under_default_law(bed);
   return bed_scene(world, "the bed file " + args.input, fs::path(args.input).stem().string());
 }
 
