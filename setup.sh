@@ -26,6 +26,8 @@ PACKAGES=(
   xvfb                     # screenshots of the interactive workbench
   lammps                   # the reference engine for the contact law (lmp), run by the cross-check tests
   python3-vtk9 python3-numpy  # VTK's own reader checks the .vtp/.pvd files crater writes (tests)
+  pybind11-dev python3-dev  # the Python module crater (python/, docs/python.md), numpy arrays in and out
+  python3-pytest python3-matplotlib  # its tests (tests/python) and the plotting example
   clang-14 libfuzzer-14-dev libclang-rt-14-dev  # the fuzz targets of tests/fuzz (libFuzzer, ASan, UBSan)
 )
 

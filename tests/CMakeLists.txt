@@ -104,6 +104,11 @@ target_link_libraries(test_workbench PRIVATE crater_render crater_files)
 crater_end_to_end_test(test_box2d)
 target_link_libraries(test_box2d PRIVATE crater_box2d)
 
+# python: the module crater (python/, docs/python.md), by pytest
+if(CRATER_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 # fuzz: every seed and every input a fuzzer crashed on, replayed through the
 # fuzz targets' entries (tests/README.md, "Fuzzing")
 crater_test(fuzz test_fuzz_regressions)
