@@ -44,10 +44,13 @@ def test_a_world_from_a_bed_holds_what_read_bed_reads(quick_recipe):
     for name in ("positions", "velocities", "radii", "angles", "spins", "masses", "x_initial", "kinds", "ids"):
         assert np.array_equal(getattr(w, name), bed[name]), name
     assert w.box == bed["box"] and w.ball_id is None
-    # Under an impact recipe's law the world steps at that recipe's dt, as `crater run` does.
-    path = quick_recipe("law", max_time=0.02)
+    # Under an impact recipe's law (not the defaults: dt = t_c/25 instead of t_c/20) the world
+    # steps at that recipe's dt with its kernel, as `crater run` does.
+    path = quick_recipe("law", max_time=0.02, run_keys="dt_fraction = 0.04\n")
     with_law = crater.World.from_bed(QUICK_BED, recipe=path)
-    assert with_law.dt == crater.run(path, out="out/law").summary["dt"]
+    summary = crater.run(path, out="out/law").summary
+    assert (with_law.dt, with_law.kernel) == (summary["dt"], summary["kernel"])
+    assert with_law.dt != w.dt
     assert np.array_equal(with_law.positions, bed["positions"])
 
 
