@@ -17,7 +17,6 @@ whenever it rebuilds its neighbour lists, so indices are meaningless across
 steps; ids never change.
 """
 
-from . import _core
 from ._core import CONTACT_CLASSES, KINDS, Recipe, World, read_bed
 from .errors import BedFileError, HealthError, OutputError, RecipeError, RunInterrupted
 from .result import Result

@@ -32,7 +32,7 @@ def same_floats(a, b):
 
 def test_a_runs_arrays_are_its_csv_files_exactly(quick_recipe, workdir):
     result = crater.run(quick_recipe("arrays", max_time=0.5), out="out/arrays")
-    assert result.folder == workdir / "out" / "arrays" or result.folder.resolve() == (workdir / "out" / "arrays")
+    assert result.folder.resolve() == workdir / "out" / "arrays"
     for name, table in (("track", result.track), ("energy", result.energy)):
         expected = csv_columns(result.folder / f"{name}.csv")
         assert list(table) == list(expected), name
