@@ -29,6 +29,8 @@ PACKAGES=(
   # its Python's VTK reads back every .vtp/.pvd crater writes (tests; it
   # replaces python3-vtk9, with which it conflicts)
   python3-paraview python3-numpy
+  pybind11-dev python3-dev  # the Python module crater (python/, docs/python.md), numpy arrays in and out
+  python3-pytest python3-matplotlib  # its tests (tests/python) and the plotting example
   clang-14 libfuzzer-14-dev libclang-rt-14-dev  # the fuzz targets of tests/fuzz (libFuzzer, ASan, UBSan)
 )
 
