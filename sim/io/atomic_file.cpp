@@ -6,7 +6,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <regex>
 #include <string>
+#include <vector>
 
 namespace crater::sim {
 
@@ -107,6 +109,20 @@ void rename_over(const fs::path& temporary, const fs::path& target) {
 }
 
 }  // namespace
+
+bool is_temporary(const fs::path& path) {
+  // NAME.<pid>.part or STEM.<pid>.part.EXT
+  static const std::regex name(R"(.*\.[0-9]+\.part(\.[^./]+)?)");
+  return std::regex_match(path.filename().string(), name);
+}
+
+std::size_t remove_temporaries(const fs::path& dir) {
+  std::vector<fs::path> found;
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file() && is_temporary(e.path())) found.push_back(e.path());
+  for (const fs::path& f : found) fs::remove(f);
+  return found.size();
+}
 
 fs::path temporary_for(const fs::path& target, bool keep_extension) {
   // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on "." + std::string.

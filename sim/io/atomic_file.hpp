@@ -26,6 +26,12 @@ struct FileWriteError : std::runtime_error {
 // that choose a file format by its extension (ffmpeg).
 std::filesystem::path temporary_for(const std::filesystem::path& target, bool keep_extension = false);
 
+// Whether `path` is named as temporary_for names a temporary.
+bool is_temporary(const std::filesystem::path& path);
+// Removes every temporary below `dir` (a run folder copied from one that was
+// killed mid-write holds what it was writing): returns how many.
+std::size_t remove_temporaries(const std::filesystem::path& dir);
+
 // Writes `bytes` to `path` atomically: the temporary is created, written in
 // full, fsynced and closed, renamed over `path`, and the folder is fsynced
 // so the rename itself survives a crash. On any failure the temporary is

@@ -153,12 +153,21 @@ TEST(StateCaptures, ParaViewOpensAnImpactsSeriesAndCountsItsPointsAtTwoTimes) {
   const BedFile end = read_bed_file((run / "final.bed").string());
   const std::string n = std::to_string(end.state.particles.size());
   // A server number of its own to start from: two xvfb-run -a started at
-  // once (ctest -j2 runs the workbench's too) may both pick the first free one.
+  // once (ctest -j2 runs the workbench's too) may both pick the first free
+  // one. A 24-bit screen: xvfb-run's default is 8 bits, which OpenGL cannot use.
   const std::string server = std::to_string(200 + ::getpid() % 700);
-  const std::string cmd = std::string(CRATER_XVFB_RUN) + " -a -n " + server + " " + CRATER_PVPYTHON +
-                          " --force-offscreen-rendering " CRATER_SOURCE_DIR "/tools/paraview/contact_network.py " +
-                          run.string() + " --png " + (dir / "network.png").string() + " --size 400 300 2>&1";
-  const auto [status, out] = crater::test::run_shell(cmd);
+  const std::string cmd = std::string(CRATER_XVFB_RUN) + " -a -n " + server + " -s '-screen 0 1280x1024x24' " +
+                          CRATER_PVPYTHON + " --force-offscreen-rendering " CRATER_SOURCE_DIR
+                          "/tools/paraview/contact_network.py " + run.string() + " --png " +
+                          (dir / "network.png").string() + " --size 400 300 2>&1";
+  // Here about one start in four of pvpython under xvfb-run finds no X
+  // server to open its window on ("bad X server connection"), with nothing
+  // of the run at fault: that, and only that, is tried again.
+  crater::test::CommandResult attempt = crater::test::run_shell(cmd);
+  for (int retry = 0; retry < 4 && attempt.code != 0 && crater::test::contains(attempt.output, "bad X server connection");
+       ++retry)
+    attempt = crater::test::run_shell(cmd);
+  const auto& [status, out] = attempt;
   ASSERT_EQ(status, 0) << out;
   // At 0 and 1, and the end (the run stops at the first sample past max_time).
   EXPECT_TRUE(crater::test::contains(out, "3 captures, t = 0 .. 2")) << out;

@@ -40,8 +40,11 @@ RecipeRunOutcome run_recipe(const recipe::Recipe& r, const RecipeRunRequest& req
   files::StagedFolder stage(run_dir, req.overwrite);
   // A resumed run starts from a copy of the stopped one's folder: its
   // frames so far and its checkpoint, which the runner continues from.
-  if (!req.resume_from.empty())
+  if (!req.resume_from.empty()) {
     fs::copy(req.resume_from, stage.dir(), fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+    // What a killed run was writing when it died is no part of it.
+    sim::remove_temporaries(stage.dir());
+  }
   const std::string before = stage.target_existed() ? fmt::format("{} is as it was", run_dir.string())
                                                     : fmt::format("{} was not made", run_dir.string());
   const std::string label = req.recipe_label.empty() ? r.path : req.recipe_label;

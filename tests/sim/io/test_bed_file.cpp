@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "sim/core/world.hpp"
+#include "sim/io/atomic_file.hpp"
 #include "sim/io/bed_file.hpp"
 #include "tests/support/scenes.hpp"
 #include "tests/support/same_bits.hpp"
@@ -410,6 +412,25 @@ TEST_F(BedFile, OverwriteReplacesTheOldFile) {
   write_bed_file(p, other);
   EXPECT_EQ(read_bed_file(p).summary, "{}");
   EXPECT_FALSE(has_part_file(dir_));
+}
+
+// What a writer killed mid-write leaves, and only that, is found and removed
+// below a folder (a run folder copied to be continued): the temporaries of
+// any process, with or without an extension kept for ffmpeg, at any depth.
+TEST_F(BedFile, AKilledWritersTemporariesAreFoundAndRemoved) {
+  fs::create_directories(path("run/dump"));
+  for (const char* f : {"run/final.bed.4242.part", "run/dump/particles_00006.lammpstrj.19469.part",
+                        "run/movie.77.part.mp4", "run/keep.part", "run/part.csv", "run/dump/particles_00006.lammpstrj",
+                        "run/x.12a.part"})
+    write_bytes(path(f), Bytes(2, 'x'));
+  EXPECT_TRUE(sim::is_temporary(sim::temporary_for(path("run/final.bed"))));
+  EXPECT_TRUE(sim::is_temporary(sim::temporary_for(path("run/movie.mp4"), true)));
+  EXPECT_EQ(sim::remove_temporaries(path("run")), 3u);
+  std::vector<std::string> left;
+  for (const auto& e : fs::recursive_directory_iterator(path("run")))
+    if (e.is_regular_file()) left.push_back(fs::relative(e.path(), path("run")).string());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"dump/particles_00006.lammpstrj", "keep.part", "part.csv", "x.12a.part"}));
 }
 
 TEST_F(BedFile, InvalidStateIsNotWritten) {
