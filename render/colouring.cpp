@@ -144,7 +144,7 @@ ColourContext make_colour_context(const sim::World& world, ColourMode mode, doub
   c.speed_max = 1.0;
   if (mode == ColourMode::Speed) c.speed_max = speed_max > 0.0 ? speed_max : auto_speed_max(world);
   if (!is_structure_mode(mode)) return c;
-  const sim::GrainStructure g = sim::grain_structure(world.particles(), box);
+  const sim::GrainStructure g = sim::grain_structure(world.particles(), box, world.threads());
   switch (mode) {
     case ColourMode::LocalPacking:
       c.values = g.local_packing;

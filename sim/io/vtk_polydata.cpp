@@ -15,8 +15,10 @@ namespace crater::sim {
 
 namespace {
 
-// One appended array: its XML element (with its offset into the appended
-// block) and its bytes.
+// The appended arrays: each add() gives the array's XML element (with its
+// offset into the appended block) and keeps a view of its values, which
+// must live until file_text copies every array, once, into the file's one
+// buffer (a capture is megabytes: copying it twice costs more than writing it).
 class AppendedArrays {
  public:
   template <class T>
@@ -24,13 +26,20 @@ class AppendedArrays {
     static_assert(std::is_trivially_copyable_v<T>);
     const std::string element =
         fmt::format("<DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" format=\"appended\" offset=\"{}\"/>\n",
-                    type_name<T>(), name, components, data_.size());
+                    type_name<T>(), name, components, size_);
     const std::uint64_t bytes = values.size() * sizeof(T);
-    data_.append(reinterpret_cast<const char*>(&bytes), sizeof bytes);
-    if (bytes > 0) data_.append(reinterpret_cast<const char*>(values.data()), bytes);
+    views_.push_back({reinterpret_cast<const char*>(values.data()), bytes});
+    size_ += sizeof bytes + bytes;
     return element;
   }
-  const std::string& data() const { return data_; }
+  std::size_t size() const { return size_; }
+  // Each array's byte count (UInt64) and bytes.
+  void append_to(std::string& out) const {
+    for (const auto& [data, bytes] : views_) {
+      out.append(reinterpret_cast<const char*>(&bytes), sizeof bytes);
+      if (bytes > 0) out.append(data, bytes);
+    }
+  }
 
  private:
   template <class T>
@@ -41,14 +50,19 @@ class AppendedArrays {
     if constexpr (std::is_same_v<T, std::uint32_t>) return "UInt32";
     if constexpr (std::is_same_v<T, std::uint8_t>) return "UInt8";
   }
-  std::string data_;
+  std::vector<std::pair<const char*, std::uint64_t>> views_;
+  std::size_t size_ = 0;
 };
 
 std::string file_text(const std::string& piece, const std::string& body, const AppendedArrays& arrays) {
-  std::string out = "<?xml version=\"1.0\"?>\n";
+  std::string out;
+  out.reserve(piece.size() + body.size() + arrays.size() + 256);
+  out += "<?xml version=\"1.0\"?>\n";
   out += "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<PolyData>\n";
-  out += piece + body + "</Piece>\n</PolyData>\n<AppendedData encoding=\"raw\">\n_";
-  out += arrays.data();
+  out += piece;
+  out += body;
+  out += "</Piece>\n</PolyData>\n<AppendedData encoding=\"raw\">\n_";
+  arrays.append_to(out);
   out += "\n</AppendedData>\n</VTKFile>\n";
   return out;
 }
@@ -100,6 +114,12 @@ void write_contacts_vtp(const std::string& path, const World& world) {
   const Particles& p = world.particles();
   std::vector<double> points, normal, tangential, overlap;
   std::vector<std::uint8_t> cls;
+  // Counted first (the walk is cheap): every array is sized once.
+  std::size_t touching = 0;
+  for_each_contact(world, [&](const ListedPair&) { ++touching; });
+  points.reserve(6 * touching);
+  for (auto* v : {&normal, &tangential, &overlap}) v->reserve(touching);
+  cls.reserve(touching);
   for_each_contact(world, [&](const ListedPair& c) {
     points.insert(points.end(), {p.x[c.i], p.y[c.i], 0.0, p.x[c.i] + c.dx, p.y[c.i] + c.dy, 0.0});
     const double fn = c.elastic_normal_force();

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include <fmt/core.h>
+#include "sim/core/parallel/thread_pool.hpp"
 #include "sim/protocols/surface.hpp"
 
 namespace crater::sim {
@@ -106,7 +107,7 @@ bool is_free_grain(const Particles& p, std::size_t i) { return p.kind[i] == Kind
 
 }  // namespace
 
-GrainStructure grain_structure(const Particles& p, const Box& box) {
+GrainStructure grain_structure(const Particles& p, const Box& box, int threads) {
   const std::size_t n = p.size();
   GrainStructure g;
   g.contacts.assign(n, 0);
@@ -124,35 +125,45 @@ GrainStructure grain_structure(const Particles& p, const Box& box) {
   const double norm = 1.0 / (2.0 * std::numbers::pi * kCoarseWidth * kCoarseWidth);
   const double inv_2w2 = 1.0 / (2.0 * kCoarseWidth * kCoarseWidth);
   std::vector<std::complex<double>> psi(n, {0.0, 0.0});
-  std::vector<std::uint32_t> row_start(n + 1, 0), partner;  // ψ6 neighbours of each free grain
-  for (std::size_t i = 0; i < n; ++i) {
-    row_start[i] = static_cast<std::uint32_t>(partner.size());
-    if (!is_free_grain(p, i)) continue;
-    double phi = 0.0;
-    grid.around(p.x[i], p.y[i], std::max(1, rings_kernel), [&](std::uint32_t j, double dx, double dy) {
-      const double d2 = dx * dx + dy * dy;
-      phi += std::numbers::pi * p.radius[j] * p.radius[j] * norm * std::exp(-d2 * inv_2w2);
-      if (j == i) return;
-      const double sum = p.radius[i] + p.radius[j];
-      if (d2 >= kNeighbourFactor * kNeighbourFactor * sum * sum) return;
-      const double d = std::sqrt(d2);
-      if (d < sum) {
-        ++g.contacts[i];
-        g.overlap[i] = std::max(g.overlap[i], sum - d);
-      }
-      if (p.kind[j] == Kind::Projectile) return;  // the ball's curved face is no lattice neighbour
-      partner.push_back(j);
-      // exp(6iθ) = ((dx + i dy)/d)^6, without the trigonometry.
-      const std::complex<double> z{dx / d, dy / d}, z2 = z * z;
-      psi[i] += z2 * z2 * z2;
-    });
-    g.local_packing[i] = phi;
-    g.neighbours[i] = static_cast<int>(partner.size() - row_start[i]);
-    if (g.neighbours[i] >= 2) psi[i] /= static_cast<double>(g.neighbours[i]);
-    else psi[i] = 0.0;
-    g.psi6[i] = std::abs(psi[i]);
-  }
-  row_start[n] = static_cast<std::uint32_t>(partner.size());
+  // Each grain writes only its own outputs, and each range of grains its own
+  // list of ψ6 partners, joined in grain order: any thread count gives the
+  // same bits.
+  const std::size_t min_items = items_per_thread();
+  std::vector<std::vector<std::uint32_t>> partners(static_cast<std::size_t>(parallel_tasks(threads, n, min_items)));
+  parallel_for(threads, n, min_items, [&](std::size_t begin, std::size_t end, int t) {
+    std::vector<std::uint32_t>& partner = partners[static_cast<std::size_t>(t)];
+    for (std::size_t i = begin; i < end; ++i) {
+      if (!is_free_grain(p, i)) continue;
+      const std::size_t first = partner.size();
+      double phi = 0.0;
+      grid.around(p.x[i], p.y[i], std::max(1, rings_kernel), [&](std::uint32_t j, double dx, double dy) {
+        const double d2 = dx * dx + dy * dy;
+        phi += std::numbers::pi * p.radius[j] * p.radius[j] * norm * std::exp(-d2 * inv_2w2);
+        if (j == i) return;
+        const double sum = p.radius[i] + p.radius[j];
+        if (d2 >= kNeighbourFactor * kNeighbourFactor * sum * sum) return;
+        const double d = std::sqrt(d2);
+        if (d < sum) {
+          ++g.contacts[i];
+          g.overlap[i] = std::max(g.overlap[i], sum - d);
+        }
+        if (p.kind[j] == Kind::Projectile) return;  // the ball's curved face is no lattice neighbour
+        partner.push_back(j);
+        // exp(6iθ) = ((dx + i dy)/d)^6, without the trigonometry.
+        const std::complex<double> z{dx / d, dy / d}, z2 = z * z;
+        psi[i] += z2 * z2 * z2;
+      });
+      g.local_packing[i] = phi;
+      g.neighbours[i] = static_cast<int>(partner.size() - first);
+      if (g.neighbours[i] >= 2) psi[i] /= static_cast<double>(g.neighbours[i]);
+      else psi[i] = 0.0;
+      g.psi6[i] = std::abs(psi[i]);
+    }
+  });
+  std::vector<std::uint32_t> row_start(n + 1, 0), partner;  // ψ6 neighbours of each free grain, in grain order
+  for (std::size_t i = 0; i < n; ++i) row_start[i + 1] = row_start[i] + static_cast<std::uint32_t>(g.neighbours[i]);
+  partner.reserve(row_start[n]);
+  for (const std::vector<std::uint32_t>& part : partners) partner.insert(partner.end(), part.begin(), part.end());
   // Crystalline: ordered, and in phase with its neighbours (a patch, not a
   // grain whose few neighbours happen to sit 60° apart).
   g.crystalline.assign(n, 0);

@@ -48,7 +48,8 @@ struct GrainStructure {
   std::vector<double> overlap;       // deepest contact [d_g]
   std::vector<std::uint8_t> crystalline;  // 1: in a hexagonal patch
 };
-GrainStructure grain_structure(const Particles& p, const Box& box);
+// On `threads` threads of the pool (the same bits on any number).
+GrainStructure grain_structure(const Particles& p, const Box& box, int threads = 1);
 
 struct Void {
   double diameter = 0.0;  // of the largest empty disk that fits between the particles [d_g]

@@ -45,7 +45,7 @@ void StateCaptures::on_end(const sim::World& world, double t, std::uint64_t step
 
 void StateCaptures::capture_vtk(const sim::World& world, double t) {
   const std::string stem = numbered(vtk_.times.size(), "vtp");
-  const sim::GrainStructure s = sim::grain_structure(world.particles(), world.config().box);
+  const sim::GrainStructure s = sim::grain_structure(world.particles(), world.config().box, world.threads());
   const fs::path dir = files::run_folder::vtk_dir(run_dir_);
   sim::write_particles_vtp((dir / ("particles_" + stem)).string(), world,
                            {{"local_packing", &s.local_packing}, {"psi6", &s.psi6}});

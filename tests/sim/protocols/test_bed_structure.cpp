@@ -9,6 +9,7 @@
 #include <numbers>
 #include <random>
 
+#include "sim/core/parallel/thread_pool.hpp"
 #include "sim/protocols/bed_structure.hpp"
 #include "tests/support/scenes.hpp"
 
@@ -76,6 +77,32 @@ TEST(BedStructure, RandomPackingIsNotCrystalline) {
   const StructureDiagnostics d = structure_diagnostics(w.particles(), w.config().box, g);
   EXPECT_LT(d.crystalline_fraction, 0.10);
   EXPECT_LT(d.mean_psi6, 0.6);
+}
+
+// Shared out over threads, the structure is the same to the bit: local
+// packing, |ψ6|, contacts, neighbours, overlaps and the crystalline flags
+// (which read every grain's ψ6 partners) of a settled bed with a ball in it,
+// on one, two and three threads, every loop shared out.
+TEST(BedStructure, AnyThreadCountGivesTheSameBits) {
+  World w = crater::test::committed_bed("quick_bed");
+  w.add(Kind::Projectile, 15.0, 33.5, 3.0, 2.0);
+  w.run(200);
+  const std::size_t before = items_per_thread();
+  set_items_per_thread(64);
+  const GrainStructure one = grain_structure(w.particles(), w.config().box, 1);
+  for (int threads : {2, 3}) {
+    const GrainStructure many = grain_structure(w.particles(), w.config().box, threads);
+    EXPECT_TRUE(one.local_packing == many.local_packing) << threads;
+    EXPECT_TRUE(one.psi6 == many.psi6) << threads;
+    EXPECT_TRUE(one.contacts == many.contacts) << threads;
+    EXPECT_TRUE(one.neighbours == many.neighbours) << threads;
+    EXPECT_TRUE(one.overlap == many.overlap) << threads;
+    EXPECT_TRUE(one.crystalline == many.crystalline) << threads;
+  }
+  set_items_per_thread(before);
+  std::size_t crystalline = 0;
+  for (auto c : one.crystalline) crystalline += c;
+  EXPECT_GT(crystalline, 10u) << "the flags that read the partner lists must be exercised";
 }
 
 TEST(BedStructure, HoleIsTheLargestVoidAtItsPlace) {
