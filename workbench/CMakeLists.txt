@@ -18,12 +18,13 @@ target_link_libraries(crater_recipe PUBLIC crater_sim PkgConfig::TOMLPP fmt::fmt
 # runners and the figures (the atomic write itself is sim/io/atomic_file.hpp).
 add_library(crater_files
   files/csv_table.cpp
+  files/output_schema.cpp
   files/json_reader.cpp
   files/output_folder.cpp
   files/staged_folder.cpp
 )
 target_include_directories(crater_files PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(crater_files PUBLIC fmt::fmt PRIVATE crater_warnings)
+target_link_libraries(crater_files PUBLIC crater_sim fmt::fmt PRIVATE crater_warnings)
 
 # figures: the paper's analyses and charts (Figs. 2 and 4, zero-velocity
 # drops, penetration dynamics), usable by the command line and the GUI alike.

@@ -19,6 +19,7 @@
 #include "workbench/files/json_reader.hpp"
 #include "workbench/files/json_writer.hpp"
 #include "workbench/files/run_folder.hpp"
+#include "workbench/files/output_schema.hpp"
 
 namespace crater::figures {
 
@@ -211,7 +212,7 @@ files::JsonObject metrics_json(const AccuracyRun& r) {
 
 std::string json_text(const Accuracy& a) {
   const AccuracyRun& ref = a.reference();
-  files::JsonObject j;
+  files::JsonObject j = files::versioned_json();
   j.add("figure", "accuracy.png");
   j.add("reference", ref.run).add("reference_depth", ref.depth).add("reference_wall_seconds", ref.wall_seconds);
   if (a.default_run) j.add("default", a.runs[*a.default_run].run);
@@ -635,7 +636,7 @@ Accuracy analyse_accuracy(const fs::path& dir, const SweptValues* base_values, c
 }
 
 std::string accuracy_figure(const Accuracy& a, const fs::path& dir) {
-  sim::write_file_atomic(dir / "accuracy.csv", csv_text(a));
+  files::write_csv_file(dir / "accuracy.csv", csv_text(a));
   sim::write_file_atomic(dir / "accuracy.md", markdown_text(a));
   sim::write_file_atomic(dir / "accuracy.json", json_text(a));
   render::render_chart(accuracy_chart(a), (dir / "accuracy").string());

@@ -18,6 +18,7 @@
 #include "sim/io/atomic_file.hpp"
 #include "workbench/figures/depth_scaling.hpp"
 #include "workbench/figures/figure_style.hpp"
+#include "workbench/files/output_schema.hpp"
 
 namespace crater::figures {
 
@@ -382,7 +383,7 @@ std::string depth_scaling_figure(const DepthScaling& a, const fs::path& dir) {
     render::render_figure(f, stem);
   }
 
-  files::JsonObject j;
+  files::JsonObject j = files::versioned_json();
   j.add("figure", "depth_scaling.png").add("x", "(rho_b/rho_g)^(3/2) D_b^2 H [d_g^3]").add("y", "d [d_g]");
   j.add("n_runs", static_cast<unsigned long long>(a.runs.size()));
   j.add("n_fitted", static_cast<unsigned long long>(a.n_fitted));

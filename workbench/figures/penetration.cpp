@@ -17,6 +17,7 @@
 #include "workbench/figures/figure_style.hpp"
 #include "workbench/files/run_folder.hpp"
 #include "workbench/figures/penetration.hpp"
+#include "workbench/files/output_schema.hpp"
 
 namespace crater::figures {
 
@@ -374,7 +375,7 @@ std::string deceleration_figure(const PenetrationDynamics& p, const fs::path& di
   std::vector<files::JsonObject> runs, groups;
   for (const PenetrationRun& r : p.runs) runs.push_back(run_json(r)), stopped += r.stopped;
   for (const PenetrationGroup& g : p.groups) groups.push_back(group_json(g));
-  files::JsonObject j;
+  files::JsonObject j = files::versioned_json();
   j.add("figures", stopping_drawn ? "deceleration.png, stopping.png" : "deceleration.png");
   j.add("smoothing_window", p.smoothing_window);
   j.add("plateau_window", "20-80 % of the stopping time");

@@ -16,6 +16,7 @@
 #include "sim/io/atomic_file.hpp"
 #include "workbench/figures/figure_style.hpp"
 #include "workbench/figures/line_fit.hpp"
+#include "workbench/files/output_schema.hpp"
 
 namespace crater::figures {
 
@@ -383,7 +384,7 @@ std::string xi_material_figure(const files::CsvTable& results, const fs::path& d
 }
 
 std::string xi_material_figure(const XiMaterial& a, const fs::path& dir) {
-  sim::write_file_atomic(dir / "xi_material.csv", table_csv(a));
+  files::write_csv_file(dir / "xi_material.csv", table_csv(a));
   sim::write_file_atomic(dir / "xi_material.md", table_md(a));
   render::Figure f;
   f.width = 1600;

@@ -21,6 +21,7 @@
 #include "sim/io/atomic_file.hpp"
 #include "workbench/figures/figure_style.hpp"
 #include "workbench/figures/zero_velocity.hpp"
+#include "workbench/files/output_schema.hpp"
 
 namespace crater::figures {
 
@@ -464,7 +465,7 @@ std::string zero_velocity_figure(const ZeroVelocity& z, const fs::path& dir) {
     render::render_figure(f, (dir / "zero_velocity").string());
   }
 
-  files::JsonObject j;
+  files::JsonObject j = files::versioned_json();
   j.add("figure", "zero_velocity.png");
   j.add("panels", two ? "(a) d0 [d_g] against D_b [d_g]; (b) d0/D_b against rho_b/rho_g, log-log"
                       : "(a) d0 [d_g] against D_b [d_g] (one density ratio: no panel b)");

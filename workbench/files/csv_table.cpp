@@ -19,6 +19,21 @@ std::vector<std::string> split_fields(const std::string& line) {
 }
 }  // namespace
 
+bool is_csv_comment(std::string_view line) { return !line.empty() && line.front() == '#'; }
+
+std::vector<std::string> csv_lines(std::string_view text) {
+  std::vector<std::string> out;
+  while (!text.empty()) {
+    const std::size_t end = text.find('\n');
+    std::string_view line = text.substr(0, end);
+    text = end == std::string_view::npos ? std::string_view() : text.substr(end + 1);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (line.empty() || (out.empty() && is_csv_comment(line))) continue;
+    out.emplace_back(line);
+  }
+  return out;
+}
+
 bool CsvTable::has_column(std::string_view name) const {
   for (const std::string& h : header)
     if (h == name) return true;
@@ -56,7 +71,7 @@ CsvTable read_csv_table(const std::filesystem::path& file) {
   std::string line;
   for (std::size_t line_no = 1; std::getline(in, line); ++line_no) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
+    if (line.empty() || (t.header.empty() && is_csv_comment(line))) continue;
     std::vector<std::string> fields = split_fields(line);
     if (t.header.empty()) {
       t.header = std::move(fields);

@@ -1,7 +1,9 @@
 #pragma once
 // A CSV file read whole into strings, its columns found by header name, so
 // readers survive new or reordered columns (results.csv gains a column for
-// every swept key). Plain comma-separated values: crater writes no quotes.
+// every swept key). Plain comma-separated values: crater writes no quotes;
+// lines starting with '#' before the header are comments (the schema version
+// line every CSV crater writes starts with: files/output_schema.hpp).
 #include <cstddef>
 #include <filesystem>
 #include <stdexcept>
@@ -19,7 +21,7 @@ struct CsvTable {
   std::string path;
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
-  std::vector<std::size_t> lines;  // line in the file of each row (1 is the header), for messages
+  std::vector<std::size_t> lines;  // line in the file of each row (comments counted), for messages
 
   bool has_column(std::string_view name) const;
   // Index of the named column; throws CsvError naming the file and the column.
@@ -30,7 +32,16 @@ struct CsvTable {
   const std::string& text(std::size_t row, std::string_view col) const;
 };
 
-// Reads `file`; blank lines are skipped and a trailing '\r' is dropped.
+// A comment line: what read_csv_table skips before the header.
+bool is_csv_comment(std::string_view line);
+
+// The header and rows of a CSV text, one string a line: blank lines and the
+// leading comment lines left out, a trailing '\r' dropped. For readers that
+// copy whole lines (a sweep gathering its runs' result rows).
+std::vector<std::string> csv_lines(std::string_view text);
+
+// Reads `file`; blank lines and comment lines before the header are skipped
+// and a trailing '\r' is dropped.
 // Throws CsvError naming the file (and line) when it cannot be read, has no
 // header, or a row's field count differs from the header's.
 CsvTable read_csv_table(const std::filesystem::path& file);

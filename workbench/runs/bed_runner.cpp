@@ -22,6 +22,7 @@
 #include "workbench/figures/preparation_timeline.hpp"
 #include "workbench/files/json_writer.hpp"
 #include "workbench/files/output_folder.hpp"
+#include "workbench/files/output_schema.hpp"
 
 namespace crater::runs {
 
@@ -171,7 +172,7 @@ sim::BedFile obtain_bed(const recipe::Recipe& r, const fs::path& cache_dir, bool
   // The timeline first: a bed in the cache always has the timeline it was made with.
   const fs::path timeline_file = bed_timeline_path(cache_dir, r);
   if (!timeline.rows.empty())
-    sim::write_file_atomic(timeline_file, figures::timeline_csv(timeline.rows));
+    files::write_csv_file(timeline_file, figures::timeline_csv(timeline.rows));
   else
     fs::remove(timeline_file);
   sim::write_bed_file(cached.string(), bed);
@@ -212,7 +213,9 @@ files::JsonObject structure_json(const sim::StructureDiagnostics& d) {
   return o;
 }
 
-// preparation.csv and its chart in the run folder, from the cache's timeline.
+// preparation.csv and its chart in the run folder, from the cache's timeline
+// (written through write_csv_file, so a timeline cached by a build older than
+// the schema line gets this version's line too).
 void write_timeline(const recipe::Recipe& r, const fs::path& run_dir, const fs::path& cache_dir) {
   if (!(r.timeline_every > 0.0)) return;
   const fs::path cached = bed_timeline_path(cache_dir, r);
@@ -224,7 +227,7 @@ void write_timeline(const recipe::Recipe& r, const fs::path& run_dir, const fs::
   std::ifstream in(cached, std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
-  sim::write_file_atomic(files::run_folder::timeline(run_dir), text.str());
+  files::write_csv_file(files::run_folder::timeline(run_dir), text.str());
   figures::preparation_chart((files::run_folder::timeline(run_dir)).string(), (files::run_folder::timeline_chart(run_dir)).string(),
                              r.name + ": the preparation, phase by phase");
 }
@@ -266,7 +269,7 @@ BedRunResult run_bed_recipe(const recipe::Recipe& r, const fs::path& run_dir,
   write_timeline(r, run_dir, cache_dir);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  files::JsonObject summary;
+  files::JsonObject summary = files::versioned_json();
   summary.add("recipe", r.name).add("kind", to_string(r.kind)).add("status", "completed");
   summary.add("bed", diagnostics_json(d));
   summary.add("structure", structure_json(structure));
@@ -276,7 +279,7 @@ BedRunResult run_bed_recipe(const recipe::Recipe& r, const fs::path& run_dir,
       .add("steps", static_cast<unsigned long long>(bed.state.steps))
       .add("wall_seconds", wall)
       .add_json("preparation", bed.summary);
-  sim::write_file_atomic(files::run_folder::packing_profile(run_dir), profile_csv(d));
+  files::write_csv_file(files::run_folder::packing_profile(run_dir), profile_csv(d));
   sim::write_file_atomic(files::run_folder::summary(run_dir), summary.str() + "\n");
   std::fprintf(stderr,
                "bed: %d grains, packing %.4f (bulk), coordination %.2f, surface %.2f ± %.2f, "

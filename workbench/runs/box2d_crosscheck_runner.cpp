@@ -15,6 +15,7 @@
 #include "workbench/runs/impact_bed.hpp"
 #include "workbench/runs/progress.hpp"
 #include "workbench/files/json_writer.hpp"
+#include "workbench/files/output_schema.hpp"
 
 namespace crater::runs {
 
@@ -136,8 +137,8 @@ Box2dCrosscheckResult run_box2d_crosscheck_recipe(const recipe::Recipe& r, const
                  "wall %.1f s, %.1f s\n",
                  label.c_str(), c.depth, b.depth, c.stopping_time, b.stopping_time, angle, b.final_angle, wall,
                  b.wall_seconds);
-    sim::write_file_atomic(run_dir / (label + "_crater_track.csv"), track_csv(d.crater.track));
-    sim::write_file_atomic(run_dir / (label + "_box2d_track.csv"), track_csv(d.box2d.track));
+    files::write_csv_file(run_dir / (label + "_crater_track.csv"), track_csv(d.crater.track));
+    files::write_csv_file(run_dir / (label + "_box2d_track.csv"), track_csv(d.box2d.track));
     try {
       figures::settling_chart(d, (run_dir / label).string());
     } catch (const render::RenderError& e) {
@@ -153,9 +154,9 @@ Box2dCrosscheckResult run_box2d_crosscheck_recipe(const recipe::Recipe& r, const
       "grains within {:g} d_g of each side beyond the other; crater: {}.\n",
       settings.steps_per_time, settings.velocity_iterations, settings.position_iterations,
       settings.allow_sleep ? "on" : "off", settings.edge_copy_width, physics_text);
-  sim::write_file_atomic(run_dir / "box2d_crosscheck.csv", figures::box2d_crosscheck_csv(out.drops));
+  files::write_csv_file(run_dir / "box2d_crosscheck.csv", figures::box2d_crosscheck_csv(out.drops));
   sim::write_file_atomic(run_dir / "box2d_crosscheck.md", figures::box2d_crosscheck_markdown(out.drops, title) + notes);
-  files::JsonObject summary;
+  files::JsonObject summary = files::versioned_json();
   summary.add("recipe", r.name).add("kind", to_string(r.kind)).add("status", "completed");
   std::string rows;
   for (const figures::DropComparison& d : out.drops) {

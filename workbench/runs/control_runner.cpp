@@ -15,6 +15,7 @@
 #include "workbench/runs/settled_bed.hpp"
 #include "workbench/figures/bed_control.hpp"
 #include "workbench/files/json_writer.hpp"
+#include "workbench/files/output_schema.hpp"
 
 namespace crater::runs {
 
@@ -57,7 +58,7 @@ ControlRunResult run_control_recipe(const recipe::Recipe& r, const fs::path& run
   const CreepVerdict before = creep_verdict(r, bed.settling, bed.settling.bed_density);
   const bool creeps = worst > before.limit || fastest >= r.run.rest_speed;
 
-  sim::write_file_atomic(files::run_folder::control(run_dir), figures::control_csv(c));
+  files::write_csv_file(files::run_folder::control(run_dir), figures::control_csv(c));
   try {
     figures::bed_control_chart((files::run_folder::control(run_dir)).string(), (files::run_folder::control_chart(run_dir)).string(),
                                fmt::format("Ball-free control: the strike's bed at μ = {:g}, no ball", r.material.grain.mu),
@@ -78,7 +79,7 @@ ControlRunResult run_control_recipe(const recipe::Recipe& r, const fs::path& run
     control.add("dissipated_final", last.dissipated)
         .add("elastic_change_final", last.elastic_change)
         .add("closure_residual_final", last.residual);
-  files::JsonObject summary;
+  files::JsonObject summary = files::versioned_json();
   summary.add("recipe", r.name).add("kind", "impact control").add("status", "completed");
   summary.add("control", control);
   add_run_physics(summary, physics);

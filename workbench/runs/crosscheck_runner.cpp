@@ -27,6 +27,7 @@
 #include "workbench/figures/energy_partition.hpp"
 #include "workbench/files/json_writer.hpp"
 #include "workbench/files/output_folder.hpp"
+#include "workbench/files/output_schema.hpp"
 
 extern char** environ;
 
@@ -233,10 +234,10 @@ CrosscheckRunResult run_crosscheck_recipe(const recipe::Recipe& r, const fs::pat
   // The outputs: both tracks, the charts, the table.
   const std::string title = fmt::format("crater and LAMMPS: D_b = {:g}, ρ_b/ρ_g = {:g}, v_0 = {:g}, μ = {:g}",
                                         r.impact.diameter, r.impact.density_ratio, r.impact.v0, r.material.grain.mu);
-  sim::write_file_atomic(run_dir / "crater_track.csv", figures::engine_track_csv(out.runs[0]));
+  files::write_csv_file(run_dir / "crater_track.csv", figures::engine_track_csv(out.runs[0]));
   if (r.output_energy && res.energy_ledger)
-    sim::write_file_atomic(run_dir / "crater_energy.csv", figures::energy_csv(res));
-  sim::write_file_atomic(run_dir / "lammps_track.csv", figures::engine_track_csv(out.runs[1]));
+    files::write_csv_file(run_dir / "crater_energy.csv", figures::energy_csv(res));
+  files::write_csv_file(run_dir / "lammps_track.csv", figures::engine_track_csv(out.runs[1]));
   try {
     figures::track_chart(out.runs, (run_dir / "tracks").string(), title);
     figures::kinetic_chart(out.runs, (run_dir / "kinetic").string(), title);
@@ -245,9 +246,9 @@ CrosscheckRunResult run_crosscheck_recipe(const recipe::Recipe& r, const fs::pat
   }
   std::string notes = "\n## What is and is not the same\n\n";
   for (const std::string& n : scene.notes) notes += "- " + n + "\n";
-  sim::write_file_atomic(run_dir / "comparison.csv", figures::comparison_csv(out.runs));
+  files::write_csv_file(run_dir / "comparison.csv", figures::comparison_csv(out.runs));
   sim::write_file_atomic(run_dir / "comparison.md", figures::comparison_markdown(out.runs, title) + notes);
-  files::JsonObject summary;
+  files::JsonObject summary = files::versioned_json();
   summary.add("recipe", r.name).add("kind", to_string(r.kind)).add("status", "completed");
   summary.add("crater", engine_json(out.runs[0]))
       .add("lammps", engine_json(out.runs[1]))

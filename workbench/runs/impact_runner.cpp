@@ -21,6 +21,7 @@
 #include "workbench/runs/state_captures.hpp"
 #include "workbench/figures/energy_partition.hpp"
 #include "workbench/files/json_writer.hpp"
+#include "workbench/files/output_schema.hpp"
 
 namespace crater::runs {
 
@@ -123,7 +124,7 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
       .add("thaws", static_cast<unsigned long long>(region.thaws))
       .add("rebuilds", static_cast<unsigned long long>(region.rebuilds));
 
-  files::JsonObject summary;
+  files::JsonObject summary = files::versioned_json();
   summary.add("recipe", r.name).add("kind", to_string(r.kind)).add("status", "completed");
   summary.add("ended", res.at_rest ? "at_rest" : "max_time")
       .add("depth", res.depth)
@@ -191,9 +192,9 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
   // The final state, so the crater can be measured or drawn again without a rerun.
   sim::write_bed_file((files::run_folder::final_bed(run_dir)).string(),
                       sim::BedFile{world.state(), world.config().box, recipe::resolved_toml(r), ""});
-  sim::write_file_atomic(files::run_folder::track(run_dir), track_csv(res));
+  files::write_csv_file(files::run_folder::track(run_dir), track_csv(res));
   if (energy) {
-    sim::write_file_atomic(files::run_folder::energy(run_dir), figures::energy_csv(res));
+    files::write_csv_file(files::run_folder::energy(run_dir), figures::energy_csv(res));
     // The Fig. 2 chart, with its gnuplot script beside it for restyling.
     try {
       figures::energy_partition_chart(
@@ -209,7 +210,7 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
   if (captures) std::fprintf(stderr, "%s\n", captures->finish().c_str());
   // Written last: a run folder with result.csv and summary.json is complete
   // (a sweep that resumes relies on it).
-  sim::write_file_atomic(files::run_folder::result_row(run_dir),
+  files::write_csv_file(files::run_folder::result_row(run_dir),
                          result_header() + "\n" + result_row(r, res, wall, energy) + "\n");
   sim::write_file_atomic(files::run_folder::summary(run_dir), summary.str() + "\n");
   const std::string shares =

@@ -9,6 +9,7 @@
 #include "sim/io/atomic_file.hpp"
 #include "sim/model/poncelet.hpp"
 #include "workbench/runs/bed_runner.hpp"
+#include "workbench/files/output_schema.hpp"
 
 namespace crater::runs {
 
@@ -64,7 +65,7 @@ void run_poncelet_recipe(const recipe::Recipe& r, const fs::path& run_dir) {
     const render::ChartFiles files = render::render_chart(chart, (run_dir / ("poncelet_" + name)).string());
     std::fprintf(stderr, "chart: %s\n", fs::path(files.png).filename().c_str());
   }
-  sim::write_file_atomic(run_dir / "poncelet_curves.csv", csv);
+  files::write_csv_file(run_dir / "poncelet_curves.csv", csv);
 }
 
 }  // namespace crater::runs

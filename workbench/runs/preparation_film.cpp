@@ -10,6 +10,7 @@
 #include "sim/protocols/bed_preparation.hpp"
 #include "workbench/files/output_folder.hpp"
 #include "workbench/files/run_folder.hpp"
+#include "workbench/files/output_schema.hpp"
 
 namespace crater::runs {
 
@@ -75,7 +76,7 @@ void PreparationFilm::on_step(const std::string& phase, bool phase_end, const si
 std::string PreparationFilm::finish() {
   // Named inside the run folder: the folder is published under its own name when the run ends.
   std::string log = fmt::format("frames: {} in frames/", frames_);
-  sim::write_file_atomic(files::run_folder::frames_list(run_dir_), csv_);
+  files::write_csv_file(files::run_folder::frames_list(run_dir_), csv_);
   if (recipe_.frames.movie && frames_ > 1) {
     const render::MovieResult movie =
         render::make_movie(dir_.string(), "frame_%05d.png", recipe_.frames.fps, (files::run_folder::movie(run_dir_)).string());

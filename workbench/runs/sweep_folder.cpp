@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "workbench/files/csv_table.hpp"
 #include "workbench/files/run_folder.hpp"
 #include "workbench/runs/result_row.hpp"
 #include "workbench/files/output_folder.hpp"
@@ -32,7 +33,7 @@ bool run_finished(const fs::path& run) {
 }
 
 std::string result_line(const fs::path& run) {
-  const auto lines = lines_of(read_text(files::run_folder::result_row(run)));
+  const auto lines = files::csv_lines(read_text(files::run_folder::result_row(run)));
   if (lines.size() != 2 || lines[0] != result_header())
     throw files::OutputError((files::run_folder::result_row(run)).string() +
                       ": not a result of this version of crater (other columns); delete the run folder to rerun it");

@@ -10,7 +10,7 @@ namespace crater::runs {
 
 // The whole file; "" if it cannot be read (a run not yet written).
 std::string read_text(const std::filesystem::path& file);
-// The non-empty lines of `text`.
+// The non-empty lines of `text` (a log: a CSV is read with files::csv_lines).
 std::vector<std::string> lines_of(const std::string& text);
 
 // A run folder with its result written (result.csv and summary.json come last).

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "sim/io/atomic_file.hpp"
+#include "workbench/files/csv_table.hpp"
 #include "workbench/files/run_folder.hpp"
 #include "workbench/recipe/sweep_record.hpp"
 #include "workbench/runs/bed_runner.hpp"
@@ -27,6 +28,7 @@
 #include "workbench/figures/xi_material.hpp"
 #include "workbench/figures/zero_velocity.hpp"
 #include "workbench/files/output_folder.hpp"
+#include "workbench/files/output_schema.hpp"
 
 namespace crater::runs {
 
@@ -70,7 +72,9 @@ std::string points_csv(const recipe::Sweep& sweep, const std::vector<recipe::Rec
   return csv;
 }
 
-// points.csv read back: the header and one line (and run label) per point.
+// points.csv read back: the header and one line (and run label) per point;
+// `text` is the two joined, without the schema line, so shards written by
+// builds that differ only there still merge.
 struct PointsTable {
   std::string text;
   std::string header;
@@ -79,8 +83,8 @@ struct PointsTable {
 
 PointsTable read_points(const fs::path& dir) {
   PointsTable t;
-  t.text = read_text(files::run_folder::points(dir));
-  const auto lines = lines_of(t.text);
+  const auto lines = files::csv_lines(read_text(files::run_folder::points(dir)));
+  for (const std::string& line : lines) t.text += line + "\n";
   if (lines.empty() || lines.front().rfind("index,run", 0) != 0)
     throw files::OutputError((files::run_folder::points(dir)).string() + ": missing or not a sweep's points.csv");
   t.header = lines.front();
@@ -164,7 +168,7 @@ void draw_chart(const std::string& chart, const fs::path& dir) {
 // error and spread over its runs (one run each without an ensemble).
 void write_ensemble_table(const fs::path& dir) {
   try {
-    sim::write_file_atomic(files::run_folder::ensemble(dir), figures::ensemble_csv(files::read_csv_table(files::run_folder::results(dir))));
+    files::write_csv_file(files::run_folder::ensemble(dir), figures::ensemble_csv(files::read_csv_table(files::run_folder::results(dir))));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ensemble.csv: not written (%s); results.csv is complete\n", e.what());
   }
@@ -196,7 +200,7 @@ std::vector<recipe::Recipe> load_points(const recipe::Recipe& r, const SweepOpti
 // The sweep's definition, written before any run: points.csv and sweep.toml.
 void open_sweep_folder(const fs::path& dir, const recipe::Recipe& r, const std::vector<recipe::Recipe>& points) {
   files::ensure_writable_dir(dir);
-  sim::write_file_atomic(files::run_folder::points(dir), points_csv(r.sweep, points));
+  files::write_csv_file(files::run_folder::points(dir), points_csv(r.sweep, points));
   sim::write_file_atomic(files::run_folder::sweep_record(dir), recipe::sweep_record_toml(r));
 }
 
@@ -206,7 +210,7 @@ bool in_shard(std::size_t index, const SweepOptions& o) { return static_cast<int
 // A run is reused only if it finished, ran exactly this point's recipe, and
 // wrote the columns this version writes (an older crater's run is run again).
 bool reusable(const fs::path& run, const recipe::Recipe& point) {
-  const auto result = lines_of(read_text(files::run_folder::result_row(run)));
+  const auto result = files::csv_lines(read_text(files::run_folder::result_row(run)));
   return run_finished(run) && read_text(files::run_folder::resolved_recipe(run)) == recipe::resolved_toml(point) &&
          !result.empty() && result.front() == result_header();
 }
@@ -269,7 +273,7 @@ void gather_results(const recipe::Recipe& r, const fs::path& dir, const SweepOpt
   const std::string csv = gather(read_points(dir), {dir}, [&](std::size_t i) { return in_shard(i, o); }, missing);
   const fs::path results_file = o.shards > 1 ? files::run_folder::shard_results(dir, o.shard, o.shards)
                                              : files::run_folder::results(dir);
-  sim::write_file_atomic(results_file, csv);
+  files::write_csv_file(results_file, csv);
   out.complete = missing.empty();
   out.wall_seconds = elapsed_since(start);
   std::fprintf(stderr, "sweep: %zu of %zu runs finished (%zu reused, %zu ran now, %zu failed) in %s wall -> %s\n",
@@ -370,10 +374,10 @@ MergeOutcome merge_sweeps(const std::vector<fs::path>& dirs, const fs::path& out
       break;
     }
   }
-  sim::write_file_atomic(files::run_folder::points(out_dir), points.text);
+  files::write_csv_file(files::run_folder::points(out_dir), points.text);
   if (!fs::exists(files::run_folder::sweep_record(out_dir))) sim::write_file_atomic(files::run_folder::sweep_record(out_dir), read_text(files::run_folder::sweep_record(dirs.front())));
   std::vector<std::string> unused;
-  sim::write_file_atomic(files::run_folder::results(out_dir), gather(points, {out_dir}, [](std::size_t) { return true; }, unused));
+  files::write_csv_file(files::run_folder::results(out_dir), gather(points, {out_dir}, [](std::size_t) { return true; }, unused));
   std::fprintf(stderr, "merge: %zu of %zu runs -> %s\n", m.found, m.points, (files::run_folder::results(out_dir)).c_str());
   if (missing.empty()) write_ensemble_table(out_dir), draw_chart(chart_of(out_dir), out_dir);
   return m;
