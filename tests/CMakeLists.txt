@@ -87,6 +87,7 @@ target_compile_definitions(test_kinds PRIVATE CRATER_SOURCE_DIR="${PROJECT_SOURC
 
 # end_to_end: the `crater` executable as a user runs it
 crater_end_to_end_test(test_cli)
+target_link_libraries(test_cli PRIVATE crater_files)
 crater_end_to_end_test(test_run_folders)
 crater_end_to_end_test(test_resume)
 crater_end_to_end_test(test_state_captures)
@@ -99,6 +100,7 @@ target_compile_definitions(test_state_captures PRIVATE CRATER_PYTHON3="${CRATER_
                            CRATER_XVFB_RUN="$<$<BOOL:${CRATER_XVFB_RUN}>:${CRATER_XVFB_RUN}>")
 crater_end_to_end_test(test_settle_cli)
 crater_end_to_end_test(test_lammps)
+target_link_libraries(test_lammps PRIVATE crater_files)
 crater_end_to_end_test(test_sweep_cli)
 target_link_libraries(test_sweep_cli PRIVATE crater_files)
 crater_end_to_end_test(test_effects)
@@ -109,7 +111,7 @@ target_compile_definitions(test_accuracy PRIVATE CRATER_TEST_OUTPUT_DIR="${CMAKE
 crater_end_to_end_test(test_workbench)
 target_link_libraries(test_workbench PRIVATE crater_render crater_files)
 crater_end_to_end_test(test_box2d)
-target_link_libraries(test_box2d PRIVATE crater_box2d)
+target_link_libraries(test_box2d PRIVATE crater_box2d crater_files)
 
 # fuzz: every seed and every input a fuzzer crashed on, replayed through the
 # fuzz targets' entries (tests/README.md, "Fuzzing")

@@ -19,6 +19,7 @@
 #include "sim/protocols/impact.hpp"
 #include "tests/support/cli_helpers.hpp"
 #include "tests/support/scenes.hpp"
+#include "workbench/files/csv_table.hpp"
 
 using namespace crater::sim;
 using crater::sim::crosscheck::Box2dDrop;
@@ -194,19 +195,11 @@ TEST(Box2dCli, CrosscheckRecipeWritesTheTableAndAChartPerDrop) {
   for (const char* f : {"box2d_crosscheck.csv", "box2d_crosscheck.md", "summary.json", "D6_r2_v0.png",
                         "D6_r2_v1.png", "D6_r2_v0_crater_track.csv", "D6_r2_v0_box2d_track.csv"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
-  std::ifstream csv(out / "box2d_crosscheck.csv");
-  std::string header, row;
-  std::getline(csv, header);
-  int rows = 0;
-  while (std::getline(csv, row)) {
-    std::vector<double> v;
-    std::stringstream cells(row);
-    std::string cell;
-    while (std::getline(cells, cell, ',')) v.push_back(std::stod(cell));
-    ASSERT_EQ(v.size(), 19u) << row;
-    EXPECT_GT(v[3], 0.0) << row;  // crater's depth
-    EXPECT_GT(v[9], 0.0) << row;  // Box2D's
-    ++rows;
+  const crater::files::CsvTable csv = crater::files::read_csv_table(out / "box2d_crosscheck.csv");
+  ASSERT_EQ(csv.header.size(), 19u);
+  ASSERT_EQ(csv.rows.size(), 2u);
+  for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+    EXPECT_GT(csv.number(i, "crater_depth"), 0.0) << "row " << i;
+    EXPECT_GT(csv.number(i, "box2d_depth"), 0.0) << "row " << i;
   }
-  EXPECT_EQ(rows, 2);
 }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "tests/support/cli_helpers.hpp"
+#include "workbench/files/csv_table.hpp"
 
 namespace fs = std::filesystem;
 
@@ -154,19 +155,16 @@ TEST(Cli, BedRecipeWithFramesFilmsEveryPhaseInOrder) {
   for (const char* f : {"frames.csv", "montage.png", "movie.mp4", "preparation.csv", "preparation.png",
                         "preparation.gp", "summary.json", "frames/frame_00000.png"})
     EXPECT_TRUE(fs::exists(out / f)) << f << "\n" << r.output;
-  std::ifstream csv(out / "frames.csv");
-  std::string line;
-  std::getline(csv, line);
-  EXPECT_EQ(line, "file,time,phase");
+  const crater::files::CsvTable csv = crater::files::read_csv_table(out / "frames.csv");
+  EXPECT_EQ(csv.header, (std::vector<std::string>{"file", "time", "phase"}));
   std::vector<std::string> phases;  // in order of first appearance
   double last_t = -1.0;
-  while (std::getline(csv, line)) {
-    const auto a = line.find(','), b = line.find(',', a + 1);
-    const double t = std::stod(line.substr(a + 1, b - a - 1));
-    EXPECT_GE(t, last_t) << line;
+  for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+    const double t = csv.number(i, "time");
+    EXPECT_GE(t, last_t) << csv.lines[i];
     last_t = t;
-    EXPECT_TRUE(fs::exists(out / line.substr(0, a))) << line;
-    const std::string phase = line.substr(b + 1);
+    EXPECT_TRUE(fs::exists(out / csv.text(i, "file"))) << csv.lines[i];
+    const std::string& phase = csv.text(i, "phase");
     if (phases.empty() || phases.back() != phase) phases.push_back(phase);
   }
   const std::vector<std::string> expected = {"insertion", "pour",       "press", "shear", "tap 1/2",
@@ -259,9 +257,9 @@ TEST(Cli, PonceletRecipeWritesCurvesAndCharts) {
   std::stringstream in;
   in << std::ifstream(out / "poncelet_curves.csv").rdbuf();
   const std::string csv = in.str();
-  EXPECT_EQ(csv.rfind("shape,rho_g_over_rho_b,v0,H,d\n", 0), 0u);
-  // 2 shapes × 3 ratios × (8 speeds + v0 = 0) rows.
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 3 * 9);
+  EXPECT_EQ(csv.rfind("# crater output schema 1 (docs/output_schema.md)\nshape,rho_g_over_rho_b,v0,H,d,t_stop\n", 0), 0u);
+  // The schema line, the header, and 2 shapes × 3 ratios × (8 speeds + v0 = 0) rows.
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2 + 2 * 3 * 9);
 }
 
 // Odd inputs are refused where they enter, with what would be valid: a folder

@@ -23,6 +23,7 @@
 #include "sim/protocols/impact.hpp"
 #include "tests/support/cli_helpers.hpp"
 #include "tests/support/scenes.hpp"
+#include "workbench/files/csv_table.hpp"
 
 using namespace crater::sim;
 namespace fs = std::filesystem;
@@ -695,14 +696,11 @@ TEST(LammpsCli, CrosscheckRunsBothEnginesAndCompares) {
   for (const char* f : {"tracks.png", "kinetic.png", "comparison.csv", "comparison.md", "crater_track.csv",
                         "lammps_track.csv", "lammps/in.scene", "lammps/log.lammps", "summary.json"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
-  std::istringstream csv(read_all(out / "comparison.csv"));
-  std::string header, crater_row, lammps_row;
-  std::getline(csv, header);
-  std::getline(csv, crater_row);
-  std::getline(csv, lammps_row);
-  ASSERT_EQ(crater_row.rfind("crater,", 0), 0u) << crater_row;
-  ASSERT_EQ(lammps_row.rfind("LAMMPS,", 0), 0u) << lammps_row;
-  const double d_crater = std::stod(crater_row.substr(7)), d_lammps = std::stod(lammps_row.substr(7));
+  const crater::files::CsvTable csv = crater::files::read_csv_table(out / "comparison.csv");
+  ASSERT_EQ(csv.rows.size(), 2u);
+  ASSERT_EQ(csv.text(0, "engine"), "crater");
+  ASSERT_EQ(csv.text(1, "engine"), "LAMMPS");
+  const double d_crater = csv.number(0, "depth"), d_lammps = csv.number(1, "depth");
   EXPECT_GT(d_crater, 0.5);
   EXPECT_NEAR(d_lammps, d_crater, 0.03 * d_crater);
   // Same sampling, same duration: one row per 0.01 in each track.

@@ -118,7 +118,9 @@ TEST(RunFolders, AnotherKindOverAnImpactLeavesOnlyItsOwnFiles) {
   ASSERT_EQ(p.code, 0) << p.output;
   EXPECT_TRUE(contains(crater::test::file_text(out / "recipe.resolved.toml"), "kind = \"poncelet\"")) << crater::test::file_text(out / "recipe.resolved.toml");
   EXPECT_TRUE(fs::exists(out / "poncelet_curves.csv"));
-  for (const char* f : {"summary.json", "track.csv", "energy.csv", "final.bed"})
+  EXPECT_TRUE(contains(crater::test::file_text(out / "summary.json"), "\"kind\": \"poncelet\""))
+      << "the summary is the model's";
+  for (const char* f : {"track.csv", "energy.csv", "final.bed"})
     EXPECT_FALSE(fs::exists(out / f)) << f << " of the impact is still there";
 }
 

@@ -80,10 +80,11 @@ TEST(SettleCli, TheBallFreeControlWritesItsTableAndVerdict) {
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "control: over 1.0 the bed alone")) << r.output;
   const std::string csv = read_all(out / "control.csv");
-  EXPECT_EQ(csv.rfind("t,dU_g,K_g,dissipated,dE_elastic,residual,max_speed\n", 0), 0u) << csv.substr(0, 200);
+  EXPECT_EQ(csv.rfind("# crater output schema 1 (docs/output_schema.md)\n"
+                      "t,dU_g,K_g,dissipated,dE_elastic,residual,max_speed\n", 0), 0u) << csv.substr(0, 200);
   std::size_t rows = 0;
   for (char c : csv) rows += c == '\n';
-  EXPECT_EQ(rows, 102u);  // the header, t = 0 and every 0.01 to 1
+  EXPECT_EQ(rows, 103u);  // the schema line, the header, t = 0 and every 0.01 to 1
   const std::string summary = read_all(out / "summary.json");
   EXPECT_TRUE(contains(summary, "\"control\"")) << summary;
   EXPECT_TRUE(contains(summary, "\"max_abs_delta_potential\"")) << summary;

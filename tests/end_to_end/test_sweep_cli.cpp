@@ -37,12 +37,8 @@ std::string read_text(const fs::path& p) {
   return s.str();
 }
 
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
+// A CSV's header and rows (its schema line left out).
+std::vector<std::string> lines_of(const std::string& text) { return crater::files::csv_lines(text); }
 
 // results.csv without its last column (wall_seconds).
 std::vector<std::string> without_wall_time(const fs::path& csv) {
