@@ -112,6 +112,9 @@ crater_end_to_end_test(test_workbench)
 target_link_libraries(test_workbench PRIVATE crater_render crater_files)
 crater_end_to_end_test(test_box2d)
 target_link_libraries(test_box2d PRIVATE crater_box2d crater_files)
+# Every JSON file and CSV of a run folder against docs/output_schema.md.
+crater_end_to_end_test(test_output_schema)
+target_link_libraries(test_output_schema PRIVATE crater_files)
 
 # fuzz: every seed and every input a fuzzer crashed on, replayed through the
 # fuzz targets' entries (tests/README.md, "Fuzzing")
