@@ -39,10 +39,12 @@ struct ColumnRow {
   bool optional = false;  // written only when its condition holds
 };
 // One table of the page: the files its heading names in backticks, and for
-// summary.json the kind (summary.json's own "kind") it is for.
+// summary.json the kinds (summary.json's own "kind") it is for. A file's
+// schema is every table that names it (the head of every summary, the
+// struck bed of every kind that strikes one, each kind's own keys).
 struct FileSchema {
   std::vector<std::string> names;
-  std::string kind;
+  std::vector<std::string> kinds;
   std::vector<KeyRow> keys;
   std::vector<ColumnRow> columns;
   std::size_t line = 0;
@@ -53,8 +55,10 @@ struct Schema {
   std::vector<FileSchema> files;
 };
 
+// What a key's type may be; "T or null" where the writer writes null for "none".
 const std::set<std::string> kTypes = {"string",           "number",           "integer",         "boolean", "object",
-                                      "array of numbers", "array of strings", "array of objects"};
+                                      "array of numbers", "array of strings", "array of objects", "string or null",
+                                      "boolean or null",  "object or null"};
 
 // The cells of a table row, split on '|' not escaped as "\|".
 std::vector<std::string> cells_of(const std::string& line) {
@@ -101,10 +105,13 @@ Schema parse_schema(const fs::path& page) {
     if (line.rfind("### ", 0) == 0) {
       FileSchema f;
       f.line = n;
-      const std::vector<std::string> spans = code_spans(line);
-      for (std::size_t k = 0; k < spans.size(); ++k) {
-        if (ends_with(spans[k], ".json") || ends_with(spans[k], ".csv")) f.names.push_back(spans[k]);
-        if (k > 0 && ends_with(line.substr(0, line.find("`" + spans[k] + "`")), "kind ")) f.kind = spans[k];
+      // "### `summary.json`, kinds `impact`, `crosscheck`: ...": the spans after "kind" are kinds.
+      const std::size_t kind_at = line.find(" kind");
+      for (const std::string& span : code_spans(line)) {
+        if (ends_with(span, ".json") || ends_with(span, ".csv"))
+          f.names.push_back(span);
+        else if (kind_at != std::string::npos && line.find("`" + span + "`") > kind_at)
+          f.kinds.push_back(span);
       }
       current = nullptr;
       if (!f.names.empty()) {
@@ -164,12 +171,22 @@ bool matches(const std::string& documented, const std::string& actual) {
 
 // ---- A run folder against the page ------------------------------------------
 
-// The table a file falls under: by its name, and for summary.json by its kind.
-const FileSchema* schema_of(const fs::path& file, const std::string& kind) {
-  for (const FileSchema& f : schema().files)
+// The tables a file falls under (by its name, and for summary.json by its
+// kind), joined; empty if none does. `label` names it for the coverage checks.
+FileSchema schema_of(const fs::path& file, const std::string& kind, std::string& label) {
+  FileSchema joined;
+  for (const FileSchema& f : schema().files) {
+    const bool kind_fits = f.kinds.empty() || std::find(f.kinds.begin(), f.kinds.end(), kind) != f.kinds.end();
     for (const std::string& name : f.names)
-      if (matches(name, file.filename().string()) && (f.kind.empty() || f.kind == kind)) return &f;
-  return nullptr;
+      if (kind_fits && matches(name, file.filename().string())) {
+        if (joined.names.empty()) joined.line = f.line, label = name + (kind.empty() ? "" : " (kind " + kind + ")");
+        joined.names.push_back(name);
+        joined.keys.insert(joined.keys.end(), f.keys.begin(), f.keys.end());
+        joined.columns.insert(joined.columns.end(), f.columns.begin(), f.columns.end());
+        break;
+      }
+  }
+  return joined;
 }
 
 std::string json_type(const JsonValue& v, const std::string& documented) {
@@ -180,10 +197,10 @@ std::string json_type(const JsonValue& v, const std::string& documented) {
     return true;
   };
   switch (v.type) {
-    case T::Null: return documented == "number" ? "number" : "null";
-    case T::Boolean: return "boolean";
-    case T::String: return "string";
-    case T::Object: return "object";
+    case T::Null: return documented == "number" || ends_with(documented, " or null") ? documented : "null";
+    case T::Boolean: return documented == "boolean or null" ? documented : "boolean";
+    case T::String: return documented == "string or null" ? documented : "string";
+    case T::Object: return documented == "object or null" ? documented : "object";
     case T::Number:
       return documented == "integer" && std::floor(v.number) == v.number && std::isfinite(v.number) ? "integer"
                                                                                                   : "number";
@@ -200,7 +217,7 @@ std::string json_type(const JsonValue& v, const std::string& documented) {
 // Every key of `v` (an object at `prefix`), and every key below, against the
 // table; every key the table has `always` at this level present.
 void check_object(const JsonValue& v, const std::string& prefix, const FileSchema& f, const fs::path& file) {
-  std::set<const KeyRow*> seen;
+  std::set<std::string> seen;  // the documented keys met, by name
   for (std::size_t k = 0; k < v.keys.size(); ++k) {
     const std::string path = prefix + v.keys[k];
     const KeyRow* row = nullptr;
@@ -215,7 +232,7 @@ void check_object(const JsonValue& v, const std::string& prefix, const FileSchem
                     << f.line << ")";
       continue;
     }
-    seen.insert(row);
+    seen.insert(row->key);
     const JsonValue& value = v.items[k];
     const std::string type = json_type(value, row->type);
     EXPECT_EQ(type, row->type) << file << ": key '" << path << "' (docs/output_schema.md:" << row->line << ")";
@@ -227,7 +244,7 @@ void check_object(const JsonValue& v, const std::string& prefix, const FileSchem
   // The rows `always` directly under this level (a key inside a conditional
   // object is always there when the object is).
   for (const KeyRow& r : f.keys) {
-    if (r.when != "always" || r.key.rfind(prefix, 0) != 0 || seen.count(&r)) continue;
+    if (r.when != "always" || r.key.rfind(prefix, 0) != 0 || seen.count(r.key)) continue;
     const std::string rest = r.key.substr(prefix.size());
     if (rest.find('.') != std::string::npos || is_pattern(rest)) continue;
     ADD_FAILURE() << file << ": key '" << r.key << "', documented always (docs/output_schema.md:" << r.line
@@ -241,13 +258,14 @@ void check_json(const fs::path& file, std::set<std::string>& checked) {
   ASSERT_FALSE(v.keys.empty()) << file;
   EXPECT_EQ(v.keys.front(), "schema_version") << file << ": schema_version is the first key";
   EXPECT_EQ(v.number_or("schema_version", -1), schema().version) << file;
-  const FileSchema* f = schema_of(file, v.string_or("kind", ""));
-  if (!f) {
+  std::string label;
+  const FileSchema f = schema_of(file, v.string_or("kind", ""), label);
+  if (f.names.empty()) {
     ADD_FAILURE() << file << " (kind '" << v.string_or("kind", "") << "') is not documented in docs/output_schema.md";
     return;
   }
-  checked.insert(f->names.front() + (f->kind.empty() ? "" : " (kind " + f->kind + ")"));
-  check_object(v, "", *f, file);
+  checked.insert(label);
+  check_object(v, "", f, file);
 }
 
 // Does `header` from column `h` on match the documented columns from `d` on?
@@ -267,19 +285,20 @@ void check_csv(const fs::path& file, std::set<std::string>& checked) {
   const std::string first = text.substr(0, text.find('\n'));
   EXPECT_EQ(first, crater::files::csv_schema_line()) << file << ": the first line is the schema line";
   EXPECT_EQ(first, schema().csv_line) << file << ": the page writes the line as the file does";
-  const FileSchema* f = schema_of(file, "");
-  if (!f) {
+  std::string label;
+  const FileSchema f = schema_of(file, "", label);
+  if (f.names.empty()) {
     ADD_FAILURE() << file << " is not documented in docs/output_schema.md";
     return;
   }
-  checked.insert(f->names.front());
+  checked.insert(label);
   const crater::files::CsvTable t = crater::files::read_csv_table(file);
   std::string documented;
-  for (const ColumnRow& c : f->columns) documented += (documented.empty() ? "" : ",") + c.name + (c.optional ? "?" : "");
+  for (const ColumnRow& c : f.columns) documented += (documented.empty() ? "" : ",") + c.name + (c.optional ? "?" : "");
   std::string header;
   for (const std::string& h : t.header) header += (header.empty() ? "" : ",") + h;
-  EXPECT_TRUE(columns_match(f->columns, 0, t.header, 0))
-      << file << ": header\n  " << header << "\nis not the documented (docs/output_schema.md:" << f->line << ")\n  "
+  EXPECT_TRUE(columns_match(f.columns, 0, t.header, 0))
+      << file << ": header\n  " << header << "\nis not the documented (docs/output_schema.md:" << f.line << ")\n  "
       << documented;
 }
 
@@ -326,7 +345,10 @@ TEST_F(OutputSchema, ThePageParsesIntoTablesOfEveryFile) {
   std::set<std::string> named;
   for (const FileSchema& f : schema().files) {
     EXPECT_FALSE(f.keys.empty() && f.columns.empty()) << "docs/output_schema.md:" << f.line << ": an empty table";
-    for (const std::string& n : f.names) named.insert(n + (f.kind.empty() ? "" : " " + f.kind));
+    for (const std::string& n : f.names)
+      if (f.kinds.empty()) named.insert(n);
+      else
+        for (const std::string& k : f.kinds) named.insert(n + " " + k);
   }
   for (const char* n : {"summary.json bed", "summary.json impact", "summary.json impact control",
                         "summary.json crosscheck", "summary.json box2d_crosscheck", "summary.json poncelet",

@@ -115,7 +115,7 @@ render::Series model_curve(const sim::PonceletParams& fitted, const DepthSeries&
 files::JsonObject poncelet_json(const sim::PonceletFit& f, std::size_t n) {
   files::JsonObject o;
   if (n == 0) return o.add("fitted", false);
-  o.add("A", f.A).add("B", f.B).add("rms_log_residual", f.rms).add("converged", f.converged).add("iterations", f.iterations);
+  o.add("fitted", true).add("A", f.A).add("B", f.B).add("rms_log_residual", f.rms).add("converged", f.converged).add("iterations", f.iterations);
   return o;
 }
 
