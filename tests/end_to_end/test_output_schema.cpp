@@ -378,7 +378,8 @@ TEST_F(OutputSchema, BedImpactControlAndModelRunsWriteTheDocumentedFiles) {
 }
 
 // A sweep with an ensemble (points, results, ensemble, the Fig. 4 fit, each
-// run's files) and the accuracy chart of a two-point sweep.
+// run's files, its bed prepared and settled) and the accuracy chart of a
+// four-point sweep.
 TEST_F(OutputSchema, SweepFoldersWriteTheDocumentedFiles) {
   std::set<std::string> checked;
   run_and_check("sweep", "tests/recipes/small_ensemble.toml --set run.max_time=0.3 -j 2", checked, shared_cache());
@@ -386,6 +387,22 @@ TEST_F(OutputSchema, SweepFoldersWriteTheDocumentedFiles) {
                 shared_cache());
   for (const char* t : {"points.csv", "results.csv", "ensemble.csv", "depth_scaling_fit.json", "accuracy.csv",
                         "accuracy.json", "summary.json (kind impact)", "result.csv"})
+    EXPECT_TRUE(checked.count(t)) << t << " was not written, so not checked";
+}
+
+// The other charts' files, from a sweep of 2 speeds x 2 landing spots on the
+// committed quick bed, struck as stored.
+TEST_F(OutputSchema, TheOtherChartsWriteTheDocumentedFiles) {
+  std::set<std::string> checked;
+  for (const std::string chart : {"zero_velocity", "deceleration", "xi_material"}) {
+    const fs::path recipe = dir() / (chart + ".toml");
+    std::ofstream(recipe) << "kind = \"impact\"\nname = \"" << chart << "\"\n[impact]\nbed_file = \""
+                          << CRATER_SOURCE_DIR << "/tests/data/quick_bed.bed\"\ndiameter = 6.0\n"
+                          << "density_ratio = 2.0\n[run]\nmax_time = 0.3\n[settle]\nenabled = false\n[sweep]\n"
+                          << "chart = \"" << chart << "\"\nensemble = 2\nimpact.v0 = [0.0, 3.0]\n";
+    run_and_check(chart, recipe.string() + " -j 2", checked);
+  }
+  for (const char* t : {"zero_velocity_fit.json", "penetration_dynamics.json", "xi_material.csv"})
     EXPECT_TRUE(checked.count(t)) << t << " was not written, so not checked";
 }
 
