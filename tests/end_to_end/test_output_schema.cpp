@@ -316,7 +316,11 @@ void check_folder(const fs::path& dir, std::set<std::string>& checked) {
 class OutputSchema : public ::testing::Test {
  protected:
   static fs::path dir() {
-    static const fs::path d = crater::test::scratch("output_schema");
+    static const fs::path d = [] {
+      const fs::path made = crater::test::scratch("output_schema");
+      fs::create_directories(made);
+      return made;
+    }();
     return d;
   }
   // The folder's own cache: the tests that prepare a bed make it here.
@@ -438,5 +442,7 @@ TEST_F(OutputSchema, AnOldCachedTimelineGetsTheSchemaLineInTheRunFolder) {
   ASSERT_TRUE(crater::test::contains(r.output, "bed: reusing")) << r.output;
   const std::string copy = crater::test::file_text(second / "preparation.csv");
   EXPECT_EQ(copy.substr(0, copy.find('\n')), crater::files::csv_schema_line());
+  // One line, not one per copy: the first run copied a cached timeline that had it.
+  EXPECT_EQ(copy.find("# crater", 1), std::string::npos) << copy.substr(0, 200);
   EXPECT_EQ(copy, crater::test::file_text(first / "preparation.csv"));
 }

@@ -95,7 +95,9 @@ void run_poncelet_recipe(const recipe::Recipe& r, const fs::path& run_dir) {
       render::Series s;
       s.label = fmt::format("ρ_g/ρ_b = {:g}", ratio);
       s.style = "linespoints";
-      Curve curve{name, ratio};
+      Curve curve;
+      curve.shape = name;
+      curve.ratio = ratio;
       for (double v0 : release_speeds(m)) {
         const sim::PonceletStop stop = sim::integrate_poncelet(p, v0);
         if (!stop.stopped) {

@@ -174,6 +174,24 @@ TEST_F(SweepCharts, CsvTableFindsColumnsByNameAndNamesBadFields) {
   }
 }
 
+// The schema line (and any comment before the header) is skipped, and the
+// lines a message names are still the file's own; a '#' in a row is data.
+TEST_F(SweepCharts, CsvTableSkipsCommentsBeforeTheHeader) {
+  std::ofstream(dir_ / "v.csv") << "# crater output schema 1 (docs/output_schema.md)\n# another\na,b\n1,x\n#2,3\n";
+  const CsvTable t = read_csv_table(dir_ / "v.csv");
+  EXPECT_EQ(t.header, (std::vector<std::string>{"a", "b"}));
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.text(1, "a"), "#2");
+  try {
+    t.number(0, "b");
+    FAIL() << "expected CsvError";
+  } catch (const CsvError& e) {
+    EXPECT_NE(std::string(e.what()).find("v.csv line 4, column b"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(crater::files::csv_lines("# crater output schema 1\r\n\na,b\r\n1,2\n"),
+            (std::vector<std::string>{"a,b", "1,2"}));
+}
+
 // (a) and (d): ξ of a synthetic power law, the flagged runs, and the files.
 TEST_F(SweepCharts, PowerLawExponentAndFigureFiles) {
   std::vector<Row> rows = power_law_rows();
