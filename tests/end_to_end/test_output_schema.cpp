@@ -95,7 +95,8 @@ Schema parse_schema(const fs::path& page) {
   Schema s;
   const std::string text = crater::test::file_text(page);
   std::istringstream in(text);
-  FileSchema* current = nullptr;
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::size_t current = kNone;  // the table being read: an index, as s.files grows
   std::size_t n = 0;
   for (std::string line; std::getline(in, line);) {
     ++n;
@@ -113,15 +114,15 @@ Schema parse_schema(const fs::path& page) {
         else if (kind_at != std::string::npos && line.find("`" + span + "`") > kind_at)
           f.kinds.push_back(span);
       }
-      current = nullptr;
+      current = kNone;
       if (!f.names.empty()) {
         s.files.push_back(f);
-        current = &s.files.back();
+        current = s.files.size() - 1;
       }
       continue;
     }
-    if (line.rfind("## ", 0) == 0) current = nullptr;
-    if (!current || line.rfind("|", 0) != 0) continue;
+    if (line.rfind("## ", 0) == 0) current = kNone;
+    if (current == kNone || line.rfind("|", 0) != 0) continue;
     const std::vector<std::string> c = cells_of(line);
     if (c.empty() || c[0] == "key" || c[0] == "column" || c[0].rfind("---", 0) == 0) continue;
     const std::vector<std::string> spans = code_spans(c[0]);
@@ -131,10 +132,10 @@ Schema parse_schema(const fs::path& page) {
       EXPECT_TRUE(kTypes.count(c[1])) << page << ":" << n << ": unknown type '" << c[1] << "'";
       EXPECT_FALSE(c[3].empty()) << page << ":" << n << ": no 'when'";
       EXPECT_FALSE(c[2].empty()) << page << ":" << n << ": no unit (– for none)";
-      current->keys.push_back({spans[0], c[1], c[3], n});
+      s.files[current].keys.push_back({spans[0], c[1], c[3], n});
     } else if (c.size() == 3) {
       EXPECT_FALSE(c[1].empty()) << page << ":" << n << ": no unit (– for none)";
-      current->columns.push_back({spans[0], c[0].find("(when") != std::string::npos});
+      s.files[current].columns.push_back({spans[0], c[0].find("(when") != std::string::npos});
     } else {
       ADD_FAILURE() << page << ":" << n << ": a row of " << c.size() << " cells (3 for a CSV, 5 for a JSON file)";
     }
