@@ -1,10 +1,10 @@
 #include "sim/io/checkpoint_file.hpp"
 
 #include <cstring>
-#include <fstream>
 #include <sstream>
 
 #include "sim/io/atomic_file.hpp"
+#include "sim/io/file_bytes.hpp"
 #include "sim/io/byte_stream.hpp"
 
 namespace crater::sim {
@@ -170,11 +170,9 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw CheckpointError(path + ": cannot open");
-  std::stringstream bytes;
-  bytes << in.rdbuf();
-  return parse_checkpoint(bytes.str(), path);
+  const std::optional<std::string> bytes = file_bytes(path);
+  if (!bytes) throw CheckpointError(path + ": cannot open");
+  return parse_checkpoint(*bytes, path);
 }
 
 }  // namespace crater::sim

@@ -3,13 +3,13 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <regex>
 #include <set>
 #include <sstream>
 #include <unordered_map>
 
 #include "sim/io/atomic_file.hpp"
+#include "sim/io/file_bytes.hpp"
 
 namespace crater::sim {
 
@@ -302,11 +302,9 @@ class Reader {
 LammpsData parse_lammps_data(std::string_view text, const std::string& name) { return Reader(text, name).read(); }
 
 LammpsData read_lammps_data(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw LammpsDataError(path + ": cannot open the data file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_lammps_data(text.str(), path);
+  const std::optional<std::string> text = file_bytes(path);
+  if (!text) throw LammpsDataError(path + ": cannot open the data file");
+  return parse_lammps_data(*text, path);
 }
 
 std::string lammps_data_text(const LammpsData& d) {

@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <numeric>
 #include <sstream>
 
 #include "sim/io/atomic_file.hpp"
+#include "sim/io/file_bytes.hpp"
 #include "sim/io/lammps_bed.hpp"
 #include "sim/io/lammps_data.hpp"
 
@@ -163,11 +163,9 @@ std::vector<LammpsDumpFrame> parse_lammps_dump(std::string_view text, const std:
 }
 
 std::vector<LammpsDumpFrame> read_lammps_dump(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw LammpsDataError(path + ": cannot be read");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_lammps_dump(text.str(), path);
+  const std::optional<std::string> text = file_bytes(path);
+  if (!text) throw LammpsDataError(path + ": cannot be read");
+  return parse_lammps_dump(*text, path);
 }
 
 }  // namespace crater::sim
