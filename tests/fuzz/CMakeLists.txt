@@ -13,6 +13,7 @@ crater_fuzz_target(fuzz_bed_file fuzz_bed_file.cpp)
 crater_fuzz_target(fuzz_bed_file_checksummed fuzz_bed_file.cpp)
 target_compile_definitions(fuzz_bed_file_checksummed PRIVATE CRATER_FUZZ_FIX_CHECKSUM)
 crater_fuzz_target(fuzz_lammps_data fuzz_lammps_data.cpp)
+crater_fuzz_target(fuzz_lammps_dump fuzz_lammps_dump.cpp)
 crater_fuzz_target(fuzz_recipe fuzz_recipe.cpp)
 target_link_libraries(fuzz_recipe PRIVATE crater_recipe)
 target_compile_definitions(fuzz_recipe PRIVATE CRATER_FUZZ_RECIPE

@@ -7,6 +7,7 @@
 // Each entry returns normally when the parser accepts the input or refuses it
 // with its own error type (the documented way to refuse); anything else that
 // escapes (another exception type, a broken round trip: FuzzFinding) is a bug.
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -14,9 +15,11 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <vector>
 
 #include "sim/io/bed_file.hpp"
 #include "sim/io/lammps_data.hpp"
+#include "sim/io/lammps_dump.hpp"
 
 #ifdef CRATER_FUZZ_RECIPE
 #include "workbench/recipe/recipe.hpp"
@@ -92,6 +95,28 @@ inline void lammps_data(std::string_view text) {
     if (a.id != b.id || a.type != b.type || a.diameter != b.diameter || a.density != b.density || a.x != b.x ||
         a.y != b.y || a.image_x != b.image_x || a.vx != b.vx || a.vy != b.vy || a.omega != b.omega)
       throw FuzzFinding("an accepted data file, rewritten, reads back atom " + std::to_string(i) + " differently");
+  }
+}
+
+// ---- LAMMPS text dumps ----------------------------------------------------
+
+// Whatever the reader accepts holds what it declared: every frame as many
+// rows as its NUMBER OF ATOMS, each as many finite numbers as ATOMS names
+// columns (lammps_dump.hpp).
+inline void lammps_dump(std::string_view text) {
+  std::vector<sim::LammpsDumpFrame> frames;
+  try {
+    frames = sim::parse_lammps_dump(text, "fuzz.lammpstrj");
+  } catch (const sim::LammpsDataError&) {
+    return;
+  }
+  for (const sim::LammpsDumpFrame& f : frames) {
+    if (f.columns.empty()) throw FuzzFinding("an accepted dump frame names no columns");
+    for (const std::vector<double>& row : f.atoms) {
+      if (row.size() != f.columns.size()) throw FuzzFinding("an accepted dump row has another field count");
+      for (double v : row)
+        if (!std::isfinite(v)) throw FuzzFinding("an accepted dump row holds a number that is not finite");
+    }
   }
 }
 

@@ -12,7 +12,7 @@
 #   FUZZ_RUNS=1000000 tests/fuzz/run_fuzzers.sh       a number of executions instead of a time
 #
 # Targets: bed_file, bed_file_checksummed (mends each mutant's size field and
-# checksum, to reach the checks behind them), lammps_data, recipe.
+# checksum, to reach the checks behind them), lammps_data, lammps_dump, recipe.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 ROOT=$PWD
@@ -22,12 +22,12 @@ RUNS=${FUZZ_RUNS:--1}
 RSS_MB=${FUZZ_RSS_MB:-2048}
 CXX_FUZZ=${FUZZ_CXX:-/usr/bin/clang++-14}
 TARGETS=("$@")
-[ ${#TARGETS[@]} -eq 0 ] && TARGETS=(bed_file bed_file_checksummed lammps_data recipe)
+[ ${#TARGETS[@]} -eq 0 ] && TARGETS=(bed_file bed_file_checksummed lammps_data lammps_dump recipe)
 
 # Seeds (corpus/ and regressions/ share a folder name per parser) and the
 # largest input worth mutating: a little over the largest seed.
 seeds_of() { case $1 in bed_file*) echo bed_file ;; *) echo "$1" ;; esac; }
-max_len_of() { case $1 in bed_file*) echo 8192 ;; lammps_data) echo 4096 ;; recipe) echo 8192 ;; esac; }
+max_len_of() { case $1 in bed_file*) echo 8192 ;; lammps_data) echo 4096 ;; lammps_dump) echo 4096 ;; recipe) echo 8192 ;; esac; }
 
 if [ ! -f "$BUILD/build.ninja" ]; then
   cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$CXX_FUZZ" \

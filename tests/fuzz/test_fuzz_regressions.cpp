@@ -66,6 +66,8 @@ TEST(FuzzRegressions, BedFile) { replay("bed_file", crater::fuzz::bed_file); }
 
 TEST(FuzzRegressions, LammpsData) { replay("lammps_data", crater::fuzz::lammps_data); }
 
+TEST(FuzzRegressions, LammpsDump) { replay("lammps_dump", crater::fuzz::lammps_dump); }
+
 TEST(FuzzRegressions, Recipe) {
   const fs::path folder = crater::test::fresh_test_folder(fs::temp_directory_path(), "crater_fuzz_");
   crater::fuzz::copy_seed_recipes(kFuzzDir / "corpus" / "recipe", folder);

@@ -24,6 +24,7 @@ ASAN_SUITES=(
   test_fuzz_regressions test_bed_file test_collision test_rolling test_energy_conservation
   test_contact_physics test_release test_neighbours test_determinism test_parallel test_time_step
   test_health test_bed_structure test_poncelet test_recipe test_checkpoint test_preparation_resume
+  test_lammps_dump
 )
 ASAN_EXCLUDE='ARunIsBitIdenticalOnOneTwoAndThreeThreads|FusedKickDrift[.]RunGivesTheBitsOfOneStepAtATime'
 # TSan: the suites that step scenes on several threads of the pool, with
