@@ -90,9 +90,30 @@ double auto_speed_max(const sim::World& world) {
 }
 
 double auto_force_max(const sim::World& world) {
-  double fmax = 0.0;
-  sim::for_each_contact(world, [&](const sim::ListedPair& c) { fmax = std::max(fmax, c.elastic_normal_force()); });
-  return fmax > 0.0 ? fmax : 1.0;
+  std::vector<Contact> contacts;
+  contact_forces(world, contacts);
+  return robust_force_max(world.particles(), contacts);
+}
+
+bool touches_ball(const sim::Particles& p, const Contact& c) {
+  return p.kind[c.i] == sim::Kind::Projectile || p.kind[c.j] == sim::Kind::Projectile;
+}
+
+double robust_force_max(const sim::Particles& p, const std::vector<Contact>& contacts) {
+  std::vector<double> f;
+  f.reserve(contacts.size());
+  for (const Contact& c : contacts)
+    if (!touches_ball(p, c)) f.push_back(c.fn);
+  if (f.empty()) return 1.0;
+  double top = 0.0;
+  if (f.size() < 100) {
+    top = *std::max_element(f.begin(), f.end());
+  } else {
+    const auto k = static_cast<std::ptrdiff_t>(std::ceil(kForcePercentile * static_cast<double>(f.size())) - 1.0);
+    std::nth_element(f.begin(), f.begin() + k, f.end());
+    top = f[static_cast<std::size_t>(k)];
+  }
+  return top > 0.0 ? top : 1.0;
 }
 
 const char* mode_name(ColourMode mode) {

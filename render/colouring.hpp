@@ -8,7 +8,8 @@
 //  - Speed: |v| on a viridis-like sequential map over [0, speed_max].
 //  - Force: grains in one pale tone; the contact force network is drawn on
 //    top as lines (see disk_renderer.hpp), coloured by force_colour over
-//    [0, force_max].
+//    [0, force_max], the ball's contacts apart in the ball's colour (they
+//    carry the impact and would set the range; robust_force_max).
 //  - The debugging modes of a preparation (sim/protocols/bed_structure.hpp),
 //    each with a fixed range so frames of a movie compare:
 //      LocalPacking: the coarse-grained packing on viridis over
@@ -78,9 +79,9 @@ struct ColourRange {
 //  - speed: the 99th percentile of the speeds of the free grains (Kind::Grain),
 //    so a few fast ejecta do not wash out the bed; falls back to the maximum,
 //    then to 1 when nothing moves;
-//  - force: the largest normal force k_n δ of a touching pair in the world's
+//  - force: robust_force_max of every touching pair in the world's
 //    neighbour lists (sim::for_each_contact: every list, the frozen grains'
-//    dormant pairs too; the projectile's law for its pairs); 1 when there is no contact.
+//    dormant pairs too).
 double auto_speed_max(const sim::World& world);
 double auto_force_max(const sim::World& world);
 
@@ -94,6 +95,17 @@ struct Contact {
 // Fills `out` (cleared first) with every touching pair. The lists are those of
 // the last build, so a World that has never stepped (or rebuilt) has none.
 void contact_forces(const sim::World& world, std::vector<Contact>& out);
+
+// The top of the force map: the kForcePercentile-th percentile of the normal
+// forces k_n δ of the contacts the ball has no part in (grain–grain, and with
+// the floor and walls), so the few hard contacts that drive an impact do not
+// wash out the chains they feed; the largest of them below 100 such
+// contacts; 1 when there are none. The ball's contacts are drawn apart
+// (kBallContactColour), at the darkest width when above the top.
+inline constexpr double kForcePercentile = 0.99;
+double robust_force_max(const sim::Particles& p, const std::vector<Contact>& contacts);
+bool touches_ball(const sim::Particles& p, const Contact& c);
+inline constexpr Rgba kBallContactColour = kProjectileColour;
 
 // What colour_of needs besides the particle.
 struct ColourContext {

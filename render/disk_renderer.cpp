@@ -370,12 +370,7 @@ void DiskRenderer::draw(const sim::World& world, const Camera& camera, const Ren
   g.lines.clear();
   if (chains) {
     contact_forces(world, g.contacts);
-    double fmax = options.force_max;
-    if (!(fmax > 0.0)) {
-      fmax = 0.0;
-      for (const Contact& c : g.contacts) fmax = std::max(fmax, c.fn);
-      if (!(fmax > 0.0)) fmax = 1.0;
-    }
+    const double fmax = options.force_max > 0.0 ? options.force_max : robust_force_max(p, g.contacts);
     info_.force_max = fmax;
     if (options.mode == ColourMode::Force) info_.range = {0.0, fmax};
     g.lines.reserve(g.contacts.size());
@@ -409,7 +404,7 @@ void DiskRenderer::draw(const sim::World& world, const Camera& camera, const Ren
       l.y0 = static_cast<float>((ya - vp.origin_y) * s);
       l.y1 = static_cast<float>((yb - vp.origin_y) * s);
       l.width = static_cast<float>(width_px);
-      put_colour(l.rgba, force_colour(c.fn, fmax));
+      put_colour(l.rgba, touches_ball(p, c) ? kBallContactColour : force_colour(c.fn, fmax));
       for (long n = k.k_min; n <= k.k_max; ++n) {
         const double shift = static_cast<double>(n) * period - vp.origin_x;
         l.x0 = static_cast<float>((xa + shift) * s);

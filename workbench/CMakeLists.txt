@@ -100,6 +100,7 @@ add_library(crater_gui
   gui/readout_dump.cpp
   gui/workbench_model.cpp
   gui/panels.cpp
+  gui/scene_legend.cpp
   gui/script.cpp
   gui/headless_app.cpp
   gui/window_app.cpp

@@ -486,8 +486,9 @@ TEST(Render, FrameRoundTripsThroughPng) {
 // The force colouring and chains see every touching pair of a bed at rest,
 // the pairs between frozen grains too (they sit in the lists' dormant part,
 // which the stepping skips): against a brute-force search over all pairs, the
-// same pairs and the same largest k_n delta. A walk over the stepped lists
-// alone missed every dormant pair, and so most of a frozen bed.
+// same pairs, the same largest k_n delta and the map's top at the same 99th
+// percentile. A walk over the stepped lists alone missed every dormant pair,
+// and so most of a frozen bed.
 TEST(Render, ForceColouringSeesThePairsOfFrozenGrains) {
   sim::World w = test::committed_bed("quick_bed");
   sim::Effects e = w.config().effects;
@@ -512,6 +513,7 @@ TEST(Render, ForceColouringSeesThePairsOfFrozenGrains) {
   EXPECT_EQ(seen.size(), drawn.size()) << "a pair drawn twice";
   std::size_t touching = 0;
   double brute_max = 0.0;
+  std::vector<double> without_ball;
   const sim::Box& box = w.config().box;
   const sim::Material& m = w.config().material;
   for (std::uint32_t i = 0; i < p.size(); ++i)
@@ -524,8 +526,59 @@ TEST(Render, ForceColouringSeesThePairsOfFrozenGrains) {
       EXPECT_TRUE(seen.count({i, j})) << "pair " << i << "-" << j << " (overlap " << overlap << ") not drawn";
       const bool ball = p.kind[i] == sim::Kind::Projectile || p.kind[j] == sim::Kind::Projectile;
       brute_max = std::max(brute_max, (ball ? m.projectile : m.grain).kn * overlap);
+      if (!ball) without_ball.push_back(m.grain.kn * overlap);
     }
   EXPECT_EQ(drawn.size(), touching);
   EXPECT_DOUBLE_EQ(drawn_max, brute_max);
-  EXPECT_DOUBLE_EQ(auto_force_max(w), brute_max);
+  // The map's top: the 99th percentile of the contacts without the ball
+  // (sorted here, not partially), the ball's own contacts left out of it.
+  ASSERT_GE(without_ball.size(), 100u);
+  std::sort(without_ball.begin(), without_ball.end());
+  const std::size_t k = static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(without_ball.size()))) - 1;
+  EXPECT_DOUBLE_EQ(auto_force_max(w), without_ball[k]);
+  EXPECT_LT(auto_force_max(w), brute_max);
+}
+
+// During an impact the ball's few contacts carry forces far above the bed's
+// own: the map's top is the grains' 99th percentile whatever the ball
+// presses, so the chains it drives stay coloured (a range set by the ball's
+// contacts left them all pale), and the ball's contacts are drawn in its colour.
+TEST(Render, TheForceRangeIsTheGrainsNotTheBalls) {
+  sim::World w = test::committed_bed("quick_bed");
+  // A heavy ball pressed into the surface.
+  w.add(sim::Kind::Projectile, 15.0, 33.2, 3.0, 40.0);
+  w.run(10);
+  std::vector<Contact> contacts;
+  contact_forces(w, contacts);
+  double ball_max = 0.0;
+  std::vector<double> grains;
+  for (const Contact& c : contacts) {
+    if (touches_ball(w.particles(), c)) ball_max = std::max(ball_max, c.fn);
+    else grains.push_back(c.fn);
+  }
+  ASSERT_GE(grains.size(), 100u);
+  std::sort(grains.begin(), grains.end());
+  const double p99 = grains[static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(grains.size()))) - 1];
+  const double top = auto_force_max(w);
+  EXPECT_DOUBLE_EQ(top, p99);
+  EXPECT_GT(ball_max, 5.0 * top) << "the scene must have a ball pressing far harder than the bed";
+  OffscreenContext gl(320, 180);
+  DiskRenderer renderer(gl);
+  RenderOptions opt;
+  opt.width = 320;
+  opt.height = 180;
+  opt.mode = ColourMode::Force;
+  const Image img = renderer.render(w, frame_region(15.0, 28.0, 16.0, 320, 180), opt);
+  EXPECT_DOUBLE_EQ(renderer.last_frame().force_max, top);
+  EXPECT_DOUBLE_EQ(renderer.last_frame().range.max, top);
+  // The chains are coloured: some line pixels are at the map's dark end
+  // (above half the top), not all pale.
+  std::size_t dark = 0;
+  const Rgba half = force_colour(0.5 * top, top);
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const Rgba c = img.at(x, y);
+      dark += c.r + c.g + c.b < half.r + half.g + half.b && !(c == kFixedColour) ? 1 : 0;
+    }
+  EXPECT_GT(dark, 200u);
 }

@@ -14,6 +14,7 @@
 #include "render/png_io.hpp"
 #include "sim/protocols/bed_structure.hpp"
 #include "workbench/gui/edit_policy.hpp"
+#include "workbench/gui/scene_legend.hpp"
 #include "workbench/recipe/schema.hpp"
 
 namespace crater::gui {
@@ -235,14 +236,8 @@ void draw_scene(Workbench& wb, UiState& ui, SceneCanvas& canvas, UiLayout& layou
                     IM_COL32(255, 140, 0, 255), 0, 1.5f);
     }
   }
-  const render::ColourRange range = canvas.frame().range;
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  char legend[160];
-  std::snprintf(legend, sizeof legend, "%s  [%.3g, %.3g]", render::mode_label(wb.colour).c_str(), range.min,
-                range.max);
-  dl->AddRectFilled(ImVec2(origin.x + 4, origin.y + 4), ImVec2(origin.x + 10 + 7.0f * static_cast<float>(std::strlen(legend)), origin.y + 22),
-                    IM_COL32(0, 0, 0, 160));
-  dl->AddText(ImVec2(origin.x + 8, origin.y + 6), IM_COL32(255, 255, 255, 255), legend);
+  draw_scene_legend(ImGui::GetWindowDrawList(), {origin, static_cast<float>(w)}, wb.colour, canvas.frame(),
+                    world->config().box, opt.band_width);
   if (ui.snapshot_scene) {
     ui.snapshot_scene = false;
     try {
