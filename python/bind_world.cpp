@@ -81,6 +81,7 @@ py::dict energy(const sim::World& w) {
   d["normal_dissipation"] = per_class(r.normal_dissipation);
   d["tangential_dissipation"] = per_class(r.tangential_dissipation);
   d["boundary_work"] = r.boundary_work;
+  d["external_work"] = r.external_work;
   d["drag_dissipation"] = r.drag_dissipation;
   d["frozen_kinetic"] = r.frozen_kinetic;
   d["residual"] = r.residual;

@@ -70,12 +70,13 @@ EnergyReport EnergyLedger::report(const Particles& p, double gx, double gy) cons
   r.normal_dissipation = sums_.normal_dissipation;
   r.tangential_dissipation = sums_.tangential_dissipation;
   r.boundary_work = sums_.boundary_work;
+  r.external_work = sums_.external_work;
   r.drag_dissipation = sums_.drag_dissipation;
   r.frozen_kinetic = sums_.frozen_kinetic;
   const double before = reference_.kinetic + reference_.potential_grain +
                         reference_.potential_projectile + reference_.elastic;
   const double after = now.kinetic + now.potential_grain + now.potential_projectile + now.elastic;
-  r.residual = after + r.dissipated() + r.drag_dissipation + r.frozen_kinetic - r.boundary_work - before;
+  r.residual = after + r.dissipated() + r.drag_dissipation + r.frozen_kinetic - r.boundary_work - r.external_work - before;
   return r;
 }
 

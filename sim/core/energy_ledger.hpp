@@ -2,7 +2,7 @@
 // The energy ledger (the channels of the paper's Fig. 2): cumulative dissipation
 // per channel and contact class, stored elastic energy, kinetic and
 // gravitational energies, and the closure residual
-//   residual = [K + U + E_elastic + D_contacts + D_drag + K_frozen − W_boundary] − [same at reset],
+//   residual = [K + U + E_elastic + D_contacts + D_drag + K_frozen − W_boundary − W_external] − [same at reset],
 // which is zero up to integration error.
 #include <array>
 #include <cstdint>
@@ -41,6 +41,7 @@ struct LedgerSums {
   PerClass tangential_dissipation{};  // tangential work minus Δ(½ k_t ξ²): Coulomb sliding + γ_t
   PerClass elastic{};                 // ½ k_n δ² + ½ k_t ξ² of the last force evaluation
   double boundary_work = 0.0;         // work done on the grains by driven walls
+  double external_work = 0.0;         // work done by a hand holding a particle (World::set_pull)
   double drag_dissipation = 0.0;      // removed by background viscous drag (bed preparation)
   double frozen_kinetic = 0.0;        // kinetic energy of grains set to rest as they froze
 };
@@ -52,6 +53,7 @@ struct EnergyReport {
   double delta_potential_grain = 0, delta_potential_projectile = 0;  // since reset
   PerClass elastic{}, normal_dissipation{}, tangential_dissipation{};
   double boundary_work = 0;
+  double external_work = 0;
   double drag_dissipation = 0;
   double frozen_kinetic = 0;
   double residual = 0;

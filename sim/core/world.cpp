@@ -280,11 +280,52 @@ double World::compute_and_store_forces(bool count_work, double kick, bool rim_sp
     parallel_for(threads_, moving.size(), items_per_thread(), [&](std::size_t begin, std::size_t end, int) {
       for (std::size_t k = begin; k < end; ++k) closing.apply(moving[k], force_[moving[k]]);
     });
+  } else if (pull_ || pull_applied_) {
+    // A hand adds its force between the contact forces and the kick.
+    compute_contact_forces(count_work, nullptr, rim_speeds_stored, false);
+    apply_pull(count_work);
+    parallel_for(threads_, p_.size(), items_per_thread(), [&](std::size_t begin, std::size_t end, int) {
+      for (std::size_t i = begin; i < end; ++i) closing.apply(i, force_[i]);
+    });
   } else {
     moved_next = compute_contact_forces(count_work, &closing, rim_speeds_stored, next);
   }
   if (config_.viscous_damping > 0.0 && kick > 0.0) apply_viscous_damping();
   return moved_next;
+}
+
+void World::set_pull(const std::optional<Pull>& pull) {
+  if (pull && config_.effects.freeze_at_rest)
+    throw std::logic_error("World::set_pull: a frozen grain cannot be held (effects.freeze_at_rest)");
+  if (pull && pull->id >= p_.size()) throw std::out_of_range("World::set_pull: no particle of id " + std::to_string(pull->id));
+  pull_ = pull;
+}
+
+void World::apply_pull(bool count_work) {
+  // The hand's force now, on the half-step velocity the forces are taken at.
+  AppliedPull now;
+  if (pull_) {
+    const std::uint32_t i = index_of(pull_->id);
+    const double m = p_.inv_mass[i] > 0.0 ? p_.mass[i] : 0.0;  // an immobile particle is not moved by hand
+    now = {pull_->id, m * (pull_->stiffness * (pull_->x - p_.x[i]) - pull_->damping * p_.vx[i]),
+           m * (pull_->stiffness * (pull_->y - p_.y[i]) - pull_->damping * p_.vy[i])};
+    force_[i].fx += now.fx;
+    force_[i].fy += now.fy;
+  }
+  // Its work over the step: the mean of the force the opening kick applied
+  // (the last one) and this one's, each on its particle's displacement.
+  if (count_work && config_.effects.energy_ledger) {
+    double work = 0.0;
+    const auto on = [&](const AppliedPull& f) {
+      const std::uint32_t i = index_of(f.id);
+      work += 0.5 * (f.fx * p_.vx[i] + f.fy * p_.vy[i]) * config_.step.dt;
+    };
+    if (pull_applied_) on(*pull_applied_);
+    if (pull_) on(now);
+    ledger_.sums().external_work += work;
+  }
+  if (pull_) pull_applied_ = now;
+  else pull_applied_.reset();
 }
 
 bool World::keeps_contact_forces(bool closing) const {
@@ -300,7 +341,8 @@ bool World::can_chain() const {
   // kick), the health check (of the state at the end of the step), and
   // whoever reads the contact forces kept apart after the pass.
   const bool health_due = config_.step.health.every > 0 && (steps_ + 1) % config_.step.health.every == 0;
-  return !region_.any() && !keeps_contact_forces(true) && !(config_.viscous_damping > 0.0) && !health_due;
+  return !region_.any() && !pull_ && !pull_applied_ && !keeps_contact_forces(true) && !(config_.viscous_damping > 0.0) &&
+         !health_due;
 }
 
 double World::compute_contact_forces(bool count_work, const ClosingKick* closing, bool rim_speeds_stored, bool next) {

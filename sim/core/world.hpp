@@ -3,6 +3,7 @@
 // step. It can be stepped a few steps at a time and inspected between steps
 // (the workbench and the probes rely on that).
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -158,6 +159,24 @@ class World {
   // Current index of the particle with stable id `id` (ids never change).
   std::uint32_t index_of(std::uint32_t id) const { return index_of_id_[id]; }
 
+  // A hand on one particle (the workbench's drag, as Box2D's mouse joint):
+  // a damped spring from the particle's centre to the anchor, per unit mass
+  // so any particle follows alike, F = m [stiffness (anchor − x) − damping v],
+  // added to its force every step until released (set_pull(nullopt)). Its
+  // work, by the trapezoid rule over each step as the two half kicks apply
+  // it, is the ledger's external_work, so the ledger still closes. Not with
+  // effects.freeze_at_rest (std::logic_error): a frozen grain cannot be held.
+  struct Pull {
+    std::uint32_t id = 0;   // stable id of the particle held
+    double x = 0, y = 0;    // the anchor [d_g]
+    // A period of 0.2 sqrt(d_g/g) at half the critical damping: the grain
+    // keeps up with a hand moving at tens of d_g per unit time.
+    double stiffness = 1000;  // [g/d_g]
+    double damping = 30;      // [sqrt(g/d_g)]
+  };
+  void set_pull(const std::optional<Pull>& pull);
+  const std::optional<Pull>& pull() const { return pull_; }
+
  private:
   void prepare();
   double lightest_mobile_mass() const;
@@ -209,6 +228,15 @@ class World {
   std::vector<std::uint32_t> driven_;  // wall grains: their work enters the ledger
   std::vector<KernelBody> body_;    // packed copy for the scalar kernel (the dormant pairs)
   std::vector<KernelForce> force_;  // what it accumulates
+  // The hand, and the force it last applied (by stable id): the next step's
+  // opening half kick still applies it, so its work is booked once more.
+  std::optional<Pull> pull_;
+  struct AppliedPull {
+    std::uint32_t id = 0;
+    double fx = 0, fy = 0;
+  };
+  std::optional<AppliedPull> pull_applied_;
+  void apply_pull(bool count_work);
   std::vector<double> driven_force_;   // contact force of the previous step, by id (x, y)
   bool dirty_ = true;
   // resume(): the next prepare() keeps the state's forces and builds the

@@ -13,7 +13,7 @@ namespace crater::sim {
 // the version bumped), or a resumed run would silently lose it.
 static_assert(sizeof(TrackSample) == 4 * sizeof(double));
 static_assert(sizeof(EnergySample) == 14 * sizeof(double));
-static_assert(sizeof(LedgerSums) == (3 * kNumContactClasses + 3) * sizeof(double));
+static_assert(sizeof(LedgerSums) == (3 * kNumContactClasses + 4) * sizeof(double));
 
 namespace {
 

@@ -28,7 +28,8 @@
 
 namespace crater::sim {
 
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+// 2: the ledger carries the work of a hand on a particle (external_work).
+inline constexpr std::uint32_t kCheckpointVersion = 2;
 
 // What was stopped: an impact, or a bed preparation.
 enum class CheckpointStage : std::uint8_t { Impact = 0, Preparation = 1 };

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 
 #include "sim/core/world.hpp"
 #include "tests/support/scenes.hpp"
@@ -102,4 +104,44 @@ TEST(LedgerClosure, DrivenWallWorkEntersTheBalance) {
   EXPECT_GT(e.boundary_work, 1.0);
   EXPECT_GT(e.dissipated(), 0.5 * e.boundary_work);
   EXPECT_LT(std::fabs(e.residual), 0.005 * e.boundary_work);
+}
+
+// A grain dragged by hand (World::set_pull, the workbench's drag): taken from
+// the surface of a settled bed, pulled up and along through its neighbours
+// by an anchor moving each hundred steps, then let go to fall back. What the
+// hand did is booked as external work, and the ledger closes to the same
+// half percent of what was dissipated; without that booking it would miss
+// by the whole of the work.
+TEST(LedgerClosure, AGrainDraggedByHandClosesWithItsWorkBooked) {
+  World w = crater::test::committed_bed("quick_bed");
+  Effects e = w.config().effects;
+  e.energy_ledger = true;
+  w.set_effects(e);
+  const Particles& p = w.particles();
+  std::uint32_t held = 0;  // the highest free grain
+  double top = -1e300;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::Grain && p.y[i] > top) top = p.y[i], held = p.id[i];
+  w.reset_ledger();
+  World::Pull hand;
+  hand.id = held;
+  const std::uint32_t i0 = w.index_of(held);
+  const double x0 = p.x[i0], y0 = p.y[i0];
+  double moved = 0.0;  // the farthest the hand took it
+  for (int k = 0; k < 40; ++k) {  // up 3 d_g, then across 6 and down 7.5, into the bed
+    hand.x = x0 + (k < 10 ? 0.0 : 0.2 * (k - 10));
+    hand.y = y0 + (k < 10 ? 0.3 * k : 3.0 - 0.25 * (k - 10));
+    w.set_pull(hand);
+    w.run(200);
+    moved = std::max(moved, std::hypot(p.x[w.index_of(held)] - x0, p.y[w.index_of(held)] - y0));
+  }
+  w.set_pull(std::nullopt);
+  w.run(4000);  // let go: it settles where it is
+  const EnergyReport r = w.energy();
+  EXPECT_GT(moved, 3.0) << "the hand must have moved the grain";
+  EXPECT_GT(std::fabs(r.external_work), 5.0) << "the hand must have done work (m_g g d_g)";
+  EXPECT_GT(r.dissipated(), 1.0);
+  EXPECT_LT(std::fabs(r.residual), 0.005 * (r.dissipated() + std::fabs(r.external_work)));
+  std::printf("dragged grain: external work %.4g, dissipated %.4g, residual %.3g\n", r.external_work,
+              r.dissipated(), r.residual);
 }
