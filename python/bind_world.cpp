@@ -190,6 +190,25 @@ void bind_world(py::module_& m) {
            "reset (an impact world's: the release). Without the ledger (ledger False) only the kinetic\n"
            "and potential energies mean anything.")
       .def(
+          "pull",
+          [](SteppedWorld& w, std::uint32_t id, double x, double y, double stiffness, double damping) {
+            if (id >= w.world().particles().size())
+              throw py::value_error("World.pull: no particle of id " + std::to_string(id));
+            sim::World::Pull hand;
+            hand.id = id;
+            hand.x = x;
+            hand.y = y;
+            hand.stiffness = stiffness;
+            hand.damping = damping;
+            w.world().set_pull(hand);
+          },
+          py::arg("id"), py::arg("x"), py::arg("y"), py::arg("stiffness") = sim::World::Pull{}.stiffness,
+          py::arg("damping") = sim::World::Pull{}.damping,
+          "Holds particle `id` by hand (World::set_pull): a damped spring per unit mass to the anchor (x, y),\n"
+          "F = m [stiffness (anchor - x) - damping v], until release(); call again to move the anchor. Its\n"
+          "work is the ledger's external_work (energy()), so the ledger still closes.")
+      .def("release", [](SteppedWorld& w) { w.world().set_pull(std::nullopt); }, "Lets go of the particle held by pull().")
+      .def(
           "save_bed",
           [](const SteppedWorld& w, const fs::path& path) {
             sim::write_bed_file(path.string(), sim::BedFile{w.world().state(), w.world().config().box, "", ""});

@@ -128,3 +128,25 @@ def test_ctrl_c_stops_stepping_at_a_whole_step(quick_recipe):
     assert 0 < w.steps - start < 10**8
     w.step(10)  # the stop request is gone: stepping goes on
     assert w.steps - start > 10
+
+
+def test_a_grain_pulled_by_hand_follows_and_its_work_closes_the_ledger(quick_recipe):
+    # The impact world with its ledger on: the highest free grain lifted 3 d_g
+    # by hand and let go. It follows the anchor; the hand's work is booked, so
+    # the residual stays a small part of what moved (the C++ suite's bound, 0.5 %).
+    w = crater.World.from_recipe(quick_recipe("pull", max_time=1.0))
+    grains = np.nonzero(w.kinds == 0)[0]
+    held = int(w.ids[grains[np.argmax(w.positions[grains, 1])]])
+    x0, y0 = w.positions[held]
+    for k in range(1, 11):
+        w.pull(held, x0, y0 + 0.3 * k)
+        w.step(200)
+    lifted = w.positions[held, 1] - y0
+    w.release()
+    w.step(2000)
+    e = w.energy()
+    assert lifted > 2.5
+    assert e["external_work"] > 5.0
+    assert abs(e["residual"]) < 0.005 * (e["external_work"] + e["dissipated"])
+    with pytest.raises(ValueError, match="no particle of id"):
+        w.pull(10**6, 0.0, 0.0)
