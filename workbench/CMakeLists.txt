@@ -95,6 +95,10 @@ find_package(glfw3 REQUIRED)
 add_library(crater_gui
   gui/imgui_osmesa_renderer.cpp
   gui/live_run.cpp
+  gui/bed_preview.cpp
+  gui/run_clock.cpp
+  gui/axis_plot.cpp
+  gui/energy_chart.cpp
   gui/edit_policy.cpp
   gui/recorder.cpp
   gui/readout_dump.cpp

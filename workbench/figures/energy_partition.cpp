@@ -63,15 +63,36 @@ files::JsonObject energy_shares_json(const sim::EnergySample& e, double E0) {
   return o;
 }
 
-render::ChartFiles energy_partition_chart(const std::string& energy_csv, const std::string& stem,
-                                          const std::string& title) {
-  const files::CsvTable table = read_chart_table(energy_csv);
+std::vector<std::string> energy_channels() {
+  std::vector<std::string> names;
+  for (const Channel& c : kChannels) names.emplace_back(c.name);
+  return names;
+}
+
+std::vector<double> energy_column(const sim::ImpactResult& r, std::string_view name) {
+  std::vector<double> out;
+  if (name == "t") {
+    for (const auto& e : r.energy) out.push_back(e.t);
+    return out;
+  }
+  for (const Channel& c : kChannels) {
+    const std::string raw = c.name, share = raw + "_over_E0";
+    if (name != raw && name != share) continue;
+    const bool over = name == share;
+    for (const auto& e : r.energy) out.push_back(over ? c.get(e) / r.E0 : c.get(e));
+    return out;
+  }
+  return out;
+}
+
+render::LineChart energy_partition_lines(const EnergyColumns& column, const std::string& title) {
   // Sums of columns, so K_g = trans + rot and D_bg = normal + tangential.
   const auto col = [&](std::initializer_list<const char*> names) {
-    std::vector<double> out(table.rows.size(), 0.0);
+    std::vector<double> out;
     for (const char* n : names) {
-      const std::vector<double> c = chart_column(table, n);
-      for (std::size_t i = 0; i < out.size(); ++i) out[i] += c[i];
+      const std::vector<double> c = column(n);
+      if (out.empty()) out.assign(c.size(), 0.0);
+      for (std::size_t i = 0; i < out.size() && i < c.size(); ++i) out[i] += c[i];
     }
     return out;
   };
@@ -97,7 +118,14 @@ render::ChartFiles energy_partition_chart(const std::string& energy_csv, const s
   add("D_{gg}^{tμ}  grain–grain friction", col({"D_gg_t_over_E0"}));
   add("ΔU_g  grain potential", col({"dU_g_over_E0"}));
   add("D_{bg}  ball–grain dissipation", col({"D_bg_n_over_E0", "D_bg_t_over_E0"}));
-  return render::render_chart(chart, stem);
+  return chart;
+}
+
+render::ChartFiles energy_partition_chart(const std::string& energy_csv, const std::string& stem,
+                                          const std::string& title) {
+  const files::CsvTable table = read_chart_table(energy_csv);
+  return render::render_chart(
+      energy_partition_lines([&](const char* name) { return chart_column(table, name); }, title), stem);
 }
 
 }  // namespace crater::figures

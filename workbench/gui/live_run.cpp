@@ -3,9 +3,11 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <optional>
 #include <utility>
 
 #include "sim/core/contact_walk.hpp"
+#include "workbench/gui/bed_preview.hpp"
 #include "workbench/runs/impact_bed.hpp"
 #include "workbench/runs/kind.hpp"
 #include "workbench/figures/preparation_timeline.hpp"
@@ -54,6 +56,19 @@ bool LiveRun::idle() const {
 void LiveRun::wait_idle() const {
   std::unique_lock lock(mutex_);
   cv_.wait(lock, [this] { return budget_ == 0 || status_.finished; });
+}
+
+void LiveRun::wait_opened() const {
+  std::unique_lock lock(mutex_);
+  cv_.wait(lock, [this] { return opened_ || status_.finished; });
+}
+
+void LiveRun::mark_opened() {
+  {
+    std::lock_guard lock(mutex_);
+    opened_ = true;
+  }
+  cv_.notify_all();
 }
 
 void LiveRun::run_to_end() {
@@ -116,6 +131,7 @@ void LiveRun::worker_main() {
     std::lock_guard lock(mutex_);
     status_.error = e.what();
   }
+  mark_opened();
   {
     std::lock_guard lock(mutex_);
     status_.finished = true;
@@ -185,9 +201,22 @@ void LiveRun::measure_bed_now(const sim::World& world) {
 }
 
 void LiveRun::run_bed() {
+  // The cached bed, shown until Play; Play then prepares it anew to be watched.
+  if (std::optional<sim::World> cached = cached_bed_world(recipe_, cache_dir_)) {
+    publish(*cached);
+    std::unique_lock lock(mutex_);
+    status_.stage = "waiting for Play";
+    status_.bed_note = "the cached bed; Play prepares it anew from the pour, to watch";
+    opened_ = true;
+    cv_.notify_all();
+    cv_.wait(lock, [this] { return stop_ || budget_ > 0; });
+    if (stop_) return;
+  }
+  mark_opened();
   {
     std::lock_guard lock(mutex_);
-    status_.stage = "preparation";
+    status_.stage = "bed preparation";
+    status_.bed_note.clear();
   }
   const double planned = sim::planned_duration(recipe_.preparation);
   mark_stepping_start();
@@ -210,25 +239,40 @@ void LiveRun::run_bed() {
 }
 
 void LiveRun::run_impact_recipe() {
+  // Before Play: the bed from the cache with the ball where it will be
+  // released, or a note of what Play must compute first.
+  const BedCacheState cached = impact_cache_state(recipe_, cache_dir_);
+  std::optional<runs::ImpactBed> bed = cached_impact_bed(recipe_, cache_dir_);
+  std::optional<sim::World> world;
+  if (bed) {
+    world = runs::impact_world_on(*bed, recipe_);
+    publish(with_ball_at_release(*world, recipe_.impact));
+  }
   {
-    std::lock_guard lock(mutex_);
-    status_.stage = "waiting for Play (then the bed: cache, or prepared now)";
-    // Nothing is prepared until asked: an edit right after opening restarts the run anyway.
-    std::unique_lock wait(mutex_, std::adopt_lock);
-    cv_.wait(wait, [this] { return stop_ || budget_ > 0; });
-    wait.release();
+    std::unique_lock lock(mutex_);
+    status_.stage = "waiting for Play";
+    status_.bed_note = bed ? "the cached bed, settled under the strike's law; the ball drawn where it will be released"
+                           : bed_work_note(recipe_, cached);
+    opened_ = true;
+    cv_.notify_all();
+    // Nothing is computed until asked: an edit right after opening restarts the run anyway.
+    cv_.wait(lock, [this] { return stop_ || budget_ > 0; });
     if (stop_) return;
-    status_.stage = "obtaining the bed (cache, or prepared now)";
+    status_.stage = cached.bed ? "settling" : "bed preparation";
     released_ = true;
   }
-  runs::ImpactBed bed = runs::impact_bed(recipe_, cache_dir_);
-  sim::World world = runs::impact_world_on(bed, recipe_);
+  if (!bed) {
+    bed = runs::impact_bed(recipe_, cache_dir_);
+    world = runs::impact_world_on(*bed, recipe_);
+  }
   {
     std::lock_guard lock(mutex_);
     status_.stage = "impact";
-    last_steps_ = world.steps();
+    status_.bed_note.clear();
+    status_.v0 = recipe_.impact.v0;
+    status_.gravity = world->config().gravity;
+    last_steps_ = world->steps();
   }
-  publish(world);
   const double max_time = recipe_.run.max_time;
   // The ball's depth and speed at every sample, as run_impact measures them
   // (s from the release level, speed -v_y); its observer only comes every few
@@ -241,7 +285,7 @@ void LiveRun::run_impact_recipe() {
   bool have_elastic0 = false;
   mark_stepping_start();
   sim::ImpactResult result = sim::run_impact(
-      world, recipe_.impact, recipe_.run,
+      *world, recipe_.impact, recipe_.run,
       [this](const sim::World&, double, double, double) {
         std::lock_guard lock(mutex_);
         return !stop_;
@@ -254,6 +298,9 @@ void LiveRun::run_impact_recipe() {
               ball_id = p.id[i];
               release_y = p.y[i];
               have_ball = true;
+              std::lock_guard lock(mutex_);
+              status_.ball_mass = p.mass[i];
+              status_.release_time = w.time() - t;
               break;
             }
         const sim::EnergyReport e = w.energy();
@@ -272,7 +319,7 @@ void LiveRun::run_impact_recipe() {
         }
         pace(w);
       });
-  publish(world);
+  publish(*world);
   std::lock_guard lock(mutex_);
   status_.impact = std::move(result);
 }

@@ -15,6 +15,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <filesystem>
 #include <memory>
 #include <mutex>
@@ -53,9 +54,19 @@ struct ImpactSample {
 
 // What the UI shows besides the world.
 struct LiveStatus {
-  std::string stage = "starting";  // "preparing bed", "impact", a preparation phase, "finished"
+  // The stage on the run's one clock: "waiting for Play", "bed preparation",
+  // "settling", "impact", "finished".
+  std::string stage = "starting";
   std::string phase;               // the preparation's phase
-  double sim_time = 0.0;
+  double sim_time = 0.0;           // the run's clock: it runs on from the bed's preparation into the impact
+  // The run's clock at the ball's release (NaN before): impact time since
+  // release, the energy plots' axis, is sim_time - release_time.
+  double release_time = std::numeric_limits<double>::quiet_NaN();
+  // What the scene shows before Play, or what Play must do first (bed_preview.hpp).
+  std::string bed_note;
+  // For the ledger's shares while the impact runs: the ball's mass [m_g],
+  // g and v0, so E0 so far = ½ m_b v0² + m_b g s(t) (at the end: the run's E0).
+  double ball_mass = 0.0, gravity = 1.0, v0 = 0.0;
   std::uint64_t steps = 0;
   double progress = 0.0;        // 0..1 of the planned duration (the relaxation may end sooner)
   bool finished = false;
@@ -82,6 +93,9 @@ class LiveRun {
   void grant(std::uint64_t steps);
   // True when the last grant is used up (or the run is over).
   bool idle() const;
+  // Blocks until the worker has shown what it shows before Play (the cached
+  // bed, or nothing when the bed must be prepared): scripts' "open".
+  void wait_opened() const;
   // Blocks until idle() (scripts: "run N").
   void wait_idle() const;
   // Grants without limit and waits for the end (scripts: "finish").
@@ -122,6 +136,8 @@ class LiveRun {
   std::size_t particles_ = 0;
   double last_bed_measure_ = -1.0;  // simulated time of the last measure_bed
   bool released_ = false;
+  bool opened_ = false;  // the pre-Play view is published (or there is none)
+  void mark_opened();
   // Stepping time: accumulated between a grant's start and its end.
   std::chrono::steady_clock::time_point stepping_mark_{};
   double stepping_seconds_ = 0.0;

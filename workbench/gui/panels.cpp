@@ -13,7 +13,10 @@
 #include "imgui.h"
 #include "render/png_io.hpp"
 #include "sim/protocols/bed_structure.hpp"
+#include "workbench/gui/axis_plot.hpp"
 #include "workbench/gui/edit_policy.hpp"
+#include "workbench/gui/energy_chart.hpp"
+#include "workbench/gui/run_clock.hpp"
 #include "workbench/recipe/schema.hpp"
 
 namespace crater::gui {
@@ -34,8 +37,6 @@ void record(UiLayout& layout, const char* title) {
   const ImVec2 p = ImGui::GetWindowPos(), s = ImGui::GetWindowSize();
   layout.windows[title] = {p.x, p.y, s.x, s.y};
 }
-
-std::vector<float> to_floats(const std::vector<double>& v) { return {v.begin(), v.end()}; }
 
 // ---------------------------------------------------------------- browser
 void draw_browser(Workbench& wb, UiState& ui) {
@@ -89,10 +90,11 @@ void draw_controls(Workbench& wb, UiState& ui) {
   wb.steps_per_frame = std::clamp(wb.steps_per_frame, 1, 100000);
   const LiveStatus st = wb.run()->status();
   ImGui::Separator();
-  ImGui::Text("stage: %s", st.stage.c_str());
+  ImGui::TextWrapped("%s", clock_text(run_clock(st)).c_str());
   if (!st.phase.empty()) ImGui::Text("phase: %s", st.phase.c_str());
+  if (!st.bed_note.empty()) ImGui::TextWrapped("%s", st.bed_note.c_str());
   ImGui::ProgressBar(static_cast<float>(st.progress), ImVec2(-1, 0));
-  ImGui::Text("t = %.4f  steps = %llu", st.sim_time, static_cast<unsigned long long>(st.steps));
+  ImGui::Text("steps = %llu", static_cast<unsigned long long>(st.steps));
   ImGui::Text("%.0f steps/s", wb.steps_per_second());
   ImGui::Text("%.3g particle-steps/s", wb.particle_steps_per_second());
   ImGui::Text("%zu particles", wb.run()->particle_count());
@@ -160,9 +162,10 @@ long pick(const sim::World& world, double x, double y) {
 void draw_scene(Workbench& wb, UiState& ui, SceneCanvas& canvas, UiLayout& layout) {
   const std::shared_ptr<const sim::World> world = wb.run() ? wb.run()->world() : nullptr;
   if (!world) {
-    ImGui::TextWrapped(wb.has_recipe() ? "Waiting for the first state (press Play or Step; an impact's bed "
-                                         "may be being prepared)."
-                                       : "No recipe open.");
+    const std::string note = wb.run() ? wb.run()->status().bed_note : "";
+    ImGui::TextWrapped("%s", !wb.has_recipe() ? "No recipe open."
+                             : !note.empty()  ? note.c_str()
+                                              : "Reading the bed from the cache...");
     return;
   }
   const ImVec2 avail = ImGui::GetContentRegionAvail();
@@ -243,6 +246,14 @@ void draw_scene(Workbench& wb, UiState& ui, SceneCanvas& canvas, UiLayout& layou
   dl->AddRectFilled(ImVec2(origin.x + 4, origin.y + 4), ImVec2(origin.x + 10 + 7.0f * static_cast<float>(std::strlen(legend)), origin.y + 22),
                     IM_COL32(0, 0, 0, 160));
   dl->AddText(ImVec2(origin.x + 8, origin.y + 6), IM_COL32(255, 255, 255, 255), legend);
+  // Before Play: what the picture is (the cached bed, the ball at its release).
+  const LiveStatus st = wb.run()->status();
+  if (!wb.released() && !st.bed_note.empty()) {
+    const ImVec2 at(origin.x + 8, origin.y + static_cast<float>(h) - 24);
+    const float tw = ImGui::CalcTextSize(st.bed_note.c_str()).x;
+    dl->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + tw + 4, at.y + 18), IM_COL32(0, 0, 0, 160));
+    dl->AddText(at, IM_COL32(255, 255, 255, 255), st.bed_note.c_str());
+  }
   if (ui.snapshot_scene) {
     ui.snapshot_scene = false;
     try {
@@ -334,64 +345,96 @@ void draw_bed(Workbench& wb) {
     ImGui::Text("bulk packing %.4f  coordination %.2f (non-rattlers %.2f)", d.packing_bulk, d.coordination,
                 d.coordination_nonrattlers);
     ImGui::Text("surface %.2f +- %.2f  largest overlap %.4f", d.surface_height, d.surface_roughness, d.max_overlap);
-    const std::vector<float> profile = to_floats(d.packing_profile);
-    ImGui::PlotLines("##profile", profile.data(), static_cast<int>(profile.size()), 0,
-                     "packing fraction vs height (floor left, surface right)", 0.6f, 0.95f, ImVec2(ImGui::GetContentRegionAvail().x, 90));
+    PlotAxes profile_axes;
+    profile_axes.x_label = "height above the floor [d_g]";
+    profile_axes.y_label = "packing fraction";
+    profile_axes.y_min = 0.6;
+    profile_axes.y_max = 0.95;
+    axis_plot("profile", {{"", d.packing_height, d.packing_profile}}, profile_axes);
   }
-  const auto series = [&](const char* label, auto get, bool log, float lo, float hi) {
-    std::vector<float> v;
-    for (const BedSample& s : st.bed_samples) {
-      const double x = get(s);
-      v.push_back(static_cast<float>(log ? std::log10(std::max(x, 1e-12)) : x));
-    }
-    char overlay[128];
-    std::snprintf(overlay, sizeof overlay, "%s: %.4g", label, v.empty() ? 0.0 : (log ? std::pow(10.0, v.back()) : v.back()));
-    ImGui::PlotLines(label, v.data(), static_cast<int>(v.size()), 0, overlay, lo, hi, ImVec2(ImGui::GetContentRegionAvail().x - 110.0f, 56));
+  // Histories on the run's clock.
+  std::vector<double> t;
+  for (const BedSample& s : st.bed_samples) t.push_back(s.t);
+  const auto history = [&](const char* id, const char* y_label, auto get) {
+    std::vector<double> y;
+    for (const BedSample& s : st.bed_samples) y.push_back(get(s));
+    PlotAxes axes;
+    axes.x_label = "t [(d_g/g)^1/2]";
+    axes.y_label = y_label;
+    axes.height = 78.0f;
+    axis_plot(id, {{"", t, y}}, axes);
   };
-  series("packing", [](const BedSample& s) { return s.packing_bulk; }, false, FLT_MAX, FLT_MAX);
-  series("coordination", [](const BedSample& s) { return s.coordination; }, false, FLT_MAX, FLT_MAX);
-  series("log10 KE/grain", [](const BedSample& s) { return s.kinetic_per_grain; }, true, FLT_MAX, FLT_MAX);
-  series("wall height", [](const BedSample& s) { return std::isnan(s.wall_height) ? 0.0 : s.wall_height; }, false,
-         FLT_MAX, FLT_MAX);
-  series("wall force", [](const BedSample& s) { return s.wall_force; }, false, FLT_MAX, FLT_MAX);
-  const std::vector<float> hist = to_floats(st.overlap_histogram);
-  char overlay[96];
-  std::snprintf(overlay, sizeof overlay, "overlap histogram, bins of %.4f d_g", st.overlap_bin);
-  ImGui::PlotHistogram("##overlap", hist.data(), static_cast<int>(hist.size()), 0, overlay, 0.0f, FLT_MAX,
-                       ImVec2(ImGui::GetContentRegionAvail().x, 70));
+  history("packing", "bulk packing fraction", [](const BedSample& s) { return s.packing_bulk; });
+  history("coordination", "coordination (contacts/grain)", [](const BedSample& s) { return s.coordination; });
+  history("ke", "log10 KE/grain [m_g g d_g]",
+          [](const BedSample& s) { return std::log10(std::max(s.kinetic_per_grain, 1e-12)); });
+  history("wall_h", "wall height [d_g]", [](const BedSample& s) { return s.wall_height; });  // NaN: no wall, no line
+  history("wall_f", "wall force [m_g g]", [](const BedSample& s) { return s.wall_force; });
+  std::vector<double> centres, counts(st.overlap_histogram.begin(), st.overlap_histogram.end());
+  for (std::size_t i = 0; i < counts.size(); ++i) centres.push_back((static_cast<double>(i) + 0.5) * st.overlap_bin);
+  PlotAxes hist_axes;
+  hist_axes.x_label = "overlap [d_g] (last bin: all deeper)";
+  hist_axes.y_label = "contacts";
+  hist_axes.bars = true;
+  axis_plot("overlap", {{"", centres, counts}}, hist_axes);
 }
 
 // ---------------------------------------------------------------- impact energy
+// Gnuplot's enhanced text ("D_{gg}^n") as plain text for the legend.
+std::string plain_label(const std::string& s) {
+  std::string out;
+  for (char c : s)
+    if (c != '{' && c != '}') out += c;
+  return out;
+}
+
 void draw_energy(Workbench& wb) {
   if (!wb.run()) return;
   const LiveStatus st = wb.run()->status();
+  ImGui::TextWrapped("%s", clock_text(run_clock(st)).c_str());
   if (st.impact_samples.empty()) {
-    ImGui::TextWrapped("No impact running (open an impact recipe and press Play).");
+    ImGui::TextWrapped("No impact running yet (open an impact recipe and press Play).");
     return;
   }
   const ImpactSample& last = st.impact_samples.back();
-  ImGui::Text("t = %.3f  depth s = %.3f  speed = %.3f", last.energy.t, last.depth, last.speed);
-  const auto series = [&](const char* label, auto get) {
-    std::vector<float> v;
-    for (const ImpactSample& s : st.impact_samples) v.push_back(static_cast<float>(get(s)));
-    char overlay[96];
-    std::snprintf(overlay, sizeof overlay, "%s: %.4g", label, v.back());
-    ImGui::PlotLines(label, v.data(), static_cast<int>(v.size()), 0, overlay, FLT_MAX, FLT_MAX, ImVec2(ImGui::GetContentRegionAvail().x - 110.0f, 44));
+  ImGui::Text("depth s = %.3f d_g  speed = %.3f (g d_g)^1/2", last.depth, last.speed);
+  // The paper's Fig. 2, live.
+  const LiveLedger ledger = live_ledger(st);
+  const render::LineChart fig2 = live_fig2(ledger);
+  ImGui::Text("Fig. 2: energy / E0, E0 = %.4g m_g g d_g (%s)", ledger.run.E0,
+              ledger.final ? "the run's m_b g H" : "so far: 1/2 m_b v0^2 + m_b g s(t)");
+  std::vector<PlotSeries> series;
+  for (std::size_t i = 0; i < fig2.series.size(); ++i) {
+    const render::Series& f = fig2.series[i];
+    series.push_back({plain_label(f.label), f.x, f.y,
+                      colour_from_hex(f.colour.empty() ? render::palette_colour(i) : f.colour)});
+  }
+  PlotAxes fig2_axes;
+  fig2_axes.x_label = "t since release [(d_g/g)^1/2]";
+  fig2_axes.y_label = "energy / E0";
+  fig2_axes.y_min = fig2.ymin;
+  fig2_axes.y_max = fig2.ymax;
+  fig2_axes.height = 210.0f;
+  fig2_axes.legend = true;
+  axis_plot("fig2", series, fig2_axes);
+  std::vector<double> t;
+  for (const ImpactSample& s : st.impact_samples) t.push_back(s.energy.t);
+  const auto plot = [&](const char* id, const char* y_label, auto get) {
+    std::vector<double> y;
+    for (const ImpactSample& s : st.impact_samples) y.push_back(get(s));
+    PlotAxes axes;
+    axes.x_label = "t since release [(d_g/g)^1/2]";
+    axes.y_label = y_label;
+    axes.height = 76.0f;
+    axis_plot(id, {{"", t, y}}, axes);
   };
-  // The paper's Fig. 2 channels [m_g g d_g].
-  series("ball depth s", [](const ImpactSample& s) { return s.depth; });
-  series("ball speed", [](const ImpactSample& s) { return s.speed; });
-  series("K_b", [](const ImpactSample& s) { return s.energy.ball_kinetic; });
-  series("K_g", [](const ImpactSample& s) { return s.energy.grain_kinetic_trans + s.energy.grain_kinetic_rot; });
-  series("dU_g", [](const ImpactSample& s) { return s.energy.grain_potential; });
-  series("D_gg^n", [](const ImpactSample& s) { return s.energy.gg_normal; });
-  series("D_gg^t", [](const ImpactSample& s) { return s.energy.gg_tangential; });
-  series("D_bg", [](const ImpactSample& s) { return s.energy.bg_normal + s.energy.bg_tangential; });
-  series("dE_elastic", [](const ImpactSample& s) { return s.energy.elastic_change; });
-  series("log10 K_g", [](const ImpactSample& s) {
-    return std::log10(std::max(s.energy.grain_kinetic_trans + s.energy.grain_kinetic_rot, 1e-12));
+  plot("depth", "ball depth s [d_g]", [](const ImpactSample& s) { return s.depth; });
+  plot("speed", "ball speed -v_y [(g d_g)^1/2]", [](const ImpactSample& s) { return s.speed; });
+  const double E0 = ledger.run.E0;
+  plot("log_kg", "log10 K_g / E0", [E0](const ImpactSample& s) {
+    return std::log10(std::max((s.energy.grain_kinetic_trans + s.energy.grain_kinetic_rot) / E0, 1e-12));
   });
-  if (st.impact) ImGui::Text("final depth d = %.4f, H = %.3f", st.impact->depth, st.impact->H);
+  if (st.impact) ImGui::Text("final depth d = %.4f d_g, H = %.3f d_g", st.impact->depth, st.impact->H);
 }
 
 // ---------------------------------------------------------------- inspection

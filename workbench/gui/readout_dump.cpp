@@ -9,6 +9,8 @@
 
 #include "sim/io/atomic_file.hpp"
 #include "workbench/files/json_writer.hpp"
+#include "workbench/gui/energy_chart.hpp"
+#include "workbench/gui/run_clock.hpp"
 #include "workbench/gui/script.hpp"
 
 namespace crater::gui {
@@ -41,8 +43,28 @@ void write_readout(Workbench& wb, const UiState& ui, const UiLayout& layout, con
     const std::uint32_t i = world->index_of(static_cast<std::uint32_t>(wb.selected_id));
     for (const ContactRow& r : contacts_of(*world, i)) contacts.push_back(world->particles().id[r.other]);
   }
+  // The one clock as the Run panel prints it, and where the Energy tab's
+  // plots end on that clock (release + the last sample's time since release).
+  const RunClock clock = run_clock(st);
+  files::JsonObject run_panel;
+  run_panel.add("t", clock.t).add("stage", clock.stage).add("released", clock.released)
+      .add("since_release", clock.since_release).add("text", clock_text(clock));
+  files::JsonObject energy_tab;
+  const LiveLedger ledger = live_ledger(st);
+  if (!st.impact_samples.empty()) {
+    const double last_t = st.impact_samples.back().energy.t;
+    energy_tab.add("last_sample_since_release", last_t).add("last_sample_t", st.release_time + last_t);
+  }
+  energy_tab.add("text", clock_text(clock)).add("E0", ledger.run.E0).add("E0_final", ledger.final);
+  files::JsonObject shares;
+  for (const auto& [name, v] : last_shares(ledger)) shares.add(name, v);
+  energy_tab.add("shares", shares);
   files::JsonObject j;
-  j.add("steps", static_cast<unsigned long long>(st.steps))
+  j.add("stage", st.stage)
+      .add("bed_note", st.bed_note)
+      .add("run_panel", run_panel)
+      .add("energy_tab", energy_tab)
+      .add("steps", static_cast<unsigned long long>(st.steps))
       .add("sim_time", st.sim_time)
       .add("steps_per_second", wb.steps_per_second())
       .add("particle_steps_per_second", wb.particle_steps_per_second())

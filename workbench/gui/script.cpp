@@ -52,6 +52,7 @@ void run_script_line(const std::string& raw, ScriptHost& host) {
   };
   if (action == "open") {
     wb.open(rest());
+    if (wb.run()) wb.run()->wait_opened();  // the cached bed is on screen, as a user sees it a moment later
     ui.edit_text.clear();
     host.frame();
   } else if (action == "set") {
@@ -82,6 +83,7 @@ void run_script_line(const std::string& raw, ScriptHost& host) {
     host.frame();
   } else if (action == "reset") {
     wb.reset();
+    if (wb.run()) wb.run()->wait_opened();
     host.frame();
   } else if (action == "play") {
     wb.play();

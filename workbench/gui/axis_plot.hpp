@@ -1,0 +1,39 @@
+#pragma once
+// A small line plot for the panels with what ImGui's PlotLines lacks: axes
+// with tick labels (so a reader sees the time scale and the values), the
+// quantity and its unit on each axis, several series in their colours, and
+// an optional legend. Drawn with ImGui's draw list inside the current window.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "imgui.h"
+
+namespace crater::gui {
+
+struct PlotSeries {
+  std::string label;  // for the legend ("" : none)
+  std::vector<double> x, y;
+  ImU32 colour = IM_COL32(31, 119, 180, 255);
+};
+
+struct PlotAxes {
+  std::string x_label;  // "t since release [(d_g/g)^1/2]"
+  std::string y_label;  // "depth s [d_g]"
+  std::optional<double> y_min, y_max;  // unset: the data's range
+  std::optional<double> x_min, x_max;
+  float height = 90.0f;
+  bool legend = false;  // the series' labels under the plot, in their colours
+  bool bars = false;    // a histogram: one bar per point, centred on x
+};
+
+// The plot, as wide as the window's content region.
+void axis_plot(const char* id, const std::vector<PlotSeries>& series, const PlotAxes& axes);
+
+// "#0072b2" -> the colour ImGui draws with (opaque).
+ImU32 colour_from_hex(const std::string& hex);
+
+// Ticks at 1, 2 or 5 times a power of ten covering [lo, hi], about `wanted` of them.
+std::vector<double> nice_ticks(double lo, double hi, int wanted);
+
+}  // namespace crater::gui
