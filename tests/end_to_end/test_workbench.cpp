@@ -312,3 +312,134 @@ TEST(Workbench, AScriptStopsAtALineItCannotCarryOut) {
   // Answered, the refusal passes, and a valid script exits 0.
   EXPECT_EQ(run_script("d", "set impact.diameter -1\nexpect-refused impact.diameter\nrun 10\n").code, 0);
 }
+
+namespace {
+
+struct Disk {
+  long id;
+  double x, y, r;
+};
+std::vector<Disk> read_world_csv(const fs::path& p) {
+  std::vector<Disk> out;
+  std::ifstream in(p);
+  std::string line;
+  std::getline(in, line);  // id,x,y,radius
+  while (std::getline(in, line)) {
+    Disk d{};
+    if (std::sscanf(line.c_str(), "%ld,%lf,%lf,%lf", &d.id, &d.x, &d.y, &d.r) == 4) out.push_back(d);
+  }
+  return out;
+}
+
+const Disk* largest(const std::vector<Disk>& disks) {
+  const Disk* b = nullptr;
+  for (const Disk& d : disks)
+    if (!b || d.r > b->r) b = &d;
+  return b;
+}
+
+}  // namespace
+
+// Opening an impact whose bed is cached shows that bed at once, settled as
+// the run takes it, with the ball where the run releases it: the state on
+// screen before Play is the state the first sample starts from. A bed not
+// yet cached is said to be prepared by Play.
+TEST(Workbench, TheCachedBedIsOnScreenBeforePlayWithTheBallAtItsRelease) {
+  const fs::path dir = scratch("wb_cached_bed");
+  const std::string cache = "CRATER_CACHE=" + (dir / "cache").string();
+  const std::string open = "open " + tiny_impact_recipe(dir, 0.3).string() + "\n";
+  const fs::path fresh = dir / "fresh.json", before = dir / "before.json";
+  const fs::path pre = dir / "pre.csv", post = dir / "post.csv";
+  // A fresh cache: nothing to show, and the note says Play prepares the bed.
+  auto r = run_crater("workbench --headless --script " +
+                          write_script(dir / "a", open + "dump-readout " + fresh.string() + "\nrun 1\n").string(),
+                      cache);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto f = crater::files::parse_json(slurp(fresh), "fresh");
+  EXPECT_EQ(f.number_or("particles", -1), 0.0) << slurp(fresh);
+  EXPECT_TRUE(contains(f.string_or("bed_note", ""), "not in the cache")) << slurp(fresh);
+  // The bed and its settling are cached now: open again, look without running, then take one sample.
+  r = run_crater("workbench --headless --script " +
+                     write_script(dir / "b", open + "dump-world " + pre.string() + "\ndump-readout " +
+                                                 before.string() + "\nstep\ndump-world " + post.string() + "\n")
+                         .string(),
+                 cache);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto b = crater::files::parse_json(slurp(before), "before");
+  EXPECT_EQ(b.string_or("stage", ""), "waiting for Play") << slurp(before);
+  EXPECT_TRUE(contains(b.string_or("bed_note", ""), "cached bed")) << slurp(before);
+  const std::vector<Disk> shown = read_world_csv(pre), struck = read_world_csv(post);
+  ASSERT_GT(shown.size(), 300u);  // the tiny bed's 300 grains and its floor
+  EXPECT_EQ(b.number_or("particles", -1), static_cast<double>(shown.size()));
+  ASSERT_EQ(shown.size(), struck.size());
+  // The ball (D_b = 10) where the run releases it: the same x, and one
+  // sample (0.01 at v0 = 5) above where it is after that sample.
+  const Disk* ball = largest(shown);
+  const Disk* ball_after = largest(struck);
+  ASSERT_NEAR(ball->r, 5.0, 1e-12);
+  EXPECT_EQ(ball->id, ball_after->id);
+  EXPECT_NEAR(ball->x, ball_after->x, 1e-3);
+  EXPECT_NEAR(ball->y - ball_after->y, 5.0 * 0.01, 0.01);
+  // The grains are the settled bed the run struck: nearly all still in place after one sample.
+  std::size_t still = 0;
+  for (std::size_t i = 0; i < shown.size(); ++i)
+    if (shown[i].id == struck[i].id && std::hypot(shown[i].x - struck[i].x, shown[i].y - struck[i].y) < 1e-3) ++still;
+  EXPECT_GE(static_cast<double>(still), 0.95 * static_cast<double>(shown.size()));
+}
+
+// One clock: the Energy tab's last sample sits at the Run panel's t (the
+// clock runs on from the bed's preparation, so t exceeds the time since
+// release), and at the end the tab's shares are energy.csv's *_over_E0 of
+// `crater run` on the same recipe.
+TEST(Workbench, TheEnergyTabKeepsTheRunPanelsClockAndEndsOnEnergyCsvsShares) {
+  const fs::path dir = scratch("wb_clock_shares");
+  const std::string cache = "CRATER_CACHE=" + (dir / "cache").string();
+  const fs::path recipe = tiny_impact_recipe(dir, 0.4);
+  const fs::path mid = dir / "mid.json", end = dir / "end.json";
+  const auto ui = run_crater("workbench --headless --script " +
+                                 write_script(dir, "open " + recipe.string() + "\npanel energy\nrun 1500\ndump-readout " +
+                                                       mid.string() + "\nfinish\ndump-readout " + end.string() + "\n")
+                                     .string(),
+                             cache);
+  ASSERT_EQ(ui.code, 0) << ui.output;
+  const auto m = crater::files::parse_json(slurp(mid), "mid");
+  const auto* run_panel = m.find("run_panel");
+  const auto* energy_tab = m.find("energy_tab");
+  ASSERT_TRUE(run_panel && energy_tab) << slurp(mid);
+  EXPECT_EQ(run_panel->string_or("stage", ""), "impact");
+  const double t = run_panel->number_or("t", -1), since = run_panel->number_or("since_release", -1);
+  EXPECT_NEAR(energy_tab->number_or("last_sample_t", 1e300), t, 1e-9) << slurp(mid);
+  EXPECT_NEAR(energy_tab->number_or("last_sample_since_release", 1e300), since, 1e-9) << slurp(mid);
+  EXPECT_GT(since, 0.0);
+  EXPECT_GT(t, since + 1.0) << "the run's clock starts with the bed's preparation";
+  EXPECT_EQ(run_panel->string_or("text", "a"), energy_tab->string_or("text", "b"));
+
+  const auto run = run_crater("run " + recipe.string() + " --out " + (dir / "run").string(), cache);
+  ASSERT_EQ(run.code, 0) << run.output;
+  std::ifstream csv(dir / "run" / "energy.csv");
+  std::string header, line, last;
+  std::getline(csv, header);
+  while (std::getline(csv, line))
+    if (!line.empty()) last = line;
+  std::vector<std::string> names, values;
+  for (std::stringstream h(header); std::getline(h, line, ',');) names.push_back(line);
+  for (std::stringstream v(last); std::getline(v, line, ',');) values.push_back(line);
+  ASSERT_EQ(names.size(), values.size());
+  const auto e = crater::files::parse_json(slurp(end), "end");
+  const auto* shares = e.find("energy_tab") ? e.find("energy_tab")->find("shares") : nullptr;
+  ASSERT_TRUE(shares) << slurp(end);
+  int compared = 0;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (!contains(names[k], "_over_E0")) continue;
+    const double want = std::stod(values[k]);
+    const crater::files::JsonValue* got = shares->find(names[k]);
+    ASSERT_TRUE(got) << names[k] << " missing in " << slurp(end);
+    ++compared;
+    if (std::isnan(want)) {  // a channel without the ledger: null in the dump
+      EXPECT_FALSE(got->is_number()) << names[k];
+      continue;
+    }
+    EXPECT_NEAR(shares->number_or(names[k], 1e300), want, 1e-9) << names[k];
+  }
+  EXPECT_EQ(compared, 13);
+}

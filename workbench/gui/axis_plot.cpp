@@ -11,7 +11,7 @@ namespace {
 
 constexpr float kLeftMargin = 52.0f;   // room for the y tick labels
 constexpr float kBottomMargin = 30.0f; // x tick labels and the x axis's name
-constexpr float kTopMargin = 16.0f;    // the y axis's name
+constexpr float kTopMargin = 22.0f;    // the y axis's name
 constexpr float kRightMargin = 8.0f;
 
 struct Range {
@@ -71,7 +71,7 @@ void axis_plot(const char* id, const std::vector<PlotSeries>& series, const Plot
   const ImVec2 p0(origin.x + kLeftMargin, origin.y + kTopMargin);
   const ImVec2 p1(origin.x + width - kRightMargin, origin.y + axes.height - kBottomMargin);
   const ImU32 text = ImGui::GetColorU32(ImGuiCol_Text), grid = IM_COL32(128, 128, 128, 60);
-  dl->AddRectFilled(p0, p1, IM_COL32(255, 255, 255, 18));
+  dl->AddRectFilled(p0, p1, axes.paper ? IM_COL32(255, 255, 255, 255) : IM_COL32(255, 255, 255, 18));
   dl->AddText(ImVec2(origin.x + 2, origin.y), text, axes.y_label.c_str());
 
   Range xr = data_range(series, true), yr = data_range(series, false);
@@ -92,7 +92,7 @@ void axis_plot(const char* id, const std::vector<PlotSeries>& series, const Plot
 
   // Ticks, grid lines and their labels.
   const int x_wanted = std::max(2, static_cast<int>((p1.x - p0.x) / 70.0f));
-  const int y_wanted = std::max(2, static_cast<int>((p1.y - p0.y) / 22.0f));
+  const int y_wanted = std::max(2, static_cast<int>((p1.y - p0.y) / 20.0f));
   const std::vector<double> xt = nice_ticks(xr.lo, xr.hi, x_wanted), yt = nice_ticks(yr.lo, yr.hi, y_wanted);
   const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1.0, ystep = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
   for (double v : xt) {
@@ -143,9 +143,13 @@ void axis_plot(const char* id, const std::vector<PlotSeries>& series, const Plot
   if (axes.legend)
     for (const PlotSeries& s : series)
       if (!s.label.empty()) {
-        ImGui::PushStyleColor(ImGuiCol_Text, s.colour);
+        // A swatch in the series' colour on white (black must show too), then its label.
+        const ImVec2 at = ImGui::GetCursorScreenPos();
+        dl->AddRectFilled(at, ImVec2(at.x + 30, at.y + 13), IM_COL32(255, 255, 255, 255));
+        dl->AddLine(ImVec2(at.x + 3, at.y + 6.5f), ImVec2(at.x + 27, at.y + 6.5f), s.colour, 2.5f);
+        ImGui::Dummy(ImVec2(32, 13));
+        ImGui::SameLine();
         ImGui::TextUnformatted(s.label.c_str());
-        ImGui::PopStyleColor();
       }
   ImGui::PopID();
 }

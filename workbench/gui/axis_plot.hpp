@@ -25,6 +25,9 @@ struct PlotAxes {
   float height = 90.0f;
   bool legend = false;  // the series' labels under the plot, in their colours
   bool bars = false;    // a histogram: one bar per point, centred on x
+  // A white plot area, as the committed charts have: their colours (black
+  // among them) then read as they do there.
+  bool paper = false;
 };
 
 // The plot, as wide as the window's content region.

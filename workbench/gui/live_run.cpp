@@ -205,6 +205,7 @@ void LiveRun::run_bed() {
   if (std::optional<sim::World> cached = cached_bed_world(recipe_, cache_dir_)) {
     publish(*cached);
     std::unique_lock lock(mutex_);
+    status_.sim_time = cached->time();
     status_.stage = "waiting for Play";
     status_.bed_note = "the cached bed; Play prepares it anew from the pour, to watch";
     opened_ = true;
@@ -250,6 +251,7 @@ void LiveRun::run_impact_recipe() {
   }
   {
     std::unique_lock lock(mutex_);
+    if (world) status_.sim_time = world->time();  // the run's clock where the bed left it
     status_.stage = "waiting for Play";
     status_.bed_note = bed ? "the cached bed, settled under the strike's law; the ball drawn where it will be released"
                            : bed_work_note(recipe_, cached);

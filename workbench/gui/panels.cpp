@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "imgui.h"
@@ -136,8 +137,25 @@ void draw_controls(Workbench& wb, UiState& ui) {
 }
 
 // ---------------------------------------------------------------- scene
+// The bed framed whole (render::frame_world leaves the ball out, so a ball
+// far above would not shrink the bed), grown upward to take in a ball that
+// rests on the surface or sits just above it, as it does at its release.
+render::Camera whole_view(const sim::World& world, int w, int h) {
+  render::Camera whole = render::frame_world(world, w, h, 2.0);
+  const sim::Particles& p = world.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != sim::Kind::Projectile) continue;
+    const double top = p.y[i] + p.radius[i] + 2.0;
+    if (top <= whole.y1 || top > whole.y1 + 3.0 * p.radius[i]) break;
+    const double height = top - whole.y0;
+    const double width = std::max(whole.x1 - whole.x0, height * static_cast<double>(w) / static_cast<double>(h));
+    return render::frame_region(0.5 * (whole.x0 + whole.x1), 0.5 * (whole.y0 + top), width, w, h);
+  }
+  return whole;
+}
+
 render::Camera scene_camera(const Workbench& wb, const sim::World& world, int w, int h) {
-  const render::Camera whole = render::frame_world(world, w, h, 2.0);
+  const render::Camera whole = whole_view(world, w, h);
   const double cx = 0.5 * (whole.x0 + whole.x1) + wb.pan_x, cy = 0.5 * (whole.y0 + whole.y1) + wb.pan_y;
   return render::frame_region(cx, cy, (whole.x1 - whole.x0) / wb.zoom, w, h);
 }
@@ -380,11 +398,17 @@ void draw_bed(Workbench& wb) {
 }
 
 // ---------------------------------------------------------------- impact energy
-// Gnuplot's enhanced text ("D_{gg}^n") as plain text for the legend.
+// Gnuplot's enhanced text ("D_{gg}^n", "ΔU_b") as the panels' font draws it
+// (it has no Greek letters or dashes).
 std::string plain_label(const std::string& s) {
   std::string out;
-  for (char c : s)
-    if (c != '{' && c != '}') out += c;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const std::string_view rest(s.data() + i, s.size() - i);
+    if (rest.starts_with("Δ")) out += "d", i += std::string_view("Δ").size() - 1;
+    else if (rest.starts_with("μ")) out += "mu", i += std::string_view("μ").size() - 1;
+    else if (rest.starts_with("–")) out += "-", i += std::string_view("–").size() - 1;
+    else if (s[i] != '{' && s[i] != '}') out += s[i];
+  }
   return out;
 }
 
@@ -401,7 +425,7 @@ void draw_energy(Workbench& wb) {
   // The paper's Fig. 2, live.
   const LiveLedger ledger = live_ledger(st);
   const render::LineChart fig2 = live_fig2(ledger);
-  ImGui::Text("Fig. 2: energy / E0, E0 = %.4g m_g g d_g (%s)", ledger.run.E0,
+  ImGui::TextWrapped("Fig. 2: energy / E0, E0 = %.4g m_g g d_g (%s)", ledger.run.E0,
               ledger.final ? "the run's m_b g H" : "so far: 1/2 m_b v0^2 + m_b g s(t)");
   std::vector<PlotSeries> series;
   for (std::size_t i = 0; i < fig2.series.size(); ++i) {
@@ -416,6 +440,7 @@ void draw_energy(Workbench& wb) {
   fig2_axes.y_max = fig2.ymax;
   fig2_axes.height = 210.0f;
   fig2_axes.legend = true;
+  fig2_axes.paper = true;
   axis_plot("fig2", series, fig2_axes);
   std::vector<double> t;
   for (const ImpactSample& s : st.impact_samples) t.push_back(s.energy.t);
@@ -425,14 +450,15 @@ void draw_energy(Workbench& wb) {
     PlotAxes axes;
     axes.x_label = "t since release [(d_g/g)^1/2]";
     axes.y_label = y_label;
-    axes.height = 76.0f;
+    axes.height = 88.0f;
     axis_plot(id, {{"", t, y}}, axes);
   };
   plot("depth", "ball depth s [d_g]", [](const ImpactSample& s) { return s.depth; });
   plot("speed", "ball speed -v_y [(g d_g)^1/2]", [](const ImpactSample& s) { return s.speed; });
   const double E0 = ledger.run.E0;
   plot("log_kg", "log10 K_g / E0", [E0](const ImpactSample& s) {
-    return std::log10(std::max((s.energy.grain_kinetic_trans + s.energy.grain_kinetic_rot) / E0, 1e-12));
+    const double k = (s.energy.grain_kinetic_trans + s.energy.grain_kinetic_rot) / E0;
+    return k > 0.0 ? std::log10(k) : std::nan("");  // the bed at rest at release has none: no point
   });
   if (st.impact) ImGui::Text("final depth d = %.4f d_g, H = %.3f d_g", st.impact->depth, st.impact->H);
 }
