@@ -93,14 +93,22 @@ void axis_plot(const char* id, const std::vector<PlotSeries>& series, const Plot
   // Ticks, grid lines and their labels.
   const int x_wanted = std::max(2, static_cast<int>((p1.x - p0.x) / 70.0f));
   const int y_wanted = std::max(2, static_cast<int>((p1.y - p0.y) / 20.0f));
-  const std::vector<double> xt = nice_ticks(xr.lo, xr.hi, x_wanted), yt = nice_ticks(yr.lo, yr.hi, y_wanted);
+  std::vector<double> xt = nice_ticks(xr.lo, xr.hi, x_wanted), yt = nice_ticks(yr.lo, yr.hi, y_wanted);
+  // A short plot keeps every other y tick until its labels no longer touch.
+  while (yt.size() > 2 && (p1.y - p0.y) * static_cast<float>((yt[1] - yt[0]) / (yr.hi - yr.lo)) < 14.0f) {
+    std::vector<double> kept;
+    for (std::size_t i = 0; i < yt.size(); i += 2) kept.push_back(yt[i]);
+    yt = std::move(kept);
+  }
   const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1.0, ystep = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
   for (double v : xt) {
     const float x = sx(v);
     dl->AddLine(ImVec2(x, p0.y), ImVec2(x, p1.y), grid);
     const std::string s = tick_text(v, xstep);
     const float w = ImGui::CalcTextSize(s.c_str()).x;
-    dl->AddText(ImVec2(x - 0.5f * w, p1.y + 1), text, s.c_str());
+    // Kept inside the plot's width: the last label would be cut at the window's edge.
+    const float left = std::clamp(x - 0.5f * w, origin.x, origin.x + width - w);
+    dl->AddText(ImVec2(left, p1.y + 1), text, s.c_str());
   }
   for (double v : yt) {
     const float y = sy(v);

@@ -215,9 +215,14 @@ void LiveRun::run_bed() {
   }
   mark_opened();
   {
+    // The preparation's own measurements replace the cached bed's.
     std::lock_guard lock(mutex_);
     status_.stage = "bed preparation";
     status_.bed_note.clear();
+    status_.bed.reset();
+    status_.bed_samples.clear();
+    status_.overlap_histogram.clear();
+    last_bed_measure_ = -std::numeric_limits<double>::infinity();
   }
   const double planned = sim::planned_duration(recipe_.preparation);
   mark_stepping_start();

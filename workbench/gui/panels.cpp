@@ -379,7 +379,7 @@ void draw_bed(Workbench& wb) {
     PlotAxes axes;
     axes.x_label = "t [(d_g/g)^1/2]";
     axes.y_label = y_label;
-    axes.height = 78.0f;
+    axes.height = 84.0f;
     axis_plot(id, {{"", t, y}}, axes);
   };
   history("packing", "bulk packing fraction", [](const BedSample& s) { return s.packing_bulk; });
