@@ -418,9 +418,10 @@ TEST(Workbench, TheEnergyTabKeepsTheRunPanelsClockAndEndsOnEnergyCsvsShares) {
   ASSERT_EQ(run.code, 0) << run.output;
   std::ifstream csv(dir / "run" / "energy.csv");
   std::string header, line, last;
-  std::getline(csv, header);
-  while (std::getline(csv, line))
-    if (!line.empty()) last = line;
+  while (std::getline(csv, line)) {
+    if (line.empty() || line[0] == '#') continue;  // the schema line
+    (header.empty() ? header : last) = line;
+  }
   std::vector<std::string> names, values;
   for (std::stringstream h(header); std::getline(h, line, ',');) names.push_back(line);
   for (std::stringstream v(last); std::getline(v, line, ',');) values.push_back(line);

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "imgui.h"
@@ -352,6 +353,32 @@ void draw_parameters(Workbench& wb, UiState& ui) {
   }
 }
 
+PlotSeries line_of(std::vector<double> x, std::vector<double> y) {
+  PlotSeries s;
+  s.x = std::move(x);
+  s.y = std::move(y);
+  return s;
+}
+
+PlotAxes time_axes(const char* x_label, const char* y_label, float height) {
+  PlotAxes a;
+  a.x_label = x_label;
+  a.y_label = y_label;
+  a.height = height;
+  return a;
+}
+
+// One quantity of a run's samples against their time, in the panels' plot.
+template <class Sample, class Time, class Get>
+void history_plot(const char* id, const std::vector<Sample>& samples, Time time, Get get, const PlotAxes& axes) {
+  PlotSeries line;
+  for (const Sample& s : samples) {
+    line.x.push_back(time(s));
+    line.y.push_back(get(s));
+  }
+  axis_plot(id, {line}, axes);
+}
+
 // ---------------------------------------------------------------- bed preparation
 void draw_bed(Workbench& wb) {
   if (!wb.run()) return;
@@ -368,19 +395,12 @@ void draw_bed(Workbench& wb) {
     profile_axes.y_label = "packing fraction";
     profile_axes.y_min = 0.6;
     profile_axes.y_max = 0.95;
-    axis_plot("profile", {{"", d.packing_height, d.packing_profile}}, profile_axes);
+    axis_plot("profile", {line_of(d.packing_height, d.packing_profile)}, profile_axes);
   }
   // Histories on the run's clock.
-  std::vector<double> t;
-  for (const BedSample& s : st.bed_samples) t.push_back(s.t);
   const auto history = [&](const char* id, const char* y_label, auto get) {
-    std::vector<double> y;
-    for (const BedSample& s : st.bed_samples) y.push_back(get(s));
-    PlotAxes axes;
-    axes.x_label = "t [(d_g/g)^1/2]";
-    axes.y_label = y_label;
-    axes.height = 84.0f;
-    axis_plot(id, {{"", t, y}}, axes);
+    history_plot(id, st.bed_samples, [](const BedSample& s) { return s.t; }, get,
+                 time_axes("t [(d_g/g)^1/2]", y_label, 84.0f));
   };
   history("packing", "bulk packing fraction", [](const BedSample& s) { return s.packing_bulk; });
   history("coordination", "coordination (contacts/grain)", [](const BedSample& s) { return s.coordination; });
@@ -394,7 +414,7 @@ void draw_bed(Workbench& wb) {
   hist_axes.x_label = "overlap [d_g] (last bin: all deeper)";
   hist_axes.y_label = "contacts";
   hist_axes.bars = true;
-  axis_plot("overlap", {{"", centres, counts}}, hist_axes);
+  axis_plot("overlap", {line_of(centres, counts)}, hist_axes);
 }
 
 // ---------------------------------------------------------------- impact energy
@@ -430,8 +450,10 @@ void draw_energy(Workbench& wb) {
   std::vector<PlotSeries> series;
   for (std::size_t i = 0; i < fig2.series.size(); ++i) {
     const render::Series& f = fig2.series[i];
-    series.push_back({plain_label(f.label), f.x, f.y,
-                      colour_from_hex(f.colour.empty() ? render::palette_colour(i) : f.colour)});
+    PlotSeries line = line_of(f.x, f.y);
+    line.label = plain_label(f.label);
+    line.colour = colour_from_hex(f.colour.empty() ? render::palette_colour(i) : f.colour);
+    series.push_back(std::move(line));
   }
   PlotAxes fig2_axes;
   fig2_axes.x_label = "t since release [(d_g/g)^1/2]";
@@ -442,16 +464,9 @@ void draw_energy(Workbench& wb) {
   fig2_axes.legend = true;
   fig2_axes.paper = true;
   axis_plot("fig2", series, fig2_axes);
-  std::vector<double> t;
-  for (const ImpactSample& s : st.impact_samples) t.push_back(s.energy.t);
   const auto plot = [&](const char* id, const char* y_label, auto get) {
-    std::vector<double> y;
-    for (const ImpactSample& s : st.impact_samples) y.push_back(get(s));
-    PlotAxes axes;
-    axes.x_label = "t since release [(d_g/g)^1/2]";
-    axes.y_label = y_label;
-    axes.height = 88.0f;
-    axis_plot(id, {{"", t, y}}, axes);
+    history_plot(id, st.impact_samples, [](const ImpactSample& s) { return s.energy.t; }, get,
+                 time_axes("t since release [(d_g/g)^1/2]", y_label, 88.0f));
   };
   plot("depth", "ball depth s [d_g]", [](const ImpactSample& s) { return s.depth; });
   plot("speed", "ball speed -v_y [(g d_g)^1/2]", [](const ImpactSample& s) { return s.speed; });
