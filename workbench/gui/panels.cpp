@@ -8,12 +8,17 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "imgui.h"
 #include "render/png_io.hpp"
 #include "sim/protocols/bed_structure.hpp"
+#include "workbench/gui/axis_plot.hpp"
 #include "workbench/gui/edit_policy.hpp"
+#include "workbench/gui/energy_chart.hpp"
+#include "workbench/gui/run_clock.hpp"
 #include "workbench/gui/scene_legend.hpp"
 #include "workbench/recipe/schema.hpp"
 
@@ -35,8 +40,6 @@ void record(UiLayout& layout, const char* title) {
   const ImVec2 p = ImGui::GetWindowPos(), s = ImGui::GetWindowSize();
   layout.windows[title] = {p.x, p.y, s.x, s.y};
 }
-
-std::vector<float> to_floats(const std::vector<double>& v) { return {v.begin(), v.end()}; }
 
 // ---------------------------------------------------------------- browser
 void draw_browser(Workbench& wb, UiState& ui) {
@@ -90,10 +93,11 @@ void draw_controls(Workbench& wb, UiState& ui) {
   wb.steps_per_frame = std::clamp(wb.steps_per_frame, 1, 100000);
   const LiveStatus st = wb.run()->status();
   ImGui::Separator();
-  ImGui::Text("stage: %s", st.stage.c_str());
+  ImGui::TextWrapped("%s", clock_text(run_clock(st)).c_str());
   if (!st.phase.empty()) ImGui::Text("phase: %s", st.phase.c_str());
+  if (!st.bed_note.empty()) ImGui::TextWrapped("%s", st.bed_note.c_str());
   ImGui::ProgressBar(static_cast<float>(st.progress), ImVec2(-1, 0));
-  ImGui::Text("t = %.4f  steps = %llu", st.sim_time, static_cast<unsigned long long>(st.steps));
+  ImGui::Text("steps = %llu", static_cast<unsigned long long>(st.steps));
   ImGui::Text("%.0f steps/s", wb.steps_per_second());
   ImGui::Text("%.3g particle-steps/s", wb.particle_steps_per_second());
   ImGui::Text("%zu particles", wb.run()->particle_count());
@@ -135,8 +139,25 @@ void draw_controls(Workbench& wb, UiState& ui) {
 }
 
 // ---------------------------------------------------------------- scene
+// The bed framed whole (render::frame_world leaves the ball out, so a ball
+// far above would not shrink the bed), grown upward to take in a ball that
+// rests on the surface or sits just above it, as it does at its release.
+render::Camera whole_view(const sim::World& world, int w, int h) {
+  render::Camera whole = render::frame_world(world, w, h, 2.0);
+  const sim::Particles& p = world.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != sim::Kind::Projectile) continue;
+    const double top = p.y[i] + p.radius[i] + 2.0;
+    if (top <= whole.y1 || top > whole.y1 + 3.0 * p.radius[i]) break;
+    const double height = top - whole.y0;
+    const double width = std::max(whole.x1 - whole.x0, height * static_cast<double>(w) / static_cast<double>(h));
+    return render::frame_region(0.5 * (whole.x0 + whole.x1), 0.5 * (whole.y0 + top), width, w, h);
+  }
+  return whole;
+}
+
 render::Camera scene_camera(const Workbench& wb, const sim::World& world, int w, int h) {
-  const render::Camera whole = render::frame_world(world, w, h, 2.0);
+  const render::Camera whole = whole_view(world, w, h);
   const double cx = 0.5 * (whole.x0 + whole.x1) + wb.pan_x, cy = 0.5 * (whole.y0 + whole.y1) + wb.pan_y;
   return render::frame_region(cx, cy, (whole.x1 - whole.x0) / wb.zoom, w, h);
 }
@@ -161,9 +182,10 @@ long pick(const sim::World& world, double x, double y) {
 void draw_scene(Workbench& wb, UiState& ui, SceneCanvas& canvas, UiLayout& layout) {
   const std::shared_ptr<const sim::World> world = wb.run() ? wb.run()->world() : nullptr;
   if (!world) {
-    ImGui::TextWrapped(wb.has_recipe() ? "Waiting for the first state (press Play or Step; an impact's bed "
-                                         "may be being prepared)."
-                                       : "No recipe open.");
+    const std::string note = wb.run() ? wb.run()->status().bed_note : "";
+    ImGui::TextWrapped("%s", !wb.has_recipe() ? "No recipe open."
+                             : !note.empty()  ? note.c_str()
+                                              : "Reading the bed from the cache...");
     return;
   }
   const ImVec2 avail = ImGui::GetContentRegionAvail();
@@ -238,6 +260,15 @@ void draw_scene(Workbench& wb, UiState& ui, SceneCanvas& canvas, UiLayout& layou
   }
   draw_scene_legend(ImGui::GetWindowDrawList(), {origin, static_cast<float>(w)}, wb.colour, canvas.frame(),
                     world->config().box, opt.band_width);
+  // Before Play: what the picture is (the cached bed, the ball at its release).
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const LiveStatus st = wb.run()->status();
+  if (!wb.released() && !st.bed_note.empty()) {
+    const ImVec2 at(origin.x + 8, origin.y + static_cast<float>(h) - 24);
+    const float tw = ImGui::CalcTextSize(st.bed_note.c_str()).x;
+    dl->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + tw + 4, at.y + 18), IM_COL32(0, 0, 0, 160));
+    dl->AddText(at, IM_COL32(255, 255, 255, 255), st.bed_note.c_str());
+  }
   if (ui.snapshot_scene) {
     ui.snapshot_scene = false;
     try {
@@ -318,6 +349,32 @@ void draw_parameters(Workbench& wb, UiState& ui) {
   }
 }
 
+PlotSeries line_of(std::vector<double> x, std::vector<double> y) {
+  PlotSeries s;
+  s.x = std::move(x);
+  s.y = std::move(y);
+  return s;
+}
+
+PlotAxes time_axes(const char* x_label, const char* y_label, float height) {
+  PlotAxes a;
+  a.x_label = x_label;
+  a.y_label = y_label;
+  a.height = height;
+  return a;
+}
+
+// One quantity of a run's samples against their time, in the panels' plot.
+template <class Sample, class Time, class Get>
+void history_plot(const char* id, const std::vector<Sample>& samples, Time time, Get get, const PlotAxes& axes) {
+  PlotSeries line;
+  for (const Sample& s : samples) {
+    line.x.push_back(time(s));
+    line.y.push_back(get(s));
+  }
+  axis_plot(id, {line}, axes);
+}
+
 // ---------------------------------------------------------------- bed preparation
 void draw_bed(Workbench& wb) {
   if (!wb.run()) return;
@@ -329,64 +386,92 @@ void draw_bed(Workbench& wb) {
     ImGui::Text("bulk packing %.4f  coordination %.2f (non-rattlers %.2f)", d.packing_bulk, d.coordination,
                 d.coordination_nonrattlers);
     ImGui::Text("surface %.2f +- %.2f  largest overlap %.4f", d.surface_height, d.surface_roughness, d.max_overlap);
-    const std::vector<float> profile = to_floats(d.packing_profile);
-    ImGui::PlotLines("##profile", profile.data(), static_cast<int>(profile.size()), 0,
-                     "packing fraction vs height (floor left, surface right)", 0.6f, 0.95f, ImVec2(ImGui::GetContentRegionAvail().x, 90));
+    PlotAxes profile_axes;
+    profile_axes.x_label = "height above the floor [d_g]";
+    profile_axes.y_label = "packing fraction";
+    profile_axes.y_min = 0.6;
+    profile_axes.y_max = 0.95;
+    axis_plot("profile", {line_of(d.packing_height, d.packing_profile)}, profile_axes);
   }
-  const auto series = [&](const char* label, auto get, bool log, float lo, float hi) {
-    std::vector<float> v;
-    for (const BedSample& s : st.bed_samples) {
-      const double x = get(s);
-      v.push_back(static_cast<float>(log ? std::log10(std::max(x, 1e-12)) : x));
-    }
-    char overlay[128];
-    std::snprintf(overlay, sizeof overlay, "%s: %.4g", label, v.empty() ? 0.0 : (log ? std::pow(10.0, v.back()) : v.back()));
-    ImGui::PlotLines(label, v.data(), static_cast<int>(v.size()), 0, overlay, lo, hi, ImVec2(ImGui::GetContentRegionAvail().x - 110.0f, 56));
+  // Histories on the run's clock.
+  const auto history = [&](const char* id, const char* y_label, auto get) {
+    history_plot(id, st.bed_samples, [](const BedSample& s) { return s.t; }, get,
+                 time_axes("t [(d_g/g)^1/2]", y_label, 84.0f));
   };
-  series("packing", [](const BedSample& s) { return s.packing_bulk; }, false, FLT_MAX, FLT_MAX);
-  series("coordination", [](const BedSample& s) { return s.coordination; }, false, FLT_MAX, FLT_MAX);
-  series("log10 KE/grain", [](const BedSample& s) { return s.kinetic_per_grain; }, true, FLT_MAX, FLT_MAX);
-  series("wall height", [](const BedSample& s) { return std::isnan(s.wall_height) ? 0.0 : s.wall_height; }, false,
-         FLT_MAX, FLT_MAX);
-  series("wall force", [](const BedSample& s) { return s.wall_force; }, false, FLT_MAX, FLT_MAX);
-  const std::vector<float> hist = to_floats(st.overlap_histogram);
-  char overlay[96];
-  std::snprintf(overlay, sizeof overlay, "overlap histogram, bins of %.4f d_g", st.overlap_bin);
-  ImGui::PlotHistogram("##overlap", hist.data(), static_cast<int>(hist.size()), 0, overlay, 0.0f, FLT_MAX,
-                       ImVec2(ImGui::GetContentRegionAvail().x, 70));
+  history("packing", "bulk packing fraction", [](const BedSample& s) { return s.packing_bulk; });
+  history("coordination", "coordination (contacts/grain)", [](const BedSample& s) { return s.coordination; });
+  history("ke", "log10 KE/grain [m_g g d_g]",
+          [](const BedSample& s) { return std::log10(std::max(s.kinetic_per_grain, 1e-12)); });
+  history("wall_h", "wall height [d_g]", [](const BedSample& s) { return s.wall_height; });  // NaN: no wall, no line
+  history("wall_f", "wall force [m_g g]", [](const BedSample& s) { return s.wall_force; });
+  std::vector<double> centres, counts(st.overlap_histogram.begin(), st.overlap_histogram.end());
+  for (std::size_t i = 0; i < counts.size(); ++i) centres.push_back((static_cast<double>(i) + 0.5) * st.overlap_bin);
+  PlotAxes hist_axes;
+  hist_axes.x_label = "overlap [d_g] (last bin: all deeper)";
+  hist_axes.y_label = "contacts";
+  hist_axes.bars = true;
+  axis_plot("overlap", {line_of(centres, counts)}, hist_axes);
 }
 
 // ---------------------------------------------------------------- impact energy
+// Gnuplot's enhanced text ("D_{gg}^n", "ΔU_b") as the panels' font draws it
+// (it has no Greek letters or dashes).
+std::string plain_label(const std::string& s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const std::string_view rest(s.data() + i, s.size() - i);
+    if (rest.starts_with("Δ")) out += "d", i += std::string_view("Δ").size() - 1;
+    else if (rest.starts_with("μ")) out += "mu", i += std::string_view("μ").size() - 1;
+    else if (rest.starts_with("–")) out += "-", i += std::string_view("–").size() - 1;
+    else if (s[i] != '{' && s[i] != '}') out += s[i];
+  }
+  return out;
+}
+
 void draw_energy(Workbench& wb) {
   if (!wb.run()) return;
   const LiveStatus st = wb.run()->status();
+  ImGui::TextWrapped("%s", clock_text(run_clock(st)).c_str());
   if (st.impact_samples.empty()) {
-    ImGui::TextWrapped("No impact running (open an impact recipe and press Play).");
+    ImGui::TextWrapped("No impact running yet (open an impact recipe and press Play).");
     return;
   }
   const ImpactSample& last = st.impact_samples.back();
-  ImGui::Text("t = %.3f  depth s = %.3f  speed = %.3f", last.energy.t, last.depth, last.speed);
-  const auto series = [&](const char* label, auto get) {
-    std::vector<float> v;
-    for (const ImpactSample& s : st.impact_samples) v.push_back(static_cast<float>(get(s)));
-    char overlay[96];
-    std::snprintf(overlay, sizeof overlay, "%s: %.4g", label, v.back());
-    ImGui::PlotLines(label, v.data(), static_cast<int>(v.size()), 0, overlay, FLT_MAX, FLT_MAX, ImVec2(ImGui::GetContentRegionAvail().x - 110.0f, 44));
+  ImGui::Text("depth s = %.3f d_g  speed = %.3f (g d_g)^1/2", last.depth, last.speed);
+  // The paper's Fig. 2, live.
+  const LiveLedger ledger = live_ledger(st);
+  const render::LineChart fig2 = live_fig2(ledger);
+  ImGui::TextWrapped("Fig. 2: energy / E0, E0 = %.4g m_g g d_g (%s)", ledger.run.E0,
+              ledger.final ? "the run's m_b g H" : "so far: 1/2 m_b v0^2 + m_b g s(t)");
+  std::vector<PlotSeries> series;
+  for (std::size_t i = 0; i < fig2.series.size(); ++i) {
+    const render::Series& f = fig2.series[i];
+    PlotSeries line = line_of(f.x, f.y);
+    line.label = plain_label(f.label);
+    line.colour = colour_from_hex(f.colour.empty() ? render::palette_colour(i) : f.colour);
+    series.push_back(std::move(line));
+  }
+  PlotAxes fig2_axes;
+  fig2_axes.x_label = "t since release [(d_g/g)^1/2]";
+  fig2_axes.y_label = "energy / E0";
+  fig2_axes.y_min = fig2.ymin;
+  fig2_axes.y_max = fig2.ymax;
+  fig2_axes.height = 210.0f;
+  fig2_axes.legend = true;
+  fig2_axes.paper = true;
+  axis_plot("fig2", series, fig2_axes);
+  const auto plot = [&](const char* id, const char* y_label, auto get) {
+    history_plot(id, st.impact_samples, [](const ImpactSample& s) { return s.energy.t; }, get,
+                 time_axes("t since release [(d_g/g)^1/2]", y_label, 88.0f));
   };
-  // The paper's Fig. 2 channels [m_g g d_g].
-  series("ball depth s", [](const ImpactSample& s) { return s.depth; });
-  series("ball speed", [](const ImpactSample& s) { return s.speed; });
-  series("K_b", [](const ImpactSample& s) { return s.energy.ball_kinetic; });
-  series("K_g", [](const ImpactSample& s) { return s.energy.grain_kinetic_trans + s.energy.grain_kinetic_rot; });
-  series("dU_g", [](const ImpactSample& s) { return s.energy.grain_potential; });
-  series("D_gg^n", [](const ImpactSample& s) { return s.energy.gg_normal; });
-  series("D_gg^t", [](const ImpactSample& s) { return s.energy.gg_tangential; });
-  series("D_bg", [](const ImpactSample& s) { return s.energy.bg_normal + s.energy.bg_tangential; });
-  series("dE_elastic", [](const ImpactSample& s) { return s.energy.elastic_change; });
-  series("log10 K_g", [](const ImpactSample& s) {
-    return std::log10(std::max(s.energy.grain_kinetic_trans + s.energy.grain_kinetic_rot, 1e-12));
+  plot("depth", "ball depth s [d_g]", [](const ImpactSample& s) { return s.depth; });
+  plot("speed", "ball speed -v_y [(g d_g)^1/2]", [](const ImpactSample& s) { return s.speed; });
+  const double E0 = ledger.run.E0;
+  plot("log_kg", "log10 K_g / E0", [E0](const ImpactSample& s) {
+    const double k = (s.energy.grain_kinetic_trans + s.energy.grain_kinetic_rot) / E0;
+    return k > 0.0 ? std::log10(k) : std::nan("");  // the bed at rest at release has none: no point
   });
-  if (st.impact) ImGui::Text("final depth d = %.4f, H = %.3f", st.impact->depth, st.impact->H);
+  if (st.impact) ImGui::Text("final depth d = %.4f d_g, H = %.3f d_g", st.impact->depth, st.impact->H);
 }
 
 // ---------------------------------------------------------------- inspection
