@@ -91,7 +91,7 @@ std::string plot_clause(const Series& s, std::size_t index, const std::string& d
   else throw RenderError("series '" + s.label + "': unknown style '" + s.style + "' (lines, points, linespoints)");
   if (!s.colour.empty()) with += " lc rgb " + gp_string(s.colour);
   std::string clause = gp_string(dat) + " index " + std::to_string(index) + " using " +
-                       (errors ? "1:2:3" : "1:2") + " with " + with +
+                       (errors ? "1:2:3" : "1:2") + (s.right_axis ? " axes x1y2" : "") + " with " + with +
                        (s.label.empty() ? std::string(" notitle") : " title " + gp_string(s.label));
   if (!s.point_labels.empty())  // the texts from the last column, up and right of each point
     clause += ", \\\n  " + gp_string(dat) + " index " + std::to_string(index) + " using 1:2:" +
@@ -144,7 +144,8 @@ std::string bands_text(const LineChart& c) {
          ", graph 1 behind fillcolor rgb " + gp_string(b.colour) + " fillstyle solid 1.0 noborder\n";
     if (!b.label.empty())
       g += "set label " + tag + " " + gp_string(b.label) + " at " + num(0.5 * (b.x0 + b.x1)) +
-           ", graph 0.97 center front noenhanced font \",9\"\n";
+           ", graph 1 offset 0," + num(-0.8 - 0.9 * b.label_row) + " center front noenhanced font \"," +
+           std::to_string(kBandLabelFont) + "\"\n";
   }
   return g;
 }
@@ -192,6 +193,13 @@ std::string axes_text(const LineChart& c, bool enhanced, int font, bool reset) {
   g += "set xrange " + range(c.xmin, c.xmax) + "\nset yrange " + range(c.ymin, c.ymax) + "\n";
   if (c.plot_right) g += "set rmargin at screen " + num(*c.plot_right) + "\n";
   else if (reset) g += "set rmargin -1\n";
+  if (c.plot_left) g += "set lmargin at screen " + num(*c.plot_left) + "\n";
+  else if (reset) g += "set lmargin -1\n";
+  if (std::any_of(c.series.begin(), c.series.end(), [](const Series& s) { return s.right_axis; }))
+    g += "set ytics nomirror\nset y2tics" + f + "\nset my2tics\nset y2range [*:*]\nset y2label " +
+         gp_string(c.y2label) + f + "\n";
+  else if (reset)
+    g += "set ytics mirror\nunset y2tics\nunset my2tics\nset y2label \"\"\n";
   g += bands_text(c);
   return g;
 }

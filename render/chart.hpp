@@ -23,6 +23,9 @@ struct Series {
   // (gnuplot `with labels`, no enhanced markup); "" leaves a point bare.
   std::vector<std::string> point_labels;
   bool labels_below = false;  // the texts right of and below the points (default: above)
+  // Drawn against the right-hand axis (LineChart::y2label), for a quantity
+  // whose scale would flatten the left axis's curves.
+  bool right_axis = false;
 };
 
 // y = prefactor * x^exponent (power-law guides and fits on log-log charts).
@@ -34,16 +37,24 @@ struct FitLine {
   double line_width = 2.0;
 };
 
+// The size of a band's label in points (its lines are 0.9 of the canvas's
+// character height apart): callers placing labels measure them with it.
+inline constexpr int kBandLabelFont = 9;
+
 // A shaded interval of x behind the data (a phase of a protocol), with its
 // label printed at the top of the plot.
 struct Band {
   double x0 = 0.0, x1 = 0.0;
   std::string colour = "#e8e8e8";
   std::string label;  // literal text (no enhanced markup); empty: none
+  // The label's line counted down from the top of the plot: labels of narrow
+  // neighbouring bands go on different lines so they never overlap.
+  int label_row = 0;
 };
 
 struct LineChart {
   std::string title, xlabel, ylabel;
+  std::string y2label;  // the right-hand axis, drawn when a series has right_axis
   std::vector<Band> bands;  // drawn behind the grid and the series
   std::vector<Series> series;
   std::vector<FitLine> fits;
@@ -58,6 +69,10 @@ struct LineChart {
   // `set rmargin at screen`); unset: gnuplot leaves room for the legend.
   // Fixing it keeps an outside legend and a panel beside the plot apart.
   std::optional<double> plot_right;
+  // Where the plot area begins (gnuplot `set lmargin at screen`); panels of
+  // one column given the same value line their axes up whatever their tic
+  // labels' widths.
+  std::optional<double> plot_left;
   int width = 1200, height = 800;
   int font_size = 16;
   bool enhanced_text = true;  // false: labels print literally (underscores stay)

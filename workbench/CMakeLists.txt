@@ -35,6 +35,7 @@ add_library(crater_figures
   figures/bed_control.cpp
   figures/chart_table.cpp
   figures/preparation_timeline.cpp
+  figures/poncelet_guides.cpp
   figures/zero_velocity.cpp
   figures/depth_scaling.cpp
   figures/penetration.cpp

@@ -34,7 +34,44 @@ std::string phase_label(const std::string& phase) {
   if (phase == "relax (drag)") return "drag";
   return phase;
 }
+
+// Characters as drawn (UTF-8 continuation bytes take no room).
+std::size_t drawn_length(const std::string& s) {
+  return static_cast<std::size_t>(std::count_if(s.begin(), s.end(), [](char c) { return (c & 0xC0) != 0x80; }));
+}
+
+// The panels' plot areas as fractions of the canvas: one left and right
+// edge per column, so the axes of a column line up.
+constexpr int kFigureWidth = 1500;
+constexpr double kColumnLeft[2] = {0.075, 0.575}, kColumnRight[2] = {0.43, 0.93};
 }  // namespace
+
+std::vector<LabelBox> place_band_labels(const std::vector<render::Band>& bands, double x_lo, double x_hi,
+                                        double plot_px) {
+  // A DejaVu Sans character is at most about 0.7 of its size wide (pngcairo
+  // draws a point as a pixel); a gap of 6 px keeps neighbours apart.
+  constexpr double kCharPx = 0.7 * render::kBandLabelFont, kGapPx = 6.0;
+  std::vector<LabelBox> placed(bands.size());
+  for (std::size_t k = 0; k < bands.size(); ++k) {
+    const render::Band& b = bands[k];
+    const double centre = (0.5 * (b.x0 + b.x1) - x_lo) / (x_hi - x_lo) * plot_px;
+    const double half = 0.5 * kCharPx * static_cast<double>(drawn_length(b.label));
+    LabelBox box{centre - half, centre + half, 0};
+    if (b.label.empty()) {
+      placed[k] = {centre, centre, -1};
+      continue;
+    }
+    const auto clashes = [&](int row) {
+      for (std::size_t j = 0; j < k; ++j)
+        if (placed[j].row == row && box.left < placed[j].right + kGapPx && placed[j].left < box.right + kGapPx)
+          return true;
+      return false;
+    };
+    while (clashes(box.row)) ++box.row;
+    placed[k] = box;
+  }
+  return placed;
+}
 
 WallReading rough_wall_reading(const sim::Particles& p) {
   double height = 0.0, force = 0.0;
@@ -96,6 +133,12 @@ render::ChartFiles preparation_chart(const std::string& csv, const std::string& 
     if (t[i] > phase_start) bands.push_back({phase_start, t[i], phase_colour(phase, tap), phase_label(phase)});
     phase_start = t[i];
   }
+  // The time axis ends with the preparation, so the bands' pixels are known.
+  const double t_end = t.back() > t.front() ? t.back() : t.front() + 1.0;
+  const double plot_px = (kColumnRight[0] - kColumnLeft[0]) * kFigureWidth;
+  const std::vector<LabelBox> boxes = place_band_labels(bands, t.front(), t_end, plot_px);
+  for (std::size_t k = 0; k < bands.size(); ++k) bands[k].label_row = std::max(boxes[k].row, 0);
+  std::size_t drawn = 0;
   const auto panel = [&](const char* ylabel, std::vector<std::pair<const char*, std::vector<double>>> series,
                          bool log_y) {
     render::LineChart c;
@@ -103,6 +146,11 @@ render::ChartFiles preparation_chart(const std::string& csv, const std::string& 
     c.ylabel = ylabel;
     c.bands = bands;
     c.log_y = log_y;
+    c.xmin = t.front();
+    c.xmax = t_end;
+    c.plot_left = kColumnLeft[drawn % 2];
+    c.plot_right = kColumnRight[drawn % 2];
+    ++drawn;
     c.font_size = 12;
     c.legend_position = "bottom right";
     // gnuplot refuses a series with no finite point (the wall's, without compaction).
@@ -129,14 +177,22 @@ render::ChartFiles preparation_chart(const std::string& csv, const std::string& 
   for (double& k : kinetic) k = k > 0.0 ? k : std::numeric_limits<double>::quiet_NaN();  // log axis
   charts.push_back(panel("kinetic energy per grain  [m_g g d_g]", {{"", kinetic}}, true));
   charts.push_back(panel("largest overlap  [d_g]", {{"", col("max_overlap")}}, false));
-  std::vector<double> force = col("wall_force");
-  for (double& f : force) f /= 100.0;  // on the wall's scale: hundreds of m_g g
-  charts.push_back(panel("rough wall", {{"height [d_g]", col("wall_height")}, {"force / 100 [m_g g]", force}}, false));
+  // The wall's force (thousands of m_g g) on its own axis, so neither it nor
+  // the height (a few d_g of travel) is flattened by the other's scale.
+  render::LineChart wall = panel("rough wall's height  [d_g]",
+                                 {{"height (left axis)", col("wall_height")}, {"force (right axis)", col("wall_force")}},
+                                 false);
+  if (wall.series.size() == 2) {
+    wall.series[1].right_axis = true;
+    wall.y2label = "force of the bed on the wall  [m_g g]";
+    wall.legend_position = "left center";
+  }
+  charts.push_back(std::move(wall));
   charts.push_back(panel("crystalline fraction", {{"", col("crystalline_fraction")}}, false));
   render::Figure fig;
   fig.title = title;
   std::replace(fig.title.begin(), fig.title.end(), '_', ' ');  // enhanced text would make a subscript of it
-  fig.width = 1500;
+  fig.width = kFigureWidth;
   fig.height = 1200;
   fig.font_size = 14;
   for (std::size_t k = 0; k < charts.size(); ++k) {

@@ -37,10 +37,24 @@ TimelineRow timeline_row(const std::string& phase, const sim::World& world);
 
 std::string timeline_csv(const std::vector<TimelineRow>& rows);
 
+// Where a band's label sits: its box in pixels across the plot and its line
+// counted from the top (render::Band::label_row).
+struct LabelBox {
+  double left = 0.0, right = 0.0;
+  int row = 0;
+};
+// Each band's label on the first line, from the top, where its box (its
+// text's width at render::kBandLabelFont, centred on the band) overlaps no
+// label placed before it; the plot spans [x_lo, x_hi] over plot_px pixels.
+// One box per band, in order (a band without a label gets an empty box).
+std::vector<LabelBox> place_band_labels(const std::vector<render::Band>& bands, double x_lo, double x_hi,
+                                        double plot_px);
+
 // preparation.png (and .svg, .gp, .dat) from a preparation.csv: six panels
 // over time — packing, coordination, kinetic energy per grain (log), largest
-// overlap, wall height and force, crystalline fraction — each with the
-// phases shaded and named. Throws render::RenderError naming the file and
+// overlap, wall height (left axis) and force (right axis), crystalline
+// fraction — each with the phases shaded and named (labels placed by
+// place_band_labels), the plot areas of each column aligned. Throws render::RenderError naming the file and
 // column if the CSV lacks one, or as render::render_figure.
 render::ChartFiles preparation_chart(const std::string& csv, const std::string& stem, const std::string& title);
 

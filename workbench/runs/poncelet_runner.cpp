@@ -11,6 +11,7 @@
 #include "workbench/files/run_folder.hpp"
 #include "workbench/runs/bed_runner.hpp"
 #include "workbench/files/output_schema.hpp"
+#include "workbench/figures/poncelet_guides.hpp"
 
 namespace crater::runs {
 
@@ -113,9 +114,8 @@ void run_poncelet_recipe(const recipe::Recipe& r, const fs::path& run_dir) {
       curves.add(curve);
       chart.series.push_back(std::move(s));
     }
-    // Guides: d ∝ H and d ∝ H^{1/3} (Eq. 8), through the middle of the data.
-    chart.fits.push_back({"d ∝ H", 0.05, 1.0});
-    chart.fits.push_back({"d ∝ H^{1/3}", 0.3, 1.0 / 3.0});
+    // Guides: d ∝ H and the shallow slope of this chart's shape.
+    chart.fits = figures::poncelet_guides(shape);
     const render::ChartFiles files = render::render_chart(chart, (run_dir / ("poncelet_" + name)).string());
     std::fprintf(stderr, "chart: %s\n", fs::path(files.png).filename().c_str());
   }
