@@ -55,7 +55,51 @@ std::string tick_text(double v, double step) {
 
 std::string font_or_default(const std::string& path) { return path.empty() ? default_font_path() : path; }
 
+// A bar of `length` world units on a white plate in the lower left corner,
+// its length printed beside it: legible over grains of any colour.
+void draw_scale_bar(Image& image, double pixels_per_unit, const Font& font, const std::string& unit) {
+  const double length = scale_bar_length(pixels_per_unit, image.width);
+  if (!(length > 0.0)) return;
+  const int bar = std::max(1, static_cast<int>(std::lround(length * pixels_per_unit)));
+  const std::string text = tick_text(length, length) + " " + unit;
+  const int pad = 6, thick = std::max(3, font.line_height() / 5);
+  const int plate_w = bar + 3 * pad + font.text_width(text), plate_h = std::max(font.line_height(), thick) + 2 * pad;
+  const int x0 = pad, y0 = image.height - pad - plate_h;
+  if (x0 < 0 || y0 < 0 || plate_w + x0 > image.width) return;
+  const Rgba white{255, 255, 255, 255}, black{0, 0, 0, 255};
+  for (int y = y0; y < y0 + plate_h; ++y)
+    for (int x = x0; x < x0 + plate_w; ++x) image.set(x, y, white);
+  const int bar_y = y0 + plate_h / 2 - thick / 2;
+  for (int y = bar_y; y < bar_y + thick; ++y)
+    for (int x = x0 + pad; x < x0 + pad + bar; ++x) image.set(x, y, black);
+  for (int y = bar_y - thick; y < bar_y + 2 * thick; ++y)  // end ticks
+    for (const int x : {x0 + pad, x0 + pad + bar - 1}) image.set(x, y, black);
+  font.draw(image, x0 + 2 * pad + bar, y0 + pad + font.ascender(), text, black);
+}
+
 }  // namespace
+
+double scale_bar_length(double pixels_per_unit, int panel_width) {
+  if (!(pixels_per_unit > 0.0) || panel_width <= 0) return 0.0;
+  const double most = 0.2 * panel_width / pixels_per_unit;
+  const double p = std::pow(10.0, std::floor(std::log10(most)));
+  for (double m : {5.0, 2.0, 1.0})
+    if (m * p <= most * (1.0 + 1e-9)) return m * p;
+  return p;
+}
+
+double montage_scale(const std::vector<Panel>& panels, const MontageOptions& o) {
+  double scale = 0.0;
+  for (const Panel& p : panels) {
+    if (!(p.pixels_per_unit > 0.0) || p.image.width <= 0) continue;
+    const double shrink = o.panel_width > 0 && p.image.width > o.panel_width
+                              ? static_cast<double>(o.panel_width) / p.image.width
+                              : 1.0;
+    const double s = p.pixels_per_unit * shrink;
+    scale = scale > 0.0 ? std::min(scale, s) : s;
+  }
+  return scale;
+}
 
 Image downscale(const Image& src, int width) {
   if (width <= 0 || src.width <= width) return src;
@@ -79,8 +123,17 @@ Image montage(const std::vector<Panel>& panels, int columns, const MontageOption
   std::vector<std::string> captions;
   int cell_w = 0, panel_h = 0;
   bool any_caption = false;
+  const double scale = montage_scale(panels, o);
   for (std::size_t i = 0; i < panels.size(); ++i) {
-    images.push_back(downscale(panels[i].image, o.panel_width));
+    const Panel& p = panels[i];
+    if (p.pixels_per_unit > 0.0) {
+      // To the common scale: a world unit is `scale` pixels in every panel.
+      const int w = std::max(1, static_cast<int>(std::lround(p.image.width * scale / p.pixels_per_unit)));
+      images.push_back(downscale(p.image, w));
+      draw_scale_bar(images.back(), scale, font, o.scale_unit);
+    } else {
+      images.push_back(downscale(p.image, o.panel_width));
+    }
     std::string c;
     if (o.panel_letters) {
       c.push_back(static_cast<char>('a' + i % 26));

@@ -11,6 +11,11 @@ namespace crater::render {
 struct Panel {
   Image image;
   std::string caption;
+  // > 0: the image's world scale, pixels per world unit (d_g). Every panel
+  // that gives one is drawn at one scale (the smallest among them, after
+  // panel_width), so the same length is the same number of pixels in each,
+  // and carries a scale bar; 0: drawn as it is, without a bar.
+  double pixels_per_unit = 0.0;
 };
 
 struct MontageOptions {
@@ -26,10 +31,22 @@ struct MontageOptions {
   Rgba background{255, 255, 255, 255};
   Rgba text_colour{0, 0, 0, 255};
   std::string font_path;      // empty: default_font_path()
+  std::string scale_unit = "d_g";  // the scale bar's unit, printed after its length
 };
+
+// The length of a panel's scale bar in world units: 1, 2 or 5 times a power
+// of ten, the longest no wider than a fifth of the panel.
+double scale_bar_length(double pixels_per_unit, int panel_width);
+
+// The one scale the montage draws scaled panels at (pixels per world unit):
+// the smallest of theirs, after each is shrunk to options.panel_width; 0 when
+// no panel gives a scale.
+double montage_scale(const std::vector<Panel>& panels, const MontageOptions& options = {});
 
 // Cells are as wide as the widest panel or caption and as tall as the tallest
 // panel plus one caption line; each panel and caption is centred in its cell.
+// Panels with a scale are first shrunk to montage_scale and given a scale
+// bar in their lower left corner.
 // Throws RenderError for no panels or columns < 1.
 Image montage(const std::vector<Panel>& panels, int columns, const MontageOptions& options = {});
 

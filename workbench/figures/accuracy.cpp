@@ -253,7 +253,7 @@ std::string short_value(const std::string& cell) {
 
 // What a point changes against `base` (the default point, else the
 // reference): "dt_fraction=0.01", the section dropped where the key's name
-// is unique, numbers short, at most two keys ("kn=2e+04, kt=5714 …").
+// is unique, numbers short, every changed key named (never cut short).
 std::string chart_label(const Accuracy& a, const AccuracyRun& r, const AccuracyRun& base) {
   std::vector<std::string> parts;
   for (std::size_t k = 0; k < a.swept_keys.size(); ++k) {
@@ -268,8 +268,7 @@ std::string chart_label(const Accuracy& a, const AccuracyRun& r, const AccuracyR
   }
   if (parts.empty()) return &r == &base ? "itself" : "the same values";
   std::string out = parts[0];
-  if (parts.size() > 1) out += ", " + parts[1];
-  if (parts.size() > 2) out += " …";
+  for (std::size_t k = 1; k < parts.size(); ++k) out += ", " + parts[k];
   return out;
 }
 std::string chart_label(const Accuracy& a, const AccuracyRun& r) {
@@ -292,7 +291,6 @@ render::LineChart accuracy_chart(const Accuracy& a) {
                        : "depth error against the reference  [%]";
   c.log_x = true;
   c.legend_position = "outside right top Left reverse";  // samples first, the texts left-aligned after them
-  c.plot_right = 0.52;  // the legend's longest entries (two changed keys, the error, the verdict) fit beside
   c.font_size = 13;
   c.width = 1800;
   c.height = 900;
@@ -313,7 +311,9 @@ render::LineChart accuracy_chart(const Accuracy& a) {
     s.x = {r.wall_seconds};
     s.y = {err};
     if (ensembles) s.y_error = {bar};
-    const std::string verdict = !r.floor_known() ? "" : r.within_floor ? ", within the floor" : "";
+    // Hollow or filled says within or outside the floor (the last key entry),
+    // so an entry names only what the point changes and its error.
+    const std::string verdict = !r.floor_known() || r.within_floor ? "" : ", outside the floor";
     const std::string amount = r.floor_known() ? fmt::format("{:+.2f} ± {:.2f} %", err, bar) : fmt::format("{:+.2f} %", err);
     if (r.is_default) {
       s.point_type = 3;
@@ -381,7 +381,7 @@ render::LineChart accuracy_chart(const Accuracy& a) {
   }
   if (ensembles) {
     render::Series key;  // a legend entry only: one point gnuplot skips
-    key.label = "hollow: within the floor, |Δd| < 2 combined standard errors";
+    key.label = "hollow: within the floor, |Δd| < 2 combined standard errors (filled: outside)";
     key.style = "points";
     key.point_type = 6;
     key.colour = "#555555";
@@ -389,6 +389,7 @@ render::LineChart accuracy_chart(const Accuracy& a) {
     c.series.push_back(std::move(key));
   }
   c.series.insert(c.series.begin(), std::make_move_iterator(under.begin()), std::make_move_iterator(under.end()));
+  make_room_beside(c, 900.0);
   return c;
 }
 

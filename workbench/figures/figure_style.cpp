@@ -65,6 +65,25 @@ std::size_t drawn_length(const std::string& s) {
 
 }  // namespace
 
+double legend_width_px(const render::LineChart& c) {
+  std::size_t longest = 0;
+  for (const render::Series& s : c.series)
+    if (!s.label.empty()) longest = std::max(longest, drawn_length(s.label));
+  for (const render::FitLine& f : c.fits)
+    if (!f.label.empty()) longest = std::max(longest, drawn_length(f.label));
+  if (longest == 0) return 0.0;
+  // gnuplot sizes a key by characters of its estimated width, about 0.82 of
+  // the font size each here, plus the sample (samplen 3) and the gaps.
+  return (0.82 * static_cast<double>(longest) + 8.0) * c.font_size;
+}
+
+void make_room_beside(render::LineChart& c, double min_plot_px) {
+  const double key = legend_width_px(c);
+  constexpr double kLeftMarginPx = 120.0, kGapPx = 30.0;  // tic labels and the y label; key to canvas edge
+  c.width = std::max(c.width, static_cast<int>(std::ceil(kLeftMarginPx + min_plot_px + key + 2.0 * kGapPx)));
+  c.plot_right = (c.width - key - 2.0 * kGapPx) / c.width;
+}
+
 void raise_above_legend(render::LineChart& c, bool left, double panel_w, double panel_h) {
   // gnuplot's margins, measured on its pngcairo output: tic labels and the
   // axis label below and to the left, the title (font + 4) above.

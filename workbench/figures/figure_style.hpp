@@ -29,6 +29,15 @@ files::JsonObject line_fit_json(const LineFit& f);
 // set (otherwise nothing changes). panel_w × panel_h: the chart's panel in
 // pixels (the plot area inside it is estimated from the font size and title).
 void raise_above_legend(render::LineChart& c, bool left, double panel_w, double panel_h);
+
+// The width in pixels gnuplot gives a key of these labels at c.font_size
+// (measured on its pngcairo output: its sample, gaps and box included).
+double legend_width_px(const render::LineChart& c);
+// For a legend "outside right": ends the plot area (c.plot_right) where the
+// key, estimated by legend_width_px, fits whole between it and the canvas's
+// edge, widening the canvas when the plot area would be narrower than
+// min_plot_px. No legend text is shortened.
+void make_room_beside(render::LineChart& c, double min_plot_px);
 // A JSON array of objects, laid out for files::JsonObject::add_json at the top level.
 std::string json_array(const std::vector<files::JsonObject>& objects);
 

@@ -51,7 +51,9 @@ void FrameCapture::on_sample(const sim::World& world, double t) {
   const bool early_due = early_t_ < 0.0 && recipe_.frames.snapshot_early >= 0.0 && t + 1e-9 >= recipe_.frames.snapshot_early;
   const bool late_due = late_t_ < 0.0 && recipe_.frames.snapshot_late >= 0.0 && t + 1e-9 >= recipe_.frames.snapshot_late;
   if (!frame_due && !early_due && !late_due) return;
-  const render::Image image = painter_.paint(world, camera(world));
+  const render::Camera cam = camera(world);
+  const render::Image image = painter_.paint(world, cam);
+  pixels_per_unit_ = image.width / (cam.x1 - cam.x0);
   if (frame_due) {
     render::write_png((dir_ / fmt::format("frame_{:05d}.png", frames_)).string(), image,
                       render::PngOptions::fast());
@@ -79,7 +81,9 @@ std::string FrameCapture::finish(double depth) {
     render::MontageOptions opt;
     opt.panel_width = std::min(recipe_.frames.width, 960);
     opt.title = fmt::format("{} (final depth d = {:.2f})", recipe_.name, depth);
-    const render::Image m = render::montage({{early_, caption(early_t_)}, {late_, caption(late_t_)}}, 2, opt);
+    // Both at one scale, each with a scale bar in d_g.
+    const render::Image m = render::montage(
+        {{early_, caption(early_t_), pixels_per_unit_}, {late_, caption(late_t_), pixels_per_unit_}}, 2, opt);
     render::write_png((files::run_folder::montage(dir_.parent_path())).string(), m);
     log += "; montage.png";
   }

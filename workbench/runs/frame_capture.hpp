@@ -39,6 +39,10 @@ class FrameCapture {
   int frames_ = 0;
   render::Image early_, late_;
   double early_t_ = -1.0, late_t_ = -1.0;
+  // Pixels per d_g of the last painted view (the montage's scale bar); not
+  // checkpointed: the crater view's scale is fixed by the recipe, and a
+  // resumed run paints again before it finishes.
+  double pixels_per_unit_ = 0.0;
   double surface_y_ = 0.0;  // for the crater view
   bool have_surface_ = false;
 };

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "render/movie.hpp"
 #include "render/png_io.hpp"
@@ -17,7 +18,7 @@ namespace crater::runs {
 namespace fs = std::filesystem;
 
 namespace {
-constexpr int kPanelHeight = 560;  // montage panels [px]: a dozen phases fit a page
+constexpr int kPanelHeight = 560;  // the tallest montage panel [px]: a dozen phases fit a page
 }
 
 PreparationFilm::PreparationFilm(const recipe::Recipe& r, const fs::path& run_dir)
@@ -45,10 +46,11 @@ void PreparationFilm::capture(const std::string& phase, const sim::World& world,
     const auto [lo, hi] = std::minmax_element(world.particles().y.begin(), world.particles().y.end());
     const int c0 = static_cast<int>(v.column(box.x_min - 2.0)), c1 = static_cast<int>(v.column(box.x_min + box.width + 2.0));
     const int r0 = static_cast<int>(v.row(*hi + 3.0)), r1 = static_cast<int>(v.row(*lo - 2.0));
-    const render::Image bed = full.crop(c0, r0, c1 - c0, r1 - r0);
-    const int width = std::max(1, static_cast<int>(static_cast<long>(bed.width) * kPanelHeight / std::max(1, bed.height)));
-    panels_.push_back({render::downscale(bed, width),
-                       fmt::format("{}, t = {:.1f}, packing {:.3f}", phase, world.time(), packing)});
+    // Kept at the render's resolution with its scale; finish() brings every
+    // panel to one scale, so a loose pour is drawn taller than the bed it becomes.
+    panels_.push_back({full.crop(c0, r0, c1 - c0, r1 - r0),
+                       fmt::format("{}, t = {:.1f}, packing {:.3f}", phase, world.time(), packing),
+                       full.width / (tight.x1 - tight.x0)});
     if (!legend_) legend_ = painter_.legend(kPanelHeight / 2, 60);
   }
   if (write_frame) {
@@ -86,7 +88,21 @@ std::string PreparationFilm::finish() {
     render::MontageOptions opt;
     opt.title = fmt::format("{}: the bed at the end of each phase", recipe_.name);
     opt.font_size = 14;
-    std::vector<render::Panel> panels = panels_;
+    // One scale for all, the tallest bed kPanelHeight pixels tall.
+    double tallest = 0.0;  // [d_g]
+    for (const render::Panel& p : panels_) tallest = std::max(tallest, p.image.height / p.pixels_per_unit);
+    const double scale = tallest > 0.0 ? kPanelHeight / tallest : 1.0;
+    std::vector<render::Panel> panels;
+    for (const render::Panel& p : panels_) {
+      if (p.pixels_per_unit <= scale) {
+        panels.push_back(p);
+        continue;
+      }
+      const int w = std::max(1, static_cast<int>(std::lround(p.image.width * scale / p.pixels_per_unit)));
+      render::Image shrunk = render::downscale(p.image, w);
+      const double ppu = p.pixels_per_unit * shrunk.width / p.image.width;
+      panels.push_back({std::move(shrunk), p.caption, ppu});
+    }
     if (legend_) panels.push_back({*legend_, "colour"});
     const int n = static_cast<int>(panels.size());
     const int columns = n <= 8 ? n : 6;  // a short protocol in one row
