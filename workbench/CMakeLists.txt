@@ -49,6 +49,7 @@ target_link_libraries(crater_figures PUBLIC crater_files crater_render crater_si
 
 add_library(crater_runs
   runs/progress.cpp
+  runs/redraw_chart.cpp
   runs/bed_runner.cpp
   runs/impact_bed.cpp
   runs/settled_bed.cpp

@@ -17,6 +17,7 @@
 #include "sim/io/bed_file.hpp"
 #include "sim/io/checkpoint_file.hpp"
 #include "sim/io/lammps_data.hpp"
+#include "workbench/runs/redraw_chart.hpp"
 #include "workbench/runs/settled_bed.hpp"
 #include "workbench/files/run_folder.hpp"
 #include "workbench/runs/lammps_export.hpp"
@@ -211,6 +212,13 @@ int main(int argc, char** argv) {
   merge_cmd->add_option("--out", merge_out, "merged sweep folder (default: the first folder)");
   merge_cmd->add_flag("--partial", merge_partial, "merge even if some runs are missing");
 
+  auto* redraw_cmd = app.add_subcommand("redraw", "draw a chart again from the table a finished run left");
+  std::string redraw_chart_name, redraw_table, redraw_out = ".", redraw_title;
+  redraw_cmd->add_option("chart", redraw_chart_name, runs::kRedrawCharts)->required();
+  redraw_cmd->add_option("table", redraw_table, "the CSV to draw from")->required()->check(CLI::ExistingFile);
+  redraw_cmd->add_option("--out", redraw_out, "folder for the chart's files")->capture_default_str();
+  redraw_cmd->add_option("--title", redraw_title, "the chart's title (preparation)");
+
   auto* check_cmd = app.add_subcommand("check", "validate a recipe without running it");
   std::string check_path;
   std::vector<std::string> check_sets;
@@ -287,6 +295,10 @@ int main(int argc, char** argv) {
       std::vector<fs::path> dirs(merge_dirs.begin(), merge_dirs.end());
       const auto m = runs::merge_sweeps(dirs, merge_out.empty() ? dirs.front() : fs::path(merge_out), merge_partial);
       return m.missing.empty() ? kOk : kRunFailure;
+    }
+    if (*redraw_cmd) {
+      runs::redraw_chart(redraw_chart_name, redraw_table, redraw_out, redraw_title);
+      return kOk;
     }
     if (*check_cmd) {
       const recipe::Recipe r = recipe::load_recipe(check_path, check_sets);

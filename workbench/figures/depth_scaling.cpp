@@ -166,9 +166,18 @@ render::LineChart main_chart(const DepthScaling& a) {
       p.shape = sim::ResistanceShape::TwoD;
       render::Series m = model_curve(p, a.series[k], v0_max);
       m.colour = filled.colour;
-      if (curves.empty()) m.label = fmt::format("Eq. (10), 2D fit: A = {:.3g}, B = {:.3g}", p.A, p.B);
       if (!m.x.empty()) curves.push_back(std::move(m));
     }
+  }
+  if (!curves.empty()) {
+    // One entry for the seven thin lines (in grey: each is in its ball's colour).
+    render::Series key;
+    key.label = fmt::format("Eq. (10), 2D fit A = {:.3g}, B = {:.3g}: thin line per ball, in its colour",
+                            a.poncelet_2d.A, a.poncelet_2d.B);
+    key.colour = "#555555";
+    key.line_width = curves.front().line_width;
+    key.x = key.y = {std::nan("")};
+    curves.insert(curves.begin(), std::move(key));
   }
   for (render::Series& m : curves) c.series.push_back(std::move(m));
   if (any_hollow) c.series.push_back(hollow_marker_key());
@@ -200,10 +209,14 @@ render::LineChart main_chart(const DepthScaling& a) {
 // linearity in D_b.
 render::LineChart inset_chart(const DepthScaling& a) {
   render::LineChart c;
-  c.xlabel = "D_b  [d_g]";
-  c.ylabel = "depth at v_0 = 0  [d_g]";  // in place of a title, which would take a line of a small box
-  c.font_size = 11;
-  c.legend_position = "top left reverse Left";  // sample first: the text may run past a small box
+  // Which runs the lines are fitted to, in place of a title (which would
+  // take a line of a small box): this sweep's, not the zero-velocity sweep's.
+  c.xlabel = "D_b  [d_g]   (lines: d_0 = c D_b through this sweep's v_0 = 0 runs)";
+  c.ylabel = "d_0, depth at v_0 = 0  [d_g]";
+  c.font_size = 10;
+  // Below the plot, one entry a line: entries that name their balls and
+  // interval are wider than the plot of a small box.
+  c.legend_position = "below Left reverse";
   c.xmin = 0.0;
   c.ymin = 0.0;
   double d_max = 0.0, y_max = 0.0;
@@ -224,12 +237,19 @@ render::LineChart inset_chart(const DepthScaling& a) {
     std::size_t colour = 0;  // series are sorted by D_b: the first with this density
     while (colour < a.series.size() && a.series[colour].density_ratio != z.density_ratio) ++colour;
     double d_top = 0.0;  // to a little past this density's largest ball
+    std::vector<double> balls;  // the D_b the line is fitted to, named in its entry
     for (const DepthRun& r : a.runs)
-      if (r.v0 == 0.0 && r.fitted() && r.density_ratio == z.density_ratio) d_top = std::max(d_top, r.diameter);
+      if (r.v0 == 0.0 && r.fitted() && r.density_ratio == z.density_ratio) {
+        d_top = std::max(d_top, r.diameter);
+        if (std::find(balls.begin(), balls.end(), r.diameter) == balls.end()) balls.push_back(r.diameter);
+      }
+    std::sort(balls.begin(), balls.end());
+    std::string over;
+    for (double b : balls) over += fmt::format("{}{:g}", over.empty() ? "" : ", ", b);
     render::Series line;
     const std::string interval = interval_text(z.slope_ci);
-    line.label = fmt::format("ρ_b/ρ_g = {:g}: d_0 = {:.3g}{} D_b", z.density_ratio, z.slope_through_origin,
-                             interval.empty() ? "" : " " + interval);
+    line.label = fmt::format("ρ_b/ρ_g = {:g} (D_b {}): {:.3g}{} D_b", z.density_ratio, over,
+                             z.slope_through_origin, interval.empty() ? "" : " " + interval);
     line.colour = render::palette_colour(colour);
     line.line_width = 1.5;
     line.x = {0.0, 1.08 * d_top};
@@ -379,7 +399,8 @@ std::string depth_scaling_figure(const DepthScaling& a, const fs::path& dir) {
     f.height = main.height;
     f.panels.push_back({main, 0.0, 0.0, 1.0, 1.0, false});
     render::ChartPanel& p = f.panels.emplace_back(inset_place(main, inset));
-    raise_above_legend(p.chart, true, p.width * f.width, p.height * f.height);
+    if (p.chart.legend_position.rfind("top", 0) == 0)
+      raise_above_legend(p.chart, true, p.width * f.width, p.height * f.height);
     render::render_figure(f, stem);
   }
 
