@@ -62,9 +62,9 @@ TEST(FigureLayout, OutsideLegendFitsBesideThePlotWhole) {
   c.font_size = 13;
   c.width = 1800;
   c.legend_position = "outside right top";
-  for (const char* label : {"dt_fraction=0.1: -0.58 ± 3.04 %",
-                            "freeze_at_rest=true, freeze_speed=0.003, thaw_speed=0.006: +0.29 ± 2.94 %",
-                            "kn=2e+04, kt=5714, gamma_n=15.8: +2.84 ± 3.20 %"}) {
+  for (const char* label : {"dt fraction 0.1: -0.58 ± 3.04 %",
+                            "freeze at rest, freeze speed 0.003, thaw speed 0.006: +0.29 ± 2.94 %",
+                            "kn 2e+04, kt 5714, gamma n 15.8: +2.84 ± 3.20 %"}) {
     render::Series s;
     s.label = label;
     c.series.push_back(s);
@@ -72,8 +72,9 @@ TEST(FigureLayout, OutsideLegendFitsBesideThePlotWhole) {
   figures::make_room_beside(c, 900.0);
   ASSERT_TRUE(c.plot_right.has_value());
   const double key = figures::legend_width_px(c);
-  // The longest entry's 76 characters at 13 px: gnuplot's key was 898 px for 75.
-  EXPECT_GT(key, 890.0);
+  // The longest entry's 69 characters at 13 px: gnuplot drew a key of 898 px
+  // for 75 (its sample and box included).
+  EXPECT_GT(key, 820.0);
   EXPECT_LE(*c.plot_right * c.width + key, c.width) << "the key would run into the plot";
   EXPECT_GE(*c.plot_right * c.width - 120.0, 900.0) << "the plot keeps its width";
 }
