@@ -43,7 +43,7 @@ std::size_t drawn_length(const std::string& s) {
 // The panels' plot areas as fractions of the canvas: one left and right
 // edge per column, so the axes of a column line up.
 constexpr int kFigureWidth = 1500;
-constexpr double kColumnLeft[2] = {0.075, 0.575}, kColumnRight[2] = {0.43, 0.93};
+constexpr double kColumnLeft[2] = {0.075, 0.605}, kColumnRight[2] = {0.42, 0.95};  // room for the wall panel's right axis
 }  // namespace
 
 std::vector<LabelBox> place_band_labels(const std::vector<render::Band>& bands, double x_lo, double x_hi,
