@@ -170,10 +170,9 @@ render::LineChart main_chart(const DepthScaling& a) {
     }
   }
   if (!curves.empty()) {
-    // One entry for the seven thin lines (in grey: each is in its ball's colour).
+    // One entry for the thin lines, one a ball in its colour (the entry in grey).
     render::Series key;
-    key.label = fmt::format("Eq. (10), 2D fit A = {:.3g}, B = {:.3g}: thin line per ball, in its colour",
-                            a.poncelet_2d.A, a.poncelet_2d.B);
+    key.label = fmt::format("model per ball: Eq. (10) 2D, A = {:.3g}, B = {:.3g}", a.poncelet_2d.A, a.poncelet_2d.B);
     key.colour = "#555555";
     key.line_width = curves.front().line_width;
     key.x = key.y = {std::nan("")};
