@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <set>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -261,8 +262,14 @@ TEST_F(SweepCharts, PowerLawExponentAndFigureFiles) {
     EXPECT_EQ(number_after(entry, "\"n\": "), 2.0) << rho;
     EXPECT_EQ(number_after(entry, "\"n_diameters\": "), 2.0) << rho;
     EXPECT_NE(entry.find("\"free_fit\": null"), std::string::npos) << "two D_b: no free line. " << entry;
-    // The legend names each density's slope (the .gp holds the labels as written).
-    EXPECT_NE(gp.find(fmt::format("ρ_b/ρ_g = {}: d_0 = {:.3g} D_b", rho_text, c)), std::string::npos) << rho;
+    // The legend names each density's slope and the balls it is fitted to
+    // (the .gp holds the labels as written).
+    std::set<double> diameters;
+    for (const auto& [D, d] : runs) diameters.insert(D);
+    std::string balls;
+    for (double D : diameters) balls += fmt::format("{}{:g}", balls.empty() ? "" : ", ", D);
+    EXPECT_NE(gp.find(fmt::format("ρ_b/ρ_g = {} (D_b {}): {:.3g} D_b", rho_text, balls, c)), std::string::npos)
+        << rho;
     EXPECT_NE(summary.find(fmt::format("ρ_b/ρ_g = {}: d0 = {:.3g} D_b", rho_text, c)), std::string::npos) << summary;
   }
 }
@@ -460,7 +467,7 @@ TEST_F(SweepCharts, PonceletFitRecoversModelParameters) {
   ASSERT_NE(p2, std::string::npos);
   EXPECT_NEAR(number_after(json.substr(p2), "\"A\": "), a.poncelet_2d.A, 1e-9);
   EXPECT_NEAR(number_after(json.substr(p2), "\"B\": "), a.poncelet_2d.B, 1e-9);
-  EXPECT_NE(slurp(dir_ / "depth_scaling.svg").find("Eq. (10), 2D fit"), std::string::npos);
+  EXPECT_NE(slurp(dir_ / "depth_scaling.svg").find("model per ball: Eq. (10) 2D"), std::string::npos);
 }
 
 // (e): tracks decelerating at a = 2 v0 from v0 to rest (stop at t = 0.5 for
