@@ -314,11 +314,13 @@ TEST_F(Accuracy, WithinTheFloorOnlyWhenTheDifferenceIsUnderTwoCombinedStandardEr
   const files::JsonValue j = files::read_json_file(dir_ / "accuracy.json");
   EXPECT_NEAR(j.number_or("floor_depth_sd", 0.0), 0.2, 1e-12);
   // The chart: bars of ± 2 combined standard errors (in % of the reference's
-  // 10: ± 3.266 %), the floor at ± 2 %, "close" hollow and said to be within.
+  // 10: ± 3.266 %), the floor at ± 2 %, "close" hollow (the key says what
+  // hollow means) and "far" filled and said to be outside.
   const std::string gp = slurp(dir_ / "accuracy.gp");
   EXPECT_NE(gp.find("with yerrorbars"), std::string::npos) << gp;
-  EXPECT_NE(gp.find("x=2: +1.00 ± 3.27 %, within the floor"), std::string::npos) << gp;
-  EXPECT_NE(gp.find("x=3: +5.00 ± 3.27 %\""), std::string::npos) << gp;
+  EXPECT_NE(gp.find("x=2: +1.00 ± 3.27 %\""), std::string::npos) << gp;
+  EXPECT_NE(gp.find("x=3: +5.00 ± 3.27 %, outside the floor\""), std::string::npos) << gp;
+  EXPECT_NE(gp.find("hollow: within the floor"), std::string::npos) << gp;
   EXPECT_NE(gp.find("± sd = ± 2.00 %"), std::string::npos) << gp;
 }
 
