@@ -86,7 +86,7 @@ void run_poncelet_recipe(const recipe::Recipe& r, const fs::path& run_dir) {
     chart.xlabel = "H / D_b";
     chart.ylabel = "d / D_b";
     chart.log_x = chart.log_y = true;
-    chart.legend_position = "bottom right";  // the curves climb from the left: the lower right is empty
+    chart.legend_position = "below";  // under the axes: inside, it would cover a curve or a guide
     for (double ratio : recipe::parse_number_list(m.rho_g_over_rho_b)) {
       sim::PonceletParams p;
       p.A = m.A;
