@@ -35,6 +35,7 @@ add_library(crater_figures
   figures/bed_control.cpp
   figures/chart_table.cpp
   figures/preparation_timeline.cpp
+  figures/poncelet_guides.cpp
   figures/zero_velocity.cpp
   figures/depth_scaling.cpp
   figures/penetration.cpp
@@ -48,6 +49,7 @@ target_link_libraries(crater_figures PUBLIC crater_files crater_render crater_si
 
 add_library(crater_runs
   runs/progress.cpp
+  runs/redraw_chart.cpp
   runs/bed_runner.cpp
   runs/impact_bed.cpp
   runs/settled_bed.cpp

@@ -11,6 +11,7 @@
 #include "workbench/files/run_folder.hpp"
 #include "workbench/runs/bed_runner.hpp"
 #include "workbench/files/output_schema.hpp"
+#include "workbench/figures/poncelet_guides.hpp"
 
 namespace crater::runs {
 
@@ -85,7 +86,7 @@ void run_poncelet_recipe(const recipe::Recipe& r, const fs::path& run_dir) {
     chart.xlabel = "H / D_b";
     chart.ylabel = "d / D_b";
     chart.log_x = chart.log_y = true;
-    chart.legend_position = "top left";
+    chart.legend_position = "below";  // under the axes: inside, it would cover a curve or a guide
     for (double ratio : recipe::parse_number_list(m.rho_g_over_rho_b)) {
       sim::PonceletParams p;
       p.A = m.A;
@@ -113,9 +114,8 @@ void run_poncelet_recipe(const recipe::Recipe& r, const fs::path& run_dir) {
       curves.add(curve);
       chart.series.push_back(std::move(s));
     }
-    // Guides: d ∝ H and d ∝ H^{1/3} (Eq. 8), through the middle of the data.
-    chart.fits.push_back({"d ∝ H", 0.05, 1.0});
-    chart.fits.push_back({"d ∝ H^{1/3}", 0.3, 1.0 / 3.0});
+    // Guides: d ∝ H and the shallow slope of this chart's shape.
+    chart.fits = figures::poncelet_guides(shape);
     const render::ChartFiles files = render::render_chart(chart, (run_dir / ("poncelet_" + name)).string());
     std::fprintf(stderr, "chart: %s\n", fs::path(files.png).filename().c_str());
   }
