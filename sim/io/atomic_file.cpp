@@ -6,7 +6,6 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -111,9 +110,22 @@ void rename_over(const fs::path& temporary, const fs::path& target) {
 }  // namespace
 
 bool is_temporary(const fs::path& path) {
-  // NAME.<pid>.part or STEM.<pid>.part.EXT
-  static const std::regex name(R"(.*\.[0-9]+\.part(\.[^./]+)?)");
-  return std::regex_match(path.filename().string(), name);
+  // NAME.<pid>.part or STEM.<pid>.part.EXT (EXT without a dot), read by hand:
+  // std::regex draws false -Wmaybe-uninitialized warnings from GCC 12.
+  const std::string n = path.filename().string();
+  const std::string tag = ".part";
+  for (std::size_t at = n.rfind(tag); at != std::string::npos;
+       at = at == 0 ? std::string::npos : n.rfind(tag, at - 1)) {
+    const std::size_t after = at + tag.size();
+    const bool extension = after < n.size() && n[after] == '.' && after + 1 < n.size() &&
+                           n.find_first_of("./", after + 1) == std::string::npos;
+    const bool ends = after == n.size() || extension;
+    if (!ends) continue;
+    std::size_t digits = at;
+    while (digits > 0 && n[digits - 1] >= '0' && n[digits - 1] <= '9') --digits;
+    if (digits < at && digits > 0 && n[digits - 1] == '.') return true;
+  }
+  return false;
 }
 
 std::size_t remove_temporaries(const fs::path& dir) {
