@@ -261,7 +261,7 @@ ImpactResult ImpactRun::finish() {
   r.steps = w_.steps() - p_.steps_release;
   r.depth = r.release_level - (y_end - p_.radius);  // the ball's drop from release
   r.H = r.depth + spec_.v0 * spec_.v0 / (2.0 * g);
-  r.E0 = r.ball_mass * g * r.H;
+  r.E0 = released_energy(r.ball_mass, g, r.depth, spec_.v0);
   for (std::size_t k = 0; k < r.energy.size(); ++k) r.energy[k].ball_potential = r.ball_mass * g * (p_.ball_y[k] - y_end);
 
   r.stopping_time = stopping_time(r.track, control_.rest_speed);

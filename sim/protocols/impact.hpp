@@ -31,6 +31,13 @@ struct ImpactControl {
   double sample_interval = 0.01;  // time between rows of track.csv / energy.csv
 };
 
+// The energy a ball of `mass` released at v0 has given up once it is `depth`
+// below its release point: E = m g H with H = depth + v0²/2g (the paper's
+// E0 when depth is the final one).
+inline double released_energy(double mass, double g, double depth, double v0) {
+  return mass * g * (depth + v0 * v0 / (2.0 * g));
+}
+
 struct TrackSample {
   double t, s, s_dot, s_ddot;  // s̈ from the total force on the ball
 };

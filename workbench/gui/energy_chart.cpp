@@ -14,7 +14,7 @@ LiveLedger live_ledger(const LiveStatus& st) {
   if (st.impact_samples.empty()) return out;
   const double m = st.ball_mass, g = st.gravity;
   const double s_now = st.impact_samples.back().depth;
-  out.run.E0 = 0.5 * m * st.v0 * st.v0 + m * g * s_now;
+  out.run.E0 = sim::released_energy(m, g, s_now, st.v0);
   out.run.energy.reserve(st.impact_samples.size());
   for (const ImpactSample& s : st.impact_samples) {
     sim::EnergySample e = s.energy;
