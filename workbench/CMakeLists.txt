@@ -49,6 +49,7 @@ target_link_libraries(crater_figures PUBLIC crater_files crater_render crater_si
 
 add_library(crater_runs
   runs/progress.cpp
+  runs/run_log.cpp
   runs/redraw_chart.cpp
   runs/bed_runner.cpp
   runs/impact_bed.cpp
@@ -97,6 +98,11 @@ find_package(glfw3 REQUIRED)
 add_library(crater_gui
   gui/imgui_osmesa_renderer.cpp
   gui/live_run.cpp
+  gui/run_history.cpp
+  gui/message_log.cpp
+  gui/scene_hands.cpp
+  gui/history_panel.cpp
+  gui/log_panel.cpp
   gui/bed_preview.cpp
   gui/run_clock.cpp
   gui/axis_plot.cpp

@@ -240,6 +240,9 @@ int main(int argc, char** argv) {
   gui_cmd->add_option("--width", gui_options.width, "window width [px]")->check(CLI::Range(640, 4096));
   gui_cmd->add_option("--height", gui_options.height, "window height [px]")->check(CLI::Range(480, 4096));
   gui_cmd->add_option("--recipes", gui_options.recipes_dir, "folder the browser lists")->capture_default_str();
+  gui_cmd->add_option("--history-mb", gui_options.history_mb, "memory for the impact's states to scrub and branch from [MB]")
+      ->check(CLI::Range(1, 1 << 20))
+      ->capture_default_str();
 
   auto* keys_cmd = app.add_subcommand("keys", "print the reference of every recipe key (Markdown)");
 

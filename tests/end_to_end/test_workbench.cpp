@@ -13,6 +13,7 @@
 #include <string>
 
 #include "render/png_io.hpp"
+#include "tests/end_to_end/workbench_scripts.hpp"
 #include "tests/support/cli_helpers.hpp"
 #include "workbench/files/json_reader.hpp"
 
@@ -20,63 +21,8 @@ namespace fs = std::filesystem;
 using crater::test::contains;
 using crater::test::run_crater;
 using crater::test::scratch;
+using namespace crater::test::workbench;
 
-namespace {
-
-// A tiny bed (300 grains) so a test prepares it in a second or two.
-const std::string kTinyBed = "bed.n_grains=300; bed.width=20; preparation.pour_time=3; preparation.compaction=false";
-
-fs::path write_script(const fs::path& dir, const std::string& text) {
-  fs::create_directories(dir);
-  const fs::path p = dir / "actions.txt";
-  std::ofstream(p) << text;
-  return p;
-}
-
-struct R {
-  float x, y, w, h;
-};
-// A rectangle of the layout dump: "scene_image", or a window by its title.
-R rect_of(const std::string& json, const std::string& name) {
-  const crater::files::JsonValue layout = crater::files::parse_json(json, "layout");
-  const crater::files::JsonValue* windows = layout.find("windows");
-  const crater::files::JsonValue* r = name == "scene_image" ? layout.find("scene_image")
-                                      : windows                ? windows->find(name)
-                                                               : nullptr;
-  if (!r) return {-1, -1, -1, -1};
-  const auto at = [&](const char* k) { return static_cast<float>(r->number_or(k, -1.0)); };
-  return {at("x"), at("y"), at("w"), at("h")};
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-// The UI locks the bed's keys (edit_policy.hpp), so small beds and impacts
-// come as recipe files of their own.
-fs::path tiny_bed_recipe(const fs::path& dir) {
-  fs::create_directories(dir);
-  const fs::path p = dir / "tiny_bed.toml";
-  std::ofstream(p) << "kind = \"bed\"\nname = \"tiny_bed\"\n[bed]\nn_grains = 200\nwidth = 20.0\n";
-  return p;
-}
-fs::path tiny_impact_recipe(const fs::path& dir, double max_time) {
-  fs::create_directories(dir);
-  const fs::path p = dir / "tiny_impact.toml";
-  std::ofstream(p) << "kind = \"impact\"\nname = \"tiny_impact\"\n[impact]\nbed_recipe = \""
-                   << (fs::path(CRATER_SOURCE_DIR) / "recipes" / "small_bed.toml").string() << "\"\nbed_set = \"" << kTinyBed
-                   << "\"\ndiameter = 10.0\ndensity_ratio = 2.0\nv0 = 5.0\n[run]\nmax_time = " << max_time << "\n";
-  return p;
-}
-
-double number(const std::string& json, const std::string& key) {
-  std::smatch m;
-  if (!std::regex_search(json, m, std::regex("\"" + key + "\": ([-0-9.e+]+)"))) return -1e300;
-  return std::stod(m[1]);
-}
-
-}  // namespace
 
 TEST(Workbench, HeadlessScriptDrawsThePanelsWhereTheLayoutSays) {
   const fs::path dir = scratch("wb_layout");
@@ -313,32 +259,6 @@ TEST(Workbench, AScriptStopsAtALineItCannotCarryOut) {
   EXPECT_EQ(run_script("d", "set impact.diameter -1\nexpect-refused impact.diameter\nrun 10\n").code, 0);
 }
 
-namespace {
-
-struct Disk {
-  long id;
-  double x, y, r;
-};
-std::vector<Disk> read_world_csv(const fs::path& p) {
-  std::vector<Disk> out;
-  std::ifstream in(p);
-  std::string line;
-  std::getline(in, line);  // id,x,y,radius
-  while (std::getline(in, line)) {
-    Disk d{};
-    if (std::sscanf(line.c_str(), "%ld,%lf,%lf,%lf", &d.id, &d.x, &d.y, &d.r) == 4) out.push_back(d);
-  }
-  return out;
-}
-
-const Disk* largest(const std::vector<Disk>& disks) {
-  const Disk* b = nullptr;
-  for (const Disk& d : disks)
-    if (!b || d.r > b->r) b = &d;
-  return b;
-}
-
-}  // namespace
 
 // Opening an impact whose bed is cached shows that bed at once, settled as
 // the run takes it, with the ball where the run releases it: the state on

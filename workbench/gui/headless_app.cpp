@@ -54,7 +54,7 @@ class SharedContextCanvas : public SceneCanvas {
 class HeadlessDriver : public ScriptHost {
  public:
   HeadlessDriver(const AppOptions& o)
-      : options_(o), gl_(o.width, o.height), canvas_(gl_), wb_(o.cache_dir) {
+      : options_(o), gl_(o.width, o.height), canvas_(gl_), wb_(o.cache_dir, o.history_mb << 20) {
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // a script's run must not depend on a saved layout
@@ -95,6 +95,11 @@ class HeadlessDriver : public ScriptHost {
     mouse_ = ImVec2(x, y);
     frame();
     ImGui::GetIO().MouseWheel = wheel;
+    frame();
+  }
+  void mouse(float x, float y, bool down) override {
+    mouse_ = ImVec2(x, y);
+    mouse_down_ = down;
     frame();
   }
   const UiLayout& layout() const override { return layout_; }

@@ -1,5 +1,7 @@
 #include "workbench/gui/live_run.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -10,6 +12,7 @@
 #include "workbench/gui/bed_preview.hpp"
 #include "workbench/runs/impact_bed.hpp"
 #include "workbench/runs/kind.hpp"
+#include "workbench/runs/run_log.hpp"
 #include "workbench/figures/preparation_timeline.hpp"
 
 namespace crater::gui {
@@ -25,9 +28,14 @@ constexpr std::uint64_t kUnlimited = std::numeric_limits<std::uint64_t>::max() /
 constexpr double kRateWindow = 1.0;
 }  // namespace
 
-LiveRun::LiveRun(const recipe::Recipe& recipe, std::filesystem::path cache_dir)
-    : recipe_(recipe), cache_dir_(std::move(cache_dir)) {
+LiveRun::LiveRun(const recipe::Recipe& recipe, std::filesystem::path cache_dir, MessageLog* log,
+                 std::unique_ptr<Branch> from, std::size_t history_bytes)
+    : recipe_(recipe), cache_dir_(std::move(cache_dir)), log_(log), branch_(std::move(from)), history_(history_bytes) {
   status_.overlap_bin = kOverlapBin;
+  if (branch_) {
+    status_ = branch_->status;
+    history_ = std::move(branch_->history);
+  }
   thread_ = std::thread([this] { worker_main(); });
 }
 
@@ -114,7 +122,13 @@ void LiveRun::mark_stepping_start() {
   stepping_mark_ = std::chrono::steady_clock::now();
 }
 
+// On the worker thread, where the log listens: stderr and the Log tab alike.
+void LiveRun::say(const std::string& line) { runs::say("%s\n", line.c_str()); }
+
 void LiveRun::worker_main() {
+  // Every line the run prints on this thread reaches the log as well.
+  std::optional<runs::LogListener> listening;
+  if (log_) listening.emplace([this](const std::string& line) { log_->add(line); });
   try {
     switch (runs::kind_of(recipe_.kind).live) {
       case runs::LivePlay::PrepareBed:
@@ -128,6 +142,7 @@ void LiveRun::worker_main() {
                                     to_string(recipe_.kind) + " recipe (use crater run)");
     }
   } catch (const std::exception& e) {
+    say(std::string("run: failed: ") + e.what());
     std::lock_guard lock(mutex_);
     status_.error = e.what();
   }
@@ -135,7 +150,12 @@ void LiveRun::worker_main() {
   {
     std::lock_guard lock(mutex_);
     status_.finished = true;
-    if (status_.error.empty()) status_.stage = "finished";
+    if (status_.error.empty() && !stop_) {
+      status_.stage = "finished";
+      // The run has ended by its own test (at rest, relaxed), which may come
+      // before the planned duration the bar measured against.
+      status_.progress = 1.0;
+    }
   }
   cv_.notify_all();
 }
@@ -245,6 +265,29 @@ void LiveRun::run_bed() {
 }
 
 void LiveRun::run_impact_recipe() {
+  if (branch_) {
+    // A branch: the state is shown at once and continues at Play.
+    publish(branch_->world);
+    {
+      std::unique_lock lock(mutex_);
+      status_.stage = "impact";
+      status_.finished = false;
+      status_.impact.reset();
+      status_.bed_note.clear();
+      released_ = true;
+      opened_ = true;
+      last_steps_ = branch_->world.steps();
+      cv_.notify_all();
+      cv_.wait(lock, [this] { return stop_ || budget_ > 0; });
+      if (stop_) return;
+    }
+    say(fmt::format("impact: branched at t = {:.4f} after release (step {})", branch_->progress.result.track.back().t,
+                    branch_->world.steps()));
+    mark_stepping_start();
+    sim::ImpactRun run(branch_->world, recipe_.impact, recipe_.run, branch_->progress);
+    strike(branch_->world, run);
+    return;
+  }
   // Before Play: the bed from the cache with the ball where it will be
   // released, or a note of what Play must compute first.
   const BedCacheState cached = impact_cache_state(recipe_, cache_dir_);
@@ -280,55 +323,115 @@ void LiveRun::run_impact_recipe() {
     status_.gravity = world->config().gravity;
     last_steps_ = world->steps();
   }
-  const double max_time = recipe_.run.max_time;
-  // The ball's depth and speed at every sample, as run_impact measures them
-  // (s from the release level, speed -v_y); its observer only comes every few
-  // samples, which drew the plots as staircases. The first sample is the
-  // release itself (s = 0), which fixes the release level.
-  std::uint32_t ball_id = 0;
-  double release_y = 0.0;
-  bool have_ball = false;
-  double elastic0 = 0.0;  // stored elastic energy at release
-  bool have_elastic0 = false;
+  say(fmt::format("impact: D_b = {:g}, rho_b/rho_g = {:g}, v0 = {:g}, released at x_fraction {:g}",
+                  recipe_.impact.diameter, recipe_.impact.density_ratio, recipe_.impact.v0, recipe_.impact.x_fraction));
   mark_stepping_start();
-  sim::ImpactResult result = sim::run_impact(
-      *world, recipe_.impact, recipe_.run,
+  sim::ImpactRun run(*world, recipe_.impact, recipe_.run);
+  strike(*world, run);
+}
+
+void LiveRun::strike(sim::World& world, sim::ImpactRun& run) {
+  const double max_time = recipe_.run.max_time;
+  // The live samples are the run's own (its track and energy.csv rows), so
+  // the plots show what `crater run` writes; the first is the release.
+  const auto take_samples = [this, max_time](const sim::ImpactProgress& p) {
+    const sim::ImpactResult& r = p.result;
+    status_.ball_mass = r.ball_mass;
+    status_.release_time = p.t_release;
+    for (std::size_t i = status_.impact_samples.size(); i < r.track.size() && i < r.energy.size(); ++i) {
+      ImpactSample s;
+      s.depth = r.track[i].s;
+      s.speed = r.track[i].s_dot;
+      s.energy = r.energy[i];
+      status_.impact_samples.push_back(s);
+    }
+    status_.progress = max_time > 0.0 ? std::min(1.0, r.track.back().t / max_time) : 0.0;
+  };
+  {
+    std::lock_guard lock(mutex_);
+    take_samples(run.progress());
+    const std::size_t sample = run.progress().result.track.size() - 1;
+    if (history_.states().empty() || history_.states().back().sample != sample)
+      history_.offer(sample, world, run.progress(), status_.impact_samples.size());
+  }
+  apply_pull(world);
+  sim::ImpactResult result = run.run(
       [this](const sim::World&, double, double, double) {
         std::lock_guard lock(mutex_);
         return !stop_;
       },
-      [&, this, max_time](const sim::World& w, double t) {
-        const sim::Particles& p = w.particles();
-        if (!have_ball)
-          for (std::size_t i = 0; i < p.size(); ++i)
-            if (p.kind[i] == sim::Kind::Projectile) {
-              ball_id = p.id[i];
-              release_y = p.y[i];
-              have_ball = true;
-              std::lock_guard lock(mutex_);
-              status_.ball_mass = p.mass[i];
-              status_.release_time = w.time() - t;
-              break;
-            }
-        const sim::EnergyReport e = w.energy();
-        if (!have_elastic0) elastic0 = e.elastic_total(), have_elastic0 = true;  // the first sample is the release
-        ImpactSample s;
-        s.energy = sim::energy_sample(t, e, elastic0, w.config().effects.energy_ledger);
-        if (have_ball) {
-          const std::uint32_t b = w.index_of(ball_id);
-          s.depth = release_y - p.y[b];
-          s.speed = -p.vy[b];
-        }
+      {},
+      [&, this](const sim::ImpactRun& r) {
         {
           std::lock_guard lock(mutex_);
-          status_.impact_samples.push_back(s);
-          status_.progress = max_time > 0.0 ? std::min(1.0, t / max_time) : 0.0;
+          take_samples(r.progress());
+          history_.offer(r.progress().result.track.size() - 1, world, r.progress(), status_.impact_samples.size());
         }
-        pace(w);
+        apply_pull(world);
+        pace(world);
+        apply_pull(world);  // a hand that moved while the run waited for its grant
       });
-  publish(*world);
+  publish(world);
+  if (!result.interrupted)
+    say(fmt::format("impact: d = {:.3f}, H = {:.3f}, stopped at t = {:.2f}, {} at t = {:.2f}", result.depth, result.H,
+                    result.stopping_time, result.at_rest ? "at rest" : "max_time reached", result.duration));
   std::lock_guard lock(mutex_);
   status_.impact = std::move(result);
+}
+
+void LiveRun::apply_pull(sim::World& world) {
+  std::optional<std::optional<sim::World::Pull>> pending;
+  {
+    std::lock_guard lock(mutex_);
+    pending.swap(pending_pull_);
+  }
+  if (!pending) return;
+  try {
+    world.set_pull(*pending);
+  } catch (const std::exception& e) {
+    say(std::string("pull: refused: ") + e.what());
+  }
+}
+
+void LiveRun::pull(const std::optional<sim::World::Pull>& pull) {
+  std::lock_guard lock(mutex_);
+  pending_pull_ = pull;
+}
+
+HistorySummary LiveRun::history() const {
+  std::lock_guard lock(mutex_);
+  HistorySummary h;
+  h.states = history_.states().size();
+  h.bytes = history_.bytes();
+  h.budget = history_.budget();
+  h.stride = history_.stride();
+  if (h.states > 0) {
+    h.t_first = history_.states().front().t;
+    h.t_last = history_.states().back().t;
+  }
+  return h;
+}
+
+std::optional<HistoryState> LiveRun::history_state(std::size_t k) const {
+  std::lock_guard lock(mutex_);
+  if (k >= history_.states().size()) return std::nullopt;
+  return history_.states()[k];
+}
+
+std::unique_ptr<Branch> LiveRun::branch_from(std::size_t k) const {
+  std::lock_guard lock(mutex_);
+  if (k >= history_.states().size()) return nullptr;
+  const HistoryState& state = history_.states()[k];
+  auto b = std::unique_ptr<Branch>(new Branch{sim::World(*state.world), state.progress, status_, history_});
+  b->history.truncate_after(k);
+  b->status.impact_samples.resize(std::min(b->status.impact_samples.size(), state.samples));
+  b->status.sim_time = state.world->time();
+  b->status.steps = state.world->steps();
+  b->status.stage = "waiting for Play";
+  b->status.error.clear();
+  b->status.finished = false;
+  b->status.impact.reset();
+  return b;
 }
 
 }  // namespace crater::gui

@@ -27,6 +27,8 @@
 #include "sim/core/world.hpp"
 #include "sim/protocols/bed_preparation.hpp"
 #include "sim/protocols/impact.hpp"
+#include "workbench/gui/message_log.hpp"
+#include "workbench/gui/run_history.hpp"
 #include "workbench/recipe/recipe.hpp"
 
 namespace crater::gui {
@@ -79,11 +81,31 @@ struct LiveStatus {
   std::optional<sim::ImpactResult> impact;  // at the end of an impact
 };
 
+// A new run's start from a state of an earlier one (its history): the state's
+// world and progress, what the earlier run had shown up to it, and its
+// history up to it, so scrubbing back past the branch point still works.
+struct Branch {
+  sim::World world;
+  sim::ImpactProgress progress;
+  LiveStatus status;
+  RunHistory history;
+};
+
+// Where the history's memory is stated: its states, their span and bytes.
+struct HistorySummary {
+  std::size_t states = 0, bytes = 0, budget = 0, stride = 1;
+  double t_first = 0.0, t_last = 0.0;  // time since release
+};
+
 class LiveRun {
  public:
   // Starts the worker, which waits for the first grant (an impact's bed is
   // obtained at once: from the cache, or prepared, which takes a while).
-  LiveRun(const recipe::Recipe& recipe, std::filesystem::path cache_dir);
+  // `log` (may be null) hears every message the run prints. With `from`,
+  // the impact continues from that state instead (an impact recipe only).
+  // `history_bytes`: the budget of its history (a branch keeps its parent's).
+  LiveRun(const recipe::Recipe& recipe, std::filesystem::path cache_dir, MessageLog* log = nullptr,
+          std::unique_ptr<Branch> from = nullptr, std::size_t history_bytes = RunHistory::kDefaultBudget);
   ~LiveRun();  // stops the run and joins the worker
   LiveRun(const LiveRun&) = delete;
   LiveRun& operator=(const LiveRun&) = delete;
@@ -113,10 +135,27 @@ class LiveRun {
   // stepping): the ball's keys are locked until a Reset.
   bool released() const;
 
+  // The history of an impact (run_history.hpp): a summary, one state (its
+  // world shared, not copied), and a branch from state k (null when k is
+  // out of range).
+  HistorySummary history() const;
+  std::optional<HistoryState> history_state(std::size_t k) const;
+  std::unique_ptr<Branch> branch_from(std::size_t k) const;
+
+  // Holds a grain by a spring to an anchor (sim::World::set_pull) from the
+  // next step of an impact on, or lets it go (nullopt). The worker applies
+  // it between samples, where the world is its own; a refusal (a frozen
+  // grain) goes to the log.
+  void pull(const std::optional<sim::World::Pull>& pull);
+
  private:
   void worker_main();
   void run_bed();
   void run_impact_recipe();
+  // Steps an impact to its end, paced, with its samples, history and pulls.
+  void strike(sim::World& world, sim::ImpactRun& run);
+  void apply_pull(sim::World& world);
+  void say(const std::string& line);
   // Called from the protocol's hooks: counts steps, publishes and waits.
   // Returns false when the run is to stop.
   bool pace(const sim::World& world);
@@ -147,6 +186,10 @@ class LiveRun {
   };
   std::deque<RatePoint> rate_points_;  // the last ~2 s of stepping
   void mark_stepping_start();
+  MessageLog* log_ = nullptr;
+  std::unique_ptr<Branch> branch_;
+  RunHistory history_;
+  std::optional<std::optional<sim::World::Pull>> pending_pull_;  // set by the UI, taken by the worker
   std::thread thread_;
 };
 

@@ -18,7 +18,10 @@
 #include "workbench/gui/axis_plot.hpp"
 #include "workbench/gui/edit_policy.hpp"
 #include "workbench/gui/energy_chart.hpp"
+#include "workbench/gui/history_panel.hpp"
+#include "workbench/gui/log_panel.hpp"
 #include "workbench/gui/run_clock.hpp"
+#include "workbench/gui/scene_hands.hpp"
 #include "workbench/gui/scene_legend.hpp"
 #include "workbench/recipe/schema.hpp"
 
@@ -135,6 +138,9 @@ void draw_controls(Workbench& wb, UiState& ui) {
     wb.pan_x = wb.pan_y = 0.0;
     ui.scene_dirty = true;
   }
+  ImGui::Separator();
+  draw_tools(wb);
+  draw_history(wb);
   if (!wb.message.empty()) ImGui::TextWrapped("%s", wb.message.c_str());
 }
 
@@ -162,25 +168,8 @@ render::Camera scene_camera(const Workbench& wb, const sim::World& world, int w,
   return render::frame_region(cx, cy, (whole.x1 - whole.x0) / wb.zoom, w, h);
 }
 
-// The particle under world point (x, y), or -1.
-long pick(const sim::World& world, double x, double y) {
-  const sim::Particles& p = world.particles();
-  const sim::Box& box = world.config().box;
-  long best = -1;
-  double best_d = 1e300;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double dx = box.periodic_x ? box.wrap_dx(p.x[i] - x) : p.x[i] - x, dy = p.y[i] - y;
-    const double d2 = dx * dx + dy * dy;
-    if (d2 <= p.radius[i] * p.radius[i] && d2 < best_d) {
-      best_d = d2;
-      best = static_cast<long>(p.id[i]);
-    }
-  }
-  return best;
-}
-
 void draw_scene(Workbench& wb, UiState& ui, SceneCanvas& canvas, UiLayout& layout) {
-  const std::shared_ptr<const sim::World> world = wb.run() ? wb.run()->world() : nullptr;
+  const std::shared_ptr<const sim::World> world = wb.shown_world();
   if (!world) {
     const std::string note = wb.run() ? wb.run()->status().bed_note : "";
     ImGui::TextWrapped("%s", !wb.has_recipe() ? "No recipe open."
@@ -228,18 +217,7 @@ void draw_scene(Workbench& wb, UiState& ui, SceneCanvas& canvas, UiLayout& layou
     wb.pan_x += (mx - cx) * (1.0 - 1.0 / factor);
     wb.pan_y += (my - cy) * (1.0 - 1.0 / factor);
   }
-  if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
-    wb.pan_x -= static_cast<double>(io.MouseDelta.x) / vp.scale;
-    wb.pan_y += static_cast<double>(io.MouseDelta.y) / vp.scale;
-  }
-  if (ImGui::IsItemDeactivated() && io.MouseDragMaxDistanceSqr[0] < io.MouseDragThreshold * io.MouseDragThreshold) {
-    const auto [x, y] = to_world(io.MousePos);
-    wb.selected_id = pick(*world, x, y);
-    if (wb.selected_id >= 0) {
-      ui.panel = "Inspect";
-      ui.select_panel = true;
-    }
-  }
+  scene_hands(wb, ui, *world, {origin, static_cast<float>(h), vp});
   // The selection and its contacts, drawn over the picture.
   if (wb.selected_id >= 0 && static_cast<std::size_t>(wb.selected_id) < world->particles().size()) {
     const sim::Particles& p = world->particles();
@@ -263,7 +241,13 @@ void draw_scene(Workbench& wb, UiState& ui, SceneCanvas& canvas, UiLayout& layou
   // Before Play: what the picture is (the cached bed, the ball at its release).
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const LiveStatus st = wb.run()->status();
-  if (!wb.released() && !st.bed_note.empty()) {
+  if (wb.scrubbed() >= 0) {
+    const std::string note = scrub_note(wb);
+    const ImVec2 at(origin.x + 8, origin.y + static_cast<float>(h) - 24);
+    const float tw = ImGui::CalcTextSize(note.c_str()).x;
+    dl->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + tw + 4, at.y + 18), IM_COL32(120, 0, 90, 200));
+    dl->AddText(at, IM_COL32(255, 255, 255, 255), note.c_str());
+  } else if (!wb.released() && !st.bed_note.empty()) {
     const ImVec2 at(origin.x + 8, origin.y + static_cast<float>(h) - 24);
     const float tw = ImGui::CalcTextSize(st.bed_note.c_str()).x;
     dl->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + tw + 4, at.y + 18), IM_COL32(0, 0, 0, 160));
@@ -528,6 +512,7 @@ std::string panel_title(const std::string& name) {
   if (t == "bed") return "Bed";
   if (t == "energy" || t == "impact") return "Energy";
   if (t == "inspect") return "Inspect";
+  if (t == "log") return "Log";
   return "";
 }
 
@@ -560,7 +545,7 @@ UiLayout draw_workbench(Workbench& wb, UiState& ui, SceneCanvas& canvas, int wid
   ImGui::Begin("Panels", nullptr, kFixed);
   record(layout, "Panels");
   if (ImGui::BeginTabBar("tabs")) {
-    for (const char* title : {"Parameters", "Bed", "Energy", "Inspect"}) {
+    for (const char* title : {"Parameters", "Bed", "Energy", "Inspect", "Log"}) {
       const ImGuiTabItemFlags flags = ui.select_panel && ui.panel == title ? ImGuiTabItemFlags_SetSelected : 0;
       if (ImGui::BeginTabItem(title, nullptr, flags)) {
         if (!ui.select_panel) ui.panel = title;
@@ -569,6 +554,7 @@ UiLayout draw_workbench(Workbench& wb, UiState& ui, SceneCanvas& canvas, int wid
         if (t == "Bed") draw_bed(wb);
         if (t == "Energy") draw_energy(wb);
         if (t == "Inspect") draw_inspect(wb);
+        if (t == "Log") draw_log(wb);
         ImGui::EndTabItem();
       }
     }

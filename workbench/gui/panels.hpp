@@ -42,6 +42,16 @@ struct UiState {
   bool scene_dirty = true;
   std::string record_dir = "out/workbench_movie";
   Recorder recorder;  // "Record": the scene's frames and movie.mp4
+  // The scene's hands (scene_hands.hpp): the grain held and where, the aim's start.
+  struct Hand {
+    bool active = false;
+    std::uint32_t id = 0;
+    double x = 0, y = 0;
+  } hand;
+  struct Aim {
+    bool active = false;
+    double x = 0, y = 0;
+  } aim;
 };
 
 // The contacts of the particle at `index` (touching pairs), with their

@@ -59,8 +59,30 @@ void write_readout(Workbench& wb, const UiState& ui, const UiLayout& layout, con
   files::JsonObject shares;
   for (const auto& [name, v] : last_shares(ledger)) shares.add(name, v);
   energy_tab.add("shares", shares);
+  files::JsonObject history;
+  if (wb.run()) {
+    const HistorySummary h = wb.run()->history();
+    history.add("states", static_cast<unsigned long long>(h.states))
+        .add("bytes", static_cast<unsigned long long>(h.bytes))
+        .add("budget", static_cast<unsigned long long>(h.budget))
+        .add("stride", static_cast<unsigned long long>(h.stride))
+        .add("t_first", h.t_first)
+        .add("t_last", h.t_last);
+  }
+  history.add("scrubbed", static_cast<long long>(wb.scrubbed()));
+  // The ledger of the state on screen: a held grain's work is its own channel.
+  files::JsonObject ledger_json;
+  if (const auto shown = wb.shown_world()) {
+    const sim::EnergyReport e = shown->energy();
+    ledger_json.add("external_work", e.external_work).add("residual", e.residual);
+    ledger_json.add("held", static_cast<long long>(shown->pull() ? static_cast<long long>(shown->pull()->id) : -1));
+  }
   files::JsonObject j;
   j.add("stage", st.stage)
+      .add("progress", st.progress)
+      .add("history", history)
+      .add("ledger", ledger_json)
+      .add("depth", st.impact ? st.impact->depth : -1.0)
       .add("bed_note", st.bed_note)
       .add("run_panel", run_panel)
       .add("energy_tab", energy_tab)
@@ -81,10 +103,10 @@ void write_readout(Workbench& wb, const UiState& ui, const UiLayout& layout, con
 }
 
 void write_world_csv(const sim::World& world, const std::string& path) {
-  std::string csv = "id,x,y,radius\n";
+  std::string csv = "id,x,y,radius,vx,vy,omega\n";
   const sim::Particles& p = world.particles();
-  for (std::size_t i = 0; i < p.size(); ++i)
-    csv += fmt::format("{},{},{},{}\n", p.id[i], p.x[i], p.y[i], p.radius[i]);  // shortest round-trip digits
+  for (std::size_t i = 0; i < p.size(); ++i)  // shortest round-trip digits
+    csv += fmt::format("{},{},{},{},{},{},{}\n", p.id[i], p.x[i], p.y[i], p.radius[i], p.vx[i], p.vy[i], p.omega[i]);
   sim::write_file_atomic(path, csv);
 }
 

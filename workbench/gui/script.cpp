@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "render/png_io.hpp"
+#include "sim/io/atomic_file.hpp"
 
 namespace crater::gui {
 
@@ -110,6 +111,51 @@ void run_script_line(const std::string& raw, ScriptHost& host) {
     float x = 0, y = 0, w = 0;
     in >> x >> y >> w;
     host.scroll(x, y, w);
+  } else if (action == "mouse-down" || action == "mouse-move" || action == "mouse-up") {
+    float x = 0, y = 0;
+    if (!(in >> x >> y)) throw std::runtime_error("expected X Y in: " + raw);
+    static bool down = false;
+    if (action == "mouse-down") {
+      host.mouse(x, y, false);  // hover first, as a real mouse arrives
+      down = true;
+    }
+    if (action == "mouse-up") down = false;
+    host.mouse(x, y, down);
+  } else if (action == "tool") {
+    const std::string name = rest();
+    if (name == "look") wb.tool = Workbench::Tool::Look;
+    else if (name == "pull") wb.tool = Workbench::Tool::Pull;
+    else if (name == "aim") wb.tool = Workbench::Tool::Aim;
+    else throw std::runtime_error("unknown tool (look, pull, aim) in: " + raw);
+    host.frame();
+  } else if (action == "scrub") {
+    std::string token;
+    in >> token;
+    long k = 0;
+    std::size_t used = 0;
+    try {
+      k = std::stol(token, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (token.empty() || used != token.size()) throw std::runtime_error("expected a state index in: " + raw);
+    const long n = wb.run() ? static_cast<long>(wb.run()->history().states) : 0;
+    if (n == 0) throw std::runtime_error("no history to scrub yet: " + raw);
+    if (k < 0) k += n;
+    if (k < 0 || k >= n) throw std::runtime_error("the history holds states 0 to " + std::to_string(n - 1) + ": " + raw);
+    wb.scrub(k);
+    host.frame();
+  } else if (action == "live") {
+    wb.live();
+    host.frame();
+  } else if (action == "branch") {
+    const std::string refused = wb.branch();
+    if (!refused.empty()) throw std::runtime_error("branch refused: " + refused);
+    host.frame();
+  } else if (action == "dump-log") {
+    std::string text;
+    for (const std::string& l : wb.log().lines()) text += l + "\n";
+    sim::write_file_atomic(rest(), text);
   } else if (action == "panel") {
     const std::string title = panel_title(rest());
     if (title.empty()) throw std::runtime_error("unknown panel in: " + raw);
@@ -131,7 +177,7 @@ void run_script_line(const std::string& raw, ScriptHost& host) {
   } else if (action == "dump-readout") {
     write_readout(wb, ui, host.layout(), rest());
   } else if (action == "dump-world") {
-    const auto world = wb.run() ? wb.run()->world() : nullptr;
+    const auto world = wb.shown_world();
     if (!world) throw std::runtime_error("no state to dump yet: " + raw);
     write_world_csv(*world, rest());
   } else if (action == "screenshot") {

@@ -20,7 +20,14 @@
 //   record-stop          "Stop": DIR/movie.mp4 from the frames (prints render::make_movie's message)
 //   dump-readout PATH    JSON: steps, t, steps/s, particle-steps/s, released, edits, the recording,
 //                        the scene's mapping, the selection and its contacts (tests read it)
-//   dump-world PATH      CSV id,x,y,radius of the state on screen
+//   dump-world PATH      CSV id,x,y,radius,vx,vy,omega of the state on screen (shortest round-trip digits)
+//   dump-log PATH        the Log tab's lines, one a line
+//   tool NAME            the scene's drag: look, pull (hold a grain by a spring) or aim (the ball's launch)
+//   mouse-down X Y       the left button pressed at window pixel (X, Y); mouse-move X Y moves it
+//                        (held or not); mouse-up X Y lets it go there
+//   scrub K              show history state K (0 the first; negative counts from the last) and pause
+//   live                 back to the live run's latest state
+//   branch               a new run from the state on screen (the Branch button)
 // An unknown action or a failed expectation throws std::runtime_error naming the line.
 #include <string>
 
@@ -36,6 +43,7 @@ class ScriptHost {
   virtual void frame() = 0;
   virtual void click(float x, float y) = 0;
   virtual void scroll(float x, float y, float wheel) = 0;
+  virtual void mouse(float x, float y, bool down) = 0;  // the pointer at (x, y), the left button down or up
   virtual void screenshot(const std::string& path) = 0;
   virtual const UiLayout& layout() const = 0;  // of the last frame
 };

@@ -175,7 +175,7 @@ int run_window(const AppOptions& o) {
     {
       // The scene's context is as large as the window: the scene view is smaller.
       ThreadCanvas canvas(o.width, o.height, gl);
-      Workbench wb(o.cache_dir);
+      Workbench wb(o.cache_dir, o.history_mb << 20);
       UiState ui;
       ui.catalogue = runs::list_recipes(o.recipes_dir, nullptr).value_or(std::vector<runs::RecipeListing>{});
       if (!o.recipe.empty()) {

@@ -16,6 +16,7 @@ struct AppOptions {
   int width = 1600, height = 900;
   std::string recipes_dir = "recipes";
   std::filesystem::path cache_dir = "out/cache";
+  std::size_t history_mb = 512;  // the impact history's memory budget (run_history.hpp)
 };
 
 int run_headless(const AppOptions& options);

@@ -1,7 +1,10 @@
 #include "workbench/gui/workbench_model.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
+
+#include <fmt/format.h>
 
 #include "sim/io/atomic_file.hpp"
 #include "workbench/gui/edit_policy.hpp"
@@ -9,7 +12,8 @@
 
 namespace crater::gui {
 
-Workbench::Workbench(std::filesystem::path cache_dir) : cache_dir_(std::move(cache_dir)) {}
+Workbench::Workbench(std::filesystem::path cache_dir, std::size_t history_bytes)
+    : cache_dir_(std::move(cache_dir)), history_bytes_(history_bytes) {}
 
 void Workbench::open(const std::string& path) {
   auto loaded = std::make_unique<recipe::Recipe>(recipe::load_recipe(path));
@@ -58,9 +62,10 @@ void Workbench::save_as(const std::string& path) const {
 void Workbench::reset() {
   run_.reset();  // joins the old worker first
   if (!recipe_) return;
-  run_ = std::make_unique<LiveRun>(*recipe_, cache_dir_);
+  run_ = std::make_unique<LiveRun>(*recipe_, cache_dir_, &log_, nullptr, history_bytes_);
   playing_ = false;
   selected_id = -1;
+  scrub_ = -1;
 }
 
 bool Workbench::released() const { return run_ && run_->released(); }
@@ -70,7 +75,46 @@ void Workbench::step_once() {
   if (run_ && run_->idle()) run_->grant(1);
 }
 
+void Workbench::note(const std::string& line) {
+  message = line;
+  logged_message_ = line;
+  log_.add(line);
+}
+
+void Workbench::scrub(long state) {
+  if (!run_) return;
+  const long n = static_cast<long>(run_->history().states);
+  scrub_ = n == 0 ? -1 : std::clamp(state, 0L, n - 1);
+  if (scrub_ >= 0) playing_ = false;
+}
+
+std::shared_ptr<const sim::World> Workbench::shown_world() const {
+  if (!run_) return nullptr;
+  if (scrub_ >= 0)
+    if (const std::optional<HistoryState> s = run_->history_state(static_cast<std::size_t>(scrub_))) return s->world;
+  return run_->world();
+}
+
+std::string Workbench::branch() {
+  if (!run_ || scrub_ < 0) return "scrub back to a state first";
+  std::unique_ptr<Branch> from = run_->branch_from(static_cast<std::size_t>(scrub_));
+  if (!from) return "that state is no longer in the history";
+  const double t = from->progress.result.track.back().t;
+  run_.reset();  // joins the old worker first
+  run_ = std::make_unique<LiveRun>(*recipe_, cache_dir_, &log_, std::move(from));
+  run_->wait_opened();
+  playing_ = false;
+  scrub_ = -1;
+  note(fmt::format("branched a new run at t = {:.4f} after release; the states after it are gone", t));
+  return "";
+}
+
 void Workbench::tick() {
+  // The status line's messages, wherever they were set, go to the log too.
+  if (message != logged_message_) {
+    logged_message_ = message;
+    if (!message.empty()) log_.add(message);
+  }
   if (!run_) return;
   if (playing_ && run_->idle()) run_->grant(static_cast<std::uint64_t>(std::max(1, steps_per_frame)));
   steps_per_second_ = run_->steps_per_second();

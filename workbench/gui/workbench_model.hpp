@@ -12,13 +12,15 @@
 
 #include "render/colouring.hpp"
 #include "workbench/gui/live_run.hpp"
+#include "workbench/gui/message_log.hpp"
 #include "workbench/recipe/recipe.hpp"
 
 namespace crater::gui {
 
 class Workbench {
  public:
-  explicit Workbench(std::filesystem::path cache_dir);
+  // `history_bytes`: each impact's history budget (run_history.hpp).
+  explicit Workbench(std::filesystem::path cache_dir, std::size_t history_bytes = RunHistory::kDefaultBudget);
 
   // Loads a recipe (throws recipe::RecipeError with `crater check`'s text)
   // and starts its live run, paused.
@@ -40,7 +42,10 @@ class Workbench {
 
   void reset();  // restart the run of the current recipe, its edits applied
   bool released() const;  // the impact has started: the ball's keys are locked
-  void play() { playing_ = true; }
+  void play() {
+    playing_ = true;
+    scrub_ = -1;
+  }
   void pause() { playing_ = false; }
   bool playing() const { return playing_; }
   void step_once();  // one grant of one step (a bed: one step; an impact: one sample)
@@ -55,6 +60,26 @@ class Workbench {
   // Scripts: advance n steps and wait for them; or run to the end.
   void run_steps(std::uint64_t n);
   void finish();
+
+  // Scrubbing: the history state on screen (-1: the live run's latest).
+  // Scrubbing pauses the run; branch() starts a new run from the state on
+  // screen (the old run and its states after it are dropped); live()
+  // returns to the latest state.
+  void scrub(long state);
+  long scrubbed() const { return scrub_; }
+  void live() { scrub_ = -1; }
+  std::string branch();  // "" or why not
+  // The world on screen: the scrubbed state, or the live run's latest.
+  std::shared_ptr<const sim::World> shown_world() const;
+
+  // What a drag in the scene does: look (pan, click to select), hold a
+  // grain by a spring (impacts), or aim the ball's launch (before release).
+  enum class Tool { Look, Pull, Aim };
+  Tool tool = Tool::Look;
+
+  // Every message of the session: the runs' lines and the status line's.
+  const MessageLog& log() const { return log_; }
+  void note(const std::string& line);  // sets the status line and logs it
 
   LiveRun* run() { return run_.get(); }
   const LiveRun* run() const { return run_.get(); }
@@ -72,11 +97,15 @@ class Workbench {
 
  private:
   std::filesystem::path cache_dir_;
+  std::size_t history_bytes_;
   std::string path_;
   std::vector<std::string> edits_;  // "key=value", in the order made
   std::unique_ptr<recipe::Recipe> recipe_;
   std::unique_ptr<LiveRun> run_;
   bool playing_ = false;
+  long scrub_ = -1;
+  MessageLog log_;
+  std::string logged_message_;  // the status line as last logged (tick() logs a new one)
   // The live run's throughput (its last second of stepping), read each tick.
   double steps_per_second_ = 0.0, particle_steps_per_second_ = 0.0;
 };

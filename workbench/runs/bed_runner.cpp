@@ -25,6 +25,7 @@
 #include "workbench/files/json_writer.hpp"
 #include "workbench/files/output_folder.hpp"
 #include "workbench/files/output_schema.hpp"
+#include "workbench/runs/run_log.hpp"
 
 namespace crater::runs {
 
@@ -58,11 +59,11 @@ files::JsonObject compaction_json(const sim::CompactionRecord& c) {
       .add("stopped_after", c.stopped_after)
       .add("target_reached", c.reached);
   if (c.target > 0.0) {
-    std::fprintf(stderr, "bed: target packing %.4f: %.4f after the pour, %.4f when the compaction stopped (after %s)%s\n",
+    runs::say("bed: target packing %.4f: %.4f after the pour, %.4f when the compaction stopped (after %s)%s\n",
                  c.target, c.after_pour, c.at_stop, c.stopped_after.c_str(),
                  c.reached ? "" : c.stopped_after == "pour" ? "" : " (NOT reached: more or stronger taps?)");
     if (c.stopped_after == "pour")
-      std::fprintf(stderr, "bed: the pour alone is at or above the target; no compaction (raise preparation.pour_mu "
+      runs::say("bed: the pour alone is at or above the target; no compaction (raise preparation.pour_mu "
                            "for a looser pour)\n");
   }
   return o;
@@ -120,15 +121,15 @@ sim::BedFile obtain_bed(const recipe::Recipe& r, const fs::path& cache_dir, bool
     try {
       sim::BedFile bed = sim::read_bed_file(cached.string());
       *from_cache = true;
-      std::fprintf(stderr, "bed: reusing %s\n", cached.c_str());
+      runs::say("bed: reusing %s\n", cached.c_str());
       checkpoints.finished();  // the stopped preparation's bed is the one in the cache, bit for bit
       return bed;
     } catch (const sim::BedFileError& e) {
       // A damaged cache entry is not fatal: say so and prepare afresh.
-      std::fprintf(stderr, "bed: ignoring damaged cache entry (%s)\n", e.what());
+      runs::say("bed: ignoring damaged cache entry (%s)\n", e.what());
     }
   }
-  std::fprintf(stderr, "bed: preparing %d grains in a container %g wide\n", r.bed.n_grains,
+  runs::say("bed: preparing %d grains in a container %g wide\n", r.bed.n_grains,
                r.bed.width);
   Progress progress(sim::planned_duration(r.preparation), r.progress_interval);
   // The timeline: a row every timeline_every, and one at each phase's end.
@@ -155,7 +156,7 @@ sim::BedFile obtain_bed(const recipe::Recipe& r, const fs::path& cache_dir, bool
   sim::BedFile bed{prepared.world.state(), prepared.world.config().box, recipe::resolved_toml(r), ""};
   if (prepared.interrupted) {
     *interrupted = true;
-    std::fprintf(stderr, "%s\n", checkpoints.on_interrupt(prepared.world, prepared.progress, timeline).c_str());
+    runs::say("%s\n", checkpoints.on_interrupt(prepared.world, prepared.progress, timeline).c_str());
     return bed;
   }
   if (watch.captures) watch.captures->on_end(prepared.world, prepared.world.time(), prepared.world.steps());
@@ -234,7 +235,7 @@ void write_timeline(const recipe::Recipe& r, const fs::path& run_dir, const fs::
   if (!(r.timeline_every > 0.0)) return;
   const fs::path cached = bed_timeline_path(cache_dir, r);
   if (!fs::exists(cached)) {
-    std::fprintf(stderr, "bed: no timeline: the cached bed %s was prepared without one (delete it to prepare "
+    runs::say("bed: no timeline: the cached bed %s was prepared without one (delete it to prepare "
                          "afresh)\n", bed_cache_path(cache_dir, r).c_str());
     return;
   }
@@ -257,19 +258,19 @@ BedRunResult run_bed_recipe(const recipe::Recipe& r, const fs::path& run_dir,
   std::unique_ptr<PreparationFilm> film;
   if (r.frames.every > 0.0) {
     film = std::make_unique<PreparationFilm>(r, run_dir);
-    std::fprintf(stderr, "bed: [frames] films the preparation, so the bed is prepared afresh\n");
+    runs::say("bed: [frames] films the preparation, so the bed is prepared afresh\n");
   }
   std::unique_ptr<StateCaptures> captures;
   if (StateCaptures::wanted(r)) {
     captures = std::make_unique<StateCaptures>(r, run_dir);
-    std::fprintf(stderr, "bed: output.vtk_every / output.dump_every capture the preparation, so the bed is "
+    runs::say("bed: output.vtk_every / output.dump_every capture the preparation, so the bed is "
                          "prepared afresh\n");
   }
   sim::BedFile bed = obtain_bed(r, cache_dir, &result.from_cache, &result.interrupted,
                                 {film.get(), captures.get(), files::run_folder::checkpoint(run_dir)});
   if (result.interrupted) return result;  // nothing half-made is left behind
-  if (film) std::fprintf(stderr, "%s\n", film->finish().c_str());
-  if (captures) std::fprintf(stderr, "%s\n", captures->finish().c_str());
+  if (film) runs::say("%s\n", film->finish().c_str());
+  if (captures) runs::say("%s\n", captures->finish().c_str());
   result.bed_file = files::run_folder::bed(run_dir);
   sim::write_bed_file(result.bed_file.string(), bed);
 
@@ -295,18 +296,18 @@ BedRunResult run_bed_recipe(const recipe::Recipe& r, const fs::path& run_dir,
       .add_json("preparation", bed.summary);
   files::write_csv_file(files::run_folder::packing_profile(run_dir), profile_csv(d));
   sim::write_file_atomic(files::run_folder::summary(run_dir), summary.str() + "\n");
-  std::fprintf(stderr,
+  runs::say(
                "bed: %d grains, packing %.4f (bulk), coordination %.2f, surface %.2f ± %.2f, "
                "kinetic energy %.2e per grain%s\n",
                d.n_grains, d.packing_bulk, d.coordination, d.surface_height, d.surface_roughness,
                d.kinetic_per_grain, d.reached_rest ? "" : " (NOT at rest: max_relax_time reached)");
-  std::fprintf(stderr,
+  runs::say(
                "bed: structure: %.1f %% crystalline, %.2f %% rattlers, mean |psi6| %.3f, largest void %.2f d_g at "
                "(%.1f, %.1f), packing spread %.4f (range %.4f) over %d slabs\n",
                100 * structure.crystalline_fraction, 100 * structure.rattler_fraction, structure.mean_psi6,
                structure.largest_void.diameter, structure.largest_void.x, structure.largest_void.y,
                structure.packing_spread, structure.packing_range, structure.packing_slabs);
-  for (const std::string& w : structure.warnings) std::fprintf(stderr, "bed: warning: %s\n", w.c_str());
+  for (const std::string& w : structure.warnings) runs::say("bed: warning: %s\n", w.c_str());
   return result;
 }
 

@@ -7,6 +7,7 @@
 #include "sim/protocols/impact.hpp"
 #include "workbench/runs/bed_runner.hpp"
 #include "workbench/runs/settled_bed.hpp"
+#include "workbench/runs/run_log.hpp"
 
 namespace crater::runs {
 
@@ -14,7 +15,7 @@ namespace {
 
 void report_removed_balls(std::size_t removed, files::JsonObject& info) {
   if (removed == 0) return;
-  std::fprintf(stderr, "bed: removed the ball%s of an earlier run from the bed; the new ball strikes its crater\n",
+  runs::say("bed: removed the ball%s of an earlier run from the bed; the new ball strikes its crater\n",
                removed > 1 ? "s" : "");
   info.add("removed_projectiles", static_cast<unsigned long long>(removed));
 }
@@ -26,7 +27,7 @@ ImpactBed stored_bed(const recipe::Recipe& r, const std::filesystem::path& cache
   if (!r.bed_file.empty()) {
     recipe::bed_file_of(r);  // rethrows what stopped it from loading
     out.bed = r.loaded_bed.file;
-    std::fprintf(stderr, "bed: the bed file %s (%zu particles)\n", r.bed_file.c_str(),
+    runs::say("bed: the bed file %s (%zu particles)\n", r.bed_file.c_str(),
                  out.bed->state.particles.size());
     out.info.add("file", r.bed_file);
     return out;
@@ -43,7 +44,7 @@ ImpactBed impact_bed(const recipe::Recipe& r, const std::filesystem::path& cache
   ImpactBed out = stored_bed(r, cache_dir);
   if (out.interrupted || !r.settle_enabled) {
     if (!out.interrupted)
-      std::fprintf(stderr, "bed: settle.enabled = false: struck as stored (it creeps if it was made with more "
+      runs::say("bed: settle.enabled = false: struck as stored (it creeps if it was made with more "
                            "friction than the strike's)\n");
     out.info.add("settled", false);
     return out;
@@ -58,7 +59,7 @@ ImpactBed impact_bed(const recipe::Recipe& r, const std::filesystem::path& cache
   report_removed_balls(settled.removed_projectiles, out.info);
   out.settling = settled.record;
   const CreepVerdict v = creep_verdict(r, settled.record, settled.record.bed_density);
-  std::fprintf(stderr, "bed: %s%s\n", v.creeps ? "warning: " : "", v.text.c_str());
+  runs::say("bed: %s%s\n", v.creeps ? "warning: " : "", v.text.c_str());
   files::JsonObject settling = settle_json(settled.record);
   settling.add("from_cache", settled.from_cache)
       .add("creep_estimate", v.estimate)

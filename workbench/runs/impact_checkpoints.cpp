@@ -7,6 +7,7 @@
 #include "sim/io/byte_stream.hpp"
 #include "workbench/files/run_folder.hpp"
 #include "workbench/runs/run_checkpoint.hpp"
+#include "workbench/runs/run_log.hpp"
 
 namespace crater::runs {
 
@@ -43,7 +44,7 @@ std::unique_ptr<sim::ImpactRun> ImpactCheckpoints::start(sim::World& world, cons
   }
   world.resume(c.world.state);
   world.resume_ledger(c.ledger);
-  std::fprintf(stderr, "impact: continuing from %s at t = %.4f after release (step %llu)\n", file_.c_str(),
+  runs::say("impact: continuing from %s at t = %.4f after release (step %llu)\n", file_.c_str(),
                c.world.state.time - c.impact.t_release, static_cast<unsigned long long>(c.world.state.steps));
   return std::make_unique<sim::ImpactRun>(world, recipe_.impact, recipe_.run, c.impact);
 }

@@ -6,6 +6,7 @@
 
 #include "sim/io/byte_stream.hpp"
 #include "workbench/runs/run_checkpoint.hpp"
+#include "workbench/runs/run_log.hpp"
 
 namespace crater::runs {
 
@@ -60,7 +61,7 @@ std::optional<sim::PreparationResume> PreparationCheckpoints::start(TimelineSoFa
   } catch (const sim::ByteStreamError& e) {
     throw sim::CheckpointError(file_.string() + ": " + e.what());
   }
-  std::fprintf(stderr, "bed: continuing from %s at t = %.4f (protocol step %llu)\n", file_.c_str(),
+  runs::say("bed: continuing from %s at t = %.4f (protocol step %llu)\n", file_.c_str(),
                c.world.state.time, static_cast<unsigned long long>(c.preparation.steps_done));
   return sim::PreparationResume{c.world.state, c.preparation};
 }

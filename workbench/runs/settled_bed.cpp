@@ -13,6 +13,7 @@
 #include "workbench/runs/bed_runner.hpp"
 #include "workbench/runs/progress.hpp"
 #include "workbench/files/output_folder.hpp"
+#include "workbench/runs/run_log.hpp"
 
 namespace crater::runs {
 
@@ -111,10 +112,10 @@ SettledBed settle_for_strike(const recipe::Recipe& r, const std::shared_ptr<cons
       out.removed_projectiles = static_cast<std::size_t>(summary.number_or("removed_projectiles", 0.0));
       out.bed = std::move(file);
       out.from_cache = true;
-      std::fprintf(stderr, "bed: reusing the bed settled under the strike's law, %s\n", cached.c_str());
+      runs::say("bed: reusing the bed settled under the strike's law, %s\n", cached.c_str());
       return out;
     } catch (const std::exception& e) {  // a damaged entry is made again
-      std::fprintf(stderr, "bed: ignoring damaged settled bed (%s)\n", e.what());
+      runs::say("bed: ignoring damaged settled bed (%s)\n", e.what());
     }
   }
   // The strike's world without the ledger (nobody reads it) and without a
@@ -127,7 +128,7 @@ SettledBed settle_for_strike(const recipe::Recipe& r, const std::shared_ptr<cons
   control.step.skin = sim::ImpactControl{}.step.skin;
   sim::World world = sim::impact_world(bed->state, bed->box, r.material, effects, control);
   out.removed_projectiles = world.remove_kind(sim::Kind::Projectile);
-  std::fprintf(stderr, "bed: settling under the strike's law (mu = %g, gamma_n = %g, dt = %g): drag %g for %g, then free "
+  runs::say("bed: settling under the strike's law (mu = %g, gamma_n = %g, dt = %g): drag %g for %g, then free "
                        "until no grain moves faster than %g for %g, then a probe of %g\n",
                r.material.grain.mu, r.material.grain.gamma_n, control.step.dt, r.settle.drag, r.settle.drag_time,
                r.settle.rest_speed, r.settle.rest_time, r.settle.probe_time);
