@@ -102,6 +102,7 @@ add_library(crater_gui
   gui/axis_plot.cpp
   gui/energy_chart.cpp
   gui/edit_policy.cpp
+  gui/edit_confirm.cpp
   gui/recorder.cpp
   gui/readout_dump.cpp
   gui/workbench_model.cpp

@@ -53,8 +53,7 @@ std::string slurp(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
-// The UI locks the bed's keys (edit_policy.hpp), so small beds and impacts
-// come as recipe files of their own.
+// Small beds and impacts come as recipe files of their own, opened as a user opens them.
 fs::path tiny_bed_recipe(const fs::path& dir) {
   fs::create_directories(dir);
   const fs::path p = dir / "tiny_bed.toml";
@@ -183,32 +182,39 @@ TEST(Workbench, RecordWritesTheScenesFramesAndAMovie) {
   EXPECT_GT(fs::file_size(movie_dir / "movie.mp4"), 1000u);
 }
 
-TEST(Workbench, OnlyTheBallBeforeReleaseAndTheCaptureKeysAreEditable) {
+// Every key may change (workbench/gui/edit_policy.hpp): the law and the run's
+// own keys restart the run, the ball's keys re-place the ball before the
+// release and restart the impact from its release after it, the capture keys
+// leave the run going.
+TEST(Workbench, EveryKeyIsEditableAndRestartsTheRunFromWhatItShapes) {
   const fs::path dir = scratch("wb_locks");
-  const fs::path before = dir / "before.json", after = dir / "after.json", reset = dir / "reset.json";
+  const fs::path before = dir / "before.json", after = dir / "after.json", live = dir / "live.json",
+                 reset = dir / "reset.json";
   const fs::path script = write_script(
       dir, "open " + tiny_impact_recipe(dir, 0.2).string() + "\n"
-           "set bed.n_grains 100\nexpect-refused bed.n_grains is locked in the workbench: shapes the bed\n"
-           "set run.dt 0.0001\nexpect-refused run.dt is locked\n"
-           "set impact.diameter 6\ndump-readout " + before.string() + "\n"
-           "run 3\nset impact.diameter 7\nexpect-refused impact.diameter is locked in the workbench: the ball is in the bed\n"
-           "set frames.fps 12\ndump-readout " + after.string() + "\n"
+           "set run.dt 0.0001\nset impact.diameter 6\ndump-readout " + before.string() + "\n"
+           "run 3\nset impact.diameter 7\ndump-readout " + after.string() + "\n"
+           "run 3\nset frames.fps 12\ndump-readout " + live.string() + "\n"
            "reset\ndump-readout " + reset.string() + "\n");
   const auto r = run_crater("workbench --headless --script " + script.string(), "CRATER_CACHE=" + (dir / "cache").string());
   ASSERT_EQ(r.code, 0) << r.output;
-  const std::string b = slurp(before), a = slurp(after), z = slurp(reset);
+  const std::string b = slurp(before), a = slurp(after), l = slurp(live), z = slurp(reset);
   EXPECT_TRUE(contains(b, "\"released\": false")) << b;
-  EXPECT_TRUE(contains(b, "\"edits\": [\"impact.diameter=6\"]")) << b;
+  EXPECT_TRUE(contains(b, "\"edits\": [\"run.dt=0.0001\", \"impact.diameter=6\"]")) << b;
+  // The ball's key after the release: taken, and the impact starts again from its release.
+  EXPECT_TRUE(contains(a, "\"released\": false")) << a;
+  EXPECT_TRUE(contains(a, "\"edits\": [\"run.dt=0.0001\", \"impact.diameter=6\", \"impact.diameter=7\"]")) << a;
+  EXPECT_EQ(number(a, "impact_samples"), 0) << a;
   // The capture key is taken after release and the run is not restarted.
-  EXPECT_TRUE(contains(a, "\"released\": true")) << a;
-  EXPECT_TRUE(contains(a, "\"edits\": [\"impact.diameter=6\", \"frames.fps=12\"]")) << a;
-  EXPECT_GT(number(a, "steps"), 0) << a;
-  // Reset keeps the edits and unlocks the ball again.
+  EXPECT_TRUE(contains(l, "\"released\": true")) << l;
+  EXPECT_GT(number(l, "steps"), 0) << l;
+  EXPECT_GT(number(l, "impact_samples"), 0) << l;
+  // Reset keeps the edits.
   EXPECT_TRUE(contains(z, "\"released\": false")) << z;
-  EXPECT_TRUE(contains(z, "\"edits\": [\"impact.diameter=6\", \"frames.fps=12\"]")) << z;
-  // A refusal the lock would not give fails the expectation.
+  EXPECT_TRUE(contains(z, "frames.fps=12")) << z;
+  // No key is locked: an expectation of a refusal fails.
   const fs::path bad = write_script(dir / "b", "open " + tiny_impact_recipe(dir, 0.2).string() +
-                                                   "\nset impact.v0 3\nexpect-refused is locked\n");
+                                                   "\nrun 3\nset impact.v0 3\nexpect-refused is locked\n");
   EXPECT_NE(run_crater("workbench --headless --script " + bad.string(), "CRATER_CACHE=" + (dir / "cache").string()).code, 0);
 }
 

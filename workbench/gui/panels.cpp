@@ -16,7 +16,6 @@
 #include "render/png_io.hpp"
 #include "sim/protocols/bed_structure.hpp"
 #include "workbench/gui/axis_plot.hpp"
-#include "workbench/gui/edit_policy.hpp"
 #include "workbench/gui/energy_chart.hpp"
 #include "workbench/gui/run_clock.hpp"
 #include "workbench/gui/scene_legend.hpp"
@@ -284,8 +283,12 @@ void draw_scene(Workbench& wb, UiState& ui, SceneCanvas& canvas, UiLayout& layou
 void draw_parameters(Workbench& wb, UiState& ui) {
   if (!wb.has_recipe()) return;
   const recipe::Recipe& r = wb.recipe();
-  ImGui::TextWrapped("Type a value and press Enter: it is checked as `crater check --set` checks it, "
-                     "and the run restarts.");
+  ImGui::TextWrapped("Type a value and press Enter: it is checked as `crater check --set` checks it. "
+                     "Each key's tag says what an edit restarts (hover it); a restart is asked first.");
+  if (draw_edit_confirm(wb, ui.edit)) {
+    ui.edit_text.clear();
+    ui.scene_dirty = true;
+  }
   ImGui::SetNextItemWidth(250);
   char save[256];
   std::snprintf(save, sizeof save, "%s", ui.save_path.c_str());
@@ -316,18 +319,8 @@ void draw_parameters(Workbench& wb, UiState& ui) {
     }
     if (!shown) continue;
     ImGui::PushID(key.path.c_str());
-    const EditRule rule = edit_rule(key.path, r.kind);
-    if (!edit_refusal(key.path, r.kind, wb.released()).empty()) {
-      // Locked: the value, unit and range, and why it cannot change here.
-      ImGui::TextDisabled("%-12s", recipe::format_value(key.get(r)).c_str());
-      ImGui::SameLine();
-      ImGui::TextDisabled("%s %s  [%s]", key.name().c_str(), recipe::unit_suffix(key).c_str(),
-                          recipe::valid_text(key).c_str());
-      if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("%s\nlocked: %s", key.description.c_str(), rule.why_locked.c_str());
-      ImGui::PopID();
-      continue;
-    }
+    draw_rule_tag(row_effect(wb, ui.edit, key));
+    ImGui::SameLine();
     auto it = ui.edit_text.find(key.path);
     if (it == ui.edit_text.end())
       it = ui.edit_text.emplace(key.path, recipe::format_value(key.get(r))).first;
@@ -335,8 +328,9 @@ void draw_parameters(Workbench& wb, UiState& ui) {
     std::snprintf(buffer, sizeof buffer, "%s", it->second.c_str());
     ImGui::SetNextItemWidth(120);
     if (ImGui::InputText("##v", buffer, sizeof buffer, ImGuiInputTextFlags_EnterReturnsTrue)) {
-      const std::string refused = wb.set(key.path, buffer);
-      ui.edit_text.clear();
+      const std::string refused = request_edit(wb, ui.edit, key.path, buffer);
+      if (ui.edit.pending) it->second = buffer;  // the field being asked about keeps its text
+      else ui.edit_text.clear();
       if (refused.empty()) ui.scene_dirty = true;
     } else {
       it->second = buffer;

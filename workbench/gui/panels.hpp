@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "workbench/runs/recipe_list.hpp"
+#include "workbench/gui/edit_confirm.hpp"
 #include "workbench/gui/recorder.hpp"
 #include "workbench/gui/scene_canvas.hpp"
 #include "workbench/gui/workbench_model.hpp"
@@ -36,6 +37,7 @@ struct UiState {
   std::string panel = "Parameters";  // the tab to show
   bool select_panel = true;          // set the tab this frame (script "panel")
   std::map<std::string, std::string> edit_text;  // the parameter fields being typed
+  EditUi edit;                                   // the edit waiting for its confirmation, the rows' rules
   std::string save_path = "out/workbench_recipe.toml";
   std::string snapshot_path = "out/workbench_scene.png";
   bool snapshot_scene = false;  // write the scene image after this frame

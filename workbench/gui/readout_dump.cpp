@@ -71,6 +71,7 @@ void write_readout(Workbench& wb, const UiState& ui, const UiLayout& layout, con
       .add("particles", static_cast<unsigned long long>(wb.run() ? wb.run()->particle_count() : 0))
       .add("released", wb.released())
       .add("edits", wb.edits())
+      .add("pending_edit", ui.edit.pending ? ui.edit.pending->question : std::string())
       .add("recording", ui.recorder.recording())
       .add("recorded_frames", ui.recorder.frames())
       .add("impact_samples", static_cast<unsigned long long>(st.impact_samples.size()))

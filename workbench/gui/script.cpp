@@ -60,6 +60,32 @@ void run_script_line(const std::string& raw, ScriptHost& host) {
     in >> key;
     last_refusal = wb.set(key, rest());
     refusal_unanswered = !last_refusal.empty();
+    if (wb.run()) wb.run()->wait_opened();  // the restarted run's bed is on screen, as after open
+    ui.edit_text.clear();
+    host.frame();
+  } else if (action == "ask") {
+    // Typed and Enter pressed, in the Parameters tab: applied at once, or
+    // the confirmation drawn (two frames: a new dialog is sized on its first).
+    std::string key;
+    in >> key;
+    const std::string value = rest();
+    ui.panel = panel_title("parameters");
+    ui.select_panel = true;
+    last_refusal = request_edit(wb, ui.edit, key, value);
+    refusal_unanswered = !last_refusal.empty();
+    ui.edit_text.clear();
+    if (ui.edit.pending) ui.edit_text[key] = value;
+    host.frame();
+    host.frame();
+  } else if (action == "confirm" || action == "cancel") {
+    if (!ui.edit.pending) throw std::runtime_error("no edit is waiting for its confirmation: " + raw);
+    if (action == "cancel") {
+      cancel_edit(ui.edit);
+    } else {
+      last_refusal = confirm_edit(wb, ui.edit);
+      refusal_unanswered = !last_refusal.empty();
+    }
+    if (wb.run()) wb.run()->wait_opened();  // the restarted run's bed is on screen, as after open
     ui.edit_text.clear();
     host.frame();
   } else if (action == "expect-refused") {

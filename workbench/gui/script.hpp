@@ -1,7 +1,13 @@
 #pragma once
 // The headless workbench's scripts: one action per line, '#' starts a comment.
 //   open PATH            open a recipe (starts its run, paused)
-//   set KEY VALUE        as typing VALUE into KEY's field in the parameter panel
+//   set KEY VALUE        as typing VALUE into KEY's field in the parameter panel and confirming:
+//                        the run restarts from the stage the key shapes (edit_policy.hpp)
+//   ask KEY VALUE        as typing it only: a key whose edit restarts the run opens the
+//                        confirmation dialog (drawn: a screenshot shows it); a live key, or
+//                        the ball before its release, is applied at once
+//   confirm | cancel     "Apply" or "Cancel" in that dialog (no dialog open: the script stops);
+//                        Cancel leaves the recipe, its edits and the run as they were
 //   run N                grant N steps and wait for them, then draw a frame
 //   finish               run to the end (an impact: until the ball is at rest or max_time)
 //   step                 one step (a bed) or one sample (an impact)
@@ -15,10 +21,12 @@
 //   save PATH            "save as recipe"
 //   snapshot PATH        the scene view's image alone
 //   screenshot PATH      the whole window (and PATH.layout.json: the windows' rectangles)
-//   expect-refused TEXT  the last "set" must have been refused with a message containing TEXT
+//   expect-refused TEXT  the last "set" or "ask" must have been refused (an invalid value:
+//                        `crater check`'s message) with a message containing TEXT
 //   record-start DIR     "Record": the scene's frames (one per UI frame showing a new state) into DIR
 //   record-stop          "Stop": DIR/movie.mp4 from the frames (prints render::make_movie's message)
-//   dump-readout PATH    JSON: steps, t, steps/s, particle-steps/s, released, edits, the recording,
+//   dump-readout PATH    JSON: steps, t, steps/s, particle-steps/s, released, edits, the edit
+//                        waiting for its confirmation (its question), the recording,
 //                        the scene's mapping, the selection and its contacts (tests read it)
 //   dump-world PATH      CSV id,x,y,radius of the state on screen
 // An unknown action or a failed expectation throws std::runtime_error naming the line.

@@ -24,29 +24,43 @@ void Workbench::open(const std::string& path) {
   reset();
 }
 
-std::string Workbench::set(const std::string& key, const std::string& value) {
+std::unique_ptr<recipe::Recipe> Workbench::load_with(const std::vector<std::string>& edits) const {
+  return std::make_unique<recipe::Recipe>(recipe::load_recipe(path_, edits));
+}
+
+std::string Workbench::preview(const std::string& key, const std::string& value, EditEffect& effect) const {
   if (!recipe_) return "no recipe is open";
-  // A key of the schema that may not change now is refused before its value
-  // is looked at; an unknown key is left to the loader, which names it.
-  bool known = false;
-  for (const recipe::KeySpec& k : recipe::schema()) known = known || k.path == key;
-  if (known) {
-    const std::string refusal = edit_refusal(key, recipe_->kind, released());
-    if (!refusal.empty()) return message = refusal;
-  }
   std::vector<std::string> edits = edits_;
   edits.push_back(key + "=" + value);
   try {
-    auto loaded = std::make_unique<recipe::Recipe>(recipe::load_recipe(path_, edits));
+    effect = edit_effect(*recipe_, *load_with(edits), key, released(), cache_dir_);
+  } catch (const recipe::RecipeError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string Workbench::set(const std::string& key, const std::string& value) {
+  if (!recipe_) return "no recipe is open";
+  std::vector<std::string> edits = edits_;
+  edits.push_back(key + "=" + value);
+  EditEffect effect;
+  try {
+    auto loaded = load_with(edits);
+    effect = edit_effect(*recipe_, *loaded, key, released(), cache_dir_);
     edits_ = std::move(edits);
     recipe_ = std::move(loaded);
   } catch (const recipe::RecipeError& e) {
     message = e.what();
     return message;
   }
-  message = "set " + key + " = " + value;
-  // Capture keys shape films, not the physics: the run goes on.
-  if (edit_rule(key, recipe_->kind).when != EditWhen::Always) reset();
+  message = "set " + key + " = " + value + ": " + effect.what_happens;
+  if (effect.restart_from != Stage::Live) {
+    // The new run takes from the cache all that the edit left as it was.
+    const bool was_playing = playing_;
+    reset();
+    playing_ = was_playing;
+  }
   return "";
 }
 

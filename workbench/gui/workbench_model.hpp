@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "render/colouring.hpp"
+#include "workbench/gui/edit_policy.hpp"
 #include "workbench/gui/live_run.hpp"
 #include "workbench/recipe/recipe.hpp"
 
@@ -29,17 +30,20 @@ class Workbench {
   const std::vector<std::string>& edits() const { return edits_; }
 
   // Sets a key as `crater run --set key=value` would, validated by the same
-  // loader: on success the run restarts with the new recipe (a capture key,
-  // [frames], leaves it running) and "" is returned; otherwise nothing
-  // changes and the message is exactly what `crater check RECIPE --set
-  // key=value` prints, or, for a key locked now (edit_policy.hpp), why.
+  // loader: on success the run restarts from the stage the edit shapes
+  // (edit_policy.hpp; a live key leaves it running, and a run that was
+  // playing plays on) and "" is returned; otherwise nothing changes and the
+  // message is exactly what `crater check RECIPE --set key=value` prints.
   std::string set(const std::string& key, const std::string& value);
+  // What set(key, value) would do, without doing it: "" and `effect`, or the refusal set would return.
+  std::string preview(const std::string& key, const std::string& value, EditEffect& effect) const;
+  const std::filesystem::path& cache_dir() const { return cache_dir_; }
   // Writes the resolved recipe (every default filled in, the edits applied):
   // `crater run FILE` reproduces this run.
   void save_as(const std::string& path) const;
 
   void reset();  // restart the run of the current recipe, its edits applied
-  bool released() const;  // the impact has started: the ball's keys are locked
+  bool released() const;  // the impact has started: a ball key restarts it from its release
   void play() { playing_ = true; }
   void pause() { playing_ = false; }
   bool playing() const { return playing_; }
@@ -77,6 +81,8 @@ class Workbench {
   std::unique_ptr<recipe::Recipe> recipe_;
   std::unique_ptr<LiveRun> run_;
   bool playing_ = false;
+  // The recipe with one more edit, as the loader reads it (throws recipe::RecipeError).
+  std::unique_ptr<recipe::Recipe> load_with(const std::vector<std::string>& edits) const;
   // The live run's throughput (its last second of stepping), read each tick.
   double steps_per_second_ = 0.0, particle_steps_per_second_ = 0.0;
 };
