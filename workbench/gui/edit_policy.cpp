@@ -53,6 +53,7 @@ CacheIds cache_ids(const recipe::Recipe& r) {
 Stage stage_shaped(const recipe::Recipe& before, const recipe::Recipe& after, const recipe::KeySpec& key,
                    bool released) {
   if (live_key(key)) return Stage::Live;
+  if (before.kind != after.kind) return Stage::Bed;  // another experiment: all of it starts afresh
   const bool impact = strikes_a_bed(before);
   if (impact && is_ball_key(key.path)) return released ? Stage::Release : Stage::Ball;
   const CacheIds a = cache_ids(before), b = cache_ids(after);
@@ -78,9 +79,10 @@ EditEffect describe(Stage shapes, bool unread, const recipe::Recipe& after, cons
   e.shapes = e.restart_from = shapes;
   switch (shapes) {
     case Stage::Live:
-      e.what_happens = unread ? "applied at once, the run goes on: the live run does not read it"
-                              : "applied at once, the preparation goes on: it does not shape the bed (the bed's "
-                                "cache key leaves it out)";
+      e.what_happens = unread ? "is applied at once and the run goes on: it changes nothing the live run computes "
+                                "(Reset takes it up)"
+                              : "is applied at once and the preparation goes on: it does not shape the bed (the "
+                                "bed's cache key leaves it out; Reset takes it up)";
       return e;
     case Stage::Ball:
       e.what_happens = "re-places the ball on the same bed; nothing is recomputed";
@@ -149,14 +151,19 @@ EditEffect edit_effect(const recipe::Recipe& before, const recipe::Recipe& after
 
 EditEffect probed_effect(const recipe::Recipe& r, const recipe::KeySpec& key, bool released,
                          const fs::path& cache_dir) {
-  // A key that names the impact's bed cannot be probed with a made-up
-  // value (the bed behind it is read when the recipe loads): it picks the bed.
-  if (key.type == recipe::ValueType::String && key.section() == "impact" && strikes_a_bed(r) && !live_key(key)) {
-    EditEffect e;
-    e.shapes = e.restart_from = Stage::Bed;
-    e.what_happens = "picks the bed: restarts from the bed preparation, or from the settling or the release when "
-                     "the cache holds the new bed already";
-    return e;
+  // A key that names the impact's bed, or the recipe's kind, cannot be
+  // probed with a made-up value (what it names is read when the recipe
+  // loads): it restarts everything the cache does not hold for the new value.
+  EditEffect picks;
+  picks.shapes = picks.restart_from = Stage::Bed;
+  if (key.path == "kind") {
+    picks.what_happens = "makes it another kind of experiment: the run starts afresh";
+    return picks;
+  }
+  if (key.type == recipe::ValueType::String && key.section() == "impact" && strikes_a_bed(r)) {
+    picks.what_happens = "picks the bed: restarts from the bed preparation, or from the settling or the release "
+                         "when the cache holds the new bed already";
+    return picks;
   }
   recipe::Recipe probe = r;
   const recipe::Value v = key.get(r);

@@ -54,7 +54,7 @@ std::string Workbench::set(const std::string& key, const std::string& value) {
     message = e.what();
     return message;
   }
-  message = "set " + key + " = " + value + ": " + effect.what_happens;
+  message = "set " + key + " = " + value + "; the edit " + effect.what_happens;
   if (effect.restart_from != Stage::Live) {
     // The new run takes from the cache all that the edit left as it was.
     const bool was_playing = playing_;
