@@ -23,6 +23,9 @@ struct PendingEdit {
 
 struct EditUi {
   std::optional<PendingEdit> pending;  // the dialog is open
+  // A section of the Parameters tab to open on its next frame: a script's
+  // edit shows its row, as the user's typing had it open.
+  std::string reveal;
   // The rows' effects (probed_effect) for the recipe state `probed_for`.
   std::string probed_for;
   std::map<std::string, EditEffect> probed;

@@ -314,6 +314,7 @@ void draw_parameters(Workbench& wb, UiState& ui) {
     const std::string section = key.section().empty() ? "(top level)" : key.section();
     if (section != open_section) {
       open_section = section;
+      if (section == ui.edit.reveal) ImGui::SetNextItemOpen(true);
       shown = ImGui::CollapsingHeader(
           section.c_str(), section == runs::kind_of(r.kind).own_section ? ImGuiTreeNodeFlags_DefaultOpen : 0);
     }

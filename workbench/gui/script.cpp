@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "render/png_io.hpp"
+#include "workbench/recipe/schema.hpp"
 
 namespace crater::gui {
 
@@ -15,6 +16,12 @@ std::string last_refusal;
 // script stops there: an edit that did not take would otherwise let the rest
 // of the script run on the wrong recipe and exit 0.
 bool refusal_unanswered = false;
+
+// The Parameters tab's section of a key, opened for a script's edit to show its row.
+std::string section_of(const std::string& key) {
+  const recipe::KeySpec* spec = recipe::find_key(key);
+  return spec ? spec->section() : "";
+}
 
 // The whole-number argument of `action` (run, frames, spf), or the script stops.
 template <class T>
@@ -60,6 +67,7 @@ void run_script_line(const std::string& raw, ScriptHost& host) {
     in >> key;
     last_refusal = wb.set(key, rest());
     refusal_unanswered = !last_refusal.empty();
+    ui.edit.reveal = section_of(key);
     if (wb.run()) wb.run()->wait_opened();  // the restarted run's bed is on screen, as after open
     ui.edit_text.clear();
     host.frame();
@@ -72,6 +80,7 @@ void run_script_line(const std::string& raw, ScriptHost& host) {
     ui.panel = panel_title("parameters");
     ui.select_panel = true;
     last_refusal = request_edit(wb, ui.edit, key, value);
+    ui.edit.reveal = section_of(key);
     refusal_unanswered = !last_refusal.empty();
     ui.edit_text.clear();
     if (ui.edit.pending) ui.edit_text[key] = value;
