@@ -24,16 +24,20 @@ void Workbench::open(const std::string& path) {
   reset();
 }
 
-std::unique_ptr<recipe::Recipe> Workbench::load_with(const std::vector<std::string>& edits) const {
-  return std::make_unique<recipe::Recipe>(recipe::load_recipe(path_, edits));
+EditEffect Workbench::load_edit(const std::string& key, const std::string& value, std::vector<std::string>& edits,
+                               std::unique_ptr<recipe::Recipe>& loaded) const {
+  edits = edits_;
+  edits.push_back(key + "=" + value);
+  loaded = std::make_unique<recipe::Recipe>(recipe::load_recipe(path_, edits));
+  return edit_effect(*recipe_, *loaded, key, released(), cache_dir_);
 }
 
 std::string Workbench::preview(const std::string& key, const std::string& value, EditEffect& effect) const {
   if (!recipe_) return "no recipe is open";
-  std::vector<std::string> edits = edits_;
-  edits.push_back(key + "=" + value);
+  std::vector<std::string> edits;
+  std::unique_ptr<recipe::Recipe> loaded;
   try {
-    effect = edit_effect(*recipe_, *load_with(edits), key, released(), cache_dir_);
+    effect = load_edit(key, value, edits, loaded);
   } catch (const recipe::RecipeError& e) {
     return e.what();
   }
@@ -42,18 +46,17 @@ std::string Workbench::preview(const std::string& key, const std::string& value,
 
 std::string Workbench::set(const std::string& key, const std::string& value) {
   if (!recipe_) return "no recipe is open";
-  std::vector<std::string> edits = edits_;
-  edits.push_back(key + "=" + value);
+  std::vector<std::string> edits;
+  std::unique_ptr<recipe::Recipe> loaded;
   EditEffect effect;
   try {
-    auto loaded = load_with(edits);
-    effect = edit_effect(*recipe_, *loaded, key, released(), cache_dir_);
-    edits_ = std::move(edits);
-    recipe_ = std::move(loaded);
+    effect = load_edit(key, value, edits, loaded);
   } catch (const recipe::RecipeError& e) {
     message = e.what();
     return message;
   }
+  edits_ = std::move(edits);
+  recipe_ = std::move(loaded);
   message = "set " + key + " = " + value + "; the edit " + effect.what_happens;
   if (effect.restart_from != Stage::Live) {
     // The new run takes from the cache all that the edit left as it was.

@@ -81,8 +81,10 @@ class Workbench {
   std::unique_ptr<recipe::Recipe> recipe_;
   std::unique_ptr<LiveRun> run_;
   bool playing_ = false;
-  // The recipe with one more edit, as the loader reads it (throws recipe::RecipeError).
-  std::unique_ptr<recipe::Recipe> load_with(const std::vector<std::string>& edits) const;
+  // The edits with key=value appended, the recipe file loaded with them, and
+  // what that edit does to the run; throws recipe::RecipeError as the loader does.
+  EditEffect load_edit(const std::string& key, const std::string& value, std::vector<std::string>& edits,
+                       std::unique_ptr<recipe::Recipe>& loaded) const;
   // The live run's throughput (its last second of stepping), read each tick.
   double steps_per_second_ = 0.0, particle_steps_per_second_ = 0.0;
 };
