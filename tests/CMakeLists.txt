@@ -117,6 +117,8 @@ target_link_libraries(test_workbench PRIVATE crater_render crater_files)
 # The scene's hands: scrubbing and branching, a grain pulled by the mouse, a launch aimed by drag, the log.
 crater_end_to_end_test(test_workbench_hands)
 target_link_libraries(test_workbench_hands PRIVATE crater_files)
+crater_end_to_end_test(test_workbench_edits)
+target_link_libraries(test_workbench_edits PRIVATE crater_gui crater_files)
 crater_end_to_end_test(test_box2d)
 target_link_libraries(test_box2d PRIVATE crater_box2d crater_files)
 # Every JSON file and CSV of a run folder against docs/output_schema.md.

@@ -46,8 +46,7 @@ inline std::string slurp(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
-// The UI locks the bed's keys (edit_policy.hpp), so small beds and impacts
-// come as recipe files of their own.
+// Small beds and impacts come as recipe files of their own, opened as a user opens them.
 inline fs::path tiny_bed_recipe(const fs::path& dir) {
   fs::create_directories(dir);
   const fs::path p = dir / "tiny_bed.toml";

@@ -7,6 +7,7 @@
 
 #include "render/png_io.hpp"
 #include "sim/io/atomic_file.hpp"
+#include "workbench/recipe/schema.hpp"
 
 namespace crater::gui {
 
@@ -16,6 +17,12 @@ std::string last_refusal;
 // script stops there: an edit that did not take would otherwise let the rest
 // of the script run on the wrong recipe and exit 0.
 bool refusal_unanswered = false;
+
+// The Parameters tab's section of a key, opened for a script's edit to show its row.
+std::string section_of(const std::string& key) {
+  const recipe::KeySpec* spec = recipe::find_key(key);
+  return spec ? spec->section() : "";
+}
 
 // The whole-number argument of `action` (run, frames, spf), or the script stops.
 template <class T>
@@ -61,6 +68,34 @@ void run_script_line(const std::string& raw, ScriptHost& host) {
     in >> key;
     last_refusal = wb.set(key, rest());
     refusal_unanswered = !last_refusal.empty();
+    ui.edit.reveal = section_of(key);
+    if (wb.run()) wb.run()->wait_opened();  // the restarted run's bed is on screen, as after open
+    ui.edit_text.clear();
+    host.frame();
+  } else if (action == "ask") {
+    // Typed and Enter pressed, in the Parameters tab: applied at once, or
+    // the confirmation drawn (two frames: a new dialog is sized on its first).
+    std::string key;
+    in >> key;
+    const std::string value = rest();
+    ui.panel = panel_title("parameters");
+    ui.select_panel = true;
+    last_refusal = request_edit(wb, ui.edit, key, value);
+    ui.edit.reveal = section_of(key);
+    refusal_unanswered = !last_refusal.empty();
+    ui.edit_text.clear();
+    if (ui.edit.pending) ui.edit_text[key] = value;
+    host.frame();
+    host.frame();
+  } else if (action == "confirm" || action == "cancel") {
+    if (!ui.edit.pending) throw std::runtime_error("no edit is waiting for its confirmation: " + raw);
+    if (action == "cancel") {
+      cancel_edit(ui.edit);
+    } else {
+      last_refusal = confirm_edit(wb, ui.edit);
+      refusal_unanswered = !last_refusal.empty();
+    }
+    if (wb.run()) wb.run()->wait_opened();  // the restarted run's bed is on screen, as after open
     ui.edit_text.clear();
     host.frame();
   } else if (action == "expect-refused") {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "render/colouring.hpp"
+#include "workbench/gui/edit_policy.hpp"
 #include "workbench/gui/live_run.hpp"
 #include "workbench/gui/message_log.hpp"
 #include "workbench/recipe/recipe.hpp"
@@ -31,17 +32,20 @@ class Workbench {
   const std::vector<std::string>& edits() const { return edits_; }
 
   // Sets a key as `crater run --set key=value` would, validated by the same
-  // loader: on success the run restarts with the new recipe (a capture key,
-  // [frames], leaves it running) and "" is returned; otherwise nothing
-  // changes and the message is exactly what `crater check RECIPE --set
-  // key=value` prints, or, for a key locked now (edit_policy.hpp), why.
+  // loader: on success the run restarts from the stage the edit shapes
+  // (edit_policy.hpp; a live key leaves it running, and a run that was
+  // playing plays on) and "" is returned; otherwise nothing changes and the
+  // message is exactly what `crater check RECIPE --set key=value` prints.
   std::string set(const std::string& key, const std::string& value);
+  // What set(key, value) would do, without doing it: "" and `effect`, or the refusal set would return.
+  std::string preview(const std::string& key, const std::string& value, EditEffect& effect) const;
+  const std::filesystem::path& cache_dir() const { return cache_dir_; }
   // Writes the resolved recipe (every default filled in, the edits applied):
   // `crater run FILE` reproduces this run.
   void save_as(const std::string& path) const;
 
   void reset();  // restart the run of the current recipe, its edits applied
-  bool released() const;  // the impact has started: the ball's keys are locked
+  bool released() const;  // the impact has started: a ball key restarts it from its release
   void play() {
     playing_ = true;
     scrub_ = -1;
@@ -106,6 +110,10 @@ class Workbench {
   long scrub_ = -1;
   MessageLog log_;
   std::string logged_message_;  // the status line as last logged (tick() logs a new one)
+  // The edits with key=value appended, the recipe file loaded with them, and
+  // what that edit does to the run; throws recipe::RecipeError as the loader does.
+  EditEffect load_edit(const std::string& key, const std::string& value, std::vector<std::string>& edits,
+                       std::unique_ptr<recipe::Recipe>& loaded) const;
   // The live run's throughput (its last second of stepping), read each tick.
   double steps_per_second_ = 0.0, particle_steps_per_second_ = 0.0;
 };
