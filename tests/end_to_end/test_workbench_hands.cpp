@@ -207,6 +207,6 @@ TEST(WorkbenchHands, TheLogHoldsEveryLineTheRunPrinted) {
       EXPECT_TRUE(contains(log, line + "\n")) << line;
     }
   EXPECT_GE(printed, 3);  // the bed prepared, settled, the strike's start and end
-  EXPECT_TRUE(contains(log, "set impact.v0 = 6\n")) << log;
+  EXPECT_TRUE(contains(log, "set impact.v0 = 6")) << log;  // the status line's message
   EXPECT_TRUE(contains(log, "impact: d = ")) << log;
 }
