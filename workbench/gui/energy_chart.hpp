@@ -22,6 +22,7 @@ namespace crater::gui {
 struct LiveLedger {
   sim::ImpactResult run;  // energy samples (ball_potential filled in) and E0
   bool final = false;     // the run is over: E0 is the run's
+  std::vector<double> hand_work;  // a hand's work at each sample [m_g g d_g] (zeros without one)
 };
 
 // The ledger so far; empty (no samples) before the release.

@@ -29,8 +29,8 @@ std::string scrub_note(const Workbench& wb) {
   const HistorySummary h = run->history();
   const auto state = run->history_state(static_cast<std::size_t>(wb.scrubbed()));
   if (!state) return "";
-  return fmt::format("state {} of {}: t = {:.3f} after release; Branch continues from here, Live returns",
-                     wb.scrubbed() + 1, h.states, state->t);
+  return fmt::format("state {} (of 0 to {}): t = {:.3f} after release; Branch continues from here, Live returns",
+                     wb.scrubbed(), h.states - 1, state->t);
 }
 
 void draw_history(Workbench& wb) {

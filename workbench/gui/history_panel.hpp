@@ -10,7 +10,7 @@ namespace crater::gui {
 
 void draw_tools(Workbench& wb);
 void draw_history(Workbench& wb);
-// "state 12 of 40: t = 1.25 after release; Branch to continue from here, Live to return"
+// "state 12 (of 0 to 39): t = 1.25 after release; Branch continues from here, Live returns"
 std::string scrub_note(const Workbench& wb);
 
 }  // namespace crater::gui

@@ -334,7 +334,7 @@ void LiveRun::strike(sim::World& world, sim::ImpactRun& run) {
   const double max_time = recipe_.run.max_time;
   // The live samples are the run's own (its track and energy.csv rows), so
   // the plots show what `crater run` writes; the first is the release.
-  const auto take_samples = [this, max_time](const sim::ImpactProgress& p) {
+  const auto take_samples = [this, max_time, &world](const sim::ImpactProgress& p) {
     const sim::ImpactResult& r = p.result;
     status_.ball_mass = r.ball_mass;
     status_.release_time = p.t_release;
@@ -343,6 +343,10 @@ void LiveRun::strike(sim::World& world, sim::ImpactRun& run) {
       s.depth = r.track[i].s;
       s.speed = r.track[i].s_dot;
       s.energy = r.energy[i];
+      // A hand's work changes only while it holds a grain: the ledger is read then.
+      s.hand_work = world.pull()                      ? world.energy().external_work
+                    : status_.impact_samples.empty() ? 0.0
+                                                      : status_.impact_samples.back().hand_work;
       status_.impact_samples.push_back(s);
     }
     status_.progress = max_time > 0.0 ? std::min(1.0, r.track.back().t / max_time) : 0.0;

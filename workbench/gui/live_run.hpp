@@ -52,6 +52,7 @@ struct BedSample {
 struct ImpactSample {
   double depth = 0.0, speed = 0.0;
   sim::EnergySample energy{};
+  double hand_work = 0.0;  // work done so far by a hand holding a grain (the ledger's external_work)
 };
 
 // What the UI shows besides the world.

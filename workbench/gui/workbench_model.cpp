@@ -24,7 +24,7 @@ void Workbench::open(const std::string& path) {
   // packing mode is the workbench's default for a bed, the speed map for an impact.
   colour = recipe_->kind == recipe::RecipeKind::Impact ? render::ColourMode::Speed
                                                         : render::ColourMode::LocalPacking;
-  message = "opened " + path;
+  note("opened " + path);  // logged before the run's own lines
   reset();
 }
 
