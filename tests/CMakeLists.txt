@@ -114,6 +114,8 @@ target_link_libraries(test_accuracy PRIVATE crater_runs)
 target_compile_definitions(test_accuracy PRIVATE CRATER_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_output")
 crater_end_to_end_test(test_workbench)
 target_link_libraries(test_workbench PRIVATE crater_render crater_files)
+crater_end_to_end_test(test_workbench_sweep)
+target_link_libraries(test_workbench_sweep PRIVATE crater_files)
 crater_end_to_end_test(test_box2d)
 target_link_libraries(test_box2d PRIVATE crater_box2d crater_files)
 # Every JSON file and CSV of a run folder against docs/output_schema.md.

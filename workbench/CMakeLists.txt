@@ -97,6 +97,11 @@ find_package(glfw3 REQUIRED)
 add_library(crater_gui
   gui/imgui_osmesa_renderer.cpp
   gui/live_run.cpp
+  gui/live_sweep.cpp
+  gui/sweep_figure.cpp
+  gui/sweep_panel.cpp
+  gui/model_panel.cpp
+  gui/chart_view.cpp
   gui/bed_preview.cpp
   gui/run_clock.cpp
   gui/axis_plot.cpp

@@ -82,11 +82,10 @@ int run_sweep(const recipe::Recipe& r, const std::string& path, const RunOptions
   so.jobs = o.jobs;
   so.force = o.force;
   // Each run of the sweep gets its share of the cores unless told otherwise.
-  so.threads = o.threads >= 0 ? o.threads : r.threads > 0 ? r.threads : sim::threads_per_job(o.jobs);
+  so.threads = o.threads >= 0 ? o.threads : runs::default_sweep_threads(r, o.jobs);
   so.cache_dir = runs::default_cache_dir();
   if (!o.shard.empty()) std::tie(so.shard, so.shards) = runs::parse_shard(o.shard);
-  // No timestamp: running the same command again resumes the same sweep.
-  const fs::path dir = o.out.empty() ? fs::path("out") / r.name : fs::path(o.out);
+  const fs::path dir = o.out.empty() ? runs::default_sweep_folder(r) : fs::path(o.out);
   runs::install_interrupt_handler();
   const runs::SweepOutcome s = runs::run_sweep(r, dir, so);
   if (s.interrupted) {

@@ -517,12 +517,18 @@ void summarise(AccuracyRun& r, const std::vector<MemberRun>& members, const std:
 
 }  // namespace
 
+render::LineChart accuracy_cost_chart(const Accuracy& a) { return accuracy_chart(a); }
+
 Accuracy analyse_accuracy(const fs::path& dir, const SweptValues* base_values, const std::string& default_note) {
+  return analyse_accuracy(dir, files::read_csv_table(files::run_folder::results(dir)), base_values, default_note);
+}
+
+Accuracy analyse_accuracy(const fs::path& dir, const files::CsvTable& results, const SweptValues* base_values,
+                          const std::string& default_note) {
   const files::CsvTable points = files::read_csv_table(files::run_folder::points(dir));
   if (points.header.size() < 2 || points.header[0] != "index" || points.header[1] != "run")
     throw files::CsvError(points.path + ": not a sweep's points.csv (no index,run header)");
   if (points.rows.empty()) throw files::CsvError(points.path + ": no points");
-  const files::CsvTable results = files::read_csv_table(files::run_folder::results(dir));
   results.column("run");
   const bool ensemble = points.has_column(kEnsemblePointColumn);
 

@@ -19,6 +19,9 @@
 #include <utility>
 #include <vector>
 
+#include "render/chart.hpp"
+#include "workbench/files/csv_table.hpp"
+
 namespace crater::figures {
 
 // One point of the sweep: a single run, or with sweep.ensemble = N the N runs
@@ -90,6 +93,14 @@ using SweptValues = std::map<std::string, std::string>;
 // result, a track without t or s), never for a missing optional summary key.
 Accuracy analyse_accuracy(const std::filesystem::path& sweep_dir, const SweptValues* base_values,
                           const std::string& default_note = "");
+
+// The same with results.csv's table given (the runs finished so far, while
+// the sweep runs).
+Accuracy analyse_accuracy(const std::filesystem::path& sweep_dir, const files::CsvTable& results,
+                          const SweptValues* base_values, const std::string& default_note = "");
+
+// The chart of accuracy.png (depth error against wall time), for the workbench.
+render::LineChart accuracy_cost_chart(const Accuracy& analysis);
 
 // Writes dir/accuracy.csv, accuracy.md, accuracy.json and the chart
 // accuracy.{png,svg,gp,dat}: the signed depth error (in % of the reference's

@@ -328,6 +328,8 @@ double DepthScaling::xi_error() const {
   return ols ? xi_stderr : jack ? xi_jackknife_stderr : LineFit::nan;
 }
 
+render::LineChart depth_scaling_chart(const DepthScaling& a) { return main_chart(a); }
+
 DepthScaling analyse_depth_scaling(const files::CsvTable& t) {
   for (const char* c : {"diameter", "density_ratio", "v0", "depth", "H", "at_rest"}) t.column(c);
   if (t.rows.empty()) throw files::CsvError(t.path + ": no runs");

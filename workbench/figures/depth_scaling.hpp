@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "render/chart.hpp"
 #include "sim/model/poncelet.hpp"
 #include "workbench/figures/depth_run.hpp"
 #include "workbench/figures/line_fit.hpp"
@@ -52,6 +53,10 @@ struct DepthScaling {
 // Reads diameter, density_ratio, v0, depth, H and at_rest by name; throws
 // files::CsvError naming the file and column, or the line of a bad number.
 DepthScaling analyse_depth_scaling(const files::CsvTable& results);
+
+// Fig. 4's main chart (without the inset), as depth_scaling.png draws it: the
+// workbench draws the same data while a sweep fills in.
+render::LineChart depth_scaling_chart(const DepthScaling& analysis);
 
 // Fig. 4 as dir/depth_scaling.{png,svg,gp,dat} with the v0 = 0 inset, the
 // ξ fit, reference slopes 1/3 and 2/5, and the 2D Poncelet model's curve for

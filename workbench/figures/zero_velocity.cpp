@@ -389,6 +389,8 @@ std::string summary(const ZeroVelocity& z, bool density_panel_drawn) {
 
 }  // namespace
 
+render::LineChart zero_velocity_size_chart(const ZeroVelocity& z) { return size_panel(z); }
+
 ZeroVelocity analyse_zero_velocity(const files::CsvTable& t) {
   for (const char* c : {"diameter", "density_ratio", "v0", "depth", "at_rest"}) t.column(c);
   if (t.rows.empty()) throw files::CsvError(t.path + ": no runs");

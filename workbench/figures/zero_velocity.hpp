@@ -64,6 +64,10 @@ struct ZeroVelocity {
 // files::CsvError naming the file and column, or the line of a bad number.
 ZeroVelocity analyse_zero_velocity(const files::CsvTable& results);
 
+// Panel (a) of zero_velocity.png, d0 against D_b with its lines through the
+// origin: the chart the workbench draws while the sweep fills in.
+render::LineChart zero_velocity_size_chart(const ZeroVelocity& analysis);
+
 // dir/zero_velocity.{png,svg,gp,dat}: (a) d0 against D_b with one line
 // through the origin per density ratio, (b) d0/D_b against ρ_b/ρ_g on log–log
 // axes with the power-law fit and the reference slopes 2/3 (2D, Eq. 9) and

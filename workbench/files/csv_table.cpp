@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 
 namespace crater::files {
 
@@ -63,11 +64,11 @@ double CsvTable::number(std::size_t row, std::string_view col) const {
   return v;
 }
 
-CsvTable read_csv_table(const std::filesystem::path& file) {
+namespace {
+// The table from a stream, `name` in its messages (a file's path, or what a text stands for).
+CsvTable read_csv_stream(std::istream& in, const std::string& name) {
   CsvTable t;
-  t.path = file.string();
-  std::ifstream in(file);
-  if (!in) throw CsvError("cannot read " + t.path + ": " + std::strerror(errno));
+  t.path = name;
   std::string line;
   for (std::size_t line_no = 1; std::getline(in, line); ++line_no) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -86,6 +87,18 @@ CsvTable read_csv_table(const std::filesystem::path& file) {
   if (in.bad()) throw CsvError("cannot read " + t.path + ": " + std::strerror(errno));
   if (t.header.empty()) throw CsvError(t.path + ": empty file (no header)");
   return t;
+}
+}  // namespace
+
+CsvTable read_csv_table(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw CsvError("cannot read " + file.string() + ": " + std::strerror(errno));
+  return read_csv_stream(in, file.string());
+}
+
+CsvTable parse_csv_table(const std::string& text, const std::string& name) {
+  std::istringstream in(text);
+  return read_csv_stream(in, name);
 }
 
 }  // namespace crater::files

@@ -45,5 +45,8 @@ std::vector<std::string> csv_lines(std::string_view text);
 // Throws CsvError naming the file (and line) when it cannot be read, has no
 // header, or a row's field count differs from the header's.
 CsvTable read_csv_table(const std::filesystem::path& file);
+// The same from a text held in memory (a results table gathered so far);
+// `name` stands for the file in messages.
+CsvTable parse_csv_table(const std::string& text, const std::string& name);
 
 }  // namespace crater::files

@@ -125,6 +125,19 @@ void axis_plot(const char* id, const std::vector<PlotSeries>& series, const Plot
   dl->PushClipRect(p0, p1, true);
   for (const PlotSeries& s : series) {
     const std::size_t n = std::min(s.x.size(), s.y.size());
+    if (s.markers) {
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+        const ImVec2 c(sx(s.x[i]), sy(s.y[i]));
+        if (i < s.y_error.size() && s.y_error[i] > 0.0)
+          dl->AddLine(ImVec2(c.x, sy(s.y[i] - s.y_error[i])), ImVec2(c.x, sy(s.y[i] + s.y_error[i])), s.colour, 1.5f);
+        if (s.hollow)
+          dl->AddCircle(c, 4.0f, s.colour, 0, 1.5f);
+        else
+          dl->AddCircleFilled(c, 4.0f, s.colour);
+      }
+      if (!s.line) continue;
+    }
     if (axes.bars) {
       const float half = n > 1 ? 0.4f * (sx(s.x[1]) - sx(s.x[0])) : 4.0f;
       for (std::size_t i = 0; i < n; ++i)

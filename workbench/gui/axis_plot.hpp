@@ -15,6 +15,11 @@ struct PlotSeries {
   std::string label;  // for the legend ("" : none)
   std::vector<double> x, y;
   ImU32 colour = IM_COL32(31, 119, 180, 255);
+  // A sweep's runs are points, not a history: markers (filled, or hollow for
+  // a run that is not at rest), without a line unless `line` too, and
+  // vertical bars ±y_error (one per point) when given.
+  bool markers = false, hollow = false, line = true;
+  std::vector<double> y_error;
 };
 
 struct PlotAxes {

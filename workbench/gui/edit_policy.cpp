@@ -14,6 +14,8 @@ constexpr std::array<const char*, 4> kBallKeys = {"impact.diameter", "impact.den
 
 EditRule edit_rule(const std::string& key, recipe::RecipeKind kind) {
   if (starts_with(key, "frames.")) return {EditWhen::Always, ""};
+  // A model's curves are recomputed from its keys at once: nothing simulated to contradict.
+  if (kind == recipe::RecipeKind::Poncelet && starts_with(key, "model.")) return {EditWhen::Always, ""};
   if (kind == recipe::RecipeKind::Impact)
     for (const char* ball : kBallKeys)
       if (key == ball) return {EditWhen::BeforeRelease, "the ball is in the bed: Reset, then change it"};

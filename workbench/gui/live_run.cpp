@@ -123,6 +123,7 @@ void LiveRun::worker_main() {
       case runs::LivePlay::StrikeBed:
         run_impact_recipe();
         break;
+      case runs::LivePlay::ModelCurves:  // drawn by the model panel, never run here
       case runs::LivePlay::NotLive:
         throw std::invalid_argument("the workbench plays bed and impact recipes; this one is a " +
                                     to_string(recipe_.kind) + " recipe (use crater run)");

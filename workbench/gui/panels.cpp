@@ -16,10 +16,12 @@
 #include "render/png_io.hpp"
 #include "sim/protocols/bed_structure.hpp"
 #include "workbench/gui/axis_plot.hpp"
+#include "workbench/gui/chart_view.hpp"
 #include "workbench/gui/edit_policy.hpp"
 #include "workbench/gui/energy_chart.hpp"
 #include "workbench/gui/run_clock.hpp"
 #include "workbench/gui/scene_legend.hpp"
+#include "workbench/gui/sweep_panel.hpp"
 #include "workbench/recipe/schema.hpp"
 
 namespace crater::gui {
@@ -91,6 +93,11 @@ void draw_controls(Workbench& wb, UiState& ui) {
   ImGui::SetNextItemWidth(140);
   ImGui::InputInt("steps/frame", &wb.steps_per_frame, 10, 100);
   wb.steps_per_frame = std::clamp(wb.steps_per_frame, 1, 100000);
+  if (!wb.run()) {  // a sweep (Play starts its runs) or a model's curves (nothing to play)
+    if (wb.sweep()) draw_sweep_status(*wb.sweep());
+    if (!wb.message.empty()) ImGui::TextWrapped("%s", wb.message.c_str());
+    return;
+  }
   const LiveStatus st = wb.run()->status();
   ImGui::Separator();
   ImGui::TextWrapped("%s", clock_text(run_clock(st)).c_str());
@@ -180,6 +187,8 @@ long pick(const sim::World& world, double x, double y) {
 }
 
 void draw_scene(Workbench& wb, UiState& ui, SceneCanvas& canvas, UiLayout& layout) {
+  if (wb.sweep()) return draw_sweep_scene(*wb.sweep());
+  if (wb.model()) return draw_model_scene(*wb.model(), wb.recipe());
   const std::shared_ptr<const sim::World> world = wb.run() ? wb.run()->world() : nullptr;
   if (!world) {
     const std::string note = wb.run() ? wb.run()->status().bed_note : "";
@@ -414,20 +423,6 @@ void draw_bed(Workbench& wb) {
 }
 
 // ---------------------------------------------------------------- impact energy
-// Gnuplot's enhanced text ("D_{gg}^n", "ΔU_b") as the panels' font draws it
-// (it has no Greek letters or dashes).
-std::string plain_label(const std::string& s) {
-  std::string out;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const std::string_view rest(s.data() + i, s.size() - i);
-    if (rest.starts_with("Δ")) out += "d", i += std::string_view("Δ").size() - 1;
-    else if (rest.starts_with("μ")) out += "mu", i += std::string_view("μ").size() - 1;
-    else if (rest.starts_with("–")) out += "-", i += std::string_view("–").size() - 1;
-    else if (s[i] != '{' && s[i] != '}') out += s[i];
-  }
-  return out;
-}
-
 void draw_energy(Workbench& wb) {
   if (!wb.run()) return;
   const LiveStatus st = wb.run()->status();
@@ -528,6 +523,7 @@ std::string panel_title(const std::string& name) {
   if (t == "bed") return "Bed";
   if (t == "energy" || t == "impact") return "Energy";
   if (t == "inspect") return "Inspect";
+  if (t == "sweep") return "Sweep";
   return "";
 }
 
@@ -560,7 +556,7 @@ UiLayout draw_workbench(Workbench& wb, UiState& ui, SceneCanvas& canvas, int wid
   ImGui::Begin("Panels", nullptr, kFixed);
   record(layout, "Panels");
   if (ImGui::BeginTabBar("tabs")) {
-    for (const char* title : {"Parameters", "Bed", "Energy", "Inspect"}) {
+    for (const char* title : {"Parameters", "Bed", "Energy", "Inspect", "Sweep"}) {
       const ImGuiTabItemFlags flags = ui.select_panel && ui.panel == title ? ImGuiTabItemFlags_SetSelected : 0;
       if (ImGui::BeginTabItem(title, nullptr, flags)) {
         if (!ui.select_panel) ui.panel = title;
@@ -569,6 +565,8 @@ UiLayout draw_workbench(Workbench& wb, UiState& ui, SceneCanvas& canvas, int wid
         if (t == "Bed") draw_bed(wb);
         if (t == "Energy") draw_energy(wb);
         if (t == "Inspect") draw_inspect(wb);
+        if (t == "Sweep" && wb.sweep()) draw_sweep_table(*wb.sweep());
+        if (t == "Sweep" && !wb.sweep()) ImGui::TextWrapped("Open a sweep recipe: its points are listed here.");
         ImGui::EndTabItem();
       }
     }

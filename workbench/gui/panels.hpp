@@ -5,7 +5,8 @@
 //           step, steps per frame, reset, the readout, snapshot)
 //   centre: "Scene" (the renderer's image; wheel zooms, drag pans, click
 //           selects a grain)
-//   right:  "Panels", tabs "Parameters", "Bed", "Energy", "Inspect".
+//   right:  "Panels", tabs "Parameters", "Bed", "Energy", "Inspect", "Sweep".
+// A sweep recipe's scene is its figure filling in, a model recipe's its curves.
 // draw_workbench() also returns every window's rectangle and the scene
 // image's, which the headless mode writes beside its screenshots.
 #include <map>
@@ -52,7 +53,7 @@ struct ContactRow {
 };
 std::vector<ContactRow> contacts_of(const sim::World& world, std::uint32_t index);
 
-// The panel names "panel NAME" accepts (lower case): parameters, bed, energy, inspect.
+// The panel names "panel NAME" accepts (lower case): parameters, bed, energy, inspect, sweep.
 std::string panel_title(const std::string& name);
 
 UiLayout draw_workbench(Workbench& wb, UiState& ui, SceneCanvas& canvas, int width, int height);

@@ -6,10 +6,21 @@
 #include <stdexcept>
 
 #include "render/png_io.hpp"
+#include "workbench/files/output_schema.hpp"
 
 namespace crater::gui {
 
 namespace {
+// How a sweep ended, for the script's log; a failed run or sweep stops the script.
+void print_sweep_end(const LiveSweep& s) {
+  const SweepView& v = s.view();
+  std::printf("workbench: sweep %s, %zu of %zu points done -> %s\n", v.stage.c_str(), v.done, v.rows.size(),
+              s.folder().c_str());
+  if (!v.error.empty()) throw std::runtime_error("the sweep failed: " + v.error);
+  for (const SweepRow& r : v.rows)
+    if (r.state == PointState::Failed) throw std::runtime_error("the sweep's run " + r.label + " failed");
+}
+
 std::string last_refusal;
 // A refused `set` must be answered by the next line's expect-refused, or the
 // script stops there: an edit that did not take would otherwise let the rest
@@ -77,6 +88,7 @@ void run_script_line(const std::string& raw, ScriptHost& host) {
     const LiveStatus st = wb.run() ? wb.run()->status() : LiveStatus{};
     if (!st.error.empty()) throw std::runtime_error("the run failed: " + st.error);
     if (st.impact) std::printf("workbench: finished, depth d = %.17g\n", st.impact->depth);
+    if (wb.sweep()) print_sweep_end(*wb.sweep());
   } else if (action == "step") {
     wb.step_once();
     if (wb.run()) wb.run()->wait_idle();
@@ -134,11 +146,25 @@ void run_script_line(const std::string& raw, ScriptHost& host) {
     const auto world = wb.run() ? wb.run()->world() : nullptr;
     if (!world) throw std::runtime_error("no state to dump yet: " + raw);
     write_world_csv(*world, rest());
+  } else if (action == "sweep-wait") {
+    const std::size_t n = count_argument<std::size_t>(in, raw);
+    if (!wb.sweep()) throw std::runtime_error("no sweep recipe is open: " + raw);
+    wb.play();
+    wb.sweep()->wait_done(n);
+    host.frame();
+    if (wb.sweep()->view().done < n) print_sweep_end(*wb.sweep());
+  } else if (action == "dump-model") {
+    if (!wb.model()) throw std::runtime_error("no model recipe is open: " + raw);
+    write_model_csv(wb.model()->figure(wb.recipe().model), rest());
   } else if (action == "screenshot") {
     host.screenshot(rest());
   } else {
     throw std::runtime_error("unknown script action: " + raw);
   }
+}
+
+void write_model_csv(const runs::PonceletFigure& figure, const std::string& path) {
+  files::write_csv_file(path, figure.csv);
 }
 
 void run_script_file(const std::string& path, ScriptHost& host) {

@@ -11,7 +11,7 @@
 //   colour MODE          packing, coordination, speed, psi6, overlap, initial_x, force
 //   click X Y            a left click at window pixel (X, Y) (selects a grain in the scene)
 //   scroll X Y WHEEL     the mouse wheel at (X, Y): zoom the scene
-//   panel NAME           parameters, bed, energy or inspect
+//   panel NAME           parameters, bed, energy, inspect or sweep
 //   save PATH            "save as recipe"
 //   snapshot PATH        the scene view's image alone
 //   screenshot PATH      the whole window (and PATH.layout.json: the windows' rectangles)
@@ -21,6 +21,10 @@
 //   dump-readout PATH    JSON: steps, t, steps/s, particle-steps/s, released, edits, the recording,
 //                        the scene's mapping, the selection and its contacts (tests read it)
 //   dump-world PATH      CSV id,x,y,radius of the state on screen
+//   sweep-wait N         a sweep recipe: Play, then wait until N of its points are done and the next
+//                        run has started (or the sweep ended), and the figure shows the N
+//                        ("finish" waits for the whole sweep)
+//   dump-model PATH      a model recipe: its curves as drawn, the CSV poncelet_curves.csv holds
 // An unknown action or a failed expectation throws std::runtime_error naming the line.
 #include <string>
 
@@ -45,5 +49,6 @@ void run_script_line(const std::string& line, ScriptHost& host);
 void write_layout(const UiLayout& layout, const std::string& path);
 void write_readout(Workbench& wb, const UiState& ui, const UiLayout& layout, const std::string& path);
 void write_world_csv(const sim::World& world, const std::string& path);
+void write_model_csv(const runs::PonceletFigure& figure, const std::string& path);
 
 }  // namespace crater::gui

@@ -5,6 +5,7 @@
 
 #include "sim/io/atomic_file.hpp"
 #include "workbench/gui/edit_policy.hpp"
+#include "workbench/runs/kind.hpp"
 #include "workbench/recipe/schema.hpp"
 
 namespace crater::gui {
@@ -57,8 +58,15 @@ void Workbench::save_as(const std::string& path) const {
 
 void Workbench::reset() {
   run_.reset();  // joins the old worker first
+  sweep_.reset();  // stops its runs, as Ctrl-C does, before a new sweep may start
+  model_.reset();
   if (!recipe_) return;
-  run_ = std::make_unique<LiveRun>(*recipe_, cache_dir_);
+  if (!recipe_->sweep.points.empty())
+    sweep_ = std::make_unique<LiveSweep>(*recipe_, edits_, cache_dir_);
+  else if (runs::kind_of(recipe_->kind).live == runs::LivePlay::ModelCurves)
+    model_ = std::make_unique<ModelCurves>();
+  else
+    run_ = std::make_unique<LiveRun>(*recipe_, cache_dir_);
   playing_ = false;
   selected_id = -1;
 }
@@ -71,6 +79,10 @@ void Workbench::step_once() {
 }
 
 void Workbench::tick() {
+  if (sweep_) {
+    if (playing_) sweep_->start();
+    sweep_->poll();
+  }
   if (!run_) return;
   if (playing_ && run_->idle()) run_->grant(static_cast<std::uint64_t>(std::max(1, steps_per_frame)));
   steps_per_second_ = run_->steps_per_second();
@@ -88,6 +100,7 @@ void Workbench::run_steps(std::uint64_t n) {
 }
 
 void Workbench::finish() {
+  if (sweep_) sweep_->run_to_end();
   if (run_) run_->run_to_end();
 }
 

@@ -12,6 +12,8 @@
 
 #include "render/colouring.hpp"
 #include "workbench/gui/live_run.hpp"
+#include "workbench/gui/live_sweep.hpp"
+#include "workbench/gui/model_panel.hpp"
 #include "workbench/recipe/recipe.hpp"
 
 namespace crater::gui {
@@ -58,6 +60,11 @@ class Workbench {
 
   LiveRun* run() { return run_.get(); }
   const LiveRun* run() const { return run_.get(); }
+  // Instead of a live run: a sweep recipe's sweep (Play starts it), or a
+  // model recipe's curves (drawn from the recipe as it is edited).
+  LiveSweep* sweep() { return sweep_.get(); }
+  const LiveSweep* sweep() const { return sweep_.get(); }
+  ModelCurves* model() { return model_.get(); }
   double steps_per_second() const { return steps_per_second_; }
   double particle_steps_per_second() const { return particle_steps_per_second_; }
 
@@ -76,6 +83,8 @@ class Workbench {
   std::vector<std::string> edits_;  // "key=value", in the order made
   std::unique_ptr<recipe::Recipe> recipe_;
   std::unique_ptr<LiveRun> run_;
+  std::unique_ptr<LiveSweep> sweep_;
+  std::unique_ptr<ModelCurves> model_;
   bool playing_ = false;
   // The live run's throughput (its last second of stepping), read each tick.
   double steps_per_second_ = 0.0, particle_steps_per_second_ = 0.0;

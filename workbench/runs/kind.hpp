@@ -14,9 +14,11 @@
 namespace crater::runs {
 
 // How the workbench plays a kind live: a bed recipe's preparation, an impact
-// (its bed from the cache, then the strike), or not at all (its runs are
-// made by `crater run`, and the workbench says so).
-enum class LivePlay { PrepareBed, StrikeBed, NotLive };
+// (its bed from the cache, then the strike), a model's curves (computed at
+// once from its keys, no simulation), or not at all (its runs are made by
+// `crater run`, and the workbench says so). An impact recipe with a [sweep]
+// is played as its sweep, whatever its kind's entry says.
+enum class LivePlay { PrepareBed, StrikeBed, ModelCurves, NotLive };
 
 struct RunOutcome {
   bool interrupted = false;  // stopped by the user; the folder holds what is listed in run_folder.hpp

@@ -70,14 +70,14 @@ struct Curves {
 };
 }  // namespace
 
-void run_poncelet_recipe(const recipe::Recipe& r, const fs::path& run_dir) {
-  open_run_folder(run_dir, r);
-  const recipe::PonceletRecipe& m = r.model;
+PonceletFigure poncelet_figure(const recipe::PonceletRecipe& m) {
   std::vector<std::pair<std::string, sim::ResistanceShape>> shapes;
   if (m.shape != "2d") shapes.push_back({"3d", sim::ResistanceShape::ThreeD});
   if (m.shape != "3d") shapes.push_back({"2d", sim::ResistanceShape::TwoD});
+  PonceletFigure fig;
   // v0 in sqrt(g D_b); H and d in D_b; t_stop in sqrt(D_b/g)
-  std::string csv = "shape,rho_g_over_rho_b,v0,H,d,t_stop\n";
+  std::string& csv = fig.csv;
+  csv = "shape,rho_g_over_rho_b,v0,H,d,t_stop\n";
   Curves curves;
   for (const auto& [name, shape] : shapes) {
     render::LineChart chart;
@@ -116,9 +116,21 @@ void run_poncelet_recipe(const recipe::Recipe& r, const fs::path& run_dir) {
     }
     // Guides: d ∝ H and the shallow slope of this chart's shape.
     chart.fits = figures::poncelet_guides(shape);
+    fig.charts.push_back({name, std::move(chart)});
+  }
+  fig.curves = curves.json();
+  return fig;
+}
+
+void run_poncelet_recipe(const recipe::Recipe& r, const fs::path& run_dir) {
+  open_run_folder(run_dir, r);
+  const recipe::PonceletRecipe& m = r.model;
+  PonceletFigure fig = poncelet_figure(m);
+  for (const auto& [name, chart] : fig.charts) {
     const render::ChartFiles files = render::render_chart(chart, (run_dir / ("poncelet_" + name)).string());
     std::fprintf(stderr, "chart: %s\n", fs::path(files.png).filename().c_str());
   }
+  const std::string& csv = fig.csv;
   files::write_csv_file(run_dir / "poncelet_curves.csv", csv);
   // Written last, as every kind's: its presence marks a finished run.
   files::JsonObject summary = files::versioned_json();
@@ -130,7 +142,7 @@ void run_poncelet_recipe(const recipe::Recipe& r, const fs::path& run_dir) {
       .add("rho_g_over_rho_b", recipe::parse_number_list(m.rho_g_over_rho_b))
       .add("v0_max", m.v0_max)
       .add("points", m.points)
-      .add("curves", curves.json());
+      .add("curves", fig.curves);
   sim::write_file_atomic(files::run_folder::summary(run_dir), summary.str() + "\n");
 }
 

@@ -34,6 +34,8 @@ fs::path default_run_folder(const recipe::Recipe& r) {
   return fs::path("out") / fmt::format("{}-{}", r.name, timestamp());
 }
 
+fs::path default_sweep_folder(const recipe::Recipe& r) { return fs::path("out") / r.name; }
+
 RecipeRunOutcome run_recipe(const recipe::Recipe& r, const RecipeRunRequest& req) {
   const fs::path& run_dir = req.out;
   // Refused before anything is made: an out folder that holds a run, without overwrite.

@@ -17,6 +17,9 @@ namespace crater::runs {
 std::filesystem::path default_cache_dir();
 // Where a run goes when no folder is given: out/NAME-YYYYMMDD-HHMMSS.
 std::filesystem::path default_run_folder(const recipe::Recipe& r);
+// Where a sweep goes when no folder is given: out/NAME, no timestamp, so the
+// same command (or the workbench, playing the same recipe) resumes it.
+std::filesystem::path default_sweep_folder(const recipe::Recipe& r);
 
 struct RecipeRunRequest {
   std::filesystem::path out;        // the run folder

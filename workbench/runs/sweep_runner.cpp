@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "sim/core/parallel/threads.hpp"
 #include "sim/io/atomic_file.hpp"
 #include "workbench/files/csv_table.hpp"
 #include "workbench/files/run_folder.hpp"
@@ -207,14 +208,6 @@ void open_sweep_folder(const fs::path& dir, const recipe::Recipe& r, const std::
 // --shard i/N: this process runs the points with index % N == i - 1.
 bool in_shard(std::size_t index, const SweepOptions& o) { return static_cast<int>(index % o.shards) == o.shard - 1; }
 
-// A run is reused only if it finished, ran exactly this point's recipe, and
-// wrote the columns this version writes (an older crater's run is run again).
-bool reusable(const fs::path& run, const recipe::Recipe& point) {
-  const auto result = files::csv_lines(read_text(files::run_folder::result_row(run)));
-  return run_finished(run) && read_text(files::run_folder::resolved_recipe(run)) == recipe::resolved_toml(point) &&
-         !result.empty() && result.front() == result_header();
-}
-
 // A point whose earlier run was interrupted with a checkpoint of exactly
 // this point's recipe continues from it (crater run --resume) instead of
 // starting over.
@@ -238,7 +231,7 @@ std::deque<std::size_t> plan_runs(const recipe::Recipe& r, const std::vector<rec
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (!in_shard(i, o)) continue;
     ++out.in_shard;
-    if (reusable(files::run_folder::run_of(dir, r.sweep.points[i].label), points[i]))
+    if (run_reusable(files::run_folder::run_of(dir, r.sweep.points[i].label), points[i]))
       ++out.reused;
     else
       queue.push_back(i);
@@ -302,6 +295,23 @@ std::pair<int, int> parse_shard(const std::string& text) {
   } catch (const std::exception&) {
     throw std::invalid_argument(fmt::format("--shard {}: expected i/N with 1 <= i <= N, e.g. --shard 2/8", text));
   }
+}
+
+// A run is reused only if it finished, ran exactly this point's recipe, and
+// wrote the columns this version writes (an older crater's run is run again).
+bool run_reusable(const fs::path& run, const recipe::Recipe& point) {
+  const auto result = files::csv_lines(read_text(files::run_folder::result_row(run)));
+  return run_finished(run) && read_text(files::run_folder::resolved_recipe(run)) == recipe::resolved_toml(point) &&
+         !result.empty() && result.front() == result_header();
+}
+
+int default_sweep_threads(const recipe::Recipe& r, int jobs) {
+  return r.threads > 0 ? r.threads : sim::threads_per_job(jobs);
+}
+
+std::string gathered_results(const fs::path& dir) {
+  std::vector<std::string> missing;
+  return gather(read_points(dir), {dir}, [](std::size_t) { return true; }, missing);
 }
 
 recipe::Recipe load_sweep_point(const recipe::Recipe& sweep, const std::vector<std::string>& sets,

@@ -49,6 +49,19 @@ recipe::Recipe load_sweep_point(const recipe::Recipe& sweep, const std::vector<s
 
 SweepOutcome run_sweep(const recipe::Recipe& sweep, const std::filesystem::path& dir, const SweepOptions& options);
 
+// The threads of each run when none are asked for: the recipe's, else each
+// run's share of the cores with `jobs` at a time.
+int default_sweep_threads(const recipe::Recipe& sweep, int jobs);
+
+// A finished run in `run` that a sweep takes as it is: it ran exactly this
+// point's recipe and wrote the columns this version writes.
+bool run_reusable(const std::filesystem::path& run, const recipe::Recipe& point);
+
+// results.csv as it would be written now from the runs finished so far in
+// the sweep folder `dir` (points.csv's columns + result.csv's), so a figure
+// can fill in while the sweep runs. Throws files::OutputError without points.csv.
+std::string gathered_results(const std::filesystem::path& dir);
+
 // `crater merge`: gathers the runs of the same sweep from several folders
 // (shards run on other machines, or in one shared folder) into `out`, which
 // then holds a whole sweep folder: points.csv, runs/, results.csv, charts.

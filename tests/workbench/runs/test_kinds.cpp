@@ -67,7 +67,7 @@ TEST(Kinds, TheModelEntryRunsThePonceletRunner) {
   EXPECT_GT(fs::file_size(dir / "poncelet_curves.csv"), 1000u);
   EXPECT_TRUE(fs::exists(dir / "poncelet_3d.png"));
   EXPECT_FALSE(fs::exists(dir / "cache"));  // a model strikes no bed
-  EXPECT_EQ(runs::kind_of(r.kind).live, runs::LivePlay::NotLive);
+  EXPECT_EQ(runs::kind_of(r.kind).live, runs::LivePlay::ModelCurves);  // the workbench draws the curves at once
   test::drop_test_folder(dir);
 }
 

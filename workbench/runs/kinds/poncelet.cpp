@@ -11,6 +11,6 @@ RunOutcome run(const recipe::Recipe& r, const std::filesystem::path& run_dir, co
 }
 }  // namespace
 
-const Kind poncelet{recipe::RecipeKind::Poncelet, "model", "models", &run, LivePlay::NotLive};
+const Kind poncelet{recipe::RecipeKind::Poncelet, "model", "models", &run, LivePlay::ModelCurves};
 
 }  // namespace crater::runs::kinds
