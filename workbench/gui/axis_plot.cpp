@@ -92,7 +92,8 @@ void axis_plot(const char* id, const std::vector<PlotSeries>& series, const Plot
 
   // Ticks, grid lines and their labels.
   const int x_wanted = std::max(2, static_cast<int>((p1.x - p0.x) / 70.0f));
-  const int y_wanted = std::max(2, static_cast<int>((p1.y - p0.y) / 20.0f));
+  // A tall plot (a sweep's figure) still gets a readable handful.
+  const int y_wanted = std::clamp(static_cast<int>((p1.y - p0.y) / 20.0f), 2, 10);
   std::vector<double> xt = nice_ticks(xr.lo, xr.hi, x_wanted), yt = nice_ticks(yr.lo, yr.hi, y_wanted);
   // A short plot keeps every other y tick until its labels no longer touch.
   while (yt.size() > 2 && (p1.y - p0.y) * static_cast<float>((yt[1] - yt[0]) / (yr.hi - yr.lo)) < 14.0f) {

@@ -43,9 +43,16 @@ std::string plain_label(const std::string& s) {
   return out;
 }
 
+float legend_height(const render::LineChart& c) {
+  std::size_t entries = 0;
+  for (const render::Series& s : c.series) entries += !s.label.empty();
+  for (const render::FitLine& f : c.fits) entries += !f.label.empty();
+  return static_cast<float>(entries) * ImGui::GetTextLineHeightWithSpacing() + 4.0f;
+}
+
 void draw_line_chart(const char* id, const render::LineChart& c, float height) {
   std::vector<PlotSeries> series;
-  double x_lo = HUGE_VAL, x_hi = -HUGE_VAL;
+  double x_lo = HUGE_VAL, x_hi = -HUGE_VAL, y_lo = HUGE_VAL, y_hi = -HUGE_VAL;
   for (std::size_t i = 0; i < c.series.size(); ++i) {
     const render::Series& s = c.series[i];
     PlotSeries p;
@@ -60,6 +67,7 @@ void draw_line_chart(const char* id, const render::LineChart& c, float height) {
       p.x.push_back(x);
       p.y.push_back(y);
       if (std::isfinite(x)) x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x);
+      if (std::isfinite(y)) y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
       if (k < s.y_error.size()) {
         // On a log axis the bar's half-length in log10, from its upper end.
         const double top = on_axis(s.y[k] + s.y_error[k], c.log_y);
@@ -89,6 +97,13 @@ void draw_line_chart(const char* id, const render::LineChart& c, float height) {
   axes.y_label = axis_label(c.ylabel, c.log_y);
   if (c.xmin) axes.x_min = on_axis(*c.xmin, c.log_x);
   if (c.xmax) axes.x_max = on_axis(*c.xmax, c.log_x);
+  // The data's y range, not the fits': a guide line would otherwise stretch
+  // the axis far beyond the runs it is drawn against.
+  if (y_hi > y_lo) {
+    const double pad = 0.06 * (y_hi - y_lo);
+    axes.y_min = y_lo - pad;
+    axes.y_max = y_hi + pad;
+  }
   if (c.ymin) axes.y_min = on_axis(*c.ymin, c.log_y);
   if (c.ymax) axes.y_max = on_axis(*c.ymax, c.log_y);
   axes.height = height;

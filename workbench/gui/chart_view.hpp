@@ -16,5 +16,7 @@ std::string plain_label(const std::string& gnuplot_text);
 // The chart as wide as the window's content region, `height` pixels high,
 // its legend under it. Fits (y = a x^b) are drawn across the data's x range.
 void draw_line_chart(const char* id, const render::LineChart& chart, float height);
+// The height of that legend [pixels]: what a caller leaves under the plot.
+float legend_height(const render::LineChart& chart);
 
 }  // namespace crater::gui

@@ -20,13 +20,14 @@ const runs::PonceletFigure& ModelCurves::figure(const recipe::PonceletRecipe& m)
 
 void draw_model_scene(ModelCurves& curves, const recipe::Recipe& r) {
   const runs::PonceletFigure& fig = curves.figure(r.model);
-  ImGui::TextWrapped("Eq. (10), the generalized Poncelet model: %s. Edit model.* in the Parameters tab and the "
-                     "curves are redrawn at once.",
-                     r.description.empty() ? r.name.c_str() : r.description.c_str());
+  ImGui::TextWrapped("Eq. (10), the generalized Poncelet model: x'' = 1 - (rho_g/rho_b)(A f(x) + B x'^2), x = s/D_b, "
+                     "now A = %g, B = %g. Edit model.* in the Parameters tab: the curves are redrawn at once.",
+                     r.model.A, r.model.B);
   const float rows = static_cast<float>(std::max<std::size_t>(1, fig.charts.size()));
-  // Each chart's legend (one line a density ratio and a guide) sits under it.
-  const float legend = 15.0f * 6.0f;
-  const float height = std::max(140.0f, (ImGui::GetContentRegionAvail().y - 24.0f * rows) / rows - legend);
+  // Each chart's title above it, its legend under it.
+  const float legend = fig.charts.empty() ? 0.0f : legend_height(fig.charts.front().second);
+  const float title = ImGui::GetTextLineHeightWithSpacing();
+  const float height = std::max(140.0f, ImGui::GetContentRegionAvail().y / rows - legend - title);
   for (const auto& [shape, chart] : fig.charts) {
     ImGui::TextUnformatted(plain_label(chart.title).c_str());
     draw_line_chart(shape.c_str(), chart, height);

@@ -81,11 +81,8 @@ void draw_sweep_scene(const LiveSweep& sweep) {
   if (!c.note.empty()) ImGui::TextWrapped("%s", c.note.c_str());
   if (c.chart.series.empty()) return;
   ImGui::TextWrapped("%s", plain_label(c.chart.title).c_str());
-  // The legend (a line per series and fit) goes under the plot.
-  std::size_t entries = c.chart.fits.size();
-  for (const auto& s : c.chart.series) entries += !s.label.empty();
-  const float legend = 15.0f * static_cast<float>(entries) + 8.0f;
-  draw_line_chart("sweep_chart", c.chart, std::max(160.0f, ImGui::GetContentRegionAvail().y - legend));
+  draw_line_chart("sweep_chart", c.chart,
+                  std::max(160.0f, ImGui::GetContentRegionAvail().y - legend_height(c.chart)));
 }
 
 }  // namespace crater::gui
