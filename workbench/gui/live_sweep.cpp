@@ -54,6 +54,7 @@ LiveSweep::LiveSweep(const recipe::Recipe& sweep, std::vector<std::string> sets,
       figure_(sweep.sweep.chart, dir_, sweep.sweep.points.size()) {
   const std::size_t n = recipe_.sweep.points.size();
   view_.keys = recipe_.sweep.keys;
+  view_.ensemble = recipe_.sweep.ensemble;
   reusable_.assign(n, 0);
   depth_.assign(n, std::numeric_limits<double>::quiet_NaN());
   at_rest_.assign(n, 0);
@@ -63,6 +64,7 @@ LiveSweep::LiveSweep(const recipe::Recipe& sweep, std::vector<std::string> sets,
     labels_.push_back(p.label);
     SweepRow row;
     row.label = p.label;
+    row.member = p.member;
     for (const auto& [key, value] : p.values) row.values.push_back(recipe::format_value(value));
     view_.rows.push_back(std::move(row));
   }
@@ -152,6 +154,12 @@ void LiveSweep::read_folder() {
       row.state = PointState::Waiting;
   }
   view_.done = done;
+  if (running) {
+    bool any = false;
+    for (const SweepRow& r : view_.rows) any = any || r.state == PointState::Running;
+    // Before its first run the sweep prepares (or reads) the beds, in this process.
+    view_.stage = any ? "running" : "preparing the bed or starting a run";
+  }
   if (ended_) {
     std::lock_guard lock(mutex_);
     view_.error = error_;

@@ -31,6 +31,7 @@ const char* state_name(PointState s);
 struct SweepRow {
   std::string label;                // its run folder's name
   std::vector<std::string> values;  // the swept keys' values, in the sweep's key order
+  int member = 0;                   // with sweep.ensemble > 1: which landing spot of its point
   PointState state = PointState::Waiting;
   double depth = std::numeric_limits<double>::quiet_NaN();  // when done [d_g]
   bool at_rest = false;
@@ -38,9 +39,12 @@ struct SweepRow {
 
 struct SweepView {
   std::vector<std::string> keys;  // the swept keys
+  int ensemble = 1;               // runs per combination of the swept values (sweep.ensemble)
   std::vector<SweepRow> rows;
   std::size_t done = 0;           // rows done or reused
-  std::string stage;              // "waiting for Play", "running", "finished", "stopped", "failed"
+  // "waiting for Play", "running", "preparing the bed or starting a run",
+  // "finished", "stopped", "failed"
+  std::string stage;
   std::string error;              // what stopped the sweep, if it failed
 };
 

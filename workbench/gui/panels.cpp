@@ -61,6 +61,7 @@ void draw_browser(Workbench& wb, UiState& ui) {
           wb.open(e.path);
           ui.edit_text.clear();
           ui.scene_dirty = true;
+          if (wb.sweep()) ui.panel = "Sweep", ui.select_panel = true;  // its points, not one impact's plots
         } catch (const recipe::RecipeError& err) {
           wb.message = err.what();
         }

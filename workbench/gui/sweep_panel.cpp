@@ -45,13 +45,15 @@ void draw_sweep_table(const LiveSweep& sweep) {
   ImGui::TextWrapped("Sweep of %zu points, %zu done (%s). Each runs as `crater run RECIPE --point K` would, "
                      "into %s.",
                      v.rows.size(), v.done, v.stage.c_str(), sweep.folder().c_str());
-  const int columns = static_cast<int>(v.keys.size()) + 3;
+  const bool members = v.ensemble > 1;  // the runs of one combination differ only in where the ball lands
+  const int columns = static_cast<int>(v.keys.size()) + 3 + (members ? 1 : 0);
   const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
                                 ImGuiTableFlags_SizingFixedFit;
   if (!ImGui::BeginTable("points", columns, flags, ImVec2(0, ImGui::GetContentRegionAvail().y))) return;
   ImGui::TableSetupScrollFreeze(0, 1);
   ImGui::TableSetupColumn("#");
   for (const std::string& k : v.keys) ImGui::TableSetupColumn(short_key(k).c_str());
+  if (members) ImGui::TableSetupColumn("member");
   ImGui::TableSetupColumn("status");
   ImGui::TableSetupColumn("d [d_g]");
   ImGui::TableHeadersRow();
@@ -63,6 +65,10 @@ void draw_sweep_table(const LiveSweep& sweep) {
     for (const std::string& value : r.values) {
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(value.c_str());
+    }
+    if (members) {
+      ImGui::TableNextColumn();
+      ImGui::Text("%d of %d", r.member + 1, v.ensemble);
     }
     ImGui::TableNextColumn();
     ImGui::TextColored(state_colour(r.state), "%s", state_name(r.state));
