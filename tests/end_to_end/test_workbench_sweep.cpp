@@ -59,8 +59,10 @@ void expect_same_results(const fs::path& a, const fs::path& b) {
   ASSERT_TRUE(ta.has_column(kWallColumn));
   const std::size_t wall = static_cast<std::size_t>(ta.column(kWallColumn));
   for (std::size_t r = 0; r < ta.rows.size(); ++r)
-    for (std::size_t c = 0; c < ta.header.size(); ++c)
-      if (c != wall) EXPECT_EQ(ta.rows[r][c], tb.rows[r][c]) << "row " << r << ", column " << ta.header[c];
+    for (std::size_t c = 0; c < ta.header.size(); ++c) {
+      if (c == wall) continue;
+      EXPECT_EQ(ta.rows[r][c], tb.rows[r][c]) << "row " << r << ", column " << ta.header[c];
+    }
 }
 
 std::string slurp(const fs::path& p) {
