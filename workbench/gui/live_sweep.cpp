@@ -65,7 +65,13 @@ LiveSweep::LiveSweep(const recipe::Recipe& sweep, std::vector<std::string> sets,
     SweepRow row;
     row.label = p.label;
     row.member = p.member;
-    for (const auto& [key, value] : p.values) row.values.push_back(recipe::format_value(value));
+    // A row of [[sweep.rows]] may leave a swept key alone: the recipe's own value holds there.
+    for (const std::string& key : recipe_.sweep.keys) {
+      std::string shown = "(recipe)";
+      for (const auto& [k, value] : p.values)
+        if (k == key) shown = recipe::format_value(value);
+      row.values.push_back(shown);
+    }
     view_.rows.push_back(std::move(row));
   }
   // What the sweep will take as it is (runs::run_reusable, as run_sweep asks
@@ -172,7 +178,10 @@ void LiveSweep::read_folder() {
 void LiveSweep::poll() {
   const auto now = std::chrono::steady_clock::now();
   const bool end_unread = ended_ && !read_after_end_;
-  if (std::chrono::duration<double>(now - last_poll_).count() < kPollSeconds && !end_unread) return;
+  if (std::chrono::duration<double>(now - last_poll_).count() < kPollSeconds && !end_unread) {
+    figure_.update(view_.done);  // a chart made meanwhile is shown at once
+    return;
+  }
   last_poll_ = now;
   read_folder();
 }
