@@ -49,6 +49,7 @@ target_link_libraries(crater_figures PUBLIC crater_files crater_render crater_si
 
 add_library(crater_runs
   runs/progress.cpp
+  runs/run_log.cpp
   runs/redraw_chart.cpp
   runs/bed_runner.cpp
   runs/impact_bed.cpp
@@ -97,6 +98,11 @@ find_package(glfw3 REQUIRED)
 add_library(crater_gui
   gui/imgui_osmesa_renderer.cpp
   gui/live_run.cpp
+  gui/run_history.cpp
+  gui/message_log.cpp
+  gui/scene_hands.cpp
+  gui/history_panel.cpp
+  gui/log_panel.cpp
   gui/live_sweep.cpp
   gui/sweep_figure.cpp
   gui/sweep_panel.cpp
@@ -107,6 +113,7 @@ add_library(crater_gui
   gui/axis_plot.cpp
   gui/energy_chart.cpp
   gui/edit_policy.cpp
+  gui/edit_confirm.cpp
   gui/recorder.cpp
   gui/readout_dump.cpp
   gui/workbench_model.cpp

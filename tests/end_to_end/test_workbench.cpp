@@ -13,6 +13,7 @@
 #include <string>
 
 #include "render/png_io.hpp"
+#include "tests/end_to_end/workbench_scripts.hpp"
 #include "tests/support/cli_helpers.hpp"
 #include "workbench/files/json_reader.hpp"
 
@@ -20,63 +21,8 @@ namespace fs = std::filesystem;
 using crater::test::contains;
 using crater::test::run_crater;
 using crater::test::scratch;
+using namespace crater::test::workbench;
 
-namespace {
-
-// A tiny bed (300 grains) so a test prepares it in a second or two.
-const std::string kTinyBed = "bed.n_grains=300; bed.width=20; preparation.pour_time=3; preparation.compaction=false";
-
-fs::path write_script(const fs::path& dir, const std::string& text) {
-  fs::create_directories(dir);
-  const fs::path p = dir / "actions.txt";
-  std::ofstream(p) << text;
-  return p;
-}
-
-struct R {
-  float x, y, w, h;
-};
-// A rectangle of the layout dump: "scene_image", or a window by its title.
-R rect_of(const std::string& json, const std::string& name) {
-  const crater::files::JsonValue layout = crater::files::parse_json(json, "layout");
-  const crater::files::JsonValue* windows = layout.find("windows");
-  const crater::files::JsonValue* r = name == "scene_image" ? layout.find("scene_image")
-                                      : windows                ? windows->find(name)
-                                                               : nullptr;
-  if (!r) return {-1, -1, -1, -1};
-  const auto at = [&](const char* k) { return static_cast<float>(r->number_or(k, -1.0)); };
-  return {at("x"), at("y"), at("w"), at("h")};
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-// The UI locks the bed's keys (edit_policy.hpp), so small beds and impacts
-// come as recipe files of their own.
-fs::path tiny_bed_recipe(const fs::path& dir) {
-  fs::create_directories(dir);
-  const fs::path p = dir / "tiny_bed.toml";
-  std::ofstream(p) << "kind = \"bed\"\nname = \"tiny_bed\"\n[bed]\nn_grains = 200\nwidth = 20.0\n";
-  return p;
-}
-fs::path tiny_impact_recipe(const fs::path& dir, double max_time) {
-  fs::create_directories(dir);
-  const fs::path p = dir / "tiny_impact.toml";
-  std::ofstream(p) << "kind = \"impact\"\nname = \"tiny_impact\"\n[impact]\nbed_recipe = \""
-                   << (fs::path(CRATER_SOURCE_DIR) / "recipes" / "small_bed.toml").string() << "\"\nbed_set = \"" << kTinyBed
-                   << "\"\ndiameter = 10.0\ndensity_ratio = 2.0\nv0 = 5.0\n[run]\nmax_time = " << max_time << "\n";
-  return p;
-}
-
-double number(const std::string& json, const std::string& key) {
-  std::smatch m;
-  if (!std::regex_search(json, m, std::regex("\"" + key + "\": ([-0-9.e+]+)"))) return -1e300;
-  return std::stod(m[1]);
-}
-
-}  // namespace
 
 TEST(Workbench, HeadlessScriptDrawsThePanelsWhereTheLayoutSays) {
   const fs::path dir = scratch("wb_layout");
@@ -183,32 +129,39 @@ TEST(Workbench, RecordWritesTheScenesFramesAndAMovie) {
   EXPECT_GT(fs::file_size(movie_dir / "movie.mp4"), 1000u);
 }
 
-TEST(Workbench, OnlyTheBallBeforeReleaseAndTheCaptureKeysAreEditable) {
+// Every key may change (workbench/gui/edit_policy.hpp): the law and the run's
+// own keys restart the run, the ball's keys re-place the ball before the
+// release and restart the impact from its release after it, the capture keys
+// leave the run going.
+TEST(Workbench, EveryKeyIsEditableAndRestartsTheRunFromWhatItShapes) {
   const fs::path dir = scratch("wb_locks");
-  const fs::path before = dir / "before.json", after = dir / "after.json", reset = dir / "reset.json";
+  const fs::path before = dir / "before.json", after = dir / "after.json", live = dir / "live.json",
+                 reset = dir / "reset.json";
   const fs::path script = write_script(
       dir, "open " + tiny_impact_recipe(dir, 0.2).string() + "\n"
-           "set bed.n_grains 100\nexpect-refused bed.n_grains is locked in the workbench: shapes the bed\n"
-           "set run.dt 0.0001\nexpect-refused run.dt is locked\n"
-           "set impact.diameter 6\ndump-readout " + before.string() + "\n"
-           "run 3\nset impact.diameter 7\nexpect-refused impact.diameter is locked in the workbench: the ball is in the bed\n"
-           "set frames.fps 12\ndump-readout " + after.string() + "\n"
+           "set run.dt 0.0001\nset impact.diameter 6\ndump-readout " + before.string() + "\n"
+           "run 3\nset impact.diameter 7\ndump-readout " + after.string() + "\n"
+           "run 3\nset frames.fps 12\ndump-readout " + live.string() + "\n"
            "reset\ndump-readout " + reset.string() + "\n");
   const auto r = run_crater("workbench --headless --script " + script.string(), "CRATER_CACHE=" + (dir / "cache").string());
   ASSERT_EQ(r.code, 0) << r.output;
-  const std::string b = slurp(before), a = slurp(after), z = slurp(reset);
+  const std::string b = slurp(before), a = slurp(after), l = slurp(live), z = slurp(reset);
   EXPECT_TRUE(contains(b, "\"released\": false")) << b;
-  EXPECT_TRUE(contains(b, "\"edits\": [\"impact.diameter=6\"]")) << b;
+  EXPECT_TRUE(contains(b, "\"edits\": [\"run.dt=0.0001\", \"impact.diameter=6\"]")) << b;
+  // The ball's key after the release: taken, and the impact starts again from its release.
+  EXPECT_TRUE(contains(a, "\"released\": false")) << a;
+  EXPECT_TRUE(contains(a, "\"edits\": [\"run.dt=0.0001\", \"impact.diameter=6\", \"impact.diameter=7\"]")) << a;
+  EXPECT_EQ(number(a, "impact_samples"), 0) << a;
   // The capture key is taken after release and the run is not restarted.
-  EXPECT_TRUE(contains(a, "\"released\": true")) << a;
-  EXPECT_TRUE(contains(a, "\"edits\": [\"impact.diameter=6\", \"frames.fps=12\"]")) << a;
-  EXPECT_GT(number(a, "steps"), 0) << a;
-  // Reset keeps the edits and unlocks the ball again.
+  EXPECT_TRUE(contains(l, "\"released\": true")) << l;
+  EXPECT_GT(number(l, "steps"), 0) << l;
+  EXPECT_GT(number(l, "impact_samples"), 0) << l;
+  // Reset keeps the edits.
   EXPECT_TRUE(contains(z, "\"released\": false")) << z;
-  EXPECT_TRUE(contains(z, "\"edits\": [\"impact.diameter=6\", \"frames.fps=12\"]")) << z;
-  // A refusal the lock would not give fails the expectation.
+  EXPECT_TRUE(contains(z, "frames.fps=12")) << z;
+  // No key is locked: an expectation of a refusal fails.
   const fs::path bad = write_script(dir / "b", "open " + tiny_impact_recipe(dir, 0.2).string() +
-                                                   "\nset impact.v0 3\nexpect-refused is locked\n");
+                                                   "\nrun 3\nset impact.v0 3\nexpect-refused is locked\n");
   EXPECT_NE(run_crater("workbench --headless --script " + bad.string(), "CRATER_CACHE=" + (dir / "cache").string()).code, 0);
 }
 
@@ -313,32 +266,6 @@ TEST(Workbench, AScriptStopsAtALineItCannotCarryOut) {
   EXPECT_EQ(run_script("d", "set impact.diameter -1\nexpect-refused impact.diameter\nrun 10\n").code, 0);
 }
 
-namespace {
-
-struct Disk {
-  long id;
-  double x, y, r;
-};
-std::vector<Disk> read_world_csv(const fs::path& p) {
-  std::vector<Disk> out;
-  std::ifstream in(p);
-  std::string line;
-  std::getline(in, line);  // id,x,y,radius
-  while (std::getline(in, line)) {
-    Disk d{};
-    if (std::sscanf(line.c_str(), "%ld,%lf,%lf,%lf", &d.id, &d.x, &d.y, &d.r) == 4) out.push_back(d);
-  }
-  return out;
-}
-
-const Disk* largest(const std::vector<Disk>& disks) {
-  const Disk* b = nullptr;
-  for (const Disk& d : disks)
-    if (!b || d.r > b->r) b = &d;
-  return b;
-}
-
-}  // namespace
 
 // Opening an impact whose bed is cached shows that bed at once, settled as
 // the run takes it, with the ball where the run releases it: the state on

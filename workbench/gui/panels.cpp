@@ -17,9 +17,11 @@
 #include "sim/protocols/bed_structure.hpp"
 #include "workbench/gui/axis_plot.hpp"
 #include "workbench/gui/chart_view.hpp"
-#include "workbench/gui/edit_policy.hpp"
 #include "workbench/gui/energy_chart.hpp"
+#include "workbench/gui/history_panel.hpp"
+#include "workbench/gui/log_panel.hpp"
 #include "workbench/gui/run_clock.hpp"
+#include "workbench/gui/scene_hands.hpp"
 #include "workbench/gui/scene_legend.hpp"
 #include "workbench/gui/sweep_panel.hpp"
 #include "workbench/recipe/schema.hpp"
@@ -143,6 +145,9 @@ void draw_controls(Workbench& wb, UiState& ui) {
     wb.pan_x = wb.pan_y = 0.0;
     ui.scene_dirty = true;
   }
+  ImGui::Separator();
+  draw_tools(wb);
+  draw_history(wb);
   if (!wb.message.empty()) ImGui::TextWrapped("%s", wb.message.c_str());
 }
 
@@ -170,27 +175,10 @@ render::Camera scene_camera(const Workbench& wb, const sim::World& world, int w,
   return render::frame_region(cx, cy, (whole.x1 - whole.x0) / wb.zoom, w, h);
 }
 
-// The particle under world point (x, y), or -1.
-long pick(const sim::World& world, double x, double y) {
-  const sim::Particles& p = world.particles();
-  const sim::Box& box = world.config().box;
-  long best = -1;
-  double best_d = 1e300;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double dx = box.periodic_x ? box.wrap_dx(p.x[i] - x) : p.x[i] - x, dy = p.y[i] - y;
-    const double d2 = dx * dx + dy * dy;
-    if (d2 <= p.radius[i] * p.radius[i] && d2 < best_d) {
-      best_d = d2;
-      best = static_cast<long>(p.id[i]);
-    }
-  }
-  return best;
-}
-
 void draw_scene(Workbench& wb, UiState& ui, SceneCanvas& canvas, UiLayout& layout) {
   if (wb.sweep()) return draw_sweep_scene(*wb.sweep());
   if (wb.model()) return draw_model_scene(*wb.model(), wb.recipe());
-  const std::shared_ptr<const sim::World> world = wb.run() ? wb.run()->world() : nullptr;
+  const std::shared_ptr<const sim::World> world = wb.shown_world();
   if (!world) {
     const std::string note = wb.run() ? wb.run()->status().bed_note : "";
     ImGui::TextWrapped("%s", !wb.has_recipe() ? "No recipe open."
@@ -238,18 +226,7 @@ void draw_scene(Workbench& wb, UiState& ui, SceneCanvas& canvas, UiLayout& layou
     wb.pan_x += (mx - cx) * (1.0 - 1.0 / factor);
     wb.pan_y += (my - cy) * (1.0 - 1.0 / factor);
   }
-  if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
-    wb.pan_x -= static_cast<double>(io.MouseDelta.x) / vp.scale;
-    wb.pan_y += static_cast<double>(io.MouseDelta.y) / vp.scale;
-  }
-  if (ImGui::IsItemDeactivated() && io.MouseDragMaxDistanceSqr[0] < io.MouseDragThreshold * io.MouseDragThreshold) {
-    const auto [x, y] = to_world(io.MousePos);
-    wb.selected_id = pick(*world, x, y);
-    if (wb.selected_id >= 0) {
-      ui.panel = "Inspect";
-      ui.select_panel = true;
-    }
-  }
+  scene_hands(wb, ui, *world, {origin, static_cast<float>(h), vp});
   // The selection and its contacts, drawn over the picture.
   if (wb.selected_id >= 0 && static_cast<std::size_t>(wb.selected_id) < world->particles().size()) {
     const sim::Particles& p = world->particles();
@@ -273,7 +250,13 @@ void draw_scene(Workbench& wb, UiState& ui, SceneCanvas& canvas, UiLayout& layou
   // Before Play: what the picture is (the cached bed, the ball at its release).
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const LiveStatus st = wb.run()->status();
-  if (!wb.released() && !st.bed_note.empty()) {
+  if (wb.scrubbed() >= 0) {
+    const std::string note = scrub_note(wb);
+    const ImVec2 at(origin.x + 8, origin.y + static_cast<float>(h) - 24);
+    const float tw = ImGui::CalcTextSize(note.c_str()).x;
+    dl->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + tw + 4, at.y + 18), IM_COL32(120, 0, 90, 200));
+    dl->AddText(at, IM_COL32(255, 255, 255, 255), note.c_str());
+  } else if (!wb.released() && !st.bed_note.empty()) {
     const ImVec2 at(origin.x + 8, origin.y + static_cast<float>(h) - 24);
     const float tw = ImGui::CalcTextSize(st.bed_note.c_str()).x;
     dl->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + tw + 4, at.y + 18), IM_COL32(0, 0, 0, 160));
@@ -294,8 +277,12 @@ void draw_scene(Workbench& wb, UiState& ui, SceneCanvas& canvas, UiLayout& layou
 void draw_parameters(Workbench& wb, UiState& ui) {
   if (!wb.has_recipe()) return;
   const recipe::Recipe& r = wb.recipe();
-  ImGui::TextWrapped("Type a value and press Enter: it is checked as `crater check --set` checks it, "
-                     "and the run restarts.");
+  ImGui::TextWrapped("Type a value and press Enter: it is checked as `crater check --set` checks it. "
+                     "Each key's tag says what an edit restarts (hover it); a restart is asked first.");
+  if (draw_edit_confirm(wb, ui.edit)) {
+    ui.edit_text.clear();
+    ui.scene_dirty = true;
+  }
   ImGui::SetNextItemWidth(250);
   char save[256];
   std::snprintf(save, sizeof save, "%s", ui.save_path.c_str());
@@ -321,23 +308,14 @@ void draw_parameters(Workbench& wb, UiState& ui) {
     const std::string section = key.section().empty() ? "(top level)" : key.section();
     if (section != open_section) {
       open_section = section;
+      if (section == ui.edit.reveal) ImGui::SetNextItemOpen(true);
       shown = ImGui::CollapsingHeader(
           section.c_str(), section == runs::kind_of(r.kind).own_section ? ImGuiTreeNodeFlags_DefaultOpen : 0);
     }
     if (!shown) continue;
     ImGui::PushID(key.path.c_str());
-    const EditRule rule = edit_rule(key.path, r.kind);
-    if (!edit_refusal(key.path, r.kind, wb.released()).empty()) {
-      // Locked: the value, unit and range, and why it cannot change here.
-      ImGui::TextDisabled("%-12s", recipe::format_value(key.get(r)).c_str());
-      ImGui::SameLine();
-      ImGui::TextDisabled("%s %s  [%s]", key.name().c_str(), recipe::unit_suffix(key).c_str(),
-                          recipe::valid_text(key).c_str());
-      if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("%s\nlocked: %s", key.description.c_str(), rule.why_locked.c_str());
-      ImGui::PopID();
-      continue;
-    }
+    draw_rule_tag(row_effect(wb, ui.edit, key));
+    ImGui::SameLine();
     auto it = ui.edit_text.find(key.path);
     if (it == ui.edit_text.end())
       it = ui.edit_text.emplace(key.path, recipe::format_value(key.get(r))).first;
@@ -345,8 +323,9 @@ void draw_parameters(Workbench& wb, UiState& ui) {
     std::snprintf(buffer, sizeof buffer, "%s", it->second.c_str());
     ImGui::SetNextItemWidth(120);
     if (ImGui::InputText("##v", buffer, sizeof buffer, ImGuiInputTextFlags_EnterReturnsTrue)) {
-      const std::string refused = wb.set(key.path, buffer);
-      ui.edit_text.clear();
+      const std::string refused = request_edit(wb, ui.edit, key.path, buffer);
+      if (ui.edit.pending) it->second = buffer;  // the field being asked about keeps its text
+      else ui.edit_text.clear();
       if (refused.empty()) ui.scene_dirty = true;
     } else {
       it->second = buffer;
@@ -524,6 +503,7 @@ std::string panel_title(const std::string& name) {
   if (t == "bed") return "Bed";
   if (t == "energy" || t == "impact") return "Energy";
   if (t == "inspect") return "Inspect";
+  if (t == "log") return "Log";
   if (t == "sweep") return "Sweep";
   return "";
 }
@@ -557,7 +537,7 @@ UiLayout draw_workbench(Workbench& wb, UiState& ui, SceneCanvas& canvas, int wid
   ImGui::Begin("Panels", nullptr, kFixed);
   record(layout, "Panels");
   if (ImGui::BeginTabBar("tabs")) {
-    for (const char* title : {"Parameters", "Bed", "Energy", "Inspect", "Sweep"}) {
+    for (const char* title : {"Parameters", "Bed", "Energy", "Inspect", "Log", "Sweep"}) {
       const ImGuiTabItemFlags flags = ui.select_panel && ui.panel == title ? ImGuiTabItemFlags_SetSelected : 0;
       if (ImGui::BeginTabItem(title, nullptr, flags)) {
         if (!ui.select_panel) ui.panel = title;
@@ -566,6 +546,7 @@ UiLayout draw_workbench(Workbench& wb, UiState& ui, SceneCanvas& canvas, int wid
         if (t == "Bed") draw_bed(wb);
         if (t == "Energy") draw_energy(wb);
         if (t == "Inspect") draw_inspect(wb);
+        if (t == "Log") draw_log(wb);
         if (t == "Sweep" && wb.sweep()) draw_sweep_table(*wb.sweep());
         if (t == "Sweep" && !wb.sweep()) ImGui::TextWrapped("Open a sweep recipe: its points are listed here.");
         ImGui::EndTabItem();

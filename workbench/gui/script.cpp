@@ -6,7 +6,9 @@
 #include <stdexcept>
 
 #include "render/png_io.hpp"
+#include "sim/io/atomic_file.hpp"
 #include "workbench/files/output_schema.hpp"
+#include "workbench/recipe/schema.hpp"
 
 namespace crater::gui {
 
@@ -26,6 +28,12 @@ std::string last_refusal;
 // script stops there: an edit that did not take would otherwise let the rest
 // of the script run on the wrong recipe and exit 0.
 bool refusal_unanswered = false;
+
+// The Parameters tab's section of a key, opened for a script's edit to show its row.
+std::string section_of(const std::string& key) {
+  const recipe::KeySpec* spec = recipe::find_key(key);
+  return spec ? spec->section() : "";
+}
 
 // The whole-number argument of `action` (run, frames, spf), or the script stops.
 template <class T>
@@ -71,6 +79,34 @@ void run_script_line(const std::string& raw, ScriptHost& host) {
     in >> key;
     last_refusal = wb.set(key, rest());
     refusal_unanswered = !last_refusal.empty();
+    ui.edit.reveal = section_of(key);
+    if (wb.run()) wb.run()->wait_opened();  // the restarted run's bed is on screen, as after open
+    ui.edit_text.clear();
+    host.frame();
+  } else if (action == "ask") {
+    // Typed and Enter pressed, in the Parameters tab: applied at once, or
+    // the confirmation drawn (two frames: a new dialog is sized on its first).
+    std::string key;
+    in >> key;
+    const std::string value = rest();
+    ui.panel = panel_title("parameters");
+    ui.select_panel = true;
+    last_refusal = request_edit(wb, ui.edit, key, value);
+    ui.edit.reveal = section_of(key);
+    refusal_unanswered = !last_refusal.empty();
+    ui.edit_text.clear();
+    if (ui.edit.pending) ui.edit_text[key] = value;
+    host.frame();
+    host.frame();
+  } else if (action == "confirm" || action == "cancel") {
+    if (!ui.edit.pending) throw std::runtime_error("no edit is waiting for its confirmation: " + raw);
+    if (action == "cancel") {
+      cancel_edit(ui.edit);
+    } else {
+      last_refusal = confirm_edit(wb, ui.edit);
+      refusal_unanswered = !last_refusal.empty();
+    }
+    if (wb.run()) wb.run()->wait_opened();  // the restarted run's bed is on screen, as after open
     ui.edit_text.clear();
     host.frame();
   } else if (action == "expect-refused") {
@@ -122,6 +158,51 @@ void run_script_line(const std::string& raw, ScriptHost& host) {
     float x = 0, y = 0, w = 0;
     in >> x >> y >> w;
     host.scroll(x, y, w);
+  } else if (action == "mouse-down" || action == "mouse-move" || action == "mouse-up") {
+    float x = 0, y = 0;
+    if (!(in >> x >> y)) throw std::runtime_error("expected X Y in: " + raw);
+    static bool down = false;
+    if (action == "mouse-down") {
+      host.mouse(x, y, false);  // hover first, as a real mouse arrives
+      down = true;
+    }
+    if (action == "mouse-up") down = false;
+    host.mouse(x, y, down);
+  } else if (action == "tool") {
+    const std::string name = rest();
+    if (name == "look") wb.tool = Workbench::Tool::Look;
+    else if (name == "pull") wb.tool = Workbench::Tool::Pull;
+    else if (name == "aim") wb.tool = Workbench::Tool::Aim;
+    else throw std::runtime_error("unknown tool (look, pull, aim) in: " + raw);
+    host.frame();
+  } else if (action == "scrub") {
+    std::string token;
+    in >> token;
+    long k = 0;
+    std::size_t used = 0;
+    try {
+      k = std::stol(token, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (token.empty() || used != token.size()) throw std::runtime_error("expected a state index in: " + raw);
+    const long n = wb.run() ? static_cast<long>(wb.run()->history().states) : 0;
+    if (n == 0) throw std::runtime_error("no history to scrub yet: " + raw);
+    if (k < 0) k += n;
+    if (k < 0 || k >= n) throw std::runtime_error("the history holds states 0 to " + std::to_string(n - 1) + ": " + raw);
+    wb.scrub(k);
+    host.frame();
+  } else if (action == "live") {
+    wb.live();
+    host.frame();
+  } else if (action == "branch") {
+    const std::string refused = wb.branch();
+    if (!refused.empty()) throw std::runtime_error("branch refused: " + refused);
+    host.frame();
+  } else if (action == "dump-log") {
+    std::string text;
+    for (const std::string& l : wb.log().lines()) text += l + "\n";
+    sim::write_file_atomic(rest(), text);
   } else if (action == "panel") {
     const std::string title = panel_title(rest());
     if (title.empty()) throw std::runtime_error("unknown panel in: " + raw);
@@ -143,7 +224,7 @@ void run_script_line(const std::string& raw, ScriptHost& host) {
   } else if (action == "dump-readout") {
     write_readout(wb, ui, host.layout(), rest());
   } else if (action == "dump-world") {
-    const auto world = wb.run() ? wb.run()->world() : nullptr;
+    const auto world = wb.shown_world();
     if (!world) throw std::runtime_error("no state to dump yet: " + raw);
     write_world_csv(*world, rest());
   } else if (action == "sweep-wait") {

@@ -11,8 +11,10 @@
 #include <vector>
 
 #include "render/colouring.hpp"
+#include "workbench/gui/edit_policy.hpp"
 #include "workbench/gui/live_run.hpp"
 #include "workbench/gui/live_sweep.hpp"
+#include "workbench/gui/message_log.hpp"
 #include "workbench/gui/model_panel.hpp"
 #include "workbench/recipe/recipe.hpp"
 
@@ -20,7 +22,8 @@ namespace crater::gui {
 
 class Workbench {
  public:
-  explicit Workbench(std::filesystem::path cache_dir);
+  // `history_bytes`: each impact's history budget (run_history.hpp).
+  explicit Workbench(std::filesystem::path cache_dir, std::size_t history_bytes = RunHistory::kDefaultBudget);
 
   // Loads a recipe (throws recipe::RecipeError with `crater check`'s text)
   // and starts its live run, paused.
@@ -31,18 +34,24 @@ class Workbench {
   const std::vector<std::string>& edits() const { return edits_; }
 
   // Sets a key as `crater run --set key=value` would, validated by the same
-  // loader: on success the run restarts with the new recipe (a capture key,
-  // [frames], leaves it running) and "" is returned; otherwise nothing
-  // changes and the message is exactly what `crater check RECIPE --set
-  // key=value` prints, or, for a key locked now (edit_policy.hpp), why.
+  // loader: on success the run restarts from the stage the edit shapes
+  // (edit_policy.hpp; a live key leaves it running, and a run that was
+  // playing plays on) and "" is returned; otherwise nothing changes and the
+  // message is exactly what `crater check RECIPE --set key=value` prints.
   std::string set(const std::string& key, const std::string& value);
+  // What set(key, value) would do, without doing it: "" and `effect`, or the refusal set would return.
+  std::string preview(const std::string& key, const std::string& value, EditEffect& effect) const;
+  const std::filesystem::path& cache_dir() const { return cache_dir_; }
   // Writes the resolved recipe (every default filled in, the edits applied):
   // `crater run FILE` reproduces this run.
   void save_as(const std::string& path) const;
 
   void reset();  // restart the run of the current recipe, its edits applied
-  bool released() const;  // the impact has started: the ball's keys are locked
-  void play() { playing_ = true; }
+  bool released() const;  // the impact has started: a ball key restarts it from its release
+  void play() {
+    playing_ = true;
+    scrub_ = -1;
+  }
   void pause() { playing_ = false; }
   bool playing() const { return playing_; }
   void step_once();  // one grant of one step (a bed: one step; an impact: one sample)
@@ -57,6 +66,26 @@ class Workbench {
   // Scripts: advance n steps and wait for them; or run to the end.
   void run_steps(std::uint64_t n);
   void finish();
+
+  // Scrubbing: the history state on screen (-1: the live run's latest).
+  // Scrubbing pauses the run; branch() starts a new run from the state on
+  // screen (the old run and its states after it are dropped); live()
+  // returns to the latest state.
+  void scrub(long state);
+  long scrubbed() const { return scrub_; }
+  void live() { scrub_ = -1; }
+  std::string branch();  // "" or why not
+  // The world on screen: the scrubbed state, or the live run's latest.
+  std::shared_ptr<const sim::World> shown_world() const;
+
+  // What a drag in the scene does: look (pan, click to select), hold a
+  // grain by a spring (impacts), or aim the ball's launch (before release).
+  enum class Tool { Look, Pull, Aim };
+  Tool tool = Tool::Look;
+
+  // Every message of the session: the runs' lines and the status line's.
+  const MessageLog& log() const { return log_; }
+  void note(const std::string& line);  // sets the status line and logs it
 
   LiveRun* run() { return run_.get(); }
   const LiveRun* run() const { return run_.get(); }
@@ -79,6 +108,7 @@ class Workbench {
 
  private:
   std::filesystem::path cache_dir_;
+  std::size_t history_bytes_;
   std::string path_;
   std::vector<std::string> edits_;  // "key=value", in the order made
   std::unique_ptr<recipe::Recipe> recipe_;
@@ -86,6 +116,13 @@ class Workbench {
   std::unique_ptr<LiveSweep> sweep_;
   std::unique_ptr<ModelCurves> model_;
   bool playing_ = false;
+  long scrub_ = -1;
+  MessageLog log_;
+  std::string logged_message_;  // the status line as last logged (tick() logs a new one)
+  // The edits with key=value appended, the recipe file loaded with them, and
+  // what that edit does to the run; throws recipe::RecipeError as the loader does.
+  EditEffect load_edit(const std::string& key, const std::string& value, std::vector<std::string>& edits,
+                       std::unique_ptr<recipe::Recipe>& loaded) const;
   // The live run's throughput (its last second of stepping), read each tick.
   double steps_per_second_ = 0.0, particle_steps_per_second_ = 0.0;
 };
