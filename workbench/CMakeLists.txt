@@ -103,6 +103,11 @@ add_library(crater_gui
   gui/scene_hands.cpp
   gui/history_panel.cpp
   gui/log_panel.cpp
+  gui/live_sweep.cpp
+  gui/sweep_figure.cpp
+  gui/sweep_panel.cpp
+  gui/model_panel.cpp
+  gui/chart_view.cpp
   gui/bed_preview.cpp
   gui/run_clock.cpp
   gui/axis_plot.cpp

@@ -92,7 +92,8 @@ void axis_plot(const char* id, const std::vector<PlotSeries>& series, const Plot
 
   // Ticks, grid lines and their labels.
   const int x_wanted = std::max(2, static_cast<int>((p1.x - p0.x) / 70.0f));
-  const int y_wanted = std::max(2, static_cast<int>((p1.y - p0.y) / 20.0f));
+  // A tall plot (a sweep's figure) still gets a readable handful.
+  const int y_wanted = std::clamp(static_cast<int>((p1.y - p0.y) / 20.0f), 2, 10);
   std::vector<double> xt = nice_ticks(xr.lo, xr.hi, x_wanted), yt = nice_ticks(yr.lo, yr.hi, y_wanted);
   // A short plot keeps every other y tick until its labels no longer touch.
   while (yt.size() > 2 && (p1.y - p0.y) * static_cast<float>((yt[1] - yt[0]) / (yr.hi - yr.lo)) < 14.0f) {
@@ -125,6 +126,19 @@ void axis_plot(const char* id, const std::vector<PlotSeries>& series, const Plot
   dl->PushClipRect(p0, p1, true);
   for (const PlotSeries& s : series) {
     const std::size_t n = std::min(s.x.size(), s.y.size());
+    if (s.markers) {
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+        const ImVec2 c(sx(s.x[i]), sy(s.y[i]));
+        if (i < s.y_error.size() && s.y_error[i] > 0.0)
+          dl->AddLine(ImVec2(c.x, sy(s.y[i] - s.y_error[i])), ImVec2(c.x, sy(s.y[i] + s.y_error[i])), s.colour, 1.5f);
+        if (s.hollow)
+          dl->AddCircle(c, 4.0f, s.colour, 0, 1.5f);
+        else
+          dl->AddCircleFilled(c, 4.0f, s.colour);
+      }
+      if (!s.line) continue;
+    }
     if (axes.bars) {
       const float half = n > 1 ? 0.4f * (sx(s.x[1]) - sx(s.x[0])) : 4.0f;
       for (std::size_t i = 0; i < n; ++i)

@@ -35,6 +35,7 @@ bool live_key(const recipe::KeySpec& key) {
 }
 
 bool strikes_a_bed(const recipe::Recipe& r) { return runs::kind_of(r.kind).live == runs::LivePlay::StrikeBed; }
+bool draws_curves(const recipe::Recipe& r) { return runs::kind_of(r.kind).live == runs::LivePlay::ModelCurves; }
 
 // What the cache knows the recipe by: the bed's own key, and the key of the
 // bed the ball strikes (settled under the strike's law, or as stored).
@@ -54,6 +55,7 @@ Stage stage_shaped(const recipe::Recipe& before, const recipe::Recipe& after, co
                    bool released) {
   if (live_key(key)) return Stage::Live;
   if (before.kind != after.kind) return Stage::Bed;  // another experiment: all of it starts afresh
+  if (draws_curves(before)) return Stage::Live;  // nothing simulated: its curves are drawn anew
   const bool impact = strikes_a_bed(before);
   if (impact && is_ball_key(key.path)) return released ? Stage::Release : Stage::Ball;
   const CacheIds a = cache_ids(before), b = cache_ids(after);
@@ -79,6 +81,10 @@ EditEffect describe(Stage shapes, bool unread, const recipe::Recipe& after, cons
   e.shapes = e.restart_from = shapes;
   switch (shapes) {
     case Stage::Live:
+      if (draws_curves(after)) {
+        e.what_happens = "is applied at once: the model's curves are computed anew from it";
+        return e;
+      }
       e.what_happens = unread ? "is applied at once and the run goes on: it changes nothing the live run computes "
                                 "(Reset takes it up)"
                               : "is applied at once and the preparation goes on: it does not shape the bed (the "

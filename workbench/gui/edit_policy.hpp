@@ -10,6 +10,7 @@
 //   release  the strike's run alone (or the ball after release): the impact restarts from its release
 //   settle   the settled bed's key changes: the bed is settled afresh under the new law
 //   bed      the bed's own key changes: the bed is prepared afresh
+// A model recipe's keys are all live: its curves are computed anew (model_panel.hpp).
 // No drawing here: the panel (panels.cpp) and its confirmation
 // (edit_confirm.hpp) show these.
 #include <cstdint>

@@ -17,7 +17,7 @@
 //   colour MODE          packing, coordination, speed, psi6, overlap, initial_x, force
 //   click X Y            a left click at window pixel (X, Y) (selects a grain in the scene)
 //   scroll X Y WHEEL     the mouse wheel at (X, Y): zoom the scene
-//   panel NAME           parameters, bed, energy or inspect
+//   panel NAME           parameters, bed, energy, inspect, log or sweep
 //   save PATH            "save as recipe"
 //   snapshot PATH        the scene view's image alone
 //   screenshot PATH      the whole window (and PATH.layout.json: the windows' rectangles)
@@ -29,6 +29,10 @@
 //                        waiting for its confirmation (its question), the recording,
 //                        the scene's mapping, the selection and its contacts (tests read it)
 //   dump-world PATH      CSV id,x,y,radius,vx,vy,omega of the state on screen (shortest round-trip digits)
+//   sweep-wait N         a sweep recipe: Play, then wait until N of its points are done and the next
+//                        run has started (or the sweep ended), and the figure shows the N
+//                        ("finish" waits for the whole sweep)
+//   dump-model PATH      a model recipe: its curves as drawn, the CSV poncelet_curves.csv holds
 //   dump-log PATH        the Log tab's lines, one a line
 //   tool NAME            the scene's drag: look, pull (hold a grain by a spring) or aim (the ball's launch)
 //   mouse-down X Y       the left button pressed at window pixel (X, Y); mouse-move X Y moves it
@@ -61,5 +65,6 @@ void run_script_line(const std::string& line, ScriptHost& host);
 void write_layout(const UiLayout& layout, const std::string& path);
 void write_readout(Workbench& wb, const UiState& ui, const UiLayout& layout, const std::string& path);
 void write_world_csv(const sim::World& world, const std::string& path);
+void write_model_csv(const runs::PonceletFigure& figure, const std::string& path);
 
 }  // namespace crater::gui

@@ -8,6 +8,7 @@
 
 #include "sim/io/atomic_file.hpp"
 #include "workbench/gui/edit_policy.hpp"
+#include "workbench/runs/kind.hpp"
 #include "workbench/recipe/schema.hpp"
 
 namespace crater::gui {
@@ -62,7 +63,9 @@ std::string Workbench::set(const std::string& key, const std::string& value) {
   edits_ = std::move(edits);
   recipe_ = std::move(loaded);
   message = "set " + key + " = " + value + "; the edit " + effect.what_happens;
-  if (effect.restart_from != Stage::Live) {
+  // A sweep passes every edit to its runs as --set: any edit makes a new sweep.
+  if (sweep_) message = "set " + key + " = " + value + "; Play runs the sweep with it (finished runs it leaves as they were are reused)";
+  if (effect.restart_from != Stage::Live || sweep_) {
     // The new run takes from the cache all that the edit left as it was.
     const bool was_playing = playing_;
     reset();
@@ -78,8 +81,15 @@ void Workbench::save_as(const std::string& path) const {
 
 void Workbench::reset() {
   run_.reset();  // joins the old worker first
+  sweep_.reset();  // stops its runs, as Ctrl-C does, before a new sweep may start
+  model_.reset();
   if (!recipe_) return;
-  run_ = std::make_unique<LiveRun>(*recipe_, cache_dir_, &log_, nullptr, history_bytes_);
+  if (!recipe_->sweep.points.empty())
+    sweep_ = std::make_unique<LiveSweep>(*recipe_, edits_, cache_dir_);
+  else if (runs::kind_of(recipe_->kind).live == runs::LivePlay::ModelCurves)
+    model_ = std::make_unique<ModelCurves>();
+  else
+    run_ = std::make_unique<LiveRun>(*recipe_, cache_dir_, &log_, nullptr, history_bytes_);
   playing_ = false;
   selected_id = -1;
   scrub_ = -1;
@@ -132,6 +142,10 @@ void Workbench::tick() {
     logged_message_ = message;
     if (!message.empty()) log_.add(message);
   }
+  if (sweep_) {
+    if (playing_) sweep_->start();
+    sweep_->poll();
+  }
   if (!run_) return;
   if (playing_ && run_->idle()) run_->grant(static_cast<std::uint64_t>(std::max(1, steps_per_frame)));
   steps_per_second_ = run_->steps_per_second();
@@ -149,6 +163,7 @@ void Workbench::run_steps(std::uint64_t n) {
 }
 
 void Workbench::finish() {
+  if (sweep_) sweep_->run_to_end();
   if (run_) run_->run_to_end();
 }
 
