@@ -114,7 +114,7 @@ Box2dResult run_box2d_settling(const Particles& p, const Box& box, const Box2dDr
   const double R = ball.radius;
   const double m_b = ball.density * std::numbers::pi * R * R;
   b2Body* b = add_circle(world, b2_dynamicBody, 0.0, 0.0, R, m_b, f(drop.mu_ball), kBallTag);
-  b->SetLinearVelocity(b2Vec2(0.0f, f(-ball.v0)));
+  b->SetLinearVelocity(b2Vec2(f(ball.vx), f(ball.vy)));
   b->SetBullet(false);
   ++out.dynamic_bodies;
 

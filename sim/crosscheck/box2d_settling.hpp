@@ -17,8 +17,8 @@
 // - Every free grain a dynamic circle of its radius and density m/(π r²) (its
 //   mass to float rounding; a circle's inertia is ½ m r², crater's too);
 //   fixed floor grains static circles; the ball a dynamic circle with its
-//   radius and density, moving down at v0; the bed at rest (velocities zero,
-//   as run_impact sets them).
+//   radius and density, moving at place_ball's (vx, vy), of speed v0; the
+//   bed at rest (velocities zero, as run_impact sets them).
 // - Friction: Box2D mixes sqrt(μ1 μ2); a contact listener sets every
 //   contact's friction to crater's law instead (μ_grain between grains and
 //   with the floor, μ_ball for every contact of the ball). Restitution 0.
@@ -57,7 +57,7 @@ struct Box2dSettings {
 };
 
 struct Box2dDrop {
-  BallPlacement ball;     // place_ball on the bed: centre, radius, density, v0
+  BallPlacement ball;     // place_ball on the bed: centre, radius, density, velocity
   double mu_grain = 0.5;  // grain–grain and grain–floor friction
   double mu_ball = 0.5;   // ball–grain and ball–floor friction
   double gravity = 1.0;   // [g]

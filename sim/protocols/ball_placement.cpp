@@ -45,7 +45,9 @@ BallPlacement place_ball(const World& bed, const ImpactSpec& spec) {
   BallPlacement b;
   b.radius = 0.5 * spec.diameter;
   b.x = box.x_min + spec.x_fraction * box.width;
-  b.v0 = spec.v0;
+  const double theta = spec.angle * std::numbers::pi / 180.0;
+  b.vx = spec.v0 * std::sin(theta);
+  b.vy = -spec.v0 * std::cos(theta);
   b.bed_density = bed_bulk_density(bed);
   b.density = spec.density_ratio * b.bed_density;
   // Unperturbed surface: columns farther than 3/4 D_b from the ball.
@@ -61,7 +63,10 @@ BallPlacement place_ball(const World& bed, const ImpactSpec& spec) {
 
 std::uint32_t add_ball(World& world, const BallPlacement& ball) {
   const auto id = world.particles().id[world.add(Kind::Projectile, ball.x, ball.y, ball.radius, ball.density)];
-  world.particles().vy[world.index_of(id)] = -ball.v0;
+  Particles& p = world.particles();
+  const std::size_t i = world.index_of(id);
+  p.vx[i] = ball.vx;
+  p.vy[i] = ball.vy;
   return id;
 }
 

@@ -174,7 +174,7 @@ ImpactRun::ImpactRun(World& w, const ImpactSpec& spec, const ImpactControl& cont
   require_impact_world(w, control);
   ImpactResult& r = p_.result;
   bring_to_rest(w.particles());  // the bed is at rest at release
-  // Release: lowest point on the local surface, moving down at v0.
+  // Release: lowest point on the local surface, moving at v0 along spec.angle.
   const BallPlacement ball = place_ball(w, spec);
   r.bed_density = ball.bed_density;
   r.surface0 = ball.surface;
@@ -260,6 +260,9 @@ ImpactResult ImpactRun::finish() {
   r.duration = w_.time() - p_.t_release;
   r.steps = w_.steps() - p_.steps_release;
   r.depth = r.release_level - (y_end - p_.radius);  // the ball's drop from release
+  // v0 is the whole release speed, |v|² = v0² at any angle, so ½ m_b v0² is
+  // the whole kinetic energy at release and H stays d + v0²/2g (the abscissa
+  // of the paper's Eq. (1)), with d the vertical drop.
   r.H = r.depth + spec_.v0 * spec_.v0 / (2.0 * g);
   r.E0 = released_energy(r.ball_mass, g, r.depth, spec_.v0);
   for (std::size_t k = 0; k < r.energy.size(); ++k) r.energy[k].ball_potential = r.ball_mass * g * (p_.ball_y[k] - y_end);

@@ -1,10 +1,11 @@
 #pragma once
 // An impact run (the paper's §2–3): a disk of diameter D_b and density ρ_b is
-// released touching the free surface of a prepared bed with downward velocity
-// v0 and penetrates until it comes to rest. The run records the ball's
-// trajectory s(t) (depth of its lowest point below the unperturbed surface,
-// positive downward) and, if the world's energy ledger is on, every energy
-// channel, and measures the crater.
+// released touching the free surface of a prepared bed at speed v0 (straight
+// down, or oblique along ImpactSpec::angle) and penetrates until it comes to
+// rest. The run records the ball's trajectory s(t) (depth of its lowest point
+// below the unperturbed surface, positive downward, vertical at any angle)
+// and, if the world's energy ledger is on, every energy channel, and measures
+// the crater.
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -33,7 +34,8 @@ struct ImpactControl {
 
 // The energy a ball of `mass` released at v0 has given up once it is `depth`
 // below its release point: E = m g H with H = depth + v0²/2g (the paper's
-// E0 when depth is the final one).
+// E0 when depth is the final one). v0 is the whole speed |v|: an oblique
+// release (ImpactSpec::angle) brings the same ½ m v0², and depth is vertical.
 inline double released_energy(double mass, double g, double depth, double v0) {
   return mass * g * (depth + v0 * v0 / (2.0 * g));
 }

@@ -669,6 +669,46 @@ TEST(LammpsCli, ExportImportAndStrikeTheImportedBed) {
   EXPECT_TRUE(fs::exists(dir / "strike" / "track.csv"));
 }
 
+// An oblique ball (impact.angle) goes to LAMMPS with both components of its
+// release velocity, v0 (sin θ, −cos θ), in scene.data's Velocities, which
+// the deck reads and never resets; importing the file back keeps them.
+TEST(LammpsCli, ExportedObliqueBallCarriesBothVelocityComponents) {
+  const fs::path dir = scratch("cli_oblique");
+  const crater::test::CommandResult e =
+      crater::test::run_crater("export lammps tests/recipes/small_crosscheck.toml --set impact.angle=30.0 --out " +
+                                   (dir / "scene").string(),
+                               cli_cache());
+  ASSERT_EQ(e.code, 0) << e.output;
+  EXPECT_TRUE(contains(e.output, "moving at v0 = 4 at 30 degrees from straight down (vx = 2, vy = -3.4641")) << e.output;
+  const std::string deck = read_all(dir / "scene" / "in.scene");
+  EXPECT_FALSE(contains(deck, "\nvelocity ")) << "no velocity command overrides the data file's" << deck;
+  const double vx = 4.0 * std::sin(3.14159265358979323846 / 6.0), vy = -4.0 * std::cos(3.14159265358979323846 / 6.0);
+  const LammpsData data = read_lammps_data((dir / "scene" / "scene.data").string());
+  ASSERT_TRUE(data.has_velocities);
+  std::size_t balls = 0;
+  for (const LammpsAtom& a : data.atoms) {
+    if (a.type != kLammpsProjectileType) continue;
+    ++balls;
+    EXPECT_NEAR(a.vx, vx, 1e-12);
+    EXPECT_NEAR(a.vy, vy, 1e-12);
+  }
+  EXPECT_EQ(balls, 1u);
+
+  const crater::test::CommandResult i = crater::test::run_crater(
+      "import lammps " + (dir / "scene" / "scene.data").string() + " --out " + (dir / "imported.bed").string());
+  ASSERT_EQ(i.code, 0) << i.output;
+  const BedFile bed = read_bed_file((dir / "imported.bed").string());
+  const Particles& p = bed.state.particles;
+  balls = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    if (p.kind[k] != Kind::Projectile) continue;
+    ++balls;
+    EXPECT_NEAR(p.vx[k], vx, 1e-12);
+    EXPECT_NEAR(p.vy[k], vy, 1e-12);
+  }
+  EXPECT_EQ(balls, 1u);
+}
+
 TEST(LammpsCli, CrosscheckWithoutLammpsIsRefusedBeforeRunning) {
   const fs::path out = scratch("cli_no_lmp") / "run";
   const crater::test::CommandResult r =

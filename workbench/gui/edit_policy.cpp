@@ -8,8 +8,8 @@ namespace {
 bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 
 // The ball's own keys: place_ball reads them at release, nothing before.
-constexpr std::array<const char*, 4> kBallKeys = {"impact.diameter", "impact.density_ratio", "impact.v0",
-                                                  "impact.x_fraction"};
+constexpr std::array<const char*, 5> kBallKeys = {"impact.diameter", "impact.density_ratio", "impact.v0",
+                                                  "impact.angle", "impact.x_fraction"};
 }  // namespace
 
 EditRule edit_rule(const std::string& key, recipe::RecipeKind kind) {

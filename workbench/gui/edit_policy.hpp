@@ -2,10 +2,11 @@
 // Which recipe keys the workbench lets the user change on a live run, and
 // why the others are locked. A change makes sense only where it does not
 // contradict what has already been simulated: the ball (size, density,
-// speed, where it lands) until the impact starts, the capture keys
-// ([frames]: they shape films, not the physics) at any time. Everything
-// else shapes the bed or the integration that is already under way, so it is
-// shown read-only with the reason; changing it means a new recipe.
+// speed and its direction, where it lands) until the impact starts, the
+// capture keys ([frames]: they shape films, not the physics) at any time.
+// Everything else shapes the bed or the integration that is already under
+// way, so it is shown read-only with the reason; changing it means a new
+// recipe.
 #include <string>
 
 #include "workbench/recipe/recipe.hpp"

@@ -86,6 +86,7 @@ constexpr std::string_view kSpeed = "sqrt(g d_g)";
 constexpr std::string_view kStiffness = "m_g g/d_g";  // also force per unit width
 constexpr std::string_view kMass = "m_g";
 constexpr std::string_view kEnergy = "m_g g d_g";
+constexpr std::string_view kDegrees = "degrees";
 
 // Builds one schema entry: key<members...>(path, description), then the
 // optional .unit(...), .range(...), .choices(...) (an enum), .required().
@@ -441,9 +442,16 @@ std::vector<KeySpec> impact_keys() {
       key<&Recipe::impact, &I::x_fraction>("impact.x_fraction",
                                            "horizontal position of the ball as a fraction of the width")
           .range({Bound{0.0, true}, Bound{1.0, false}}),
-      key<&Recipe::impact, &I::v0>("impact.v0", "downward speed at release, the ball touching the surface")
+      key<&Recipe::impact, &I::v0>("impact.v0", "speed at release, the ball touching the surface")
           .unit(kSpeed)
           .range(non_negative()),
+      // Bounded short of horizontal: a ball thrown nearly sideways skims the
+      // surface for most of the box before it bites, which is no crater.
+      key<&Recipe::impact, &I::angle>("impact.angle",
+                                      "direction of the release velocity, degrees from straight down, positive "
+                                      "toward +x")
+          .unit(kDegrees)
+          .range({Bound{-80.0, true}, Bound{80.0, true}}),
       key<&Recipe::ball_mu>("impact.ball_mu", "ball-grain Coulomb friction coefficient").range(non_negative()),
       key<&Recipe::impact_control>(
           "impact.control",

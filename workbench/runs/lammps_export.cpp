@@ -88,9 +88,11 @@ sim::LammpsScene impact_scene(const sim::World& bed_world, const recipe::Recipe&
   sim::LammpsScene scene = sim::lammps_scene(w, o);
   scene.notes.push_back(fmt::format(
       "the ball: D_b = {:g}, density {:.6g} (rho_b/rho_g = {:g} of the bed's {:.6g}), released touching the surface "
-      "at x = {:.6g}, y = {:.6g}, moving down at v0 = {:g}; the deck runs {} steps (run.max_time / run.dt) unless "
-      "told otherwise: LAMMPS has no rest test",
-      r.impact.diameter, ball.density, r.impact.density_ratio, ball.bed_density, ball.x, ball.y, r.impact.v0, o.steps));
+      "at x = {:.6g}, y = {:.6g}, moving at v0 = {:g} at {:g} degrees from straight down (vx = {:.6g}, vy = {:.6g}, "
+      "in scene.data's Velocities); the deck runs {} steps (run.max_time / run.dt) unless told otherwise: LAMMPS has "
+      "no rest test",
+      r.impact.diameter, ball.density, r.impact.density_ratio, ball.bed_density, ball.x, ball.y, r.impact.v0,
+      r.impact.angle, ball.vx, ball.vy, o.steps));
   return scene;
 }
 

@@ -1,7 +1,8 @@
 // Impacts on a small prepared bed: the ledger closes to 1% of the
 // released energy, grain friction grows with the speed, the depth is deterministic, friction
 // off leaves every spin as it was, a ball released at rest
-// sinks to a positive depth, and a world of another time step is refused.
+// sinks to a positive depth, a world of another time step is refused, and an
+// oblique ball moves off along its angle and brings the same energy.
 // (A run with the ledger off: tests/end_to_end/test_effects.cpp.)
 // Each drop starts from the bed's stored state, as a `crater run` does.
 #include <gtest/gtest.h>
@@ -44,6 +45,48 @@ ImpactResult drop(double v0, double mu, bool friction = true) {
   return run_impact(w, spec, control);
 }
 
+// An impact at v0 along `angle` (ImpactSpec::angle) with the ledger on, and
+// how far the ball's centre moved in x from release to the end, unwrapped
+// sample by sample (it moves far less than half the box between two).
+struct ObliqueDrop {
+  ImpactResult result;
+  double dx = 0.0;
+};
+ObliqueDrop oblique_drop(double v0, double angle) {
+  const World& bed = small_bed();
+  Material m;
+  m.grain.mu = 0.3;
+  m.projectile = m.grain;
+  Effects e = bed.config().effects;
+  e.energy_ledger = true;
+  ImpactSpec spec;
+  spec.diameter = 8.0;
+  spec.density_ratio = 2.0;
+  spec.v0 = v0;
+  spec.angle = angle;
+  ImpactControl control;
+  control.max_time = 25.0;
+  World w = impact_world(bed.state(), bed.config().box, m, e, control);
+  ObliqueDrop out;
+  bool first = true;
+  double x_prev = 0.0;
+  out.result = run_impact(w, spec, control, {}, [&](const World& world, double) {
+    const Particles& p = world.particles();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] != Kind::Projectile) continue;
+      if (!first) out.dx += world.config().box.wrap_dx(p.x[i] - x_prev);
+      x_prev = p.x[i];
+      first = false;
+    }
+  });
+  return out;
+}
+
+// Everything the ledger counts at the end of a run: what the ball released.
+double accounted_energy(const EnergySample& e) {
+  return e.gg_normal + e.gg_tangential + e.bg_normal + e.bg_tangential + e.floor_dissipation + e.grain_potential +
+         e.ball_kinetic + e.grain_kinetic_trans + e.grain_kinetic_rot + e.elastic_change + e.frozen_kinetic;
+}
 
 }  // namespace
 
@@ -196,4 +239,64 @@ TEST(Impact, StoppingTimeOfASlowSinkingBallIsWhenItStops) {
   std::vector<TrackSample> still(10, TrackSample{0.0, 0.0, 0.0, 0.0});
   for (std::size_t k = 0; k < still.size(); ++k) still[k].t = 0.1 * static_cast<double>(k);
   EXPECT_EQ(stopping_time(still, 0.25), 0.0);
+}
+
+// The release velocity of ImpactSpec::angle: v0 (sin θ, −cos θ), degrees
+// from straight down, positive toward +x; where the ball starts does not
+// depend on it (x_fraction, touching the surface).
+TEST(Impact, ObliqueBallIsReleasedAlongItsAngle) {
+  const World& bed = small_bed();
+  ImpactSpec spec;
+  spec.diameter = 8.0;
+  spec.v0 = 3.0;
+  const BallPlacement vertical = place_ball(bed, spec);
+  EXPECT_EQ(vertical.vx, 0.0);
+  EXPECT_EQ(vertical.vy, -3.0);
+  for (double angle : {45.0, -30.0, 80.0}) {
+    spec.angle = angle;
+    const double theta = angle * 3.14159265358979323846 / 180.0;
+    World w = bed;
+    const BallPlacement ball = place_ball(w, spec);
+    EXPECT_EQ(ball.x, vertical.x) << angle;
+    EXPECT_EQ(ball.y, vertical.y) << angle;
+    const std::size_t b = w.index_of(add_ball(w, ball));
+    EXPECT_NEAR(w.particles().vx[b], 3.0 * std::sin(theta), 1e-12) << angle;
+    EXPECT_NEAR(w.particles().vy[b], -3.0 * std::cos(theta), 1e-12) << angle;
+    EXPECT_NEAR(std::hypot(w.particles().vx[b], w.particles().vy[b]), 3.0, 1e-12) << angle;
+  }
+}
+
+// An oblique ball carries its horizontal momentum into the bed: at rest it
+// has moved toward +x for θ = +45°, toward −x for −45°, and hardly at all
+// straight down. Measured at v0 = 4 (D_b = 8, ρ_b/ρ_g = 2, μ = 0.3, this
+// file's bed): dx = +6.81 at +45°, −7.89 at −45°, −0.45 at 0° [d_g]. The bed
+// is not its own mirror image (it nudges even the vertical ball toward −x),
+// so the two oblique runs are mirrors only to that: their magnitudes differ
+// by 1.08 d_g, 15 % of their mean, asserted as at most 25 %; each is at least
+// half a ball diameter, the vertical one under 1 d_g.
+// The released energy counts v0 as the whole speed: the ball's kinetic
+// energy at release is ½ m_b v0² at any angle, E0 − m_b g d is that too,
+// and what the ledger finds at rest (dissipated, lifted, still moving)
+// adds up to E0 within 1 %, as straight down.
+TEST(Impact, ObliqueBallIsCarriedAlongAndBringsTheSameEnergy) {
+  const double v0 = 4.0;
+  const ObliqueDrop down = oblique_drop(v0, 0.0), right = oblique_drop(v0, 45.0), left = oblique_drop(v0, -45.0);
+  for (const ObliqueDrop* d : {&down, &right, &left}) {
+    const ImpactResult& r = d->result;
+    ASSERT_TRUE(r.at_rest) << "did not come to rest within max_time";
+    EXPECT_GT(r.depth, 0.5);
+    const double kinetic0 = 0.5 * r.ball_mass * v0 * v0;
+    EXPECT_NEAR(r.energy.front().ball_kinetic, kinetic0, 1e-12 * kinetic0);
+    EXPECT_NEAR(r.E0 - r.ball_mass * r.depth, kinetic0, 1e-12 * r.E0);  // g = 1
+    EXPECT_NEAR(r.H, r.depth + 0.5 * v0 * v0, 1e-12 * r.H);
+    EXPECT_NEAR(accounted_energy(r.energy.back()), r.E0, 0.01 * r.E0);
+  }
+  EXPECT_NEAR(right.result.energy.front().ball_kinetic, down.result.energy.front().ball_kinetic,
+              1e-12 * down.result.energy.front().ball_kinetic);
+  EXPECT_GT(right.dx, 4.0) << "toward +x, by at least D_b/2";
+  EXPECT_LT(left.dx, -4.0) << "toward -x, by at least D_b/2";
+  const double mean = 0.5 * (right.dx - left.dx);
+  EXPECT_LT(std::fabs(right.dx + left.dx), 0.25 * mean) << "mirror images, to the bed's asymmetry: " << right.dx
+                                                         << " and " << left.dx;
+  EXPECT_LT(std::fabs(down.dx), 1.0) << "straight down stays near where it landed";
 }

@@ -470,6 +470,26 @@ TEST(Recipe, ImpactResolvedTomlRoundTrips) {
   }
 }
 
+// impact.angle: degrees from straight down, within ±80 (a ball thrown
+// nearly sideways skims the surface rather than strikes it), printed by the
+// resolved recipe and read back.
+TEST(Recipe, ImpactAngleIsBoundedAndRoundTrips) {
+  const std::string path = shipped("small_impact.toml");
+  EXPECT_EQ(load_recipe(path).impact.angle, 0.0) << "straight down unless told";
+  for (const char* edge : {"impact.angle=80.0", "impact.angle=-80.0"}) EXPECT_NO_THROW(load_recipe(path, {edge}));
+  const std::string steep = error_of(path, {"impact.angle=85.0"});
+  EXPECT_TRUE(Contains(steep, "(--set impact.angle=85.0): impact.angle = 85.0: must be in [-80, 80] [degrees]"))
+      << steep;
+  EXPECT_TRUE(Contains(error_of(path, {"impact.angle=-80.5"}), "impact.angle = -80.5: must be in [-80, 80]"));
+  const Recipe original = load_recipe(path, {"impact.angle=-32.5"});
+  EXPECT_EQ(original.impact.angle, -32.5);
+  const std::string text = recipe::resolved_toml(original);
+  EXPECT_TRUE(Contains(text, "\nangle = -32.5 ")) << text;
+  const std::string resolved = temp_path("impact_angle_round_trip.toml");
+  write_text(resolved, text);
+  EXPECT_EQ(load_recipe(resolved).impact.angle, -32.5);
+}
+
 TEST(Recipe, DiameterMinAboveMaxIsRefused) {
   const std::string msg = error_of(fixture("diameters_swapped.toml"));
   EXPECT_TRUE(

@@ -272,3 +272,15 @@ TEST(SweepRecipe, ReadmeSweepKeyTableIsCurrent) {
   EXPECT_EQ(readme.substr(b + begin.size(), e - b - begin.size()), recipe::sweep_key_reference_markdown())
       << "paste recipe::sweep_key_reference_markdown() (crater keys prints it last) between the markers";
 }
+
+// impact.angle sweeps as any numeric key does, each value checked against
+// the key's range as in the file.
+TEST(SweepRecipe, ImpactAngleSweeps) {
+  const Recipe r = load_recipe(sweep_file("angles", "[sweep]\nimpact.angle = [-45.0, 0.0, 45.0]\n"));
+  EXPECT_EQ(r.sweep.keys, (std::vector<std::string>{"impact.angle"}));
+  EXPECT_EQ(labels(r), (std::vector<std::string>{"angle=-45.0", "angle=0.0", "angle=45.0"}));
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_EQ(runs::load_sweep_point(r, {}, i).impact.angle, -45.0 + 45.0 * static_cast<double>(i)) << i;
+  const std::string steep = error_of(sweep_file("angles_steep", "[sweep]\nimpact.angle = [0.0, 85.0]\n"));
+  EXPECT_TRUE(Contains(steep, "must be in [-80, 80]")) << steep;
+}
