@@ -190,22 +190,23 @@ TEST(Workbench, OnlyTheBallBeforeReleaseAndTheCaptureKeysAreEditable) {
       dir, "open " + tiny_impact_recipe(dir, 0.2).string() + "\n"
            "set bed.n_grains 100\nexpect-refused bed.n_grains is locked in the workbench: shapes the bed\n"
            "set run.dt 0.0001\nexpect-refused run.dt is locked\n"
-           "set impact.diameter 6\ndump-readout " + before.string() + "\n"
+           "set impact.diameter 6\nset impact.angle 30\ndump-readout " + before.string() + "\n"
            "run 3\nset impact.diameter 7\nexpect-refused impact.diameter is locked in the workbench: the ball is in the bed\n"
+           "set impact.angle 20\nexpect-refused impact.angle is locked in the workbench: the ball is in the bed\n"
            "set frames.fps 12\ndump-readout " + after.string() + "\n"
            "reset\ndump-readout " + reset.string() + "\n");
   const auto r = run_crater("workbench --headless --script " + script.string(), "CRATER_CACHE=" + (dir / "cache").string());
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string b = slurp(before), a = slurp(after), z = slurp(reset);
   EXPECT_TRUE(contains(b, "\"released\": false")) << b;
-  EXPECT_TRUE(contains(b, "\"edits\": [\"impact.diameter=6\"]")) << b;
+  EXPECT_TRUE(contains(b, "\"edits\": [\"impact.diameter=6\", \"impact.angle=30\"]")) << b;
   // The capture key is taken after release and the run is not restarted.
   EXPECT_TRUE(contains(a, "\"released\": true")) << a;
-  EXPECT_TRUE(contains(a, "\"edits\": [\"impact.diameter=6\", \"frames.fps=12\"]")) << a;
+  EXPECT_TRUE(contains(a, "\"edits\": [\"impact.diameter=6\", \"impact.angle=30\", \"frames.fps=12\"]")) << a;
   EXPECT_GT(number(a, "steps"), 0) << a;
   // Reset keeps the edits and unlocks the ball again.
   EXPECT_TRUE(contains(z, "\"released\": false")) << z;
-  EXPECT_TRUE(contains(z, "\"edits\": [\"impact.diameter=6\", \"frames.fps=12\"]")) << z;
+  EXPECT_TRUE(contains(z, "\"edits\": [\"impact.diameter=6\", \"impact.angle=30\", \"frames.fps=12\"]")) << z;
   // A refusal the lock would not give fails the expectation.
   const fs::path bad = write_script(dir / "b", "open " + tiny_impact_recipe(dir, 0.2).string() +
                                                    "\nset impact.v0 3\nexpect-refused is locked\n");
