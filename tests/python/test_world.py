@@ -150,3 +150,11 @@ def test_a_grain_pulled_by_hand_follows_and_its_work_closes_the_ledger(quick_rec
     assert abs(e["residual"]) < 0.005 * (e["external_work"] + e["dissipated"])
     with pytest.raises(ValueError, match="no particle of id"):
         w.pull(10**6, 0.0, 0.0)
+
+
+def test_an_oblique_ball_leaves_along_impact_angle(quick_recipe):
+    """impact.angle through a recipe's --set: at release the ball moves at v0 (sin a, -cos a)."""
+    for angle in (-30.0, 0.0, 60.0):
+        w = crater.World.from_recipe(quick_recipe(), set={"impact.v0": 2.0, "impact.angle": angle})
+        a = np.radians(angle)
+        assert np.allclose(w.velocities[w.ball_id], [2.0 * np.sin(a), -2.0 * np.cos(a)], rtol=0, atol=1e-12), angle
