@@ -63,8 +63,9 @@ ImpactRunResult run_impact_recipe(const recipe::Recipe& r, const fs::path& run_d
 
   sim::World world = impact_world_on(bed, r);
   const RunPhysics physics = run_physics(r, world);
-  std::fprintf(stderr, "impact: D_b = %g, rho_b/rho_g = %g, v0 = %g, mu = %g (ball-grain %g); %s\n",
-               r.impact.diameter, r.impact.density_ratio, r.impact.v0, r.material.grain.mu,
+  std::fprintf(stderr, "impact: D_b = %g, rho_b/rho_g = %g, v0 = %g at %g degrees from straight down, mu = %g "
+               "(ball-grain %g); %s\n",
+               r.impact.diameter, r.impact.density_ratio, r.impact.v0, r.impact.angle, r.material.grain.mu,
                r.material.projectile.mu, describe(physics).c_str());
   // Frame capture is attached only if the recipe asks for frames or snapshots.
   std::unique_ptr<FrameCapture> capture;

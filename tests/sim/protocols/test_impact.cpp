@@ -26,8 +26,10 @@ const World& small_bed() {
   return bed;
 }
 
-// The bed's state in the impact's world (impact_world), as the runner makes it.
-ImpactResult drop(double v0, double mu, bool friction = true) {
+// The bed's state in the impact's world (impact_world), as the runner makes
+// it; the ball released at v0 along `angle` (ImpactSpec::angle).
+ImpactResult drop(double v0, double mu, bool friction = true, double angle = 0.0,
+                  const SampleHook& on_sample = {}) {
   const World& bed = small_bed();
   Material m;
   m.grain.mu = mu;
@@ -39,38 +41,25 @@ ImpactResult drop(double v0, double mu, bool friction = true) {
   spec.diameter = 8.0;
   spec.density_ratio = 2.0;
   spec.v0 = v0;
+  spec.angle = angle;
   ImpactControl control;
   control.max_time = 25.0;
   World w = impact_world(bed.state(), bed.config().box, m, e, control);
-  return run_impact(w, spec, control);
+  return run_impact(w, spec, control, {}, on_sample);
 }
 
-// An impact at v0 along `angle` (ImpactSpec::angle) with the ledger on, and
-// how far the ball's centre moved in x from release to the end, unwrapped
-// sample by sample (it moves far less than half the box between two).
+// An impact at v0 along `angle` (μ = 0.3), and how far the ball's centre
+// moved in x from release to the end, unwrapped sample by sample (it moves
+// far less than half the box between two).
 struct ObliqueDrop {
   ImpactResult result;
   double dx = 0.0;
 };
 ObliqueDrop oblique_drop(double v0, double angle) {
-  const World& bed = small_bed();
-  Material m;
-  m.grain.mu = 0.3;
-  m.projectile = m.grain;
-  Effects e = bed.config().effects;
-  e.energy_ledger = true;
-  ImpactSpec spec;
-  spec.diameter = 8.0;
-  spec.density_ratio = 2.0;
-  spec.v0 = v0;
-  spec.angle = angle;
-  ImpactControl control;
-  control.max_time = 25.0;
-  World w = impact_world(bed.state(), bed.config().box, m, e, control);
   ObliqueDrop out;
   bool first = true;
   double x_prev = 0.0;
-  out.result = run_impact(w, spec, control, {}, [&](const World& world, double) {
+  out.result = drop(v0, 0.3, true, angle, [&](const World& world, double) {
     const Particles& p = world.particles();
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (p.kind[i] != Kind::Projectile) continue;
