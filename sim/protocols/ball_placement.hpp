@@ -1,9 +1,10 @@
 #pragma once
 // Where and how an impact's ball starts (the paper's §2): its lowest point on
 // the local free surface, touching the highest grain under it, the bed at
-// rest, moving at speed v0 in the direction `angle` from straight down, its density ρ_b = (ρ_b/ρ_g) ρ_g with ρ_g the bed's
-// bulk density. One function decides it, so run_impact and the LAMMPS export
-// (which writes the same scene for another engine) place the very same ball.
+// rest, moving at speed v0 in the direction `angle` from straight down, its
+// density ρ_b = (ρ_b/ρ_g) ρ_g with ρ_g the bed's bulk density. One function
+// decides it, so run_impact and the LAMMPS export (which writes the same
+// scene for another engine) place the very same ball.
 #include <cstdint>
 
 #include "sim/core/world.hpp"
@@ -31,8 +32,9 @@ struct BallPlacement {
   // release, where it touches the bed's local surface. s = release_level() −
   // (y − R), so H = d + v0²/2g is exactly the ball's drop and E0 = m_b g H
   // the energy the ledger sees released. The depth is vertical whatever the
-  // angle; v0 is the whole speed, so ½ m_b v0² is the whole kinetic energy. (The mean surface lies a fraction
-  // of a grain lower: 0.23 d_g on the paper's bed.)
+  // angle; v0 is the whole speed, so ½ m_b v0² is the whole kinetic energy.
+  // (The mean surface lies a fraction of a grain lower: 0.23 d_g on the
+  // paper's bed.)
   double release_level() const { return y - radius; }
 };
 

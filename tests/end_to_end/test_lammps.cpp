@@ -679,7 +679,8 @@ TEST(LammpsCli, ExportedObliqueBallCarriesBothVelocityComponents) {
                                    (dir / "scene").string(),
                                cli_cache());
   ASSERT_EQ(e.code, 0) << e.output;
-  EXPECT_TRUE(contains(e.output, "moving at v0 = 4 at 30 degrees from straight down (vx = 2, vy = -3.4641")) << e.output;
+  EXPECT_TRUE(contains(e.output, "moving at v0 = 4 at 30 degrees from straight down (vx = 2, vy = -3.4641"))
+      << e.output;
   const std::string deck = read_all(dir / "scene" / "in.scene");
   EXPECT_FALSE(contains(deck, "\nvelocity ")) << "no velocity command overrides the data file's" << deck;
   const double vx = 4.0 * std::sin(3.14159265358979323846 / 6.0), vy = -4.0 * std::cos(3.14159265358979323846 / 6.0);
