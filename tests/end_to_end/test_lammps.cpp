@@ -671,7 +671,8 @@ TEST(LammpsCli, ExportImportAndStrikeTheImportedBed) {
 
 // An oblique ball (impact.angle) goes to LAMMPS with both components of its
 // release velocity, v0 (sin θ, −cos θ), in scene.data's Velocities, which
-// the deck reads and never resets; importing the file back keeps them.
+// the deck reads and never resets (where lmp is installed, its track says
+// so); importing the file back keeps them.
 TEST(LammpsCli, ExportedObliqueBallCarriesBothVelocityComponents) {
   const fs::path dir = scratch("cli_oblique");
   const crater::test::CommandResult e =
@@ -694,6 +695,15 @@ TEST(LammpsCli, ExportedObliqueBallCarriesBothVelocityComponents) {
     EXPECT_NEAR(a.vy, vy, 1e-12);
   }
   EXPECT_EQ(balls, 1u);
+  // LAMMPS itself starts the ball so and carries it toward +x (200 steps, 0.04 time units).
+  if (have_lmp()) {
+    run_lmp(dir / "scene", "-var steps 200 -var traj_every 0");
+    const std::vector<LammpsTrackRow> track = read_lammps_track((dir / "scene" / "track.txt").string());
+    ASSERT_GE(track.size(), 2u);
+    EXPECT_NEAR(track.front().vx, vx, 1e-12);
+    EXPECT_NEAR(track.front().vy, vy, 1e-12);
+    EXPECT_GT(track.back().x - track.front().x, 0.5 * vx * track.back().t) << "toward +x";
+  }
 
   const crater::test::CommandResult i = crater::test::run_crater(
       "import lammps " + (dir / "scene" / "scene.data").string() + " --out " + (dir / "imported.bed").string());
