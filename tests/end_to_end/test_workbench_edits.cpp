@@ -92,6 +92,7 @@ TEST(WorkbenchEdits, EachKeysRuleFollowsTheCacheKeys) {
       {"frames.fps", Stage::Live},           {"output.vtk_every", Stage::Live},
       {"threads", Stage::Live},              {"name", Stage::Live},
       {"impact.diameter", Stage::Ball},      {"impact.v0", Stage::Ball},
+      {"impact.angle", Stage::Ball},
       {"impact.ball_mu", Stage::Release},    {"run.dt_fraction", Stage::Release},
       {"run.max_time", Stage::Release},      {"effects.energy_ledger", Stage::Release},
       {"health.max_overlap", Stage::Release}, {"settle.creep_limit", Stage::Release},

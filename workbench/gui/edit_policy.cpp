@@ -18,8 +18,8 @@ namespace fs = std::filesystem;
 namespace {
 
 // The ball's own keys: place_ball reads them at release, nothing before.
-constexpr std::array<const char*, 4> kBallKeys = {"impact.diameter", "impact.density_ratio", "impact.v0",
-                                                  "impact.x_fraction"};
+constexpr std::array<const char*, 5> kBallKeys = {"impact.diameter", "impact.density_ratio", "impact.v0",
+                                                  "impact.angle", "impact.x_fraction"};
 
 bool is_ball_key(const std::string& key) {
   return std::find(kBallKeys.begin(), kBallKeys.end(), key) != kBallKeys.end();

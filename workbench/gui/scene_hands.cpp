@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 #include <utility>
 
@@ -94,11 +95,21 @@ void aim(Workbench& wb, UiState& ui, const sim::World& world, const SceneView& v
     }
     const sim::Box& box = world.config().box;
     const double fraction = (box.wrap_x(ui.aim.x) - box.x_min) / box.width;
-    for (const auto& [key, value] : {std::pair{"impact.x_fraction", fraction}, {"impact.v0", l.v0},
-                                     {"impact.angle", l.angle}}) {
-      const std::string refused = wb.set(key, fmt::format("{:.4g}", value));
-      if (!refused.empty()) return;  // the status line says why
+    const std::array<std::pair<const char*, std::string>, 3> launch = {
+        {{"impact.x_fraction", fmt::format("{:.4g}", fraction)},
+         {"impact.v0", fmt::format("{:.4g}", l.v0)},
+         {"impact.angle", fmt::format("{:.4g}", l.angle)}}};
+    // All three are checked before any is applied: an aim too flat for the
+    // angle's range leaves the ball as it was, not half re-aimed.
+    for (const auto& [key, value] : launch) {
+      EditEffect effect;
+      if (const std::string refused = wb.preview(key, value, effect); !refused.empty()) {
+        wb.note("aim: " + refused);
+        return;
+      }
     }
+    for (const auto& [key, value] : launch)
+      if (!wb.set(key, value).empty()) return;  // the status line says why
     ui.edit_text.clear();
     wb.play();
     wb.note(fmt::format("aim: launched at x_fraction {:.4g}, v0 = {:.4g}, angle {:.3g} deg", fraction, l.v0,
