@@ -187,6 +187,25 @@ TEST(WorkbenchHands, ALaunchAimedByDragSetsTheBallsKeysFromTheDrag) {
   (void)oy;
   EXPECT_NEAR(key("x_fraction"), wx / 20.0, 5e-4);  // the tiny bed is 20 wide from x = 0
   EXPECT_EQ(readout(dir / "after.json", "released"), 1.0);
+
+  // Too flat for impact.angle's range (85 degrees from straight down): the
+  // aim is refused whole, the ball left where it was and not launched.
+  std::ostringstream flat;
+  flat << start << "tool aim\nmouse-down " << x0 << " " << y0 << "\nmouse-move " << x0 + std::round(10 * scale) << " "
+       << y0 + 1 << "\nmouse-up " << x0 + std::round(10 * scale) << " " << y0 + 1 << "\nframes 3\nsave "
+       << (dir / "flat.toml").string() << "\ndump-readout " << (dir / "flat.json").string() << "\ndump-log "
+       << (dir / "flat_log.txt").string() << "\n";
+  ASSERT_EQ(run_script(dir, "c", flat.str()).code, 0);
+  const std::string kept = slurp(dir / "flat.toml");
+  const auto kept_key = [&](const std::string& name) {
+    const auto at = kept.find("\n" + name + " = ");
+    return at == std::string::npos ? -1e300 : std::stod(kept.substr(at + name.size() + 4));
+  };
+  EXPECT_EQ(kept_key("x_fraction"), 0.5);
+  EXPECT_EQ(kept_key("v0"), 5.0);
+  EXPECT_EQ(kept_key("angle"), 0.0);
+  EXPECT_EQ(readout(dir / "flat.json", "released"), 0.0);
+  EXPECT_TRUE(contains(slurp(dir / "flat_log.txt"), "must be in [-80, 80]")) << slurp(dir / "flat_log.txt");
 }
 
 // Every line the run printed on its worker (the bed's preparation, the
