@@ -6,6 +6,8 @@
 #include <cmath>
 #include <utility>
 
+#include "sim/protocols/ball_placement.hpp"
+
 namespace crater::gui {
 
 namespace {
@@ -117,7 +119,19 @@ void aim(Workbench& wb, UiState& ui, const sim::World& world, const SceneView& v
     return;
   }
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  const ImVec2 a = to_screen(view, ui.aim.x, ui.aim.y), b = io.MousePos;
+  // The ball where this aim releases it (touching the surface at the pressed
+  // x, as place_ball puts it), and the launch velocity drawn from its centre.
+  const sim::Particles& p = world.particles();
+  double radius = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == sim::Kind::Projectile) radius = p.radius[i];
+  if (radius <= 0.0) radius = 0.5 * wb.recipe().impact.diameter;
+  const double landing_x = world.config().box.wrap_x(ui.aim.x);
+  const ImVec2 ghost = to_screen(view, landing_x, sim::touching_height(world, landing_x, radius));
+  dl->AddCircle(ghost, static_cast<float>(radius * view.viewport.scale), kHandColour, 0, 2.0f);
+  const ImVec2 a = ghost;
+  const ImVec2 b(ghost.x + (io.MousePos.x - to_screen(view, ui.aim.x, ui.aim.y).x),
+                 ghost.y + (io.MousePos.y - to_screen(view, ui.aim.x, ui.aim.y).y));
   const ImU32 colour = l.downward ? kHandColour : IM_COL32(160, 160, 160, 255);
   dl->AddLine(a, b, colour, 3.0f);
   const double len = std::hypot(b.x - a.x, b.y - a.y);

@@ -4,10 +4,11 @@
 //   pull  pressing on a grain holds it by a spring to the cursor
 //         (sim::World::set_pull, its work booked by the ledger as an
 //         external channel) until the button is let go; impacts only;
-//   aim   before release: press where the ball is to land, drag the
+//   aim   before release: press above where the ball is to land, drag the
 //         launch velocity (its direction and, 0.5 sqrt(g d_g) per d_g
-//         dragged, its speed), let go to launch: impact.x_fraction,
-//         impact.v0 and impact.angle are set as typed, then Play.
+//         dragged, its speed; drawn from the ball outlined where it will be
+//         released), let go to launch: impact.x_fraction, impact.v0 and
+//         impact.angle are checked, set as typed, then Play.
 // The scene's picture maps the world through `view`; the overlays (the
 // held grain's spring, the aimed arrow) are drawn over it.
 #include <cstdint>
