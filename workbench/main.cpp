@@ -239,6 +239,12 @@ int main(int argc, char** argv) {
   gui_cmd->add_option("--width", gui_options.width, "window width [px]")->check(CLI::Range(640, 4096));
   gui_cmd->add_option("--height", gui_options.height, "window height [px]")->check(CLI::Range(480, 4096));
   gui_cmd->add_option("--recipes", gui_options.recipes_dir, "folder the browser lists")->capture_default_str();
+  gui_cmd->add_option("--steps-per-frame", gui_options.steps_per_frame, "steps granted per UI frame at start")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  gui_cmd->add_option("--max-fps", gui_options.max_fps, "window: frames per second at most, 0 unlimited")
+      ->check(CLI::Range(0.0, 1000.0))
+      ->capture_default_str();
   gui_cmd->add_option("--history-mb", gui_options.history_mb, "memory for the impact's states to scrub and branch from [MB]")
       ->check(CLI::Range(1, 1 << 20))
       ->capture_default_str();

@@ -125,6 +125,7 @@ class HeadlessDriver : public ScriptHost {
 
 int run_headless(const AppOptions& o) {
   HeadlessDriver driver(o);
+  driver.workbench().steps_per_frame = o.steps_per_frame;
   if (!o.recipe.empty()) driver.workbench().open(o.recipe);
   if (!o.script.empty()) run_script_file(o.script, driver);
   driver.frame();

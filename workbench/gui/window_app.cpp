@@ -176,6 +176,7 @@ int run_window(const AppOptions& o) {
       // The scene's context is as large as the window: the scene view is smaller.
       ThreadCanvas canvas(o.width, o.height, gl);
       Workbench wb(o.cache_dir, o.history_mb << 20);
+      wb.steps_per_frame = o.steps_per_frame;
       UiState ui;
       ui.catalogue = runs::list_recipes(o.recipes_dir, nullptr).value_or(std::vector<runs::RecipeListing>{});
       if (!o.recipe.empty()) {
@@ -184,9 +185,26 @@ int run_window(const AppOptions& o) {
       }
       int frames = 0;
       const auto start = std::chrono::steady_clock::now();
+      // The impact's own rates: from the first frame that shows it stepping
+      // (the bed's loading and settling left out), frames and steps per second.
+      int impact_frames = -1;
+      std::uint64_t impact_steps0 = 0;
+      auto impact_start = start;
       while (!glfwWindowShouldClose(window) && (o.frames <= 0 || frames < o.frames)) {
+        const auto frame_start = std::chrono::steady_clock::now();
         glfwPollEvents();
         wb.tick();
+        if (wb.run()) {
+          const LiveStatus st = wb.run()->status();
+          // Two samples: the run has paced once, so its step count is the impact's.
+          if (impact_frames < 0 && st.stage == "impact" && st.impact_samples.size() >= 2 && st.steps > 0) {
+            impact_frames = 0;
+            impact_steps0 = st.steps;
+            impact_start = std::chrono::steady_clock::now();
+          } else if (impact_frames >= 0) {
+            ++impact_frames;
+          }
+        }
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
@@ -200,15 +218,22 @@ int run_window(const AppOptions& o) {
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         glfwSwapBuffers(window);
         ++frames;
+        // The UI asks for no more frames than a screen shows: without a
+        // display's vsync (xvfb, software GL) it would spin and take the
+        // cores the physics steps on.
+        if (o.max_fps > 0) std::this_thread::sleep_until(frame_start + std::chrono::duration<double>(1.0 / o.max_fps));
       }
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const std::uint64_t steps = wb.run() ? wb.run()->status().steps : 0;
       // The readout's rate is over the last second of stepping (not the bed's loading).
-      std::printf("workbench: %d frames in %.2f s (%.1f frames/s), %llu steps (%.0f steps/s); readout %.0f steps/s, "
-                  "%.3g particle-steps/s\n",
-                  frames, wall, wall > 0 ? frames / wall : 0.0, static_cast<unsigned long long>(steps),
-                  wall > 0 ? static_cast<double>(steps) / wall : 0.0, wb.steps_per_second(),
-                  wb.particle_steps_per_second());
+      std::printf("workbench: %d frames in %.2f s (%.1f frames/s); readout %.0f steps/s, %.3g particle-steps/s\n", frames,
+                  wall, wall > 0 ? frames / wall : 0.0, wb.steps_per_second(), wb.particle_steps_per_second());
+      if (impact_frames > 0) {
+        const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - impact_start).count();
+        std::printf("workbench: during the impact %d frames in %.2f s (%.1f frames/s), %llu steps (%.0f steps/s)\n",
+                    impact_frames, t, impact_frames / t, static_cast<unsigned long long>(steps - impact_steps0),
+                    static_cast<double>(steps - impact_steps0) / t);
+      }
     }
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();

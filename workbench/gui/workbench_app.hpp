@@ -16,7 +16,11 @@ struct AppOptions {
   int width = 1600, height = 900;
   std::string recipes_dir = "recipes";
   std::filesystem::path cache_dir = "out/cache";
-  std::size_t history_mb = 512;  // the impact history's memory budget (run_history.hpp)
+  std::size_t history_mb = 512;
+  int steps_per_frame = 50;      // the Run panel's steps/frame at start
+  // window: frames per second at most (0: as many as the machine draws). The
+  // UI's drawing shares the cores with the physics (docs/workbench.md).
+  double max_fps = 30;  // the impact history's memory budget (run_history.hpp)
 };
 
 int run_headless(const AppOptions& options);
