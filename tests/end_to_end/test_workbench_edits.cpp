@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/end_to_end/workbench_scripts.hpp"
 #include "tests/support/cli_helpers.hpp"
 #include "workbench/files/json_reader.hpp"
 #include "workbench/gui/edit_policy.hpp"
@@ -26,16 +27,10 @@ using crater::gui::Stage;
 using crater::test::contains;
 using crater::test::run_crater;
 using crater::test::scratch;
+using crater::test::workbench::kTinyBed;
+using crater::test::workbench::slurp;
 
 namespace {
-
-// 300 grains poured briefly: each bed takes a second or two.
-const std::string kTinyBed = "bed.n_grains=300; bed.width=20; preparation.pour_time=3; preparation.compaction=false";
-
-std::string text_of(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 // A folder with an impact recipe on the tiny bed, its cache and a script runner.
 struct Bench {
@@ -57,7 +52,7 @@ struct Bench {
   }
   fs::path out(const std::string& file) const { return dir / file; }
   crater::files::JsonValue readout(const std::string& file) const {
-    return crater::files::parse_json(text_of(out(file)), file);
+    return crater::files::parse_json(slurp(out(file)), file);
   }
   // The cache's beds as prepared (bed recipes' entries) and as settled for a strike.
   std::vector<fs::path> beds(bool settled) const {
@@ -161,7 +156,7 @@ TEST(WorkbenchEdits, ALawEditSettlesTheCachedBedAfreshAndStrikesAsCraterRunDoes)
   const auto run = run_crater("run " + b.recipe.string() + " --set material.mu=0.4 --out " + b.out("run").string(),
                               b.env());
   ASSERT_EQ(run.code, 0) << run.output;
-  const double want = crater::files::parse_json(text_of(b.out("run") / "summary.json"), "summary").number_or("depth", 1e300);
+  const double want = crater::files::parse_json(slurp(b.out("run") / "summary.json"), "summary").number_or("depth", 1e300);
   EXPECT_EQ(printed_depth(ui.output), want) << ui.output;
 }
 
@@ -189,7 +184,7 @@ TEST(WorkbenchEdits, ALiveKeyLeavesTheRunGoing) {
   ASSERT_EQ(ui.code, 0) << ui.output;
   const auto a = b.readout("a.json"), z = b.readout("b.json"), c = b.readout("c.json");
   EXPECT_EQ(z.string_or("pending_edit", "?"), "");
-  EXPECT_TRUE(contains(text_of(b.out("b.json")), "\"edits\": [\"frames.fps=12\"]"));
+  EXPECT_TRUE(contains(slurp(b.out("b.json")), "\"edits\": [\"frames.fps=12\"]"));
   EXPECT_EQ(z.number_or("steps", -1), a.number_or("steps", -2));
   EXPECT_EQ(z.number_or("impact_samples", -1), a.number_or("impact_samples", -2));
   EXPECT_TRUE(z.find("released")->boolean);
@@ -207,10 +202,10 @@ TEST(WorkbenchEdits, CancelLeavesTheRecipeItsEditsAndTheRunAsTheyWere) {
                 "\nrun 50\ndump-readout " + b.out("c.json").string() + "\n");
   ASSERT_EQ(ui.code, 0) << ui.output;
   EXPECT_NE(b.readout("asked.json").string_or("pending_edit", ""), "");
-  EXPECT_EQ(text_of(b.out("after.toml")), text_of(b.out("before.toml")));
+  EXPECT_EQ(slurp(b.out("after.toml")), slurp(b.out("before.toml")));
   const auto a = b.readout("a.json"), z = b.readout("b.json"), c = b.readout("c.json");
   EXPECT_EQ(z.string_or("pending_edit", "?"), "");
-  EXPECT_TRUE(contains(text_of(b.out("b.json")), "\"edits\": [\"impact.v0=4\"]"));
+  EXPECT_TRUE(contains(slurp(b.out("b.json")), "\"edits\": [\"impact.v0=4\"]"));
   EXPECT_EQ(z.number_or("steps", -1), a.number_or("steps", -2));
   EXPECT_TRUE(z.find("released")->boolean);
   EXPECT_GT(c.number_or("steps", -1), z.number_or("steps", -1));  // the same run goes on

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/end_to_end/workbench_scripts.hpp"
 #include "tests/support/cli_helpers.hpp"
 #include "workbench/files/csv_table.hpp"
 
@@ -18,6 +19,8 @@ namespace fs = std::filesystem;
 using crater::test::contains;
 using crater::test::run_shell;
 using crater::test::scratch;
+using crater::test::workbench::kTinyBed;
+using crater::test::workbench::slurp;
 
 namespace {
 
@@ -35,8 +38,7 @@ fs::path tiny_sweep_recipe(const fs::path& dir) {
   const fs::path p = dir / "tiny_sweep.toml";
   std::ofstream(p) << "kind = \"impact\"\nname = \"wb_tiny_sweep\"\n[impact]\nbed_recipe = \""
                    << (fs::path(CRATER_SOURCE_DIR) / "recipes" / "small_bed.toml").string()
-                   << "\"\nbed_set = \"bed.n_grains=300; bed.width=20; preparation.pour_time=3; "
-                      "preparation.compaction=false\"\ndiameter = 6.0\ndensity_ratio = 2.0\n"
+                   << "\"\nbed_set = \"" << kTinyBed << "\"\ndiameter = 6.0\ndensity_ratio = 2.0\n"
                       "[run]\nmax_time = 6.0\n[sweep]\nchart = \"depth_scaling\"\nimpact.v0 = [0.0, 2.0, 4.0]\n";
   return p;
 }
@@ -63,11 +65,6 @@ void expect_same_results(const fs::path& a, const fs::path& b) {
       if (c == wall) continue;
       EXPECT_EQ(ta.rows[r][c], tb.rows[r][c]) << "row " << r << ", column " << ta.header[c];
     }
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 // The model's depth d/D_b at its fastest release, per (shape, density ratio),
