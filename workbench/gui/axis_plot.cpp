@@ -2,10 +2,52 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 #include <cstdio>
 #include <cstdlib>
 
 namespace crater::gui {
+
+namespace {
+// On and off lengths [px] of each dashtype, repeated along the line.
+std::vector<float> dash_pattern(int dash) {
+  switch (dash) {
+    case 2: return {8, 5};
+    case 3: return {2, 4};
+    case 4: return {8, 4, 2, 4};
+    case 5: return {8, 4, 2, 4, 2, 4};
+    default: return {};
+  }
+}
+
+void draw_polyline(ImDrawList* dl, const std::vector<ImVec2>& pts, ImU32 colour, float width, int dash) {
+  if (pts.size() < 2) return;
+  const std::vector<float> pattern = dash_pattern(dash);
+  if (pattern.empty()) {
+    dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), colour, 0, width);
+    return;
+  }
+  std::size_t k = 0;        // the pattern's piece
+  float left = pattern[0];  // of it, still to draw or skip [px]
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    ImVec2 a = pts[i - 1];
+    const ImVec2 b = pts[i];
+    float seg = std::hypot(b.x - a.x, b.y - a.y);
+    while (seg > 0.0f) {
+      const float step = std::min(seg, left);
+      const ImVec2 c(a.x + (b.x - a.x) * step / seg, a.y + (b.y - a.y) * step / seg);
+      if (k % 2 == 0) dl->AddLine(a, c, colour, width);
+      a = c;
+      seg -= step;
+      left -= step;
+      if (left <= 0.0f) {
+        k = (k + 1) % pattern.size();
+        left = pattern[k];
+      }
+    }
+  }
+}
+}  // namespace
 
 namespace {
 
@@ -150,7 +192,7 @@ void axis_plot(const char* id, const std::vector<PlotSeries>& series, const Plot
     std::vector<ImVec2> line;
     for (std::size_t i = 0; i < n; i += stride) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
-        if (line.size() > 1) dl->AddPolyline(line.data(), static_cast<int>(line.size()), s.colour, 0, 1.5f);
+        draw_polyline(dl, line, s.colour, 1.5f, s.dash);
         line.clear();
         continue;
       }
@@ -158,7 +200,7 @@ void axis_plot(const char* id, const std::vector<PlotSeries>& series, const Plot
     }
     if (n > 0 && (n - 1) % stride != 0 && std::isfinite(s.x[n - 1]) && std::isfinite(s.y[n - 1]))
       line.emplace_back(sx(s.x[n - 1]), sy(s.y[n - 1]));
-    if (line.size() > 1) dl->AddPolyline(line.data(), static_cast<int>(line.size()), s.colour, 0, 1.5f);
+    draw_polyline(dl, line, s.colour, 1.5f, s.dash);
   }
   dl->PopClipRect();
 
@@ -168,7 +210,7 @@ void axis_plot(const char* id, const std::vector<PlotSeries>& series, const Plot
         // A swatch in the series' colour on white (black must show too), then its label.
         const ImVec2 at = ImGui::GetCursorScreenPos();
         dl->AddRectFilled(at, ImVec2(at.x + 30, at.y + 13), IM_COL32(255, 255, 255, 255));
-        dl->AddLine(ImVec2(at.x + 3, at.y + 6.5f), ImVec2(at.x + 27, at.y + 6.5f), s.colour, 2.5f);
+        draw_polyline(dl, {ImVec2(at.x + 3, at.y + 6.5f), ImVec2(at.x + 27, at.y + 6.5f)}, s.colour, 2.5f, s.dash);
         ImGui::Dummy(ImVec2(32, 13));
         ImGui::SameLine();
         ImGui::TextUnformatted(s.label.c_str());

@@ -20,6 +20,9 @@ struct PlotSeries {
   // vertical bars ±y_error (one per point) when given.
   bool markers = false, hollow = false, line = true;
   std::vector<double> y_error;
+  // The line's dash, as gnuplot's dashtype: 1 solid, 2 dashed, 3 dotted,
+  // 4 dash-dot, 5 dash-dot-dot; so guides in one colour stay told apart.
+  int dash = 1;
 };
 
 struct PlotAxes {

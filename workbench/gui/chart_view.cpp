@@ -60,6 +60,7 @@ void draw_line_chart(const char* id, const render::LineChart& c, float height) {
     p.colour = colour_from_hex(s.colour.empty() ? render::palette_colour(i) : s.colour);
     p.markers = s.style != "lines";
     p.line = s.style != "points";
+    p.dash = s.dash;
     // gnuplot's even point types are the hollow ones (6: circle, 4: square, ...).
     p.hollow = p.markers && s.point_type % 2 == 0;
     for (std::size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {
@@ -82,6 +83,8 @@ void draw_line_chart(const char* id, const render::LineChart& c, float height) {
       PlotSeries p;
       p.label = plain_label(f.label);
       p.colour = colour_from_hex(f.colour);
+      // As the gnuplot chart draws it: dt 0 is dashed by the fit's place.
+      p.dash = f.dash != 0 ? f.dash : 2 + static_cast<int>(&f - c.fits.data()) % 4;
       const double pad = x_hi > x_lo ? 0.05 * (x_hi - x_lo) : 0.1;
       constexpr int kSamples = 24;
       for (int k = 0; k <= kSamples; ++k) {
