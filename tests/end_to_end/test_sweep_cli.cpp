@@ -256,3 +256,20 @@ TEST(SweepCli, EnsembleRunsEveryMemberAndTabulatesThePoints) {
   ASSERT_EQ(me.rows.size(), 2u);
   EXPECT_EQ(me.text(1, "depth_mean"), e.text(1, "depth_mean"));
 }
+
+// A committed sweep table redraws its chart without running anything, and
+// the analysis it prints is the one the docs quote for that sweep (the
+// zero-velocity drops on the paper's bed: d0 = 0.2264, 0.4344, 0.6312 D_b,
+// beta = 1.08); a chart it cannot draw is refused, naming those it can.
+TEST(SweepCli, RedrawDrawsTheZeroVelocityChartFromItsCommittedTable) {
+  const auto dir = scratch("redraw_zero_velocity");
+  const auto r = run_crater("redraw zero_velocity media/zero_velocity_results.csv --out " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "zero_velocity.png"));
+  for (const char* d0 : {"d0 = 0.2264 [0.2220, 0.2314] D_b", "d0 = 0.4344 [0.428, 0.441] D_b",
+                         "d0 = 0.6312 [0.622, 0.640] D_b", "β = 1.08 [0.98, 1.18]"})
+    EXPECT_TRUE(contains(r.output, d0)) << d0 << "\n" << r.output;
+  const auto bad = run_crater("redraw xi_material media/zero_velocity_results.csv --out " + dir.string());
+  EXPECT_NE(bad.code, 0);
+  EXPECT_TRUE(contains(bad.output, "depth_scaling or zero_velocity")) << bad.output;
+}

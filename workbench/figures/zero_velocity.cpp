@@ -225,7 +225,8 @@ render::LineChart size_panel(const ZeroVelocity& z) {
   c.xlabel = "ball diameter D_b  [d_g]";
   c.ylabel = "final depth d_0  [d_g]";
   c.font_size = 14;
-  c.legend_position = "top left reverse Left";
+  // Below, as panel (b)'s (three entries each), so the two plots are one height.
+  c.legend_position = "below reverse Left";
   c.xmin = 0.0;
   c.ymin = 0.0;
   double d_max = 0.0, y_max = 0.0;
@@ -279,7 +280,8 @@ render::LineChart density_panel(const ZeroVelocity& z) {
   c.ylabel = "d_0/D_b";
   c.font_size = 14;
   c.log_x = c.log_y = true;
-  c.legend_position = "top left reverse Left";
+  // Below the plot: inside, the key hid the densest runs and the fit wherever it went.
+  c.legend_position = "below reverse Left";
   double x_lo = std::numeric_limits<double>::infinity(), x_hi = 0.0, y_lo = x_lo, y_hi = 0.0;
   for (std::size_t k = 0; k < z.lines.size(); ++k) {
     render::Series filled, hollow;

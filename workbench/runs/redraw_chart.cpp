@@ -4,6 +4,7 @@
 
 #include "workbench/figures/depth_scaling.hpp"
 #include "workbench/figures/preparation_timeline.hpp"
+#include "workbench/figures/zero_velocity.hpp"
 #include "workbench/files/csv_table.hpp"
 #include "workbench/files/output_folder.hpp"
 
@@ -15,6 +16,11 @@ void redraw_chart(const std::string& chart, const fs::path& table, const fs::pat
   files::ensure_writable_dir(out_dir);
   if (chart == "depth_scaling") {
     const std::string summary = figures::depth_scaling_figure(files::read_csv_table(table), out_dir);
+    std::printf("%s\n", summary.c_str());
+    return;
+  }
+  if (chart == "zero_velocity") {
+    const std::string summary = figures::zero_velocity_figure(files::read_csv_table(table), out_dir);
     std::printf("%s\n", summary.c_str());
     return;
   }

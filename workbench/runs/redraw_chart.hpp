@@ -8,7 +8,7 @@ namespace crater::runs {
 
 // The charts that redraw from one table, and the table each reads.
 inline constexpr const char* kRedrawCharts =
-    "depth_scaling (a sweep's results.csv), preparation (a bed's preparation.csv)";
+    "depth_scaling or zero_velocity (a sweep's results.csv), preparation (a bed's preparation.csv)";
 
 // Draws `chart` from `table` into `out_dir` (created if missing) and prints
 // what it wrote. Throws files::OutputError for an unknown chart, as the
