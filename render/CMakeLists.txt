@@ -11,6 +11,7 @@ add_library(crater_render
   disk_renderer.cpp
   gl_program.cpp
   colouring.cpp
+  photoelastic.cpp
   text.cpp
   montage.cpp
   chart.cpp

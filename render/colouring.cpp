@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "render/photoelastic.hpp"
 #include "sim/core/contact_walk.hpp"
 #include "sim/protocols/bed_structure.hpp"
 
@@ -54,6 +55,13 @@ Rgba lookup(const std::array<Stop, N>& table, double t) {
 }
 
 double ratio(double v, double max) { return max > 0.0 ? v / max : 0.0; }
+
+// Crossed polarisers: black where there is no stress difference, then the
+// warm white of the experiments' light.
+Rgba photoelastic_colour(double intensity) {
+  const double t = std::clamp(intensity, 0.0, 1.0);
+  return {channel(255.0 * t), channel(250.0 * t), channel(225.0 * t), 255};
+}
 
 }  // namespace
 
@@ -125,13 +133,14 @@ const char* mode_name(ColourMode mode) {
     case ColourMode::Coordination: return "coordination";
     case ColourMode::Psi6: return "psi6";
     case ColourMode::Overlap: return "overlap";
+    case ColourMode::Photoelastic: return "photoelastic";
   }
   return "initial_x";
 }
 
 std::optional<ColourMode> parse_mode(const std::string& name) {
   for (ColourMode m : {ColourMode::InitialX, ColourMode::Speed, ColourMode::Force, ColourMode::LocalPacking,
-                       ColourMode::Coordination, ColourMode::Psi6, ColourMode::Overlap})
+                       ColourMode::Coordination, ColourMode::Psi6, ColourMode::Overlap, ColourMode::Photoelastic})
     if (name == mode_name(m)) return m;
   return std::nullopt;
 }
@@ -145,6 +154,7 @@ std::string mode_label(ColourMode mode) {
     case ColourMode::Coordination: return "contacts (magenta: rattler)";
     case ColourMode::Psi6: return "|psi6|  bond order";
     case ColourMode::Overlap: return "deepest overlap  [d_g]";
+    case ColourMode::Photoelastic: return "photoelastic sin^2(pi ds/2 ds_top), ds = s1 - s2  [m_g g/d_g]";
   }
   return "";
 }
@@ -164,6 +174,13 @@ ColourContext make_colour_context(const sim::World& world, ColourMode mode, doub
   c.period = box.periodic_x && box.width > 0.0 ? box.width : 0.0;
   c.speed_max = 1.0;
   if (mode == ColourMode::Speed) c.speed_max = speed_max > 0.0 ? speed_max : auto_speed_max(world);
+  if (mode == ColourMode::Photoelastic) {
+    std::vector<Contact> contacts;
+    contact_forces(world, contacts);
+    c.values = stress_difference(world.particles(), contacts);
+    c.value_max = robust_stress_top(world.particles(), c.values);
+    return c;
+  }
   if (!is_structure_mode(mode)) return c;
   const sim::GrainStructure g = sim::grain_structure(world.particles(), box, world.threads());
   switch (mode) {
@@ -196,7 +213,8 @@ ColourRange colour_range(const ColourContext& c) {
     case ColourMode::LocalPacking: return {kPackingLow, kPackingHigh};
     case ColourMode::Coordination: return {0.0, static_cast<double>(kCoordinationTop)};
     case ColourMode::Psi6: return {0.0, 1.0};
-    case ColourMode::Overlap: return {0.0, c.value_max};
+    case ColourMode::Overlap:
+    case ColourMode::Photoelastic: return {0.0, c.value_max};
     default: return {};
   }
 }
@@ -226,6 +244,7 @@ Rgba colour_of(const sim::Particles& p, std::size_t i, const ColourContext& c) {
     case ColourMode::Coordination: return coordination_colour(v);
     case ColourMode::Psi6: return force_colour(v, 1.0);
     case ColourMode::Overlap: return force_colour(v, c.value_max);
+    case ColourMode::Photoelastic: return photoelastic_colour(photoelastic_intensity(v, c.value_max));
   }
   return kBandLight;
 }
@@ -244,6 +263,7 @@ std::vector<Rgba> colour_bar(ColourMode mode, int steps) {
       case ColourMode::Psi6:
       case ColourMode::Overlap: out.push_back(force_colour(t, 1.0)); break;
       case ColourMode::Coordination: out.push_back(coordination_colour(t * kCoordinationTop)); break;
+      case ColourMode::Photoelastic: out.push_back(photoelastic_colour(photoelastic_intensity(t, 1.0))); break;
     }
   }
   return out;

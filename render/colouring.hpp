@@ -19,6 +19,8 @@
 //      Psi6: |ψ6| on the force map over [0, 1] (crystalline patches dark);
 //      Overlap: the deepest contact of each grain on the force map over
 //        [0, overlap_max] (auto: the largest).
+//  - Photoelastic: each grain's brightness from the difference of its
+//    principal stresses, as between crossed polarisers (photoelastic.hpp).
 // In every mode the floor (Fixed), the projectile and wall grains keep their
 // own distinct colours.
 #include <cstdint>
@@ -31,10 +33,10 @@
 
 namespace crater::render {
 
-enum class ColourMode { InitialX, Speed, Force, LocalPacking, Coordination, Psi6, Overlap };
+enum class ColourMode { InitialX, Speed, Force, LocalPacking, Coordination, Psi6, Overlap, Photoelastic };
 
 // The recipe's name of a mode ("initial_x", "speed", "force", "packing",
-// "coordination", "psi6", "overlap") and back (nullopt if unknown).
+// "coordination", "psi6", "overlap", "photoelastic") and back (nullopt if unknown).
 const char* mode_name(ColourMode mode);
 std::optional<ColourMode> parse_mode(const std::string& name);
 // The legend of a mode: what its colour bar says, with units.
@@ -114,8 +116,9 @@ struct ColourContext {
   double x_min = 0.0;
   double period = 0.0;     // box width when periodic in x, else 0
   double speed_max = 1.0;  // resolved (not 0)
-  // The structure modes: one value per particle (packing, contacts, |ψ6| or
-  // overlap) and the top of the map (overlap_max resolved, the others fixed).
+  // The structure modes and Photoelastic: one value per particle (packing,
+  // contacts, |ψ6|, overlap or Δσ) and the top of the map (overlap_max and
+  // Δσ's resolved, the others fixed).
   std::vector<double> values;
   double value_max = 1.0;
 };

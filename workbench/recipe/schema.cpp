@@ -588,9 +588,10 @@ std::vector<KeySpec> frames_keys() {
       key<&Recipe::frames, &F::height>("frames.height", "frame height").unit("px").range({Bound{16, true}, Bound{4096, true}}),
       key<&Recipe::frames, &F::colour>(
           "frames.colour",
-          "grain colours: initial-x bands (the paper's Fig. 1), speed, contact force, or for debugging a bed: "
-          "local packing, coordination (rattlers apart), psi6 bond order, deepest overlap")
-          .choices({"initial_x", "speed", "force", "packing", "coordination", "psi6", "overlap"}),
+          "grain colours: initial-x bands (the paper's Fig. 1), speed, contact force, a synthetic photoelastic "
+          "image, or for debugging a bed: local packing, coordination (rattlers apart), psi6 bond order, deepest "
+          "overlap")
+          .choices({"initial_x", "speed", "force", "packing", "coordination", "psi6", "overlap", "photoelastic"}),
       key<&Recipe::frames, &F::band_width>("frames.band_width", "width of the initial-x bands")
           .unit(kLength)
           .range(positive()),
