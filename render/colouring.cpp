@@ -154,7 +154,7 @@ std::string mode_label(ColourMode mode) {
     case ColourMode::Coordination: return "contacts (magenta: rattler)";
     case ColourMode::Psi6: return "|psi6|  bond order";
     case ColourMode::Overlap: return "deepest overlap  [d_g]";
-    case ColourMode::Photoelastic: return "photoelastic sin^2(pi ds/2 ds_top), ds = s1 - s2  [m_g g/d_g]";
+    case ColourMode::Photoelastic: return "photoelastic: s1 - s2 of each disk  [m_g g/d_g]";
   }
   return "";
 }
