@@ -39,13 +39,16 @@ add_library(crater_figures
   figures/zero_velocity.cpp
   figures/depth_scaling.cpp
   figures/penetration.cpp
+  figures/force_law.cpp
   figures/crosscheck.cpp
   figures/box2d_crosscheck.cpp
   figures/accuracy.cpp
   figures/xi_material.cpp
 )
 target_include_directories(crater_figures PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(crater_figures PUBLIC crater_files crater_render crater_sim fmt::fmt PRIVATE crater_warnings)
+# The force law's least squares (force_law.cpp).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(crater_figures PUBLIC crater_files crater_render crater_sim fmt::fmt PRIVATE crater_warnings Eigen3::Eigen)
 
 add_library(crater_runs
   runs/progress.cpp
