@@ -32,4 +32,10 @@ struct ForceLawFit {
 // g in the track's units (1 for crater's: lengths in d_g, times in sqrt(d_g/g)).
 ForceLawFit fit_force_law(const std::vector<sim::TrackSample>& track, double g = 1.0, double slowest = 0.1);
 
+// One (d₁, k/m) pair for several runs of one ball (each track in its own
+// window): how well a single law describes every v0, as Katsuragi & Durian
+// found it does. t_end is that of the last track.
+ForceLawFit fit_force_law(const std::vector<const std::vector<sim::TrackSample>*>& tracks, double g = 1.0,
+                          double slowest = 0.1);
+
 }  // namespace crater::figures

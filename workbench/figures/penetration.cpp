@@ -166,6 +166,13 @@ render::Figure stopping_figure(const PenetrationDynamics& p) {
   return render::side_by_side(std::move(times), std::move(decel), 1600, 700);
 }
 
+files::JsonObject force_law_json(const ForceLawFit& f) {
+  files::JsonObject o;
+  o.add("d1", f.d1).add("d1_stderr", f.d1_stderr).add("k_over_m", f.k_over_m).add("k_over_m_stderr", f.k_over_m_stderr);
+  o.add("r2", f.r2).add("n", static_cast<unsigned long long>(f.n)).add("t_end", f.t_end);
+  return o;
+}
+
 files::JsonObject run_json(const PenetrationRun& r) {
   files::JsonObject o;
   o.add("run", r.run).add("diameter", r.diameter).add("density_ratio", r.density_ratio).add("v0", r.v0);
@@ -173,6 +180,7 @@ files::JsonObject run_json(const PenetrationRun& r) {
   o.add("plateau_deceleration", r.plateau_deceleration).add("plateau_r2", r.plateau_r2);
   o.add("plateau_stderr", r.plateau_stderr);
   o.add("mean_deceleration", r.mean_deceleration).add("deceleration_std", r.deceleration_std);
+  o.add("force_law", force_law_json(r.force_law));
   return o;
 }
 
@@ -184,6 +192,8 @@ files::JsonObject point_json(const PenetrationPoint& q) {
   o.add("stopping_time_sd", q.stopping_time.sd);
   o.add("plateau_deceleration_mean", q.plateau_deceleration.mean).add("plateau_deceleration_se", q.plateau_deceleration.se);
   o.add("plateau_deceleration_sd", q.plateau_deceleration.sd);
+  o.add("force_law_d1_mean", q.d1.mean).add("force_law_d1_se", q.d1.se);
+  o.add("force_law_k_over_m_mean", q.k_over_m.mean).add("force_law_k_over_m_se", q.k_over_m.se);
   return o;
 }
 
@@ -197,6 +207,7 @@ files::JsonObject group_json(const PenetrationGroup& g) {
   o.add("diameter", g.diameter).add("density_ratio", g.density_ratio).add("n", static_cast<unsigned long long>(g.n));
   o.add("deceleration_fit", fit).add("slope_through_origin", g.slope_through_origin);
   o.add("stopping_time_mean", g.stopping_time_mean).add("stopping_time_spread", g.stopping_time_spread);
+  o.add("force_law_one_pair", force_law_json(g.force_law)).add("force_law_own_fits_r2_mean", g.own_fits_r2);
   return o;
 }
 
@@ -223,6 +234,17 @@ std::string summary(const PenetrationDynamics& p, bool stopping_drawn) {
                          value_with_error(q.stopping_time.mean, q.stopping_time.se_or_zero()),
                          value_with_error(q.plateau_deceleration.mean, q.plateau_deceleration.se_or_zero()),
                          q.n_stopped);
+    if (g.force_law.ok()) {
+      s += fmt::format("Katsuragi & Durian's law m s̈ = m g − m ṡ²/d1 − k s, one pair for every v0 > 0: d1 = {}, "
+                       "k/m = {} (R² = {:.3f}; each run's own fit: mean R² = {:.3f}); per v0 (mean ± standard error): ",
+                       value_with_error(g.force_law.d1, g.force_law.d1_stderr),
+                       value_with_error(g.force_law.k_over_m, g.force_law.k_over_m_stderr), g.force_law.r2,
+                       g.own_fits_r2);
+      for (const PenetrationPoint& q : p.points)
+        if (q.diameter == g.diameter && q.density_ratio == g.density_ratio && q.d1.n > 0)
+          s += fmt::format("v0 = {:g}: d1 = {}, k/m = {}; ", q.v0, value_with_error(q.d1.mean, q.d1.se_or_zero()),
+                           value_with_error(q.k_over_m.mean, q.k_over_m.se_or_zero()));
+    }
   }
   return s;
 }
@@ -233,12 +255,15 @@ PenetrationRun analyse_track(const files::CsvTable& track, double window) {
   for (const char* c : {"t", "s_dot", "s_ddot"}) track.column(c);
   if (track.rows.size() < 2) throw files::CsvError(track.path + ": fewer than two samples");
   std::vector<double> t, v, decel;
+  PenetrationRun r;
+  const bool has_depth = track.has_column("s");
   for (std::size_t i = 0; i < track.rows.size(); ++i) {
     t.push_back(track.number(i, "t"));
     v.push_back(track.number(i, "s_dot"));
     decel.push_back(-track.number(i, "s_ddot"));
+    if (has_depth) r.track.push_back({t.back(), track.number(i, "s"), v.back(), -decel.back()});
   }
-  PenetrationRun r;
+  if (has_depth) r.force_law = fit_force_law(r.track);
   const double peak = *std::max_element(v.begin(), v.end());
   bool moved = false;
   for (std::size_t k = 1; k < v.size() && !r.stopped && peak > 0.0; ++k) {
@@ -321,8 +346,13 @@ PenetrationDynamics analyse_penetration(const files::CsvTable& results, const fs
       ts.push_back(r->stopping_time);
       a.push_back(r->plateau_deceleration);
     }
+    std::vector<double> d1, k;
+    for (const PenetrationRun* r : members[id])
+      if (r->force_law.ok() && r->v0 > 0.0) d1.push_back(r->force_law.d1), k.push_back(r->force_law.k_over_m);
     q.stopping_time = ensemble_stat(ts);
     q.plateau_deceleration = ensemble_stat(a);
+    q.d1 = ensemble_stat(d1);
+    q.k_over_m = ensemble_stat(k);
     p.points.push_back(q);
   }
   std::map<std::pair<double, double>, std::vector<const PenetrationRun*>> balls;
@@ -348,6 +378,12 @@ PenetrationDynamics analyse_penetration(const files::CsvTable& results, const fs
     if (vv > 0.0) g.slope_through_origin = va / vv;
     g.stopping_time_mean = mean(ts);
     g.stopping_time_spread = sample_std(ts) / g.stopping_time_mean;
+    std::vector<const std::vector<sim::TrackSample>*> impacts;
+    std::vector<double> own_r2;
+    for (const PenetrationRun* r : runs)
+      if (r->v0 > 0.0 && r->force_law.ok()) impacts.push_back(&r->track), own_r2.push_back(r->force_law.r2);
+    g.force_law = fit_force_law(impacts);
+    g.own_fits_r2 = own_r2.empty() ? LineFit::nan : mean(own_r2);
     p.groups.push_back(g);
   }
   return p;

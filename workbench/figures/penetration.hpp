@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "workbench/figures/ensemble.hpp"
+#include "workbench/figures/force_law.hpp"
 #include "workbench/figures/line_fit.hpp"
 #include "workbench/files/csv_table.hpp"
 
@@ -33,6 +34,10 @@ struct PenetrationRun {
   double plateau_intercept = LineFit::nan;  // ṡ(0) of that line, to draw it
   double mean_deceleration = LineFit::nan, deceleration_std = LineFit::nan;
   std::vector<double> t, deceleration, speed;  // −s̈ smoothed by a running mean, and ṡ, for the charts
+  // Katsuragi & Durian's law fitted to the run's track (force_law.hpp), and
+  // the track itself (s, ṡ, s̈ at every sample) for a ball's pooled fit.
+  ForceLawFit force_law;
+  std::vector<sim::TrackSample> track;
 };
 
 // One ensemble point (a ball at one v0): its runs' stopping time and plateau
@@ -42,6 +47,7 @@ struct PenetrationPoint {
   double diameter = 0, density_ratio = 0, v0 = 0;
   std::size_t n = 0, n_stopped = 0;
   EnsembleStat stopping_time, plateau_deceleration;
+  EnsembleStat d1, k_over_m;  // the force law's, over the runs it fitted
 };
 
 struct PenetrationGroup {
@@ -51,6 +57,10 @@ struct PenetrationGroup {
   double slope_through_origin = LineFit::nan;  // a = k v0, Ciamarra's proportionality
   double stopping_time_mean = LineFit::nan;
   double stopping_time_spread = LineFit::nan;  // sample std / mean (0: independent of v0)
+  // One force law for every v0 > 0 of the ball, and the mean R² of the
+  // runs' own fits: how much one (d₁, k) pair loses against one per run.
+  ForceLawFit force_law;
+  double own_fits_r2 = LineFit::nan;
 };
 
 struct PenetrationDynamics {

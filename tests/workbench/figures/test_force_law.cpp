@@ -68,3 +68,21 @@ TEST(ForceLaw, WithNoiseTheFitStaysWithinItsStatedErrors) {
   EXPECT_LT(std::fabs(f.k_over_m - kappa), 3.0 * f.k_over_m_stderr);
   EXPECT_LT(f.d1_stderr, 0.2 * d1);  // informative, not merely wide
 }
+
+// One pair for several v0: runs of one law pool to that law exactly; runs
+// of two laws pool to neither, and the pooled fit says so by its R².
+TEST(ForceLaw, OnePairForEveryV0RecoversACommonLawAndFlagsTwo) {
+  const auto a = stopped_by_the_law(6.0, 12.0, 0.8), b = stopped_by_the_law(14.0, 12.0, 0.8);
+  using Tracks = std::vector<const std::vector<TrackSample>*>;
+  const auto same = fit_force_law(Tracks{&a, &b});
+  ASSERT_TRUE(same.ok());
+  EXPECT_NEAR(same.d1, 12.0, 1e-8 * 12.0);
+  EXPECT_NEAR(same.k_over_m, 0.8, 1e-8 * 0.8);
+  EXPECT_EQ(same.n, fit_force_law(a).n + fit_force_law(b).n);
+  const auto c = stopped_by_the_law(14.0, 30.0, 0.2);
+  const auto mixed = fit_force_law(Tracks{&a, &c});
+  ASSERT_TRUE(mixed.ok());
+  EXPECT_LT(mixed.r2, 0.99);
+  EXPECT_GT(mixed.d1, 12.0);
+  EXPECT_LT(mixed.d1, 30.0);
+}
