@@ -22,6 +22,7 @@ add_library(crater_sim
   io/bed_file.cpp
   io/checkpoint_file.cpp
   io/vtk_polydata.cpp
+  io/vtk_image.cpp
   io/lammps_data.cpp
   io/lammps_bed.cpp
   io/lammps_deck.cpp
@@ -34,6 +35,10 @@ add_library(crater_sim
   protocols/bed_settling.cpp
   protocols/bed_control.cpp
   model/poncelet.cpp
+  # analysis: continuum fields coarse-grained from the particles and contacts
+  analysis/gauss_legendre.cpp
+  analysis/kernel_stamp.cpp
+  analysis/coarse_grain.cpp
 )
 target_include_directories(crater_sim PUBLIC ${PROJECT_SOURCE_DIR})  # every include is written from the root: "sim/core/world.hpp"
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

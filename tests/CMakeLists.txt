@@ -63,6 +63,8 @@ crater_test(sim/protocols test_preparation_resume)
 crater_test(sim/protocols test_impact)
 crater_test(sim/protocols test_hard_cases)
 crater_test(sim/model test_poncelet)
+# sim/analysis: the coarse-grained continuum fields
+crater_test(sim/analysis test_coarse_grain)
 
 # render
 crater_test(render test_render)
