@@ -56,6 +56,9 @@ find_program(CRATER_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRE
 crater_test(sim/io test_vtk_polydata)
 target_compile_definitions(test_vtk_polydata PRIVATE CRATER_PYTHON3="${CRATER_PYTHON3}"
                                                      CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+crater_test(sim/io test_vtk_image)
+target_compile_definitions(test_vtk_image PRIVATE CRATER_PYTHON3="${CRATER_PYTHON3}"
+                                                  CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 crater_test(sim/protocols test_settling)
 crater_test(sim/protocols test_bed_structure)
 crater_test(sim/protocols test_bed_preparation)

@@ -4,12 +4,22 @@ import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLPolyDataReader
 
 
 def read_polydata(path):
     """The PolyData of a .vtp; exits with its name if VTK cannot read it."""
     reader = vtkXMLPolyDataReader()
+    reader.SetFileName(str(path))
+    reader.Update()
+    if reader.GetErrorCode() != 0:
+        sys.exit(f"{path}: VTK could not read it")
+    return reader.GetOutput()
+
+
+def read_imagedata(path):
+    """The ImageData of a .vti; exits with its name if VTK cannot read it."""
+    reader = vtkXMLImageDataReader()
     reader.SetFileName(str(path))
     reader.Update()
     if reader.GetErrorCode() != 0:

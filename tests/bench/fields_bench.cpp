@@ -1,0 +1,42 @@
+// What the coarse-grained fields (sim/analysis/coarse_grain.hpp) of the
+// dense 20,000-grain bed cost: every field on a grid over the whole bed, at
+// kernel widths w = 1 and 2 d_g, Gaussian (kernel 0) and Lucy (kernel 1), at
+// the default spacing w/4, on one thread.
+//   ./build/tests/bench/crater_bench --benchmark_filter=CoarseGrain
+#include <benchmark/benchmark.h>
+
+#include "sim/analysis/coarse_grain.hpp"
+#include "sim/core/contact_walk.hpp"
+#include "tests/bench/dense_bed.hpp"
+
+namespace {
+
+namespace sim = crater::sim;
+
+void CoarseGrainFields(benchmark::State& state) {
+  sim::World world = crater::bench::cached_dense_bed(static_cast<int>(state.range(0))).world;
+  world.step();  // the neighbour list built, as between the steps of a run
+  const double width = static_cast<double>(state.range(1));
+  const auto kernel = state.range(2) == 0 ? sim::CgKernel::Gaussian : sim::CgKernel::Lucy;
+  const sim::CgSpec spec = sim::covering_spec(world, kernel, width);
+  std::size_t cells = 0;
+  for (auto _ : state) {
+    const sim::CgFields f = sim::compute_fields(world, spec);
+    cells = f.size();
+    benchmark::DoNotOptimize(f.pressure.data());
+  }
+  std::size_t contacts = 0;
+  sim::for_each_contact(world, [&](const sim::ListedPair&) { ++contacts; });
+  state.counters["cells"] = static_cast<double>(cells);
+  state.counters["contacts"] = static_cast<double>(contacts);
+}
+
+}  // namespace
+
+BENCHMARK(CoarseGrainFields)
+    ->Args({20000, 1, 0})
+    ->Args({20000, 2, 0})
+    ->Args({20000, 1, 1})
+    ->Args({20000, 2, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
