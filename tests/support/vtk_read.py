@@ -7,24 +7,23 @@ from pathlib import Path
 from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLPolyDataReader
 
 
-def read_polydata(path):
-    """The PolyData of a .vtp; exits with its name if VTK cannot read it."""
-    reader = vtkXMLPolyDataReader()
+def _read(reader, path):
+    """What `reader` reads from path; exits with its name if VTK cannot read it."""
     reader.SetFileName(str(path))
     reader.Update()
     if reader.GetErrorCode() != 0:
         sys.exit(f"{path}: VTK could not read it")
     return reader.GetOutput()
+
+
+def read_polydata(path):
+    """The PolyData of a .vtp."""
+    return _read(vtkXMLPolyDataReader(), path)
 
 
 def read_imagedata(path):
-    """The ImageData of a .vti; exits with its name if VTK cannot read it."""
-    reader = vtkXMLImageDataReader()
-    reader.SetFileName(str(path))
-    reader.Update()
-    if reader.GetErrorCode() != 0:
-        sys.exit(f"{path}: VTK could not read it")
-    return reader.GetOutput()
+    """The ImageData of a .vti."""
+    return _read(vtkXMLImageDataReader(), path)
 
 
 def collection(pvd):

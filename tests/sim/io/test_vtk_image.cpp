@@ -12,19 +12,14 @@
 #include "sim/analysis/coarse_grain.hpp"
 #include "sim/io/atomic_file.hpp"
 #include "sim/io/vtk_image.hpp"
+#include "tests/support/hex_double.hpp"
 #include "tests/support/scenes.hpp"
 #include "tests/support/scratch_folder.hpp"
 #include "tests/support/shell.hpp"
 
 using namespace crater::sim;
 
-namespace {
-std::string hex(double v) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%a", v);
-  return text;
-}
-}  // namespace
+using crater::test::hex;
 
 TEST(VtkImage, VtkReadsBackEveryFieldAsWritten) {
   const std::filesystem::path dir = crater::test::fresh_test_folder(std::filesystem::temp_directory_path(), "vti_");

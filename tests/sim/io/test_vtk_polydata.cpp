@@ -14,19 +14,14 @@
 #include "sim/core/contact_walk.hpp"
 #include "sim/io/vtk_polydata.hpp"
 #include "sim/protocols/bed_structure.hpp"
+#include "tests/support/hex_double.hpp"
 #include "tests/support/scenes.hpp"
 #include "tests/support/shell.hpp"
 #include "tests/support/scratch_folder.hpp"
 
 using namespace crater::sim;
 
-namespace {
-std::string hex(double v) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%a", v);
-  return text;
-}
-}  // namespace
+using crater::test::hex;
 
 TEST(VtkPolyData, VtkReadsBackEveryPointCellAndArrayAsWritten) {
   const std::filesystem::path dir = crater::test::fresh_test_folder(std::filesystem::temp_directory_path(), "vtk_");
