@@ -45,19 +45,25 @@ class Grid {
   Grid(std::size_t nx, std::size_t ny, long period) : nx_(nx), ny_(ny), period_(period) {}
 
   template <std::size_t N>
-  void deposit(const Patch& patch, std::vector<double>* const (&field)[N], const double (&coef)[N]) const {
+  void deposit(const Patch& patch, std::vector<double>* const (&field)[N], const double (&coef)[N]) {
+    // Each patch column's grid column, once (−1: outside the window).
+    column_.resize(static_cast<std::size_t>(patch.columns));
+    for (int a = 0; a < patch.columns; ++a) {
+      long col = patch.c0 + a;
+      if (period_ > 0) col = ((col % period_) + period_) % period_;
+      column_[a] = col >= 0 && col < static_cast<long>(nx_) ? col : -1;
+    }
+    double* out[N];
+    for (std::size_t f = 0; f < N; ++f) out[f] = field[f]->data();
     for (int b = 0; b < patch.rows; ++b) {
       const long row = patch.r0 + b;
       if (row < 0 || row >= static_cast<long>(ny_)) continue;
       const double* v = patch.value.data() + static_cast<std::size_t>(b) * patch.columns;
       const std::size_t base = static_cast<std::size_t>(row) * nx_;
       for (int a = 0; a < patch.columns; ++a) {
-        if (v[a] == 0.0) continue;
-        long col = patch.c0 + a;
-        if (period_ > 0) col = ((col % period_) + period_) % period_;
-        if (col < 0 || col >= static_cast<long>(nx_)) continue;
-        const std::size_t k = base + static_cast<std::size_t>(col);
-        for (std::size_t f = 0; f < N; ++f) (*field[f])[k] += coef[f] * v[a];
+        if (v[a] == 0.0 || column_[a] < 0) continue;
+        const std::size_t k = base + static_cast<std::size_t>(column_[a]);
+        for (std::size_t f = 0; f < N; ++f) out[f][k] += coef[f] * v[a];
       }
     }
   }
@@ -65,6 +71,7 @@ class Grid {
  private:
   std::size_t nx_, ny_;
   long period_;
+  std::vector<long> column_;
 };
 
 }  // namespace
@@ -140,7 +147,7 @@ CgFields compute_fields(const World& world, const CgSpec& spec) {
   std::vector<double> mvxx(n, 0.0), mvxy(n, 0.0), mvyy(n, 0.0);
 
   const Lattice lat{f.x0, f.y0, f.hx, f.hy, spec.kernel, spec.width, cut};
-  const Grid grid(f.nx, f.ny, period);
+  Grid grid(f.nx, f.ny, period);
   Patch patch;
 
   // The particles: area, mass, momentum and the second moment Σ m v ⊗ v.

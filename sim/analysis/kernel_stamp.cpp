@@ -36,7 +36,17 @@ void Patch::add_point(const Lattice& lat, double px, double py, double factor) {
   ey_.resize(nl);
   for (int a = 0; a < nk; ++a) ex_[a] = lat.x0 + (static_cast<double>(k0 + a) + 0.5) * lat.hx - px;
   for (int b = 0; b < nl; ++b) ey_[b] = lat.y0 + (static_cast<double>(l0 + b) + 0.5) * lat.hy - py;
-  scratch_.assign(static_cast<std::size_t>(nk) * nl, 0.0);
+  // Each row's cells within the cut are one run of columns [first_, last_):
+  // the loops below then have no test per cell.
+  first_.resize(nl);
+  last_.resize(nl);
+  for (int b = 0; b < nl; ++b) {
+    int lo = 0, hi = nk;
+    while (lo < hi && ex_[lo] * ex_[lo] + ey_[b] * ey_[b] >= cut2) ++lo;
+    while (hi > lo && ex_[hi - 1] * ex_[hi - 1] + ey_[b] * ey_[b] >= cut2) --hi;
+    first_[b] = lo, last_[b] = hi;
+  }
+  scratch_.resize(static_cast<std::size_t>(nk) * nl);
   double sum = 0.0;
   if (lat.kernel == CgKernel::Gaussian) {
     // Separable: exp(−(dx² + dy²)/2w²) = exp(−dx²/2w²) exp(−dy²/2w²), one
@@ -45,35 +55,38 @@ void Patch::add_point(const Lattice& lat, double px, double py, double factor) {
     const double inv = 1.0 / (2.0 * lat.width * lat.width);
     gx_.resize(nk);
     gy_.resize(nl);
-    double* gx = gx_.data();
-    double* gy = gy_.data();
-    for (int a = 0; a < nk; ++a) gx[a] = std::exp(-ex_[a] * ex_[a] * inv);
-    for (int b = 0; b < nl; ++b) gy[b] = std::exp(-ey_[b] * ey_[b] * inv);
-    for (int b = 0; b < nl; ++b)
-      for (int a = 0; a < nk; ++a) {
-        if (ex_[a] * ex_[a] + ey_[b] * ey_[b] >= cut2) continue;
-        const double v = gx[a] * gy[b];
-        scratch_[static_cast<std::size_t>(b) * nk + a] = v;
-        sum += v;
+    for (int a = 0; a < nk; ++a) gx_[a] = std::exp(-ex_[a] * ex_[a] * inv);
+    for (int b = 0; b < nl; ++b) gy_[b] = std::exp(-ey_[b] * ey_[b] * inv);
+    for (int b = 0; b < nl; ++b) {
+      double* out = scratch_.data() + static_cast<std::size_t>(b) * nk;
+      const double g = gy_[b];
+      double row = 0.0;
+      for (int a = first_[b]; a < last_[b]; ++a) {
+        out[a] = gx_[a] * g;
+        row += out[a];
       }
+      sum += row;
+    }
   } else {
     const double inv_c = 1.0 / lat.cut;
-    for (int b = 0; b < nl; ++b)
-      for (int a = 0; a < nk; ++a) {
-        const double r2 = ex_[a] * ex_[a] + ey_[b] * ey_[b];
-        if (r2 >= cut2) continue;
-        const double u = std::sqrt(r2) * inv_c, m = 1.0 - u;
-        const double v = (1.0 + 3.0 * u) * m * m * m;
-        scratch_[static_cast<std::size_t>(b) * nk + a] = v;
-        sum += v;
+    for (int b = 0; b < nl; ++b) {
+      double* out = scratch_.data() + static_cast<std::size_t>(b) * nk;
+      const double dy2 = ey_[b] * ey_[b];
+      double row = 0.0;
+      for (int a = first_[b]; a < last_[b]; ++a) {
+        const double u = std::sqrt(ex_[a] * ex_[a] + dy2) * inv_c, m = 1.0 - u;
+        out[a] = (1.0 + 3.0 * u) * m * m * m;
+        row += out[a];
       }
+      sum += row;
+    }
   }
   if (sum <= 0.0) return;
   const double scale = factor / (sum * lat.hx * lat.hy);
   for (int b = 0; b < nl; ++b) {
-    double* row = value.data() + static_cast<std::size_t>(l0 - r0 + b) * columns + (k0 - c0);
+    double* dst = value.data() + static_cast<std::size_t>(l0 - r0 + b) * columns + (k0 - c0);
     const double* src = scratch_.data() + static_cast<std::size_t>(b) * nk;
-    for (int a = 0; a < nk; ++a) row[a] += scale * src[a];
+    for (int a = first_[b]; a < last_[b]; ++a) dst[a] += scale * src[a];
   }
 }
 

@@ -33,6 +33,7 @@ class Patch {
 
  private:
   std::vector<double> ex_, ey_, gx_, gy_, scratch_;
+  std::vector<int> first_, last_;
 };
 
 }  // namespace crater::sim
