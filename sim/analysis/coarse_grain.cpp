@@ -38,14 +38,16 @@ void check(bool ok, const char* key, const std::string& why) {
   if (!ok) throw std::invalid_argument(fmt::format("coarse graining: {} {}", key, why));
 }
 
-// Adds a patch, times one coefficient per field, into the grid: rows outside
-// the window dropped, columns wrapped by the period (if any) and clipped.
+// Adds a patch, times one coefficient per field, into the grid's N
+// interleaved sums (cell k's at [N k, N k + N): one cache line takes all of a
+// cell's updates): rows outside the window dropped, columns wrapped by the
+// period (if any) and clipped.
 class Grid {
  public:
   Grid(std::size_t nx, std::size_t ny, long period) : nx_(nx), ny_(ny), period_(period) {}
 
   template <std::size_t N>
-  void deposit(const Patch& patch, std::vector<double>* const (&field)[N], const double (&coef)[N]) {
+  void deposit(const Patch& patch, std::vector<double>& sums, const double (&coef)[N]) {
     // Each patch column's grid column, once (−1: outside the window).
     column_.resize(static_cast<std::size_t>(patch.columns));
     for (int a = 0; a < patch.columns; ++a) {
@@ -53,8 +55,6 @@ class Grid {
       if (period_ > 0) col = ((col % period_) + period_) % period_;
       column_[a] = col >= 0 && col < static_cast<long>(nx_) ? col : -1;
     }
-    double* out[N];
-    for (std::size_t f = 0; f < N; ++f) out[f] = field[f]->data();
     for (int b = 0; b < patch.rows; ++b) {
       const long row = patch.r0 + b;
       if (row < 0 || row >= static_cast<long>(ny_)) continue;
@@ -62,8 +62,8 @@ class Grid {
       const std::size_t base = static_cast<std::size_t>(row) * nx_;
       for (int a = 0; a < patch.columns; ++a) {
         if (v[a] == 0.0 || column_[a] < 0) continue;
-        const std::size_t k = base + static_cast<std::size_t>(column_[a]);
-        for (std::size_t f = 0; f < N; ++f) out[f][k] += coef[f] * v[a];
+        double* out = sums.data() + N * (base + static_cast<std::size_t>(column_[a]));
+        for (std::size_t f = 0; f < N; ++f) out[f] += coef[f] * v[a];
       }
     }
   }
@@ -144,7 +144,8 @@ CgFields compute_fields(const World& world, const CgSpec& spec) {
                                  &f.kinetic_xx, &f.kinetic_xy, &f.kinetic_yy, &f.contact_xx, &f.contact_xy,
                                  &f.contact_yy, &f.stress_xx, &f.stress_xy, &f.stress_yy, &f.pressure, &f.shear})
     v->assign(n, 0.0);
-  std::vector<double> mvxx(n, 0.0), mvxy(n, 0.0), mvyy(n, 0.0);
+  // Area, mass, momentum and Σ m v ⊗ v per cell; then −f ⊗ r.
+  std::vector<double> moments(7 * n, 0.0), virial(3 * n, 0.0);
 
   const Lattice lat{f.x0, f.y0, f.hx, f.hy, spec.kernel, spec.width, cut};
   Grid grid(f.nx, f.ny, period);
@@ -156,10 +157,9 @@ CgFields compute_fields(const World& world, const CgSpec& spec) {
     patch.reset(lat, p.x[i], p.y[i], p.x[i], p.y[i]);
     patch.add_point(lat, p.x[i], p.y[i], 1.0);
     const double m = p.mass[i], vx = p.vx[i], vy = p.vy[i];
-    std::vector<double>* const fields[] = {&f.packing, &f.density, &f.momentum_x, &f.momentum_y, &mvxx, &mvxy, &mvyy};
     const double coef[] = {std::numbers::pi * p.radius[i] * p.radius[i], m, m * vx, m * vy, m * vx * vx, m * vx * vy,
                            m * vy * vy};
-    grid.deposit(patch, fields, coef);
+    grid.deposit(patch, moments, coef);
   }
 
   // The contacts: −f ⊗ r times the kernel integrated along the branch from
@@ -177,23 +177,25 @@ CgFields compute_fields(const World& world, const CgSpec& spec) {
       const double s = rules[q].s[k];
       patch.add_point(lat, xi + s * c.dx, yi + s * c.dy, rules[q].weight[k]);
     }
-    std::vector<double>* const fields[] = {&f.contact_xx, &f.contact_xy, &f.contact_yy};
     // σ_xy is the symmetric part of −f ⊗ r: one tangential contact is not
     // symmetric, the sum over a grain's contacts is once its torques balance
     // (the rest is a couple stress, which a single σ_xy cannot hold).
     const double coef[] = {-cv.fx * cv.rx, -0.5 * (cv.fx * cv.ry + cv.fy * cv.rx), -cv.fy * cv.ry};
-    grid.deposit(patch, fields, coef);
+    grid.deposit(patch, virial, coef);
   });
 
   for (std::size_t k = 0; k < n; ++k) {
+    const double* m = moments.data() + 7 * k;
+    f.packing[k] = m[0], f.density[k] = m[1], f.momentum_x[k] = m[2], f.momentum_y[k] = m[3];
+    f.contact_xx[k] = virial[3 * k], f.contact_xy[k] = virial[3 * k + 1], f.contact_yy[k] = virial[3 * k + 2];
     const double rho = f.density[k];
     if (rho > 0.0) {
       f.velocity_x[k] = f.momentum_x[k] / rho;
       f.velocity_y[k] = f.momentum_y[k] / rho;
       // −Σ m (v − V)(v − V) φ = −(Σ m v v φ − p p / ρ).
-      f.kinetic_xx[k] = -(mvxx[k] - f.momentum_x[k] * f.momentum_x[k] / rho);
-      f.kinetic_xy[k] = -(mvxy[k] - f.momentum_x[k] * f.momentum_y[k] / rho);
-      f.kinetic_yy[k] = -(mvyy[k] - f.momentum_y[k] * f.momentum_y[k] / rho);
+      f.kinetic_xx[k] = -(m[4] - f.momentum_x[k] * f.momentum_x[k] / rho);
+      f.kinetic_xy[k] = -(m[5] - f.momentum_x[k] * f.momentum_y[k] / rho);
+      f.kinetic_yy[k] = -(m[6] - f.momentum_y[k] * f.momentum_y[k] / rho);
     }
     f.stress_xx[k] = f.kinetic_xx[k] + f.contact_xx[k];
     f.stress_xy[k] = f.kinetic_xy[k] + f.contact_xy[k];

@@ -11,6 +11,19 @@ void cells_reached(double a, double b, double origin, double h, double cut, long
   first = static_cast<long>(std::ceil((a - cut - origin) / h - 0.5));
   last = static_cast<long>(std::floor((b + cut - origin) / h - 0.5));
 }
+// g[a] = exp(−(d0 + a h)² inv) with two exponentials, not one per cell:
+// successive ratios exp(−(2 d h + h²) inv) shrink by exp(−2 h² inv) each step
+// (a few ulps over a stamp's couple of dozen cells).
+void gaussian_row(double d0, double h, double inv, std::vector<double>& g) {
+  double value = std::exp(-d0 * d0 * inv), ratio = std::exp(-(2.0 * d0 * h + h * h) * inv);
+  const double shrink = std::exp(-2.0 * h * h * inv);
+  for (double& v : g) {
+    v = value;
+    value *= ratio;
+    ratio *= shrink;
+  }
+}
+
 }  // namespace
 
 void Patch::reset(const Lattice& lat, double ax, double ay, double bx, double by) {
@@ -55,8 +68,8 @@ void Patch::add_point(const Lattice& lat, double px, double py, double factor) {
     const double inv = 1.0 / (2.0 * lat.width * lat.width);
     gx_.resize(nk);
     gy_.resize(nl);
-    for (int a = 0; a < nk; ++a) gx_[a] = std::exp(-ex_[a] * ex_[a] * inv);
-    for (int b = 0; b < nl; ++b) gy_[b] = std::exp(-ey_[b] * ey_[b] * inv);
+    gaussian_row(ex_[0], lat.hx, inv, gx_);
+    gaussian_row(ey_[0], lat.hy, inv, gy_);
     for (int b = 0; b < nl; ++b) {
       double* out = scratch_.data() + static_cast<std::size_t>(b) * nk;
       const double g = gy_[b];
