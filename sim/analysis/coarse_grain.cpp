@@ -12,6 +12,7 @@
 #include "sim/analysis/gauss_legendre.hpp"
 #include "sim/analysis/kernel_stamp.hpp"
 #include "sim/core/contact_walk.hpp"
+#include "sim/core/parallel/thread_pool.hpp"
 
 namespace crater::sim {
 
@@ -40,14 +41,14 @@ void check(bool ok, const char* key, const std::string& why) {
 
 // Adds a patch, times one coefficient per field, into the grid's N
 // interleaved sums (cell k's at [N k, N k + N): one cache line takes all of a
-// cell's updates): rows outside the window dropped, columns wrapped by the
-// period (if any) and clipped.
+// cell's updates), in rows [row_lo, row_hi) only (one thread's band), its
+// columns wrapped by the period (if any) and clipped to the window.
 class Grid {
  public:
-  Grid(std::size_t nx, std::size_t ny, long period) : nx_(nx), ny_(ny), period_(period) {}
+  Grid(std::size_t nx, long period) : nx_(nx), period_(period) {}
 
   template <std::size_t N>
-  void deposit(const Patch& patch, std::vector<double>& sums, const double (&coef)[N]) {
+  void deposit(const Patch& patch, std::vector<double>& sums, const double (&coef)[N], long row_lo, long row_hi) {
     // Each patch column's grid column, once (−1: outside the window).
     column_.resize(static_cast<std::size_t>(patch.columns));
     for (int a = 0; a < patch.columns; ++a) {
@@ -57,7 +58,7 @@ class Grid {
     }
     for (int b = 0; b < patch.rows; ++b) {
       const long row = patch.r0 + b;
-      if (row < 0 || row >= static_cast<long>(ny_)) continue;
+      if (row < row_lo || row >= row_hi) continue;
       const double* v = patch.value.data() + static_cast<std::size_t>(b) * patch.columns;
       const std::size_t base = static_cast<std::size_t>(row) * nx_;
       for (int a = 0; a < patch.columns; ++a) {
@@ -69,7 +70,7 @@ class Grid {
   }
 
  private:
-  std::size_t nx_, ny_;
+  std::size_t nx_;
   long period_;
   std::vector<long> column_;
 };
@@ -148,40 +149,64 @@ CgFields compute_fields(const World& world, const CgSpec& spec) {
   std::vector<double> moments(7 * n, 0.0), virial(3 * n, 0.0);
 
   const Lattice lat{f.x0, f.y0, f.hx, f.hy, spec.kernel, spec.width, cut};
-  Grid grid(f.nx, f.ny, period);
-  Patch patch;
-
-  // The particles: area, mass, momentum and the second moment Σ m v ⊗ v.
   const Particles& p = world.particles();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    patch.reset(lat, p.x[i], p.y[i], p.x[i], p.y[i]);
-    patch.add_point(lat, p.x[i], p.y[i], 1.0);
-    const double m = p.mass[i], vx = p.vx[i], vy = p.vy[i];
-    const double coef[] = {std::numbers::pi * p.radius[i] * p.radius[i], m, m * vx, m * vy, m * vx * vx, m * vx * vy,
-                           m * vy * vy};
-    grid.deposit(patch, moments, coef);
-  }
 
-  // The contacts: −f ⊗ r times the kernel integrated along the branch from
-  // x_i (s = 0) to x_j (s = 1), by Gauss–Legendre.
+  // The contacts' branches, x_i to x_j, with −f ⊗ r and their quadrature:
+  // gathered once, stamped by every band they reach.
+  struct Branch {
+    double x, y, dx, dy;
+    int nodes;
+    double xx, xy, yy;
+  };
+  std::vector<Branch> branches;
   std::vector<Quadrature> rules(65);
   const double scale = kernel_scale(spec);
   const Effects& effects = world.config().effects;
   for_each_contact(world, [&](const ListedPair& c) {
     const ContactVector cv = contact_vector(c, p, effects);
-    const double xi = p.x[c.i], yi = p.y[c.i], xj = xi + c.dx, yj = yi + c.dy;
     const int q = quadrature_points(c.distance, scale);
     if (rules[q].s.empty()) rules[q] = gauss_legendre(q);
-    patch.reset(lat, xi, yi, xj, yj);
-    for (int k = 0; k < q; ++k) {
-      const double s = rules[q].s[k];
-      patch.add_point(lat, xi + s * c.dx, yi + s * c.dy, rules[q].weight[k]);
-    }
     // σ_xy is the symmetric part of −f ⊗ r: one tangential contact is not
     // symmetric, the sum over a grain's contacts is once its torques balance
     // (the rest is a couple stress, which a single σ_xy cannot hold).
-    const double coef[] = {-cv.fx * cv.rx, -0.5 * (cv.fx * cv.ry + cv.fy * cv.rx), -cv.fy * cv.ry};
-    grid.deposit(patch, virial, coef);
+    branches.push_back({p.x[c.i], p.y[c.i], c.dx, c.dy, q, -cv.fx * cv.rx, -0.5 * (cv.fx * cv.ry + cv.fy * cv.rx),
+                        -cv.fy * cv.ry});
+  });
+
+  // Bands of rows, each summed by one thread over every particle and branch
+  // in order: a cell's sums do not depend on how the bands are shared out,
+  // so any thread count gives the same bits.
+  const int threads = std::max(1, spec.threads);
+  const std::size_t bands = threads == 1 ? 1 : std::min<std::size_t>(f.ny, 4 * static_cast<std::size_t>(threads));
+  parallel_for(threads, bands, 1, [&](std::size_t first, std::size_t last, int) {
+    Patch patch;
+    Grid grid(f.nx, period);
+    for (std::size_t band = first; band < last; ++band) {
+      const long lo = static_cast<long>(f.ny * band / bands), hi = static_cast<long>(f.ny * (band + 1) / bands);
+      // A point reaches the band if within the cut of its rows' centres (a cell's slack).
+      const double y_lo = f.y0 + static_cast<double>(lo) * f.hy - cut, y_hi = f.y0 + static_cast<double>(hi) * f.hy + cut;
+      // The particles: area, mass, momentum and the second moment Σ m v ⊗ v.
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.y[i] < y_lo || p.y[i] > y_hi) continue;
+        patch.reset(lat, p.x[i], p.y[i], p.x[i], p.y[i]);
+        patch.add_point(lat, p.x[i], p.y[i], 1.0);
+        const double m = p.mass[i], vx = p.vx[i], vy = p.vy[i];
+        const double coef[] = {std::numbers::pi * p.radius[i] * p.radius[i], m, m * vx, m * vy, m * vx * vx,
+                               m * vx * vy, m * vy * vy};
+        grid.deposit(patch, moments, coef, lo, hi);
+      }
+      // The contacts: −f ⊗ r times the kernel integrated along the branch
+      // from x_i (s = 0) to x_j (s = 1), by Gauss–Legendre.
+      for (const Branch& b : branches) {
+        if (std::max(b.y, b.y + b.dy) < y_lo || std::min(b.y, b.y + b.dy) > y_hi) continue;
+        patch.reset(lat, b.x, b.y, b.x + b.dx, b.y + b.dy);
+        const Quadrature& rule = rules[b.nodes];
+        for (int k = 0; k < b.nodes; ++k)
+          patch.add_point(lat, b.x + rule.s[k] * b.dx, b.y + rule.s[k] * b.dy, rule.weight[k]);
+        const double coef[] = {b.xx, b.xy, b.yy};
+        grid.deposit(patch, virial, coef, lo, hi);
+      }
+    }
   });
 
   for (std::size_t k = 0; k < n; ++k) {

@@ -43,6 +43,8 @@ struct CgSpec {
   // spacing is h rounded so a whole number of them fits the period, and the
   // window may be at most one period wide.
   double x_min = 0.0, x_max = 0.0, y_min = 0.0, y_max = 0.0;
+  // On this many threads of the pool (thread_pool.hpp), the same bits on any number.
+  int threads = 1;
 };
 
 // A window over the whole box in x (the particles' extent in an open box)

@@ -1,7 +1,7 @@
 // What the coarse-grained fields (sim/analysis/coarse_grain.hpp) of the
 // dense 20,000-grain bed cost: every field on a grid over the whole bed, at
 // kernel widths w = 1 and 2 d_g, Gaussian (kernel 0) and Lucy (kernel 1), at
-// the default spacing w/4, on one thread.
+// the default spacing w/4, on one thread and on two (the last argument).
 //   ./build/tests/bench/crater_bench --benchmark_filter=CoarseGrain
 #include <benchmark/benchmark.h>
 
@@ -18,7 +18,8 @@ void CoarseGrainFields(benchmark::State& state) {
   world.step();  // the neighbour list built, as between the steps of a run
   const double width = static_cast<double>(state.range(1));
   const auto kernel = state.range(2) == 0 ? sim::CgKernel::Gaussian : sim::CgKernel::Lucy;
-  const sim::CgSpec spec = sim::covering_spec(world, kernel, width);
+  sim::CgSpec spec = sim::covering_spec(world, kernel, width);
+  spec.threads = static_cast<int>(state.range(3));
   std::size_t cells = 0;
   for (auto _ : state) {
     const sim::CgFields f = sim::compute_fields(world, spec);
@@ -34,9 +35,6 @@ void CoarseGrainFields(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(CoarseGrainFields)
-    ->Args({20000, 1, 0})
-    ->Args({20000, 2, 0})
-    ->Args({20000, 1, 1})
-    ->Args({20000, 2, 1})
+    ->ArgsProduct({{20000}, {1, 2}, {0, 1}, {1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);

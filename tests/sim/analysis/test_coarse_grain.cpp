@@ -213,3 +213,18 @@ TEST(CoarseGrain, RefusesBadSpecs) {
   bad.y_max = bad.y_min;
   EXPECT_THROW(compute_fields(w, bad), std::invalid_argument);
 }
+
+TEST(CoarseGrain, AnyThreadCountGivesTheSameBits) {
+  const World& w = settled_bed();
+  for (const Case& c : kCases) {
+    CgSpec spec = covering_spec(w, c.kernel, c.width);
+    const CgFields one = compute_fields(w, spec);
+    for (int threads : {2, 3}) {
+      spec.threads = threads;
+      const CgFields more = compute_fields(w, spec);
+      const auto a = one.named(), b = more.named();
+      for (std::size_t k = 0; k < a.size(); ++k)
+        EXPECT_TRUE(*a[k].values == *b[k].values) << c.name << ", " << a[k].name << " on " << threads << " threads";
+    }
+  }
+}
