@@ -16,6 +16,7 @@
 
 #include "sim/analysis/coarse_grain.hpp"
 #include "sim/analysis/contact_force.hpp"
+#include "sim/analysis/gauss_legendre.hpp"
 #include "sim/core/contact_walk.hpp"
 #include "sim/protocols/bed_preparation.hpp"
 #include "sim/protocols/surface.hpp"
@@ -225,6 +226,46 @@ TEST(CoarseGrain, AnyThreadCountGivesTheSameBits) {
       const auto a = one.named(), b = more.named();
       for (std::size_t k = 0; k < a.size(); ++k)
         EXPECT_TRUE(*a[k].values == *b[k].values) << c.name << ", " << a[k].name << " on " << threads << " threads";
+    }
+  }
+}
+
+TEST(CoarseGrain, OpenBoxHoldsItsAreaAndVirialToo) {
+  // Three grains pressed together in a box open in x, without gravity: the
+  // window is the particles' extent plus the kernel's reach, nothing wraps.
+  WorldConfig cfg;
+  cfg.box.periodic_x = false;
+  cfg.gravity = 0.0;
+  World w(cfg);
+  w.add(Kind::Grain, 10.0, 10.0, 0.5);
+  w.add(Kind::Grain, 10.99, 10.0, 0.5);
+  w.add(Kind::Grain, 10.5, 10.85, 0.5);
+  w.step();
+  double vxx = 0.0, vyy = 0.0;
+  int contacts = 0;
+  for_each_contact(w, [&](const ListedPair& c) {
+    const ContactVector v = contact_vector(c, w.particles(), w.config().effects);
+    vxx -= v.fx * v.rx, vyy -= v.fy * v.ry, ++contacts;
+  });
+  ASSERT_EQ(contacts, 3);
+  for (const Case& c : kCases) {
+    const CgFields f = compute_fields(w, covering_spec(w, c.kernel, c.width));
+    double packing = 0.0, sxx = 0.0, syy = 0.0;
+    for (std::size_t k = 0; k < f.size(); ++k) packing += f.packing[k], sxx += f.contact_xx[k], syy += f.contact_yy[k];
+    EXPECT_NEAR(packing * f.cell_area(), 3 * std::numbers::pi * 0.25, 1e-12) << c.name;
+    EXPECT_NEAR(sxx * f.cell_area(), vxx, 1e-9 * std::abs(vxx)) << c.name;
+    EXPECT_NEAR(syy * f.cell_area(), vyy, 1e-9 * std::abs(vyy)) << c.name;
+  }
+}
+
+TEST(CoarseGrain, GaussLegendreIntegratesPolynomialsExactly) {
+  // n nodes integrate s^k over [0, 1] to 1/(k + 1) for every k ≤ 2n − 1.
+  for (int n : {1, 2, 3, 4, 9, 17, 64}) {
+    const Quadrature q = gauss_legendre(n);
+    for (int k = 0; k <= 2 * n - 1; ++k) {
+      double sum = 0.0;
+      for (int m = 0; m < n; ++m) sum += q.weight[m] * std::pow(q.s[m], k);
+      EXPECT_NEAR(sum, 1.0 / (k + 1), 1e-13) << n << " nodes, s^" << k;
     }
   }
 }
