@@ -27,9 +27,9 @@ double kernel_scale(const CgSpec& spec) {
   return spec.kernel == CgKernel::Gaussian ? spec.width : std::sqrt(5.0 / 56.0) * spec.width;
 }
 
-// Nodes every half standard deviation along the branch (two at least): the
-// kernel is then smooth on the scale of the nodes, and Gauss–Legendre's
-// error falls far below the lattice's.
+// Nodes every half standard deviation along the branch (two at least): four
+// times as many change the stress by no more than the lattice normalisation's
+// own jitter (docs/fields.md).
 int quadrature_points(double length, double scale) {
   const double n = 2.0 + std::ceil(2.0 * length / scale);
   return static_cast<int>(std::clamp(n, 2.0, 64.0));
