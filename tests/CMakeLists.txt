@@ -56,6 +56,9 @@ find_program(CRATER_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRE
 crater_test(sim/io test_vtk_polydata)
 target_compile_definitions(test_vtk_polydata PRIVATE CRATER_PYTHON3="${CRATER_PYTHON3}"
                                                      CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+crater_test(sim/io test_vtk_image)
+target_compile_definitions(test_vtk_image PRIVATE CRATER_PYTHON3="${CRATER_PYTHON3}"
+                                                  CRATER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 crater_test(sim/protocols test_settling)
 crater_test(sim/protocols test_bed_structure)
 crater_test(sim/protocols test_bed_preparation)
@@ -63,6 +66,8 @@ crater_test(sim/protocols test_preparation_resume)
 crater_test(sim/protocols test_impact)
 crater_test(sim/protocols test_hard_cases)
 crater_test(sim/model test_poncelet)
+# sim/analysis: the coarse-grained continuum fields
+crater_test(sim/analysis test_coarse_grain)
 
 # render
 crater_test(render test_render)
