@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "render/photoelastic.hpp"
+#include "sim/analysis/coarse_grain.hpp"
 #include "sim/core/contact_walk.hpp"
 #include "sim/protocols/bed_structure.hpp"
 
@@ -55,6 +56,28 @@ Rgba lookup(const std::array<Stop, N>& table, double t) {
 }
 
 double ratio(double v, double max) { return max > 0.0 ? v / max : 0.0; }
+
+// The coarse-grained pressure (or shear stress) at each particle's centre:
+// the value of the cell it lies in, on a grid covering the bed.
+std::vector<double> stress_at_grains(const sim::World& world, bool pressure) {
+  sim::CgSpec spec = sim::covering_spec(world, sim::CgKernel::Gaussian, kFieldWidth);
+  spec.threads = world.threads();
+  const sim::CgFields f = sim::compute_fields(world, spec);
+  const std::vector<double>& field = pressure ? f.pressure : f.shear;
+  const sim::Particles& p = world.particles();
+  const sim::Box& box = world.config().box;
+  std::vector<double> out(p.size(), 0.0);
+  if (f.nx == 0 || f.ny == 0) return out;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double x = box.periodic_x ? box.wrap_x(p.x[i]) : p.x[i];
+    const auto col = static_cast<long>(std::floor((x - f.x0) / f.hx));
+    const auto row = static_cast<long>(std::floor((p.y[i] - f.y0) / f.hy));
+    const auto ci = static_cast<std::size_t>(std::clamp(col, 0L, static_cast<long>(f.nx) - 1));
+    const auto cj = static_cast<std::size_t>(std::clamp(row, 0L, static_cast<long>(f.ny) - 1));
+    out[i] = field[f.index(ci, cj)];
+  }
+  return out;
+}
 
 // Crossed polarisers: black where there is no stress difference, then the
 // warm white of the experiments' light.
@@ -134,13 +157,16 @@ const char* mode_name(ColourMode mode) {
     case ColourMode::Psi6: return "psi6";
     case ColourMode::Overlap: return "overlap";
     case ColourMode::Photoelastic: return "photoelastic";
+    case ColourMode::Pressure: return "pressure";
+    case ColourMode::Shear: return "shear";
   }
   return "initial_x";
 }
 
 std::optional<ColourMode> parse_mode(const std::string& name) {
   for (ColourMode m : {ColourMode::InitialX, ColourMode::Speed, ColourMode::Force, ColourMode::LocalPacking,
-                       ColourMode::Coordination, ColourMode::Psi6, ColourMode::Overlap, ColourMode::Photoelastic})
+                       ColourMode::Coordination, ColourMode::Psi6, ColourMode::Overlap, ColourMode::Photoelastic,
+                       ColourMode::Pressure, ColourMode::Shear})
     if (name == mode_name(m)) return m;
   return std::nullopt;
 }
@@ -155,6 +181,8 @@ std::string mode_label(ColourMode mode) {
     case ColourMode::Psi6: return "|psi6|  bond order";
     case ColourMode::Overlap: return "deepest overlap  [d_g]";
     case ColourMode::Photoelastic: return "photoelastic: s1 - s2 of each disk  [m_g g/d_g]";
+    case ColourMode::Pressure: return "pressure P, coarse-grained (w = 2)  [m_g g/d_g]";
+    case ColourMode::Shear: return "shear stress tau, coarse-grained (w = 2)  [m_g g/d_g]";
   }
   return "";
 }
@@ -174,6 +202,11 @@ ColourContext make_colour_context(const sim::World& world, ColourMode mode, doub
   c.period = box.periodic_x && box.width > 0.0 ? box.width : 0.0;
   c.speed_max = 1.0;
   if (mode == ColourMode::Speed) c.speed_max = speed_max > 0.0 ? speed_max : auto_speed_max(world);
+  if (mode == ColourMode::Pressure || mode == ColourMode::Shear) {
+    c.values = stress_at_grains(world, mode == ColourMode::Pressure);
+    c.value_max = robust_stress_top(world.particles(), c.values);
+    return c;
+  }
   if (mode == ColourMode::Photoelastic) {
     std::vector<Contact> contacts;
     contact_forces(world, contacts);
@@ -214,7 +247,9 @@ ColourRange colour_range(const ColourContext& c) {
     case ColourMode::Coordination: return {0.0, static_cast<double>(kCoordinationTop)};
     case ColourMode::Psi6: return {0.0, 1.0};
     case ColourMode::Overlap:
-    case ColourMode::Photoelastic: return {0.0, c.value_max};
+    case ColourMode::Photoelastic:
+    case ColourMode::Pressure:
+    case ColourMode::Shear: return {0.0, c.value_max};
     default: return {};
   }
 }
@@ -245,6 +280,8 @@ Rgba colour_of(const sim::Particles& p, std::size_t i, const ColourContext& c) {
     case ColourMode::Psi6: return force_colour(v, 1.0);
     case ColourMode::Overlap: return force_colour(v, c.value_max);
     case ColourMode::Photoelastic: return photoelastic_colour(photoelastic_intensity(v, c.value_max));
+    case ColourMode::Pressure:
+    case ColourMode::Shear: return force_colour(v, c.value_max);
   }
   return kBandLight;
 }
@@ -264,6 +301,8 @@ std::vector<Rgba> colour_bar(ColourMode mode, int steps) {
       case ColourMode::Overlap: out.push_back(force_colour(t, 1.0)); break;
       case ColourMode::Coordination: out.push_back(coordination_colour(t * kCoordinationTop)); break;
       case ColourMode::Photoelastic: out.push_back(photoelastic_colour(photoelastic_intensity(t, 1.0))); break;
+      case ColourMode::Pressure:
+      case ColourMode::Shear: out.push_back(force_colour(t, 1.0)); break;
     }
   }
   return out;

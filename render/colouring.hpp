@@ -21,6 +21,9 @@
 //        [0, overlap_max] (auto: the largest).
 //  - Photoelastic: each grain's brightness from the difference of its
 //    principal stresses, as between crossed polarisers (photoelastic.hpp).
+//  - Pressure, Shear: the coarse-grained stress field (sim/analysis,
+//    docs/fields.md; Gaussian, w = kFieldWidth) at each grain's centre, on
+//    the force map over [0, the grains' 99th percentile].
 // In every mode the floor (Fixed), the projectile and wall grains keep their
 // own distinct colours.
 #include <cstdint>
@@ -33,10 +36,11 @@
 
 namespace crater::render {
 
-enum class ColourMode { InitialX, Speed, Force, LocalPacking, Coordination, Psi6, Overlap, Photoelastic };
+enum class ColourMode { InitialX, Speed, Force, LocalPacking, Coordination, Psi6, Overlap, Photoelastic, Pressure, Shear };
 
 // The recipe's name of a mode ("initial_x", "speed", "force", "packing",
-// "coordination", "psi6", "overlap", "photoelastic") and back (nullopt if unknown).
+// "coordination", "psi6", "overlap", "photoelastic", "pressure", "shear") and
+// back (nullopt if unknown).
 const char* mode_name(ColourMode mode);
 std::optional<ColourMode> parse_mode(const std::string& name);
 // The legend of a mode: what its colour bar says, with units.
@@ -45,6 +49,10 @@ std::string mode_label(ColourMode mode);
 bool is_structure_mode(ColourMode mode);
 
 inline constexpr double kPackingLow = 0.70, kPackingHigh = 0.90;
+// The coarse-graining width of the Pressure and Shear modes [d_g]: two
+// grains, wide enough to smooth the chains into a field, narrow enough to
+// resolve the crater's flanks.
+inline constexpr double kFieldWidth = 2.0;
 inline constexpr int kCoordinationTop = 6;  // 6 and more share the top colour
 
 // Shades and fixed colours.

@@ -118,7 +118,8 @@ void draw_controls(Workbench& wb, UiState& ui) {
   static const render::ColourMode modes[] = {render::ColourMode::LocalPacking, render::ColourMode::Coordination,
                                              render::ColourMode::Speed,        render::ColourMode::Psi6,
                                              render::ColourMode::Overlap,      render::ColourMode::InitialX,
-                                             render::ColourMode::Force,        render::ColourMode::Photoelastic};
+                                             render::ColourMode::Force,        render::ColourMode::Photoelastic,
+                                             render::ColourMode::Pressure,     render::ColourMode::Shear};
   if (ImGui::BeginCombo("colour", render::mode_name(wb.colour))) {
     for (render::ColourMode m : modes)
       if (ImGui::Selectable(render::mode_name(m), m == wb.colour)) {

@@ -589,9 +589,10 @@ std::vector<KeySpec> frames_keys() {
       key<&Recipe::frames, &F::colour>(
           "frames.colour",
           "grain colours: initial-x bands (the paper's Fig. 1), speed, contact force, a synthetic photoelastic "
-          "image, or for debugging a bed: local packing, coordination (rattlers apart), psi6 bond order, deepest "
+          "image, the coarse-grained pressure or shear stress, or for debugging a bed: local packing, coordination (rattlers apart), psi6 bond order, deepest "
           "overlap")
-          .choices({"initial_x", "speed", "force", "packing", "coordination", "psi6", "overlap", "photoelastic"}),
+          .choices({"initial_x", "speed", "force", "packing", "coordination", "psi6", "overlap", "photoelastic",
+                    "pressure", "shear"}),
       key<&Recipe::frames, &F::band_width>("frames.band_width", "width of the initial-x bands")
           .unit(kLength)
           .range(positive()),
