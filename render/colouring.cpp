@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 
 #include "render/photoelastic.hpp"
 #include "sim/analysis/coarse_grain.hpp"
@@ -135,14 +136,18 @@ double robust_force_max(const sim::Particles& p, const std::vector<Contact>& con
   f.reserve(contacts.size());
   for (const Contact& c : contacts)
     if (!touches_ball(p, c)) f.push_back(c.fn);
-  if (f.empty()) return 1.0;
+  return robust_top(std::move(f));
+}
+
+double robust_top(std::vector<double> values) {
+  if (values.empty()) return 1.0;
   double top = 0.0;
-  if (f.size() < 100) {
-    top = *std::max_element(f.begin(), f.end());
+  if (values.size() < 100) {
+    top = *std::max_element(values.begin(), values.end());
   } else {
-    const auto k = static_cast<std::ptrdiff_t>(std::ceil(kForcePercentile * static_cast<double>(f.size())) - 1.0);
-    std::nth_element(f.begin(), f.begin() + k, f.end());
-    top = f[static_cast<std::size_t>(k)];
+    const auto k = static_cast<std::ptrdiff_t>(std::ceil(kForcePercentile * static_cast<double>(values.size())) - 1.0);
+    std::nth_element(values.begin(), values.begin() + k, values.end());
+    top = values[static_cast<std::size_t>(k)];
   }
   return top > 0.0 ? top : 1.0;
 }

@@ -114,6 +114,10 @@ void contact_forces(const sim::World& world, std::vector<Contact>& out);
 // (kBallContactColour), at the darkest width when above the top.
 inline constexpr double kForcePercentile = 0.99;
 double robust_force_max(const sim::Particles& p, const std::vector<Contact>& contacts);
+// The top of a map that a few extreme values must not set: the
+// kForcePercentile-th percentile (nearest rank) of `values`, their largest
+// when there are fewer than 100; 1 when there are none or it is not positive.
+double robust_top(std::vector<double> values);
 bool touches_ball(const sim::Particles& p, const Contact& c);
 inline constexpr Rgba kBallContactColour = kProjectileColour;
 

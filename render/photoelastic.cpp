@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace crater::render {
 
@@ -41,11 +42,7 @@ double robust_stress_top(const sim::Particles& p, const std::vector<double>& dsi
   std::vector<double> v;
   for (std::size_t i = 0; i < p.size() && i < dsigma.size(); ++i)
     if (p.kind[i] == sim::Kind::Grain && dsigma[i] > 0.0) v.push_back(dsigma[i]);
-  if (v.empty()) return 1.0;
-  if (v.size() < 100) return *std::max_element(v.begin(), v.end());
-  const auto k = static_cast<std::ptrdiff_t>(std::ceil(kForcePercentile * static_cast<double>(v.size())) - 1.0);
-  std::nth_element(v.begin(), v.begin() + k, v.end());
-  return v[static_cast<std::size_t>(k)];
+  return robust_top(std::move(v));
 }
 
 double photoelastic_intensity(double dsigma, double top) {

@@ -37,6 +37,12 @@ double readout(const fs::path& p, const std::string& path) {
   return v && v->is_number() ? v->number : -1e300;
 }
 
+// The number a saved (resolved) recipe gives a key by its bare name ("v0"), -1e300 if absent.
+double toml_number(const std::string& toml, const std::string& name) {
+  const auto at = toml.find("\n" + name + " = ");
+  return at == std::string::npos ? -1e300 : std::stod(toml.substr(at + name.size() + 4));
+}
+
 const Disk* by_id(const std::vector<Disk>& disks, long id) {
   for (const Disk& d : disks)
     if (d.id == id) return &d;
@@ -176,10 +182,7 @@ TEST(WorkbenchHands, ALaunchAimedByDragSetsTheBallsKeysFromTheDrag) {
   const auto r = run_script(dir, "b", s.str());
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string saved = slurp(dir / "aimed.toml");
-  const auto key = [&](const std::string& name) {
-    const auto at = saved.find("\n" + name + " = ");
-    return at == std::string::npos ? -1e300 : std::stod(saved.substr(at + name.size() + 4));
-  };
+  const auto key = [&](const std::string& name) { return toml_number(saved, name); };
   EXPECT_NEAR(v0, 5.0, 0.05);
   EXPECT_NEAR(key("v0"), v0, 5e-4 * v0);  // the keys are typed with 4 significant digits
   EXPECT_NEAR(key("angle"), angle, 0.01);
@@ -197,10 +200,7 @@ TEST(WorkbenchHands, ALaunchAimedByDragSetsTheBallsKeysFromTheDrag) {
        << (dir / "flat_log.txt").string() << "\n";
   ASSERT_EQ(run_script(dir, "c", flat.str()).code, 0);
   const std::string kept = slurp(dir / "flat.toml");
-  const auto kept_key = [&](const std::string& name) {
-    const auto at = kept.find("\n" + name + " = ");
-    return at == std::string::npos ? -1e300 : std::stod(kept.substr(at + name.size() + 4));
-  };
+  const auto kept_key = [&](const std::string& name) { return toml_number(kept, name); };
   EXPECT_EQ(kept_key("x_fraction"), 0.5);
   EXPECT_EQ(kept_key("v0"), 5.0);
   EXPECT_EQ(kept_key("angle"), 0.0);

@@ -21,11 +21,7 @@ using crater::sim::Kind;
 }  // namespace
 
 TEST(FieldColours, PressureGrowsWithDepthAndCarriesTheWeightAbove) {
-  crater::sim::World w = crater::test::committed_bed("quick_bed");
-  w.set_viscous_damping(5.0);  // the committed bed rings; damped, it is at rest
-  w.run(20000);
-  w.set_viscous_damping(0.0);
-  w.run(1);
+  const crater::sim::World w = crater::test::settled_committed_bed("quick_bed");
   const crater::sim::Particles& p = w.particles();
   const auto ctx = make_colour_context(w, ColourMode::Pressure);
   ASSERT_EQ(ctx.values.size(), p.size());

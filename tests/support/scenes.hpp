@@ -38,6 +38,19 @@ inline sim::World committed_bed(const std::string& name) {
   w.restore(file.state);
   return w;
 }
+
+// The same bed at rest: as committed the quick bed rings (its net force
+// swings by ±3 % of its weight over ~0.4 time units), so a background drag
+// takes that out over 2 time units, then one free step leaves the lists
+// built and the springs and forces current (net force below 3·10⁻⁴ of the weight).
+inline sim::World settled_committed_bed(const std::string& name) {
+  sim::World b = committed_bed(name);
+  b.set_viscous_damping(5.0);
+  b.run(20000);
+  b.set_viscous_damping(0.0);
+  b.run(1);
+  return b;
+}
 #endif
 
 // When the contact of particles a and b, head on along x (a left of b), began

@@ -214,20 +214,17 @@ void draw_scene(Workbench& wb, UiState& ui, SceneCanvas& canvas, UiLayout& layou
     ui.recorder.stop();
   }
   const ImGuiIO& io = ImGui::GetIO();
-  const auto to_world = [&](ImVec2 s) {
-    return std::pair<double, double>{vp.origin_x + (s.x - origin.x) / vp.scale,
-                                     vp.origin_y + (static_cast<double>(h) - (s.y - origin.y)) / vp.scale};
-  };
+  const SceneView view{origin, static_cast<float>(h), vp};
   if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f) {
     // Zoom about the cursor: the world point under it stays put.
-    const auto [mx, my] = to_world(io.MousePos);
+    const auto [mx, my] = scene_to_world(view, io.MousePos);
     const double cx = 0.5 * (camera.x0 + camera.x1), cy = 0.5 * (camera.y0 + camera.y1);
     const double factor = std::pow(1.25, static_cast<double>(io.MouseWheel));
     wb.zoom = std::clamp(wb.zoom * factor, 0.2, 200.0);
     wb.pan_x += (mx - cx) * (1.0 - 1.0 / factor);
     wb.pan_y += (my - cy) * (1.0 - 1.0 / factor);
   }
-  scene_hands(wb, ui, *world, {origin, static_cast<float>(h), vp});
+  scene_hands(wb, ui, *world, view);
   // The selection and its contacts, drawn over the picture.
   if (wb.selected_id >= 0 && static_cast<std::size_t>(wb.selected_id) < world->particles().size()) {
     const sim::Particles& p = world->particles();

@@ -14,10 +14,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 const ImU32 kHandColour = IM_COL32(255, 0, 200, 255);
 
-std::pair<double, double> to_world(const SceneView& v, ImVec2 s) {
-  return {v.viewport.origin_x + (s.x - v.origin.x) / v.viewport.scale,
-          v.viewport.origin_y + (static_cast<double>(v.height) - (s.y - v.origin.y)) / v.viewport.scale};
-}
 ImVec2 to_screen(const SceneView& v, double x, double y) {
   return {v.origin.x + static_cast<float>(v.viewport.column(x)), v.origin.y + static_cast<float>(v.viewport.row(y))};
 }
@@ -29,7 +25,7 @@ void look(Workbench& wb, UiState& ui, const sim::World& world, const SceneView& 
     wb.pan_y += static_cast<double>(io.MouseDelta.y) / view.viewport.scale;
   }
   if (ImGui::IsItemDeactivated() && io.MouseDragMaxDistanceSqr[0] < io.MouseDragThreshold * io.MouseDragThreshold) {
-    const auto [x, y] = to_world(view, io.MousePos);
+    const auto [x, y] = scene_to_world(view, io.MousePos);
     wb.selected_id = pick(world, x, y);
     if (wb.selected_id >= 0) {
       ui.panel = "Inspect";
@@ -42,7 +38,7 @@ void pull(Workbench& wb, UiState& ui, const sim::World& world, const SceneView& 
   const ImGuiIO& io = ImGui::GetIO();
   LiveRun* run = wb.run();
   if (!run) return;
-  const auto [x, y] = to_world(view, io.MousePos);
+  const auto [x, y] = scene_to_world(view, io.MousePos);
   if (ImGui::IsItemActivated()) {
     const long id = pick(world, x, y);
     const bool grain = id >= 0 && world.particles().kind[world.index_of(static_cast<std::uint32_t>(id))] == sim::Kind::Grain;
@@ -85,7 +81,7 @@ void aim(Workbench& wb, UiState& ui, const sim::World& world, const SceneView& v
     if (ImGui::IsItemActivated()) wb.note("aim: the ball is aimed before its release (Reset first)");
     return;
   }
-  const auto [x, y] = to_world(view, io.MousePos);
+  const auto [x, y] = scene_to_world(view, io.MousePos);
   if (ImGui::IsItemActivated()) ui.aim = {true, x, y};
   if (!ui.aim.active) return;
   const Launch l = launch_of(ui.aim.x, ui.aim.y, x, y);
@@ -148,6 +144,11 @@ void aim(Workbench& wb, UiState& ui, const sim::World& world, const SceneView& v
   dl->AddText(at, IM_COL32(255, 255, 255, 255), text.c_str());
 }
 }  // namespace
+
+std::pair<double, double> scene_to_world(const SceneView& v, ImVec2 s) {
+  return {v.viewport.origin_x + (s.x - v.origin.x) / v.viewport.scale,
+          v.viewport.origin_y + (static_cast<double>(v.height) - (s.y - v.origin.y)) / v.viewport.scale};
+}
 
 Launch launch_of(double x0, double y0, double x1, double y1) {
   const double dx = x1 - x0, dy = y1 - y0;

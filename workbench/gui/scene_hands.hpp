@@ -12,6 +12,7 @@
 // The scene's picture maps the world through `view`; the overlays (the
 // held grain's spring, the aimed arrow) are drawn over it.
 #include <cstdint>
+#include <utility>
 
 #include "imgui.h"
 #include "render/disk_renderer.hpp"
@@ -27,6 +28,9 @@ struct SceneView {
   float height = 0;
   render::Viewport viewport;
 };
+
+// The world point under screen point `s` of the scene's picture.
+std::pair<double, double> scene_to_world(const SceneView& view, ImVec2 s);
 
 // The particle (id) under world point (x, y), or -1.
 long pick(const sim::World& world, double x, double y);

@@ -26,20 +26,9 @@ using namespace crater::sim;
 
 namespace {
 
-// The quick bed at rest under the default physics: as committed it rings
-// (its net force swings by ±3 % of its weight over ~0.4 time units), so a
-// background drag takes that out over 2 time units, then one free step
-// leaves the lists built and the springs and forces current (net force
-// below 3·10⁻⁴ of the weight).
+// The quick bed at rest under the default physics (settled_committed_bed).
 const World& settled_bed() {
-  static const World w = [] {
-    World b = crater::test::committed_bed("quick_bed");
-    b.set_viscous_damping(5.0);
-    b.run(20000);
-    b.set_viscous_damping(0.0);
-    b.run(1);
-    return b;
-  }();
+  static const World w = crater::test::settled_committed_bed("quick_bed");
   return w;
 }
 
